@@ -1,0 +1,13 @@
+# fusion: the scene as plain data and math. No OpenGL, no file formats.
+add_library(phasecast_fusion STATIC
+  Camera.cpp
+  PhaseClock.cpp
+  PhaseMapping.cpp
+  Phantom.cpp
+  Registration.cpp
+  Scene.cpp
+  TransferFunction.cpp
+  VolumeSequence.cpp
+)
+target_include_directories(phasecast_fusion PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(phasecast_fusion PUBLIC glm::glm Threads::Threads)

@@ -1,0 +1,50 @@
+// Turns wall time into a cardiac phase phi in [0,1): from a heart rate in bpm or from a list
+// of ECG R-peak times. One clock drives every modality of a scene.
+#pragma once
+
+#include <vector>
+
+namespace phasecast::fusion {
+
+class PhaseClock {
+public:
+    explicit PhaseClock(double bpm = 60.0);
+
+    void setHeartRate(double bpm);            // throws std::invalid_argument unless in (0, 400]
+    double heartRate() const { return bpm_; }
+    // R-peak times in seconds, ascending; the phase runs linearly between consecutive peaks
+    // and the clock loops over them. An empty list returns to the fixed heart rate.
+    void setRPeaks(std::vector<double> seconds);
+    const std::vector<double>& rPeaks() const { return rPeaks_; }
+
+    void play() { playing_ = true; }
+    void pause() { playing_ = false; }
+    void toggle() { playing_ = !playing_; }
+    bool playing() const { return playing_; }
+    void setSpeed(double speed) { speed_ = speed; }
+    double speed() const { return speed_; }
+    void setLoop(bool loop) { loop_ = loop; }
+    bool loop() const { return loop_; }
+
+    // Advances by dt seconds of wall time (scaled by speed) when playing.
+    void advance(double dtSeconds);
+    // Jumps by one of n equal phase steps (the reference modality's frame count), snapping.
+    void step(int direction, int phaseCount);
+    // Sets the phase directly (scrubbing); wraps into [0,1).
+    void scrub(double phase);
+
+    double phase() const;            // phi in [0,1)
+    double cycleTime() const { return time_; }  // seconds of heart time since start
+    int cycle() const;               // completed cycles
+
+private:
+    double bpm_ = 60.0;
+    double speed_ = 1.0;
+    bool playing_ = false;
+    bool loop_ = true;
+    double time_ = 0.0;  // heart time, seconds
+    std::vector<double> rPeaks_;
+    double periodSeconds() const;
+};
+
+}  // namespace phasecast::fusion

@@ -1,0 +1,79 @@
+#include "fusion/Scene.h"
+#include "fusion/SceneFrame.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace phasecast::fusion {
+
+std::pair<dvec3, dvec3> Scene::worldBounds() const {
+    dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+    const auto add = [&](const dmat4& worldFromTexture) {
+        for (int i = 0; i < 8; ++i) {
+            const dvec3 p = transformPoint(worldFromTexture, dvec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+    };
+    const SceneFrame frame = frameAt(*this, 0.0);
+    for (const auto& v : frame.volumes) add(glm::inverse(v.textureFromWorld));
+    for (const auto& p : frame.planes) add(p.worldFromTexture);
+    if (lo.x > hi.x) return {dvec3(-1.0), dvec3(1.0)};
+    return {lo, hi};
+}
+
+std::size_t Scene::referenceFrameCount() const {
+    return volumes.empty() || !volumes[0].sequence ? 1 : volumes[0].sequence->frameCount();
+}
+
+double Scene::stepMm() const {
+    double finest = std::numeric_limits<double>::max();
+    for (const auto& v : volumes) {
+        if (!v.visible || !v.sequence) continue;
+        const dvec3 s = v.sequence->geometry.spacing;
+        finest = std::min({finest, s.x, s.y, s.z});
+    }
+    if (finest == std::numeric_limits<double>::max()) finest = 1.0;
+    return std::max(render.stepScale, 1e-3) * finest;
+}
+
+SceneFrame frameAt(const Scene& scene, double phase) {
+    SceneFrame out;
+    out.phase = phase;
+    for (std::size_t i = 0; i < scene.volumes.size(); ++i) {
+        const VolumeLayer& layer = scene.volumes[i];
+        if (!layer.visible || !layer.sequence) continue;
+        VolumeAtPhase v;
+        v.layer = i;
+        if (layer.interpolateTime) {
+            v.frames = blendFrames(layer.sequence->framePhases, phase);
+        } else {
+            const std::size_t k = nearestFrame(layer.sequence->framePhases, phase);
+            v.frames = {k, k, 0.0};
+        }
+        const dmat4 referenceFromModality = layer.registration.at(phase);
+        v.textureFromWorld = glm::inverse(referenceFromModality * layer.sequence->geometry.worldFromTexture());
+        out.volumes.push_back(v);
+    }
+    for (std::size_t i = 0; i < scene.planes.size(); ++i) {
+        const PlaneLayer& layer = scene.planes[i];
+        if (!layer.visible || !layer.images) continue;
+        PlaneAtPhase p;
+        p.layer = i;
+        if (layer.interpolateTime) {
+            p.frames = blendFrames(layer.images->framePhases, phase);
+        } else {
+            const std::size_t k = nearestFrame(layer.images->framePhases, phase);
+            p.frames = {k, k, 0.0};
+        }
+        const std::size_t poseFrame = p.frames.weight < 0.5 ? p.frames.a : p.frames.b;
+        dmat4 pose(1.0);
+        if (layer.worldFromImage.size() == 1) pose = layer.worldFromImage[0];
+        else if (poseFrame < layer.worldFromImage.size()) pose = layer.worldFromImage[poseFrame];
+        p.worldFromTexture = layer.registration.at(phase) * pose * layer.images->geometry.worldFromTexture();
+        out.planes.push_back(p);
+    }
+    return out;
+}
+
+}  // namespace phasecast::fusion

@@ -1,0 +1,104 @@
+// The scene: every modality (the reference MR volume sequence first, then 3D ultrasound
+// volumes and 2D ultrasound planes), their display settings and registrations, the camera,
+// clip planes, crop box, render settings and playback. Plain data; `render` draws it.
+#pragma once
+
+#include "fusion/Camera.h"
+#include "fusion/Registration.h"
+#include "fusion/TransferFunction.h"
+#include "fusion/VolumeSequence.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phasecast::fusion {
+
+// Keeps the half-space the normal points into: dot(x - point, normal) >= 0.
+struct ClipPlane {
+    dvec3 point{0.0};
+    dvec3 normal{1.0, 0.0, 0.0};
+    bool enabled = true;
+};
+
+// An axis-aligned box in the reference world; outside it nothing is drawn.
+struct CropBox {
+    dvec3 lo{-1e9};
+    dvec3 hi{1e9};
+    bool enabled = false;
+};
+
+// How the samples of overlapping volumes combine at one point of a ray.
+enum class OverlapMode {
+    Composite,   // opacities combine as independent absorbers, colours weighted by opacity
+    MaxOpacity,  // the most opaque sample wins
+};
+
+struct RenderSettings {
+    double stepScale = 0.5;              // ray step as a fraction of the finest voxel spacing
+    double terminationOpacity = 0.99;    // early ray termination
+    bool jitter = false;                 // seeded per-pixel offset of the first sample
+    std::uint32_t jitterSeed = 1;
+    dvec3 background{0.0, 0.0, 0.0};
+    OverlapMode overlap = OverlapMode::Composite;
+};
+
+struct Playback {
+    double bpm = 60.0;
+    std::vector<double> rPeaks;  // seconds; overrides bpm when non-empty
+    double speed = 1.0;
+    bool loop = true;
+    bool playing = true;
+    double phase = 0.0;
+};
+
+struct VolumeLayer {
+    std::string name;
+    std::string source;  // file it came from, as written in the scene
+    std::shared_ptr<const VolumeSequence> sequence;
+    TransferFunction transferFunction;
+    double opacity = 1.0;
+    bool visible = true;
+    bool interpolateTime = false;
+    Registration registration;
+};
+
+enum class ColorMap { Gray, Hot, Cool };
+// Which pixels of a 2D ultrasound frame are part of the scan (the fan).
+enum class SectorMode { NonZero, All };
+
+struct PlaneLayer {
+    std::string name;
+    std::string source;
+    std::shared_ptr<const VolumeSequence> images;  // 2D frames (dims.z == 1)
+    // Per-frame pose in the modality world (tracked probes), or one for all, or none.
+    std::vector<dmat4> worldFromImage;
+    double window = 0.0, level = 0.0;  // window 0 = the full value range
+    ColorMap colorMap = ColorMap::Gray;
+    SectorMode sector = SectorMode::NonZero;
+    double opacity = 0.8;
+    bool visible = true;
+    bool interpolateTime = false;
+    Registration registration;
+};
+
+struct Scene {
+    static constexpr int Version = 1;
+    std::vector<VolumeLayer> volumes;  // volumes[0] is the reference modality
+    std::vector<PlaneLayer> planes;
+    Camera camera;
+    std::vector<ClipPlane> clipPlanes;
+    CropBox cropBox;
+    RenderSettings render;
+    Playback playback;
+
+    // World bounds of every modality's frame 0 (volumes and planes).
+    std::pair<dvec3, dvec3> worldBounds() const;
+    // The frame count of the reference modality (what `step` walks through).
+    std::size_t referenceFrameCount() const;
+    // The world-space ray step in mm: stepScale times the finest spacing of the visible volumes.
+    double stepMm() const;
+};
+
+}  // namespace phasecast::fusion

@@ -1,0 +1,33 @@
+// What the renderer needs of a scene at one cardiac phase: for every visible modality the
+// frame(s) to bind, the blend weight and the world placement. Computed on the CPU from the
+// scene; the GPU ray-caster and the CPU reference both consume it.
+#pragma once
+
+#include "fusion/PhaseMapping.h"
+#include "fusion/Scene.h"
+
+#include <vector>
+
+namespace phasecast::fusion {
+
+struct VolumeAtPhase {
+    std::size_t layer = 0;
+    FrameBlend frames;           // weight 0 unless the layer interpolates in time
+    dmat4 textureFromWorld{1.0};
+};
+
+struct PlaneAtPhase {
+    std::size_t layer = 0;
+    FrameBlend frames;
+    dmat4 worldFromTexture{1.0};  // (u, v, 0.5) of the frame -> reference world
+};
+
+struct SceneFrame {
+    double phase = 0.0;
+    std::vector<VolumeAtPhase> volumes;  // visible volumes only, in scene order
+    std::vector<PlaneAtPhase> planes;    // visible planes only, in scene order
+};
+
+SceneFrame frameAt(const Scene& scene, double phase);
+
+}  // namespace phasecast::fusion

@@ -1,0 +1,45 @@
+// A 1D transfer function: control points from a physical value to colour and opacity,
+// linearly interpolated, sampled into a table that the GPU and the CPU reference both read.
+// Opacity is per reference length `unitDistanceMm`; the ray-caster corrects it for its step.
+#pragma once
+
+#include "fusion/Math.h"
+
+#include <string>
+#include <vector>
+
+namespace phasecast::fusion {
+
+struct ControlPoint {
+    double value = 0.0;            // physical value (after rescale)
+    glm::dvec4 rgba{0, 0, 0, 0};   // colour in [0,1], opacity in [0,1]
+};
+
+class TransferFunction {
+public:
+    std::vector<ControlPoint> points;  // kept sorted by value
+    double unitDistanceMm = 1.0;
+
+    static constexpr int TableSize = 256;
+
+    // The value range the table covers: from the first to the last control point.
+    double lo() const;
+    double hi() const;
+    // Interpolated colour/opacity at a physical value (clamped at the ends).
+    glm::dvec4 evaluate(double value) const;
+    // TableSize RGBA entries, entry i at value lo + i/(N-1) * (hi - lo).
+    std::vector<glm::vec4> table() const;
+
+    void sort();
+    // Throws std::invalid_argument unless points are finite, in range and at least two.
+    void validate() const;
+
+    // Presets for cardiac imaging over a value range [lo, hi] of the data.
+    static TransferFunction cardiacMr(double lo, double hi);      // blood bright, myocardium red
+    static TransferFunction grayscaleRamp(double lo, double hi);  // linear white ramp
+    static TransferFunction ultrasound(double lo, double hi);     // warm, speckle suppressed
+    static std::vector<std::string> presetNames();
+    static TransferFunction preset(const std::string& name, double lo, double hi);
+};
+
+}  // namespace phasecast::fusion

@@ -1,0 +1,85 @@
+// A sequence of images on one voxel grid (3D + time, or 2D + time with dims.z == 1): the
+// frames of one modality, their geometry in the LPS world (mm) and the cardiac phase of each
+// frame. Plain data: no OpenGL, no file format.
+#pragma once
+
+#include "fusion/Math.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace phasecast::fusion {
+
+enum class ScalarType { UInt8, Int8, UInt16, Int16, Float32 };
+
+std::size_t bytesPerScalar(ScalarType type);
+const char* scalarTypeName(ScalarType type);
+// The value a normalized texture of this type reads as 1.0 (255, 32767, ...); 1 for float.
+double normalizedMax(ScalarType type);
+
+// Where a voxel grid sits in the world: world = origin + direction * (spacing * index).
+// Index (0,0,0) is the centre of the first voxel; direction columns are unit axes in LPS.
+struct VolumeGeometry {
+    ivec3 dims{1, 1, 1};
+    dvec3 spacing{1.0, 1.0, 1.0};
+    dvec3 origin{0.0, 0.0, 0.0};
+    dmat3 direction{1.0};
+
+    dmat4 worldFromIndex() const;
+    // Texture coordinates in [0,1]^3 span the grid from the outer edge of the first voxel to
+    // the outer edge of the last one: index = tex * dims - 0.5.
+    dmat4 worldFromTexture() const;
+    dmat4 textureFromWorld() const { return glm::inverse(worldFromTexture()); }
+    std::size_t voxelCount() const;
+    // Corner-to-corner world bounds of the voxel grid (voxel edges), min and max per axis.
+    std::pair<dvec3, dvec3> worldBounds() const;
+};
+
+// Where the frame phases came from, for `phasecast info`.
+enum class PhaseSource { EvenlySpaced, FileTiming, TriggerTime, Timestamps, AcdcInfo, Scene };
+const char* phaseSourceName(PhaseSource source);
+
+using FrameData = std::shared_ptr<const std::vector<std::byte>>;
+
+class VolumeSequence {
+public:
+    VolumeGeometry geometry;
+    ScalarType scalarType = ScalarType::UInt8;
+    int components = 1;  // 1 (scalar) or 3/4 (RGB/RGBA colour, UInt8)
+    // physical value = raw * rescaleSlope + rescaleIntercept (NIfTI scl_*, DICOM rescale)
+    double rescaleSlope = 1.0;
+    double rescaleIntercept = 0.0;
+    std::vector<FrameData> frames;
+    // Cardiac phase of each frame in [0,1); same size as frames.
+    std::vector<double> framePhases;
+    PhaseSource phaseSource = PhaseSource::EvenlySpaced;
+    // Duration of one frame in ms when the file stores it (0 = unknown).
+    double frameTimeMs = 0.0;
+    // End-diastole / end-systole frame indices (0-based) when the data says so, else -1.
+    int endDiastoleFrame = -1;
+    int endSystoleFrame = -1;
+
+    std::size_t frameCount() const { return frames.size(); }
+    std::size_t bytesPerFrame() const;
+    bool isPlanar() const { return geometry.dims.z == 1; }
+
+    // Physical value (after rescale) of component c of voxel i of frame f.
+    double value(std::size_t frame, std::size_t voxel, int component = 0) const;
+    // Minimum and maximum physical value over all frames (computed on first call).
+    std::pair<double, double> valueRange() const;
+
+    // Gives every frame evenly spaced phases k / n over one cycle.
+    void setEvenPhases();
+    // Checks the invariants (frame sizes, phases, positive finite spacing, orthonormal
+    // direction); throws std::invalid_argument naming the field.
+    void validate() const;
+
+private:
+    mutable bool rangeValid_ = false;
+    mutable std::pair<double, double> range_{0.0, 0.0};
+};
+
+}  // namespace phasecast::fusion

@@ -1,0 +1,18 @@
+// Reads any supported volume or image sequence file into a VolumeSequence, choosing the
+// reader by the file's name (.nii, .nii.gz, ...). Throws InputError for a bad or unknown file.
+#pragma once
+
+#include "fusion/VolumeSequence.h"
+#include "io/Progress.h"
+
+#include <filesystem>
+#include <string>
+
+namespace phasecast::io {
+
+fusion::VolumeSequence readVolumeSequence(const std::filesystem::path& file, const Progress& progress = {});
+
+// The format name readVolumeSequence would use ("NIfTI", ...), or "" when none.
+std::string volumeFormatOf(const std::filesystem::path& file);
+
+}  // namespace phasecast::io

@@ -1,0 +1,88 @@
+#include "render/gl/Program.h"
+
+#include "render/ShaderPreprocessor.h"
+#include "render/ShaderSources.h"
+
+namespace phasecast::render::gl {
+
+namespace {
+
+std::string infoLog(GLuint id, bool program) {
+    GLint len = 0;
+    program ? glGetProgramiv(id, GL_INFO_LOG_LENGTH, &len) : glGetShaderiv(id, GL_INFO_LOG_LENGTH, &len);
+    std::string log(std::size_t(std::max(len, 1)), '\0');
+    program ? glGetProgramInfoLog(id, len, nullptr, log.data()) : glGetShaderInfoLog(id, len, nullptr, log.data());
+    while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+    return log;
+}
+
+Object<ShaderKind> compile(GLenum stage, const std::string& file, const std::vector<std::string>& defines) {
+    const ExpandedShader src = expandShader(file, loadShaderSource, defines);
+    auto shader = Object<ShaderKind>::wrap(glCreateShader(stage));
+    const char* text = src.text.c_str();
+    glShaderSource(shader.id(), 1, &text, nullptr);
+    glCompileShader(shader.id());
+    GLint ok = 0;
+    glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+    if (!ok) throw ShaderError("compiling " + file + " failed:\n" + src.mapLog(infoLog(shader.id(), false)));
+    return shader;
+}
+
+}  // namespace
+
+Program Program::build(const std::string& vertexFile, const std::string& fragmentFile,
+                       const std::vector<std::string>& defines) {
+    Object<ShaderKind> vs = compile(GL_VERTEX_SHADER, vertexFile, defines);
+    Object<ShaderKind> fs = compile(GL_FRAGMENT_SHADER, fragmentFile, defines);
+    Program p;
+    p.object_ = Object<ProgramKind>::wrap(glCreateProgram());
+    glAttachShader(p.id(), vs.id());
+    glAttachShader(p.id(), fs.id());
+    glLinkProgram(p.id());
+    GLint ok = 0;
+    glGetProgramiv(p.id(), GL_LINK_STATUS, &ok);
+    if (!ok) throw ShaderError("linking " + vertexFile + " + " + fragmentFile + " failed:\n" + infoLog(p.id(), true));
+    glDetachShader(p.id(), vs.id());
+    glDetachShader(p.id(), fs.id());
+
+    GLint count = 0, maxLen = 0;
+    glGetProgramiv(p.id(), GL_ACTIVE_UNIFORMS, &count);
+    glGetProgramiv(p.id(), GL_ACTIVE_UNIFORM_MAX_LENGTH, &maxLen);
+    std::string name(std::size_t(std::max(maxLen, 1)), '\0');
+    for (GLint i = 0; i < count; ++i) {
+        GLsizei len = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(p.id(), GLuint(i), maxLen, &len, &size, &type, name.data());
+        std::string n(name.data(), std::size_t(len));
+        const GLint loc = glGetUniformLocation(p.id(), n.c_str());
+        // Arrays report "name[0]"; record each element so that "name[3]" resolves too.
+        const auto bracket = n.find("[0]");
+        if (bracket != std::string::npos && size > 1) {
+            const std::string base = n.substr(0, bracket);
+            const std::string rest = n.substr(bracket + 3);
+            for (GLint e = 0; e < size; ++e) {
+                const std::string element = base + "[" + std::to_string(e) + "]" + rest;
+                p.locations_[element] = glGetUniformLocation(p.id(), element.c_str());
+            }
+        }
+        p.locations_[n] = loc;
+    }
+    return p;
+}
+
+GLint Program::location(const std::string& name) const {
+    const auto it = locations_.find(name);
+    return it == locations_.end() ? -1 : it->second;
+}
+
+void Program::set(const std::string& n, int v) const { glProgramUniform1i(id(), location(n), v); }
+void Program::set(const std::string& n, float v) const { glProgramUniform1f(id(), location(n), v); }
+void Program::set(const std::string& n, const glm::vec2& v) const { glProgramUniform2fv(id(), location(n), 1, &v[0]); }
+void Program::set(const std::string& n, const glm::vec3& v) const { glProgramUniform3fv(id(), location(n), 1, &v[0]); }
+void Program::set(const std::string& n, const glm::vec4& v) const { glProgramUniform4fv(id(), location(n), 1, &v[0]); }
+void Program::set(const std::string& n, const glm::mat4& v) const {
+    glProgramUniformMatrix4fv(id(), location(n), 1, GL_FALSE, &v[0][0]);
+}
+
+}  // namespace phasecast::render::gl

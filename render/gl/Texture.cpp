@@ -1,0 +1,62 @@
+#include "render/gl/Texture.h"
+
+#include <stdexcept>
+
+namespace phasecast::render::gl {
+
+std::size_t bytesPerTexel(GLenum f) {
+    switch (f) {
+    case GL_R8:
+    case GL_R8_SNORM: return 1;
+    case GL_R16:
+    case GL_R16_SNORM:
+    case GL_R16F: return 2;
+    case GL_RGBA8:
+    case GL_R32F: return 4;
+    case GL_RGBA16F: return 8;
+    case GL_RGBA32F: return 16;
+    default: throw std::invalid_argument("bytesPerTexel: unlisted internal format");
+    }
+}
+
+Texture::Texture(GLenum target, GLenum internalFormat, int w, int h, int d) : target_(target), w_(w), h_(h), d_(d) {
+    GLuint id = 0;
+    glCreateTextures(target, 1, &id);
+    object_ = Object<TextureKind>::wrap(id);
+    bytes_ = std::size_t(w) * std::size_t(h) * std::size_t(d) * bytesPerTexel(internalFormat);
+    if (target == GL_TEXTURE_1D) glTextureStorage1D(id, 1, internalFormat, w);
+    else if (target == GL_TEXTURE_2D) glTextureStorage2D(id, 1, internalFormat, w, h);
+    else glTextureStorage3D(id, 1, internalFormat, w, h, d);
+}
+
+Texture Texture::create1D(GLenum f, int w) { return Texture(GL_TEXTURE_1D, f, w, 1, 1); }
+Texture Texture::create2D(GLenum f, int w, int h) { return Texture(GL_TEXTURE_2D, f, w, h, 1); }
+Texture Texture::create3D(GLenum f, int w, int h, int d) { return Texture(GL_TEXTURE_3D, f, w, h, d); }
+
+void Texture::upload1D(GLenum format, GLenum type, const void* data) {
+    glTextureSubImage1D(id(), 0, 0, w_, format, type, data);
+}
+void Texture::upload2D(GLenum format, GLenum type, const void* data) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(id(), 0, 0, 0, w_, h_, format, type, data);
+}
+void Texture::upload3D(GLenum format, GLenum type, const void* data) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage3D(id(), 0, 0, 0, 0, w_, h_, d_, format, type, data);
+}
+
+void Texture::setLinearClamp() {
+    glTextureParameteri(id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(id(), GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+}
+
+void Texture::setNearestClamp() {
+    setLinearClamp();
+    glTextureParameteri(id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
+
+}  // namespace phasecast::render::gl

@@ -1,0 +1,8 @@
+add_executable(phasecast_fusion_tests
+  PhaseClockTest.cpp
+  PhaseMappingTest.cpp
+  GeometryTest.cpp
+  TransferFunctionTest.cpp
+)
+target_link_libraries(phasecast_fusion_tests PRIVATE phasecast_fusion phasecast_test_support)
+gtest_discover_tests(phasecast_fusion_tests)

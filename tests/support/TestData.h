@@ -1,0 +1,33 @@
+// Where the real imaging data lives for tests (../shared/data beside the checkout, or the
+// PHASECAST_DATA_DIR environment variable), and a skip for when it is absent.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace phasecast::test {
+
+inline std::filesystem::path dataDir() {
+    if (const char* env = std::getenv("PHASECAST_DATA_DIR")) return env;
+    return PHASECAST_TEST_DATA_DIR;
+}
+
+// A scratch folder for one test, emptied first.
+inline std::filesystem::path scratchDir(const std::string& name) {
+    const auto dir = std::filesystem::temp_directory_path() / "phasecast-tests" / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+}  // namespace phasecast::test
+
+// Skips the current test with a message when a data file or folder is missing.
+#define PHASECAST_REQUIRE_DATA(relative)                                                         \
+    do {                                                                                        \
+        if (!std::filesystem::exists(::phasecast::test::dataDir() / (relative)))                \
+            GTEST_SKIP() << "real data not found: " << (::phasecast::test::dataDir() / (relative)) \
+                         << " (set PHASECAST_DATA_DIR)";                                        \
+    } while (0)
