@@ -1,17 +1,12 @@
-# io: files <-> fusion objects. VTK readers, OpenCV for pictures and video, zlib.
+# io: files <-> fusion objects. VTK readers, GDCM for DICOM, OpenCV for pictures and video, zlib.
+# Every .cpp in this folder belongs to the library (fuzz targets live in tests/fuzz).
 find_package(VTK 9.1 REQUIRED COMPONENTS IOImage IOXML CommonCore CommonDataModel)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(ZLIB REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
-add_library(phasecast_io STATIC
-  AcdcInfo.cpp
-  AtomicFile.cpp
-  NiftiHeaderCheck.cpp
-  NiftiReader.cpp
-  NiftiWriter.cpp
-  PngWriter.cpp
-  VolumeReader.cpp
-  VtkErrorGuard.cpp
-)
+file(GLOB PHASECAST_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(phasecast_io STATIC ${PHASECAST_IO_SOURCES})
 target_include_directories(phasecast_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(phasecast_io PUBLIC phasecast_fusion PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS} ZLIB::ZLIB)
+target_link_libraries(phasecast_io PUBLIC phasecast_fusion nlohmann_json::nlohmann_json
+                      PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS} ZLIB::ZLIB)

@@ -1,0 +1,1 @@
+# the phasecast command (being written)

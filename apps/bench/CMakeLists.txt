@@ -1,0 +1,1 @@
+# the lean GPU benchmark binary (being written)
