@@ -58,6 +58,8 @@ public:
     PhaseSource phaseSource = PhaseSource::EvenlySpaced;
     // Duration of one frame in ms when the file stores it (0 = unknown).
     double frameTimeMs = 0.0;
+    // False when the file gives no pixel size (uncalibrated ultrasound, plain videos): spacing is 1 mm.
+    bool spatiallyCalibrated = true;
     // End-diastole / end-systole frame indices (0-based) when the data says so, else -1.
     int endDiastoleFrame = -1;
     int endSystoleFrame = -1;
