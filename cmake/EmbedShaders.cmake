@@ -1,7 +1,7 @@
 # Run as `cmake -DOUTPUT=... -DSOURCE_DIR=... -DFILES="a.glsl;b.glsl" -P EmbedShaders.cmake`:
 # writes a C++ file that holds every shader source as a raw string literal, keyed by its
 # path relative to shaders/. Regenerated whenever a .glsl file changes.
-set(out "// Generated from shaders/*.glsl by cmake/EmbedShaders.cmake. Do not edit.\n")
+set(out "// Generated from shaders/ by cmake/EmbedShaders.cmake. Do not edit.\n")
 string(APPEND out "#include \"render/ShaderSources.h\"\n\nnamespace phasecast::render {\n\n")
 string(APPEND out "const std::map<std::string, std::string_view>& embeddedShaderSources() {\n")
 string(APPEND out "    static const std::map<std::string, std::string_view> sources = {\n")

@@ -1,11 +1,18 @@
 # fusion: the scene as plain data and math. No OpenGL, no file formats.
 add_library(phasecast_fusion STATIC
   Camera.cpp
+  DefaultScene.cpp
+  Landmarks.cpp
   PhaseClock.cpp
   PhaseMapping.cpp
+  PlaneTexels.cpp
   Phantom.cpp
+  PhantomUltrasound.cpp
   Registration.cpp
   Scene.cpp
+  SimulatedUltrasound.cpp
+  Speckle.cpp
+  SymmetricEigen.cpp
   TransferFunction.cpp
   VolumeSequence.cpp
 )

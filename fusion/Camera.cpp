@@ -27,6 +27,14 @@ dmat4 Camera::worldFromClip(double aspect) const {
     return glm::inverse(clipFromView(aspect) * viewFromWorld());
 }
 
+RayBasis Camera::rayBasis(double aspect) const {
+    const dvec3 forward = glm::normalize(target - eye);
+    const dvec3 right = glm::normalize(glm::cross(forward, up));
+    const dvec3 trueUp = glm::cross(right, forward);
+    const double tanHalf = std::tan(glm::radians(fovYDegrees) * 0.5);
+    return {eye, forward, right * tanHalf * aspect, trueUp * tanHalf};
+}
+
 void Camera::orbit(double azimuthDegrees, double elevationDegrees) {
     const dvec3 u = glm::normalize(up);
     dvec3 offset = eye - target;

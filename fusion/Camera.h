@@ -11,6 +11,12 @@ namespace phasecast::fusion {
 enum class AnatomicalView { Anterior, Posterior, Left, Right, Superior, Inferior };
 const char* anatomicalViewName(AnatomicalView view);
 
+// What a ray caster needs to send one ray through each pixel: the ray through normalized
+// device coordinates (x, y) has direction normalize(forward + x * rightStep + y * upStep).
+struct RayBasis {
+    dvec3 eye, forward, rightStep, upStep;
+};
+
 struct Camera {
     dvec3 eye{0.0, -500.0, 0.0};
     dvec3 target{0.0, 0.0, 0.0};
@@ -21,6 +27,8 @@ struct Camera {
     dmat4 clipFromView(double aspect) const;  // near/far chosen from the distance to target
     // The inverse of clip * view: takes normalized device coordinates back to the world.
     dmat4 worldFromClip(double aspect) const;
+
+    RayBasis rayBasis(double aspect) const;
 
     double distance() const { return glm::length(eye - target); }
     // Rotates the eye about the target: azimuth about `up`, elevation about the right axis.

@@ -2,7 +2,6 @@
 // matrices named aFromB so that products read right to left.
 #pragma once
 
-#define GLM_FORCE_XYZW_ONLY
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>

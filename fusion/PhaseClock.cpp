@@ -35,7 +35,7 @@ void PhaseClock::advance(double dtSeconds) {
         // Without looping, playback stops at the end of the first cycle.
         const double end = rPeaks_.empty() ? periodSeconds() : rPeaks_.back() - rPeaks_.front();
         if (time_ >= end) {
-            time_ = std::nextafter(end, 0.0);
+            time_ = end * (1.0 - 1e-9);  // the last instant of the beat, not the next beat
             playing_ = false;
         }
     }

@@ -1,0 +1,271 @@
+#include "render/reference/CpuRayCaster.h"
+
+#include "bindings.glsl"
+#include "fusion/PlaneTexels.h"
+#include "fusion/VolumeTexels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <thread>
+
+namespace phasecast::render::reference {
+
+using namespace fusion;
+
+namespace {
+
+float jitterOffset(std::uint32_t x, std::uint32_t y, std::uint32_t seed) {
+    std::uint32_t h = x * 1973u + y * 9277u + seed * 26699u;
+    h = (h ^ 61u) ^ (h >> 16);
+    h *= 9u;
+    h = h ^ (h >> 4);
+    h *= 0x27d4eb2du;
+    h = h ^ (h >> 15);
+    return float(h >> 8) * (1.0f / 16777216.0f);
+}
+
+// GL_LINEAR with GL_CLAMP_TO_EDGE along one axis: the two texels and the weight of the second.
+struct Tap { int i0, i1; double w; };
+Tap tap(double coordinate, int size) {
+    const double x = coordinate * size - 0.5;
+    const double f = std::floor(x);
+    return {std::clamp(int(f), 0, size - 1), std::clamp(int(f) + 1, 0, size - 1), x - f};
+}
+
+struct VolumeSampler {
+    const VolumeSequence* seq;
+    std::size_t frameA, frameB;
+    double blend;
+    dmat4 textureFromWorld;
+    dvec2 tfFromTexel;
+    const std::vector<glm::vec4>* table;
+    double exponent, opacity;
+
+    double texel(std::size_t frame, int x, int y, int z) const {
+        const ivec3 d = seq->geometry.dims;
+        const std::size_t i = (std::size_t(z) * d.y + y) * d.x + x;
+        const double physical = seq->value(frame, i);
+        const double raw = (physical - seq->rescaleIntercept) / seq->rescaleSlope;
+        return texelFromRaw(seq->scalarType, raw);
+    }
+    double fetch(std::size_t frame, const dvec3& tc) const {
+        const ivec3 d = seq->geometry.dims;
+        const Tap tx = tap(tc.x, d.x), ty = tap(tc.y, d.y), tz = tap(tc.z, d.z);
+        double v = 0.0;
+        for (int c = 0; c < 8; ++c) {
+            const double w = ((c & 1) ? tx.w : 1 - tx.w) * ((c & 2) ? ty.w : 1 - ty.w) * ((c & 4) ? tz.w : 1 - tz.w);
+            if (w == 0.0) continue;
+            v += w * texel(frame, (c & 1) ? tx.i1 : tx.i0, (c & 2) ? ty.i1 : ty.i0, (c & 4) ? tz.i1 : tz.i0);
+        }
+        return v;
+    }
+    dvec4 classify(const dvec3& tc) const {
+        double t = fetch(frameA, tc);
+        if (blend != 0.0) t = glm::mix(t, fetch(frameB, tc), blend);
+        const double u = std::clamp(t * tfFromTexel.x + tfFromTexel.y, 0.0, 1.0);
+        const double x = u * (PC_TF_SIZE - 1);
+        const int i0 = std::min(int(std::floor(x)), PC_TF_SIZE - 1), i1 = std::min(i0 + 1, PC_TF_SIZE - 1);
+        dvec4 c = glm::mix(dvec4((*table)[i0]), dvec4((*table)[i1]), x - i0);
+        const double a = std::clamp(c.a * opacity, 0.0, 1.0);
+        c.a = 1.0 - std::pow(1.0 - a, exponent);
+        return c;
+    }
+};
+
+struct PlaneSampler {
+    const std::vector<std::uint8_t>* texA;
+    const std::vector<std::uint8_t>* texB;
+    int w, h;
+    double blend;
+    dmat4 planeFromWorld;
+    dvec2 window;
+    double opacity;
+    int colourMap;
+
+    dvec4 fetch(const std::vector<std::uint8_t>& tex, const dvec2& uv) const {
+        const Tap tx = tap(uv.x, w), ty = tap(uv.y, h);
+        dvec4 v(0.0);
+        for (int c = 0; c < 4; ++c) {
+            const double wt = ((c & 1) ? tx.w : 1 - tx.w) * ((c & 2) ? ty.w : 1 - ty.w);
+            const int x = (c & 1) ? tx.i1 : tx.i0, y = (c & 2) ? ty.i1 : ty.i0;
+            const std::uint8_t* p = tex.data() + (std::size_t(y) * w + x) * 4;
+            v += wt * dvec4(p[0], p[1], p[2], p[3]) / 255.0;
+        }
+        return v;
+    }
+    dvec4 shade(const dvec2& uv) const {
+        dvec4 t = fetch(*texA, uv);
+        if (blend != 0.0) t = glm::mix(t, fetch(*texB, uv), blend);
+        dvec3 rgb(t);
+        if (colourMap >= 0) {
+            const double g = std::clamp(t.r * window.x + window.y, 0.0, 1.0);
+            if (colourMap == 1) rgb = glm::clamp(dvec3(3 * g, 3 * g - 1, 3 * g - 2), 0.0, 1.0);
+            else if (colourMap == 2) rgb = dvec3(g, 1 - g, 1);
+            else rgb = dvec3(g);
+        }
+        return {rgb, t.a * opacity};
+    }
+};
+
+void compositeUnder(dvec4& acc, const dvec4& c) {
+    const double w = (1.0 - acc.a) * c.a;
+    acc += dvec4(w * dvec3(c), w);
+}
+
+}  // namespace
+
+RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 size) {
+    const double aspect = double(size.x) / double(size.y);
+    const RayBasis basis = scene.camera.rayBasis(aspect);
+    const double step = scene.stepMm();
+
+    std::vector<std::vector<glm::vec4>> tables;
+    for (const auto& v : frame.volumes) tables.push_back(scene.volumes[v.layer].transferFunction.table());
+    std::vector<VolumeSampler> volumes;
+    for (std::size_t i = 0; i < frame.volumes.size(); ++i) {
+        const VolumeAtPhase& v = frame.volumes[i];
+        const VolumeLayer& layer = scene.volumes[v.layer];
+        volumes.push_back({layer.sequence.get(), v.frames.a, v.frames.b, v.frames.weight, v.textureFromWorld,
+                           transferFromTexel(layer), &tables[i], step / layer.transferFunction.unitDistanceMm,
+                           layer.opacity});
+    }
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::uint8_t>> texels;
+    for (const auto& p : frame.planes) {
+        const PlaneLayer& layer = scene.planes[p.layer];
+        for (std::size_t f : {p.frames.a, p.frames.b})
+            if (!texels.count({p.layer, f})) texels[{p.layer, f}] = planeTexels(*layer.images, f, layer.sector);
+    }
+    std::vector<PlaneSampler> planes;
+    for (const auto& p : frame.planes) {
+        const PlaneLayer& layer = scene.planes[p.layer];
+        planes.push_back({&texels[{p.layer, p.frames.a}], &texels[{p.layer, p.frames.b}], layer.images->geometry.dims.x,
+                          layer.images->geometry.dims.y, p.frames.weight, planeFromWorld(p.worldFromTexture),
+                          planeWindowTransform(layer), layer.opacity,
+                          layer.images->components >= 3 ? -1 : int(layer.colorMap)});
+    }
+    std::vector<dvec4> clips;
+    for (const auto& c : scene.clipPlanes) {
+        if (!c.enabled || clips.size() >= PC_MAX_CLIP_PLANES) continue;
+        const dvec3 n = glm::normalize(c.normal);
+        clips.emplace_back(n, -glm::dot(n, c.point));
+    }
+    const auto survives = [&](const dvec3& x) {
+        for (const auto& c : clips)
+            if (glm::dot(dvec3(c), x) + c.w < 0.0) return false;
+        if (scene.cropBox.enabled &&
+            (glm::any(glm::lessThan(x, scene.cropBox.lo)) || glm::any(glm::greaterThan(x, scene.cropBox.hi))))
+            return false;
+        return true;
+    };
+
+    RgbaImage image(size.x, size.y);
+    const auto renderRow = [&](int row) {
+        const int y = size.y - 1 - row;  // OpenGL's window y runs bottom-up
+        for (int x = 0; x < size.x; ++x) {
+            const dvec2 ndc((x + 0.5) / size.x * 2.0 - 1.0, (y + 0.5) / size.y * 2.0 - 1.0);
+            const dvec3 dir = glm::normalize(basis.forward + ndc.x * basis.rightStep + ndc.y * basis.upStep);
+            const dvec3 eye = basis.eye;
+            double t0 = 1e30, t1 = -1e30;
+            std::vector<std::pair<dvec3, dvec3>> rays;  // per volume: texture origin, direction
+            for (const auto& v : volumes) {
+                const dvec3 o = transformPoint(v.textureFromWorld, eye), d = transformVector(v.textureFromWorld, dir);
+                const dvec3 inv = 1.0 / d;
+                const dvec3 a = -o * inv, b = (dvec3(1.0) - o) * inv;
+                const dvec3 lo = glm::min(a, b), hi = glm::max(a, b);
+                const double e = std::max({lo.x, lo.y, lo.z}), l = std::min({hi.x, hi.y, hi.z});
+                if (e < l) {
+                    t0 = std::min(t0, e);
+                    t1 = std::max(t1, l);
+                }
+                rays.emplace_back(o, d);
+            }
+            struct Hit { double t; dvec2 uv; std::size_t index; };
+            std::vector<Hit> hits;
+            for (std::size_t i = 0; i < planes.size(); ++i) {
+                const dvec3 po = transformPoint(planes[i].planeFromWorld, eye), pd = transformVector(planes[i].planeFromWorld, dir);
+                if (std::abs(pd.z) < 1e-12) continue;
+                const double t = -po.z / pd.z;
+                const dvec2 uv = dvec2(po) + t * dvec2(pd);
+                if (t > 0.0 && uv.x >= 0 && uv.y >= 0 && uv.x <= 1 && uv.y <= 1 && survives(eye + t * dir)) {
+                    hits.push_back({t, uv, i});
+                    t0 = std::min(t0, t);
+                    t1 = std::max(t1, t);
+                }
+            }
+            std::stable_sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.t < b.t; });
+            t0 = std::max(t0, 0.0);
+            for (const auto& c : clips) {
+                const double s = glm::dot(dvec3(c), eye) + c.w, r = glm::dot(dvec3(c), dir);
+                if (std::abs(r) < 1e-12) {
+                    if (s < 0.0) t1 = -1e30;
+                } else if (r > 0.0) {
+                    t0 = std::max(t0, -s / r);
+                } else {
+                    t1 = std::min(t1, -s / r);
+                }
+            }
+            if (scene.cropBox.enabled) {
+                const dvec3 inv = 1.0 / dir;
+                const dvec3 a = (scene.cropBox.lo - eye) * inv, b = (scene.cropBox.hi - eye) * inv;
+                const dvec3 lo = glm::min(a, b), hi = glm::max(a, b);
+                t0 = std::max({t0, lo.x, lo.y, lo.z});
+                t1 = std::min({t1, hi.x, hi.y, hi.z});
+            }
+            dvec4 acc(0.0);
+            std::size_t nextHit = 0;
+            if (t0 < t1) {
+                const double offset = scene.render.jitter ? jitterOffset(std::uint32_t(x), std::uint32_t(y), scene.render.jitterSeed) : 0.5;
+                const int steps = std::min(int(std::ceil((t1 - t0) / step)), 16384);
+                for (int k = 0; k < steps; ++k) {
+                    const double t = t0 + (k + offset) * step;
+                    if (t > t1) break;
+                    while (nextHit < hits.size() && hits[nextHit].t <= t) {
+                        compositeUnder(acc, planes[hits[nextHit].index].shade(hits[nextHit].uv));
+                        ++nextHit;
+                    }
+                    if (!volumes.empty()) {
+                        dvec4 sample(0.0);
+                        double transparency = 1.0, alphaSum = 0.0;
+                        dvec3 colour(0.0);
+                        for (std::size_t i = 0; i < volumes.size(); ++i) {
+                            const dvec3 tc = rays[i].first + t * rays[i].second;
+                            if (!(tc.x >= 0 && tc.y >= 0 && tc.z >= 0 && tc.x <= 1 && tc.y <= 1 && tc.z <= 1)) continue;
+                            const dvec4 c = volumes[i].classify(tc);
+                            if (scene.render.overlap == OverlapMode::MaxOpacity) {
+                                if (c.a > sample.a) sample = c;
+                            } else {
+                                transparency *= 1.0 - c.a;
+                                colour += c.a * dvec3(c);
+                                alphaSum += c.a;
+                            }
+                        }
+                        if (scene.render.overlap == OverlapMode::Composite)
+                            sample = alphaSum > 0.0 ? dvec4(colour / alphaSum, 1.0 - transparency) : dvec4(0.0);
+                        compositeUnder(acc, sample);
+                    }
+                    if (acc.a >= scene.render.terminationOpacity) break;
+                }
+                while (acc.a < scene.render.terminationOpacity && nextHit < hits.size()) {
+                    compositeUnder(acc, planes[hits[nextHit].index].shade(hits[nextHit].uv));
+                    ++nextHit;
+                }
+            }
+            const dvec3 rgb = dvec3(acc) + (1.0 - acc.a) * scene.render.background;
+            std::uint8_t* out = image.at(x, row);
+            for (int c = 0; c < 3; ++c) out[c] = std::uint8_t(std::lround(std::clamp(rgb[c], 0.0, 1.0) * 255.0));
+            out[3] = 255;
+        }
+    };
+    const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < threads; ++t)
+        pool.emplace_back([&, t] {
+            for (int row = int(t); row < size.y; row += int(threads)) renderRow(row);
+        });
+    for (auto& th : pool) th.join();
+    return image;
+}
+
+}  // namespace phasecast::render::reference

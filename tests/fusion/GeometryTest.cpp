@@ -1,1 +1,87 @@
+// Grid geometry, registration interpolation and scene frames.
+#include "fusion/Registration.h"
+#include "fusion/SceneFrame.h"
+#include "fusion/VolumeSequence.h"
+
 #include <gtest/gtest.h>
+
+using namespace phasecast;
+using namespace phasecast::fusion;
+
+TEST(VolumeGeometry, WorldFromIndexAndTexture) {
+    VolumeGeometry g;
+    g.dims = {10, 20, 5};
+    g.spacing = {1.5, 0.5, 4.0};
+    g.origin = {10, -20, 30};
+    g.direction = dmat3(glm::rotate(dmat4(1.0), glm::radians(90.0), dvec3(0, 0, 1)));  // x -> y
+    const dvec3 p = transformPoint(g.worldFromIndex(), dvec3(2, 0, 1));
+    EXPECT_NEAR(p.x, 10.0, 1e-12);
+    EXPECT_NEAR(p.y, -20.0 + 3.0, 1e-12);
+    EXPECT_NEAR(p.z, 34.0, 1e-12);
+    // Texture (0.5/dims) is the centre of voxel 0.
+    const dvec3 q = transformPoint(g.worldFromTexture(), dvec3(0.5 / 10, 0.5 / 20, 0.5 / 5));
+    EXPECT_NEAR(glm::length(q - g.origin), 0.0, 1e-12);
+    const auto [lo, hi] = g.worldBounds();
+    EXPECT_NEAR(hi.z - lo.z, 20.0, 1e-12);
+    EXPECT_NEAR(hi.y - lo.y, 15.0, 1e-12);
+}
+
+TEST(VolumeSequence, ValidateNamesTheField) {
+    VolumeSequence s;
+    s.geometry.dims = {2, 2, 2};
+    s.geometry.spacing = {1, 0, 1};
+    s.frames.push_back(std::make_shared<std::vector<std::byte>>(8));
+    s.setEvenPhases();
+    try {
+        s.validate();
+        FAIL();
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("spacing"), std::string::npos);
+    }
+}
+
+TEST(Registration, SlerpBetweenPhases) {
+    Registration r;
+    r.phases = {0.0, 0.5};
+    r.referenceFromModality = {dmat4(1.0), glm::translate(dmat4(1.0), dvec3(10, 0, 0)) *
+                                               glm::rotate(dmat4(1.0), glm::radians(40.0), dvec3(0, 0, 1))};
+    r.validate();
+    const dmat4 m = r.at(0.25);
+    EXPECT_NEAR(m[3].x, 5.0, 1e-9);
+    const dvec3 x = transformVector(m, dvec3(1, 0, 0));
+    EXPECT_NEAR(std::atan2(x.y, x.x), glm::radians(20.0), 1e-9);
+    EXPECT_NEAR(glm::length(x), 1.0, 1e-9);
+    // Past the last key the cycle wraps back towards the first.
+    EXPECT_NEAR(r.at(0.75)[3].x, 5.0, 1e-9);
+}
+
+TEST(Registration, RejectsNonInvertibleAndNonAffine) {
+    Registration r;
+    r.referenceFromModality = {dmat4(0.0)};
+    EXPECT_THROW(r.validate(), std::invalid_argument);
+    dmat4 m(1.0);
+    m[0][3] = 0.5;
+    r.referenceFromModality = {m};
+    EXPECT_THROW(r.validate(), std::invalid_argument);
+}
+
+TEST(SceneFrame, ModalitiesStayInStepWhateverTheirFrameCount) {
+    auto make = [](int frames) {
+        auto s = std::make_shared<VolumeSequence>();
+        s->geometry.dims = {2, 2, 2};
+        for (int k = 0; k < frames; ++k) s->frames.push_back(std::make_shared<std::vector<std::byte>>(8));
+        s->setEvenPhases();
+        return s;
+    };
+    Scene scene;
+    scene.volumes.push_back({});
+    scene.volumes[0].sequence = make(20);
+    scene.volumes.push_back({});
+    scene.volumes[1].sequence = make(43);
+    for (int i = 0; i < 200; ++i) {
+        const double phi = (i + 0.3) / 200.0;  // off the exact half-way ties
+        const SceneFrame f = frameAt(scene, phi);
+        EXPECT_EQ(f.volumes[0].frames.a, std::size_t(std::llround(phi * 20)) % 20);
+        EXPECT_EQ(f.volumes[1].frames.a, std::size_t(std::llround(phi * 43)) % 43);
+    }
+}

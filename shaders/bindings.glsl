@@ -1,0 +1,17 @@
+// Texture units and limits shared by C++ (render/Bindings.h includes this file) and GLSL.
+// Only #defines here: the file is valid in both languages.
+#ifndef PHASECAST_BINDINGS_GLSL
+#define PHASECAST_BINDINGS_GLSL
+
+#define PC_MAX_VOLUMES 4      /* volume modalities in one ray march */
+#define PC_MAX_PLANES 8       /* ultrasound planes in one ray march */
+#define PC_MAX_CLIP_PLANES 4
+#define PC_TF_SIZE 256        /* entries of every transfer-function row */
+
+#define PC_UNIT_VOLUME_A 0    /* PC_MAX_VOLUMES units: frame at or before the phase */
+#define PC_UNIT_VOLUME_B 4    /* PC_MAX_VOLUMES units: frame after (temporal blending) */
+#define PC_UNIT_TRANSFER 8    /* one 2D texture, row i = transfer function of volume i */
+#define PC_UNIT_PLANE_A 9     /* PC_MAX_PLANES units */
+#define PC_UNIT_PLANE_B 17    /* PC_MAX_PLANES units */
+
+#endif

@@ -1,0 +1,54 @@
+// Ultrasound planes: each intersected analytically (plane coordinates u, v in [0,1] on the
+// frame, w = 0 on the plane) and composited at its exact depth inside the march. Texels are
+// RGBA8 with alpha = scan-sector mask; gray frames go through window/level and a colour map.
+#pragma once
+#include "bindings.glsl"
+
+#if NUM_PLANES > 0
+layout(binding = PC_UNIT_PLANE_A) uniform sampler2D uPlaneA[NUM_PLANES];
+#ifdef TEMPORAL_BLEND
+layout(binding = PC_UNIT_PLANE_B) uniform sampler2D uPlaneB[NUM_PLANES];
+uniform float uPlaneBlend[NUM_PLANES];
+#endif
+uniform mat4 uPlaneFromWorld[NUM_PLANES];
+uniform vec2 uPlaneWindow[NUM_PLANES];   // gray' = gray * x + y
+uniform float uPlaneOpacity[NUM_PLANES];
+uniform int uPlaneColourMap[NUM_PLANES]; // -1 colour frame, 0 gray, 1 hot, 2 cool
+
+struct PlaneHit { float t; vec2 uv; int index; };
+
+// Parameter and frame coordinates where the ray meets plane i; t < 0 when it misses.
+PlaneHit intersectPlane(int i, vec3 o, vec3 d) {
+    vec3 po = (uPlaneFromWorld[i] * vec4(o, 1.0)).xyz;
+    vec3 pd = (uPlaneFromWorld[i] * vec4(d, 0.0)).xyz;
+    PlaneHit h;
+    h.index = i;
+    h.t = -1.0;
+    h.uv = vec2(0.0);
+    if (abs(pd.z) < 1e-12) return h;
+    float t = -po.z / pd.z;
+    vec2 uv = po.xy + t * pd.xy;
+    if (t > 0.0 && all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) {
+        h.t = t;
+        h.uv = uv;
+    }
+    return h;
+}
+
+vec3 colourMap(int map, float g) {
+    if (map == 1) return clamp(vec3(3.0 * g, 3.0 * g - 1.0, 3.0 * g - 2.0), 0.0, 1.0);
+    if (map == 2) return vec3(g, 1.0 - g, 1.0);
+    return vec3(g);
+}
+
+// Colour and opacity of plane i at frame coordinates uv.
+vec4 shadePlane(int i, vec2 uv) {
+    vec4 texel = texture(uPlaneA[i], uv);
+#ifdef TEMPORAL_BLEND
+    texel = mix(texel, texture(uPlaneB[i], uv), uPlaneBlend[i]);
+#endif
+    vec3 rgb = texel.rgb;
+    if (uPlaneColourMap[i] >= 0) rgb = colourMap(uPlaneColourMap[i], clamp(texel.r * uPlaneWindow[i].x + uPlaneWindow[i].y, 0.0, 1.0));
+    return vec4(rgb, texel.a * uPlaneOpacity[i]);
+}
+#endif

@@ -1,0 +1,10 @@
+# Render tier: the shader expander without GL, then a headless context (llvmpipe in CI):
+# every shader variant compiles, GPU pictures match the CPU reference, phases bind by rebinding.
+add_executable(phasecast_render_tests
+  ShaderPreprocessorTest.cpp
+  ShaderVariantsTest.cpp
+  RayCastReferenceTest.cpp
+  PhaseBindingTest.cpp
+)
+target_link_libraries(phasecast_render_tests PRIVATE phasecast_render phasecast_reference phasecast_test_support)
+gtest_discover_tests(phasecast_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)

@@ -1,0 +1,62 @@
+// Resident phases: every phase is uploaded once; beating playback only rebinds. With each
+// phase marked differently (a ball at a phase-dependent place), the picture at phase k must
+// match the reference of phase k, and not that of its neighbours, for every k in playback order.
+#include "support/GlFixture.h"
+#include "support/ImageCompare.h"
+#include "support/SyntheticVolumes.h"
+
+#include "fusion/DefaultScene.h"
+#include "fusion/PhaseClock.h"
+#include "fusion/SceneFrame.h"
+#include "render/GpuScene.h"
+#include "render/RayCaster.h"
+#include "render/reference/CpuRayCaster.h"
+
+using namespace phasecast;
+
+namespace {
+constexpr int Phases = 8;
+dvec3 markerAt(double phi) { return dvec3(-40.0 + 80.0 * phi, 0.0, 20.0 * std::sin(6.283 * phi)); }
+}  // namespace
+
+class PhaseBinding : public test::GlTest {};
+
+TEST_F(PhaseBinding, BeatingPlaybackShowsEachPhaseWithoutUploading) {
+    fusion::VolumeGeometry g;
+    g.dims = {48, 40, 36};
+    g.spacing = {2.5, 2.5, 3.0};
+    g.origin = -dvec3(g.dims - 1) * g.spacing * 0.5;
+    auto seq = test::sampleOnGrid(g, Phases, [](const dvec3& p, double phi) {
+        return glm::length(p - markerAt(phi)) < 9.0 ? 0.9 : 0.0;
+    });
+    fusion::Scene scene = fusion::sceneForVolume(seq);
+    scene.volumes[0].transferFunction = fusion::TransferFunction::grayscaleRamp(0.0, 40000.0);
+
+    std::vector<fusion::RgbaImage> references;
+    for (int k = 0; k < Phases; ++k)
+        references.push_back(render::reference::renderReference(scene, fusion::frameAt(scene, double(k) / Phases), {96, 96}));
+
+    render::GpuScene gpu;
+    gpu.sync(scene);
+    const std::size_t uploads = gpu.uploadCount();
+    EXPECT_EQ(uploads, std::size_t(Phases));
+    EXPECT_EQ(gpu.gpuBytes(), std::size_t(Phases) * g.voxelCount() * 2 + 256 * 4 * 16);
+
+    // Drive the clock as the viewer does: 60 bpm, frames at 1/Phases s, two beats.
+    fusion::PhaseClock clock(60.0);
+    clock.play();
+    render::RayCaster caster;
+    for (int n = 0; n < 2 * Phases; ++n) {
+        const int expected = n % Phases;
+        const fusion::SceneFrame frame = fusion::frameAt(scene, clock.phase());
+        ASSERT_EQ(frame.volumes[0].frames.a, std::size_t(expected)) << "clock phase " << clock.phase();
+        gpu.sync(scene);  // what the viewer calls every frame: must upload nothing
+        const fusion::RgbaImage image = caster.render(scene, frame, gpu, {96, 96});
+        const auto same = test::compareImages(image, references[expected]);
+        const auto next = test::compareImages(image, references[(expected + 1) % Phases]);
+        EXPECT_GE(same.psnr, 40.0) << "phase " << expected;
+        EXPECT_LT(next.psnr, 30.0) << "phase " << expected << " looks like its successor";
+        clock.advance(1.0 / Phases);
+    }
+    EXPECT_EQ(gpu.uploadCount(), uploads) << "playback re-uploaded textures";
+}

@@ -1,0 +1,50 @@
+// Small volumes of known content for GL tests: the phantom sampled on any grid (oblique,
+// anisotropic, non-cubic), and markers placed at known world points.
+#pragma once
+
+#include "fusion/Phantom.h"
+#include "fusion/VolumeSequence.h"
+
+#include <cmath>
+#include <functional>
+#include <memory>
+
+namespace phasecast::test {
+
+// Fills a uint16 sequence on `geometry` with f(world point, phase) in [0,1] scaled to 40000.
+inline std::shared_ptr<fusion::VolumeSequence> sampleOnGrid(const fusion::VolumeGeometry& geometry, int frames,
+                                                            const std::function<double(const dvec3&, double)>& f) {
+    auto seq = std::make_shared<fusion::VolumeSequence>();
+    seq->geometry = geometry;
+    seq->scalarType = fusion::ScalarType::UInt16;
+    const dmat4 worldFromIndex = geometry.worldFromIndex();
+    const ivec3 d = geometry.dims;
+    for (int k = 0; k < frames; ++k) {
+        auto data = std::make_shared<std::vector<std::byte>>(geometry.voxelCount() * 2);
+        auto* out = reinterpret_cast<std::uint16_t*>(data->data());
+        const double phi = double(k) / frames;
+        for (int z = 0; z < d.z; ++z)
+            for (int y = 0; y < d.y; ++y)
+                for (int x = 0; x < d.x; ++x) {
+                    const double v = f(transformPoint(worldFromIndex, dvec3(x, y, z)), phi);
+                    out[(std::size_t(z) * d.y + y) * d.x + x] = std::uint16_t(std::lround(std::clamp(v, 0.0, 1.0) * 40000.0));
+                }
+        seq->frames.push_back(std::move(data));
+    }
+    seq->setEvenPhases();
+    return seq;
+}
+
+inline fusion::VolumeGeometry obliqueGeometry() {
+    fusion::VolumeGeometry g;
+    g.dims = {40, 56, 24};
+    g.spacing = {3.1, 2.3, 5.7};
+    const dmat4 r = glm::rotate(dmat4(1.0), glm::radians(28.0), glm::normalize(dvec3(0.3, 1.0, 0.5)));
+    g.direction = dmat3(r);
+    // Centre the grid on the phantom's heart.
+    const dvec3 halfExtent = g.direction * (dvec3(g.dims - 1) * g.spacing * 0.5);
+    g.origin = dvec3(2.0, -3.0, 1.0) - halfExtent;
+    return g;
+}
+
+}  // namespace phasecast::test
