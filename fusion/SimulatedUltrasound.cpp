@@ -23,9 +23,9 @@ dvec3 PlanePose::pixelCentre(int i, int j) const {
     return origin + uAxis * (pixelSizeMm.x * i) + vAxis * (pixelSizeMm.y * j);
 }
 
-PlanePose PlanePose::shiftedAlongNormal(double mm) const {
+PlanePose PlanePose::translated(const dvec3& offsetMm) const {
     PlanePose p = *this;
-    p.origin += normal() * mm;
+    p.origin += offsetMm;
     return p;
 }
 

@@ -25,8 +25,9 @@ struct PlanePose {
     // (i, j, k) -> world, k along the normal in units of one pixel width.
     dmat4 worldFromPixel() const;
     dvec3 pixelCentre(int i, int j) const;
-    // The pose moved by `mm` along its normal.
-    PlanePose shiftedAlongNormal(double mm) const;
+    // The pose moved by a world offset in mm / by `mm` along its normal.
+    PlanePose translated(const dvec3& offsetMm) const;
+    PlanePose shiftedAlongNormal(double mm) const { return translated(normal() * mm); }
     // Throws std::invalid_argument unless the axes are unit, orthogonal and the sizes positive.
     void validate() const;
 };
