@@ -1,7 +1,6 @@
 # fusion: the scene as plain data and math. No OpenGL, no file formats.
 add_library(phasecast_fusion STATIC
   Camera.cpp
-  Landmarks.cpp
   DefaultScene.cpp
   Landmarks.cpp
   PhaseClock.cpp
@@ -9,12 +8,8 @@ add_library(phasecast_fusion STATIC
   PlaneTexels.cpp
   Phantom.cpp
   PhantomUltrasound.cpp
-  PhantomUltrasound.cpp
   Registration.cpp
   Scene.cpp
-  SimulatedUltrasound.cpp
-  Speckle.cpp
-  SymmetricEigen.cpp
   SimulatedUltrasound.cpp
   Speckle.cpp
   SymmetricEigen.cpp
