@@ -55,7 +55,7 @@ struct Playback {
 
 struct VolumeLayer {
     std::string name;
-    std::string source;  // file it came from, as written in the scene
+    std::string source;  // file it came from (absolute once read; scene files store it relative)
     std::shared_ptr<const VolumeSequence> sequence;
     TransferFunction transferFunction;
     double opacity = 1.0;
@@ -68,9 +68,19 @@ enum class ColorMap { Gray, Hot, Cool };
 // Which pixels of a 2D ultrasound frame are part of the scan (the fan).
 enum class SectorMode { NonZero, All };
 
+// Per-frame poses read from a tracked (PLUS) sequence: worldFromImage = world <- Image through
+// the sequence's transforms and the calibration. Kept so that a saved scene says "tracked"
+// instead of a matrix per frame.
+struct PoseTracking {
+    bool enabled = false;
+    std::string calibration;          // PLUS device-set XML or transform file with probeFromImage
+    std::string world = "Reference";  // the coordinate frame the poses map into
+};
+
 struct PlaneLayer {
     std::string name;
     std::string source;
+    PoseTracking tracking;
     std::shared_ptr<const VolumeSequence> images;  // 2D frames (dims.z == 1)
     // Per-frame pose in the modality world (tracked probes), or one for all, or none.
     std::vector<dmat4> worldFromImage;
