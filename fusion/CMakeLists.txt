@@ -10,6 +10,7 @@ add_library(phasecast_fusion STATIC
   PhantomUltrasound.cpp
   Registration.cpp
   Scene.cpp
+  TrackedSequence.cpp
   SimulatedUltrasound.cpp
   Speckle.cpp
   SymmetricEigen.cpp
