@@ -10,3 +10,12 @@ add_library(phasecast_io STATIC ${PHASECAST_IO_SOURCES})
 target_include_directories(phasecast_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phasecast_io PUBLIC phasecast_fusion nlohmann_json::nlohmann_json
                       PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS} ZLIB::ZLIB)
+
+# DICOM through GDCM (Debian libgdcm-dev). Its config also declares the gdcm command-line tools,
+# which need not be installed: we link only the libraries. GDCM and OpenCV headers are visible
+# to users of phasecast_io (its tests write DICOM and video fixtures with them); render and
+# fusion do not link phasecast_io.
+set(GDCM_SKIP_USE_VTK ON)
+find_package(GDCM REQUIRED)
+target_link_libraries(phasecast_io PUBLIC gdcmMSFF)
+target_include_directories(phasecast_io SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

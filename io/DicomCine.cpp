@@ -1,0 +1,79 @@
+// One DICOM file as a sequence of one plane: a single image, or a multi-frame cine (ultrasound,
+// MR cine). Geometry from Image Position/Orientation (Patient), timing from Frame Time or the
+// Frame Time Vector with the rule of io/CardiacTiming.h.
+#include "io/DicomReader.h"
+
+#include "io/CardiacTiming.h"
+#include "io/DicomObject.h"
+#include "io/InputError.h"
+#include "io/SliceStack.h"
+
+#include <numeric>
+
+namespace phasecast::io {
+
+using namespace fusion;
+
+namespace {
+
+void placePlane(const DicomHeader& h, VolumeSequence& seq) {
+    SlicePlane plane;
+    plane.columns = h.columns;
+    plane.rows = h.rows;
+    seq.spatiallyCalibrated = h.pixelSpacing.has_value();
+    if (h.pixelSpacing) plane.pixelSpacing = *h.pixelSpacing;
+    if (h.rowDirection && h.columnDirection) {
+        plane.rowDirection = *h.rowDirection;
+        plane.columnDirection = *h.columnDirection;
+    }
+    const double thickness = h.sliceThickness > 0.0 ? h.sliceThickness : h.spacingBetweenSlices;
+    const SliceStack stack = stackSlices({h.position.value_or(dvec3(0.0))}, plane, thickness, h.file);
+    seq.geometry = stack.geometry;
+}
+
+void timeFrames(const DicomHeader& h, VolumeSequence& seq) {
+    const int n = int(seq.frames.size());
+    std::vector<double> starts;
+    if (n > 1 && int(h.frameTimeVectorMs.size()) == n) {
+        starts = frameStartsFromVector(h.frameTimeVectorMs);
+        seq.frameTimeMs = starts.back() / double(n - 1);
+    } else if (n > 1 && h.frameTimeMs > 0.0) {
+        starts = evenFrameStarts(n, h.frameTimeMs);
+        seq.frameTimeMs = h.frameTimeMs;
+    }
+    if (starts.empty() || !(starts.back() > 0.0)) {
+        seq.setEvenPhases();
+        return;
+    }
+    seq.framePhases = cinePhases(starts, h.heartRateBpm);
+    seq.phaseSource = PhaseSource::FileTiming;
+}
+
+}  // namespace
+
+VolumeSequence readDicomFile(const std::filesystem::path& file, const Progress& progress) {
+    if (progress) progress(0.0, "reading DICOM");
+    DicomObject obj = readDicomObject(file);
+    const DicomHeader& h = obj.header;
+    if (h.framePositionsVary)
+        throw InputError(file, "(5200,9230) Per-frame Functional Groups Sequence",
+                         "the frames lie at different positions (an enhanced multi-frame volume); only cines of one "
+                         "plane are supported: export the series as single-frame files");
+    VolumeSequence seq;
+    seq.scalarType = obj.scalarType;
+    seq.components = obj.components;
+    seq.rescaleSlope = h.rescaleSlope;
+    seq.rescaleIntercept = h.rescaleIntercept;
+    seq.frames = std::move(obj.frames);
+    placePlane(h, seq);
+    timeFrames(h, seq);
+    try {
+        seq.validate();
+    } catch (const std::invalid_argument& e) {
+        throw InputError(file, "geometry", e.what());
+    }
+    if (progress) progress(1.0, "reading DICOM");
+    return seq;
+}
+
+}  // namespace phasecast::io

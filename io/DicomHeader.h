@@ -1,0 +1,66 @@
+// The header fields of one DICOM object that phasecast uses: identity, grid, geometry (LPS mm),
+// timing and rescale, as plain values. Read through GDCM up to the pixel data, so a folder of
+// slices can be sorted and checked before any pixels are decoded.
+#pragma once
+
+#include "fusion/Math.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gdcm {
+class DataSet;
+}
+
+namespace phasecast::io {
+
+struct DicomHeader {
+    std::filesystem::path file;
+    std::string sopClassUid;     // (0008,0016)
+    std::string modality;        // (0008,0060)
+    std::string seriesUid;       // (0020,000E)
+    int instanceNumber = 0;      // (0020,0013)
+    std::optional<int> temporalPosition;  // (0020,0100) Temporal Position Identifier
+
+    int rows = 0;                // (0028,0010)
+    int columns = 0;             // (0028,0011)
+    int frames = 1;              // (0028,0008) Number of Frames
+    int samplesPerPixel = 1;     // (0028,0002)
+    int bitsAllocated = 0;       // (0028,0100)
+    std::string photometric;     // (0028,0004)
+    bool hasPixelData = false;   // (7FE0,0010) present (only known after a full read)
+
+    // Geometry. Absent values stay empty; for enhanced multi-frame objects they come from the
+    // shared or first per-frame functional group.
+    std::optional<dvec3> position;           // (0020,0032)
+    std::optional<dvec3> rowDirection;       // (0020,0037) first triplet
+    std::optional<dvec3> columnDirection;    // (0020,0037) second triplet
+    std::optional<dvec2> pixelSpacing;       // x (between columns), y (between rows), mm
+    std::string pixelSpacingSource;                  // the tag it came from
+    double sliceThickness = 0.0;                     // (0018,0050)
+    double spacingBetweenSlices = 0.0;               // (0018,0088)
+    bool framePositionsVary = false;  // enhanced multi-frame whose frames are at different places
+
+    // Timing (ms, bpm); 0 or empty when absent.
+    std::optional<double> triggerTimeMs;   // (0018,1060)
+    double nominalIntervalMs = 0.0;        // (0018,1062)
+    double heartRateBpm = 0.0;             // (0018,1088)
+    double frameTimeMs = 0.0;              // (0018,1063), else 1000 / (0018,0040) Cine Rate
+    std::vector<double> frameTimeVectorMs; // (0018,1065)
+
+    double rescaleSlope = 1.0;      // (0028,1053)
+    double rescaleIntercept = 0.0;  // (0028,1052)
+
+    bool isMultiFrame() const { return frames > 1; }
+};
+
+// Reads the header of a DICOM file (everything before the pixel data). Throws InputError when
+// the file is not DICOM or a field this reader needs is malformed.
+DicomHeader readDicomHeader(const std::filesystem::path& file);
+
+// Parses the fields from a data set already read (by the pixel reader).
+DicomHeader parseDicomHeader(const gdcm::DataSet& dataSet, const std::filesystem::path& file);
+
+}  // namespace phasecast::io
