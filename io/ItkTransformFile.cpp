@@ -119,6 +119,13 @@ ItkTransform readItkTransform(const std::filesystem::path& file) {
     return parseItkTransform(text, file);
 }
 
+bool isItkTransformFile(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::string start(24, '\0');
+    in.read(start.data(), std::streamsize(start.size()));
+    return startsWith(start, "#Insight Transform File");
+}
+
 void writeItkTransform(const dmat4& m, const std::filesystem::path& file, Overwrite overwrite) {
     checkAffine(m, file, "matrix");
     std::ostringstream out;

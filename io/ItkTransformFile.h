@@ -28,6 +28,8 @@ struct ItkTransform {
 // Parses the text of a transform file; throws InputError naming the field.
 ItkTransform parseItkTransform(std::string_view text, const std::filesystem::path& file);
 ItkTransform readItkTransform(const std::filesystem::path& file);
+// Whether a file starts like an ITK transform file ("#Insight Transform File").
+bool isItkTransformFile(const std::filesystem::path& file);
 
 // Writes movingFromFixed as AffineTransform_double_3_3 (centre 0), atomically.
 void writeItkTransform(const dmat4& movingFromFixed, const std::filesystem::path& file, Overwrite overwrite);

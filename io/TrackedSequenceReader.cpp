@@ -89,7 +89,7 @@ TrackedSequence readTrackedSequence(const std::filesystem::path& file, const Tra
     if (!options.calibration.empty()) {
         const std::string c = lowercase(options.calibration.filename().string());
         if (endsWith(c, ".xml")) seq.staticTransforms = readPlusCoordinateDefinitions(options.calibration);
-        else if (endsWith(c, ".tfm") || endsWith(c, ".h5") || endsWith(c, ".txt"))
+        else if (endsWith(c, ".tfm") || isItkTransformFile(options.calibration))
             seq.staticTransforms["ImageToProbe"] = readItkTransform(options.calibration).movingFromFixed;
         else seq.staticTransforms["ImageToProbe"] = readMatrixFile(options.calibration);
     }

@@ -1,27 +1,25 @@
 #include "io/VolumeReader.h"
 
 #include "io/AcdcInfo.h"
+#include "io/CineFormats.h"
 #include "io/InputError.h"
+#include "io/MetaImageReader.h"
 #include "io/NiftiReader.h"
-
-#include <algorithm>
+#include "io/NrrdReader.h"
+#include "io/TextFields.h"
+#include "io/TrackedSequenceReader.h"
+#include "io/VtiReader.h"
 
 namespace phasecast::io {
 
-namespace {
-std::string lowerName(const std::filesystem::path& file) {
-    std::string n = file.filename().string();
-    std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return n;
-}
-bool endsWith(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-}  // namespace
-
 std::string volumeFormatOf(const std::filesystem::path& file) {
-    const std::string n = lowerName(file);
+    const std::string n = lowercase(file.filename().string());
     if (endsWith(n, ".nii") || endsWith(n, ".nii.gz")) return "NIfTI";
+    if (isTrackedSequenceName(file)) return endsWith(n, ".mha") || endsWith(n, ".mhd") ? "PLUS sequence (MetaImage)" : "PLUS sequence (NRRD)";
+    if (endsWith(n, ".mha") || endsWith(n, ".mhd")) return "MetaImage";
+    if (endsWith(n, ".nrrd") || endsWith(n, ".nhdr")) return "NRRD";
+    if (endsWith(n, ".vti")) return "VTK image";
+    if (std::string cine = cineFormatOf(file); !cine.empty()) return cine;  // DICOM, video, folders
     return "";
 }
 
@@ -33,8 +31,16 @@ fusion::VolumeSequence readVolumeSequence(const std::filesystem::path& file, con
     if (format == "NIfTI") {
         seq = readNifti(file, progress);
         applyAcdcInfoBeside(file, seq);
+    } else if (format == "MetaImage" || format == "PLUS sequence (MetaImage)") {
+        seq = readMetaImage(file, progress);
+    } else if (format == "NRRD" || format == "PLUS sequence (NRRD)") {
+        seq = readNrrd(file, progress);
+    } else if (format == "VTK image") {
+        seq = readVti(file, progress);
+    } else if (!cineFormatOf(file).empty()) {
+        seq = readCineFormat(file, format, progress);
     } else {
-        throw InputError(file, "", "unknown file type (expected .nii or .nii.gz)");
+        throw InputError(file, "", "unknown file type (expected .nii, .nii.gz, .mha, .mhd, .nrrd, .nhdr or .vti)");
     }
     return seq;
 }

@@ -1,0 +1,21 @@
+// What `phasecast info` prints about a file: one JSON object per file with stable keys
+// (documented in docs/FILE_FORMATS.md, "info JSON"), and a human-readable rendering of it.
+#pragma once
+
+#include "io/TrackedSequenceReader.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace phasecast::io {
+
+// Reads the file (any format readVolumeSequence reads; PLUS sequences also with their
+// transforms) and describes it. Throws InputError for a bad file.
+nlohmann::json describe(const std::filesystem::path& file, const TrackedSequenceOptions& options = {});
+
+// The same facts as lines of text for a terminal.
+std::string describeText(const nlohmann::json& description);
+
+}  // namespace phasecast::io
