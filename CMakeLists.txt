@@ -24,6 +24,8 @@ endif()
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)

@@ -107,6 +107,13 @@ const ResidentSequence& GpuScene::plane(const PlaneLayer& layer) const {
     return planes_.at({layer.images.get(), int(layer.sector)});
 }
 
+void GpuScene::overwriteVolumeFrame(const VolumeLayer& layer, std::size_t frame, const void* data) {
+    const ResidentSequence::Format f = ResidentSequence::volumeFormat(layer.sequence->scalarType);
+    // The texture object stays; only its storage contents are replaced.
+    volumes_.at(layer.sequence.get()).frame(frame).upload3D(f.format, f.type, data);
+    ++uploads_;
+}
+
 std::size_t GpuScene::gpuBytes() const {
     std::size_t b = transfer_.bytes();
     for (const auto& [k, v] : volumes_) b += v.bytes();

@@ -23,6 +23,7 @@ public:
     static ResidentSequence plane(const fusion::VolumeSequence& images, fusion::SectorMode sector);
 
     const gl::Texture& frame(std::size_t k) const { return frames_.at(k); }
+    gl::Texture& frame(std::size_t k) { return frames_.at(k); }
     std::size_t frameCount() const { return frames_.size(); }
     std::size_t bytes() const;
 
@@ -50,6 +51,10 @@ public:
     std::size_t gpuBytes() const;
     // Frames uploaded since creation (a test checks that playback uploads nothing).
     std::size_t uploadCount() const { return uploads_; }
+
+    // Overwrites the texture of one resident frame from host memory: what a renderer without
+    // resident phases does every frame. Only the benchmark's `reupload` mode calls it.
+    void overwriteVolumeFrame(const fusion::VolumeLayer& layer, std::size_t frame, const void* data);
 
 private:
     std::map<const fusion::VolumeSequence*, ResidentSequence> volumes_;

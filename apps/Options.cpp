@@ -1,0 +1,54 @@
+#include "Options.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+namespace phasecast::app {
+
+ivec2 parseSize(const std::string& text) {
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
+        throw UsageError("--size: expected WxH between 1x1 and 16384x16384, e.g. 1920x1080; got '" + text + "'");
+    return {w, h};
+}
+
+std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameCount) {
+    std::set<std::size_t> out;
+    if (text == "all") {
+        for (std::size_t k = 0; k < frameCount; ++k) out.insert(k);
+        return {out.begin(), out.end()};
+    }
+    std::stringstream ss(text);
+    std::string part;
+    const auto number = [&](const std::string& s) {
+        std::size_t used = 0;
+        long v = -1;
+        try {
+            v = std::stol(s, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != s.size() || v < 0) throw UsageError("--phases: expected 'all', N, A-B or a comma list; got '" + text + "'");
+        if (std::size_t(v) >= frameCount)
+            throw UsageError("--phases: frame " + std::to_string(v) + " does not exist (the sequence has " +
+                             std::to_string(frameCount) + " frames, 0-" + std::to_string(frameCount - 1) + ")");
+        return std::size_t(v);
+    };
+    while (std::getline(ss, part, ',')) {
+        const auto dash = part.find('-');
+        if (dash == std::string::npos) {
+            out.insert(number(part));
+        } else {
+            const std::size_t a = number(part.substr(0, dash)), b = number(part.substr(dash + 1));
+            if (b < a) throw UsageError("--phases: range " + part + " runs backwards");
+            for (std::size_t k = a; k <= b; ++k) out.insert(k);
+        }
+    }
+    if (out.empty()) throw UsageError("--phases: no phase selected");
+    return {out.begin(), out.end()};
+}
+
+}  // namespace phasecast::app

@@ -1,0 +1,81 @@
+// phasecast-gpu: the benchmark on the built-in phantom, in a binary that needs only libepoxy
+// and the GL loaders, for GPU machines that have none of phasecast's other libraries.
+//   phasecast-gpu bench [--size WxH] [--volume N] [--phases P] [--frames F] [--json FILE]
+#include "bench/Benchmark.h"
+
+#include "fusion/DefaultScene.h"
+#include "fusion/Phantom.h"
+#include "render/GlContext.h"
+#include "render/ShaderPreprocessor.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+using namespace phasecast;
+
+namespace {
+ivec2 parseSize(const std::string& s) {
+    int w = 0, h = 0;
+    if (std::sscanf(s.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
+        throw CLI::ValidationError("--size", "expected WxH, e.g. 1920x1080");
+    return {w, h};
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"phasecast-gpu: ray-caster benchmark on the procedural beating-heart phantom"};
+    app.require_subcommand(1);
+    auto* bench = app.add_subcommand("bench", "time static, beating and reupload playback");
+    std::string size = "1920x1080", json;
+    int volume = 256, phases = 20, frames = 200;
+    double stepScale = 0.5;
+    bench->add_option("--size", size, "picture size WxH");
+    bench->add_option("--volume", volume, "phantom voxels per axis")->check(CLI::Range(16, 1024));
+    bench->add_option("--phases", phases, "phantom phases")->check(CLI::Range(1, 256));
+    bench->add_option("--frames", frames, "measured frames per mode")->check(CLI::Range(10, 100000));
+    bench->add_option("--step", stepScale, "ray step as a fraction of the voxel spacing")->check(CLI::Range(0.05, 4.0));
+    bench->add_option("--json", json, "write the figures as JSON");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 2;
+    }
+    try {
+        auto context = render::HeadlessContext::create();
+        render::requireGl45();
+        std::printf("GL_RENDERER %s\nGL_VERSION  %s\ncontext     %s\n", render::glRendererString().c_str(),
+                    render::glVersionString().c_str(), context->description().c_str());
+        fusion::PhantomOptions po;
+        po.size = volume;
+        po.phases = phases;
+        const auto t0 = std::chrono::steady_clock::now();
+        auto seq = std::make_shared<fusion::VolumeSequence>(fusion::makeHeartPhantom(po, [](int done, int total) {
+            std::fprintf(stderr, "\rphantom %d/%d", done, total);
+        }));
+        std::fprintf(stderr, "\n");
+        const auto t1 = std::chrono::steady_clock::now();
+        fusion::Scene scene = fusion::sceneForVolume(seq, "phantom");
+        scene.render.stepScale = stepScale;
+        bench::BenchOptions o;
+        o.size = parseSize(size);
+        o.frames = frames;
+        bench::BenchReport report = bench::runBenchmark(scene, o);
+        report.context = context->description();
+        std::printf("phantom %d^3 x %d phases uint16 built in %.2f s\n%s", volume, phases,
+                    std::chrono::duration<double>(t1 - t0).count(), report.table().c_str());
+        if (!json.empty()) std::ofstream(json) << report.toJson().dump(2) << "\n";
+        return 0;
+    } catch (const render::ContextError& e) {
+        std::fprintf(stderr, "phasecast-gpu: %s\n", e.what());
+        return 4;
+    } catch (const render::ShaderError& e) {
+        std::fprintf(stderr, "phasecast-gpu: %s\n", e.what());
+        return 4;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "phasecast-gpu: %s\n", e.what());
+        return 1;
+    }
+}

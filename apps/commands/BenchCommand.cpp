@@ -1,0 +1,42 @@
+// phasecast bench [FILE|SCENE] [--size WxH] [--frames N] [--json FILE]: frame times of static,
+// beating and reupload playback on the same data and view (see apps/bench/Benchmark.h).
+#include "Commands.h"
+
+#include "ConsoleProgress.h"
+#include "Options.h"
+#include "SceneLoading.h"
+
+#include "bench/Benchmark.h"
+#include "fusion/DefaultScene.h"
+#include "io/AtomicFile.h"
+#include "render/GlContext.h"
+
+#include <cstdio>
+#include <fstream>
+
+namespace phasecast::app {
+
+int runBench(const BenchArgs& args) {
+    bench::BenchOptions o;
+    o.size = parseSize(args.size);
+    o.frames = args.frames;
+    ConsoleProgress progress;
+    fusion::Scene scene = args.input.empty() ? demoScene({args.volume, args.phases}, std::ref(progress))
+                                             : loadScene(args.input, std::ref(progress));
+    progress.finish();
+    if (args.input.empty()) scene.camera = fusion::sceneForVolume(scene.volumes[0].sequence).camera;
+    scene.render.stepScale = args.step;
+    auto context = render::HeadlessContext::create();
+    render::requireGl45();
+    std::printf("GL_RENDERER %s\n", render::glRendererString().c_str());
+    bench::BenchReport report = bench::runBenchmark(scene, o);
+    report.context = context->description();
+    std::printf("%s", report.table().c_str());
+    if (!args.json.empty())
+        io::writeAtomically(args.json, io::Overwrite::Yes, [&](const std::filesystem::path& tmp) {
+            std::ofstream(tmp) << report.toJson().dump(2) << "\n";
+        });
+    return 0;
+}
+
+}  // namespace phasecast::app

@@ -1,0 +1,57 @@
+// The subcommands of `phasecast`. Each returns the process exit code; errors are thrown as
+// io::InputError (3), app::UsageError (2), render::ContextError / ShaderError (4).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace phasecast::app {
+
+struct RenderArgs {
+    std::string input;  // empty = the built-in demo
+    std::filesystem::path outDir;
+    std::string size = "512x512";
+    std::string phases = "all";
+    bool overwrite = false;
+    bool quiet = false;
+};
+int runRender(const RenderArgs& args);
+
+struct PhantomArgs {
+    std::filesystem::path outDir;
+    int size = 128;
+    int phases = 20;
+    bool overwrite = false;
+};
+int runPhantom(const PhantomArgs& args);
+
+struct InfoArgs {
+    std::vector<std::string> files;
+    bool json = false;
+};
+int runInfo(const InfoArgs& args);
+
+struct BenchArgs {
+    std::string input;  // empty = the 256^3 x 20 phantom
+    std::string size = "1920x1080";
+    int frames = 200;
+    int volume = 256;
+    int phases = 20;
+    double step = 0.5;
+    std::string json;
+};
+int runBench(const BenchArgs& args);
+
+struct ViewArgs {
+    std::string input;  // empty = the built-in demo
+    std::filesystem::path capture;
+    int afterFrames = 0;
+    std::string size = "1280x800";
+};
+int runView(const ViewArgs& args);
+
+// `phasecast` with no arguments: the viewer on the demo, or headless PNGs with no display.
+int runDefault();
+
+}  // namespace phasecast::app

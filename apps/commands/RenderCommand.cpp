@@ -1,0 +1,61 @@
+// phasecast render FILE|SCENE --out DIR [--size WxH] [--phases all|3|0-9]: one PNG per phase,
+// DIR/phase_NNN.png numbered by the reference modality's frame.
+#include "Commands.h"
+
+#include "ConsoleProgress.h"
+#include "Options.h"
+#include "SceneLoading.h"
+
+#include "fusion/SceneFrame.h"
+#include "io/InputError.h"
+#include "io/PngWriter.h"
+#include "render/GlContext.h"
+#include "render/GpuScene.h"
+#include "render/RayCaster.h"
+
+#include <cstdio>
+
+namespace phasecast::app {
+
+int runRender(const RenderArgs& args) {
+    namespace fs = std::filesystem;
+    const ivec2 size = parseSize(args.size);
+    ConsoleProgress progress(!args.quiet);
+    fusion::Scene scene = args.input.empty() ? demoScene({}, std::ref(progress)) : loadScene(args.input, std::ref(progress));
+    progress.finish();
+    const std::size_t frames = scene.referenceFrameCount();
+    const std::vector<std::size_t> phases = parsePhases(args.phases, frames);
+
+    std::error_code ec;
+    fs::create_directories(args.outDir, ec);
+    if (!fs::is_directory(args.outDir)) throw io::InputError(args.outDir, "--out", "cannot create the output folder");
+    std::vector<fs::path> targets;
+    for (std::size_t k : phases) {
+        char name[32];
+        std::snprintf(name, sizeof name, "phase_%03zu.png", k);
+        targets.push_back(args.outDir / name);
+        if (!args.overwrite && fs::exists(targets.back()))
+            throw io::InputError(targets.back(), "", "exists already; not overwriting it (pass --overwrite)");
+    }
+
+    auto context = render::HeadlessContext::create();
+    render::requireGl45();
+    render::GpuScene gpu;
+    gpu.sync(scene, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
+    progress.finish();
+    render::RayCaster caster;
+    const auto& reference = scene.volumes.empty() ? scene.planes.at(0).images : scene.volumes[0].sequence;
+    for (std::size_t i = 0; i < phases.size(); ++i) {
+        const double phi = reference->framePhases[phases[i]];
+        const fusion::RgbaImage image = caster.render(scene, fusion::frameAt(scene, phi), gpu, size);
+        io::writePng(image, targets[i], args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
+        progress(double(i + 1) / phases.size(), "rendering phases");
+    }
+    progress.finish();
+    if (!args.quiet)
+        std::printf("wrote %zu PNG file(s) of %dx%d to %s (%s, %.1f MiB of textures)\n", phases.size(), size.x, size.y,
+                    args.outDir.string().c_str(), render::glRendererString().c_str(), gpu.gpuBytes() / 1048576.0);
+    return 0;
+}
+
+}  // namespace phasecast::app

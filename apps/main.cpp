@@ -1,0 +1,90 @@
+// phasecast: a beating heart from 4D cardiac MR, GPU ray-cast in real time, with registered
+// ultrasound in the same picture. Exit codes: 0 ok, 2 usage, 3 bad input, 4 GPU/context.
+#include "commands/Commands.h"
+#include "Options.h"
+
+#include "io/InputError.h"
+#include "render/GlContext.h"
+#include "render/ShaderPreprocessor.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+using namespace phasecast;
+
+int main(int argc, char** argv) {
+    CLI::App cli{"phasecast: 4D cardiac MR ray-casting with registered ultrasound, in step with the heart"};
+    cli.set_version_flag("--version", "phasecast 0.1.0");
+
+    app::RenderArgs render;
+    auto* renderCmd = cli.add_subcommand("render", "render phases to PNG files (headless)");
+    renderCmd->add_option("input", render.input, "volume file or scene (.json); the demo when omitted");
+    renderCmd->add_option("--out", render.outDir, "output folder")->required();
+    renderCmd->add_option("--size", render.size, "picture size WxH")->capture_default_str();
+    renderCmd->add_option("--phases", render.phases, "frames of the reference modality: all, 3, 0-9, 0,5,10-12")->capture_default_str();
+    renderCmd->add_flag("--overwrite", render.overwrite, "replace existing pictures");
+    renderCmd->add_flag("--quiet", render.quiet, "no progress output");
+
+    app::PhantomArgs phantom;
+    auto* phantomCmd = cli.add_subcommand("phantom", "write the built-in beating-heart phantom");
+    phantomCmd->add_option("--out", phantom.outDir, "output folder")->required();
+    phantomCmd->add_option("--size", phantom.size, "voxels per axis")->check(CLI::Range(8, 512))->capture_default_str();
+    phantomCmd->add_option("--phases", phantom.phases, "phases over one cycle")->check(CLI::Range(1, 256))->capture_default_str();
+    phantomCmd->add_flag("--overwrite", phantom.overwrite, "replace existing files");
+
+    app::InfoArgs info;
+    auto* infoCmd = cli.add_subcommand("info", "describe image files: geometry, frames, phases");
+    infoCmd->add_option("files", info.files, "files to describe")->required();
+    infoCmd->add_flag("--json", info.json, "print JSON");
+
+    app::BenchArgs bench;
+    auto* benchCmd = cli.add_subcommand("bench", "time static, beating and reupload playback");
+    benchCmd->add_option("input", bench.input, "volume file or scene; the 256^3 x 20 phantom when omitted");
+    benchCmd->add_option("--size", bench.size, "picture size WxH")->capture_default_str();
+    benchCmd->add_option("--frames", bench.frames, "measured frames per mode")->check(CLI::Range(10, 100000))->capture_default_str();
+    benchCmd->add_option("--volume", bench.volume, "phantom voxels per axis")->check(CLI::Range(16, 1024))->capture_default_str();
+    benchCmd->add_option("--phases", bench.phases, "phantom phases")->check(CLI::Range(1, 256))->capture_default_str();
+    benchCmd->add_option("--step", bench.step, "ray step, fraction of the finest voxel spacing")->check(CLI::Range(0.05, 4.0))->capture_default_str();
+    benchCmd->add_option("--json", bench.json, "write the figures as JSON");
+
+    app::ViewArgs view;
+    auto* viewCmd = cli.add_subcommand("view", "open the viewer");
+    viewCmd->add_option("input", view.input, "volume file or scene (.json); the demo when omitted");
+    viewCmd->add_option("--capture", view.capture, "write the view to this PNG after --after-frames frames and quit");
+    viewCmd->add_option("--after-frames", view.afterFrames, "frames to render before the capture")->check(CLI::Range(1, 100000));
+    viewCmd->add_option("--size", view.size, "window size WxH")->capture_default_str();
+
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = cli.exit(e);
+        return code == 0 ? 0 : 2;
+    }
+    try {
+        if (renderCmd->parsed()) return app::runRender(render);
+        if (phantomCmd->parsed()) return app::runPhantom(phantom);
+        if (infoCmd->parsed()) return app::runInfo(info);
+        if (benchCmd->parsed()) return app::runBench(bench);
+        if (viewCmd->parsed()) return app::runView(view);
+        return app::runDefault();
+    } catch (const app::UsageError& e) {
+        std::fprintf(stderr, "phasecast: %s\n", e.what());
+        return 2;
+    } catch (const io::InputError& e) {
+        std::fprintf(stderr, "phasecast: %s\n", e.what());
+        return 3;
+    } catch (const render::ContextError& e) {
+        std::fprintf(stderr, "phasecast: GPU/context: %s\n", e.what());
+        return 4;
+    } catch (const render::ShaderError& e) {
+        std::fprintf(stderr, "phasecast: shader: %s\n", e.what());
+        return 4;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "phasecast: out of memory\n");
+        return 3;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "phasecast: %s\n", e.what());
+        return 1;
+    }
+}
