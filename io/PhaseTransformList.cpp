@@ -18,7 +18,7 @@ fusion::Registration readPhaseTransformList(const std::filesystem::path& file) {
     try {
         j = nlohmann::json::parse(in);
     } catch (const nlohmann::json::exception& e) {
-        throw InputError(file, "", std::string("not valid JSON: ") + e.what());
+        throw InputError(file, "JSON", std::string("not valid JSON: ") + e.what());
     }
     if (!j.is_object() || j.value("format", std::string()) != "phasecast-phase-transforms")
         throw InputError(file, "format", "expected \"phasecast-phase-transforms\"");
@@ -51,7 +51,11 @@ fusion::Registration readPhaseTransformList(const std::filesystem::path& file) {
             if (!shape) throw InputError(file, where + ".referenceFromModality", "expected 4 rows of 4 numbers");
             m = parseMatrix4(text.str(), file, where + ".referenceFromModality");
         } else if (e.contains("itk") && e["itk"].is_string()) {
-            m = readItkTransform(file.parent_path() / e["itk"].get<std::string>()).fixedFromMoving();
+            const auto itk = file.parent_path() / e["itk"].get<std::string>();
+            std::error_code ec;
+            if (!std::filesystem::is_regular_file(itk, ec))
+                throw InputError(file, where + ".itk", "the transform file " + itk.string() + " does not exist");
+            m = readItkTransform(itk).fixedFromMoving();
         } else {
             throw InputError(file, where, "expected \"referenceFromModality\" or \"itk\"");
         }
