@@ -1,0 +1,150 @@
+#include "io/PhantomScene.h"
+
+#include "fusion/DefaultScene.h"
+#include "io/InputError.h"
+#include "io/NiftiWriter.h"
+#include "io/SceneFile.h"
+#include "io/VolumeReader.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace phasecast::io {
+
+namespace fs = std::filesystem;
+using namespace fusion;
+
+namespace {
+
+void makeFolder(const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (!fs::is_directory(dir, ec)) throw InputError(dir, "", "cannot create the folder");
+}
+
+PlaneLayer planeLayer(const std::string& name, const fs::path& source, const VolumeSequence& images) {
+    PlaneLayer layer;
+    layer.name = name;
+    layer.source = fs::absolute(source).lexically_normal().string();
+    layer.images = std::make_shared<const VolumeSequence>(images);
+    // No pose: the image geometry places every pixel on its plane in the MR world.
+    layer.window = 254.0;
+    layer.level = 128.0;
+    layer.opacity = 0.85;
+    return layer;
+}
+
+// Where progress of one step of `count` goes.
+Progress stepProgress(const Progress& progress, int step, int count) {
+    return [=](double f, std::string_view what) {
+        if (progress) progress((step + std::clamp(f, 0.0, 1.0)) / count, what);
+    };
+}
+
+}  // namespace
+
+PhantomSceneFiles writePhantomScene(const fs::path& dir, const PhantomSceneOptions& o, const Progress& progress) {
+    makeFolder(dir);
+    PhantomSceneFiles files;
+    files.scene = dir / "scene.json";
+    files.mr = dir / "mr.nii.gz";
+    files.apical = dir / "us-apical-4-chamber.nii.gz";
+    files.shortAxis = dir / "us-short-axis.nii.gz";
+    files.volume = dir / "us-3d.nii.gz";
+    files.poses = dir / "us-planes.json";
+    constexpr int Steps = 5;
+
+    const Progress mrProgress = stepProgress(progress, 0, Steps);
+    auto mr = std::make_shared<const VolumeSequence>(makeHeartPhantom(o.mr, [&](int done, int total) {
+        mrProgress(0.5 * done / total, "phantom MR");
+    }));
+    writeNifti(*mr, files.mr, [&](double f, std::string_view) { mrProgress(0.5 + 0.5 * f, "writing mr.nii.gz"); });
+
+    const CardiacView apical = phantomApicalFourChamber(o.planePixelMm, o.planeSizePixels);
+    const CardiacView shortAxis = phantomShortAxis(o.planePixelMm, o.planeSizePixels);
+    const SpeckleOptions speckle{true, o.speckleSeed, 0.6};
+    if (progress) progress(1.0 / Steps, "simulating the apical four-chamber view");
+    const VolumeSequence apicalImages = simulatePhantomView(apical, o.apicalFrames, speckle);
+    writeNifti(apicalImages, files.apical);
+    if (progress) progress(2.0 / Steps, "simulating the short-axis view");
+    const VolumeSequence shortImages = simulatePhantomView(shortAxis, o.shortAxisFrames, {true, o.speckleSeed + 1, 0.6});
+    writeNifti(shortImages, files.shortAxis);
+    writePlanePoses({{apical.name, apical.pose, apical.sector}, {shortAxis.name, shortAxis.pose, shortAxis.sector}},
+                    files.poses);
+
+    if (progress) progress(3.0 / Steps, "simulating the 3D ultrasound");
+    SimulatedUltrasoundVolume us = simulatePhantomVolume(o.volume);
+    writeNifti(us.sequence, files.volume);
+
+    if (progress) progress(4.0 / Steps, "writing scene.json");
+    Scene scene = sceneForVolume(mr, "MR phantom", fs::absolute(files.mr).lexically_normal().string());
+    VolumeLayer volume;
+    volume.name = "3D ultrasound";
+    volume.source = fs::absolute(files.volume).lexically_normal().string();
+    volume.transferFunction = TransferFunction::ultrasound(0.0, 255.0);
+    volume.transferFunction.unitDistanceMm = o.volume.spacingMm;
+    volume.opacity = 0.6;
+    volume.registration = us.registration;
+    volume.sequence = std::make_shared<const VolumeSequence>(std::move(us.sequence));
+    scene.volumes.push_back(std::move(volume));
+    scene.planes.push_back(planeLayer("apical 4-chamber", files.apical, apicalImages));
+    scene.planes.push_back(planeLayer("short axis", files.shortAxis, shortImages));
+    writeScene(scene, files.scene, Overwrite::Yes);
+    if (progress) progress(1.0, "phantom scene written");
+    return files;
+}
+
+std::vector<NamedPlanePose> centralPlanePoses(const VolumeSequence& volume) {
+    const VolumeGeometry& g = volume.geometry;
+    const auto [lo, hi] = g.worldBounds();
+    const dvec3 centre = 0.5 * (lo + hi);
+    const double extent = glm::length(hi - lo);
+    const double pixel = std::max(0.5, std::min(g.spacing.x, g.spacing.y));
+    const int size = std::clamp(int(std::ceil(extent / pixel)), 16, 1024);
+    const dvec3 ax = g.direction[0], ay = g.direction[1], az = g.direction[2];
+    const auto pose = [&](const std::string& name, const dvec3& u, const dvec3& v) {
+        NamedPlanePose p;
+        p.name = name;
+        p.pose.uAxis = glm::normalize(u);
+        p.pose.vAxis = glm::normalize(v - p.pose.uAxis * glm::dot(v, p.pose.uAxis));
+        p.pose.pixelSizeMm = dvec2(pixel);
+        p.pose.size = ivec2(size);
+        p.pose.origin = centre - (p.pose.uAxis + p.pose.vAxis) * (0.5 * (size - 1) * pixel);
+        p.sector.halfAngleDegrees = 45.0;
+        return p;
+    };
+    // The first is the acquired slice plane; the other two cut across the slices.
+    return {pose("slice", ax, ay), pose("across-x", ay, az), pose("across-y", ax, az)};
+}
+
+SimulatedUltrasoundFiles simulateUltrasoundFromFile(const fs::path& mrFile, const std::vector<NamedPlanePose>& poses,
+                                                    const fs::path& outDir, const SpeckleOptions& speckle,
+                                                    const Progress& progress) {
+    auto mr = std::make_shared<const VolumeSequence>(readVolumeSequence(mrFile, stepProgress(progress, 0, 2)));
+    if (mr->components != 1) throw InputError(mrFile, "", "expected a scalar (one component) MR sequence");
+    makeFolder(outDir);
+    const std::vector<NamedPlanePose> planes = poses.empty() ? centralPlanePoses(*mr) : poses;
+    SimulatedUltrasoundFiles files;
+    files.scene = outDir / "scene.json";
+    files.poses = outDir / "us-planes.json";
+    Scene scene = sceneForVolume(mr, mrFile.filename().string(), fs::absolute(mrFile).lexically_normal().string());
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+        if (progress) progress(0.5 + 0.5 * double(i) / double(planes.size()), "simulating " + planes[i].name);
+        UltrasoundSimulation sim;
+        sim.pose = planes[i].pose;
+        sim.sector = planes[i].sector;
+        sim.speckle = speckle;
+        sim.speckle.seed = speckle.seed + std::uint32_t(i);
+        const VolumeSequence images = simulatePlane(*mr, sim);
+        const fs::path file = outDir / ("us-" + planes[i].name + ".nii.gz");
+        writeNifti(images, file);
+        files.planes.push_back(file);
+        scene.planes.push_back(planeLayer(planes[i].name, file, images));
+    }
+    writePlanePoses(planes, files.poses);
+    writeScene(scene, files.scene, Overwrite::Yes);
+    if (progress) progress(1.0, "simulated ultrasound written");
+    return files;
+}
+
+}  // namespace phasecast::io

@@ -1,0 +1,437 @@
+// Reading scene files: first the whole JSON is checked and turned into a scene without data
+// (so that a typo in the last modality fails before any volume is loaded), then every source
+// is read, in order, with progress.
+#include "io/SceneFile.h"
+
+#include "fusion/DefaultScene.h"
+#include "io/InputError.h"
+#include "io/ItkTransformFile.h"
+#include "io/JsonFields.h"
+#include "io/MatrixText.h"
+#include "io/TrackedSequenceReader.h"
+#include "io/VolumeReader.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace phasecast::io {
+
+namespace fs = std::filesystem;
+using namespace fusion;
+
+fs::path resolveScenePath(const fs::path& sceneFile, const std::string& written) {
+    const fs::path p(written);
+    if (p.is_absolute()) return p.lexically_normal();
+    return (fs::absolute(sceneFile).parent_path() / p).lexically_normal();
+}
+
+namespace {
+
+// What the second pass must do for one layer once its source is read.
+struct PendingLoad {
+    bool isVolume = true;
+    std::size_t layer = 0;
+    std::string pointer;  // "/modalities/3"
+    std::vector<double> framePhases;
+    std::optional<std::string> preset;  // transfer function from a preset over the data's range
+    std::optional<std::pair<double, double>> presetRange;
+    bool unitDistanceGiven = false;
+    std::vector<std::pair<std::string, std::string>> registrationFiles;  // (pointer, resolved path)
+};
+
+// A source named in the file, resolved and checked before anything is loaded.
+std::string existingSource(JsonObject& o, const std::string& key) {
+    const std::string written = o.requireString(key);
+    if (written.empty()) o.fail(key, "expected a file name, found \"\"");
+    const fs::path resolved = resolveScenePath(o.file(), written);
+    std::error_code ec;
+    if (!fs::exists(resolved, ec))
+        o.fail(key, "no such file: " + resolved.string() + " (\"" + written +
+                        "\" resolved relative to the scene file's folder)");
+    return resolved.string();
+}
+
+std::vector<double> framePhasesOf(JsonObject& o) {
+    std::vector<double> phases = o.numbers("framePhases");
+    for (std::size_t i = 0; i < phases.size(); ++i) {
+        const std::string p = childPointer(o.pointer("framePhases"), i);
+        if (!(phases[i] >= 0.0 && phases[i] < 1.0)) failAt(o.file(), p, "expected a phase in [0,1)");
+        if (i > 0 && !(phases[i] > phases[i - 1])) failAt(o.file(), p, "expected phases in ascending order");
+    }
+    return phases;
+}
+
+// "registration": {"matrix": M} | {"phases": [...], "matrices": [M, ...]} | {"file": F} |
+// {"phases": [...], "files": [F, ...]}; matrices are referenceFromModality.
+void readRegistration(JsonObject& layer, Registration& reg, PendingLoad& pending) {
+    std::optional<JsonObject> o = layer.optionalObject("registration");
+    if (!o) return;
+    const Json* matrix = o->find("matrix");
+    const Json* matrices = o->find("matrices");
+    const Json* file = o->find("file");
+    const Json* files = o->find("files");
+    const int given = int(matrix != nullptr) + int(matrices != nullptr) + int(file != nullptr) + int(files != nullptr);
+    if (given != 1) o->fail("", "expected exactly one of \"matrix\", \"matrices\", \"file\", \"files\"");
+    const std::vector<double> phases = o->numbers("phases");
+    for (std::size_t i = 0; i < phases.size(); ++i) {
+        const std::string p = childPointer(o->pointer("phases"), i);
+        if (!(phases[i] >= 0.0 && phases[i] < 1.0)) failAt(o->file(), p, "expected a phase in [0,1)");
+        if (i > 0 && !(phases[i] > phases[i - 1])) failAt(o->file(), p, "expected phases in ascending order");
+    }
+    reg.phases = phases;
+    const auto checkCount = [&](std::size_t n, const std::string& key) {
+        if (n == 0) o->fail(key, "expected at least one transform");
+        if (n != phases.size())
+            o->fail("phases", "expected one phase per entry of \"" + key + "\" (" + std::to_string(n) + "), found " +
+                                  std::to_string(phases.size()));
+    };
+    if (matrix) {
+        if (phases.size() > 1) o->fail("phases", "expected at most one phase with \"matrix\"; use \"matrices\"");
+        reg.referenceFromModality = {jsonMatrix(*matrix, o->file(), o->pointer("matrix"))};
+    } else if (matrices) {
+        jsonArray(*matrices, o->file(), o->pointer("matrices"));
+        checkCount(matrices->size(), "matrices");
+        for (std::size_t i = 0; i < matrices->size(); ++i)
+            reg.referenceFromModality.push_back(jsonMatrix((*matrices)[i], o->file(), childPointer(o->pointer("matrices"), i)));
+    } else if (file) {
+        if (phases.size() > 1) o->fail("phases", "expected at most one phase with \"file\"; use \"files\"");
+        pending.registrationFiles.emplace_back(o->pointer("file"), existingSource(*o, "file"));
+    } else {
+        jsonArray(*files, o->file(), o->pointer("files"));
+        checkCount(files->size(), "files");
+        for (std::size_t i = 0; i < files->size(); ++i) {
+            const std::string p = childPointer(o->pointer("files"), i);
+            if (!(*files)[i].is_string()) failAt(o->file(), p, "expected a file name");
+            const fs::path resolved = resolveScenePath(o->file(), (*files)[i].get<std::string>());
+            std::error_code ec;
+            if (!fs::exists(resolved, ec))
+                failAt(o->file(), p, "no such file: " + resolved.string() + " (resolved relative to the scene file's folder)");
+            pending.registrationFiles.emplace_back(p, resolved.string());
+        }
+    }
+    o->rejectUnknownKeys();
+}
+
+TransferFunction readTransferFunction(JsonObject& layer, PendingLoad& pending, bool reference) {
+    TransferFunction tf;
+    std::optional<JsonObject> o = layer.optionalObject("transferFunction");
+    if (!o) {
+        pending.preset = reference ? "cardiac-mr" : "ultrasound";
+        return tf;
+    }
+    const Json* points = o->find("points");
+    const Json* preset = o->find("preset");
+    if ((points != nullptr) == (preset != nullptr)) o->fail("", "expected exactly one of \"points\" and \"preset\"");
+    if (o->has("unitDistanceMm")) {
+        tf.unitDistanceMm = o->numberIn("unitDistanceMm", 1.0, 0.0, 1e6, true);
+        pending.unitDistanceGiven = true;
+    }
+    if (preset) {
+        pending.preset = o->choice("preset", "", TransferFunction::presetNames());
+        const std::vector<double> range = o->numbers("range");
+        if (!range.empty()) {
+            if (range.size() != 2 || !(range[0] < range[1])) o->fail("range", "expected [lo, hi] with lo < hi");
+            pending.presetRange = std::make_pair(range[0], range[1]);
+        }
+    } else {
+        jsonArray(*points, o->file(), o->pointer("points"));
+        for (std::size_t i = 0; i < points->size(); ++i) {
+            JsonObject p((*points)[i], o->file(), childPointer(o->pointer("points"), i));
+            ControlPoint cp;
+            cp.value = jsonNumber(p.require("value"), p.file(), p.pointer("value"));
+            const Json& rgba = p.require("rgba");
+            if (!rgba.is_array() || rgba.size() != 4) p.fail("rgba", "expected [r, g, b, opacity], each in [0,1]");
+            for (int c = 0; c < 4; ++c) {
+                cp.rgba[c] = jsonNumber(rgba[c], p.file(), childPointer(p.pointer("rgba"), std::size_t(c)));
+                if (!(cp.rgba[c] >= 0.0 && cp.rgba[c] <= 1.0))
+                    failAt(p.file(), childPointer(p.pointer("rgba"), std::size_t(c)), "expected a number in [0,1]");
+            }
+            if (!tf.points.empty() && cp.value < tf.points.back().value)
+                p.fail("value", "expected control points in ascending order of value");
+            p.rejectUnknownKeys();
+            tf.points.push_back(cp);
+        }
+        if (tf.points.size() < 2) o->fail("points", "expected at least two control points");
+        if (!(tf.points.back().value > tf.points.front().value)) o->fail("points", "expected a non-empty value range");
+    }
+    o->rejectUnknownKeys();
+    return tf;
+}
+
+struct Parsed {
+    Scene scene;
+    std::vector<PendingLoad> loads;  // one per layer, in file order
+};
+
+void readVolume(JsonObject& o, Parsed& out) {
+    VolumeLayer layer;
+    PendingLoad pending;
+    pending.isVolume = true;
+    pending.layer = out.scene.volumes.size();
+    pending.pointer = o.pointer();
+    layer.source = existingSource(o, "source");
+    layer.name = o.string("name", fs::path(layer.source).filename().string());
+    layer.opacity = o.numberIn("opacity", layer.opacity, 0.0, 1.0);
+    layer.visible = o.boolean("visible", layer.visible);
+    layer.interpolateTime = o.boolean("interpolateTime", layer.interpolateTime);
+    pending.framePhases = framePhasesOf(o);
+    layer.transferFunction = readTransferFunction(o, pending, out.scene.volumes.empty());
+    readRegistration(o, layer.registration, pending);
+    o.rejectUnknownKeys();
+    out.scene.volumes.push_back(std::move(layer));
+    out.loads.push_back(std::move(pending));
+}
+
+void readPlane(JsonObject& o, Parsed& out) {
+    PlaneLayer layer;
+    PendingLoad pending;
+    pending.isVolume = false;
+    pending.layer = out.scene.planes.size();
+    pending.pointer = o.pointer();
+    layer.source = existingSource(o, "source");
+    layer.name = o.string("name", fs::path(layer.source).filename().string());
+    const Json* pose = o.find("pose");
+    const Json* poses = o.find("poses");
+    if (pose && poses) o.fail("poses", "expected \"pose\" or \"poses\", not both");
+    if (pose) layer.worldFromImage = {jsonMatrix(*pose, o.file(), o.pointer("pose"))};
+    if (poses && poses->is_string()) {
+        if (poses->get<std::string>() != "tracked")
+            o.fail("poses", "expected \"tracked\" or an array of 4x4 matrices, found " + poses->dump());
+        layer.tracking.enabled = true;
+    } else if (poses) {
+        jsonArray(*poses, o.file(), o.pointer("poses"));
+        for (std::size_t i = 0; i < poses->size(); ++i)
+            layer.worldFromImage.push_back(jsonMatrix((*poses)[i], o.file(), childPointer(o.pointer("poses"), i)));
+    }
+    if (std::optional<JsonObject> t = o.optionalObject("tracking")) {
+        if (!layer.tracking.enabled) t->fail("", "tracking settings need \"poses\": \"tracked\"");
+        if (t->has("calibration")) layer.tracking.calibration = existingSource(*t, "calibration");
+        layer.tracking.world = t->string("world", layer.tracking.world);
+        if (layer.tracking.world.empty()) t->fail("world", "expected a coordinate frame name such as \"Reference\"");
+        t->rejectUnknownKeys();
+    }
+    layer.window = o.numberIn("window", layer.window, 0.0, 1e12);
+    layer.level = o.number("level", layer.level);
+    const std::string map = o.choice("colorMap", "gray", {"gray", "hot", "cool"});
+    layer.colorMap = map == "hot" ? ColorMap::Hot : map == "cool" ? ColorMap::Cool : ColorMap::Gray;
+    layer.sector = o.choice("sector", "nonzero", {"nonzero", "all"}) == "all" ? SectorMode::All : SectorMode::NonZero;
+    layer.opacity = o.numberIn("opacity", layer.opacity, 0.0, 1.0);
+    layer.visible = o.boolean("visible", layer.visible);
+    layer.interpolateTime = o.boolean("interpolateTime", layer.interpolateTime);
+    pending.framePhases = framePhasesOf(o);
+    readRegistration(o, layer.registration, pending);
+    o.rejectUnknownKeys();
+    out.scene.planes.push_back(std::move(layer));
+    out.loads.push_back(std::move(pending));
+}
+
+void readView(JsonObject& root, Scene& scene) {
+    if (std::optional<JsonObject> c = root.optionalObject("camera")) {
+        scene.camera.eye = c->vec3("eye", scene.camera.eye);
+        scene.camera.target = c->vec3("target", scene.camera.target);
+        scene.camera.up = c->vec3("up", scene.camera.up);
+        scene.camera.fovYDegrees = c->numberIn("fovYDegrees", scene.camera.fovYDegrees, 0.0, 179.0, true);
+        if (glm::length(scene.camera.eye - scene.camera.target) == 0.0) c->fail("target", "expected a target apart from the eye");
+        if (glm::length(scene.camera.up) == 0.0) c->fail("up", "expected a non-zero up direction");
+        c->rejectUnknownKeys();
+    }
+    if (const Json* planes = root.find("clipPlanes")) {
+        jsonArray(*planes, root.file(), root.pointer("clipPlanes"));
+        for (std::size_t i = 0; i < planes->size(); ++i) {
+            JsonObject p((*planes)[i], root.file(), childPointer(root.pointer("clipPlanes"), i));
+            ClipPlane clip;
+            clip.point = p.vec3("point", clip.point);
+            clip.normal = p.vec3("normal", clip.normal);
+            if (glm::length(clip.normal) == 0.0) p.fail("normal", "expected a non-zero normal");
+            clip.enabled = p.boolean("enabled", clip.enabled);
+            p.rejectUnknownKeys();
+            scene.clipPlanes.push_back(clip);
+        }
+    }
+    if (std::optional<JsonObject> b = root.optionalObject("cropBox")) {
+        scene.cropBox.lo = b->vec3("lo", scene.cropBox.lo);
+        scene.cropBox.hi = b->vec3("hi", scene.cropBox.hi);
+        scene.cropBox.enabled = b->boolean("enabled", scene.cropBox.enabled);
+        for (int c = 0; c < 3; ++c)
+            if (scene.cropBox.lo[c] > scene.cropBox.hi[c]) b->fail("hi", "expected hi >= lo on every axis");
+        b->rejectUnknownKeys();
+    }
+    if (std::optional<JsonObject> r = root.optionalObject("render")) {
+        RenderSettings& s = scene.render;
+        s.stepScale = r->numberIn("stepScale", s.stepScale, 0.0, 100.0, true);
+        s.terminationOpacity = r->numberIn("terminationOpacity", s.terminationOpacity, 0.0, 1.0, true);
+        s.jitter = r->boolean("jitter", s.jitter);
+        s.jitterSeed = std::uint32_t(r->integer("jitterSeed", s.jitterSeed, 0, 0xffffffffLL));
+        s.background = r->vec3("background", s.background);
+        for (int c = 0; c < 3; ++c)
+            if (!(s.background[c] >= 0.0 && s.background[c] <= 1.0))
+                failAt(r->file(), childPointer(r->pointer("background"), std::size_t(c)), "expected a number in [0,1]");
+        s.overlap = r->choice("overlap", "composite", {"composite", "max-opacity"}) == "max-opacity" ? OverlapMode::MaxOpacity
+                                                                                                   : OverlapMode::Composite;
+        r->rejectUnknownKeys();
+    }
+    if (std::optional<JsonObject> p = root.optionalObject("playback")) {
+        Playback& s = scene.playback;
+        s.bpm = p->numberIn("bpm", s.bpm, 0.0, 400.0, true);
+        s.rPeaks = p->numbers("rPeaks");
+        if (s.rPeaks.size() == 1) p->fail("rPeaks", "expected at least two R peaks (seconds), or none");
+        for (std::size_t i = 1; i < s.rPeaks.size(); ++i)
+            if (!(s.rPeaks[i] > s.rPeaks[i - 1]))
+                failAt(p->file(), childPointer(p->pointer("rPeaks"), i), "expected R-peak times in ascending order");
+        s.speed = p->numberIn("speed", s.speed, 0.0, 100.0);
+        s.loop = p->boolean("loop", s.loop);
+        s.playing = p->boolean("playing", s.playing);
+        s.phase = p->number("phase", s.phase);
+        if (!(s.phase >= 0.0 && s.phase < 1.0)) p->fail("phase", "expected a phase in [0,1)");
+        p->rejectUnknownKeys();
+    }
+}
+
+Parsed parseScene(const Json& json, const fs::path& file) {
+    Parsed out;
+    JsonObject root(json, file, "");
+    const std::string format = root.string("format", SceneFormatName);
+    if (format != SceneFormatName) root.fail("format", std::string("expected \"") + SceneFormatName + "\", found \"" + format + "\"");
+    const Json& version = root.require("version");
+    if (!version.is_number_integer() || version.get<long long>() < 1)
+        root.fail("version", "expected the scene format version, an integer (this build reads 1 to " +
+                                 std::to_string(Scene::Version) + ")");
+    if (version.get<long long>() > Scene::Version)
+        root.fail("version", "the scene was written by a newer phasecast (format version " + version.dump() +
+                                 "); this build reads up to " + std::to_string(Scene::Version));
+    const Json& modalities = jsonArray(root.require("modalities"), file, "/modalities");
+    if (modalities.empty()) root.fail("modalities", "expected at least one modality");
+    for (std::size_t i = 0; i < modalities.size(); ++i) {
+        JsonObject m(modalities[i], file, childPointer("/modalities", i));
+        const std::string kind = m.choice("kind", "", {"volume", "plane"});
+        if (kind.empty()) m.fail("kind", "missing: expected \"volume\" or \"plane\"");
+        if (kind == "volume") readVolume(m, out);
+        else readPlane(m, out);
+    }
+    readView(root, out.scene);
+    root.rejectUnknownKeys();
+    return out;
+}
+
+Registration registrationFromFiles(const PendingLoad& pending, const Registration& parsed, const fs::path& sceneFile) {
+    Registration reg;
+    reg.phases = parsed.phases;
+    for (const auto& [pointer, path] : pending.registrationFiles) {
+        std::ifstream in(path, std::ios::binary);
+        std::string head(64, '\0');
+        in.read(head.data(), std::streamsize(head.size()));
+        head.resize(std::size_t(in.gcount()));
+        // An ITK file maps fixed (reference) points to moving (modality) points; the scene wants
+        // referenceFromModality = fixedFromMoving. A plain matrix file is referenceFromModality.
+        if (head.find("#Insight Transform File") != std::string::npos)
+            reg.referenceFromModality.push_back(readItkTransform(path).fixedFromMoving());
+        else
+            reg.referenceFromModality.push_back(readMatrixFile(path));
+    }
+    try {
+        reg.validate();
+    } catch (const std::invalid_argument& e) {
+        throw InputError(sceneFile, pending.pointer + "/registration", e.what());
+    }
+    return reg;
+}
+
+void applyFramePhases(VolumeSequence& seq, const PendingLoad& pending, const fs::path& sceneFile) {
+    if (pending.framePhases.empty()) return;
+    if (pending.framePhases.size() != seq.frameCount())
+        throw InputError(sceneFile, pending.pointer + "/framePhases",
+                         "expected one phase per frame of the source (" + std::to_string(seq.frameCount()) + "), found " +
+                             std::to_string(pending.framePhases.size()));
+    seq.framePhases = pending.framePhases;
+    seq.phaseSource = PhaseSource::Scene;
+}
+
+void loadVolume(VolumeLayer& layer, const PendingLoad& pending, const fs::path& sceneFile, const Progress& progress) {
+    VolumeSequence seq = readVolumeSequence(layer.source, progress);
+    applyFramePhases(seq, pending, sceneFile);
+    if (pending.preset) {
+        const auto [lo, hi] = pending.presetRange ? *pending.presetRange : robustValueRange(seq);
+        const double unit = layer.transferFunction.unitDistanceMm;
+        layer.transferFunction = TransferFunction::preset(*pending.preset, lo, hi);
+        const dvec3 sp = seq.geometry.spacing;
+        // As sceneForVolume: opacity per finest voxel spacing unless the file says otherwise.
+        layer.transferFunction.unitDistanceMm = pending.unitDistanceGiven ? unit : std::min({sp.x, sp.y, sp.z});
+    }
+    layer.sequence = std::make_shared<const VolumeSequence>(std::move(seq));
+}
+
+void loadPlane(PlaneLayer& layer, const PendingLoad& pending, const fs::path& sceneFile, const Progress& progress) {
+    VolumeSequence images;
+    if (layer.tracking.enabled) {
+        TrackedSequenceOptions options;
+        options.calibration = layer.tracking.calibration;
+        TrackedSequence tracked = readTrackedSequence(layer.source, options, progress);
+        // Frames whose chain is broken keep the pose of the nearest frame that has one.
+        std::vector<std::optional<dmat4>> poses;
+        for (std::size_t k = 0; k < tracked.frames.size(); ++k) poses.push_back(tracked.worldFromImage(k, layer.tracking.world));
+        for (std::size_t k = 0; k < poses.size(); ++k) {
+            std::optional<dmat4> pose;
+            for (std::size_t d = 0; d < poses.size() && !pose; ++d) {
+                if (k >= d && poses[k - d]) pose = poses[k - d];
+                else if (k + d < poses.size() && poses[k + d]) pose = poses[k + d];
+            }
+            if (!pose)
+                throw InputError(sceneFile, pending.pointer + "/poses",
+                                 "no transform chain from Image to " + layer.tracking.world + " in " + layer.source +
+                                     (layer.tracking.calibration.empty() ? " (give \"tracking\": {\"calibration\": ...})" : ""));
+            layer.worldFromImage.push_back(*pose);
+        }
+        images = std::move(tracked.images);
+    } else {
+        images = readVolumeSequence(layer.source, progress);
+    }
+    if (!images.isPlanar())
+        throw InputError(sceneFile, pending.pointer + "/source",
+                         "expected a 2D image sequence for a plane, " + layer.source + " has " +
+                             std::to_string(images.geometry.dims.z) + " slices");
+    if (layer.worldFromImage.size() > 1 && layer.worldFromImage.size() != images.frameCount())
+        throw InputError(sceneFile, pending.pointer + "/poses",
+                         "expected one pose for all frames or one per frame (" + std::to_string(images.frameCount()) +
+                             "), found " + std::to_string(layer.worldFromImage.size()));
+    applyFramePhases(images, pending, sceneFile);
+    layer.images = std::make_shared<const VolumeSequence>(std::move(images));
+}
+
+}  // namespace
+
+Scene readScene(const fs::path& file, const Progress& progress) {
+    std::error_code ec;
+    if (!fs::exists(file, ec)) throw InputError(file, "", "no such file");
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError(file, "", "cannot open the file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (text.str().size() > (64u << 20)) throw InputError(file, "", "too large for a scene file (over 64 MiB)");
+    Parsed parsed = parseScene(parseJsonText(text.str(), file), file);
+
+    const std::size_t n = parsed.loads.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const PendingLoad& pending = parsed.loads[i];
+        const Progress sub = [&](double f, std::string_view what) {
+            if (progress) progress((double(i) + std::clamp(f, 0.0, 1.0)) / double(n), what);
+        };
+        if (pending.isVolume) {
+            VolumeLayer& layer = parsed.scene.volumes[pending.layer];
+            if (progress) progress(double(i) / double(n), "loading " + layer.name);
+            loadVolume(layer, pending, file, sub);
+            if (!pending.registrationFiles.empty())
+                layer.registration = registrationFromFiles(pending, layer.registration, file);
+        } else {
+            PlaneLayer& layer = parsed.scene.planes[pending.layer];
+            if (progress) progress(double(i) / double(n), "loading " + layer.name);
+            loadPlane(layer, pending, file, sub);
+            if (!pending.registrationFiles.empty())
+                layer.registration = registrationFromFiles(pending, layer.registration, file);
+        }
+    }
+    if (progress) progress(1.0, "scene loaded");
+    return std::move(parsed.scene);
+}
+
+}  // namespace phasecast::io
