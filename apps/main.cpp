@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--out", render.outDir, "output folder")->required();
     renderCmd->add_option("--size", render.size, "picture size WxH")->capture_default_str();
     renderCmd->add_option("--phases", render.phases, "frames of the reference modality: all, 3, 0-9, 0,5,10-12")->capture_default_str();
+    renderCmd->add_option("--view", render.view, "standard view: anterior, posterior, left, right, superior, inferior")
+        ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}));
     renderCmd->add_flag("--overwrite", render.overwrite, "replace existing pictures");
     renderCmd->add_flag("--quiet", render.quiet, "no progress output");
 

@@ -37,6 +37,17 @@ Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::
     scene.volumes.push_back(std::move(layer));
     const auto [blo, bhi] = scene.worldBounds();
     scene.camera = Camera::standardView(AnatomicalView::Anterior, blo, bhi);
+    // A stack of thick slices (a cine's short-axis stack) reads best along its slice axis, as the
+    // images were acquired: image rows down, columns right.
+    const VolumeGeometry& g = scene.volumes[0].sequence->geometry;
+    const int coarse = sp.z >= sp.x && sp.z >= sp.y ? 2 : (sp.y >= sp.x ? 1 : 0);
+    if (sp[coarse] > 1.5 * std::min({sp.x, sp.y, sp.z}) && g.dims[coarse] > 1) {
+        const dvec3 axis = g.direction[coarse];
+        const int rows = coarse == 2 ? 1 : 2;  // the second in-plane axis runs down the image
+        const dvec3 rowAxis = g.direction[rows];
+        scene.camera.eye = scene.camera.target - axis * scene.camera.distance();
+        scene.camera.up = -rowAxis;
+    }
     scene.playback.bpm = 60.0;
     return scene;
 }

@@ -13,6 +13,7 @@ struct RenderArgs {
     std::filesystem::path outDir;
     std::string size = "512x512";
     std::string phases = "all";
+    std::string view;  // a standard anatomical view; empty = the scene's camera
     bool overwrite = false;
     bool quiet = false;
 };

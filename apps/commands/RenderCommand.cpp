@@ -23,6 +23,12 @@ int runRender(const RenderArgs& args) {
     ConsoleProgress progress(!args.quiet);
     fusion::Scene scene = args.input.empty() ? demoScene({}, std::ref(progress)) : loadScene(args.input, std::ref(progress));
     progress.finish();
+    if (!args.view.empty()) {
+        const auto [lo, hi] = scene.worldBounds();
+        for (int v = 0; v < 6; ++v)
+            if (args.view == fusion::anatomicalViewName(fusion::AnatomicalView(v)))
+                scene.camera = fusion::Camera::standardView(fusion::AnatomicalView(v), lo, hi, scene.camera.fovYDegrees);
+    }
     const std::size_t frames = scene.referenceFrameCount();
     const std::vector<std::size_t> phases = parsePhases(args.phases, frames);
 

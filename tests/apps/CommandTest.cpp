@@ -1,0 +1,85 @@
+// The command's own behaviour: usage errors, the phantom round trip, render numbering, info.
+#include "support/RunCommand.h"
+#include "support/TestData.h"
+
+#include "io/PngWriter.h"
+#include "io/VolumeReader.h"
+
+#include <nlohmann/json.hpp>
+
+using namespace phasecast;
+using test::quoted;
+
+TEST(Command, UsageErrorsExitWithTwo) {
+    EXPECT_EQ(test::runPhasecast("render").exitCode, 2);  // --out missing
+    EXPECT_EQ(test::runPhasecast("frobnicate").exitCode, 2);
+    const auto dir = test::scratchDir("usage");
+    EXPECT_EQ(test::runPhasecast("render --out " + quoted(dir.string()) + " --size 12by3").exitCode, 2);
+    EXPECT_EQ(test::runPhasecast("render --out " + quoted(dir.string()) + " --phases 99").exitCode, 2);
+}
+
+TEST(Command, PhantomWritesA4DNiftiThatReadsBack) {
+    const auto dir = test::scratchDir("phantom");
+    const auto r = test::runPhasecast("phantom --out " + quoted(dir.string()) + " --size 32 --phases 5");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const fusion::VolumeSequence s = io::readVolumeSequence(dir / "phantom.nii.gz");
+    EXPECT_EQ(s.frameCount(), 5u);
+    EXPECT_EQ(s.geometry.dims, ivec3(32));
+    EXPECT_EQ(s.scalarType, fusion::ScalarType::UInt16);
+    EXPECT_NEAR(s.geometry.spacing.x, 5.0, 1e-4);  // 160 mm over 32 voxels
+    // The same voxel centre in LPS as the in-memory phantom: origin at -80 + 2.5 mm.
+    EXPECT_NEAR(s.geometry.origin.x, -77.5, 1e-3);
+    EXPECT_NEAR(s.geometry.origin.y, -77.5, 1e-3);
+    EXPECT_NEAR(s.geometry.origin.z, -77.5, 1e-3);
+    // Writing again without --overwrite refuses, with exit code 3, and keeps the file.
+    const auto again = test::runPhasecast("phantom --out " + quoted(dir.string()) + " --size 32 --phases 5");
+    EXPECT_EQ(again.exitCode, 3) << again.output;
+    EXPECT_NE(again.output.find("exists"), std::string::npos);
+}
+
+TEST(Command, RenderNumbersPicturesByReferenceFrame) {
+    const auto dir = test::scratchDir("render-numbering");
+    ASSERT_EQ(test::runPhasecast("phantom --out " + quoted(dir.string()) + " --size 32 --phases 12").exitCode, 0);
+    const auto out = dir / "pictures";
+    const auto r = test::runPhasecast("render " + quoted((dir / "phantom.nii.gz").string()) + " --out " +
+                                      quoted(out.string()) + " --size 64x48 --phases 2,5-6 --quiet");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    for (const char* name : {"phase_002.png", "phase_005.png", "phase_006.png"}) {
+        ASSERT_TRUE(std::filesystem::exists(out / name)) << name;
+        const fusion::RgbaImage image = io::readPng(out / name);
+        EXPECT_EQ(image.width, 64);
+        EXPECT_EQ(image.height, 48);
+    }
+    EXPECT_FALSE(std::filesystem::exists(out / "phase_000.png"));
+    // Existing pictures are not replaced unless asked.
+    EXPECT_EQ(test::runPhasecast("render " + quoted((dir / "phantom.nii.gz").string()) + " --out " + quoted(out.string()) +
+                                 " --size 64x48 --phases 2 --quiet").exitCode, 3);
+}
+
+TEST(Command, InfoJsonDescribesGeometryAndPhases) {
+    const auto dir = test::scratchDir("info");
+    ASSERT_EQ(test::runPhasecast("phantom --out " + quoted(dir.string()) + " --size 16 --phases 4").exitCode, 0);
+    const auto r = test::runPhasecast("info --json " + quoted((dir / "phantom.nii.gz").string()));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto j = nlohmann::json::parse(r.output.substr(r.output.find('[')));
+    ASSERT_EQ(j.size(), 1u);
+    EXPECT_EQ(j[0]["frames"], 4);
+    EXPECT_EQ(j[0]["dims"], nlohmann::json({16, 16, 16}));
+    EXPECT_EQ(j[0]["framePhases"].size(), 4u);
+}
+
+TEST(Command, HeadlessDemoWritesOnePicturePerPhase) {
+    const auto dir = test::scratchDir("demo");
+    const std::string cmd = "cd " + quoted(dir.string()) + " && env -u DISPLAY -u WAYLAND_DISPLAY " + PHASECAST_BINARY + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string output;
+    char buf[4096];
+    while (std::fgets(buf, sizeof buf, pipe)) output += buf;
+    ASSERT_EQ(pclose(pipe), 0) << output;
+    std::size_t pngs = 0;
+    for (const auto& d : std::filesystem::directory_iterator(dir))
+        for (const auto& f : std::filesystem::directory_iterator(d.path())) pngs += f.path().extension() == ".png";
+    EXPECT_EQ(pngs, 20u) << output;
+    EXPECT_NE(output.find("phasecast-demo-"), std::string::npos) << "the demo must say where the pictures went";
+}
