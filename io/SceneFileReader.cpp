@@ -318,13 +318,9 @@ Registration registrationFromFiles(const PendingLoad& pending, const Registratio
     Registration reg;
     reg.phases = parsed.phases;
     for (const auto& [pointer, path] : pending.registrationFiles) {
-        std::ifstream in(path, std::ios::binary);
-        std::string head(64, '\0');
-        in.read(head.data(), std::streamsize(head.size()));
-        head.resize(std::size_t(in.gcount()));
         // An ITK file maps fixed (reference) points to moving (modality) points; the scene wants
         // referenceFromModality = fixedFromMoving. A plain matrix file is referenceFromModality.
-        if (head.find("#Insight Transform File") != std::string::npos)
+        if (isItkTransformFile(path))
             reg.referenceFromModality.push_back(readItkTransform(path).fixedFromMoving());
         else
             reg.referenceFromModality.push_back(readMatrixFile(path));
