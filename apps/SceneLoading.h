@@ -12,10 +12,14 @@ namespace phasecast::app {
 // Throws io::InputError for a bad file (exit 3).
 fusion::Scene loadScene(const std::filesystem::path& fileOrScene, const io::Progress& progress = {});
 
+// The built-in demo: the beating-heart phantom MR with simulated 2D ultrasound planes and a 3D
+// ultrasound sequence registered per phase (io::writePhantomScene), made once into the user's
+// cache folder and read from there as a scene file.
 struct DemoOptions {
     int size = 128;   // voxels per axis of the MR phantom
     int phases = 20;
 };
+std::filesystem::path demoScenePath(const DemoOptions& options = {}, const io::Progress& progress = {});
 fusion::Scene demoScene(const DemoOptions& options = {}, const io::Progress& progress = {});
 
 }  // namespace phasecast::app

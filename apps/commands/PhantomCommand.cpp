@@ -1,13 +1,12 @@
 // phasecast phantom --out DIR [--size N] [--phases P]: the built-in beating-heart phantom as a
-// 4D NIfTI (DIR/phantom.nii.gz).
+// 4D NIfTI (DIR/mr.nii.gz) with simulated ultrasound of it (two plane sequences, a 3D sequence
+// with its per-phase registration), their ground-truth poses and DIR/scene.json tying them.
 #include "Commands.h"
 
 #include "ConsoleProgress.h"
-#include "SceneLoading.h"
 
-#include "fusion/Phantom.h"
 #include "io/InputError.h"
-#include "io/NiftiWriter.h"
+#include "io/PhantomScene.h"
 
 #include <cstdio>
 
@@ -15,19 +14,20 @@ namespace phasecast::app {
 
 int runPhantom(const PhantomArgs& args) {
     namespace fs = std::filesystem;
-    std::error_code ec;
-    fs::create_directories(args.outDir, ec);
-    if (!fs::is_directory(args.outDir)) throw io::InputError(args.outDir, "--out", "cannot create the output folder");
-    const fs::path target = args.outDir / "phantom.nii.gz";
-    if (!args.overwrite && fs::exists(target)) throw io::InputError(target, "", "exists already; not overwriting it (pass --overwrite)");
+    if (!args.overwrite)
+        for (const char* name : {"scene.json", "mr.nii.gz"})
+            if (fs::exists(args.outDir / name))
+                throw io::InputError(args.outDir / name, "", "exists already; not overwriting it (pass --overwrite)");
     ConsoleProgress progress;
-    fusion::PhantomOptions po;
-    po.size = args.size;
-    po.phases = args.phases;
-    const fusion::VolumeSequence seq = fusion::makeHeartPhantom(po, [&](int d, int t) { progress(double(d) / t, "building the phantom"); });
-    io::writeNifti(seq, target, std::ref(progress));
+    io::PhantomSceneOptions o;
+    o.mr.size = args.size;
+    o.mr.phases = args.phases;
+    const io::PhantomSceneFiles files = io::writePhantomScene(args.outDir, o, std::ref(progress));
     progress.finish();
-    std::printf("wrote %s (%d^3 voxels, %d phases, uint16)\n", target.string().c_str(), args.size, args.phases);
+    std::printf("wrote the phantom (%d^3 voxels, %d phases, uint16) and simulated ultrasound:\n  %s\n  %s\n  %s\n  %s\n  %s\n  %s\n",
+                args.size, args.phases, files.scene.string().c_str(), files.mr.string().c_str(),
+                files.apical.string().c_str(), files.shortAxis.string().c_str(), files.volume.string().c_str(),
+                files.poses.string().c_str());
     return 0;
 }
 

@@ -22,7 +22,7 @@ TEST(Command, PhantomWritesA4DNiftiThatReadsBack) {
     const auto dir = test::scratchDir("phantom");
     const auto r = test::runPhasecast("phantom --out " + quoted(dir.string()) + " --size 32 --phases 5");
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    const fusion::VolumeSequence s = io::readVolumeSequence(dir / "phantom.nii.gz");
+    const fusion::VolumeSequence s = io::readVolumeSequence(dir / "mr.nii.gz");
     EXPECT_EQ(s.frameCount(), 5u);
     EXPECT_EQ(s.geometry.dims, ivec3(32));
     EXPECT_EQ(s.scalarType, fusion::ScalarType::UInt16);
@@ -41,7 +41,7 @@ TEST(Command, RenderNumbersPicturesByReferenceFrame) {
     const auto dir = test::scratchDir("render-numbering");
     ASSERT_EQ(test::runPhasecast("phantom --out " + quoted(dir.string()) + " --size 32 --phases 12").exitCode, 0);
     const auto out = dir / "pictures";
-    const auto r = test::runPhasecast("render " + quoted((dir / "phantom.nii.gz").string()) + " --out " +
+    const auto r = test::runPhasecast("render " + quoted((dir / "mr.nii.gz").string()) + " --out " +
                                       quoted(out.string()) + " --size 64x48 --phases 2,5-6 --quiet");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     for (const char* name : {"phase_002.png", "phase_005.png", "phase_006.png"}) {
@@ -52,14 +52,14 @@ TEST(Command, RenderNumbersPicturesByReferenceFrame) {
     }
     EXPECT_FALSE(std::filesystem::exists(out / "phase_000.png"));
     // Existing pictures are not replaced unless asked.
-    EXPECT_EQ(test::runPhasecast("render " + quoted((dir / "phantom.nii.gz").string()) + " --out " + quoted(out.string()) +
+    EXPECT_EQ(test::runPhasecast("render " + quoted((dir / "mr.nii.gz").string()) + " --out " + quoted(out.string()) +
                                  " --size 64x48 --phases 2 --quiet").exitCode, 3);
 }
 
 TEST(Command, InfoJsonDescribesGeometryAndPhases) {
     const auto dir = test::scratchDir("info");
     ASSERT_EQ(test::runPhasecast("phantom --out " + quoted(dir.string()) + " --size 16 --phases 4").exitCode, 0);
-    const auto r = test::runPhasecast("info --json " + quoted((dir / "phantom.nii.gz").string()));
+    const auto r = test::runPhasecast("info --json " + quoted((dir / "mr.nii.gz").string()));
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const auto j = nlohmann::json::parse(r.output.substr(r.output.find('[')));
     ASSERT_EQ(j.size(), 1u);
