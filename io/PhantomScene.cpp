@@ -62,12 +62,13 @@ PhantomSceneFiles writePhantomScene(const fs::path& dir, const PhantomSceneOptio
 
     const CardiacView apical = phantomApicalFourChamber(o.planePixelMm, o.planeSizePixels);
     const CardiacView shortAxis = phantomShortAxis(o.planePixelMm, o.planeSizePixels);
-    const SpeckleOptions speckle{true, o.speckleSeed, 0.6};
+    // Grains of about 1.5 mm: a few pixels across, as in a clinical echo at this depth.
+    const SpeckleOptions speckle{true, o.speckleSeed, 1.5};
     if (progress) progress(1.0 / Steps, "simulating the apical four-chamber view");
     const VolumeSequence apicalImages = simulatePhantomView(apical, o.apicalFrames, speckle);
     writeNifti(apicalImages, files.apical);
     if (progress) progress(2.0 / Steps, "simulating the short-axis view");
-    const VolumeSequence shortImages = simulatePhantomView(shortAxis, o.shortAxisFrames, {true, o.speckleSeed + 1, 0.6});
+    const VolumeSequence shortImages = simulatePhantomView(shortAxis, o.shortAxisFrames, {true, o.speckleSeed + 1, 1.5});
     writeNifti(shortImages, files.shortAxis);
     writePlanePoses({{apical.name, apical.pose, apical.sector}, {shortAxis.name, shortAxis.pose, shortAxis.sector}},
                     files.poses);
