@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of tests/fuzz with clang (-fsanitize=fuzzer,address,undefined)
+# in build-fuzz/ and runs each for a bounded time on its seeds (tests/fuzz/seeds/<Target>).
+# Crashes, leaks, UB, over-allocation (> 1 GiB per malloc) and hangs (> 10 s) fail the script;
+# the reproducer is left in build-fuzz/findings/.
+#   FUZZ_SECONDS  time per target (default 20)     JOBS  parallel compile jobs (default 2)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${BUILD_DIR:-$root/build-fuzz}
+seconds=${FUZZ_SECONDS:-20}
+jobs=${JOBS:-2}
+targets=(MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader)
+
+if ! command -v clang++ >/dev/null; then
+  echo "fuzz.sh: clang++ not found (apt-get install clang libclang-rt-dev)" >&2
+  exit 2
+fi
+mkdir -p "$build"
+extra=()
+# Until tests/CMakeLists.txt adds the fuzz folder itself, add it at the end of the top level.
+if ! grep -q 'add_subdirectory(fuzz)' "$root/tests/CMakeLists.txt"; then
+  echo "cmake_language(DEFER DIRECTORY \"$root\" CALL include \"$root/tests/fuzz/CMakeLists.txt\")" \
+    > "$build/fuzz-include.cmake"
+  extra+=("-DCMAKE_PROJECT_phasecast_INCLUDE=$build/fuzz-include.cmake")
+fi
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPHASECAST_FUZZ=ON -DPHASECAST_BUILD_TESTS=ON \
+  -DCMAKE_C_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer" \
+  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer" "${extra[@]}" >"$build/configure.log"
+ninja -C "$build" -j"$jobs" "${targets[@]/#/fuzz_}"
+
+# NIfTI seeds are binary: a minimal valid header + 8 voxels, plain and gzip.
+seeds="$build/seeds"
+mkdir -p "$seeds/NiftiHeader"
+python3 - "$seeds/NiftiHeader" <<'PY'
+import gzip, struct, sys
+h = bytearray(352)
+struct.pack_into('<i', h, 0, 348)
+struct.pack_into('<8h', h, 40, 3, 2, 2, 2, 1, 1, 1, 1)
+struct.pack_into('<hh', h, 70, 2, 8)          # uint8
+struct.pack_into('<8f', h, 76, 1, 1.5, 1, 2, 1, 1, 1, 1)
+struct.pack_into('<f', h, 108, 352.0)
+struct.pack_into('<f', h, 112, 1.0)
+struct.pack_into('<hh', h, 252, 0, 1)         # qform 0, sform 1
+struct.pack_into('<4f', h, 280, -1.5, 0, 0, 10)
+struct.pack_into('<4f', h, 296, 0, 1, 0, 20)
+struct.pack_into('<4f', h, 312, 0, 0, 2, 30)
+h[344:348] = b'n+1\0'
+data = bytes(h) + bytes(range(8))
+open(sys.argv[1] + '/plain.nii', 'wb').write(data)
+open(sys.argv[1] + '/packed.nii.gz', 'wb').write(gzip.compress(data))
+PY
+
+status=0
+mkdir -p "$build/findings"
+for t in "${targets[@]}"; do
+  corpus="$build/corpus/$t"
+  mkdir -p "$corpus"
+  seedDirs=()
+  [ -d "$root/tests/fuzz/seeds/$t" ] && seedDirs+=("$root/tests/fuzz/seeds/$t")
+  [ -d "$seeds/$t" ] && seedDirs+=("$seeds/$t")
+  echo "== fuzz_$t for ${seconds}s"
+  if ! "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+       -max_len=65536 -artifact_prefix="$build/findings/$t-" -print_final_stats=1 "$corpus" "${seedDirs[@]}" \
+       >"$build/fuzz_$t.log" 2>&1; then
+    echo "fuzz_$t FAILED: see $build/fuzz_$t.log and $build/findings/" >&2
+    tail -30 "$build/fuzz_$t.log" >&2
+    status=1
+  else
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/fuzz_$t.log" | tr '\n' ' '; echo
+  fi
+done
+exit $status

@@ -1,0 +1,21 @@
+# libFuzzer targets for every hand-written parser in io/ (headers of MetaImage, NRRD, PLUS
+# fields, ITK transforms, matrix text, ACDC Info.cfg, the NIfTI header check). Built only with
+# PHASECAST_FUZZ=ON and clang; scripts/fuzz.sh builds them in build-fuzz/ and runs each for a
+# bounded time on the seeds in seeds/.
+option(PHASECAST_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(NOT PHASECAST_FUZZ)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(WARNING "PHASECAST_FUZZ needs clang (found ${CMAKE_CXX_COMPILER_ID}); fuzz targets skipped")
+  return()
+endif()
+
+foreach(target MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader)
+  add_executable(fuzz_${target} ${CMAKE_CURRENT_LIST_DIR}/${target}Fuzz.cpp)
+  target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_LIST_DIR} ${PROJECT_SOURCE_DIR})
+  target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_${target} PRIVATE phasecast_io phasecast_fusion)
+  set_target_properties(fuzz_${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/fuzz)
+endforeach()
