@@ -1,6 +1,7 @@
 // phasecast-gpu: the benchmark on the built-in phantom, in a binary that needs only libepoxy
 // and the GL loaders, for GPU machines that have none of phasecast's other libraries.
 //   phasecast-gpu bench [--size WxH] [--volume N] [--phases P] [--frames F] [--json FILE]
+#include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
 
 #include "fusion/DefaultScene.h"
@@ -38,6 +39,10 @@ int main(int argc, char** argv) {
     bench->add_option("--frames", frames, "measured frames per mode")->check(CLI::Range(10, 100000));
     bench->add_option("--step", stepScale, "ray step as a fraction of the voxel spacing")->check(CLI::Range(0.05, 4.0));
     bench->add_option("--json", json, "write the figures as JSON");
+    bool fused = false;
+    int usVolume = 96;
+    bench->add_flag("--fused", fused, "add two ultrasound planes and a 3D ultrasound sequence to the MR");
+    bench->add_option("--us-volume", usVolume, "voxels per axis of the 3D ultrasound")->check(CLI::Range(8, 512));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -48,23 +53,18 @@ int main(int argc, char** argv) {
         render::requireGl45();
         std::printf("GL_RENDERER %s\nGL_VERSION  %s\ncontext     %s\n", render::glRendererString().c_str(),
                     render::glVersionString().c_str(), context->description().c_str());
-        fusion::PhantomOptions po;
-        po.size = volume;
-        po.phases = phases;
         const auto t0 = std::chrono::steady_clock::now();
-        auto seq = std::make_shared<fusion::VolumeSequence>(fusion::makeHeartPhantom(po, [](int done, int total) {
-            std::fprintf(stderr, "\rphantom %d/%d", done, total);
-        }));
-        std::fprintf(stderr, "\n");
+        fusion::Scene scene = bench::phantomMrScene(volume, phases);
+        if (fused) scene = bench::withPhantomUltrasound(std::move(scene), usVolume);
         const auto t1 = std::chrono::steady_clock::now();
-        fusion::Scene scene = fusion::sceneForVolume(seq, "phantom");
         scene.render.stepScale = stepScale;
         bench::BenchOptions o;
         o.size = parseSize(size);
         o.frames = frames;
         bench::BenchReport report = bench::runBenchmark(scene, o);
         report.context = context->description();
-        std::printf("phantom %d^3 x %d phases uint16 built in %.2f s\n%s", volume, phases,
+        std::printf("phantom %d^3 x %d phases uint16%s built in %.2f s\n%s", volume, phases,
+                    fused ? (" + 2 US planes + 3D US " + std::to_string(usVolume) + "^3").c_str() : "",
                     std::chrono::duration<double>(t1 - t0).count(), report.table().c_str());
         if (!json.empty()) std::ofstream(json) << report.toJson().dump(2) << "\n";
         return 0;
