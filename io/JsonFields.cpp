@@ -110,14 +110,14 @@ void pretty(const OrderedJson& v, int indent, std::string& out) {
         out += "{\n";
         std::size_t i = 0;
         for (auto it = v.begin(); it != v.end(); ++it, ++i) {
-            out += pad + OrderedJson(it.key()).dump() + ": ";
+            out.append(pad).append(OrderedJson(it.key()).dump()).append(": ");
             pretty(it.value(), indent + 2, out);
             out += i + 1 < v.size() ? ",\n" : "\n";
         }
         out += close + "}";
     } else if (isFlat(v)) {
         out += "[";
-        for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i].dump();
+        for (std::size_t i = 0; i < v.size(); ++i) out.append(i ? ", " : "").append(v[i].dump());
         out += "]";
     } else if (v.is_array()) {
         if (v.empty()) {
@@ -194,7 +194,8 @@ double JsonObject::numberIn(const std::string& key, double fallback, double lo, 
 long long JsonObject::integer(const std::string& key, long long fallback, long long lo, long long hi) {
     const Json* v = find(key);
     if (!v) return fallback;
-    const std::string range = "[" + std::to_string(lo) + "," + std::to_string(hi) + "]";
+    std::string range = "[";
+    range.append(std::to_string(lo)).append(",").append(std::to_string(hi)).append("]");
     if (!v->is_number_integer()) fail(key, "expected an integer in " + range + ", found " + v->dump());
     const auto i = v->get<long long>();
     if (i < lo || i > hi) fail(key, "expected an integer in " + range + ", found " + v->dump());
@@ -225,7 +226,11 @@ std::string JsonObject::choice(const std::string& key, const std::string& fallba
     const Json* v = find(key);
     if (!v) return fallback;
     std::string list;
-    for (const auto& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on literal + std::string.
+    for (const auto& n : names) {
+        if (!list.empty()) list.append(", ");
+        list.append("\"").append(n).append("\"");
+    }
     if (!v->is_string()) fail(key, "expected one of " + list + ", found " + std::string(v->type_name()));
     const std::string s = v->get<std::string>();
     for (const auto& n : names)
@@ -259,7 +264,10 @@ void JsonObject::rejectUnknownKeys() const {
     for (auto it = value_->begin(); it != value_->end(); ++it) {
         if (read_.count(it.key())) continue;
         std::string known;
-        for (const auto& k : read_) known += (known.empty() ? "" : ", ") + k;
+        for (const auto& k : read_) {
+            if (!known.empty()) known.append(", ");
+            known.append(k);
+        }
         failAt(file_, pointer(it.key()), "unknown key (known here: " + known + ")");
     }
 }

@@ -110,7 +110,9 @@ void expectSameScene(const Scene& a, const Scene& b) {
         EXPECT_EQ(x.visible, y.visible);
         EXPECT_EQ(x.interpolateTime, y.interpolateTime);
         expectSameRegistration(x.registration, y.registration);
-        if (x.sequence && y.sequence) EXPECT_EQ(x.sequence->frameCount(), y.sequence->frameCount());
+        if (x.sequence && y.sequence) {
+            EXPECT_EQ(x.sequence->frameCount(), y.sequence->frameCount());
+        }
     }
     ASSERT_EQ(a.planes.size(), b.planes.size());
     for (std::size_t i = 0; i < a.planes.size(); ++i) {

@@ -25,7 +25,9 @@ void expectDecomposes(const std::array<std::array<double, N>, N>& a, double tol)
             for (int r = 0; r < N; ++r) dot += e.vectors[k][r] * e.vectors[j][r];
             EXPECT_NEAR(dot, k == j ? 1.0 : 0.0, 1e-12);
         }
-        if (k > 0) EXPECT_GE(e.values[k - 1], e.values[k]);
+        if (k > 0) {
+            EXPECT_GE(e.values[k - 1], e.values[k]);
+        }
     }
 }
 
