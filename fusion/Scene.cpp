@@ -51,7 +51,9 @@ SceneFrame frameAt(const Scene& scene, double phase) {
             const std::size_t k = nearestFrame(layer.sequence->framePhases, phase);
             v.frames = {k, k, 0.0};
         }
-        const dmat4 referenceFromModality = layer.registration.at(phase);
+        // Without blending the picture is that of one frame: its pose is that frame's too.
+        const double posePhase = layer.interpolateTime ? phase : layer.sequence->framePhases[v.frames.a];
+        const dmat4 referenceFromModality = layer.registration.at(posePhase);
         v.textureFromWorld = glm::inverse(referenceFromModality * layer.sequence->geometry.worldFromTexture());
         out.volumes.push_back(v);
     }
@@ -70,7 +72,8 @@ SceneFrame frameAt(const Scene& scene, double phase) {
         dmat4 pose(1.0);
         if (layer.worldFromImage.size() == 1) pose = layer.worldFromImage[0];
         else if (poseFrame < layer.worldFromImage.size()) pose = layer.worldFromImage[poseFrame];
-        p.worldFromTexture = layer.registration.at(phase) * pose * layer.images->geometry.worldFromTexture();
+        const double posePhase = layer.interpolateTime ? phase : layer.images->framePhases[p.frames.a];
+        p.worldFromTexture = layer.registration.at(posePhase) * pose * layer.images->geometry.worldFromTexture();
         out.planes.push_back(p);
     }
     return out;

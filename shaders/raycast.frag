@@ -87,13 +87,13 @@ void main() {
 #endif
             if (acc.a >= uTermination) break;
         }
-#if NUM_PLANES > 0
-        // Planes behind the last sample (a plane outside every volume lands here).
-        while (acc.a < uTermination && nextHit < hitCount) {
-            compositeUnder(acc, shadePlane(hits[nextHit].index, hits[nextHit].uv));
-            ++nextHit;
-        }
-#endif
     }
+#if NUM_PLANES > 0
+    // Planes behind the last sample, or with no volume along the ray at all.
+    while (acc.a < uTermination && nextHit < hitCount) {
+        compositeUnder(acc, shadePlane(hits[nextHit].index, hits[nextHit].uv));
+        ++nextHit;
+    }
+#endif
     fragColour = vec4(acc.rgb + (1.0 - acc.a) * uBackground, 1.0);
 }

@@ -247,10 +247,10 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
                     }
                     if (acc.a >= scene.render.terminationOpacity) break;
                 }
-                while (acc.a < scene.render.terminationOpacity && nextHit < hits.size()) {
-                    compositeUnder(acc, planes[hits[nextHit].index].shade(hits[nextHit].uv));
-                    ++nextHit;
-                }
+            }
+            while (acc.a < scene.render.terminationOpacity && nextHit < hits.size()) {
+                compositeUnder(acc, planes[hits[nextHit].index].shade(hits[nextHit].uv));
+                ++nextHit;
             }
             const dvec3 rgb = dvec3(acc) + (1.0 - acc.a) * scene.render.background;
             std::uint8_t* out = image.at(x, row);

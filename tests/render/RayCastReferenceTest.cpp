@@ -42,6 +42,7 @@ protected:
         const fusion::RgbaImage gpuImage = caster.render(scene, frame, gpu, Size);
         const fusion::RgbaImage cpuImage = render::reference::renderReference(scene, frame, Size);
         const test::ImageDifference d = test::compareImages(gpuImage, cpuImage);
+        std::printf("[ PSNR     ] %s: %.1f dB (max diff %d, mean %.3f)\n", name.c_str(), d.psnr, d.maxDifference, d.meanDifference);
         EXPECT_GT(test::coveredFraction(cpuImage), 0.05) << name << ": the reference shows nothing";
         EXPECT_GE(d.psnr, MinPsnr) << name << ": max diff " << d.maxDifference << ", mean " << d.meanDifference
                                    << "; pictures in " << test::writeFailureImages(name, gpuImage, cpuImage);

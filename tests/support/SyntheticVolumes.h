@@ -48,3 +48,44 @@ inline fusion::VolumeGeometry obliqueGeometry() {
 }
 
 }  // namespace phasecast::test
+
+namespace phasecast::test {
+
+// A 2D+t "ultrasound" plane centred at `centre`, spanning `sizeMm` along unit axes u and v:
+// a fan (apex at the top edge's middle, +-35 degrees) of a ring pattern that changes per frame;
+// zero outside the fan. Gray (1 component) or colour (3 components, Doppler-like red/blue).
+inline std::shared_ptr<fusion::VolumeSequence> makePlane(const dvec3& centre, const dvec3& u, const dvec3& v,
+                                                         double sizeMm, int pixels, int frames, bool colour = false) {
+    auto seq = std::make_shared<fusion::VolumeSequence>();
+    fusion::VolumeGeometry& g = seq->geometry;
+    g.dims = {pixels, pixels, 1};
+    const double px = sizeMm / pixels;
+    g.spacing = {px, px, 1.0};
+    g.direction = dmat3(glm::normalize(u), glm::normalize(v), glm::normalize(glm::cross(u, v)));
+    g.origin = centre - (g.direction[0] + g.direction[1]) * (0.5 * sizeMm - 0.5 * px);
+    seq->scalarType = fusion::ScalarType::UInt8;
+    seq->components = colour ? 3 : 1;
+    for (int k = 0; k < frames; ++k) {
+        auto data = std::make_shared<std::vector<std::byte>>(std::size_t(pixels) * pixels * seq->components);
+        for (int y = 0; y < pixels; ++y)
+            for (int x = 0; x < pixels; ++x) {
+                const double dx = x - pixels * 0.5, dy = y + 0.5;
+                const double r = std::sqrt(dx * dx + dy * dy), angle = std::atan2(dx, dy);
+                const bool inFan = std::abs(angle) < glm::radians(35.0) && r < pixels * 0.95;
+                const double ring = 0.5 + 0.5 * std::cos(r * 0.35 - k * 0.9);
+                const std::size_t i = (std::size_t(y) * pixels + x) * seq->components;
+                if (!colour) {
+                    (*data)[i] = std::byte(inFan ? std::uint8_t(20 + 235 * ring) : 0);
+                } else {
+                    (*data)[i + 0] = std::byte(inFan ? std::uint8_t(40 + 215 * ring) : 0);
+                    (*data)[i + 1] = std::byte(inFan ? std::uint8_t(30) : 0);
+                    (*data)[i + 2] = std::byte(inFan ? std::uint8_t(40 + 215 * (1 - ring)) : 0);
+                }
+            }
+        seq->frames.push_back(std::move(data));
+    }
+    seq->setEvenPhases();
+    return seq;
+}
+
+}  // namespace phasecast::test
