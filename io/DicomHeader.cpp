@@ -1,5 +1,6 @@
 #include "io/DicomHeader.h"
 
+#include "io/DicomPreflight.h"
 #include "io/DicomTags.h"
 #include "io/GdcmMessages.h"
 #include "io/InputError.h"
@@ -220,6 +221,7 @@ DicomHeader parseDicomHeader(const gdcm::DataSet& ds, const std::filesystem::pat
 }
 
 DicomHeader readDicomHeader(const std::filesystem::path& file) {
+    preflightDicom(file);  // before GDCM: a truncated header would abort in its assert()s
     GdcmMessages messages;
     gdcm::Reader reader;
     reader.SetFileName(file.string().c_str());

@@ -1,5 +1,6 @@
 #include "io/DicomObject.h"
 
+#include "io/DicomPreflight.h"
 #include "io/DicomTags.h"
 #include "io/GdcmMessages.h"
 #include "io/InputError.h"
@@ -10,6 +11,7 @@
 #include <gdcmImageChangePlanarConfiguration.h>
 #include <gdcmImageReader.h>
 
+#include <algorithm>
 #include <cstring>
 
 namespace phasecast::io {
@@ -75,6 +77,7 @@ void appendAsFloat(const char* src, std::size_t count, std::byte* dst) {
 }  // namespace
 
 DicomObject readDicomObject(const std::filesystem::path& file) {
+    preflightDicom(file);  // before GDCM: a truncated header would abort in its assert()s
     GdcmMessages messages;
     gdcm::ImageReader reader;
     reader.SetFileName(file.string().c_str());
@@ -92,7 +95,12 @@ DicomObject readDicomObject(const std::filesystem::path& file) {
         throw InputError(file, tagName(tags::PixelData), "missing or empty: this DICOM object holds no image");
     obj.header.hasPixelData = true;
 
-    gdcm::Image image = reader.GetImage();
+    // GDCM filters hold their input through an intrusive SmartPointer: every image handed to one
+    // must be owned by a reader or a filter that outlives it, never a local copy.
+    gdcm::ImageApplyLookupTable lut;
+    gdcm::ImageChangePlanarConfiguration planar;
+    const gdcm::Image* current = &reader.GetImage();
+    const gdcm::Image& image = *current;
     const unsigned columns = image.GetDimension(0), rows = image.GetDimension(1);
     const unsigned frames = image.GetNumberOfDimensions() > 2 ? image.GetDimension(2) : 1;
     if (columns == 0 || rows == 0 || frames == 0)
@@ -105,7 +113,8 @@ DicomObject readDicomObject(const std::filesystem::path& file) {
     const std::uint64_t storedBytes = std::uint64_t(columns) * rows * frames * samples * bytesPerSample;
     const PI::PIType pi = image.GetPhotometricInterpretation();
     const bool palette = pi == PI::PALETTE_COLOR;
-    const std::uint64_t decodedBytes = palette ? storedBytes / bytesPerSample * 3 : storedBytes;
+    // A palette of 16-bit entries decodes to 6 bytes a pixel before its reduction to 8-bit RGB.
+    const std::uint64_t decodedBytes = palette ? storedBytes / bytesPerSample * 6 : storedBytes;
     if (decodedBytes > MaxImageBytes)
         throw InputError(file, tagName(tags::NumberOfFrames),
                          std::to_string(columns) + " x " + std::to_string(rows) + " x " + std::to_string(frames) +
@@ -129,39 +138,53 @@ DicomObject readDicomObject(const std::filesystem::path& file) {
     }
 
     if (palette) {
-        gdcm::ImageApplyLookupTable lut;
-        lut.SetInput(image);
-        lut.SetRGB8(true);  // 16-bit palette entries are scaled to 8 bits: colour stays UInt8
+        lut.SetInput(*current);
+        // Not SetRGB8(true): in GDCM 3.0.21 it leaves the second half of a multi-frame output
+        // black. A 16-bit result is reduced to 8 bits below.
         if (!lut.Apply())
             throw InputError(file, "(0028,1201) Red Palette Color Lookup Table Data",
                              withReason("the palette could not be applied", messages));
-        image = lut.GetOutput();
+        current = &lut.GetOutput();
     }
-    if (image.GetPixelFormat().GetSamplesPerPixel() == 3 && image.GetPlanarConfiguration() == 1) {
-        gdcm::ImageChangePlanarConfiguration planar;
-        planar.SetInput(image);
+    if (current->GetPixelFormat().GetSamplesPerPixel() == 3 && current->GetPlanarConfiguration() == 1) {
+        planar.SetInput(*current);
         planar.SetPlanarConfiguration(0);
         if (!planar.Change())
             throw InputError(file, "(0028,0006) Planar Configuration", withReason("could not interleave the colour planes", messages));
-        image = planar.GetOutput();
+        current = &planar.GetOutput();
     }
 
-    const gdcm::PixelFormat outFormat = image.GetPixelFormat();
+    const gdcm::Image& decoded = *current;
+    const gdcm::PixelFormat outFormat = decoded.GetPixelFormat();
     const unsigned outSamples = outFormat.GetSamplesPerPixel();
-    const PI::PIType storedPi = image.GetPhotometricInterpretation();
+    const PI::PIType storedPi = decoded.GetPhotometricInterpretation();
     if (storedPi == PI::ARGB || storedPi == PI::CMYK || storedPi == PI::HSV || storedPi == PI::YBR_PARTIAL_420 ||
-        storedPi == PI::YBR_PARTIAL_422 || (storedPi == PI::YBR_FULL_422 && !image.GetTransferSyntax().IsEncapsulated()))
+        storedPi == PI::YBR_PARTIAL_422 || (storedPi == PI::YBR_FULL_422 && !decoded.GetTransferSyntax().IsEncapsulated()))
         throw InputError(file, tagName(tags::PhotometricInterpretation),
                          std::string(PI::GetPIString(storedPi)) + " pixels are not supported");
 
-    std::vector<char> buffer(image.GetBufferLength());
+    std::vector<char> buffer(decoded.GetBufferLength());
     if (buffer.size() < std::uint64_t(columns) * rows * frames * outSamples * ((outFormat.GetBitsAllocated() + 7) / 8))
         throw InputError(file, tagName(tags::PixelData), "the decoder reports less data than the image needs");
-    if (!image.GetBuffer(buffer.data()))
+    if (!decoded.GetBuffer(buffer.data()))
         throw InputError(file, tagName(tags::PixelData), withReason("could not be decoded", messages));
 
+    // 16-bit colour (a palette of 16-bit entries, or stored so): keep the high 8 of the stored bits.
+    gdcm::PixelFormat format = outFormat;
+    if (outSamples == 3 && outFormat.GetBitsAllocated() == 16) {
+        const int shift = std::max(0, int(outFormat.GetBitsStored()) - 8);
+        const std::size_t n = buffer.size() / 2;
+        for (std::size_t i = 0; i < n; ++i) {
+            std::uint16_t v;
+            std::memcpy(&v, buffer.data() + 2 * i, 2);
+            buffer[i] = char(std::min(255, int(v >> shift)));
+        }
+        buffer.resize(n);
+        format = gdcm::PixelFormat(3, 8, 8, 7, 0);
+    }
+
     bool toFloat = false;
-    obj.scalarType = storedType(outFormat, toFloat, file);
+    obj.scalarType = storedType(format, toFloat, file);
     obj.components = int(outSamples);
     obj.columns = int(columns);
     obj.rows = int(rows);
@@ -170,7 +193,7 @@ DicomObject readDicomObject(const std::filesystem::path& file) {
 
     // YBR: JPEG decoders hand back RGB (and GDCM then reports RGB); what is still YBR_FULL here
     // (RLE, native) is converted with GDCM's own CCIR 601 formula.
-    const PI::PIType decodedPi = image.GetPhotometricInterpretation();
+    const PI::PIType decodedPi = decoded.GetPhotometricInterpretation();
     if (outSamples == 3 && (decodedPi == PI::YBR_FULL || decodedPi == PI::YBR_FULL_422)) {
         auto* p = reinterpret_cast<std::uint8_t*>(buffer.data());
         for (std::size_t i = 0; i + 2 < buffer.size(); i += 3) {
@@ -178,10 +201,10 @@ DicomObject readDicomObject(const std::filesystem::path& file) {
             gdcm::ImageChangePhotometricInterpretation::YBR2RGB(p + i, ybr, 8);
         }
     }
-    maskStoredBits(buffer, outFormat);
+    maskStoredBits(buffer, format);
 
     const std::size_t frameBytes = obj.bytesPerFrame();
-    const std::size_t srcFrameBytes = std::size_t(columns) * rows * outSamples * ((outFormat.GetBitsAllocated() + 7) / 8);
+    const std::size_t srcFrameBytes = std::size_t(columns) * rows * outSamples * ((format.GetBitsAllocated() + 7) / 8);
     const std::size_t values = std::size_t(columns) * rows * outSamples;
     obj.frames.reserve(frames);
     for (unsigned f = 0; f < frames; ++f) {
@@ -190,7 +213,7 @@ DicomObject readDicomObject(const std::filesystem::path& file) {
         if (!toFloat) {
             std::memcpy(data->data(), src, frameBytes);
         } else {
-            switch (outFormat.GetScalarType()) {
+            switch (format.GetScalarType()) {
             case gdcm::PixelFormat::UINT32: appendAsFloat<std::uint32_t>(src, values, data->data()); break;
             case gdcm::PixelFormat::INT32: appendAsFloat<std::int32_t>(src, values, data->data()); break;
             case gdcm::PixelFormat::FLOAT32: appendAsFloat<float>(src, values, data->data()); break;

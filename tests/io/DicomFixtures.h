@@ -1,0 +1,72 @@
+// Writes small DICOM files with GDCM for the reader tests: an MR slice with chosen geometry,
+// trigger time and pixel values, every tag set explicitly (gdcm::Writer, not ImageWriter, so
+// that a test can leave a tag out).
+#pragma once
+
+#include "fusion/Math.h"
+
+#include <gdcmAttribute.h>
+#include <gdcmUIDGenerator.h>
+#include <gdcmWriter.h>
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace phasecast::test {
+
+struct MrSlice {
+    int columns = 6, rows = 5;
+    dvec3 position{0.0};
+    dvec3 rowDirection{1.0, 0.0, 0.0}, columnDirection{0.0, 1.0, 0.0};
+    dvec2 pixelSpacing{1.0, 1.0};  // x (between columns), y (between rows)
+    std::optional<double> triggerTimeMs;
+    double nominalIntervalMs = 0.0;
+    std::string seriesUid = "1.2.826.0.1.3680043.2.1125.99.1";
+    int instanceNumber = 1;
+    std::vector<std::int16_t> pixels;  // columns * rows, row by row
+    bool withPixelData = true;
+};
+
+inline void writeMrSlice(const MrSlice& s, const std::filesystem::path& file) {
+    gdcm::Writer writer;
+    gdcm::File& f = writer.GetFile();
+    f.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+    gdcm::DataSet& ds = f.GetDataSet();
+    const auto put = [&](auto attribute) { ds.Replace(attribute.GetAsDataElement()); };
+    gdcm::UIDGenerator uid;
+    put(gdcm::Attribute<0x0008, 0x0016>{"1.2.840.10008.5.1.4.1.1.4"});  // MR Image Storage
+    put(gdcm::Attribute<0x0008, 0x0018>{uid.Generate()});
+    put(gdcm::Attribute<0x0008, 0x0060>{"MR"});
+    put(gdcm::Attribute<0x0020, 0x000d>{"1.2.826.0.1.3680043.2.1125.99"});
+    put(gdcm::Attribute<0x0020, 0x000e>{s.seriesUid.c_str()});
+    put(gdcm::Attribute<0x0020, 0x0013>{s.instanceNumber});
+    put(gdcm::Attribute<0x0020, 0x0032>{{s.position.x, s.position.y, s.position.z}});
+    put(gdcm::Attribute<0x0020, 0x0037>{{s.rowDirection.x, s.rowDirection.y, s.rowDirection.z, s.columnDirection.x,
+                                         s.columnDirection.y, s.columnDirection.z}});
+    put(gdcm::Attribute<0x0028, 0x0030>{{s.pixelSpacing.y, s.pixelSpacing.x}});  // row spacing first
+    put(gdcm::Attribute<0x0018, 0x0050>{8.0});  // a thickness unlike the pitch: the reader must not use it
+    if (s.triggerTimeMs) put(gdcm::Attribute<0x0018, 0x1060>{*s.triggerTimeMs});
+    if (s.nominalIntervalMs > 0.0) put(gdcm::Attribute<0x0018, 0x1062>{int(s.nominalIntervalMs)});
+    put(gdcm::Attribute<0x0028, 0x0002>{1});
+    put(gdcm::Attribute<0x0028, 0x0004>{"MONOCHROME2"});
+    put(gdcm::Attribute<0x0028, 0x0010>{static_cast<unsigned short>(s.rows)});
+    put(gdcm::Attribute<0x0028, 0x0011>{static_cast<unsigned short>(s.columns)});
+    put(gdcm::Attribute<0x0028, 0x0100>{16});
+    put(gdcm::Attribute<0x0028, 0x0101>{16});
+    put(gdcm::Attribute<0x0028, 0x0102>{15});
+    put(gdcm::Attribute<0x0028, 0x0103>{1});
+    if (s.withPixelData) {
+        if (s.pixels.size() != std::size_t(s.columns) * s.rows) throw std::logic_error("writeMrSlice: pixel count");
+        gdcm::DataElement pixelData(gdcm::Tag(0x7fe0, 0x0010));
+        pixelData.SetVR(gdcm::VR::OW);
+        pixelData.SetByteValue(reinterpret_cast<const char*>(s.pixels.data()), std::uint32_t(s.pixels.size() * 2));
+        ds.Replace(pixelData);
+    }
+    writer.SetFileName(file.string().c_str());
+    if (!writer.Write()) throw std::runtime_error("could not write " + file.string());
+}
+
+}  // namespace phasecast::test
