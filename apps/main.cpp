@@ -20,12 +20,15 @@ int main(int argc, char** argv) {
     app::RenderArgs render;
     auto* renderCmd = cli.add_subcommand("render", "render phases to PNG files (headless)");
     renderCmd->add_option("input", render.input, "volume file or scene (.json); the demo when omitted");
-    renderCmd->add_option("--out", render.outDir, "output folder")->required();
+    renderCmd->add_option("--out", render.outDir, "output folder (needed unless --movie)");
     renderCmd->add_option("--size", render.size, "picture size WxH")->capture_default_str();
     renderCmd->add_option("--phases", render.phases, "frames of the reference modality: all, 3, 0-9, 0,5,10-12")->capture_default_str();
     renderCmd->add_option("--view", render.view, "standard view: anterior, posterior, left, right, superior, inferior")
         ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}));
     renderCmd->add_flag("--overwrite", render.overwrite, "replace existing pictures");
+    renderCmd->add_option("--movie", render.movie, "write a movie (.mp4 or .avi) of whole heart cycles instead of PNGs");
+    renderCmd->add_option("--cycles", render.cycles, "heart cycles in the movie")->check(CLI::Range(0.01, 1000.0))->capture_default_str();
+    renderCmd->add_option("--fps", render.fps, "movie frame rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
     renderCmd->add_flag("--quiet", render.quiet, "no progress output");
 
     app::PhantomArgs phantom;
@@ -56,6 +59,7 @@ int main(int argc, char** argv) {
     viewCmd->add_option("--capture", view.capture, "write the view to this PNG after --after-frames frames and quit");
     viewCmd->add_option("--after-frames", view.afterFrames, "frames to render before the capture")->check(CLI::Range(1, 100000));
     viewCmd->add_option("--size", view.size, "window size WxH")->capture_default_str();
+    viewCmd->add_option("--script", view.script, "actions to run, e.g. \"pause; phase 0.25; opacity 1 0.5; save s.json\" (docs/USER_GUIDE.md)");
 
     try {
         cli.parse(argc, argv);

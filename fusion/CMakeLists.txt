@@ -7,6 +7,7 @@ add_library(phasecast_fusion STATIC
   PhaseMapping.cpp
   PlaneTexels.cpp
   Phantom.cpp
+  RayPick.cpp
   PhantomUltrasound.cpp
   Registration.cpp
   Scene.cpp

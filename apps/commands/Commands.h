@@ -16,6 +16,11 @@ struct RenderArgs {
     std::string view;  // a standard anatomical view; empty = the scene's camera
     bool overwrite = false;
     bool quiet = false;
+    // A movie instead of PNG files: `cycles` heart beats at `fps` (MP4 or AVI; PNG frames when
+    // no codec opens).
+    std::filesystem::path movie;
+    double cycles = 1.0;
+    double fps = 25.0;
 };
 int runRender(const RenderArgs& args);
 
@@ -49,6 +54,7 @@ struct ViewArgs {
     std::filesystem::path capture;
     int afterFrames = 0;
     std::string size = "1280x800";
+    std::string script;  // scripted actions (apps/viewer/Script.h)
 };
 int runView(const ViewArgs& args);
 

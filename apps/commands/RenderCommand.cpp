@@ -1,8 +1,10 @@
 // phasecast render FILE|SCENE --out DIR [--size WxH] [--phases all|3|0-9]: one PNG per phase,
-// DIR/phase_NNN.png numbered by the reference modality's frame.
+// DIR/phase_NNN.png numbered by the reference modality's frame; with --movie FILE [--cycles N]
+// [--fps F], a movie of whole heart cycles instead (MovieExport).
 #include "Commands.h"
 
 #include "ConsoleProgress.h"
+#include "MovieExport.h"
 #include "Options.h"
 #include "SceneLoading.h"
 
@@ -17,6 +19,31 @@
 
 namespace phasecast::app {
 
+namespace {
+int renderMovie(const fusion::Scene& scene, const RenderArgs& args, ivec2 size, ConsoleProgress& progress) {
+    MovieRequest request;
+    request.file = args.movie;
+    request.cycles = args.cycles;
+    request.fps = args.fps;
+    request.size = size;
+    request.overwrite = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
+    MovieExport movie(scene, request);  // refuses an existing file before the GPU work
+    auto context = render::HeadlessContext::create();
+    render::requireGl45();
+    render::GpuScene gpu;
+    gpu.sync(scene, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
+    progress.finish();
+    render::RayCaster caster;
+    while (movie.step(caster, gpu)) progress(movie.progress(), "rendering the movie");
+    progress.finish();
+    const std::filesystem::path written = movie.finish();
+    if (!args.quiet)
+        std::printf("wrote %zu frame(s) of %dx%d at %g fps to %s%s\n", movie.frameCount(), size.x, size.y, args.fps,
+                    written.string().c_str(), movie.isPngSequence() ? " (PNG frames: no movie codec opened)" : "");
+    return 0;
+}
+}  // namespace
+
 int runRender(const RenderArgs& args) {
     namespace fs = std::filesystem;
     const ivec2 size = parseSize(args.size);
@@ -29,6 +56,8 @@ int runRender(const RenderArgs& args) {
             if (args.view == fusion::anatomicalViewName(fusion::AnatomicalView(v)))
                 scene.camera = fusion::Camera::standardView(fusion::AnatomicalView(v), lo, hi, scene.camera.fovYDegrees);
     }
+    if (!args.movie.empty()) return renderMovie(scene, args, size, progress);
+    if (args.outDir.empty()) throw UsageError("render: --out DIR is needed (or --movie FILE)");
     const std::size_t frames = scene.referenceFrameCount();
     const std::vector<std::size_t> phases = parsePhases(args.phases, frames);
 

@@ -1,10 +1,11 @@
-// phasecast view FILE|SCENE [--capture FILE --after-frames N], and `phasecast` alone: the
-// viewer on the demo, or, with no display, the demo rendered headless to PNG files.
+// phasecast view FILE|SCENE [--capture FILE --after-frames N] [--script "..."], and `phasecast`
+// alone: the viewer on the demo, or, with no display, the demo rendered headless to PNG files.
 #include "Commands.h"
 
-#include "ConsoleProgress.h"
 #include "Options.h"
 #include "SceneLoading.h"
+#include "io/InputError.h"
+#include "viewer/SceneLoader.h"
 #include "viewer/Viewer.h"
 
 #include <cstdio>
@@ -13,15 +14,18 @@
 namespace phasecast::app {
 
 int runView(const ViewArgs& args) {
-    ConsoleProgress progress;
-    fusion::Scene scene = args.input.empty() ? demoScene({}, std::ref(progress)) : loadScene(args.input, std::ref(progress));
-    progress.finish();
     ViewerOptions o;
     o.size = parseSize(args.size);
     o.capture = args.capture;
     o.afterFrames = std::max(1, args.afterFrames);
+    o.script = args.script;
     o.title = args.input.empty() ? "phasecast - demo" : "phasecast - " + args.input;
-    Viewer viewer(std::move(scene), o);
+    const std::filesystem::path file = args.input;
+    // A missing file is refused at once (exit 3); one that fails to parse is shown in the window.
+    if (!file.empty() && !std::filesystem::exists(file)) throw io::InputError(file, "", "no such file");
+    Viewer viewer(file.empty() ? SceneSource([](const io::Progress& p) { return demoScene({}, p); })
+                               : SceneSource([file](const io::Progress& p) { return loadScene(file, p); }),
+                  file, o);
     return viewer.run();
 }
 

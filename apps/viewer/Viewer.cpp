@@ -1,118 +1,136 @@
 #include "viewer/Viewer.h"
 
-#include "fusion/SceneFrame.h"
+#include "viewer/ViewerState.h"
+
+#include "Options.h"
+#include "io/InputError.h"
 #include "io/PngWriter.h"
 #include "render/GlContext.h"
-#include "render/GpuScene.h"
-#include "render/RayCaster.h"
 
 #include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 
 namespace phasecast::app {
 
-struct Viewer::State {
-    fusion::Scene scene;
-    fusion::Camera home;
-    ViewerOptions options;
-    fusion::PhaseClock clock;
-    GLFWwindow* window = nullptr;
-    std::unique_ptr<render::GpuScene> gpu;
-    std::unique_ptr<render::RayCaster> caster;
-    double lastX = 0, lastY = 0;
-    int dragButton = -1;
-    bool screenshotRequested = false;
-    double frameMs = 0;
-
-    void onKey(int key, int action, int mods);
-    void onMouseButton(int button, int action);
-    void onCursor(double x, double y);
-    void onScroll(double dy) { scene.camera.zoom(std::pow(1.1, dy)); }
-    void screenshot(const std::filesystem::path& file, io::Overwrite overwrite);
-    ivec2 framebufferSize() const {
-        int w = 0, h = 0;
-        glfwGetFramebufferSize(window, &w, &h);
-        return {std::max(w, 1), std::max(h, 1)};
-    }
-};
-
 namespace {
-Viewer::State* stateOf(GLFWwindow* w) { return static_cast<Viewer::State*>(glfwGetWindowUserPointer(w)); }
 
-std::filesystem::path uniqueScreenshotName() {
-    const std::time_t now = std::time(nullptr);
-    char stamp[32];
-    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-    std::filesystem::path p = std::string("phasecast-") + stamp + ".png";
-    for (int i = 2; std::filesystem::exists(p); ++i) p = std::string("phasecast-") + stamp + "-" + std::to_string(i) + ".png";
-    return p;
+// One frame with only the interface: while reading and uploading, the window keeps drawing.
+void drawInterfaceOnly(ViewerState& s, const std::function<void()>& panels) {
+    glfwPollEvents();
+    const ivec2 fb = s.framebufferSize();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb.x, fb.y);
+    glClearColor(0.08f, 0.08f, 0.1f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    panels();
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glfwSwapBuffers(s.window);
 }
+
+// Uploads what the scene holds to the GPU, drawing progress between frames.
+void upload(ViewerState& s) {
+    std::size_t shown = 0;
+    s.gpu->sync(s.scene, [&](std::size_t done, std::size_t total) {
+        if (s.options.capture.empty() && (done == total || done - shown >= std::max<std::size_t>(1, total / 50))) {
+            shown = done;
+            drawInterfaceOnly(s, [&] {
+                ImGui::SetNextWindowPos(ImVec2(20, 20));
+                ImGui::Begin("Loading", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+                ImGui::Text("uploading to the GPU: %zu of %zu frames", done, total);
+                ImGui::ProgressBar(float(done) / float(std::max<std::size_t>(total, 1)), ImVec2(360, 0));
+                ImGui::End();
+            });
+        }
+    });
+}
+
+bool scripted(const ViewerState& s) { return !s.options.capture.empty() || !s.options.script.empty(); }
+
+// Polls the worker reading a scene; true once a scene is ready to draw.
+bool pollLoader(ViewerState& s) {
+    if (!s.loader) return s.sceneReady;
+    if (!s.loader->finished()) {
+        drawInterfaceOnly(s, [&] { drawLoadingPanel(s); });
+        return false;
+    }
+    std::optional<fusion::Scene> scene = s.loader->takeScene();
+    const std::filesystem::path path = s.loader->path();
+    const std::string error = s.loader->error();
+    s.loader.reset();
+    if (!scene) {
+        s.report(error, true);
+        if (scripted(s) || !s.sceneReady) {
+            if (scripted(s)) {
+                s.exitCode = 3;
+                s.quit = true;
+            }
+        }
+        return s.sceneReady;
+    }
+    adoptScene(s, std::move(*scene), path);
+    upload(s);
+    s.report("opened " + (path.empty() ? std::string("the demo") : path.string()));
+    return true;
+}
+
+void drawMovieStep(ViewerState& s) {
+    if (!s.movie) return;
+    try {
+        if (!s.movie->step(*s.caster, *s.gpu)) {
+            const std::size_t frames = s.movie->frameCount();
+            const bool png = s.movie->isPngSequence();
+            const std::filesystem::path written = s.movie->finish();
+            s.movie.reset();
+            s.report("movie: " + std::to_string(frames) + " frames to " + written.string() +
+                     (png ? " (PNG frames: no movie codec opened)" : ""));
+        }
+    } catch (const std::exception& e) {
+        s.movie.reset();
+        s.report(std::string("movie export failed: ") + e.what(), true);
+        if (scripted(s)) s.exitCode = 3, s.quit = true;
+    }
+}
+
 }  // namespace
 
-void Viewer::State::onKey(int key, int action, int) {
-    if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
-    const int phases = int(scene.referenceFrameCount());
-    switch (key) {
-    case GLFW_KEY_SPACE: clock.toggle(); break;
-    case GLFW_KEY_RIGHT: clock.pause(); clock.step(+1, phases); break;
-    case GLFW_KEY_LEFT: clock.pause(); clock.step(-1, phases); break;
-    case GLFW_KEY_S: screenshotRequested = true; break;
-    case GLFW_KEY_R: scene.camera = home; break;
-    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
-    default: break;
-    }
-}
-
-void Viewer::State::onMouseButton(int button, int action) {
-    if (action == GLFW_PRESS) {
-        dragButton = button;
-        glfwGetCursorPos(window, &lastX, &lastY);
-    } else if (button == dragButton) {
-        dragButton = -1;
-    }
-}
-
-void Viewer::State::onCursor(double x, double y) {
-    const double dx = x - lastX, dy = y - lastY;
-    lastX = x;
-    lastY = y;
-    int w = 0, h = 0;
-    glfwGetWindowSize(window, &w, &h);
-    if (dragButton == GLFW_MOUSE_BUTTON_LEFT) scene.camera.orbit(dx * 0.4, -dy * 0.4);
-    else if (dragButton == GLFW_MOUSE_BUTTON_RIGHT) scene.camera.zoom(std::pow(1.005, -dy));
-    else if (dragButton == GLFW_MOUSE_BUTTON_MIDDLE) scene.camera.pan(dx / std::max(h, 1), dy / std::max(h, 1));
-}
-
-void Viewer::State::screenshot(const std::filesystem::path& file, io::Overwrite overwrite) {
-    // Rendered offscreen by the same ray caster at the framebuffer's size: not a stretched grab.
-    const fusion::RgbaImage image = caster->render(scene, fusion::frameAt(scene, clock.phase()), *gpu, framebufferSize());
-    io::writePng(image, file, overwrite);
-    std::printf("screenshot: %s\n", file.string().c_str());
-}
-
-Viewer::Viewer(fusion::Scene scene, ViewerOptions options) : state_(std::make_unique<State>()) {
-    state_->scene = std::move(scene);
-    state_->home = state_->scene.camera;
+Viewer::Viewer(std::function<fusion::Scene(const io::Progress&)> load, std::filesystem::path path, ViewerOptions options)
+    : state_(std::make_unique<ViewerState>()) {
     state_->options = std::move(options);
-    state_->clock.setHeartRate(state_->scene.playback.bpm);
-    if (!state_->scene.playback.rPeaks.empty()) state_->clock.setRPeaks(state_->scene.playback.rPeaks);
-    state_->clock.setSpeed(state_->scene.playback.speed);
-    state_->clock.setLoop(state_->scene.playback.loop);
-    state_->clock.scrub(state_->scene.playback.phase);
-    if (state_->scene.playback.playing) state_->clock.play();
+    if (!state_->options.script.empty()) state_->script = std::make_unique<ScriptRunner>(parseScript(state_->options.script));
+    state_->scenePath = path;
+    // Started by run(), once the window is open (so that the window shows the progress).
+    pendingLoad_ = {std::move(load), std::move(path)};
+}
+
+Viewer::Viewer(fusion::Scene scene, ViewerOptions options) : state_(std::make_unique<ViewerState>()) {
+    state_->options = std::move(options);
+    if (!state_->options.script.empty()) state_->script = std::make_unique<ScriptRunner>(parseScript(state_->options.script));
+    adoptScene(*state_, std::move(scene), {});
 }
 
 Viewer::~Viewer() {
-    if (state_->window) {
-        state_->caster.reset();
-        state_->gpu.reset();
-        glfwDestroyWindow(state_->window);
+    ViewerState& s = *state_;
+    s.loader.reset();
+    if (s.window) {
+        s.movie.reset();
+        s.caster.reset();
+        s.gpu.reset();
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+        glfwDestroyWindow(s.window);
         glfwTerminate();
     }
 }
@@ -125,7 +143,7 @@ bool displayAvailable() {
 }
 
 int Viewer::run() {
-    State& s = *state_;
+    ViewerState& s = *state_;
     glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "GLFW error %d: %s\n", code, text); });
     if (!glfwInit()) throw render::ContextError("cannot open a window: GLFW found no display (set DISPLAY, or use `phasecast render`)");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
@@ -138,48 +156,81 @@ int Viewer::run() {
         throw render::ContextError("cannot open an OpenGL 4.5 core window");
     }
     glfwMakeContextCurrent(s.window);
-    glfwSwapInterval(s.options.capture.empty() ? 1 : 0);
+    glfwSwapInterval(scripted(s) ? 0 : 1);
     render::requireGl45();
-    glfwSetWindowUserPointer(s.window, &s);
-    glfwSetKeyCallback(s.window, [](GLFWwindow* w, int k, int, int a, int m) { stateOf(w)->onKey(k, a, m); });
-    glfwSetMouseButtonCallback(s.window, [](GLFWwindow* w, int b, int a, int) { stateOf(w)->onMouseButton(b, a); });
-    glfwSetCursorPosCallback(s.window, [](GLFWwindow* w, double x, double y) { stateOf(w)->onCursor(x, y); });
-    glfwSetScrollCallback(s.window, [](GLFWwindow* w, double, double dy) { stateOf(w)->onScroll(dy); });
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
+    ImGui::StyleColorsDark();
+    installInputCallbacks(s);  // before ImGui's, which chain to them
+    ImGui_ImplGlfw_InitForOpenGL(s.window, true);
+    ImGui_ImplOpenGL3_Init("#version 450 core");
 
     s.gpu = std::make_unique<render::GpuScene>();
-    s.gpu->sync(s.scene);
     s.caster = std::make_unique<render::RayCaster>();
+    if (pendingLoad_.load) s.loader = std::make_unique<SceneLoader>(std::move(pendingLoad_.load), pendingLoad_.path);
+    else upload(s);
 
     auto last = std::chrono::steady_clock::now();
-    int frames = 0;
-    while (!glfwWindowShouldClose(s.window)) {
+    while (!glfwWindowShouldClose(s.window) && !s.quit) {
+        if (!pollLoader(s)) {
+            if (!s.loader && !s.sceneReady && !s.quit)  // the first scene failed: show why, offer another
+                drawInterfaceOnly(s, [&] { drawLoadingPanel(s); });
+            continue;
+        }
         glfwPollEvents();
         const auto now = std::chrono::steady_clock::now();
         const double dt = std::chrono::duration<double>(now - last).count();
         last = now;
-        s.frameMs = 0.9 * s.frameMs + 0.1 * dt * 1000.0;
-        s.clock.advance(dt);
+        s.frameMs = s.frameMs == 0 ? dt * 1000.0 : 0.9 * s.frameMs + 0.1 * dt * 1000.0;
+        if (s.script) {
+            try {
+                s.script->step(s);
+            } catch (const UsageError& e) {
+                s.report(e.what(), true);
+                return 2;
+            } catch (const io::InputError& e) {
+                s.report(e.what(), true);
+                return 3;
+            }
+            if (s.quit) break;
+            if (s.loader) continue;
+        }
+        if (!s.movie) s.clock.advance(dt);
+        s.gpu->sync(s.scene);
+
         const ivec2 fb = s.framebufferSize();
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glViewport(0, 0, fb.x, fb.y);
-        const fusion::SceneFrame frame = fusion::frameAt(s.scene, s.clock.phase());
+        const fusion::SceneFrame frame = s.currentFrame();
         s.caster->draw(s.scene, frame, *s.gpu, fb);
-        if (s.screenshotRequested) {
-            s.screenshotRequested = false;
-            s.screenshot(uniqueScreenshotName(), io::Overwrite::No);
-        }
-        glfwSwapBuffers(s.window);
-        char title[160];
-        std::snprintf(title, sizeof title, "%s  phase %.2f  frame %zu/%zu  %.1f ms  %s", s.options.title.c_str(),
-                      s.clock.phase(), frame.volumes.empty() ? 0 : frame.volumes[0].frames.a + 1,
-                      s.scene.referenceFrameCount(), s.frameMs, s.clock.playing() ? "" : "(paused)");
-        glfwSetWindowTitle(s.window, title);
-        if (!s.options.capture.empty() && ++frames >= s.options.afterFrames) {
-            s.screenshot(s.options.capture, io::Overwrite::Yes);
+        drawMovieStep(s);
+        ++s.framesDrawn;
+
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        drawOrientationMarker(s);
+        if (s.showUi) drawPanels(s);
+        if (s.showHelp) drawHelpPanel(s);
+        ImGui::Render();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+        if (!s.options.capture.empty() && (!s.script || s.script->done()) && !s.movie &&
+            s.framesDrawn >= s.options.afterFrames) {
+            // Offscreen at the window's size, without the interface: what `render` writes.
+            io::writePng(s.caster->render(s.scene, s.currentFrame(), *s.gpu, fb), s.options.capture, io::Overwrite::Yes);
+            std::printf("capture: %s (%dx%d, phase %.4f)\n", s.options.capture.string().c_str(), fb.x, fb.y, s.clock.phase());
             break;
         }
+        glfwSwapBuffers(s.window);
+        char title[200];
+        std::snprintf(title, sizeof title, "%s  phase %.2f  %.1f ms%s", s.options.title.c_str(), s.clock.phase(), s.frameMs,
+                      s.clock.playing() ? "" : "  (paused)");
+        glfwSetWindowTitle(s.window, title);
     }
-    return 0;
+    return s.exitCode;
 }
 
 }  // namespace phasecast::app

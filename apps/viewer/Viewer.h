@@ -1,38 +1,52 @@
-// The interactive viewer: a GLFW window drawing the scene with the same ray caster as
-// `render`, playing it in step with the phase clock. Mouse: left-drag orbit, right-drag or
-// wheel zoom, middle-drag pan. Keys: space play/pause, left/right step a phase, S screenshot,
-// R reset the camera, Esc quit. With a capture file it renders N frames, writes the capture
-// (offscreen, at the window's size) and quits: that is how tests drive it.
+// The interactive viewer: a GLFW window drawing the scene with the same ray caster as `render`,
+// played in step with the phase clock, under a Dear ImGui interface (modalities, transfer
+// functions, playback timeline, camera, clip plane and crop box, registration and landmarks,
+// export). docs/USER_GUIDE.md describes it; shortcuts() lists the keys.
+//
+// For tests and batch jobs: a capture file writes the view (rendered offscreen at the window's
+// size: what `phasecast render` writes, never the interface) once the script has run and N
+// frames are drawn, then quits; a script (Script.h) drives the same actions as the panels.
 #pragma once
 
-#include "fusion/PhaseClock.h"
 #include "fusion/Scene.h"
+#include "io/Progress.h"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <string>
 
 namespace phasecast::app {
 
 struct ViewerOptions {
     ivec2 size{1280, 800};
     std::filesystem::path capture;  // empty = interactive
-    int afterFrames = 0;
+    int afterFrames = 1;
+    std::string script;             // scripted actions (Script.h); empty = none
     std::string title = "phasecast";
 };
 
+struct ViewerState;
+
 class Viewer {
 public:
+    // Reads the scene on a worker thread once the window is open, showing progress.
+    Viewer(std::function<fusion::Scene(const io::Progress&)> load, std::filesystem::path path, ViewerOptions options);
     Viewer(fusion::Scene scene, ViewerOptions options);
     ~Viewer();
     Viewer(const Viewer&) = delete;
     Viewer& operator=(const Viewer&) = delete;
-    // Opens the window and runs until closed; throws render::ContextError without a display.
+    // Opens the window and runs until closed. Returns the exit code: 0, or 2/3 when a script
+    // command was malformed or refused (a bad scene in a scripted or capture run is 3).
+    // Throws render::ContextError without a display; UsageError for a malformed script.
     int run();
 
-    struct State;  // window, GPU resources, clock, input state (Viewer.cpp)
-
 private:
-    std::unique_ptr<State> state_;
+    std::unique_ptr<ViewerState> state_;
+    struct PendingLoad {
+        std::function<fusion::Scene(const io::Progress&)> load;
+        std::filesystem::path path;
+    } pendingLoad_;
 };
 
 // True when a window can be opened (an X11 or Wayland display is set and GLFW starts).

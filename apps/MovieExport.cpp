@@ -1,0 +1,28 @@
+#include "MovieExport.h"
+
+#include "fusion/SceneFrame.h"
+#include "io/InputError.h"
+
+namespace phasecast::app {
+
+MovieExport::MovieExport(const fusion::Scene& scene, const MovieRequest& request) : scene_(scene), request_(request) {
+    io::MovieOptions o;
+    o.fps = request.fps;
+    o.size = request.size;
+    o.overwrite = request.overwrite;
+    o.forcePngSequence = request.forcePngSequence;
+    if (!(request.cycles > 0.0 && request.cycles <= 1000.0))
+        throw io::InputError(request.file, "cycles", "expected a number of heart cycles in (0, 1000]");
+    writer_ = std::make_unique<io::MovieWriter>(request.file, o);
+    total_ = io::movieFrameCount(request.cycles, request.fps, scene_.playback.bpm, scene_.playback.speed);
+}
+
+bool MovieExport::step(render::RayCaster& caster, const render::GpuScene& gpu) {
+    if (done()) return false;
+    const double phase = io::movieFramePhase(next_, request_.fps, scene_.playback.bpm, scene_.playback.speed);
+    writer_->write(caster.render(scene_, fusion::frameAt(scene_, phase), gpu, request_.size));
+    ++next_;
+    return !done();
+}
+
+}  // namespace phasecast::app

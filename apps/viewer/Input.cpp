@@ -1,0 +1,200 @@
+// Mouse and keys of the view (ImGui gets them first when a panel has the focus).
+#include "viewer/Modality.h"
+#include "viewer/ViewerState.h"
+
+#include "io/InputError.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <cmath>
+#include <ctime>
+
+namespace phasecast::app {
+
+namespace {
+
+ViewerState* stateOf(GLFWwindow* w) { return static_cast<ViewerState*>(glfwGetWindowUserPointer(w)); }
+
+std::filesystem::path uniqueScreenshotName() {
+    const std::time_t now = std::time(nullptr);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+    std::filesystem::path p = std::string("phasecast-") + stamp + ".png";
+    for (int i = 2; std::filesystem::exists(p); ++i) p = std::string("phasecast-") + stamp + "-" + std::to_string(i) + ".png";
+    return p;
+}
+
+// Cursor (window coordinates) to framebuffer pixels: they differ on high-DPI screens.
+dvec2 framebufferPixel(const ViewerState& s, double x, double y) {
+    int w = 1, h = 1;
+    glfwGetWindowSize(s.window, &w, &h);
+    const ivec2 fb = s.framebufferSize();
+    return {x * fb.x / std::max(w, 1), y * fb.y / std::max(h, 1)};
+}
+
+void onKey(ViewerState& s, int key, int action, int mods) {
+    if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+    if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard) return;
+    if (!s.sceneReady) return;
+    const bool shift = mods & GLFW_MOD_SHIFT, ctrl = mods & GLFW_MOD_CONTROL;
+    fusion::Camera& cam = s.scene.camera;
+    try {
+        switch (key) {
+        case GLFW_KEY_SPACE: s.clock.toggle(); break;
+        case GLFW_KEY_RIGHT:
+            if (shift) cam.orbit(5, 0);
+            else if (ctrl) cam.pan(-0.05, 0);
+            else stepPhase(s, +1);
+            break;
+        case GLFW_KEY_LEFT:
+            if (shift) cam.orbit(-5, 0);
+            else if (ctrl) cam.pan(0.05, 0);
+            else stepPhase(s, -1);
+            break;
+        case GLFW_KEY_UP:
+            if (shift) cam.orbit(0, 5);
+            else if (ctrl) cam.pan(0, -0.05);
+            else s.clock.setHeartRate(std::min(400.0, s.clock.heartRate() + 5));
+            break;
+        case GLFW_KEY_DOWN:
+            if (shift) cam.orbit(0, -5);
+            else if (ctrl) cam.pan(0, 0.05);
+            else s.clock.setHeartRate(std::max(5.0, s.clock.heartRate() - 5));
+            break;
+        case GLFW_KEY_EQUAL:
+        case GLFW_KEY_KP_ADD: cam.zoom(1.1); break;
+        case GLFW_KEY_MINUS:
+        case GLFW_KEY_KP_SUBTRACT: cam.zoom(1 / 1.1); break;
+        case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4: case GLFW_KEY_5: case GLFW_KEY_6:
+            applyStandardView(s, fusion::AnatomicalView(key - GLFW_KEY_1));
+            break;
+        case GLFW_KEY_R: cam = s.home; break;
+        case GLFW_KEY_C:
+            if (s.scene.clipPlanes.empty()) moveClipPlane(s, 0);
+            else s.scene.clipPlanes[0].enabled = !s.scene.clipPlanes[0].enabled;
+            break;
+        case GLFW_KEY_PAGE_UP: moveClipPlane(s, shift ? 10 : 2); break;
+        case GLFW_KEY_PAGE_DOWN: moveClipPlane(s, shift ? -10 : -2); break;
+        case GLFW_KEY_B:
+            if (!s.scene.cropBox.enabled && s.scene.cropBox.hi.x > 1e8) {
+                const auto [lo, hi] = s.scene.worldBounds();
+                s.scene.cropBox = {lo, hi, true};
+            } else {
+                s.scene.cropBox.enabled = !s.scene.cropBox.enabled;
+            }
+            break;
+        case GLFW_KEY_L:
+            s.landmarks.mode = s.landmarks.mode == Landmarking::Mode::Off ? Landmarking::Mode::Reference : Landmarking::Mode::Off;
+            s.report(s.landmarks.mode == Landmarking::Mode::Off ? "landmarks: off" : "landmarks: click a point on the reference volume");
+            break;
+        case GLFW_KEY_S:
+            if (ctrl) saveSession(s, s.form.sessionFile, s.form.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
+            else saveScreenshot(s, uniqueScreenshotName(), {0, 0}, io::Overwrite::No);
+            break;
+        case GLFW_KEY_M:
+            if (!s.movie) {
+                MovieRequest r;
+                r.file = s.form.movieFile;
+                r.cycles = s.form.cycles;
+                r.fps = s.form.fps;
+                r.size = {s.form.movieSize[0], s.form.movieSize[1]};
+                r.overwrite = s.form.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
+                startMovie(s, r);
+            }
+            break;
+        case GLFW_KEY_TAB: s.showUi = !s.showUi; break;
+        case GLFW_KEY_H:
+        case GLFW_KEY_F1: s.showHelp = !s.showHelp; break;
+        case GLFW_KEY_ESCAPE:
+            if (s.movie) {
+                s.movie.reset();
+                s.report("movie export cancelled");
+            } else if (s.landmarks.mode != Landmarking::Mode::Off) {
+                s.landmarks.mode = Landmarking::Mode::Off;
+            } else {
+                glfwSetWindowShouldClose(s.window, GLFW_TRUE);
+            }
+            break;
+        default: break;
+        }
+    } catch (const io::InputError& e) {
+        s.report(e.what(), true);
+    } catch (const std::invalid_argument& e) {
+        s.report(e.what(), true);
+    }
+}
+
+void onMouseButton(ViewerState& s, int button, int action, int mods) {
+    if (action == GLFW_PRESS) {
+        if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
+        glfwGetCursorPos(s.window, &s.lastX, &s.lastY);
+        if (button == GLFW_MOUSE_BUTTON_LEFT && s.sceneReady && s.landmarks.mode != Landmarking::Mode::Off) {
+            pickLandmark(s, s.landmarks.mode == Landmarking::Mode::Reference, framebufferPixel(s, s.lastX, s.lastY));
+            return;
+        }
+        s.dragButton = button;
+        s.dragMovesClipPlane = (mods & GLFW_MOD_CONTROL) && button == GLFW_MOUSE_BUTTON_LEFT;
+        if ((mods & GLFW_MOD_SHIFT) && button == GLFW_MOUSE_BUTTON_LEFT) s.dragButton = GLFW_MOUSE_BUTTON_MIDDLE;
+    } else {
+        s.dragButton = -1;
+    }
+}
+
+void onCursor(ViewerState& s, double x, double y) {
+    const double dx = x - s.lastX, dy = y - s.lastY;
+    s.lastX = x;
+    s.lastY = y;
+    if (s.dragButton < 0 || !s.sceneReady) return;
+    int w = 0, h = 0;
+    glfwGetWindowSize(s.window, &w, &h);
+    fusion::Camera& cam = s.scene.camera;
+    if (s.dragMovesClipPlane) moveClipPlane(s, -dy * 0.25);
+    else if (s.dragButton == GLFW_MOUSE_BUTTON_LEFT) cam.orbit(dx * 0.4, -dy * 0.4);
+    else if (s.dragButton == GLFW_MOUSE_BUTTON_RIGHT) cam.zoom(std::pow(1.005, -dy));
+    else if (s.dragButton == GLFW_MOUSE_BUTTON_MIDDLE) cam.pan(dx / std::max(h, 1), dy / std::max(h, 1));
+}
+
+}  // namespace
+
+void installInputCallbacks(ViewerState& s) {
+    glfwSetWindowUserPointer(s.window, &s);
+    glfwSetKeyCallback(s.window, [](GLFWwindow* w, int k, int, int a, int m) { onKey(*stateOf(w), k, a, m); });
+    glfwSetMouseButtonCallback(s.window, [](GLFWwindow* w, int b, int a, int m) { onMouseButton(*stateOf(w), b, a, m); });
+    glfwSetCursorPosCallback(s.window, [](GLFWwindow* w, double x, double y) { onCursor(*stateOf(w), x, y); });
+    glfwSetScrollCallback(s.window, [](GLFWwindow* w, double, double dy) {
+        if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
+        if (stateOf(w)->sceneReady) stateOf(w)->scene.camera.zoom(std::pow(1.1, dy));
+    });
+}
+
+const std::vector<Shortcut>& shortcuts() {
+    static const std::vector<Shortcut> list = {
+        {"Left drag", "orbit the camera about its target"},
+        {"Right drag / wheel", "zoom"},
+        {"Middle drag / Shift+left drag", "pan"},
+        {"Ctrl+left drag", "move the clip plane along its normal"},
+        {"Space", "play / pause"},
+        {"Left / Right", "step one phase back / forward (pauses)"},
+        {"Up / Down", "heart rate +5 / -5 bpm"},
+        {"Shift+arrows", "orbit by 5 degrees"},
+        {"Ctrl+arrows", "pan"},
+        {"+ / -", "zoom in / out"},
+        {"1 ... 6", "anterior, posterior, left, right, superior, inferior view"},
+        {"R", "reset the camera"},
+        {"C", "clip plane on/off (a new one faces the view)"},
+        {"Page Up / Page Down", "move the clip plane 2 mm (Shift: 10 mm)"},
+        {"B", "crop box on/off"},
+        {"L", "landmark mode: click the reference volume, then the modality"},
+        {"S", "screenshot at window size (new file name, with JSON sidecar)"},
+        {"Ctrl+S", "save the session (scene file)"},
+        {"M", "export a movie with the Export panel's settings"},
+        {"Tab", "hide / show the panels"},
+        {"H / F1", "this help"},
+        {"Esc", "cancel an export, leave landmark mode, or quit"},
+    };
+    return list;
+}
+
+}  // namespace phasecast::app

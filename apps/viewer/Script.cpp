@@ -1,0 +1,90 @@
+#include "viewer/Script.h"
+
+#include "Options.h"
+
+#include <map>
+#include <sstream>
+
+namespace phasecast::app {
+
+namespace {
+struct Signature {
+    int minArgs, maxArgs;
+    const char* usage;
+};
+
+const std::map<std::string, Signature>& signatures() {
+    static const std::map<std::string, Signature> table = {
+        {"play", {0, 0, "play                      start playback"}},
+        {"pause", {0, 0, "pause                     stop playback"}},
+        {"toggle", {0, 0, "toggle                    play/pause"}},
+        {"phase", {1, 1, "phase PHI                 scrub to phase PHI in [0,1) (pauses)"}},
+        {"frame", {1, 1, "frame K                   scrub to frame K of the reference modality (pauses)"}},
+        {"step", {1, 1, "step +N|-N                step N reference frames forward or back (pauses)"}},
+        {"bpm", {1, 1, "bpm X                     heart rate"}},
+        {"speed", {1, 1, "speed X                   playback speed factor"}},
+        {"loop", {1, 1, "loop on|off               loop playback"}},
+        {"opacity", {2, 2, "opacity M X               opacity of modality M (index or name) to X"}},
+        {"visible", {2, 2, "visible M on|off          show or hide modality M"}},
+        {"interpolate", {2, 2, "interpolate M on|off      temporal interpolation of modality M"}},
+        {"preset", {2, 2, "preset M NAME             transfer-function preset of volume M over its value range"}},
+        {"window", {3, 3, "window M W L              window and level of plane M"}},
+        {"colormap", {2, 2, "colormap M gray|hot|cool  colour map of plane M"}},
+        {"view", {1, 1, "view NAME                 anterior, posterior, left, right, superior, inferior"}},
+        {"orbit", {2, 2, "orbit AZ EL               orbit the camera by degrees"}},
+        {"zoom", {1, 1, "zoom F                    zoom by factor F"}},
+        {"reset", {0, 0, "reset                     the camera the scene opened with"}},
+        {"clip", {1, 6, "clip off | clip PX PY PZ NX NY NZ   clip plane through P keeping the side N points to"}},
+        {"crop", {1, 6, "crop off | crop X0 Y0 Z0 X1 Y1 Z1   crop box in the world (mm)"}},
+        {"nudge", {7, 8, "nudge M TX TY TZ RX RY RZ [all|phase]   move modality M (mm, degrees)"}},
+        {"landmarks", {1, 1, "landmarks M               modality registered by the landmark pairs"}},
+        {"pick", {3, 3, "pick ref|mod X Y          place a landmark at window pixel (X, Y)"}},
+        {"target", {0, 0, "target                    mark the last pair as a target (TRE)"}},
+        {"fit", {0, 0, "fit                       fit the landmark pairs and apply the registration"}},
+        {"itk", {2, 3, "itk M FILE [overwrite]    save modality M's registration at this phase as ITK"}},
+        {"save", {1, 2, "save FILE [overwrite]     save the session as a scene file"}},
+        {"open", {1, 1, "open FILE                 open a scene or volume file"}},
+        {"screenshot", {1, 3, "screenshot FILE [WxH] [overwrite]   PNG + FILE.json sidecar"}},
+        {"movie", {1, 5, "movie FILE [CYCLES] [FPS] [WxH] [overwrite]   MP4/AVI export (waits for it)"}},
+        {"capture", {1, 1, "capture FILE              the view at window size, replacing FILE"}},
+        {"wait", {1, 1, "wait N                    draw N frames"}},
+        {"quit", {0, 0, "quit                      close the viewer"}},
+    };
+    return table;
+}
+}  // namespace
+
+const std::vector<std::string>& scriptCommandHelp() {
+    static const std::vector<std::string> lines = [] {
+        std::vector<std::string> out;
+        for (const auto& [name, sig] : signatures()) out.push_back(sig.usage);
+        return out;
+    }();
+    return lines;
+}
+
+std::vector<ScriptCommand> parseScript(const std::string& text) {
+    std::vector<ScriptCommand> out;
+    std::string part;
+    std::string normalized = text;
+    for (char& c : normalized)
+        if (c == '\n') c = ';';
+    std::stringstream commands(normalized);
+    while (std::getline(commands, part, ';')) {
+        std::stringstream words(part);
+        ScriptCommand c;
+        words >> c.name;
+        if (c.name.empty()) continue;
+        for (std::string w; words >> w;) c.args.push_back(w);
+        c.text = part.substr(part.find_first_not_of(" \t"));
+        const auto sig = signatures().find(c.name);
+        if (sig == signatures().end()) throw UsageError("--script: unknown command '" + c.name + "' (see docs/USER_GUIDE.md)");
+        const int n = int(c.args.size());
+        if (n < sig->second.minArgs || n > sig->second.maxArgs)
+            throw UsageError("--script: '" + c.text + "': expected " + sig->second.usage);
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+}  // namespace phasecast::app

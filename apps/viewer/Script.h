@@ -1,0 +1,41 @@
+// Scripted viewer actions, so that tests (and batch jobs) can drive the interface without a
+// person: `phasecast view SCENE --script "pause; phase 0.25; opacity 1 0.5; save s.json"`.
+// Commands are separated by ';' (or new lines), words by spaces; one command runs per drawn
+// frame, in order, through the same actions as the keys and panels. The command list is in
+// docs/USER_GUIDE.md ("Scripted actions") and in scriptCommandHelp().
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace phasecast::app {
+
+struct ScriptCommand {
+    std::string name;
+    std::vector<std::string> args;
+    std::string text;  // as written, for messages
+};
+
+// Throws UsageError (exit 2) for an unknown command or a wrong number of arguments.
+std::vector<ScriptCommand> parseScript(const std::string& text);
+// One line per command: "name ARGS  what it does".
+const std::vector<std::string>& scriptCommandHelp();
+
+struct ViewerState;
+
+class ScriptRunner {
+public:
+    explicit ScriptRunner(std::vector<ScriptCommand> commands) : commands_(std::move(commands)) {}
+    bool done() const { return next_ >= commands_.size() && wait_ == 0; }
+    // Runs the next command (or counts down a `wait`). A refused file write or a bad argument
+    // value throws (io::InputError, UsageError): the viewer prints it and exits with its code.
+    void step(ViewerState& state);
+
+private:
+    std::vector<ScriptCommand> commands_;
+    std::size_t next_ = 0;
+    int wait_ = 0;
+};
+
+}  // namespace phasecast::app

@@ -1,0 +1,222 @@
+// The viewer's actions, shared by keys, panels and the script.
+#include "viewer/Modality.h"
+#include "viewer/ViewerState.h"
+
+#include "fusion/RayPick.h"
+#include "io/InputError.h"
+#include "io/ItkTransformFile.h"
+#include "io/PngWriter.h"
+#include "io/SceneFile.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+namespace phasecast::app {
+
+namespace fs = std::filesystem;
+
+ivec2 ViewerState::framebufferSize() const {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window, &w, &h);
+    return {std::max(w, 1), std::max(h, 1)};
+}
+
+void ViewerState::report(std::string text, bool error) {
+    std::fprintf(error ? stderr : stdout, "%s%s\n", error ? "phasecast: " : "", text.c_str());
+    std::fflush(error ? stderr : stdout);
+    status = {std::move(text), error};
+}
+
+void adoptScene(ViewerState& s, fusion::Scene scene, fs::path path) {
+    s.scene = std::move(scene);
+    s.scenePath = std::move(path);
+    s.home = s.scene.camera;
+    const fusion::Playback& p = s.scene.playback;
+    s.clock = fusion::PhaseClock(p.bpm);
+    if (!p.rPeaks.empty()) s.clock.setRPeaks(p.rPeaks);
+    s.clock.setSpeed(p.speed);
+    s.clock.setLoop(p.loop);
+    s.clock.scrub(p.phase);
+    if (p.playing) s.clock.play();
+    s.selected = std::min<std::size_t>(s.selected, modalityCount(s.scene) - 1);
+    s.landmarks = {};
+    s.landmarks.modality = modalityCount(s.scene) > 1 ? 1 : 0;
+    s.histograms.clear();
+    s.sceneReady = true;
+}
+
+void stepPhase(ViewerState& s, int direction) {
+    s.clock.pause();
+    s.clock.step(direction, int(std::max<std::size_t>(1, s.scene.referenceFrameCount())));
+}
+
+void scrubPhase(ViewerState& s, double phase) {
+    s.clock.pause();
+    s.clock.scrub(phase);
+}
+
+void applyStandardView(ViewerState& s, fusion::AnatomicalView view) {
+    const auto [lo, hi] = s.scene.worldBounds();
+    s.scene.camera = fusion::Camera::standardView(view, lo, hi, s.scene.camera.fovYDegrees);
+}
+
+void setPlaybackFromClock(ViewerState& s) {
+    fusion::Playback& p = s.scene.playback;
+    p.bpm = s.clock.heartRate();
+    p.speed = s.clock.speed();
+    p.loop = s.clock.loop();
+    p.playing = s.clock.playing();
+    p.phase = s.clock.phase();
+}
+
+void saveSession(ViewerState& s, const fs::path& file, io::Overwrite overwrite) {
+    setPlaybackFromClock(s);
+    io::writeScene(s.scene, file, overwrite);
+    s.scenePath = file;
+    s.report("saved the session to " + file.string());
+}
+
+void saveScreenshot(ViewerState& s, const fs::path& file, ivec2 size, io::Overwrite overwrite) {
+    if (size.x <= 0 || size.y <= 0) size = s.framebufferSize();
+    fs::path sidecar = file;
+    sidecar.replace_extension(".json");
+    if (overwrite == io::Overwrite::No)
+        for (const fs::path& p : {file, sidecar})
+            if (fs::exists(p)) throw io::InputError(p, "", "exists already; not overwriting it (tick 'overwrite' to replace it)");
+    // Rendered offscreen at the chosen size by the same ray caster: not a stretched grab.
+    const double phase = s.clock.phase();
+    const fusion::RgbaImage image = s.caster->render(s.scene, fusion::frameAt(s.scene, phase), *s.gpu, size);
+    // The sidecar is a scene file paused at this phase: `phasecast render FILE.json` (or `view`)
+    // reproduces the picture.
+    fusion::Scene state = s.scene;
+    setPlaybackFromClock(s);
+    state.playback = s.scene.playback;
+    state.playback.playing = false;
+    state.playback.phase = phase;
+    const std::string json = io::sceneToJsonText(state, sidecar);
+    io::writePng(image, file, overwrite);
+    io::writeAtomically(sidecar, overwrite, [&](const fs::path& tmp) { std::ofstream(tmp) << json; });
+    char text[64];
+    std::snprintf(text, sizeof text, " (%dx%d, phase %.3f)", size.x, size.y, phase);
+    s.report("screenshot: " + file.string() + text + " + " + sidecar.filename().string());
+}
+
+void startMovie(ViewerState& s, const MovieRequest& request) {
+    setPlaybackFromClock(s);
+    s.movie = std::make_unique<MovieExport>(s.scene, request);
+    s.report("exporting " + std::to_string(s.movie->frameCount()) + " frames to " + request.file.string());
+}
+
+void nudgeRegistration(ViewerState& s, std::size_t m, const dvec3& translationMm, const dvec3& rotationDegrees,
+                       bool allPhases) {
+    ModalityFields f = fieldsOf(s.scene, m);
+    fusion::Registration& reg = *f.registration;
+    const double phase = s.clock.phase();
+    // The centre of rotation: the centre of the modality's current frame where it is shown now.
+    const ModalityRef ref = modalityAt(s.scene, m);
+    const fusion::SceneFrame frame = fusion::frameAt(s.scene, phase);
+    const auto [lo, hi] = f.sequence->geometry.worldBounds();
+    dvec3 centre = transformPoint(reg.at(phase), 0.5 * (lo + hi));
+    for (const auto& v : frame.volumes)
+        if (!ref.plane && v.layer == ref.index) centre = transformPoint(glm::inverse(v.textureFromWorld), dvec3(0.5));
+    for (const auto& p : frame.planes)
+        if (ref.plane && p.layer == ref.index) centre = transformPoint(p.worldFromTexture, dvec3(0.5));
+    dmat4 rotation(1.0);
+    rotation = glm::rotate(rotation, glm::radians(rotationDegrees.z), dvec3(0, 0, 1));
+    rotation = glm::rotate(rotation, glm::radians(rotationDegrees.y), dvec3(0, 1, 0));
+    rotation = glm::rotate(rotation, glm::radians(rotationDegrees.x), dvec3(1, 0, 0));
+    const dmat4 delta = glm::translate(dmat4(1.0), centre + translationMm) * rotation * glm::translate(dmat4(1.0), -centre);
+
+    if (allPhases) {
+        if (reg.isIdentity()) {
+            reg.phases = {0.0};
+            reg.referenceFromModality = {dmat4(1.0)};
+        }
+        for (dmat4& key : reg.referenceFromModality) key = delta * key;
+        return;
+    }
+    // One phase: make the registration per reference frame (keys at every reference frame's
+    // phase, keeping what it was), then change the key of the frame nearest the current phase.
+    const auto& phases = s.scene.volumes.empty() ? s.scene.planes[0].images->framePhases : s.scene.volumes[0].sequence->framePhases;
+    fusion::Registration perFrame;
+    for (double phi : phases) {
+        perFrame.phases.push_back(phi);
+        perFrame.referenceFromModality.push_back(reg.at(phi));
+    }
+    // Keys are ascending (Registration::validate); frame phases normally are, sort to be sure.
+    std::vector<std::size_t> order(phases.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return phases[a] < phases[b]; });
+    fusion::Registration sorted;
+    for (std::size_t i : order) {
+        sorted.phases.push_back(perFrame.phases[i]);
+        sorted.referenceFromModality.push_back(perFrame.referenceFromModality[i]);
+    }
+    const std::size_t k = fusion::nearestFrame(sorted.phases, phase);
+    sorted.referenceFromModality[k] = delta * sorted.referenceFromModality[k];
+    reg = std::move(sorted);
+}
+
+void saveRegistrationItk(ViewerState& s, std::size_t m, const fs::path& file, io::Overwrite overwrite) {
+    const fusion::Registration& reg = *fieldsOf(s.scene, m).registration;
+    // ITK maps fixed (reference) points to moving (modality) points: the inverse of ours.
+    io::writeItkTransform(glm::inverse(reg.at(s.clock.phase())), file, overwrite);
+    s.report("saved the registration of " + *fieldsOf(s.scene, m).name + " to " + file.string());
+}
+
+void moveClipPlane(ViewerState& s, double mm) {
+    if (s.scene.clipPlanes.empty()) {
+        const auto [lo, hi] = s.scene.worldBounds();
+        const fusion::RayBasis b = s.scene.camera.rayBasis(1.0);
+        s.scene.clipPlanes.push_back({0.5 * (lo + hi), b.forward, true});
+    }
+    fusion::ClipPlane& c = s.scene.clipPlanes[0];
+    c.enabled = true;
+    c.point += mm * glm::normalize(c.normal);
+}
+
+bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel) {
+    const fusion::SceneFrame frame = s.currentFrame();
+    const fusion::PickRay ray = fusion::rayThroughPixel(s.scene.camera, s.framebufferSize(), pixel);
+    if (reference) {
+        if (s.scene.volumes.empty()) {
+            s.report("landmarks: the scene has no reference volume", true);
+            return false;
+        }
+        const auto hit = fusion::pickVolume(s.scene, frame, 0, ray);
+        if (!hit) {
+            s.report("landmarks: nothing opaque of " + s.scene.volumes[0].name + " under the cursor", true);
+            return false;
+        }
+        s.landmarks.pendingReference = hit->world;
+        s.landmarks.mode = Landmarking::Mode::Modality;
+        s.report("landmark on " + s.scene.volumes[0].name + "; now click the same point on " + *fieldsOf(s.scene, s.landmarks.modality).name);
+        return true;
+    }
+    if (!s.landmarks.pendingReference) {
+        s.report("landmarks: place the reference point first", true);
+        return false;
+    }
+    const std::size_t m = s.landmarks.modality;
+    const ModalityRef ref = modalityAt(s.scene, m);
+    const auto hit = ref.plane ? fusion::pickPlane(s.scene, frame, ref.index, ray) : fusion::pickVolume(s.scene, frame, ref.index, ray);
+    if (!hit) {
+        s.report("landmarks: the ray misses " + *fieldsOf(s.scene, m).name, true);
+        return false;
+    }
+    const auto& phases = s.scene.volumes[0].sequence->framePhases;
+    const double phase = phases[fusion::nearestFrame(phases, s.clock.phase())];
+    const dmat4 modalityFromReference = glm::inverse(fieldsOf(s.scene, m).registration->at(s.clock.phase()));
+    s.landmarks.pairs.push_back({phase, *s.landmarks.pendingReference, transformPoint(modalityFromReference, hit->world), false});
+    s.landmarks.pendingReference.reset();
+    s.landmarks.mode = Landmarking::Mode::Reference;
+    s.report("landmark pair " + std::to_string(s.landmarks.pairs.size()) + " placed");
+    return true;
+}
+
+}  // namespace phasecast::app

@@ -1,0 +1,66 @@
+// The playback panel: play/pause, steps, heart rate, speed, loop, and a timeline with one row
+// per modality showing where its frames fall in the cycle; click or drag it to scrub.
+#include "viewer/Modality.h"
+#include "viewer/ViewerState.h"
+
+#include "fusion/PhaseMapping.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+namespace phasecast::app {
+
+void drawPlaybackPanel(ViewerState& s) {
+    if (ImGui::Button(s.clock.playing() ? "Pause" : "Play", ImVec2(60, 0))) s.clock.toggle();
+    ImGui::SameLine();
+    if (ImGui::ArrowButton("##back", ImGuiDir_Left)) stepPhase(s, -1);
+    ImGui::SameLine();
+    if (ImGui::ArrowButton("##forward", ImGuiDir_Right)) stepPhase(s, +1);
+    ImGui::SameLine();
+    bool loop = s.clock.loop();
+    if (ImGui::Checkbox("loop", &loop)) s.clock.setLoop(loop);
+    ImGui::SameLine();
+    ImGui::Text("cycle %d", s.clock.cycle());
+    float bpm = float(s.clock.heartRate());
+    if (!s.clock.rPeaks().empty()) ImGui::TextDisabled("heart rate from %zu R peaks", s.clock.rPeaks().size());
+    else if (ImGui::SliderFloat("heart rate (bpm)", &bpm, 20.0f, 200.0f, "%.0f")) s.clock.setHeartRate(bpm);
+    float speed = float(s.clock.speed());
+    if (ImGui::SliderFloat("speed", &speed, 0.05f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) s.clock.setSpeed(speed);
+    float phase = float(s.clock.phase());
+    if (ImGui::SliderFloat("phase", &phase, 0.0f, 0.9999f, "%.3f")) scrubPhase(s, phase);
+
+    // Timeline
+    const std::size_t rows = modalityCount(s.scene);
+    const float rowHeight = 16.0f, labelWidth = 110.0f;
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const float width = std::max(100.0f, ImGui::GetContentRegionAvail().x);
+    const float trackWidth = width - labelWidth;
+    const ImVec2 size(width, rowHeight * float(rows) + 4);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(25, 25, 30, 255));
+    const double phi = s.clock.phase();
+    for (std::size_t i = 0; i < rows; ++i) {
+        ModalityFields f = fieldsOf(s.scene, i);
+        const float y0 = origin.y + 2 + rowHeight * float(i), y1 = y0 + rowHeight - 3;
+        dl->AddText(ImVec2(origin.x + 4, y0), *f.visible ? IM_COL32(220, 220, 220, 255) : IM_COL32(120, 120, 120, 255),
+                    f.name->substr(0, 14).c_str());
+        const auto& phases = f.sequence->framePhases;
+        const std::size_t current = fusion::nearestFrame(phases, phi);
+        for (std::size_t k = 0; k < phases.size(); ++k) {
+            const float x = origin.x + labelWidth + float(phases[k]) * trackWidth;
+            dl->AddLine(ImVec2(x, y0), ImVec2(x, y1), k == current ? IM_COL32(255, 210, 60, 255) : IM_COL32(120, 160, 220, 255),
+                        k == current ? 3.0f : 1.0f);
+        }
+    }
+    const float cursor = origin.x + labelWidth + float(phi) * trackWidth;
+    dl->AddLine(ImVec2(cursor, origin.y), ImVec2(cursor, origin.y + size.y), IM_COL32(255, 80, 80, 255), 2.0f);
+    ImGui::InvisibleButton("##timeline", size);
+    if (ImGui::IsItemActive()) {
+        const float x = ImGui::GetIO().MousePos.x - origin.x - labelWidth;
+        scrubPhase(s, std::clamp(double(x / trackWidth), 0.0, 0.99999));
+    }
+    ImGui::TextDisabled("timeline: each tick is a frame; click or drag to scrub");
+}
+
+}  // namespace phasecast::app

@@ -1,0 +1,121 @@
+// The registration panel: nudges of the selected modality (this phase or all phases), landmark
+// pairs with FRE/TRE and the fitted registration, saving it as an ITK transform file.
+#include "viewer/Modality.h"
+#include "viewer/ViewerState.h"
+
+#include "io/InputError.h"
+
+#include <imgui.h>
+
+#include <cmath>
+
+namespace phasecast::app {
+
+namespace {
+void guarded(ViewerState& s, const std::function<void()>& action) {
+    try {
+        action();
+    } catch (const std::exception& e) {
+        s.report(e.what(), true);
+    }
+}
+}  // namespace
+
+void drawRegistrationPanel(ViewerState& s) {
+    if (modalityCount(s.scene) < 2) {
+        ImGui::TextDisabled("one modality only: nothing to register");
+        return;
+    }
+    if (s.selected == 0) s.selected = 1;  // the reference does not move
+    ModalityFields f = fieldsOf(s.scene, s.selected);
+    ImGui::Text("moving: %s (select it in Modalities)", f.name->c_str());
+    ImGui::TextDisabled("%s", f.registration->isIdentity() ? "no registration"
+                              : f.registration->referenceFromModality.size() == 1
+                                  ? "one transform for all phases"
+                                  : "one transform per phase");
+    ImGui::Checkbox("all phases", &s.nudgeAllPhases);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(70);
+    ImGui::DragFloat("mm", &s.nudgeMm, 0.1f, 0.1f, 50.0f, "%.1f");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(70);
+    ImGui::DragFloat("deg", &s.nudgeDegrees, 0.1f, 0.1f, 45.0f, "%.1f");
+    const char* axes[3] = {"L", "P", "S"};
+    for (int a = 0; a < 3; ++a) {
+        ImGui::PushID(a);
+        dvec3 t(0.0), r(0.0);
+        if (ImGui::Button("-")) t[a] = -s.nudgeMm;
+        ImGui::SameLine();
+        if (ImGui::Button("+")) t[a] = s.nudgeMm;
+        ImGui::SameLine();
+        ImGui::Text("move %s   ", axes[a]);
+        ImGui::SameLine();
+        if (ImGui::Button("-##r")) r[a] = -s.nudgeDegrees;
+        ImGui::SameLine();
+        if (ImGui::Button("+##r")) r[a] = s.nudgeDegrees;
+        ImGui::SameLine();
+        ImGui::Text("rotate about %s", axes[a]);
+        if (t != dvec3(0.0) || r != dvec3(0.0)) nudgeRegistration(s, s.selected, t, r, s.nudgeAllPhases);
+        ImGui::PopID();
+    }
+    if (ImGui::Button("Clear the registration")) *f.registration = {};
+
+    ImGui::Separator();
+    Landmarking& l = s.landmarks;
+    if (l.modality == 0 || l.modality >= modalityCount(s.scene)) l.modality = 1;
+    ImGui::Text("landmarks on %s", fieldsOf(s.scene, l.modality).name->c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("use the selected")) l.modality = s.selected;
+    bool on = l.mode != Landmarking::Mode::Off;
+    if (ImGui::Checkbox("place by clicking (L)", &on)) l.mode = on ? Landmarking::Mode::Reference : Landmarking::Mode::Off;
+    if (on)
+        ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "click the %s",
+                           l.mode == Landmarking::Mode::Reference ? "reference volume (first opaque hit)" : "same point on the modality");
+    ImGui::Checkbox("one transform for all phases (pooled)", &l.pooled);
+    if (ImGui::BeginTable("pairs", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+        ImGui::TableSetupColumn("#");
+        ImGui::TableSetupColumn("phase");
+        ImGui::TableSetupColumn("target");
+        ImGui::TableSetupColumn("residual");
+        ImGui::TableHeadersRow();
+        int erase = -1;
+        for (std::size_t i = 0; i < l.pairs.size(); ++i) {
+            ImGui::PushID(int(i));
+            LandmarkPair& p = l.pairs[i];
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            if (ImGui::SmallButton("x")) erase = int(i);
+            ImGui::SameLine();
+            ImGui::Text("%zu", i + 1);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f", p.phase);
+            ImGui::TableNextColumn();
+            ImGui::Checkbox("##t", &p.target);
+            ImGui::TableNextColumn();
+            if (l.fitted) ImGui::Text("%.2f mm", glm::length(p.reference - transformPoint(l.fitted->at(p.phase), p.modality)));
+            ImGui::PopID();
+        }
+        ImGui::EndTable();
+        if (erase >= 0) l.pairs.erase(l.pairs.begin() + erase);
+    }
+    if (ImGui::Button("Fit")) l.fit();
+    ImGui::SameLine();
+    if (l.fitted && ImGui::Button("Apply to the modality")) *fieldsOf(s.scene, l.modality).registration = *l.fitted;
+    ImGui::SameLine();
+    if (ImGui::Button("Clear pairs")) l = Landmarking{Landmarking::Mode::Off, l.modality};
+    if (l.fitted) {
+        ImGui::Text("FRE %.2f mm", l.freMm);
+        ImGui::SameLine();
+        if (std::isnan(l.treMm)) ImGui::TextDisabled("TRE: mark pairs as targets");
+        else ImGui::Text("TRE %.2f mm", l.treMm);
+    } else if (!l.message.empty()) {
+        ImGui::TextColored(ImVec4(1, 0.5f, 0.5f, 1), "%s", l.message.c_str());
+    }
+
+    ImGui::Separator();
+    ImGui::InputText("ITK file", s.form.itkFile, sizeof s.form.itkFile);
+    if (ImGui::Button("Save this phase's transform as ITK"))
+        guarded(s, [&] { saveRegistrationItk(s, s.selected, s.form.itkFile, s.form.overwrite ? io::Overwrite::Yes : io::Overwrite::No); });
+}
+
+}  // namespace phasecast::app

@@ -1,0 +1,54 @@
+// Movies of a rendered sequence: MP4 (MPEG-4 part 2, "mp4v") or AVI (Motion JPEG) through
+// OpenCV's videoio; where no codec opens, a numbered PNG sequence in a folder instead
+// (FILE without its extension + "_frames/frame_00000.png"). The movie is written under a
+// temporary name beside the target and renamed into place by finish(), so a cancelled or failed
+// export leaves nothing behind; an existing target is never replaced unless asked.
+#pragma once
+
+#include "fusion/Image.h"
+#include "fusion/Math.h"
+#include "io/AtomicFile.h"
+
+#include <filesystem>
+#include <memory>
+
+namespace phasecast::io {
+
+struct MovieOptions {
+    double fps = 25.0;
+    ivec2 size{512, 512};
+    Overwrite overwrite = Overwrite::No;
+    bool forcePngSequence = false;  // skip the codecs (tests of the fallback)
+};
+
+class MovieWriter {
+public:
+    // Throws InputError: the target exists (and overwrite is No), its folder is missing, the
+    // extension is neither .mp4 nor .avi, or not even the PNG fallback can be written.
+    MovieWriter(const std::filesystem::path& file, const MovieOptions& options);
+    ~MovieWriter();  // without finish(): removes what was written
+    MovieWriter(const MovieWriter&) = delete;
+    MovieWriter& operator=(const MovieWriter&) = delete;
+
+    // Appends one frame; its size must be options.size.
+    void write(const fusion::RgbaImage& frame);
+    // Closes the movie and moves it into place; returns where it went (the file, or the PNG
+    // folder when the codecs were unavailable).
+    std::filesystem::path finish();
+
+    bool isPngSequence() const;
+    std::size_t framesWritten() const { return frames_; }
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    std::size_t frames_ = 0;
+};
+
+// Frames of a movie of `cycles` heart beats at `fps` for a heart rate (beats per minute) at
+// playback `speed`: round(cycles * fps * 60 / (bpm * speed)), at least 1. Frame i shows phase
+// fract(i * bpm * speed / (60 * fps)).
+std::size_t movieFrameCount(double cycles, double fps, double bpm, double speed = 1.0);
+double movieFramePhase(std::size_t frame, double fps, double bpm, double speed = 1.0);
+
+}  // namespace phasecast::io
