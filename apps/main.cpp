@@ -42,6 +42,23 @@ int main(int argc, char** argv) {
     auto* infoCmd = cli.add_subcommand("info", "describe image files: geometry, frames, phases");
     infoCmd->add_option("files", info.files, "files to describe")->required();
     infoCmd->add_flag("--json", info.json, "print JSON");
+    infoCmd->add_option("--calibration", info.calibration, "PLUS device-set XML or transform file (ImageToProbe)");
+    infoCmd->add_option("--bpm", info.bpm, "heart rate for frame phases from timestamps")->check(CLI::Range(1.0, 400.0));
+
+    app::SimulateArgs simulate;
+    auto* simulateCmd = cli.add_subcommand("simulate-us", "cut simulated ultrasound planes from an MR sequence at known poses");
+    simulateCmd->add_option("mr", simulate.mr, "MR volume sequence")->required();
+    simulateCmd->add_option("--out", simulate.outDir, "output folder")->required();
+    simulateCmd->add_option("--poses", simulate.poses, "plane poses (JSON, docs/SCENE_FORMAT.md); default: three central planes");
+    simulateCmd->add_flag("!--no-speckle", simulate.speckle, "no speckle (for exact comparisons)");
+    simulateCmd->add_flag("--overwrite", simulate.overwrite, "replace existing files");
+
+    app::LandmarkArgs landmarks;
+    auto* landmarkCmd = cli.add_subcommand("landmarks", "rigid/similarity registration from MR-US landmark pairs");
+    landmarkCmd->add_option("pairs", landmarks.pairs, "text file: mrX mrY mrZ usX usY usZ [fit|test] per line")->required();
+    landmarkCmd->add_option("--out", landmarks.out, "write the transform as an ITK .tfm file (for 3D Slicer)");
+    landmarkCmd->add_flag("--similarity", landmarks.similarity, "also fit one isotropic scale");
+    landmarkCmd->add_flag("--overwrite", landmarks.overwrite, "replace an existing --out file");
 
     app::BenchArgs bench;
     auto* benchCmd = cli.add_subcommand("bench", "time static, beating and reupload playback");
@@ -73,6 +90,8 @@ int main(int argc, char** argv) {
         if (infoCmd->parsed()) return app::runInfo(info);
         if (benchCmd->parsed()) return app::runBench(bench);
         if (viewCmd->parsed()) return app::runView(view);
+        if (simulateCmd->parsed()) return app::runSimulateUs(simulate);
+        if (landmarkCmd->parsed()) return app::runLandmarks(landmarks);
         return app::runDefault();
     } catch (const app::UsageError& e) {
         std::fprintf(stderr, "phasecast: %s\n", e.what());

@@ -35,6 +35,8 @@ int runPhantom(const PhantomArgs& args);
 struct InfoArgs {
     std::vector<std::string> files;
     bool json = false;
+    std::filesystem::path calibration;  // PLUS device-set XML or transform file for tracked sequences
+    double bpm = 0.0;                   // heart rate for phases from timestamps
 };
 int runInfo(const InfoArgs& args);
 
@@ -57,6 +59,23 @@ struct ViewArgs {
     std::string script;  // scripted actions (apps/viewer/Script.h)
 };
 int runView(const ViewArgs& args);
+
+struct SimulateArgs {
+    std::filesystem::path mr;
+    std::filesystem::path outDir;
+    std::filesystem::path poses;  // empty: three planes through the volume centre
+    bool speckle = true;
+    bool overwrite = false;
+};
+int runSimulateUs(const SimulateArgs& args);
+
+struct LandmarkArgs {
+    std::filesystem::path pairs;
+    std::filesystem::path out;  // ITK transform file for Slicer (optional)
+    bool similarity = false;
+    bool overwrite = false;
+};
+int runLandmarks(const LandmarkArgs& args);
 
 // `phasecast` with no arguments: the viewer on the demo, or headless PNGs with no display.
 int runDefault();

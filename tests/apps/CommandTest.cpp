@@ -7,6 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
 using namespace phasecast;
 using test::quoted;
 
@@ -82,4 +86,44 @@ TEST(Command, HeadlessDemoWritesOnePicturePerPhase) {
         for (const auto& f : std::filesystem::directory_iterator(d.path())) pngs += f.path().extension() == ".png";
     EXPECT_EQ(pngs, 20u) << output;
     EXPECT_NE(output.find("phasecast-demo-"), std::string::npos) << "the demo must say where the pictures went";
+}
+
+TEST(Command, LandmarksRecoverAKnownTransformAndWriteItForSlicer) {
+    const auto dir = test::scratchDir("landmarks");
+    const dmat4 truth = glm::translate(dmat4(1.0), dvec3(12.0, -7.5, 3.0)) *
+                        glm::rotate(dmat4(1.0), glm::radians(17.0), glm::normalize(dvec3(0.2, 1.0, 0.4)));
+    std::ofstream pairs(dir / "pairs.txt");
+    pairs << "# MR x y z, US x y z\n";
+    for (int i = 0; i < 10; ++i) {
+        const dvec3 us(40.0 * std::sin(i * 1.7), 35.0 * std::cos(i * 2.3), 30.0 * std::sin(i * 0.9 + 1.0));
+        const dvec3 mr = transformPoint(truth, us);
+        pairs << mr.x << ", " << mr.y << ", " << mr.z << ", " << us.x << ", " << us.y << ", " << us.z << (i >= 7 ? " test" : "") << "\n";
+    }
+    pairs.close();
+    const auto r = test::runPhasecast("landmarks " + quoted((dir / "pairs.txt").string()) + " --out " + quoted((dir / "t.tfm").string()));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("FRE 0.000 mm"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("TRE 0.000 mm over 3 held-out pairs"), std::string::npos) << r.output;
+    std::ifstream tfm(dir / "t.tfm");
+    const std::string text((std::istreambuf_iterator<char>(tfm)), {});
+    EXPECT_NE(text.find("AffineTransform_double_3_3"), std::string::npos) << text;
+    // A malformed pairs file is bad input, naming the line.
+    std::ofstream(dir / "bad.txt") << "1 2 3 4 5 6\n1 2 3 4 five 6\n";
+    const auto bad = test::runPhasecast("landmarks " + quoted((dir / "bad.txt").string()));
+    EXPECT_EQ(bad.exitCode, 3);
+    EXPECT_NE(bad.output.find("line 2"), std::string::npos) << bad.output;
+}
+
+TEST(Command, SimulateUsFromRealMrWritesPlanesAndAScene) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient007/patient007_4d.nii.gz");
+    const auto dir = test::scratchDir("simulate-us");
+    const auto r = test::runPhasecast("simulate-us " + quoted((test::dataDir() / "mr-4d-acdc/patient007/patient007_4d.nii.gz").string()) +
+                                      " --out " + quoted(dir.string()) + " --no-speckle");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    ASSERT_TRUE(std::filesystem::exists(dir / "scene.json"));
+    const auto out = dir / "pictures";
+    const auto rendered = test::runPhasecast("render " + quoted((dir / "scene.json").string()) + " --out " + quoted(out.string()) +
+                                             " --size 64x64 --phases 0 --quiet");
+    EXPECT_EQ(rendered.exitCode, 0) << rendered.output;
+    EXPECT_TRUE(std::filesystem::exists(out / "phase_000.png"));
 }
