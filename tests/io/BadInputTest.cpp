@@ -5,6 +5,9 @@
 // hang or a giant allocation (scripts/sanitize.sh runs this under ASan/UBSan).
 #include "TestImages.h"
 
+// GCC 12 warns when designated initializers leave members to their defaults, which is the point here.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
 #include "io/AcdcInfo.h"
 #include "io/InputError.h"
 #include "io/NiftiWriter.h"

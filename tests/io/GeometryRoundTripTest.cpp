@@ -3,6 +3,9 @@
 // voxel must land at the same world position (LPS mm) within 0.01 mm, with its value.
 #include "TestImages.h"
 
+// GCC 12 warns when designated initializers leave members to their defaults, which is the point here.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
 #include "io/NiftiWriter.h"
 #include "io/VolumeReader.h"
 #include "support/TestData.h"
