@@ -1,15 +1,17 @@
-# io: files <-> fusion objects. VTK readers, GDCM for DICOM, OpenCV for pictures and video, zlib.
+# io: files <-> fusion objects. VTK readers, GDCM for DICOM, OpenCV for pictures and video,
+# zlib and libdeflate.
 # Every .cpp in this folder belongs to the library (fuzz targets live in tests/fuzz).
 find_package(VTK 9.1 REQUIRED COMPONENTS IOImage IOXML CommonCore CommonDataModel)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 file(GLOB PHASECAST_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(phasecast_io STATIC ${PHASECAST_IO_SOURCES})
 target_include_directories(phasecast_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phasecast_io PUBLIC phasecast_fusion nlohmann_json::nlohmann_json
-                      PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS} ZLIB::ZLIB)
+                      PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS} ZLIB::ZLIB PkgConfig::LIBDEFLATE)
 
 # DICOM through GDCM (Debian libgdcm-dev). Its config also declares the gdcm command-line tools,
 # which need not be installed: we link only the libraries. GDCM and OpenCV headers are visible

@@ -1,0 +1,152 @@
+#include "io/NiftiVoxels.h"
+
+#include "io/InputError.h"
+
+#include <libdeflate.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <thread>
+
+namespace phasecast::io {
+
+namespace {
+
+// Whole file into memory with one read.
+std::vector<unsigned char> slurp(const std::filesystem::path& file) {
+    std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(file.string().c_str(), "rb"), &std::fclose);
+    if (!f) throw InputError(file, "", "cannot open");
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(file, ec);
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+    if (!bytes.empty() && std::fread(bytes.data(), 1, bytes.size(), f.get()) != bytes.size())
+        throw InputError(file, "", "cannot read the file");
+    return bytes;
+}
+
+// The uncompressed stream (header + voxels) of a .nii.gz, at least `needed` bytes of it.
+std::vector<unsigned char> inflateAll(const std::filesystem::path& file, std::uint64_t needed) {
+    const std::vector<unsigned char> packed = slurp(file);
+    if (packed.size() >= 18 && needed < (1ull << 32)) {
+        const std::uint32_t isize = std::uint32_t(packed[packed.size() - 4]) | std::uint32_t(packed[packed.size() - 3]) << 8 |
+                                    std::uint32_t(packed[packed.size() - 2]) << 16 | std::uint32_t(packed[packed.size() - 1]) << 24;
+        std::vector<unsigned char> out(std::max<std::uint64_t>(isize, needed));
+        std::unique_ptr<libdeflate_decompressor, void (*)(libdeflate_decompressor*)> d(libdeflate_alloc_decompressor(),
+                                                                                   &libdeflate_free_decompressor);
+        std::size_t inUsed = 0, outUsed = 0;
+        const libdeflate_result r =
+            libdeflate_gzip_decompress_ex(d.get(), packed.data(), packed.size(), out.data(), out.size(), &inUsed, &outUsed);
+        if (r == LIBDEFLATE_SUCCESS && inUsed == packed.size() && outUsed >= needed) {
+            out.resize(outUsed);
+            return out;
+        }
+        if (r == LIBDEFLATE_BAD_DATA)
+            throw InputError(file, "data", "the gzip stream is corrupt or cut short");
+        // Several gzip members (pigz, concatenated files) or a trailer that lies: stream it.
+    }
+    gzFile gz = gzopen(file.string().c_str(), "rb");
+    if (!gz) throw InputError(file, "", "cannot open");
+    std::vector<unsigned char> out(needed);
+    std::uint64_t done = 0;
+    while (done < needed) {
+        const unsigned chunk = unsigned(std::min<std::uint64_t>(needed - done, 1u << 30));
+        const int n = gzread(gz, out.data() + done, chunk);
+        if (n <= 0) break;
+        done += std::uint64_t(n);
+    }
+    int err = 0;
+    const char* message = gzerror(gz, &err);
+    gzclose(gz);
+    if (done < needed)
+        throw InputError(file, "data", std::string("the gzip stream ends early or is corrupt") + (err < 0 && message ? std::string(" (") + message + ")" : ""));
+    return out;
+}
+
+template <typename T> T swapBytes(T v) {
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    std::reverse(b, b + sizeof(T));
+    std::memcpy(&v, b, sizeof(T));
+    return v;
+}
+
+template <typename T> float wideToFloat(const unsigned char* p, bool swap) {
+    T v;
+    std::memcpy(&v, p, sizeof(T));
+    return float(swap ? swapBytes(v) : v);
+}
+
+}  // namespace
+
+std::vector<fusion::FrameData> readNiftiFrames(const std::filesystem::path& file, const NiftiVoxels& v, const Progress& progress) {
+    const NiftiHeaderSummary& h = v.header;
+    const std::size_t voxelsPerFrame = std::size_t(v.dims.x) * v.dims.y * v.dims.z;
+    const std::size_t storedBytesPerVoxel = std::size_t(h.bitpix / 8);
+    const std::size_t storedFrameBytes = voxelsPerFrame * storedBytesPerVoxel;
+    const std::size_t offset = std::size_t(h.voxOffset);
+    const std::uint64_t needed = offset + std::uint64_t(storedFrameBytes) * std::uint64_t(v.frames);
+
+    std::vector<unsigned char> stream;
+    if (h.compressed) {
+        if (progress) progress(0.05, "decompressing");
+        stream = inflateAll(file, needed);
+    } else {
+        if (progress) progress(0.05, "reading voxels");
+        stream = slurp(file);
+        if (stream.size() < needed) throw InputError(file, "dim", "the file is shorter than its header's dimensions need");
+    }
+    if (progress) progress(0.6, "splitting frames");
+
+    // What each stored sample becomes.
+    const bool wide = h.datatype == 8 || h.datatype == 768 || h.datatype == 16 || h.datatype == 64;
+    const std::size_t keptBytesPerSample = wide ? 4 : storedBytesPerVoxel / std::size_t(v.components);
+    const std::size_t keptFrameBytes = voxelsPerFrame * std::size_t(v.components) * keptBytesPerSample;
+    const std::size_t sliceVoxels = std::size_t(v.dims.x) * v.dims.y;
+
+    std::vector<fusion::FrameData> frames(std::size_t(v.frames));
+    const auto makeFrame = [&](int f) {
+        auto data = std::make_shared<std::vector<std::byte>>(keptFrameBytes);
+        const unsigned char* src = stream.data() + offset + std::size_t(f) * storedFrameBytes;
+        auto* dst = reinterpret_cast<unsigned char*>(data->data());
+        for (int z = 0; z < v.dims.z; ++z) {
+            const int zs = v.reverseSlices ? v.dims.z - 1 - z : z;
+            const unsigned char* s = src + std::size_t(zs) * sliceVoxels * storedBytesPerVoxel;
+            unsigned char* d = dst + std::size_t(z) * sliceVoxels * v.components * keptBytesPerSample;
+            if (!wide && !(h.swapped && keptBytesPerSample > 1)) {
+                std::memcpy(d, s, sliceVoxels * storedBytesPerVoxel);
+                continue;
+            }
+            for (std::size_t i = 0; i < sliceVoxels; ++i) {
+                const unsigned char* p = s + i * storedBytesPerVoxel;
+                if (!wide) {  // byte-swapped 16-bit
+                    d[2 * i] = p[1];
+                    d[2 * i + 1] = p[0];
+                    continue;
+                }
+                float value = 0.0f;
+                switch (h.datatype) {
+                case 8: value = wideToFloat<std::int32_t>(p, h.swapped); break;
+                case 768: value = wideToFloat<std::uint32_t>(p, h.swapped); break;
+                case 16: value = wideToFloat<float>(p, h.swapped); break;
+                case 64: value = wideToFloat<double>(p, h.swapped); break;
+                }
+                std::memcpy(d + 4 * i, &value, 4);
+            }
+        }
+        frames[std::size_t(f)] = std::move(data);
+    };
+    const int threads = int(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+        pool.emplace_back([&, t] {
+            for (int f = t; f < v.frames; f += threads) makeFrame(f);
+        });
+    for (auto& th : pool) th.join();
+    if (progress) progress(1.0, "read");
+    return frames;
+}
+
+}  // namespace phasecast::io
