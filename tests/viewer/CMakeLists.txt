@@ -1,0 +1,16 @@
+# Viewer tier: picking and script parsing without GL, the movie writer without GL, then the
+# viewer itself under Xvfb (scripts/test.sh runs the suite under xvfb-run): its capture equals
+# `phasecast render`, sessions round-trip, movies read back, scripted UI actions do what they say.
+add_executable(phasecast_viewer_unit_tests
+  RayPickTest.cpp
+  ScriptTest.cpp
+  MovieWriterTest.cpp
+)
+target_link_libraries(phasecast_viewer_unit_tests PRIVATE phasecast_app phasecast_io phasecast_test_support)
+gtest_discover_tests(phasecast_viewer_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+add_executable(phasecast_viewer_tests ViewerCommandTest.cpp)
+target_link_libraries(phasecast_viewer_tests PRIVATE phasecast_io phasecast_test_support)
+target_compile_definitions(phasecast_viewer_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
+add_dependencies(phasecast_viewer_tests phasecast)
+gtest_discover_tests(phasecast_viewer_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "e2e;viewer")

@@ -1,0 +1,203 @@
+// The viewer in a window (Xvfb in CI, llvmpipe both in the window and headless): its capture
+// equals `phasecast render` of the same scene, phase, camera and size; a saved session reopens
+// to the same picture; scripted UI actions (play, step, opacity, save, screenshot, movie)
+// change what they should; bad input gives exit 3, a bad script exit 2.
+#include "support/ImageCompare.h"
+#include "support/RunCommand.h"
+
+#include "io/PngWriter.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+using namespace phasecast;
+using namespace phasecast::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Small on purpose: a 32^3 x 8 phantom with its simulated ultrasound in a 96x72 window keeps
+// each viewer run near a second on a 2-core CI machine.
+constexpr const char* Window = "96x72";
+
+// Both pictures come from the same ray caster and shaders on the same Mesa llvmpipe, one through
+// a GLX window, one through headless EGL; the same program on the same inputs gives the same
+// bits, so the tolerance is exact equality up to one level of rounding on a few pixels, should a
+// driver path ever differ (max 1, mean below 0.01 levels).
+void expectSamePicture(const fs::path& actual, const fs::path& expected, const std::string& name) {
+    const fusion::RgbaImage a = io::readPng(actual), b = io::readPng(expected);
+    const ImageDifference d = compareImages(a, b);
+    EXPECT_LE(d.maxDifference, 1) << name << ": " << writeFailureImages(name, a, b);
+    EXPECT_LE(d.meanDifference, 0.01) << name;
+}
+
+double meanDifference(const fs::path& a, const fs::path& b) {
+    return compareImages(io::readPng(a), io::readPng(b)).meanDifference;
+}
+
+nlohmann::json readJson(const fs::path& file) {
+    std::ifstream in(file);
+    return nlohmann::json::parse(in);
+}
+
+class ViewerTest : public ::testing::Test {
+protected:
+    static inline fs::path root;
+    static inline fs::path scene;
+
+    static void SetUpTestSuite() {
+        root = fs::temp_directory_path() / ("phasecast-viewer-" + std::to_string(::getpid()));
+        fs::remove_all(root);
+        fs::create_directories(root);
+        scene = root / "phantom" / "scene.json";
+        const CommandResult r = runPhasecast("phantom --out " + quoted((root / "phantom").string()) + " --size 32 --phases 8");
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+    }
+    static void TearDownTestSuite() { fs::remove_all(root); }
+
+    void SetUp() override {
+        if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY: the viewer tests need a window (run under xvfb-run)";
+        dir = root / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        fs::create_directories(dir);
+    }
+
+    // Without a capture the script must end in `quit` (else the window stays open for a person).
+    CommandResult view(const fs::path& sceneFile, const std::string& script, const fs::path& capture) {
+        EXPECT_TRUE(!capture.empty() || script.rfind("quit") == script.size() - 4) << "script must end in quit: " << script;
+        if (capture.empty() && script.rfind("quit") != script.size() - 4) return {};
+        return runPhasecast("view " + quoted(sceneFile.string()) + " --size " + Window + " --script " + quoted(script) +
+                            (capture.empty() ? std::string() : " --capture " + quoted(capture.string())));
+    }
+    // `phasecast render` of frame k (the reference modality's), one PNG.
+    fs::path render(const fs::path& sceneFile, int frame, const std::string& size = Window) {
+        const fs::path out = dir / ("render-" + sceneFile.stem().string() + "-" + std::to_string(frame) + "-" + size);
+        const CommandResult r = runPhasecast("render " + quoted(sceneFile.string()) + " --out " + quoted(out.string()) +
+                                             " --size " + size + " --phases " + std::to_string(frame) + " --quiet --overwrite");
+        EXPECT_EQ(r.exitCode, 0) << r.output;
+        char name[32];
+        std::snprintf(name, sizeof name, "phase_%03d.png", frame);
+        return out / name;
+    }
+    fs::path dir;
+};
+
+}  // namespace
+
+// 8 phases: frame k sits at phase k/8, so "phase 0.25" shows frame 2 of every modality's map.
+TEST_F(ViewerTest, CaptureEqualsRenderOfTheSamePhase) {
+    const CommandResult r = view(scene, "pause; phase 0.25", dir / "capture.png");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    expectSamePicture(dir / "capture.png", render(scene, 2), "capture-vs-render");
+    EXPECT_GT(coveredFraction(io::readPng(dir / "capture.png")), 0.05) << "the capture shows the heart";
+}
+
+TEST_F(ViewerTest, StepMovesOneReferenceFrameEitherWay) {
+    ASSERT_EQ(view(scene, "pause; frame 2; step +1", dir / "forward.png").exitCode, 0);
+    ASSERT_EQ(view(scene, "pause; frame 2; step -1", dir / "back.png").exitCode, 0);
+    expectSamePicture(dir / "forward.png", render(scene, 3), "step-forward");
+    expectSamePicture(dir / "back.png", render(scene, 1), "step-back");
+    EXPECT_GT(meanDifference(dir / "forward.png", dir / "back.png"), 0.05) << "the heart moved between frames 1 and 3";
+}
+
+TEST_F(ViewerTest, OpacityChangeShowsAndSavedSessionReopensToTheSamePicture) {
+    const fs::path session = dir / "session.json";
+    // Modality 1 is the phantom's 3D ultrasound (volumes first, then planes).
+    const CommandResult r = view(scene, "pause; frame 2; opacity 1 0.0; opacity 2 0.2; save " + session.string(), dir / "edited.png");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const nlohmann::json saved = readJson(session);
+    EXPECT_EQ(saved["playback"]["playing"], false);
+    EXPECT_NEAR(saved["playback"]["phase"].get<double>(), 0.25, 1e-12);
+    EXPECT_GT(meanDifference(dir / "edited.png", render(scene, 2)), 0.05) << "the opacity change shows";
+    // The session file renders (headless) and reopens (in the window) to the edited picture.
+    expectSamePicture(dir / "edited.png", render(session, 2), "session-render");
+    ASSERT_EQ(view(session, "wait 1", dir / "reopened.png").exitCode, 0);
+    expectSamePicture(dir / "reopened.png", dir / "edited.png", "session-reopened");
+}
+
+TEST_F(ViewerTest, PlayAdvancesThePhaseAndSaveRefusesToOverwrite) {
+    const fs::path session = dir / "played.json";
+    ASSERT_EQ(view(scene, "pause; phase 0.25; bpm 240; play; wait 20; save " + session.string() + "; quit", {}).exitCode, 0);
+    const nlohmann::json saved = readJson(session);
+    EXPECT_EQ(saved["playback"]["playing"], true);
+    EXPECT_EQ(saved["playback"]["bpm"], 240.0);
+    EXPECT_NE(saved["playback"]["phase"].get<double>(), 0.25) << "20 frames at 4 beats a second move the phase";
+    const auto before = fs::last_write_time(session);
+    const CommandResult again = view(scene, "pause; save " + session.string() + "; quit", {});
+    EXPECT_EQ(again.exitCode, 3) << again.output;
+    EXPECT_NE(again.output.find("not overwriting"), std::string::npos) << again.output;
+    EXPECT_EQ(fs::last_write_time(session), before);
+    EXPECT_EQ(view(scene, "pause; save " + session.string() + " overwrite; quit", {}).exitCode, 0);
+}
+
+TEST_F(ViewerTest, ScreenshotAtAChosenSizeWithASidecarThatReproducesIt) {
+    const fs::path shot = dir / "shot.png";
+    ASSERT_EQ(view(scene, "pause; frame 5; orbit 30 10; screenshot " + shot.string() + " 120x80; quit", {}).exitCode, 0);
+    const fusion::RgbaImage image = io::readPng(shot);
+    EXPECT_EQ(image.width, 120);
+    EXPECT_EQ(image.height, 80);
+    // The sidecar is a scene paused at the shot's phase with its camera: rendering it gives
+    // the screenshot back.
+    ASSERT_TRUE(fs::exists(dir / "shot.json"));
+    EXPECT_NEAR(readJson(dir / "shot.json")["playback"]["phase"].get<double>(), 5.0 / 8.0, 1e-12);
+    expectSamePicture(shot, render(dir / "shot.json", 5, "120x80"), "screenshot-sidecar");
+    const CommandResult again = view(scene, "pause; screenshot " + shot.string() + "; quit", {});
+    EXPECT_EQ(again.exitCode, 3) << "never overwrites without being told: " << again.output;
+}
+
+TEST_F(ViewerTest, MovieExportHasTheExpectedFramesAndSize) {
+    // 60 bpm (the phantom's), 2 cycles at 8 fps: 16 frames.
+    const fs::path movie = dir / "beat.avi";
+    const CommandResult r = view(scene, "pause; movie " + movie.string() + " 2 8 64x48; quit", {});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    cv::VideoCapture cap(movie.string());
+    ASSERT_TRUE(cap.isOpened()) << r.output;
+    int frames = 0;
+    cv::Mat m;
+    for (; cap.read(m); ++frames) EXPECT_EQ(m.size(), cv::Size(64, 48));
+    EXPECT_EQ(frames, 16);
+}
+
+TEST_F(ViewerTest, RenderCommandWritesAMovie) {
+    const fs::path movie = dir / "cli.mp4";
+    const CommandResult r = runPhasecast("render " + quoted(scene.string()) + " --movie " + quoted(movie.string()) +
+                                         " --cycles 1.5 --fps 10 --size 48x32 --quiet");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    fs::path written = movie;
+    if (!fs::exists(movie)) written = dir / "cli_frames";  // no MP4 codec: PNG frames
+    ASSERT_TRUE(fs::exists(written)) << r.output;
+    if (fs::is_directory(written)) {
+        EXPECT_TRUE(fs::exists(written / "frame_00014.png"));
+        EXPECT_FALSE(fs::exists(written / "frame_00015.png"));
+    } else {
+        cv::VideoCapture cap(movie.string());
+        int frames = 0;
+        for (cv::Mat m; cap.read(m); ++frames) EXPECT_EQ(m.size(), cv::Size(48, 32));
+        EXPECT_EQ(frames, 15);
+    }
+    EXPECT_EQ(runPhasecast("render " + quoted(scene.string()) + " --movie " + quoted(movie.string()) + " --quiet").exitCode, 3)
+        << "an existing movie is not replaced without --overwrite";
+}
+
+TEST_F(ViewerTest, LandmarkPickingHitsTheHeartAndMissesTheBackground) {
+    EXPECT_EQ(view(scene, "pause; pick ref 48 36; quit", {}).exitCode, 0);
+    const CommandResult miss = view(scene, "pause; pick ref 0 0; quit", {});
+    EXPECT_EQ(miss.exitCode, 2) << miss.output;
+    EXPECT_NE(miss.output.find("nothing opaque"), std::string::npos) << miss.output;
+}
+
+TEST_F(ViewerTest, BadInputAndBadScripts) {
+    const fs::path bad = dir / "bad.json";
+    std::ofstream(bad) << "{\"format\": \"phasecast-scene\", \"version\": 1, \"modalities\": 3}";
+    const CommandResult r = view(bad, "pause", dir / "never.png");
+    EXPECT_EQ(r.exitCode, 3) << r.output;
+    EXPECT_NE(r.output.find("modalities"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "never.png"));
+    EXPECT_EQ(view(dir / "missing.json", "pause; quit", {}).exitCode, 3);
+    EXPECT_EQ(view(scene, "pause; fly 3; quit", {}).exitCode, 2);
+    EXPECT_EQ(view(scene, "pause; opacity 9 0.5; quit", {}).exitCode, 2);
+}
