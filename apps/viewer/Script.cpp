@@ -47,6 +47,8 @@ const std::map<std::string, Signature>& signatures() {
         {"screenshot", {1, 3, "screenshot FILE [WxH] [overwrite]   PNG + FILE.json sidecar"}},
         {"movie", {1, 5, "movie FILE [CYCLES] [FPS] [WxH] [overwrite]   MP4/AVI export (waits for it)"}},
         {"capture", {1, 1, "capture FILE              the view at window size, replacing FILE"}},
+        {"grab", {1, 1, "grab FILE                 the whole window with its panels (for documentation)"}},
+        {"panel", {1, 1, "panel NAME                open a panel: modalities, playback, camera, registration, export, help"}},
         {"wait", {1, 1, "wait N                    draw N frames"}},
         {"quit", {0, 0, "quit                      close the viewer"}},
     };

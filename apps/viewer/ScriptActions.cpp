@@ -7,6 +7,7 @@
 #include "SceneLoading.h"
 #include "io/PngWriter.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace phasecast::app {
@@ -179,6 +180,14 @@ void ScriptRunner::step(ViewerState& s) {
     } else if (n == "capture") {
         io::writePng(s.caster->render(scene, s.currentFrame(), *s.gpu, s.framebufferSize()), c.args[0], io::Overwrite::Yes);
         s.report("capture: " + c.args[0]);
+    } else if (n == "grab") {
+        s.pendingGrab = c.args[0];
+    } else if (n == "panel") {
+        static const char* names[] = {"modalities", "playback", "camera", "registration", "export", "help"};
+        if (std::find(std::begin(names), std::end(names), c.args[0]) == std::end(names))
+            throw UsageError("--script: '" + c.text + "': expected modalities, playback, camera, registration, export or help");
+        if (c.args[0] == "help") s.showHelp = true;
+        else s.openPanel = c.args[0];
     } else if (n == "wait") wait_ = std::max(0, int(number(c, 0)));
     else if (n == "quit") s.quit = true;
 }

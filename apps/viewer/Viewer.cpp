@@ -103,6 +103,26 @@ void drawMovieStep(ViewerState& s) {
     }
 }
 
+// The back buffer as drawn, panels included: pictures of the interface for the user guide.
+void grabWindow(ViewerState& s) {
+    const ivec2 fb = s.framebufferSize();
+    fusion::RgbaImage image(fb.x, fb.y);
+    std::vector<std::uint8_t> rows(image.pixels.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, fb.x, fb.y, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    for (int y = 0; y < fb.y; ++y)  // OpenGL rows run bottom-up
+        std::copy_n(rows.data() + std::size_t(fb.y - 1 - y) * fb.x * 4, std::size_t(fb.x) * 4, image.at(0, y));
+    for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
+    try {
+        io::writePng(image, s.pendingGrab, io::Overwrite::Yes);
+        s.report("grab: " + s.pendingGrab.string());
+    } catch (const io::InputError& e) {
+        s.report(e.what(), true);
+    }
+    s.pendingGrab.clear();
+}
+
 }  // namespace
 
 Viewer::Viewer(std::function<fusion::Scene(const io::Progress&)> load, std::filesystem::path path, ViewerOptions options)
@@ -174,12 +194,14 @@ int Viewer::run() {
 
     auto last = std::chrono::steady_clock::now();
     while (!glfwWindowShouldClose(s.window) && !s.quit) {
+        const bool wasLoading = bool(s.loader) || s.framesDrawn == 0;
         if (!pollLoader(s)) {
             if (!s.loader && !s.sceneReady && !s.quit)  // the first scene failed: show why, offer another
                 drawInterfaceOnly(s, [&] { drawLoadingPanel(s); });
             continue;
         }
         glfwPollEvents();
+        if (wasLoading) last = std::chrono::steady_clock::now();  // reading and uploading is no heart time
         const auto now = std::chrono::steady_clock::now();
         const double dt = std::chrono::duration<double>(now - last).count();
         last = now;
@@ -216,6 +238,7 @@ int Viewer::run() {
         if (s.showHelp) drawHelpPanel(s);
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (!s.pendingGrab.empty()) grabWindow(s);
 
         if (!s.options.capture.empty() && (!s.script || s.script->done()) && !s.movie &&
             s.framesDrawn >= s.options.afterFrames) {

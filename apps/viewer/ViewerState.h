@@ -80,6 +80,8 @@ struct ViewerState {
     std::unique_ptr<SceneLoader> loader;
     Landmarking landmarks;
     std::unique_ptr<ScriptRunner> script;
+    std::filesystem::path pendingGrab;  // the window with its panels, after this frame
+    std::string openPanel;              // a panel the script asked to open
     int framesDrawn = 0;
     bool quit = false;
     int exitCode = 0;

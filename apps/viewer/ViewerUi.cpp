@@ -14,17 +14,25 @@ namespace phasecast::app {
 void drawPanels(ViewerState& s) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + 8, vp->WorkPos.y + 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(380, vp->WorkSize.y - 56), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(450, vp->WorkSize.y - 56), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(0.85f);
     if (ImGui::Begin("phasecast")) {
+        ImGui::PushItemWidth(-160);  // room for the labels
         if (s.movie) ImGui::BeginDisabled();  // the export renders a frozen copy; no edits meanwhile
-        if (ImGui::CollapsingHeader("Modalities", ImGuiTreeNodeFlags_DefaultOpen)) drawModalitiesPanel(s);
-        if (ImGui::CollapsingHeader("Playback", ImGuiTreeNodeFlags_DefaultOpen)) drawPlaybackPanel(s);
-        if (ImGui::CollapsingHeader("Camera, clip plane, crop box")) drawCameraPanel(s);
-        if (ImGui::CollapsingHeader("Registration")) drawRegistrationPanel(s);
+        // A panel the script opens (for documentation pictures) opens alone.
+        const auto header = [&](const char* label, const char* key, bool open) {
+            if (!s.openPanel.empty()) ImGui::SetNextItemOpen(s.openPanel == key);
+            return ImGui::CollapsingHeader(label, open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+        };
+        if (header("Modalities", "modalities", true)) drawModalitiesPanel(s);
+        if (header("Playback", "playback", true)) drawPlaybackPanel(s);
+        if (header("Camera, clip plane, crop box", "camera", false)) drawCameraPanel(s);
+        if (header("Registration", "registration", false)) drawRegistrationPanel(s);
         if (s.movie) ImGui::EndDisabled();
-        if (ImGui::CollapsingHeader("Export and session", s.movie ? ImGuiTreeNodeFlags_DefaultOpen : 0)) drawExportPanel(s);
+        if (header("Export and session", "export", bool(s.movie))) drawExportPanel(s);
+        s.openPanel.clear();
         if (ImGui::Button("Keyboard shortcuts (H)")) s.showHelp = !s.showHelp;
+        ImGui::PopItemWidth();
     }
     ImGui::End();
 
