@@ -47,6 +47,7 @@ int renderMovie(const fusion::Scene& scene, const RenderArgs& args, ivec2 size, 
 int runRender(const RenderArgs& args) {
     namespace fs = std::filesystem;
     const ivec2 size = parseSize(args.size);
+    if (args.outDir.empty() && args.movie.empty()) throw UsageError("render: --out DIR is needed (or --movie FILE)");
     ConsoleProgress progress(!args.quiet);
     fusion::Scene scene = args.input.empty() ? demoScene({}, std::ref(progress)) : loadScene(args.input, std::ref(progress));
     progress.finish();
@@ -57,7 +58,6 @@ int runRender(const RenderArgs& args) {
                 scene.camera = fusion::Camera::standardView(fusion::AnatomicalView(v), lo, hi, scene.camera.fovYDegrees);
     }
     if (!args.movie.empty()) return renderMovie(scene, args, size, progress);
-    if (args.outDir.empty()) throw UsageError("render: --out DIR is needed (or --movie FILE)");
     const std::size_t frames = scene.referenceFrameCount();
     const std::vector<std::size_t> phases = parsePhases(args.phases, frames);
 
