@@ -24,7 +24,7 @@ std::filesystem::path demoCacheDir(const DemoOptions& o) {
     if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) base = xdg;
     else if (const char* home = std::getenv("HOME"); home && *home) base = std::filesystem::path(home) / ".cache";
     else base = std::filesystem::temp_directory_path();
-    return base / "phasecast" / ("demo-v1-" + std::to_string(o.size) + "-" + std::to_string(o.phases));
+    return base / "phasecast" / ("demo-v2-" + std::to_string(o.size) + "-" + std::to_string(o.phases));
 }
 }  // namespace
 

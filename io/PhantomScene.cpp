@@ -79,6 +79,10 @@ PhantomSceneFiles writePhantomScene(const fs::path& dir, const PhantomSceneOptio
 
     if (progress) progress(4.0 / Steps, "writing scene.json");
     Scene scene = sceneForVolume(mr, "MR phantom", fs::absolute(files.mr).lexically_normal().string());
+    // From the anterior, a little from the patient's left and above, close enough for the heart
+    // to fill the view: both simulated planes are seen at an angle, not edge-on.
+    scene.camera.orbit(35.0, 20.0);
+    scene.camera.zoom(1.5);
     VolumeLayer volume;
     volume.name = "3D ultrasound";
     volume.source = fs::absolute(files.volume).lexically_normal().string();
