@@ -15,6 +15,7 @@
 #include "render/GpuScene.h"
 #include "render/RayCaster.h"
 
+#include <chrono>
 #include <cstdio>
 
 namespace phasecast::app {
@@ -49,8 +50,13 @@ int runRender(const RenderArgs& args) {
     const ivec2 size = parseSize(args.size);
     if (args.outDir.empty() && args.movie.empty()) throw UsageError("render: --out DIR is needed (or --movie FILE)");
     ConsoleProgress progress(!args.quiet);
+    const auto started = std::chrono::steady_clock::now();
+    const auto secondsSince = [](std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    };
     fusion::Scene scene = args.input.empty() ? demoScene({}, std::ref(progress)) : loadScene(args.input, std::ref(progress));
     progress.finish();
+    const double loadSeconds = secondsSince(started);
     if (!args.view.empty()) {
         const auto [lo, hi] = scene.worldBounds();
         for (int v = 0; v < 6; ++v)
@@ -75,9 +81,15 @@ int runRender(const RenderArgs& args) {
 
     auto context = render::HeadlessContext::create();
     render::requireGl45();
+    const auto uploadStarted = std::chrono::steady_clock::now();
     render::GpuScene gpu;
     gpu.sync(scene, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
+    glFinish();
     progress.finish();
+    const double uploadSeconds = secondsSince(uploadStarted);
+    if (!args.quiet)
+        std::printf("read in %.2f s, uploaded %zu frames (%.1f MiB) in %.2f s\n", loadSeconds, gpu.uploadCount(),
+                    gpu.gpuBytes() / 1048576.0, uploadSeconds);
     render::RayCaster caster;
     const auto& reference = scene.volumes.empty() ? scene.planes.at(0).images : scene.volumes[0].sequence;
     for (std::size_t i = 0; i < phases.size(); ++i) {

@@ -12,6 +12,8 @@
 #include "render/RayCaster.h"
 #include "render/reference/CpuRayCaster.h"
 
+#include <set>
+
 using namespace phasecast;
 
 namespace {
@@ -59,4 +61,54 @@ TEST_F(PhaseBinding, BeatingPlaybackShowsEachPhaseWithoutUploading) {
         clock.advance(1.0 / Phases);
     }
     EXPECT_EQ(gpu.uploadCount(), uploads) << "playback re-uploaded textures";
+}
+
+TEST_F(PhaseBinding, OneClockDrivesEveryModalityThroughSeveralCycles) {
+    // 20 MR phases, a 13-frame 3D ultrasound and a 43-frame echo plane stay in step: at every
+    // clock tick each modality shows the frame nearest to the clock's phase, and switching
+    // frames binds resident textures without a single upload.
+    fusion::VolumeGeometry g;
+    g.dims = {16, 16, 16};
+    g.spacing = {4.0, 4.0, 4.0};
+    g.origin = -dvec3(30.0);
+    const auto blob = [](const dvec3& p, double phi) { return glm::length(p - markerAt(phi)) < 12.0 ? 0.8 : 0.05; };
+    fusion::Scene scene = fusion::sceneForVolume(test::sampleOnGrid(g, 20, blob));
+    fusion::VolumeLayer us;
+    us.sequence = test::sampleOnGrid(g, 13, blob);
+    us.transferFunction = fusion::TransferFunction::ultrasound(0.0, 40000.0);
+    scene.volumes.push_back(us);
+    fusion::PlaneLayer echo;
+    echo.images = test::makePlane(dvec3(0.0), dvec3(1, 0, 0), dvec3(0, 0, -1), 80.0, 32, 43);
+    scene.planes.push_back(echo);
+
+    render::GpuScene gpu;
+    gpu.sync(scene);
+    const std::size_t uploads = gpu.uploadCount();
+    EXPECT_EQ(uploads, 20u + 13u + 43u);
+    render::RayCaster caster;
+    fusion::PhaseClock clock(72.0);  // 0.833 s per beat
+    clock.play();
+    const double dt = 1.0 / 60.0;
+    std::set<std::size_t> seenEcho;
+    int ticks = 0;
+    while (clock.cycle() < 3) {
+        const double phi = clock.phase();
+        const fusion::SceneFrame frame = fusion::frameAt(scene, phi);
+        // Nearest frame; exactly half-way between two frames goes to the earlier one.
+        const auto expected = [&](std::size_t n) { return std::size_t(std::floor(phi * double(n) + 0.5 - 1e-9)) % n; };
+        ASSERT_EQ(frame.volumes.size(), 2u);
+        ASSERT_EQ(frame.planes.size(), 1u);
+        EXPECT_EQ(frame.volumes[0].frames.a, expected(20)) << "MR at phase " << phi;
+        EXPECT_EQ(frame.volumes[1].frames.a, expected(13)) << "3D US at phase " << phi;
+        EXPECT_EQ(frame.planes[0].frames.a, expected(43)) << "echo at phase " << phi;
+        seenEcho.insert(frame.planes[0].frames.a);
+        gpu.sync(scene);
+        caster.render(scene, frame, gpu, {24, 24});
+        clock.advance(dt);
+        ++ticks;
+    }
+    EXPECT_GT(ticks, 140);
+    EXPECT_GE(seenEcho.size(), 40u) << "playback at 60 Hz should show nearly every echo frame";
+    EXPECT_EQ(gpu.uploadCount(), uploads) << "switching frames re-uploaded textures";
+    EXPECT_EQ(gpu.gpuBytes(), (20u + 13u) * g.voxelCount() * 2 + 43u * 32 * 32 * 4 + 256u * 4 * 16);
 }
