@@ -7,7 +7,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace phasecast;
     try {
-        io::parseLandmarkPairs(fuzz::text(data, size), "fuzz.txt");
+        io::parseLandmarkPairs(std::string(fuzz::text(data, size)), "fuzz.txt");
     } catch (const io::InputError&) {
     }
     return 0;
