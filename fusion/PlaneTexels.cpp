@@ -37,7 +37,8 @@ std::vector<std::uint8_t> closeMask(const std::vector<std::uint8_t>& m, int w, i
 
 }  // namespace
 
-std::vector<std::uint8_t> planeTexels(const VolumeSequence& images, std::size_t frame, SectorMode sector) {
+std::vector<std::uint8_t> planeTexels(const VolumeSequence& images, std::size_t frame, SectorMode sector,
+                                      const Sector& fan) {
     const int w = images.geometry.dims.x, h = images.geometry.dims.y;
     const std::size_t n = std::size_t(w) * std::size_t(h);
     std::vector<std::uint8_t> texels(n * 4);
@@ -62,8 +63,24 @@ std::vector<std::uint8_t> planeTexels(const VolumeSequence& images, std::size_t 
         mask[i] = sector == SectorMode::All || nonZero ? 1 : 0;
     }
     if (sector == SectorMode::NonZero) mask = closeMask(mask, w, h, 2);
+    if (sector == SectorMode::Fan) {
+        PlanePose pose;
+        pose.size = {w, h};
+        pose.pixelSizeMm = dvec2(images.geometry.spacing);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) mask[std::size_t(y) * w + x] = fan.contains(pose, x, y) ? 1 : 0;
+    }
     for (std::size_t i = 0; i < n; ++i) texels[i * 4 + 3] = mask[i] ? 255 : 0;
     return texels;
+}
+
+std::string planeTexelKey(const PlaneLayer& layer) {
+    std::string key = std::to_string(reinterpret_cast<std::uintptr_t>(layer.images.get())) + "/" + std::to_string(int(layer.sector));
+    if (layer.sector == SectorMode::Fan) {
+        const Sector& f = layer.fan;
+        for (double v : {f.apexPixel.x, f.apexPixel.y, f.halfAngleDegrees, f.nearMm, f.farMm}) key += "/" + std::to_string(v);
+    }
+    return key;
 }
 
 dvec2 planeWindowTransform(const PlaneLayer& layer) {

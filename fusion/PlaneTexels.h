@@ -7,11 +7,16 @@
 #include "fusion/Scene.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace phasecast::fusion {
 
-std::vector<std::uint8_t> planeTexels(const VolumeSequence& images, std::size_t frame, SectorMode sector);
+std::vector<std::uint8_t> planeTexels(const VolumeSequence& images, std::size_t frame, SectorMode sector,
+                                      const Sector& fan = {});
+// Identifies the texels a layer's frames become (its images and sector settings): layers that
+// share it share their resident textures.
+std::string planeTexelKey(const PlaneLayer& layer);
 
 // Window/level of a plane as scale and offset on its normalized gray value g in [0,1]:
 // displayed = g * scale + offset.

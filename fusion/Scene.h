@@ -5,6 +5,7 @@
 
 #include "fusion/Camera.h"
 #include "fusion/Registration.h"
+#include "fusion/SimulatedUltrasound.h"
 #include "fusion/TransferFunction.h"
 #include "fusion/VolumeSequence.h"
 
@@ -65,8 +66,9 @@ struct VolumeLayer {
 };
 
 enum class ColorMap { Gray, Hot, Cool };
-// Which pixels of a 2D ultrasound frame are part of the scan (the fan).
-enum class SectorMode { NonZero, All };
+// Which pixels of a 2D ultrasound frame are part of the scan (the fan): derived from the frame
+// (its non-zero region, closed over speckle holes), every pixel, or an explicit fan geometry.
+enum class SectorMode { NonZero, All, Fan };
 
 // Per-frame poses read from a tracked (PLUS) sequence: worldFromImage = world <- Image through
 // the sequence's transforms and the calibration. Kept so that a saved scene says "tracked"
@@ -87,6 +89,7 @@ struct PlaneLayer {
     double window = 0.0, level = 0.0;  // window 0 = the full value range
     ColorMap colorMap = ColorMap::Gray;
     SectorMode sector = SectorMode::NonZero;
+    Sector fan;  // the scan sector when sector == SectorMode::Fan (apex in pixels, angles, depths in mm)
     double opacity = 0.8;
     bool visible = true;
     bool interpolateTime = false;

@@ -215,7 +215,24 @@ void readPlane(JsonObject& o, Parsed& out) {
     layer.level = o.number("level", layer.level);
     const std::string map = o.choice("colorMap", "gray", {"gray", "hot", "cool"});
     layer.colorMap = map == "hot" ? ColorMap::Hot : map == "cool" ? ColorMap::Cool : ColorMap::Gray;
-    layer.sector = o.choice("sector", "nonzero", {"nonzero", "all"}) == "all" ? SectorMode::All : SectorMode::NonZero;
+    if (std::optional<JsonObject> fan = o.optionalObject("fan")) {
+        layer.sector = SectorMode::Fan;
+        if (fan->has("apexPixel")) {
+            const std::vector<double> apex = fan->numbers("apexPixel");
+            if (apex.size() != 2) fan->fail("apexPixel", "expected [column, row] of the fan's apex in pixels");
+            layer.fan.apexPixel = {apex[0], apex[1]};
+        }
+        layer.fan.halfAngleDegrees = fan->numberIn("halfAngleDegrees", layer.fan.halfAngleDegrees, 0.0, 90.0, true);
+        layer.fan.nearMm = fan->numberIn("nearMm", layer.fan.nearMm, 0.0, 1e6);
+        layer.fan.farMm = fan->numberIn("farMm", layer.fan.farMm, 0.0, 1e9, true);
+        if (!(layer.fan.farMm > layer.fan.nearMm)) fan->fail("farMm", "expected farMm > nearMm");
+        fan->rejectUnknownKeys();
+        if (o.has("sector") && o.choice("sector", "fan", {"fan"}) != "fan") o.fail("sector", "expected \"fan\" with a fan");
+    } else {
+        const std::string sector = o.choice("sector", "nonzero", {"nonzero", "all", "fan"});
+        if (sector == "fan") o.fail("fan", "\"sector\": \"fan\" needs a \"fan\" object (apexPixel, halfAngleDegrees, nearMm, farMm)");
+        layer.sector = sector == "all" ? SectorMode::All : SectorMode::NonZero;
+    }
     layer.opacity = o.numberIn("opacity", layer.opacity, 0.0, 1.0);
     layer.visible = o.boolean("visible", layer.visible);
     layer.interpolateTime = o.boolean("interpolateTime", layer.interpolateTime);

@@ -97,7 +97,10 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
         o["window"] = p.window;
         o["level"] = p.level;
         o["colorMap"] = colorMapName(p.colorMap);
-        o["sector"] = p.sector == SectorMode::All ? "all" : "nonzero";
+        o["sector"] = p.sector == SectorMode::All ? "all" : p.sector == SectorMode::Fan ? "fan" : "nonzero";
+        if (p.sector == SectorMode::Fan)
+            o["fan"] = {{"apexPixel", {p.fan.apexPixel.x, p.fan.apexPixel.y}}, {"halfAngleDegrees", p.fan.halfAngleDegrees},
+                        {"nearMm", p.fan.nearMm}, {"farMm", p.fan.farMm}};
         modalities.push_back(o);
     }
     root["modalities"] = modalities;

@@ -36,10 +36,11 @@ ResidentSequence ResidentSequence::volume(const VolumeSequence& s) {
     return r;
 }
 
-ResidentSequence ResidentSequence::plane(const VolumeSequence& images, SectorMode sector) {
+ResidentSequence ResidentSequence::plane(const PlaneLayer& layer) {
+    const VolumeSequence& images = *layer.images;
     ResidentSequence r;
     for (std::size_t k = 0; k < images.frameCount(); ++k) {
-        const std::vector<std::uint8_t> texels = planeTexels(images, k, sector);
+        const std::vector<std::uint8_t> texels = planeTexels(images, k, layer.sector, layer.fan);
         gl::Texture t = gl::Texture::create2D(GL_RGBA8, images.geometry.dims.x, images.geometry.dims.y);
         t.upload2D(GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
         t.setLinearClamp();
@@ -68,10 +69,10 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
     for (const auto& v : scene.volumes)
         if (v.sequence && !volumes_.count(v.sequence.get())) total += v.sequence->frameCount();
     for (const auto& p : scene.planes)
-        if (p.images && !planes_.count({p.images.get(), int(p.sector)})) total += p.images->frameCount();
+        if (p.images && !planes_.count(planeTexelKey(p))) total += p.images->frameCount();
 
     std::set<const VolumeSequence*> keepVolumes;
-    std::set<std::pair<const VolumeSequence*, int>> keepPlanes;
+    std::set<std::string> keepPlanes;
     for (const auto& v : scene.volumes) {
         if (!v.sequence) continue;
         keepVolumes.insert(v.sequence.get());
@@ -83,10 +84,10 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
     }
     for (const auto& p : scene.planes) {
         if (!p.images) continue;
-        const auto key = std::make_pair(p.images.get(), int(p.sector));
+        const std::string key = planeTexelKey(p);
         keepPlanes.insert(key);
         if (planes_.count(key)) continue;
-        planes_.emplace(key, ResidentSequence::plane(*p.images, p.sector));
+        planes_.emplace(key, ResidentSequence::plane(p));
         uploads_ += p.images->frameCount();
         done += p.images->frameCount();
         if (progress) progress(done, total);
@@ -104,7 +105,7 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
 
 const ResidentSequence& GpuScene::volume(const VolumeLayer& layer) const { return volumes_.at(layer.sequence.get()); }
 const ResidentSequence& GpuScene::plane(const PlaneLayer& layer) const {
-    return planes_.at({layer.images.get(), int(layer.sector)});
+    return planes_.at(planeTexelKey(layer));
 }
 
 void GpuScene::overwriteVolumeFrame(const VolumeLayer& layer, std::size_t frame, const void* data) {

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <functional>
 #include <map>
+#include <string>
 #include <vector>
 
 namespace phasecast::render {
@@ -20,7 +21,7 @@ public:
     ResidentSequence() = default;
     // Volumes: one 3D texture per frame. Planes: RGBA8 2D texels with the sector mask.
     static ResidentSequence volume(const fusion::VolumeSequence& sequence);
-    static ResidentSequence plane(const fusion::VolumeSequence& images, fusion::SectorMode sector);
+    static ResidentSequence plane(const fusion::PlaneLayer& layer);
 
     const gl::Texture& frame(std::size_t k) const { return frames_.at(k); }
     gl::Texture& frame(std::size_t k) { return frames_.at(k); }
@@ -58,7 +59,7 @@ public:
 
 private:
     std::map<const fusion::VolumeSequence*, ResidentSequence> volumes_;
-    std::map<std::pair<const fusion::VolumeSequence*, int>, ResidentSequence> planes_;
+    std::map<std::string, ResidentSequence> planes_;  // by fusion::planeTexelKey
     gl::Texture transfer_;
     std::size_t uploads_ = 0;
 };

@@ -135,7 +135,7 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
     for (const auto& p : frame.planes) {
         const PlaneLayer& layer = scene.planes[p.layer];
         for (std::size_t f : {p.frames.a, p.frames.b})
-            if (!texels.count({p.layer, f})) texels[{p.layer, f}] = planeTexels(*layer.images, f, layer.sector);
+            if (!texels.count({p.layer, f})) texels[{p.layer, f}] = planeTexels(*layer.images, f, layer.sector, layer.fan);
     }
     std::vector<PlaneSampler> planes;
     for (const auto& p : frame.planes) {

@@ -8,6 +8,7 @@
 
 #include "fusion/DefaultScene.h"
 #include "fusion/Phantom.h"
+#include "fusion/PlaneTexels.h"
 #include "fusion/SceneFrame.h"
 #include "render/GpuScene.h"
 #include "render/RayCaster.h"
@@ -115,4 +116,30 @@ TEST_F(FusionReference, TemporalBlendingOfVolumesAndPlanes) {
     ASSERT_GT(f.volumes[0].frames.weight, 0.1);
     ASSERT_GT(f.planes[0].frames.weight, 0.1);
     expectMatch(scene, 0.3, "temporal-blend");
+}
+
+TEST_F(FusionReference, ExplicitFanSectorMakesTheRestOfThePlaneTransparent) {
+    // A frame with no zeros (a scan exported with its surround filled): the fan comes from the
+    // explicit sector geometry, not from the pixels.
+    fusion::Scene scene = baseScene();
+    fusion::PlaneLayer p = facingPlane(-60.0);
+    auto filled = std::make_shared<fusion::VolumeSequence>(*p.images);
+    auto data = std::make_shared<std::vector<std::byte>>(*filled->frames[0]);
+    for (auto& b : *data) b = std::byte(std::max<int>(int(b), 60));
+    filled->frames = {data};
+    p.images = filled;
+    p.sector = fusion::SectorMode::Fan;
+    p.fan.halfAngleDegrees = 30.0;
+    p.fan.nearMm = 10.0;
+    p.fan.farMm = 90.0;
+    const std::vector<std::uint8_t> texels = fusion::planeTexels(*p.images, 0, p.sector, p.fan);
+    const int w = p.images->geometry.dims.x;
+    EXPECT_EQ(texels[(std::size_t(w / 2 + 0) + std::size_t(40) * w) * 4 + 3], 255) << "on the beam axis, 40 px deep";
+    EXPECT_EQ(texels[(std::size_t(2) + std::size_t(10) * w) * 4 + 3], 0) << "top-left corner, outside the fan";
+    EXPECT_EQ(texels[(std::size_t(w / 2) + std::size_t(2) * w) * 4 + 3], 0) << "nearer than nearMm";
+    scene.planes.push_back(p);
+    const auto fan = expectMatch(scene, 0.0, "fan-sector");
+    scene.planes.back().sector = fusion::SectorMode::All;
+    const auto rectangle = expectMatch(scene, 0.0, "no-sector");
+    EXPECT_LT(test::compareImages(fan, rectangle).psnr, 30.0) << "the fan geometry did not shape the plane";
 }
