@@ -100,7 +100,11 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
         const std::vector<glm::vec4> table = scene.volumes[i].transferFunction.table();
         std::copy(table.begin(), table.end(), rows.begin() + std::ptrdiff_t(i * PC_TF_SIZE));
     }
-    transfer_.upload2D(GL_RGBA, GL_FLOAT, rows.data());
+    // Only when a transfer function changed: playback itself uploads nothing.
+    if (rows != transferRows_) {
+        transfer_.upload2D(GL_RGBA, GL_FLOAT, rows.data());
+        transferRows_ = std::move(rows);
+    }
 }
 
 const ResidentSequence& GpuScene::volume(const VolumeLayer& layer) const { return volumes_.at(layer.sequence.get()); }

@@ -61,6 +61,7 @@ private:
     std::map<const fusion::VolumeSequence*, ResidentSequence> volumes_;
     std::map<std::string, ResidentSequence> planes_;  // by fusion::planeTexelKey
     gl::Texture transfer_;
+    std::vector<glm::vec4> transferRows_;  // what transfer_ holds
     std::size_t uploads_ = 0;
 };
 
