@@ -9,7 +9,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build-fuzz}
 seconds=${FUZZ_SECONDS:-20}
 jobs=${JOBS:-2}
-targets=(MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader LandmarkFile)
+targets=(MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader LandmarkFile DicomPreflight)
 
 if ! command -v clang++ >/dev/null; then
   echo "fuzz.sh: clang++ not found (apt-get install clang libclang-rt-dev)" >&2
@@ -49,6 +49,26 @@ h[344:348] = b'n+1\0'
 data = bytes(h) + bytes(range(8))
 open(sys.argv[1] + '/plain.nii', 'wb').write(data)
 open(sys.argv[1] + '/packed.nii.gz', 'wb').write(gzip.compress(data))
+PY
+
+# A minimal DICOM seed: preamble, DICM, file meta (explicit VR little endian), a sequence with
+# one item of undefined length, and a short pixel data element.
+mkdir -p "$seeds/DicomPreflight"
+python3 - "$seeds/DicomPreflight" <<'PY'
+import struct, sys
+def el(g, e, vr, value):
+    if vr in (b'OB', b'OW', b'SQ', b'UN', b'UT'):
+        return struct.pack('<HH', g, e) + vr + b'\0\0' + struct.pack('<I', len(value)) + value
+    return struct.pack('<HH', g, e) + vr + struct.pack('<H', len(value)) + value
+ts = b'1.2.840.10008.1.2.1\0'
+meta = el(0x0002, 0x0010, b'UI', ts)
+body = el(0x0002, 0x0000, b'UL', struct.pack('<I', len(meta))) + meta
+body += el(0x0008, 0x0060, b'CS', b'US')
+item = struct.pack('<HHI', 0xFFFE, 0xE000, 0xFFFFFFFF) + el(0x0008, 0x0100, b'SH', b'CODE') + struct.pack('<HHI', 0xFFFE, 0xE00D, 0)
+body += struct.pack('<HH', 0x0008, 0x1140) + b'SQ\0\0' + struct.pack('<I', 0xFFFFFFFF) + item + struct.pack('<HHI', 0xFFFE, 0xE0DD, 0)
+body += el(0x0028, 0x0010, b'US', struct.pack('<H', 2)) + el(0x0028, 0x0011, b'US', struct.pack('<H', 2))
+body += el(0x7FE0, 0x0010, b'OW', bytes(8))
+open(sys.argv[1] + '/minimal.dcm', 'wb').write(b'\0' * 128 + b'DICM' + body)
 PY
 
 status=0
