@@ -33,7 +33,9 @@ std::vector<unsigned char> inflateAll(const std::filesystem::path& file, std::ui
     if (packed.size() >= 18 && needed < (1ull << 32)) {
         const std::uint32_t isize = std::uint32_t(packed[packed.size() - 4]) | std::uint32_t(packed[packed.size() - 3]) << 8 |
                                     std::uint32_t(packed[packed.size() - 2]) << 16 | std::uint32_t(packed[packed.size() - 1]) << 24;
-        std::vector<unsigned char> out(std::max<std::uint64_t>(isize, needed));
+        // The trailer is only a hint (a hostile file can claim 4 GiB): never allocate beyond
+        // what the header needs plus a little; a stream that is longer takes the path below.
+        std::vector<unsigned char> out(std::min<std::uint64_t>(std::max<std::uint64_t>(isize, needed), needed + (1u << 20)));
         std::unique_ptr<libdeflate_decompressor, void (*)(libdeflate_decompressor*)> d(libdeflate_alloc_decompressor(),
                                                                                    &libdeflate_free_decompressor);
         std::size_t inUsed = 0, outUsed = 0;
