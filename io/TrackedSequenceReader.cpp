@@ -9,7 +9,9 @@
 #include "io/PlusConfig.h"
 #include "io/TextFields.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdio>
 
 namespace phasecast::io {
 
@@ -41,7 +43,9 @@ void parseTrackedFields(const std::vector<std::pair<std::string, std::string>>& 
         if (name == "Timestamp") {
             f.timestampSeconds = parseNumber(value, file, key);
             hasTimestamp[frame] = true;
-        } else if (name == "ImageStatus") {
+        } else if (name == "ImageStatus" || name == "Status") {
+            // MetaImage sequences say ImageStatus; PLUS's NRRD writer (vtkPlusNrrdSequenceIO,
+            // vtkIGSIONrrdSequenceIO) writes the same field as Seq_FrameNNNN_Status.
             f.imageOk = value == "OK";
         } else if (endsWith(name, "TransformStatus")) {
             statuses[frame][name.substr(0, name.size() - 15)] = value;
@@ -55,16 +59,28 @@ void parseTrackedFields(const std::vector<std::pair<std::string, std::string>>& 
         }
         // UnfilteredTimestamp, FrameNumber and other fields are not needed.
     }
+    // Field names in errors as PLUS writes them (4-digit frame numbers).
+    const auto frameField = [](std::size_t frame, const std::string& name) {
+        char prefix[40];
+        std::snprintf(prefix, sizeof prefix, "Seq_Frame%04zu_", frame);
+        return prefix + name;
+    };
+    // Timestamps are all or nothing: a frame without one, where others have one, means the
+    // image holds more frames than the header describes (it would read as time 0, untracked).
+    const bool anyTimestamp = std::find(hasTimestamp.begin(), hasTimestamp.end(), true) != hasTimestamp.end();
     for (std::size_t frame = 0; frame < frameCount; ++frame) {
+        if (anyTimestamp && !hasTimestamp[frame])
+            throw InputError(file, frameField(frame, "Timestamp"),
+                             "missing: the image holds " + std::to_string(frameCount) + " frames but this one has no timestamp");
         for (auto& [name, t] : out.frames[frame].transforms) {
             const auto s = statuses[frame].find(name);
             t.ok = s == statuses[frame].end() || s->second == "OK";
-            if (t.ok) checkAffine(t.toFromFrom, file, "Seq_Frame" + std::to_string(frame) + "_" + name + "Transform");
+            if (t.ok) checkAffine(t.toFromFrom, file, frameField(frame, name + "Transform"));
             else t.toFromFrom = dmat4(1.0);
         }
         for (const auto& [name, s] : statuses[frame])
             if (!out.frames[frame].transforms.count(name))
-                throw InputError(file, "Seq_Frame" + std::to_string(frame) + "_" + name + "TransformStatus", "has no matching transform");
+                throw InputError(file, frameField(frame, name + "TransformStatus"), "has no matching transform");
     }
 }
 

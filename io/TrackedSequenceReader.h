@@ -1,6 +1,6 @@
 // PLUS sequence files (.igs.mha, .seq.mha, .igs.nrrd) as fusion::TrackedSequence: the frames,
 // and from the header's per-frame fields (Seq_Frame0000_ProbeToTrackerTransform = 16 numbers,
-// ..._ProbeToTrackerTransformStatus = OK, ..._Timestamp, ..._ImageStatus) the named
+// ..._ProbeToTrackerTransformStatus = OK, ..._Timestamp, ..._ImageStatus, in NRRD ..._Status) the named
 // transforms, their statuses and the timestamps. The calibration ImageToProbe is not per frame:
 // it comes from the PLUS device-set XML (all its CoordinateDefinitions) or a transform file.
 #pragma once
