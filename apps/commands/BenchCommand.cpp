@@ -6,8 +6,8 @@
 #include "Options.h"
 #include "SceneLoading.h"
 
+#include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
-#include "fusion/DefaultScene.h"
 #include "io/AtomicFile.h"
 #include "render/GlContext.h"
 
@@ -21,10 +21,11 @@ int runBench(const BenchArgs& args) {
     o.size = parseSize(args.size);
     o.frames = args.frames;
     ConsoleProgress progress;
-    fusion::Scene scene = args.input.empty() ? demoScene({args.volume, args.phases}, std::ref(progress))
+    // Without a file: the phantom built in memory (as phasecast-gpu does), optionally fused.
+    fusion::Scene scene = args.input.empty() ? bench::phantomMrScene(args.volume, args.phases)
                                              : loadScene(args.input, std::ref(progress));
+    if (args.input.empty() && args.fused) scene = bench::withPhantomUltrasound(std::move(scene));
     progress.finish();
-    if (args.input.empty()) scene.camera = fusion::sceneForVolume(scene.volumes[0].sequence).camera;
     scene.render.stepScale = args.step;
     auto context = render::HeadlessContext::create();
     render::requireGl45();

@@ -47,6 +47,7 @@ struct BenchArgs {
     int volume = 256;
     int phases = 20;
     double step = 0.5;
+    bool fused = false;  // add the phantom's two ultrasound planes and 3D ultrasound
     std::string json;
 };
 int runBench(const BenchArgs& args);
