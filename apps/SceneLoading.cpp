@@ -1,5 +1,7 @@
 #include "SceneLoading.h"
 
+#include "bindings.glsl"
+
 #include "fusion/DefaultScene.h"
 #include "io/InputError.h"
 #include "io/PhantomScene.h"
@@ -28,10 +30,32 @@ std::filesystem::path demoCacheDir(const DemoOptions& o) {
 }
 }  // namespace
 
+// What the renderer can draw, checked where the file is known so that the message names it.
+void checkRenderable(const fusion::Scene& scene, const std::filesystem::path& file) {
+    if (scene.volumes.size() > PC_MAX_VOLUMES)
+        throw io::InputError(file, "modalities", "at most " + std::to_string(PC_MAX_VOLUMES) + " volume modalities, found " +
+                                                     std::to_string(scene.volumes.size()));
+    if (scene.planes.size() > PC_MAX_PLANES)
+        throw io::InputError(file, "modalities", "at most " + std::to_string(PC_MAX_PLANES) + " plane modalities, found " +
+                                                     std::to_string(scene.planes.size()));
+    for (const auto& v : scene.volumes)
+        if (v.sequence && v.sequence->components != 1)
+            throw io::InputError(v.source.empty() ? file : std::filesystem::path(v.source), "components",
+                                 "a volume modality needs one scalar per voxel; colour volumes are not supported");
+}
+
 fusion::Scene loadScene(const std::filesystem::path& file, const io::Progress& progress) {
-    if (isSceneFile(file)) return io::readScene(file, progress);
-    auto seq = std::make_shared<fusion::VolumeSequence>(io::readVolumeSequence(file, progress));
-    return fusion::sceneForVolume(seq, file.stem().string(), file.string());
+    fusion::Scene scene;
+    if (isSceneFile(file)) {
+        scene = io::readScene(file, progress);
+    } else {
+        auto seq = std::make_shared<fusion::VolumeSequence>(io::readVolumeSequence(file, progress));
+        if (seq->isPlanar() && seq->components != 1)
+            throw io::InputError(file, "", "a 2D colour sequence is a plane modality: open it from a scene file (docs/SCENE_FORMAT.md)");
+        scene = fusion::sceneForVolume(seq, file.stem().string(), file.string());
+    }
+    checkRenderable(scene, file);
+    return scene;
 }
 
 std::filesystem::path demoScenePath(const DemoOptions& options, const io::Progress& progress) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <algorithm>
 #include <stdexcept>
 
 namespace phasecast::fusion {
@@ -69,6 +70,27 @@ static Beat locate(double time, double bpm, const std::vector<double>& peaks) {
     i = std::clamp(i, 0LL, n - 1);
     const double phase = (local - peaks[i]) / (peaks[i + 1] - peaks[i]);
     return {(long long)loops * n + i, std::clamp(phase, 0.0, std::nextafter(1.0, 0.0))};
+}
+
+void PhaseClock::stepFrames(int direction, const std::vector<double>& framePhases) {
+    if (framePhases.empty()) return;
+    std::vector<double> sorted = framePhases;
+    std::sort(sorted.begin(), sorted.end());
+    // The frame shown now: the nearest phase (cyclic), then its neighbour in phase order.
+    const double phi = phase();
+    std::size_t k = 0;
+    double best = 2.0;
+    for (std::size_t i = 0; i < sorted.size(); ++i) {
+        double d = std::abs(sorted[i] - phi);
+        d = std::min(d, 1.0 - d);
+        if (d < best - 1e-12) {
+            best = d;
+            k = i;
+        }
+    }
+    const long n = long(sorted.size());
+    const long next = ((long(k) + direction) % n + n) % n;
+    scrub(sorted[std::size_t(next)]);
 }
 
 void PhaseClock::scrub(double phase) {

@@ -30,6 +30,9 @@ public:
     void advance(double dtSeconds);
     // Jumps by one of n equal phase steps (the reference modality's frame count), snapping.
     void step(int direction, int phaseCount);
+    // Jumps to the next (or previous) frame of a modality with these frame phases, in phase
+    // order: uneven phases (trigger times, timestamps) are walked frame by frame too.
+    void stepFrames(int direction, const std::vector<double>& framePhases);
     // Sets the phase directly (scrubbing); wraps into [0,1).
     void scrub(double phase);
 

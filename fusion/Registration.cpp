@@ -20,6 +20,12 @@ void polar(const dmat3& m, dmat3& r, dmat3& s) {
         r = next;
     }
     s = glm::transpose(r) * m;
+    // A reflection (det < 0) has no quaternion: slerp the proper rotation -r and carry the
+    // flip in the stretch, -s, so that (-r)(-s) is still m.
+    if (glm::determinant(r) < 0.0) {
+        r = -r;
+        s = -s;
+    }
 }
 }  // namespace
 

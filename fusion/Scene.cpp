@@ -34,7 +34,9 @@ double Scene::stepMm() const {
         finest = std::min({finest, s.x, s.y, s.z});
     }
     if (finest == std::numeric_limits<double>::max()) finest = 1.0;
-    return std::max(render.stepScale, 1e-3) * finest;
+    // Below 1/20 of a voxel nothing changes but the cost (and the 16384-sample cap would cut
+    // rays short).
+    return std::max(render.stepScale, 0.05) * finest;
 }
 
 SceneFrame frameAt(const Scene& scene, double phase) {

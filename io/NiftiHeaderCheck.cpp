@@ -85,8 +85,14 @@ NiftiHeaderSummary checkNiftiHeader(const std::filesystem::path& file) {
     std::uint64_t voxels = 1;
     for (int i = 1; i <= s.dims[0]; ++i) {
         if (s.dims[i] < 1) throw InputError(file, "dim[" + std::to_string(i) + "]", "must be at least 1, found " + std::to_string(s.dims[i]));
+        // Checked before multiplying: seven 16-bit dims can wrap a 64-bit count to zero.
+        if (voxels > MaxImageBytes / std::uint64_t(s.dims[i]))
+            throw InputError(file, "dim", "the header's dimensions need more than the limit of " +
+                                              std::to_string(MaxImageBytes >> 20) + " MiB");
         voxels *= std::uint64_t(s.dims[i]);
     }
+    for (int i = 6; i <= s.dims[0]; ++i)
+        if (s.dims[i] > 1) throw InputError(file, "dim[" + std::to_string(i) + "]", "dimensions beyond time and vector are not supported");
     for (int i = 1; i <= std::min(3, s.dims[0]); ++i)
         if (!(std::isfinite(s.pixdim[i]) && s.pixdim[i] > 0.0))
             throw InputError(file, "pixdim[" + std::to_string(i) + "]", "spacing must be positive and finite");

@@ -108,9 +108,13 @@ std::vector<fusion::FrameData> readNiftiFrames(const std::filesystem::path& file
     const std::size_t keptFrameBytes = voxelsPerFrame * std::size_t(v.components) * keptBytesPerSample;
     const std::size_t sliceVoxels = std::size_t(v.dims.x) * v.dims.y;
 
+    // Every buffer is allocated here, on the calling thread, so that running out of memory is
+    // an exception for the caller, never a std::terminate inside a worker.
+    std::vector<std::shared_ptr<std::vector<std::byte>>> buffers(std::size_t(v.frames));
+    for (auto& b : buffers) b = std::make_shared<std::vector<std::byte>>(keptFrameBytes);
     std::vector<fusion::FrameData> frames(std::size_t(v.frames));
     const auto makeFrame = [&](int f) {
-        auto data = std::make_shared<std::vector<std::byte>>(keptFrameBytes);
+        auto& data = buffers[std::size_t(f)];
         const unsigned char* src = stream.data() + offset + std::size_t(f) * storedFrameBytes;
         auto* dst = reinterpret_cast<unsigned char*>(data->data());
         for (int z = 0; z < v.dims.z; ++z) {
@@ -138,7 +142,7 @@ std::vector<fusion::FrameData> readNiftiFrames(const std::filesystem::path& file
                 std::memcpy(d + 4 * i, &value, 4);
             }
         }
-        frames[std::size_t(f)] = std::move(data);
+        frames[std::size_t(f)] = data;
     };
     const int threads = int(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));
     std::vector<std::thread> pool;

@@ -77,7 +77,7 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
         if (!v.sequence) continue;
         keepVolumes.insert(v.sequence.get());
         if (volumes_.count(v.sequence.get())) continue;
-        volumes_.emplace(v.sequence.get(), ResidentSequence::volume(*v.sequence));
+        volumes_.emplace(v.sequence.get(), Resident{v.sequence, ResidentSequence::volume(*v.sequence)});
         uploads_ += v.sequence->frameCount();
         done += v.sequence->frameCount();
         if (progress) progress(done, total);
@@ -87,7 +87,7 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
         const std::string key = planeTexelKey(p);
         keepPlanes.insert(key);
         if (planes_.count(key)) continue;
-        planes_.emplace(key, ResidentSequence::plane(p));
+        planes_.emplace(key, Resident{p.images, ResidentSequence::plane(p)});
         uploads_ += p.images->frameCount();
         done += p.images->frameCount();
         if (progress) progress(done, total);
@@ -107,22 +107,22 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
     }
 }
 
-const ResidentSequence& GpuScene::volume(const VolumeLayer& layer) const { return volumes_.at(layer.sequence.get()); }
+const ResidentSequence& GpuScene::volume(const VolumeLayer& layer) const { return volumes_.at(layer.sequence.get()).textures; }
 const ResidentSequence& GpuScene::plane(const PlaneLayer& layer) const {
-    return planes_.at(planeTexelKey(layer));
+    return planes_.at(planeTexelKey(layer)).textures;
 }
 
 void GpuScene::overwriteVolumeFrame(const VolumeLayer& layer, std::size_t frame, const void* data) {
     const ResidentSequence::Format f = ResidentSequence::volumeFormat(layer.sequence->scalarType);
     // The texture object stays; only its storage contents are replaced.
-    volumes_.at(layer.sequence.get()).frame(frame).upload3D(f.format, f.type, data);
+    volumes_.at(layer.sequence.get()).textures.frame(frame).upload3D(f.format, f.type, data);
     ++uploads_;
 }
 
 std::size_t GpuScene::gpuBytes() const {
     std::size_t b = transfer_.bytes();
-    for (const auto& [k, v] : volumes_) b += v.bytes();
-    for (const auto& [k, v] : planes_) b += v.bytes();
+    for (const auto& [k, v] : volumes_) b += v.textures.bytes();
+    for (const auto& [k, v] : planes_) b += v.textures.bytes();
     return b;
 }
 

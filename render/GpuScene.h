@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -58,8 +59,14 @@ public:
     void overwriteVolumeFrame(const fusion::VolumeLayer& layer, std::size_t frame, const void* data);
 
 private:
-    std::map<const fusion::VolumeSequence*, ResidentSequence> volumes_;
-    std::map<std::string, ResidentSequence> planes_;  // by fusion::planeTexelKey
+    // Keyed by address; each entry holds the sequence it was made from, so that no other
+    // sequence can be allocated at that address while the entry exists.
+    struct Resident {
+        std::shared_ptr<const fusion::VolumeSequence> source;
+        ResidentSequence textures;
+    };
+    std::map<const fusion::VolumeSequence*, Resident> volumes_;
+    std::map<std::string, Resident> planes_;  // by fusion::planeTexelKey
     gl::Texture transfer_;
     std::vector<glm::vec4> transferRows_;  // what transfer_ holds
     std::size_t uploads_ = 0;

@@ -110,11 +110,17 @@ void RayCaster::draw(const Scene& scene, const SceneFrame& frame, const GpuScene
 }
 
 RgbaImage RayCaster::render(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, ivec2 size) {
-    gl::Framebuffer fb(size.x, size.y);
-    fb.bindForDrawing();
+    // One offscreen target, reused while the size stays (movie frames, phase after phase).
+    if (!offscreen_ || offscreen_->width() != size.x || offscreen_->height() != size.y)
+        offscreen_ = std::make_unique<gl::Framebuffer>(size.x, size.y);
+    GLint previous = 0, viewport[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    offscreen_->bindForDrawing();
     draw(scene, frame, gpu, size);
-    RgbaImage image = fb.read();
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    RgbaImage image = offscreen_->read();
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     return image;
 }
 

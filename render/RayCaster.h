@@ -6,10 +6,12 @@
 #include "fusion/Image.h"
 #include "fusion/SceneFrame.h"
 #include "render/GpuScene.h"
+#include "render/gl/Framebuffer.h"
 #include "render/gl/Program.h"
 #include "render/gl/VertexArray.h"
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,7 @@ private:
     const gl::Program& program(const std::vector<std::string>& defines);
     std::map<std::string, gl::Program> programs_;
     gl::VertexArray vao_;
+    std::unique_ptr<gl::Framebuffer> offscreen_;
 };
 
 }  // namespace phasecast::render

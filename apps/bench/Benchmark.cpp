@@ -1,5 +1,6 @@
 #include "bench/Benchmark.h"
 
+#include "fusion/PhaseMapping.h"
 #include "fusion/SceneFrame.h"
 #include "render/GlContext.h"
 #include "render/GpuScene.h"
@@ -24,9 +25,8 @@ double percentile(std::vector<double> v, double p) {
     return v[std::size_t(p * double(v.size() - 1) + 0.5)];
 }
 
-// Samples the march takes through the volumes per frame, without early termination: the
-// sum over pixels of (ray length inside the union of volume boxes) / step. Estimated on a
-// grid of every 4th pixel.
+// Volume samples the march takes per frame, without early termination: the sum over pixels
+// and volumes of (ray length inside that volume's box) / step. Estimated on every 4th pixel.
 double estimateSamples(const Scene& scene, ivec2 size) {
     const SceneFrame frame = frameAt(scene, 0.0);
     const RayBasis basis = scene.camera.rayBasis(double(size.x) / size.y);
@@ -37,18 +37,13 @@ double estimateSamples(const Scene& scene, ivec2 size) {
         for (int x = 0; x < size.x; x += stride) {
             const dvec2 ndc((x + 0.5) / size.x * 2 - 1, (y + 0.5) / size.y * 2 - 1);
             const dvec3 dir = glm::normalize(basis.forward + ndc.x * basis.rightStep + ndc.y * basis.upStep);
-            double t0 = 1e30, t1 = -1e30;
             for (const auto& v : frame.volumes) {
                 const dvec3 o = transformPoint(v.textureFromWorld, basis.eye), d = transformVector(v.textureFromWorld, dir);
                 const dvec3 a = -o / d, b = (dvec3(1.0) - o) / d;
-                const double e = std::max({std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)});
+                const double e = std::max({std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z), 0.0});
                 const double l = std::min({std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)});
-                if (e < l) {
-                    t0 = std::min(t0, e);
-                    t1 = std::max(t1, l);
-                }
+                if (e < l) total += (l - e) / step;  // this volume's own stretch of the ray
             }
-            if (t1 > t0) total += (t1 - std::max(t0, 0.0)) / step * frame.volumes.size();
         }
     return total * stride * stride;
 }
@@ -71,12 +66,16 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
     for (const std::string& mode : o.modes) {
         Scene scene = sceneIn;
         const VolumeSequence* source = scene.volumes.empty() ? nullptr : scene.volumes[0].sequence.get();
-        if (mode == "reupload" && source) {
-            // One texture for the reference volume; its contents replaced every frame.
-            auto single = std::make_shared<VolumeSequence>(*source);
-            single->frames = {source->frames[0]};
-            single->setEvenPhases();
-            scene.volumes[0].sequence = single;
+        std::vector<std::shared_ptr<const VolumeSequence>> sources;  // every volume layer's frames
+        for (const auto& v : sceneIn.volumes) sources.push_back(v.sequence);
+        if (mode == "reupload") {
+            // One texture per volume layer; its contents replaced from host memory every frame.
+            for (auto& v : scene.volumes) {
+                auto single = std::make_shared<VolumeSequence>(*v.sequence);
+                single->frames = {v.sequence->frames[0]};
+                single->setEvenPhases();
+                v.sequence = single;
+            }
         }
         render::GpuScene gpu;
         gpu.sync(scene);
@@ -90,7 +89,12 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
             const SceneFrame frame = frameAt(scene, phi);
             const auto start = std::chrono::steady_clock::now();
             if (i >= 0) queries[std::size_t(i)].begin();
-            if (mode == "reupload" && source) gpu.overwriteVolumeFrame(scene.volumes[0], 0, source->frames[k]->data());
+            if (mode == "reupload")
+                for (std::size_t v = 0; v < scene.volumes.size(); ++v) {
+                    const VolumeSequence& all = *sources[v];
+                    const std::size_t frameOfLayer = nearestFrame(all.framePhases, source ? source->framePhases[k] : 0.0);
+                    gpu.overwriteVolumeFrame(scene.volumes[v], 0, all.frames[frameOfLayer]->data());
+                }
             caster.draw(scene, frame, gpu, o.size);
             if (i >= 0) render::gl::TimerQuery::end();
             glFinish();

@@ -1,10 +1,13 @@
 // Frame-time measurement of the ray caster on one scene and view, in three modes:
 //   static    one phase, the same textures every frame;
 //   beating   the phase changes every frame, by rebinding resident textures only;
-//   reupload  one texture per volume, re-uploaded from host memory every frame (what a
-//             renderer without resident phases does).
-// GPU time from timer queries, wall time around each finished frame. Links render + fusion
-// only, so the lean GPU binary can carry it to a machine without our libraries.
+//   reupload  one texture per volume layer, its contents replaced from host memory every
+//             frame (what a renderer without resident phases does).
+// GPU time from timer queries around upload + draw, wall time around each frame up to its
+// glFinish (so FPS is per serialized frame, a latency figure). For `reupload` the wall time is
+// the figure: the timer query misses the driver's host-side copy out of client memory.
+// Links render + fusion only, so the lean GPU binary can carry it to a machine without our
+// libraries.
 #pragma once
 
 #include "fusion/Scene.h"

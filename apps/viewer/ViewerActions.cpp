@@ -52,7 +52,9 @@ void adoptScene(ViewerState& s, fusion::Scene scene, fs::path path) {
 
 void stepPhase(ViewerState& s, int direction) {
     s.clock.pause();
-    s.clock.step(direction, int(std::max<std::size_t>(1, s.scene.referenceFrameCount())));
+    const auto& reference = !s.scene.volumes.empty() && s.scene.volumes[0].sequence ? s.scene.volumes[0].sequence
+                            : !s.scene.planes.empty() ? s.scene.planes[0].images : nullptr;
+    if (reference) s.clock.stepFrames(direction, reference->framePhases);
 }
 
 void scrubPhase(ViewerState& s, double phase) {

@@ -1,6 +1,9 @@
 #include "render/gl/Texture.h"
 
+#include "render/GlContext.h"
+
 #include <stdexcept>
+#include <string>
 
 namespace phasecast::render::gl {
 
@@ -20,6 +23,14 @@ std::size_t bytesPerTexel(GLenum f) {
 }
 
 Texture::Texture(GLenum target, GLenum internalFormat, int w, int h, int d) : target_(target), w_(w), h_(h), d_(d) {
+    // Refuse what the driver would refuse silently (an incomplete texture samples as black).
+    GLint maxSize = 0;
+    glGetIntegerv(target == GL_TEXTURE_3D ? GL_MAX_3D_TEXTURE_SIZE : GL_MAX_TEXTURE_SIZE, &maxSize);
+    if (w > maxSize || h > maxSize || d > (target == GL_TEXTURE_3D ? maxSize : 1))
+        throw render::ContextError("a texture of " + std::to_string(w) + "x" + std::to_string(h) + "x" + std::to_string(d) +
+                                   " exceeds this GPU's limit of " + std::to_string(maxSize) + " texels per side");
+    while (glGetError() != GL_NO_ERROR) {
+    }
     GLuint id = 0;
     glCreateTextures(target, 1, &id);
     object_ = Object<TextureKind>::wrap(id);
@@ -27,6 +38,10 @@ Texture::Texture(GLenum target, GLenum internalFormat, int w, int h, int d) : ta
     if (target == GL_TEXTURE_1D) glTextureStorage1D(id, 1, internalFormat, w);
     else if (target == GL_TEXTURE_2D) glTextureStorage2D(id, 1, internalFormat, w, h);
     else glTextureStorage3D(id, 1, internalFormat, w, h, d);
+    const GLenum error = glGetError();
+    if (error == GL_OUT_OF_MEMORY)
+        throw render::ContextError("out of GPU memory allocating a texture of " + std::to_string(bytes_ >> 20) + " MiB");
+    if (error != GL_NO_ERROR) throw render::ContextError("texture storage failed (GL error 0x" + std::to_string(error) + ")");
 }
 
 Texture Texture::create1D(GLenum f, int w) { return Texture(GL_TEXTURE_1D, f, w, 1, 1); }

@@ -41,12 +41,19 @@ vec3 colourMap(int map, float g) {
     return vec3(g);
 }
 
-// Colour and opacity of plane i at frame coordinates uv.
+// Colour and opacity of plane i at frame coordinates uv. The plane index comes from a per-ray
+// depth sort, so it is not dynamically uniform: GLSL 4.50 allows sampler arrays to be indexed
+// only with such expressions, hence the loop with a constant index per iteration.
 vec4 shadePlane(int i, vec2 uv) {
-    vec4 texel = texture(uPlaneA[i], uv);
+    vec4 texel = vec4(0.0);
+    for (int j = 0; j < NUM_PLANES; ++j) {
+        if (j == i) {
+            texel = texture(uPlaneA[j], uv);
 #ifdef TEMPORAL_BLEND
-    texel = mix(texel, texture(uPlaneB[i], uv), uPlaneBlend[i]);
+            texel = mix(texel, texture(uPlaneB[j], uv), uPlaneBlend[j]);
 #endif
+        }
+    }
     vec3 rgb = texel.rgb;
     if (uPlaneColourMap[i] >= 0) rgb = colourMap(uPlaneColourMap[i], clamp(texel.r * uPlaneWindow[i].x + uPlaneWindow[i].y, 0.0, 1.0));
     return vec4(rgb, texel.a * uPlaneOpacity[i]);

@@ -90,3 +90,13 @@ TEST(BadInput, NotANiftiAtAll) {
     writeAll(dir / "garbage.nii", std::vector<char>(1000, 'x'));
     expectBadInput(dir / "garbage.nii", "sizeof_hdr");
 }
+
+TEST(BadInput, DimsWhoseProductWrapsAroundAreRefused) {
+    // 512^4 * 16384^2 = 2^64: a 64-bit voxel count would wrap to zero and pass every size check.
+    const auto dir = test::scratchDir("bad-wrap");
+    std::vector<char> bytes = readAll(smallPhantom(dir, "good.nii"));
+    const std::int16_t dims[8] = {7, 512, 512, 512, 512, 1, 16384, 16384};
+    std::memcpy(bytes.data() + 40, dims, sizeof dims);
+    writeAll(dir / "wrap.nii", bytes);
+    expectBadInput(dir / "wrap.nii", "dim");
+}

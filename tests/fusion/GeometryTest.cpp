@@ -85,3 +85,17 @@ TEST(SceneFrame, ModalitiesStayInStepWhateverTheirFrameCount) {
         EXPECT_EQ(f.volumes[1].frames.a, std::size_t(std::llround(phi * 43)) % 43);
     }
 }
+
+TEST(Registration, InterpolationKeepsAReflection) {
+    // A flip (det < 0), e.g. a RAS/LPS fix baked into the transforms, must survive slerp.
+    Registration r;
+    r.phases = {0.0, 0.5};
+    const dmat4 flip = glm::scale(dmat4(1.0), dvec3(-1.0, 1.0, 1.0));
+    r.referenceFromModality = {flip, glm::translate(dmat4(1.0), dvec3(4, 0, 0)) * flip};
+    for (double phi : {0.0, 0.25, 0.5}) {
+        const dmat4 m = r.at(phi);
+        EXPECT_NEAR(glm::determinant(dmat3(m)), -1.0, 1e-9) << phi;
+        EXPECT_NEAR(transformVector(m, dvec3(1, 0, 0)).x, -1.0, 1e-9) << phi;
+    }
+    EXPECT_NEAR(r.at(0.25)[3].x, 2.0, 1e-9);
+}

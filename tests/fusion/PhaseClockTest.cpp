@@ -76,3 +76,20 @@ TEST(PhaseClock, RejectsNonsense) {
     EXPECT_THROW(c.setHeartRate(-5.0), std::invalid_argument);
     EXPECT_THROW(c.setRPeaks({1.0, 0.5}), std::invalid_argument);
 }
+
+TEST(PhaseClock, StepFramesWalksUnevenPhasesFrameByFrame) {
+    PhaseClock c(60.0);
+    const std::vector<double> phases = {0.0, 0.05, 0.1, 0.45, 0.9};  // trigger-time-like
+    c.stepFrames(+1, phases);
+    EXPECT_NEAR(c.phase(), 0.05, 1e-12);
+    c.stepFrames(+1, phases);
+    EXPECT_NEAR(c.phase(), 0.1, 1e-12);
+    c.stepFrames(+1, phases);
+    EXPECT_NEAR(c.phase(), 0.45, 1e-12);
+    c.stepFrames(+1, phases);
+    EXPECT_NEAR(c.phase(), 0.9, 1e-12);
+    c.stepFrames(+1, phases);
+    EXPECT_NEAR(c.phase(), 0.0, 1e-12);
+    c.stepFrames(-1, phases);
+    EXPECT_NEAR(c.phase(), 0.9, 1e-12);
+}
