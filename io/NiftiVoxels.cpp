@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <memory>
 #include <thread>
 
@@ -108,13 +109,11 @@ std::vector<fusion::FrameData> readNiftiFrames(const std::filesystem::path& file
     const std::size_t keptFrameBytes = voxelsPerFrame * std::size_t(v.components) * keptBytesPerSample;
     const std::size_t sliceVoxels = std::size_t(v.dims.x) * v.dims.y;
 
-    // Every buffer is allocated here, on the calling thread, so that running out of memory is
-    // an exception for the caller, never a std::terminate inside a worker.
-    std::vector<std::shared_ptr<std::vector<std::byte>>> buffers(std::size_t(v.frames));
-    for (auto& b : buffers) b = std::make_shared<std::vector<std::byte>>(keptFrameBytes);
     std::vector<fusion::FrameData> frames(std::size_t(v.frames));
     const auto makeFrame = [&](int f) {
-        auto& data = buffers[std::size_t(f)];
+        // Allocated by the worker (page faults in parallel); running out of memory is caught
+        // below and rethrown to the caller, never a std::terminate inside a thread.
+        auto data = std::make_shared<std::vector<std::byte>>(keptFrameBytes);
         const unsigned char* src = stream.data() + offset + std::size_t(f) * storedFrameBytes;
         auto* dst = reinterpret_cast<unsigned char*>(data->data());
         for (int z = 0; z < v.dims.z; ++z) {
@@ -145,12 +144,19 @@ std::vector<fusion::FrameData> readNiftiFrames(const std::filesystem::path& file
         frames[std::size_t(f)] = data;
     };
     const int threads = int(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));
+    std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t)
         pool.emplace_back([&, t] {
-            for (int f = t; f < v.frames; f += threads) makeFrame(f);
+            try {
+                for (int f = t; f < v.frames; f += threads) makeFrame(f);
+            } catch (...) {
+                failures[std::size_t(t)] = std::current_exception();
+            }
         });
     for (auto& th : pool) th.join();
+    for (const auto& failure : failures)
+        if (failure) std::rethrow_exception(failure);
     if (progress) progress(1.0, "read");
     return frames;
 }
