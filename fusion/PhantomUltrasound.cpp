@@ -152,4 +152,26 @@ SimulatedUltrasoundVolume simulatePhantomVolume(const PhantomVolumeOptions& o) {
     return out;
 }
 
+PlaneLayer phantomPlaneLayer(const std::string& name, VolumeSequence images) {
+    PlaneLayer layer;
+    layer.name = name;
+    // No pose: the image geometry places every pixel on its plane in the MR world.
+    layer.images = std::make_shared<const VolumeSequence>(std::move(images));
+    layer.window = 254.0;
+    layer.level = 128.0;
+    layer.opacity = 0.85;
+    return layer;
+}
+
+VolumeLayer phantomUltrasoundLayer(SimulatedUltrasoundVolume us, double spacingMm) {
+    VolumeLayer volume;
+    volume.name = "3D ultrasound";
+    volume.transferFunction = TransferFunction::ultrasound(0.0, 255.0);
+    volume.transferFunction.unitDistanceMm = spacingMm;
+    volume.opacity = 0.6;
+    volume.registration = std::move(us.registration);
+    volume.sequence = std::make_shared<const VolumeSequence>(std::move(us.sequence));
+    return volume;
+}
+
 }  // namespace phasecast::fusion

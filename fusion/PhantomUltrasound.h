@@ -5,6 +5,7 @@
 #pragma once
 
 #include "fusion/Registration.h"
+#include "fusion/Scene.h"
 #include "fusion/SimulatedUltrasound.h"
 
 #include <string>
@@ -55,5 +56,11 @@ struct SimulatedUltrasoundVolume {
 // Frame k at phase phi_k samples the phantom at phantomProbeMotion(phi_k) * x for each voxel x,
 // so that registration moves it onto the MR.
 SimulatedUltrasoundVolume simulatePhantomVolume(const PhantomVolumeOptions& options = {});
+
+// The demo's display settings for its simulated modalities (shared by `phasecast phantom`
+// and the benchmark's fused scene): a plane sequence with window/level over its 1..255 echo
+// values, and the 3D ultrasound with the ultrasound preset and its per-phase registration.
+PlaneLayer phantomPlaneLayer(const std::string& name, VolumeSequence images);
+VolumeLayer phantomUltrasoundLayer(SimulatedUltrasoundVolume us, double spacingMm);
 
 }  // namespace phasecast::fusion

@@ -23,14 +23,8 @@ void makeFolder(const fs::path& dir) {
 }
 
 PlaneLayer planeLayer(const std::string& name, const fs::path& source, const VolumeSequence& images) {
-    PlaneLayer layer;
-    layer.name = name;
+    PlaneLayer layer = phantomPlaneLayer(name, images);
     layer.source = fs::absolute(source).lexically_normal().string();
-    layer.images = std::make_shared<const VolumeSequence>(images);
-    // No pose: the image geometry places every pixel on its plane in the MR world.
-    layer.window = 254.0;
-    layer.level = 128.0;
-    layer.opacity = 0.85;
     return layer;
 }
 
@@ -83,14 +77,8 @@ PhantomSceneFiles writePhantomScene(const fs::path& dir, const PhantomSceneOptio
     // to fill the view: both simulated planes are seen at an angle, not edge-on.
     scene.camera.orbit(35.0, 20.0);
     scene.camera.zoom(1.5);
-    VolumeLayer volume;
-    volume.name = "3D ultrasound";
+    VolumeLayer volume = phantomUltrasoundLayer(std::move(us), o.volume.spacingMm);
     volume.source = fs::absolute(files.volume).lexically_normal().string();
-    volume.transferFunction = TransferFunction::ultrasound(0.0, 255.0);
-    volume.transferFunction.unitDistanceMm = o.volume.spacingMm;
-    volume.opacity = 0.6;
-    volume.registration = us.registration;
-    volume.sequence = std::make_shared<const VolumeSequence>(std::move(us.sequence));
     scene.volumes.push_back(std::move(volume));
     scene.planes.push_back(planeLayer("apical 4-chamber", files.apical, apicalImages));
     scene.planes.push_back(planeLayer("short axis", files.shortAxis, shortImages));

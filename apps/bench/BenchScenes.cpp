@@ -23,27 +23,13 @@ Scene phantomMrScene(int size, int phases) {
 
 Scene withPhantomUltrasound(Scene scene, int volumeSize) {
     const SpeckleOptions speckle{true, 1, 1.5};
-    for (const CardiacView& view : {phantomApicalFourChamber(), phantomShortAxis()}) {
-        PlaneLayer p;
-        p.name = view.name;
-        p.images = std::make_shared<const VolumeSequence>(simulatePhantomView(view, view.name == "short-axis" ? 24 : 30, speckle));
-        p.window = 254.0;
-        p.level = 128.0;
-        p.opacity = 0.85;
-        scene.planes.push_back(std::move(p));
-    }
+    const CardiacView apical = phantomApicalFourChamber(), shortAxis = phantomShortAxis();
+    scene.planes.push_back(phantomPlaneLayer("apical 4-chamber", simulatePhantomView(apical, 30, speckle)));
+    scene.planes.push_back(phantomPlaneLayer("short axis", simulatePhantomView(shortAxis, 24, speckle)));
     PhantomVolumeOptions vo;
     vo.size = volumeSize;
     vo.spacingMm = 120.0 / volumeSize;
-    SimulatedUltrasoundVolume us = simulatePhantomVolume(vo);
-    VolumeLayer v;
-    v.name = "3D ultrasound";
-    v.transferFunction = TransferFunction::ultrasound(0.0, 255.0);
-    v.transferFunction.unitDistanceMm = vo.spacingMm;
-    v.opacity = 0.6;
-    v.registration = us.registration;
-    v.sequence = std::make_shared<const VolumeSequence>(std::move(us.sequence));
-    scene.volumes.push_back(std::move(v));
+    scene.volumes.push_back(phantomUltrasoundLayer(simulatePhantomVolume(vo), vo.spacingMm));
     return scene;
 }
 
