@@ -67,11 +67,7 @@ VolumeSequence readDicomFile(const std::filesystem::path& file, const Progress& 
     seq.frames = std::move(obj.frames);
     placePlane(h, seq);
     timeFrames(h, seq);
-    try {
-        seq.validate();
-    } catch (const std::invalid_argument& e) {
-        throw InputError(file, "geometry", e.what());
-    }
+    validateRead(seq, file);
     if (progress) progress(1.0, "reading DICOM");
     return seq;
 }

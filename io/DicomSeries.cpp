@@ -266,11 +266,7 @@ VolumeSequence readDicomSeries(const std::filesystem::path& dir, const Progress&
     } else {
         seq.setEvenPhases();
     }
-    try {
-        seq.validate();
-    } catch (const std::invalid_argument& e) {
-        throw InputError(dir, "geometry", e.what());
-    }
+    validateRead(seq, dir);
     return seq;
 }
 

@@ -22,6 +22,17 @@ private:
     std::string field_;
 };
 
+// Checks a freshly read sequence's invariants (fusion::VolumeSequence::validate) and turns a
+// violation into an InputError for `file`, so that no half-consistent sequence leaves a reader.
+template <typename Sequence>
+void validateRead(const Sequence& sequence, const std::filesystem::path& file, const std::string& field = "geometry") {
+    try {
+        sequence.validate();
+    } catch (const std::invalid_argument& e) {
+        throw InputError(file, field, e.what());
+    }
+}
+
 // Largest image a reader accepts before allocating (all frames together). Beyond it the file is
 // refused as absurd rather than exhausting memory.
 constexpr std::uint64_t MaxImageBytes = 16ull << 30;

@@ -169,11 +169,7 @@ VolumeSequence readMetaImage(const std::filesystem::path& file, const Progress& 
                 data.begin() + std::ptrdiff_t(f * frameBytes), data.begin() + std::ptrdiff_t((f + 1) * frameBytes)));
     }
     seq.setEvenPhases();
-    try {
-        seq.validate();
-    } catch (const std::invalid_argument& e) {
-        throw InputError(file, "geometry", e.what());
-    }
+    validateRead(seq, file);
     if (headerOut) *headerOut = h;
     if (progress) progress(1.0, "read");
     return seq;

@@ -107,11 +107,7 @@ VolumeSequence readNifti(const std::filesystem::path& file, const Progress& prog
     seq.frames = readNiftiFrames(file, voxels, progress);
     seq.setEvenPhases();
     if (seq.frameTimeMs > 0.0) seq.phaseSource = PhaseSource::FileTiming;
-    try {
-        seq.validate();
-    } catch (const std::invalid_argument& e) {
-        throw InputError(file, "geometry", e.what());
-    }
+    validateRead(seq, file);
     return seq;
 }
 

@@ -79,11 +79,7 @@ VolumeSequence readNrrd(const std::filesystem::path& file, const Progress& progr
         if (progress) progress(double(f + 1) / double(frames), "splitting frames");
     }
     seq.setEvenPhases();
-    try {
-        seq.validate();
-    } catch (const std::invalid_argument& e) {
-        throw InputError(file, "geometry", e.what());
-    }
+    validateRead(seq, file);
     if (headerOut) *headerOut = h;
     return seq;
 }

@@ -94,11 +94,7 @@ VolumeSequence PlanarCineBuilder::finish(double frameTimeMs) {
     } else {
         seq.setEvenPhases();
     }
-    try {
-        seq.validate();
-    } catch (const std::invalid_argument& e) {
-        throw InputError(source_, "frames", e.what());
-    }
+    validateRead(seq, source_, "frames");
     return seq;
 }
 

@@ -100,11 +100,7 @@ VolumeSequence readVti(const std::filesystem::path& file, const Progress& progre
     std::memcpy(raw.data(), scalars->GetVoidPointer(0), raw.size());
     seq.frames.push_back(std::make_shared<const std::vector<std::byte>>(toSceneSamples(std::move(raw), stored, false)));
     seq.setEvenPhases();
-    try {
-        seq.validate();
-    } catch (const std::invalid_argument& e) {
-        throw InputError(file, "geometry", e.what());
-    }
+    validateRead(seq, file);
     if (progress) progress(1.0, "read");
     return seq;
 }

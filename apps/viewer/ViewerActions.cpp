@@ -32,6 +32,14 @@ void ViewerState::report(std::string text, bool error) {
     status = {std::move(text), error};
 }
 
+void guarded(ViewerState& s, const std::function<void()>& action) {
+    try {
+        action();
+    } catch (const std::exception& e) {
+        s.report(e.what(), true);
+    }
+}
+
 void adoptScene(ViewerState& s, fusion::Scene scene, fs::path path) {
     s.scene = std::move(scene);
     s.scenePath = std::move(path);

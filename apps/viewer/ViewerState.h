@@ -3,6 +3,8 @@
 // Shared by the files of apps/viewer/ (input, actions, panels); not part of any public API.
 #pragma once
 
+#include <functional>
+
 #include "MovieExport.h"
 #include "viewer/Landmarking.h"
 #include "viewer/SceneLoader.h"
@@ -90,6 +92,10 @@ struct ViewerState {
     ivec2 framebufferSize() const;
     void report(std::string text, bool error = false);
 };
+
+// Runs a panel's action; a refusal or failure (io::InputError, ...) is reported in the window
+// instead of ending it.
+void guarded(ViewerState& s, const std::function<void()>& action);
 
 // Actions shared by the keys, the panels and the script (ViewerActions.cpp). Those that
 // write files throw io::InputError when refused; callers report it.

@@ -12,13 +12,6 @@ namespace phasecast::app {
 namespace {
 io::Overwrite overwriteOf(const ViewerState& s) { return s.form.overwrite ? io::Overwrite::Yes : io::Overwrite::No; }
 
-void guarded(ViewerState& s, const std::function<void()>& action) {
-    try {
-        action();
-    } catch (const std::exception& e) {
-        s.report(e.what(), true);
-    }
-}
 }  // namespace
 
 void drawExportPanel(ViewerState& s) {

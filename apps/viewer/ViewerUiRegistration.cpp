@@ -11,16 +11,6 @@
 
 namespace phasecast::app {
 
-namespace {
-void guarded(ViewerState& s, const std::function<void()>& action) {
-    try {
-        action();
-    } catch (const std::exception& e) {
-        s.report(e.what(), true);
-    }
-}
-}  // namespace
-
 void drawRegistrationPanel(ViewerState& s) {
     if (modalityCount(s.scene) < 2) {
         ImGui::TextDisabled("one modality only: nothing to register");
