@@ -1,6 +1,7 @@
 # render: OpenGL 4.5 through libepoxy; headless EGL or a GLFW window. Links neither VTK nor
 # OpenCV, so that a renderer-only binary ships with few shared libraries.
 add_library(phasecast_render STATIC
+  gl/Buffer.cpp
   gl/Framebuffer.cpp
   gl/Program.cpp
   gl/Query.cpp

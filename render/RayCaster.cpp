@@ -5,6 +5,8 @@
 #include "render/Bindings.h"
 #include "render/gl/Framebuffer.h"
 
+#include <epoxy/gl.h>
+
 #include <cmath>
 
 namespace phasecast::render {
@@ -28,7 +30,7 @@ std::vector<glm::vec4> activeClipPlanes(const Scene& scene) {
 }
 }  // namespace
 
-RayCaster::RayCaster() : vao_(gl::VertexArray::create()) {}
+RayCaster::RayCaster() = default;
 
 std::vector<std::string> RayCaster::variantDefines(const Scene& scene, const SceneFrame& frame) {
     std::vector<std::string> d;
@@ -49,20 +51,20 @@ const gl::Program& RayCaster::program(const std::vector<std::string>& defines) {
     std::string key;
     for (const auto& d : defines) key += d + ";";
     auto it = programs_.find(key);
-    if (it == programs_.end()) it = programs_.emplace(key, gl::Program::build("fullscreen.vert", "raycast.frag", defines)).first;
+    if (it == programs_.end()) it = programs_.emplace(key, gl::Program::buildCompute("raycast.comp", defines)).first;
     return it->second;
 }
 
-void RayCaster::draw(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, ivec2 viewport) {
-    const gl::Program& p = program(variantDefines(scene, frame));
-    const double aspect = double(viewport.x) / double(viewport.y);
+void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
+                            ViewRect rect) const {
+    const double aspect = double(rect.size.x) / double(rect.size.y);
     const RayBasis rays = scene.camera.rayBasis(aspect);
     const double step = scene.stepMm();
     p.set("uEye", glm::vec3(rays.eye));
     p.set("uForward", glm::vec3(rays.forward));
     p.set("uRightStep", glm::vec3(rays.rightStep));
     p.set("uUpStep", glm::vec3(rays.upStep));
-    p.set("uViewport", glm::vec2(viewport));
+    p.set("uViewport", glm::vec2(rect.size));
     p.set("uStep", float(step));
     p.set("uTermination", float(scene.render.terminationOpacity));
     p.set("uBackground", glm::vec3(scene.render.background));
@@ -102,26 +104,53 @@ void RayCaster::draw(const Scene& scene, const SceneFrame& frame, const GpuScene
         p.set("uCropHi", glm::vec3(scene.cropBox.hi));
     }
 
-    p.use();
-    vao_.bind();
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glProgramUniform2i(p.id(), p.location("uViewportOrigin"), rect.origin.x, rect.origin.y);
 }
 
-RgbaImage RayCaster::render(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, ivec2 size) {
+void RayCaster::march(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, const gl::Framebuffer& target,
+                      ViewRect rect) {
+    const gl::Program& p = program(variantDefines(scene, frame));
+    setUniforms(p, scene, frame, gpu, rect);
+    target.bindAsImage(PC_IMAGE_OUTPUT);
+    p.dispatchCovering(rect.size);
+}
+
+const gl::Framebuffer& RayCaster::offscreen(ivec2 size) {
     // One offscreen target, reused while the size stays (movie frames, phase after phase).
     if (!offscreen_ || offscreen_->width() != size.x || offscreen_->height() != size.y)
         offscreen_ = std::make_unique<gl::Framebuffer>(size.x, size.y);
-    GLint previous = 0, viewport[4] = {0, 0, 0, 0};
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    offscreen_->bindForDrawing();
-    draw(scene, frame, gpu, size);
-    RgbaImage image = offscreen_->read();
-    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
-    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-    return image;
+    return *offscreen_;
+}
+
+void RayCaster::draw(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, ivec2 viewport) {
+    GLint window = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &window);
+    const gl::Framebuffer& target = offscreen(viewport);
+    march(scene, frame, gpu, target, {{0, 0}, viewport});
+    target.blitTo(GLuint(window));
+}
+
+RgbaImage RayCaster::render(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, ivec2 size) {
+    const gl::Framebuffer& target = offscreen(size);
+    march(scene, frame, gpu, target, {{0, 0}, size});
+    return target.read();
+}
+
+std::uint64_t RayCaster::countSamples(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, ivec2 size) {
+    if (!counters_) counters_ = gl::Buffer::create(sizeof(std::uint32_t));
+    const std::uint32_t zero = 0;
+    counters_.write(&zero, sizeof zero);
+    counters_.bindStorage(PC_BUFFER_COUNTERS);
+    std::vector<std::string> defines = variantDefines(scene, frame);
+    defines.push_back("COUNT_SAMPLES");
+    const gl::Program& p = program(defines);
+    const gl::Framebuffer& target = offscreen(size);
+    setUniforms(p, scene, frame, gpu, {{0, 0}, size});
+    target.bindAsImage(PC_IMAGE_OUTPUT);
+    p.dispatchCovering(size);
+    std::uint32_t samples = 0;
+    counters_.read(&samples, sizeof samples);
+    return samples;
 }
 
 }  // namespace phasecast::render

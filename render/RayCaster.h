@@ -1,15 +1,18 @@
-// The single-pass ray caster: binds the textures of the current phase (rebinding only, never
-// uploading), sets the per-modality matrices and draws one full-screen triangle into the
-// bound framebuffer. Shader variants are built on first use and cached.
+// The single ray-cast pass, a compute shader over screen tiles: binds the textures of the
+// current phase (rebinding only, never uploading), sets the per-modality matrices and marches
+// one ray per pixel into a view rectangle of a render target. Shader variants are built on
+// first use and cached.
 #pragma once
 
 #include "fusion/Image.h"
 #include "fusion/SceneFrame.h"
 #include "render/GpuScene.h"
+#include "render/ViewRect.h"
+#include "render/gl/Buffer.h"
 #include "render/gl/Framebuffer.h"
 #include "render/gl/Program.h"
-#include "render/gl/VertexArray.h"
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -21,20 +24,31 @@ class RayCaster {
 public:
     RayCaster();
 
-    // Draws the scene at `frame` into the currently bound framebuffer of `viewport` pixels.
+    // Marches the scene at `frame` into `rect` of `target`.
+    void march(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
+               const gl::Framebuffer& target, ViewRect rect);
+    // Draws into the framebuffer bound for drawing (the window), `viewport` pixels: marched
+    // offscreen, then blitted.
     void draw(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu, ivec2 viewport);
     // Renders offscreen at `size` and reads the picture back (rows top-down).
     fusion::RgbaImage render(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
                              ivec2 size);
+    // The volume samples the march takes for this picture (the COUNT_SAMPLES variant): work per
+    // frame as a deterministic number, the same on llvmpipe and on a GPU.
+    std::uint64_t countSamples(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
+                               ivec2 size);
 
     // The #defines of the variant a scene frame needs.
     static std::vector<std::string> variantDefines(const fusion::Scene& scene, const fusion::SceneFrame& frame);
 
 private:
     const gl::Program& program(const std::vector<std::string>& defines);
+    void setUniforms(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame,
+                     const GpuScene& gpu, ViewRect rect) const;
+    const gl::Framebuffer& offscreen(ivec2 size);
     std::map<std::string, gl::Program> programs_;
-    gl::VertexArray vao_;
     std::unique_ptr<gl::Framebuffer> offscreen_;
+    gl::Buffer counters_;
 };
 
 }  // namespace phasecast::render

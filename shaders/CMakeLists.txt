@@ -1,7 +1,7 @@
 # Shaders are .glsl files embedded into the binary at build time (render/ShaderSources.h).
 # Setting PHASECAST_SHADER_DIR at run time reads them from disk instead, for development.
 file(GLOB_RECURSE PHASECAST_SHADER_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag)
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag ${CMAKE_CURRENT_SOURCE_DIR}/*.comp)
 set(PHASECAST_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp CACHE INTERNAL "")
 list(TRANSFORM PHASECAST_SHADER_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE shader_paths)
 add_custom_command(

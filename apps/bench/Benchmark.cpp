@@ -95,7 +95,7 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
                     const std::size_t frameOfLayer = nearestFrame(all.framePhases, source ? source->framePhases[k] : 0.0);
                     gpu.overwriteVolumeFrame(scene.volumes[v], 0, all.frames[frameOfLayer]->data());
                 }
-            caster.draw(scene, frame, gpu, o.size);
+            caster.march(scene, frame, gpu, target, {{0, 0}, o.size});
             if (i >= 0) render::gl::TimerQuery::end();
             glFinish();
             const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

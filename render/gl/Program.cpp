@@ -34,16 +34,35 @@ Program Program::build(const std::string& vertexFile, const std::string& fragmen
                        const std::vector<std::string>& defines) {
     Object<ShaderKind> vs = compile(GL_VERTEX_SHADER, vertexFile, defines);
     Object<ShaderKind> fs = compile(GL_FRAGMENT_SHADER, fragmentFile, defines);
+    return link({vs.id(), fs.id()}, vertexFile + " + " + fragmentFile);
+}
+
+Program Program::buildCompute(const std::string& computeFile, const std::vector<std::string>& defines) {
+    Object<ShaderKind> cs = compile(GL_COMPUTE_SHADER, computeFile, defines);
+    return link({cs.id()}, computeFile);
+}
+
+ivec3 Program::workGroupSize() const {
+    GLint size[3] = {1, 1, 1};
+    glGetProgramiv(id(), GL_COMPUTE_WORK_GROUP_SIZE, size);
+    return {size[0], size[1], size[2]};
+}
+
+void Program::dispatchCovering(ivec2 extent) const {
+    const ivec3 g = workGroupSize();
+    use();
+    glDispatchCompute(GLuint((extent.x + g.x - 1) / g.x), GLuint((extent.y + g.y - 1) / g.y), 1);
+}
+
+Program Program::link(std::initializer_list<GLuint> shaders, const std::string& what) {
     Program p;
     p.object_ = Object<ProgramKind>::wrap(glCreateProgram());
-    glAttachShader(p.id(), vs.id());
-    glAttachShader(p.id(), fs.id());
+    for (GLuint s : shaders) glAttachShader(p.id(), s);
     glLinkProgram(p.id());
     GLint ok = 0;
     glGetProgramiv(p.id(), GL_LINK_STATUS, &ok);
-    if (!ok) throw ShaderError("linking " + vertexFile + " + " + fragmentFile + " failed:\n" + infoLog(p.id(), true));
-    glDetachShader(p.id(), vs.id());
-    glDetachShader(p.id(), fs.id());
+    if (!ok) throw ShaderError("linking " + what + " failed:\n" + infoLog(p.id(), true));
+    for (GLuint s : shaders) glDetachShader(p.id(), s);
 
     GLint count = 0, maxLen = 0;
     glGetProgramiv(p.id(), GL_ACTIVE_UNIFORMS, &count);

@@ -6,6 +6,7 @@
 #include "fusion/Math.h"
 #include "render/gl/Object.h"
 
+#include <initializer_list>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -17,6 +18,12 @@ public:
     Program() = default;
     static Program build(const std::string& vertexFile, const std::string& fragmentFile,
                          const std::vector<std::string>& defines);
+    // A compute program (every per-pixel pass: the march, reslices, overlays).
+    static Program buildCompute(const std::string& computeFile, const std::vector<std::string>& defines);
+    // The local work-group size the linked compute program declares.
+    ivec3 workGroupSize() const;
+    // Dispatches enough groups to cover `extent` invocations in x and y.
+    void dispatchCovering(ivec2 extent) const;
 
     void use() const { glUseProgram(object_.id()); }
     // -1 when the uniform is absent or optimized away (setting it is then a no-op).
@@ -31,6 +38,7 @@ public:
     GLuint id() const { return object_.id(); }
 
 private:
+    static Program link(std::initializer_list<GLuint> shaders, const std::string& what);
     Object<ProgramKind> object_;
     std::unordered_map<std::string, GLint> locations_;
 };

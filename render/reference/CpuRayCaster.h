@@ -1,4 +1,4 @@
-// The CPU reference ray caster: the optical model of shaders/raycast.frag step by step in
+// The CPU reference ray caster: the optical model of shaders/raycast.comp step by step in
 // double precision (same ray basis, same sample positions, emulated trilinear/bilinear
 // texture fetches, same transfer-function table, same compositing). Tests compare GPU
 // pictures against it. Slow by design; for small images.

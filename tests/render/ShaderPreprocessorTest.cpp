@@ -54,7 +54,6 @@ TEST(ShaderPreprocessor, IncludeCycleIsAnError) {
 
 TEST(ShaderSources, EveryShippedShaderIsEmbeddedAndExpands) {
     const auto& sources = embeddedShaderSources();
-    ASSERT_TRUE(sources.count("raycast.frag"));
-    ASSERT_TRUE(sources.count("fullscreen.vert"));
+    ASSERT_TRUE(sources.count("raycast.comp"));
     for (const auto& [name, text] : sources) EXPECT_NO_THROW(expandShader(name, loadShaderSource, {})) << name;
 }

@@ -27,8 +27,9 @@ TEST_F(ShaderVariants, AllCombinationsCompile) {
                     if (flags & 2) d.push_back("TEMPORAL_BLEND");
                     if (flags & 4) d.push_back("OVERLAP_MAX");
                     if (flags & 8) d.push_back("JITTER");
+                    if (flags & 8) d.push_back("COUNT_SAMPLES");
                     try {
-                        render::gl::Program::build("fullscreen.vert", "raycast.frag", d);
+                        render::gl::Program::buildCompute("raycast.comp", d);
                         ++built;
                     } catch (const render::ShaderError& e) {
                         std::string v;

@@ -1,8 +1,19 @@
-// The single ray-cast pass: one ray per pixel from the eye through the scene, in world
-// coordinates (mm). Variants by prepended defines: NUM_VOLUMES, NUM_PLANES, NUM_CLIP_PLANES,
-// CROP_BOX, TEMPORAL_BLEND, OVERLAP_MAX, JITTER. The CPU reference (render/reference/
+// The single ray-cast pass, as a compute shader over screen tiles: one invocation per pixel
+// casts one ray from the eye through the scene, in world coordinates (mm), and writes the
+// pixel into the output image at the view's origin. Compute, not fragment: on datacenter GPUs
+// a fragment shader runs on a few graphics-capable units only (the same march measured
+// 17.5 ms as a fragment shader and 0.73 ms as a compute shader on an H200).
+// Variants by prepended defines: NUM_VOLUMES, NUM_PLANES, NUM_CLIP_PLANES, CROP_BOX,
+// TEMPORAL_BLEND, OVERLAP_MAX, JITTER, COUNT_SAMPLES. The CPU reference (render/reference/
 // CpuRayCaster.cpp) implements the same optical model step by step.
 #include "bindings.glsl"
+
+layout(local_size_x = PC_TILE_X, local_size_y = PC_TILE_Y) in;
+layout(binding = PC_IMAGE_OUTPUT, rgba8) uniform writeonly image2D uOutput;
+#ifdef COUNT_SAMPLES
+// Volume samples taken, summed over the picture: a deterministic measure of work per frame.
+layout(std430, binding = PC_BUFFER_COUNTERS) buffer Counters { uint samplesTaken; };
+#endif
 #include "raycast/jitter.glsl"
 #include "raycast/clip.glsl"
 #include "raycast/volumes.glsl"
@@ -12,14 +23,14 @@ uniform vec3 uEye;
 uniform vec3 uForward;    // unit view direction
 uniform vec3 uRightStep;  // right * tan(fov/2) * aspect
 uniform vec3 uUpStep;     // up * tan(fov/2)
-uniform vec2 uViewport;
+uniform vec2 uViewport;       // size of the view in pixels
+uniform ivec2 uViewportOrigin; // its lower-left pixel in the output image
 uniform float uStep;      // mm between samples
 uniform float uTermination;
 uniform vec3 uBackground;
 uniform uint uJitterSeed;
 uniform int uMaxSteps;
 
-out vec4 fragColour;
 
 void compositeUnder(inout vec4 acc, vec4 c) {
     float w = (1.0 - acc.a) * c.a;
@@ -28,7 +39,10 @@ void compositeUnder(inout vec4 acc, vec4 c) {
 }
 
 void main() {
-    vec2 ndc = (gl_FragCoord.xy / uViewport) * 2.0 - 1.0;
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(pixel, ivec2(uViewport)))) return;
+    vec2 fragCoord = vec2(pixel) + 0.5;
+    vec2 ndc = (fragCoord / uViewport) * 2.0 - 1.0;
     vec3 dir = normalize(uForward + ndc.x * uRightStep + ndc.y * uUpStep);
     vec3 eye = uEye;
 
@@ -66,9 +80,12 @@ void main() {
     clipInterval(eye, dir, t0, t1);
 
     vec4 acc = vec4(0.0);
+#ifdef COUNT_SAMPLES
+    uint samples = 0u;
+#endif
     if (t0 < t1) {
 #ifdef JITTER
-        float offset = jitterOffset(uvec2(gl_FragCoord.xy), uJitterSeed);
+        float offset = jitterOffset(uvec2(pixel), uJitterSeed);
 #else
         float offset = 0.5;
 #endif
@@ -84,6 +101,9 @@ void main() {
 #endif
 #if NUM_VOLUMES > 0
             compositeUnder(acc, sampleVolumes(rays, t));
+#ifdef COUNT_SAMPLES
+            ++samples;
+#endif
 #endif
             if (acc.a >= uTermination) break;
         }
@@ -95,5 +115,8 @@ void main() {
         ++nextHit;
     }
 #endif
-    fragColour = vec4(acc.rgb + (1.0 - acc.a) * uBackground, 1.0);
+#ifdef COUNT_SAMPLES
+    if (samples > 0u) atomicAdd(samplesTaken, samples);
+#endif
+    imageStore(uOutput, uViewportOrigin + pixel, vec4(acc.rgb + (1.0 - acc.a) * uBackground, 1.0));
 }
