@@ -68,9 +68,8 @@ std::optional<PickHit> pickVolume(const Scene& scene, const SceneFrame& frame, s
     if (!(t0 < t1)) return std::nullopt;
 
     const double step = scene.stepMm();
-    const std::vector<glm::vec4> table = v.transferFunction.table();
+    const std::vector<glm::vec4> table = v.transferFunction.marchTable(v.opacity, step);
     const dvec2 tf = transferFromTexel(v);
-    const double exponent = step / v.transferFunction.unitDistanceMm;
     double accumulated = 0.0;
     const int steps = std::min(int(std::ceil((t1 - t0) / step)), 1 << 16);
     for (int k = 0; k < steps; ++k) {
@@ -85,8 +84,7 @@ std::optional<PickHit> pickVolume(const Scene& scene, const SceneFrame& frame, s
         const double x = u * (TransferFunction::TableSize - 1);
         const int i0 = std::min(int(std::floor(x)), TransferFunction::TableSize - 1);
         const int i1 = std::min(i0 + 1, TransferFunction::TableSize - 1);
-        const double alpha = std::clamp(glm::mix(double(table[i0].a), double(table[i1].a), x - i0) * v.opacity, 0.0, 1.0);
-        const double corrected = 1.0 - std::pow(1.0 - alpha, exponent);
+        const double corrected = glm::mix(double(table[i0].a), double(table[i1].a), x - i0);
         accumulated += (1.0 - accumulated) * corrected;
         if (accumulated >= threshold) return PickHit{world, t};
     }

@@ -29,6 +29,16 @@ std::vector<glm::vec4> TransferFunction::table() const {
     return t;
 }
 
+std::vector<glm::vec4> TransferFunction::marchTable(double layerOpacity, double stepMm) const {
+    std::vector<glm::vec4> t = table();
+    const double exponent = stepMm / unitDistanceMm;
+    for (glm::vec4& e : t) {
+        const double a = std::clamp(double(e.a) * layerOpacity, 0.0, 1.0);
+        e.a = float(1.0 - std::pow(1.0 - a, exponent));
+    }
+    return t;
+}
+
 void TransferFunction::sort() {
     std::stable_sort(points.begin(), points.end(),
                      [](const ControlPoint& a, const ControlPoint& b) { return a.value < b.value; });

@@ -29,6 +29,11 @@ public:
     glm::dvec4 evaluate(double value) const;
     // TableSize RGBA entries, entry i at value lo + i/(N-1) * (hi - lo).
     std::vector<glm::vec4> table() const;
+    // The table the ray march reads: table()'s colours, with each entry's opacity scaled by the
+    // layer's opacity and corrected for the march step, 1 - (1 - a)^(stepMm / unitDistanceMm).
+    // Baked once per transfer-function or step change, so no sample pays a pow(); the GPU march,
+    // the CPU reference and picking all read this same table (one optical model).
+    std::vector<glm::vec4> marchTable(double layerOpacity, double stepMm) const;
 
     void sort();
     // Throws std::invalid_argument unless points are finite, in range and at least two.

@@ -56,7 +56,7 @@ std::size_t ResidentSequence::bytes() const {
 }
 
 GpuScene::GpuScene() {
-    transfer_ = gl::Texture::create2D(GL_RGBA32F, PC_TF_SIZE, PC_MAX_VOLUMES);
+    transfer_ = gl::Texture::create2D(GL_RGBA16F, PC_TF_SIZE, PC_MAX_VOLUMES);
     transfer_.setLinearClamp();
 }
 
@@ -97,10 +97,12 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
 
     std::vector<glm::vec4> rows(std::size_t(PC_TF_SIZE) * PC_MAX_VOLUMES, glm::vec4(0.0f));
     for (std::size_t i = 0; i < scene.volumes.size(); ++i) {
-        const std::vector<glm::vec4> table = scene.volumes[i].transferFunction.table();
+        const VolumeLayer& layer = scene.volumes[i];
+        const std::vector<glm::vec4> table = layer.transferFunction.marchTable(layer.opacity, scene.stepMm());
         std::copy(table.begin(), table.end(), rows.begin() + std::ptrdiff_t(i * PC_TF_SIZE));
     }
-    // Only when a transfer function changed: playback itself uploads nothing.
+    // Only when a transfer function, a layer opacity or the step changed: playback itself
+    // uploads nothing.
     if (rows != transferRows_) {
         transfer_.upload2D(GL_RGBA, GL_FLOAT, rows.data());
         transferRows_ = std::move(rows);

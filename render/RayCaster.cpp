@@ -79,8 +79,6 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
         resident.frame(v.frames.b).bind(GLuint(PC_UNIT_VOLUME_B + i));
         p.set(at("uTextureFromWorld", i), glm::mat4(v.textureFromWorld));
         p.set(at("uTfFromTexel", i), glm::vec2(transferFromTexel(layer)));
-        p.set(at("uOpacityExponent", i), float(step / layer.transferFunction.unitDistanceMm));
-        p.set(at("uVolumeOpacity", i), float(layer.opacity));
         p.set(at("uVolumeBlend", i), float(v.frames.weight));
         p.set(at("uTransferRow", i), (float(v.layer) + 0.5f) / float(PC_MAX_VOLUMES));
     }

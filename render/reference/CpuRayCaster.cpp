@@ -40,8 +40,7 @@ struct VolumeSampler {
     double blend;
     dmat4 textureFromWorld;
     dvec2 tfFromTexel;
-    const std::vector<glm::vec4>* table;
-    double exponent, opacity;
+    const std::vector<glm::vec4>* table;  // TransferFunction::marchTable: opacity already step-corrected
 
     double texel(std::size_t frame, int x, int y, int z) const {
         const ivec3 d = seq->geometry.dims;
@@ -67,10 +66,7 @@ struct VolumeSampler {
         const double u = std::clamp(t * tfFromTexel.x + tfFromTexel.y, 0.0, 1.0);
         const double x = u * (PC_TF_SIZE - 1);
         const int i0 = std::min(int(std::floor(x)), PC_TF_SIZE - 1), i1 = std::min(i0 + 1, PC_TF_SIZE - 1);
-        dvec4 c = glm::mix(dvec4((*table)[i0]), dvec4((*table)[i1]), x - i0);
-        const double a = std::clamp(c.a * opacity, 0.0, 1.0);
-        c.a = 1.0 - std::pow(1.0 - a, exponent);
-        return c;
+        return glm::mix(dvec4((*table)[i0]), dvec4((*table)[i1]), x - i0);
     }
 };
 
@@ -122,14 +118,16 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
     const double step = scene.stepMm();
 
     std::vector<std::vector<glm::vec4>> tables;
-    for (const auto& v : frame.volumes) tables.push_back(scene.volumes[v.layer].transferFunction.table());
+    for (const auto& v : frame.volumes) {
+        const VolumeLayer& layer = scene.volumes[v.layer];
+        tables.push_back(layer.transferFunction.marchTable(layer.opacity, step));
+    }
     std::vector<VolumeSampler> volumes;
     for (std::size_t i = 0; i < frame.volumes.size(); ++i) {
         const VolumeAtPhase& v = frame.volumes[i];
         const VolumeLayer& layer = scene.volumes[v.layer];
         volumes.push_back({layer.sequence.get(), v.frames.a, v.frames.b, v.frames.weight, v.textureFromWorld,
-                           transferFromTexel(layer), &tables[i], step / layer.transferFunction.unitDistanceMm,
-                           layer.opacity});
+                           transferFromTexel(layer), &tables[i]});
     }
     std::map<std::pair<std::size_t, std::size_t>, std::vector<std::uint8_t>> texels;
     for (const auto& p : frame.planes) {

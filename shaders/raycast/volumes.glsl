@@ -1,7 +1,7 @@
 // Volume modalities: each entered through its own texture-from-world matrix, sampled
 // trilinearly from the texture of its current frame (blended with the next frame when
-// TEMPORAL_BLEND), classified by its row of the transfer-function texture, opacity corrected
-// for the step length. Overlapping samples combine by OVERLAP_MAX (most opaque wins) or, by
+// TEMPORAL_BLEND), classified by its row of the transfer-function texture, whose opacity is
+// baked for the step length. Overlapping samples combine by OVERLAP_MAX (most opaque wins) or, by
 // default, as independent absorbers with opacity-weighted colour.
 #pragma once
 #include "bindings.glsl"
@@ -15,8 +15,6 @@ uniform float uVolumeBlend[NUM_VOLUMES];
 layout(binding = PC_UNIT_TRANSFER) uniform sampler2D uTransfer;
 uniform mat4 uTextureFromWorld[NUM_VOLUMES];
 uniform vec2 uTfFromTexel[NUM_VOLUMES];  // transfer coordinate = texel * x + y
-uniform float uOpacityExponent[NUM_VOLUMES];  // step / unit distance
-uniform float uVolumeOpacity[NUM_VOLUMES];
 uniform float uTransferRow[NUM_VOLUMES];  // texture row of the layer's transfer function
 
 // Per-ray: each volume's texture coordinate at t = 0 and its change per mm.
@@ -39,10 +37,9 @@ vec4 classifyVolume(int i, vec3 tc) {
 #endif
     float u = clamp(texel * uTfFromTexel[i].x + uTfFromTexel[i].y, 0.0, 1.0);
     vec2 at = vec2((u * float(PC_TF_SIZE - 1) + 0.5) / float(PC_TF_SIZE), uTransferRow[i]);
-    vec4 c = texture(uTransfer, at);
-    float a = clamp(c.a * uVolumeOpacity[i], 0.0, 1.0);
-    c.a = 1.0 - pow(1.0 - a, uOpacityExponent[i]);
-    return c;
+    // Opacity is already scaled by the layer's opacity and corrected for the step
+    // (TransferFunction::marchTable): no pow() per sample.
+    return texture(uTransfer, at);
 }
 
 // The combined sample of every volume at parameter t (premultiplied colour not applied yet).

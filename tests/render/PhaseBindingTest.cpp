@@ -42,7 +42,7 @@ TEST_F(PhaseBinding, BeatingPlaybackShowsEachPhaseWithoutUploading) {
     gpu.sync(scene);
     const std::size_t uploads = gpu.uploadCount();
     EXPECT_EQ(uploads, std::size_t(Phases));
-    EXPECT_EQ(gpu.gpuBytes(), std::size_t(Phases) * g.voxelCount() * 2 + 256 * 4 * 16);
+    EXPECT_EQ(gpu.gpuBytes(), std::size_t(Phases) * g.voxelCount() * 2 + 256 * 4 * 8);  // RGBA16F transfer rows
 
     // Drive the clock as the viewer does: 60 bpm, frames at 1/Phases s, two beats.
     fusion::PhaseClock clock(60.0);
@@ -110,5 +110,5 @@ TEST_F(PhaseBinding, OneClockDrivesEveryModalityThroughSeveralCycles) {
     EXPECT_GT(ticks, 140);
     EXPECT_GE(seenEcho.size(), 40u) << "playback at 60 Hz should show nearly every echo frame";
     EXPECT_EQ(gpu.uploadCount(), uploads) << "switching frames re-uploaded textures";
-    EXPECT_EQ(gpu.gpuBytes(), (20u + 13u) * g.voxelCount() * 2 + 43u * 32 * 32 * 4 + 256u * 4 * 16);
+    EXPECT_EQ(gpu.gpuBytes(), (20u + 13u) * g.voxelCount() * 2 + 43u * 32 * 32 * 4 + 256u * 4 * 8);
 }
