@@ -1,5 +1,6 @@
 # fusion: the scene as plain data and math. No OpenGL, no file formats.
 add_library(phasecast_fusion STATIC
+  BrickGrid.cpp
   Camera.cpp
   DefaultScene.cpp
   Landmarks.cpp

@@ -43,6 +43,9 @@ struct RenderSettings {
     std::uint32_t jitterSeed = 1;
     dvec3 background{0.0, 0.0, 0.0};
     OverlapMode overlap = OverlapMode::Composite;
+    // Leap over bricks whose voxels all classify as transparent (fusion::BrickGrid). The
+    // samples taken are the same ones the full march would take where anything is visible.
+    bool skipEmptySpace = true;
 };
 
 struct Playback {

@@ -1,6 +1,7 @@
 #include "render/GpuScene.h"
 
 #include "fusion/PlaneTexels.h"
+#include "fusion/VolumeTexels.h"
 #include "render/Bindings.h"
 
 #include <set>
@@ -77,7 +78,8 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
         if (!v.sequence) continue;
         keepVolumes.insert(v.sequence.get());
         if (volumes_.count(v.sequence.get())) continue;
-        volumes_.emplace(v.sequence.get(), Resident{v.sequence, ResidentSequence::volume(*v.sequence)});
+        volumes_.emplace(v.sequence.get(),
+                         Resident{v.sequence, ResidentSequence::volume(*v.sequence), BrickGrid::build(*v.sequence)});
         uploads_ += v.sequence->frameCount();
         done += v.sequence->frameCount();
         if (progress) progress(done, total);
@@ -107,6 +109,37 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
         transfer_.upload2D(GL_RGBA, GL_FLOAT, rows.data());
         transferRows_ = std::move(rows);
     }
+    syncOccupancy(scene);
+}
+
+void GpuScene::syncOccupancy(const Scene& scene) {
+    occupancy_.resize(scene.volumes.size());
+    GLint maxSide = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSide);
+    for (std::size_t i = 0; i < scene.volumes.size(); ++i) {
+        const VolumeLayer& layer = scene.volumes[i];
+        LayerOccupancy& o = occupancy_[i];
+        if (!layer.sequence) {
+            o = LayerOccupancy{};
+            continue;
+        }
+        const dvec2 tf = transferFromTexel(layer);
+        std::vector<glm::vec4> table = layer.transferFunction.marchTable(layer.opacity, scene.stepMm());
+        if (o.sequence == layer.sequence && o.tfFromTexel == tf && o.table == table) continue;
+        const BrickGrid& grid = volumes_.at(layer.sequence.get()).bricks;
+        const ivec3 b = grid.bricks();
+        const int depth = b.z * int(grid.frameCount());
+        o.sequence = layer.sequence;
+        o.tfFromTexel = tf;
+        o.bricks = b;
+        o.texture = gl::Texture{};
+        if (depth <= maxSide && b.x <= maxSide && b.y <= maxSide) {
+            o.texture = gl::Texture::create3D(GL_R8, b.x, b.y, depth);
+            o.texture.upload3D(GL_RED, GL_UNSIGNED_BYTE, grid.occupancy(tf, table).data());
+            o.texture.setNearestClamp();
+        }
+        o.table = std::move(table);
+    }
 }
 
 const ResidentSequence& GpuScene::volume(const VolumeLayer& layer) const { return volumes_.at(layer.sequence.get()).textures; }
@@ -123,6 +156,7 @@ void GpuScene::overwriteVolumeFrame(const VolumeLayer& layer, std::size_t frame,
 
 std::size_t GpuScene::gpuBytes() const {
     std::size_t b = transfer_.bytes();
+    for (const auto& o : occupancy_) b += o.texture.bytes();
     for (const auto& [k, v] : volumes_) b += v.textures.bytes();
     for (const auto& [k, v] : planes_) b += v.textures.bytes();
     return b;

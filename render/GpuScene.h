@@ -4,6 +4,7 @@
 // Also the transfer-function texture (one row per volume layer). GPU memory is counted.
 #pragma once
 
+#include "fusion/BrickGrid.h"
 #include "fusion/Scene.h"
 #include "render/gl/Texture.h"
 
@@ -49,6 +50,10 @@ public:
     const ResidentSequence& volume(const fusion::VolumeLayer& layer) const;
     const ResidentSequence& plane(const fusion::PlaneLayer& layer) const;
     const gl::Texture& transferFunctions() const { return transfer_; }
+    // Brick occupancy of volume layer `index` (every frame, stacked along z) under its current
+    // transfer function; empty when the layer cannot skip (its stack exceeds the 3D texture size).
+    const gl::Texture& occupancy(std::size_t index) const { return occupancy_.at(index).texture; }
+    ivec3 bricks(std::size_t index) const { return occupancy_.at(index).bricks; }
     // Bytes of texture memory held: frames plus transfer functions.
     std::size_t gpuBytes() const;
     // Frames uploaded since creation (a test checks that playback uploads nothing).
@@ -64,7 +69,18 @@ private:
     struct Resident {
         std::shared_ptr<const fusion::VolumeSequence> source;
         ResidentSequence textures;
+        fusion::BrickGrid bricks;  // volumes only: per-frame min/max, built once at upload
     };
+    // What a layer's occupancy texture was built from: rebuilt only when that changes.
+    struct LayerOccupancy {
+        std::shared_ptr<const fusion::VolumeSequence> sequence;  // held: its address cannot be reused
+        glm::dvec2 tfFromTexel{0.0};
+        std::vector<glm::vec4> table;
+        ivec3 bricks{0};
+        gl::Texture texture;
+    };
+    void syncOccupancy(const fusion::Scene& scene);
+    std::vector<LayerOccupancy> occupancy_;
     std::map<const fusion::VolumeSequence*, Resident> volumes_;
     std::map<std::string, Resident> planes_;  // by fusion::planeTexelKey
     gl::Texture transfer_;

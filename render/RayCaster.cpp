@@ -14,6 +14,7 @@ namespace phasecast::render {
 using namespace fusion;
 
 static_assert(TransferFunction::TableSize == PC_TF_SIZE, "transfer table size must match the shader");
+static_assert(BrickGrid::BrickSize == PC_BRICK, "brick size must match the shader");
 
 namespace {
 std::string at(const char* name, std::size_t i) { return std::string(name) + "[" + std::to_string(i) + "]"; }
@@ -32,7 +33,15 @@ std::vector<glm::vec4> activeClipPlanes(const Scene& scene) {
 
 RayCaster::RayCaster() = default;
 
-std::vector<std::string> RayCaster::variantDefines(const Scene& scene, const SceneFrame& frame) {
+// Empty-space skipping needs an occupancy texture for every volume the frame marches.
+static bool canSkip(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu) {
+    if (!scene.render.skipEmptySpace || frame.volumes.empty()) return false;
+    for (const auto& v : frame.volumes)
+        if (!gpu.occupancy(v.layer)) return false;
+    return true;
+}
+
+std::vector<std::string> RayCaster::variantDefines(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu) {
     std::vector<std::string> d;
     d.push_back("NUM_VOLUMES " + std::to_string(frame.volumes.size()));
     d.push_back("NUM_PLANES " + std::to_string(frame.planes.size()));
@@ -44,6 +53,7 @@ std::vector<std::string> RayCaster::variantDefines(const Scene& scene, const Sce
     if (blend) d.push_back("TEMPORAL_BLEND");
     if (scene.render.overlap == OverlapMode::MaxOpacity) d.push_back("OVERLAP_MAX");
     if (scene.render.jitter) d.push_back("JITTER");
+    if (canSkip(scene, frame, gpu)) d.push_back("SKIP_EMPTY");
     return d;
 }
 
@@ -81,6 +91,13 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
         p.set(at("uTfFromTexel", i), glm::vec2(transferFromTexel(layer)));
         p.set(at("uVolumeBlend", i), float(v.frames.weight));
         p.set(at("uTransferRow", i), (float(v.layer) + 0.5f) / float(PC_MAX_VOLUMES));
+        if (const gl::Texture& occupancy = gpu.occupancy(v.layer)) {
+            const ivec3 bricks = gpu.bricks(v.layer);
+            occupancy.bind(GLuint(PC_UNIT_OCCUPANCY + i));
+            p.set(at("uBrickScale", i), glm::vec3(layer.sequence->geometry.dims) / float(PC_BRICK));
+            glProgramUniform3i(p.id(), p.location(at("uBricks", i)), bricks.x, bricks.y, bricks.z);
+            glProgramUniform2i(p.id(), p.location(at("uOccupancyZ", i)), int(v.frames.a) * bricks.z, int(v.frames.b) * bricks.z);
+        }
     }
     gpu.transferFunctions().bind(PC_UNIT_TRANSFER);
     for (std::size_t i = 0; i < frame.planes.size(); ++i) {
@@ -107,7 +124,7 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
 
 void RayCaster::march(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, const gl::Framebuffer& target,
                       ViewRect rect) {
-    const gl::Program& p = program(variantDefines(scene, frame));
+    const gl::Program& p = program(variantDefines(scene, frame, gpu));
     setUniforms(p, scene, frame, gpu, rect);
     target.bindAsImage(PC_IMAGE_OUTPUT);
     p.dispatchCovering(rect.size);
@@ -139,7 +156,7 @@ std::uint64_t RayCaster::countSamples(const Scene& scene, const SceneFrame& fram
     const std::uint32_t zero = 0;
     counters_.write(&zero, sizeof zero);
     counters_.bindStorage(PC_BUFFER_COUNTERS);
-    std::vector<std::string> defines = variantDefines(scene, frame);
+    std::vector<std::string> defines = variantDefines(scene, frame, gpu);
     defines.push_back("COUNT_SAMPLES");
     const gl::Program& p = program(defines);
     const gl::Framebuffer& target = offscreen(size);

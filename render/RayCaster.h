@@ -39,7 +39,8 @@ public:
                                ivec2 size);
 
     // The #defines of the variant a scene frame needs.
-    static std::vector<std::string> variantDefines(const fusion::Scene& scene, const fusion::SceneFrame& frame);
+    static std::vector<std::string> variantDefines(const fusion::Scene& scene, const fusion::SceneFrame& frame,
+                                                   const GpuScene& gpu);
 
 private:
     const gl::Program& program(const std::vector<std::string>& defines);

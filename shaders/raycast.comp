@@ -18,6 +18,7 @@ layout(std430, binding = PC_BUFFER_COUNTERS) buffer Counters { uint samplesTaken
 #include "raycast/clip.glsl"
 #include "raycast/volumes.glsl"
 #include "raycast/planes.glsl"
+#include "raycast/skip.glsl"
 
 uniform vec3 uEye;
 uniform vec3 uForward;    // unit view direction
@@ -49,8 +50,10 @@ void main() {
     float t0 = 1.0e30, t1 = -1.0e30;
 #if NUM_VOLUMES > 0
     VolumeRay rays[NUM_VOLUMES];
+    vec2 spans[NUM_VOLUMES];
     for (int i = 0; i < NUM_VOLUMES; ++i) {
         vec2 span = volumeInterval(i, eye, dir, rays[i]);
+        spans[i] = span;
         if (span.x < span.y) {
             t0 = min(t0, span.x);
             t1 = max(t1, span.y);
@@ -90,9 +93,25 @@ void main() {
         float offset = 0.5;
 #endif
         int steps = min(int(ceil((t1 - t0) / uStep)), uMaxSteps);
+#if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
+        float occupiedUntil = -1.0;  // samples before this parameter lie in occupied bricks
+#endif
         for (int k = 0; k < steps; ++k) {
             float t = t0 + (float(k) + offset) * uStep;
             if (t > t1) break;
+#if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
+            if (t >= occupiedUntil) {
+                float known;
+                if (!occupiedAt(rays, spans, t, known)) {
+                    if (known > t1) break;
+                    // Leap to the last lattice sample before `known`; the loop's ++k then
+                    // takes the first one past it.
+                    k = max(k, int(ceil((known - t0) / uStep - offset)) - 1);
+                    continue;
+                }
+                occupiedUntil = known;
+            }
+#endif
 #if NUM_PLANES > 0
             while (nextHit < hitCount && hits[nextHit].t <= t) {
                 compositeUnder(acc, shadePlane(hits[nextHit].index, hits[nextHit].uv));

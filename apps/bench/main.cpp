@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
     int usVolume = 96;
     bench->add_flag("--fused", fused, "add two ultrasound planes and a 3D ultrasound sequence to the MR");
     bench->add_option("--us-volume", usVolume, "voxels per axis of the 3D ultrasound")->check(CLI::Range(8, 512));
+    bool noSkip = false;
+    bench->add_flag("--no-skip", noSkip, "march every sample: no empty-space skipping");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -58,6 +60,7 @@ int main(int argc, char** argv) {
         if (fused) scene = bench::withPhantomUltrasound(std::move(scene), usVolume);
         const auto t1 = std::chrono::steady_clock::now();
         scene.render.stepScale = stepScale;
+        scene.render.skipEmptySpace = !noSkip;
         bench::BenchOptions o;
         o.size = parseSize(size);
         o.frames = frames;

@@ -5,6 +5,7 @@
 #include "fusion/VolumeTexels.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -112,7 +113,8 @@ void compositeUnder(dvec4& acc, const dvec4& c) {
 
 }  // namespace
 
-RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 size) {
+RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 size, std::uint64_t* samplesTaken) {
+    std::atomic<std::uint64_t> samples{0};
     const double aspect = double(size.x) / double(size.y);
     const RayBasis basis = scene.camera.rayBasis(aspect);
     const double step = scene.stepMm();
@@ -161,6 +163,7 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
     RgbaImage image(size.x, size.y);
     const auto renderRow = [&](int row) {
         const int y = size.y - 1 - row;  // OpenGL's window y runs bottom-up
+        std::uint64_t rowSamples = 0;
         for (int x = 0; x < size.x; ++x) {
             const dvec2 ndc((x + 0.5) / size.x * 2.0 - 1.0, (y + 0.5) / size.y * 2.0 - 1.0);
             const dvec3 dir = glm::normalize(basis.forward + ndc.x * basis.rightStep + ndc.y * basis.upStep);
@@ -224,6 +227,7 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
                         ++nextHit;
                     }
                     if (!volumes.empty()) {
+                        ++rowSamples;
                         dvec4 sample(0.0);
                         double transparency = 1.0, alphaSum = 0.0;
                         dvec3 colour(0.0);
@@ -255,6 +259,7 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
             for (int c = 0; c < 3; ++c) out[c] = std::uint8_t(std::lround(std::clamp(rgb[c], 0.0, 1.0) * 255.0));
             out[3] = 255;
         }
+        samples += rowSamples;
     };
     const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
     std::vector<std::thread> pool;
@@ -263,6 +268,7 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
             for (int row = int(t); row < size.y; row += int(threads)) renderRow(row);
         });
     for (auto& th : pool) th.join();
+    if (samplesTaken) *samplesTaken = samples;
     return image;
 }
 

@@ -7,8 +7,13 @@
 #include "fusion/Image.h"
 #include "fusion/SceneFrame.h"
 
+#include <cstdint>
+
 namespace phasecast::render::reference {
 
-fusion::RgbaImage renderReference(const fusion::Scene& scene, const fusion::SceneFrame& frame, ivec2 size);
+// `samplesTaken`, when given, receives the number of volume samples the march took: the count
+// the GPU's COUNT_SAMPLES variant must reproduce without empty-space skipping.
+fusion::RgbaImage renderReference(const fusion::Scene& scene, const fusion::SceneFrame& frame, ivec2 size,
+                                  std::uint64_t* samplesTaken = nullptr);
 
 }  // namespace phasecast::render::reference

@@ -23,6 +23,12 @@ dvec3 markerAt(double phi) { return dvec3(-40.0 + 80.0 * phi, 0.0, 20.0 * std::s
 
 class PhaseBinding : public test::GlTest {};
 
+// Bytes of a sequence's brick-occupancy texture: one byte per 8^3 brick per frame.
+std::size_t occupancyBytes(const fusion::VolumeGeometry& g, std::size_t frames) {
+    const ivec3 b = (g.dims + ivec3(7)) / 8;
+    return std::size_t(b.x) * b.y * b.z * frames;
+}
+
 TEST_F(PhaseBinding, BeatingPlaybackShowsEachPhaseWithoutUploading) {
     fusion::VolumeGeometry g;
     g.dims = {48, 40, 36};
@@ -42,7 +48,8 @@ TEST_F(PhaseBinding, BeatingPlaybackShowsEachPhaseWithoutUploading) {
     gpu.sync(scene);
     const std::size_t uploads = gpu.uploadCount();
     EXPECT_EQ(uploads, std::size_t(Phases));
-    EXPECT_EQ(gpu.gpuBytes(), std::size_t(Phases) * g.voxelCount() * 2 + 256 * 4 * 8);  // RGBA16F transfer rows
+    // Frames, RGBA16F transfer rows, and one R8 occupancy texel per 8^3 brick per frame.
+    EXPECT_EQ(gpu.gpuBytes(), std::size_t(Phases) * g.voxelCount() * 2 + 256 * 4 * 8 + occupancyBytes(g, Phases));
 
     // Drive the clock as the viewer does: 60 bpm, frames at 1/Phases s, two beats.
     fusion::PhaseClock clock(60.0);
@@ -110,5 +117,6 @@ TEST_F(PhaseBinding, OneClockDrivesEveryModalityThroughSeveralCycles) {
     EXPECT_GT(ticks, 140);
     EXPECT_GE(seenEcho.size(), 40u) << "playback at 60 Hz should show nearly every echo frame";
     EXPECT_EQ(gpu.uploadCount(), uploads) << "switching frames re-uploaded textures";
-    EXPECT_EQ(gpu.gpuBytes(), (20u + 13u) * g.voxelCount() * 2 + 43u * 32 * 32 * 4 + 256u * 4 * 8);
+    EXPECT_EQ(gpu.gpuBytes(), (20u + 13u) * g.voxelCount() * 2 + 43u * 32 * 32 * 4 + 256u * 4 * 8 +
+                                  occupancyBytes(g, 20) + occupancyBytes(g, 13));
 }

@@ -1,0 +1,92 @@
+#include "fusion/BrickGrid.h"
+
+#include "fusion/VolumeTexels.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+namespace phasecast::fusion {
+
+namespace {
+
+// Min/max of one frame per brick, apron included: a sample at texture coordinate x reads
+// voxels floor(x*n - 0.5) and the next, so brick b (voxels [bB, bB+B)) can touch b*B-1 .. b*B+B.
+void frameBounds(const VolumeSequence& s, std::size_t frame, ivec3 bricks, std::vector<float>& lo, std::vector<float>& hi) {
+    const ivec3 d = s.geometry.dims;
+    const int B = BrickGrid::BrickSize;
+    lo.assign(std::size_t(bricks.x) * bricks.y * bricks.z, 1e30f);
+    hi.assign(lo.size(), -1e30f);
+    // First per voxel row: texel value, then spread into every brick whose apron covers it.
+    std::vector<float> row(std::size_t(d.x));
+    for (int z = 0; z < d.z; ++z)
+        for (int y = 0; y < d.y; ++y) {
+            const std::size_t base = (std::size_t(z) * d.y + y) * d.x;
+            for (int x = 0; x < d.x; ++x) {
+                const double raw = (s.value(frame, base + x) - s.rescaleIntercept) / s.rescaleSlope;
+                row[std::size_t(x)] = float(texelFromRaw(s.scalarType, raw));
+            }
+            // Bricks along an axis whose range [b*B - 1, b*B + B] holds coordinate c.
+            const auto span = [&](int c, int n) {
+                const int a = c - B;
+                return std::pair{a <= 0 ? 0 : (a + B - 1) / B, std::min(n - 1, (c + 1) / B)};
+            };
+            const auto [bz0, bz1] = span(z, bricks.z);
+            const auto [by0, by1] = span(y, bricks.y);
+            for (int x = 0; x < d.x; ++x) {
+                const auto [bx0, bx1] = span(x, bricks.x);
+                const float v = row[std::size_t(x)];
+                for (int bz = bz0; bz <= bz1; ++bz)
+                    for (int by = by0; by <= by1; ++by)
+                        for (int bx = bx0; bx <= bx1; ++bx) {
+                            const std::size_t i = (std::size_t(bz) * bricks.y + by) * bricks.x + bx;
+                            lo[i] = std::min(lo[i], v);
+                            hi[i] = std::max(hi[i], v);
+                        }
+            }
+        }
+}
+
+}  // namespace
+
+BrickGrid BrickGrid::build(const VolumeSequence& s) {
+    if (s.components != 1) throw std::invalid_argument("BrickGrid: scalar volumes only");
+    BrickGrid g;
+    const ivec3 d = s.geometry.dims;
+    g.bricks_ = (d + ivec3(BrickSize - 1)) / BrickSize;
+    g.lo_.resize(s.frameCount());
+    g.hi_.resize(s.frameCount());
+    std::atomic<std::size_t> next{0};
+    const unsigned workers = std::max(1u, std::min(std::thread::hardware_concurrency(), unsigned(s.frameCount())));
+    std::vector<std::thread> pool;
+    for (unsigned w = 0; w < workers; ++w)
+        pool.emplace_back([&] {
+            for (std::size_t f = next++; f < s.frameCount(); f = next++) frameBounds(s, f, g.bricks_, g.lo_[f], g.hi_[f]);
+        });
+    for (auto& t : pool) t.join();
+    return g;
+}
+
+std::vector<std::uint8_t> BrickGrid::occupancy(dvec2 tfFromTexel, const std::vector<glm::vec4>& table) const {
+    // Prefix counts of non-zero opacity entries: a brick is occupied when any entry between the
+    // ones bracketing its transfer-coordinate range is non-zero (linear interpolation between
+    // two zero entries is zero).
+    const int n = int(table.size());
+    std::vector<int> prefix(std::size_t(n) + 1, 0);
+    for (int i = 0; i < n; ++i) prefix[std::size_t(i) + 1] = prefix[std::size_t(i)] + (table[std::size_t(i)].a > 0.0f ? 1 : 0);
+    const auto entry = [&](double texel) { return std::clamp(texel * tfFromTexel.x + tfFromTexel.y, 0.0, 1.0) * (n - 1); };
+    std::vector<std::uint8_t> occ(bricksPerFrame() * frameCount(), 0);
+    for (std::size_t f = 0; f < frameCount(); ++f)
+        for (std::size_t b = 0; b < bricksPerFrame(); ++b) {
+            if (lo_[f][b] > hi_[f][b]) continue;  // no voxel (cannot happen for a full grid)
+            double u0 = entry(lo_[f][b]), u1 = entry(hi_[f][b]);
+            if (u0 > u1) std::swap(u0, u1);
+            const int i0 = std::max(0, int(std::floor(u0))), i1 = std::min(n - 1, int(std::ceil(u1)));
+            occ[f * bricksPerFrame() + b] = prefix[std::size_t(i1) + 1] - prefix[std::size_t(i0)] > 0 ? 255 : 0;
+        }
+    return occ;
+}
+
+}  // namespace phasecast::fusion

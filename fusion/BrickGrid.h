@@ -1,0 +1,43 @@
+// Empty-space skipping, the scene side: per frame of a volume sequence, the minimum and maximum
+// texel value (what the GPU's normalized texture reads) of each brick of PC_BRICK^3 voxels,
+// taken over the brick and a one-voxel apron so that every trilinear sample whose texture
+// coordinate lies in the brick is bounded by them. Built once per sequence (at upload), on
+// worker threads. A brick's occupancy under a transfer function (does any texel value in its
+// range classify with non-zero opacity?) is recomputed only when the transfer function, the
+// layer opacity or the step changes, never per frame. Plain data: the GPU scene uploads the
+// occupancy as a texture, and the march leaps over empty bricks.
+#pragma once
+
+#include "fusion/VolumeSequence.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace phasecast::fusion {
+
+class BrickGrid {
+public:
+    static constexpr int BrickSize = 8;  // voxels per brick side (shaders/bindings.glsl PC_BRICK)
+
+    BrickGrid() = default;
+    // Scalar sequences only (colour volumes are not marched).
+    static BrickGrid build(const VolumeSequence& sequence);
+
+    ivec3 bricks() const { return bricks_; }
+    std::size_t frameCount() const { return lo_.size(); }
+    std::size_t bricksPerFrame() const { return std::size_t(bricks_.x) * bricks_.y * bricks_.z; }
+    float lo(std::size_t frame, std::size_t brick) const { return lo_[frame][brick]; }
+    float hi(std::size_t frame, std::size_t brick) const { return hi_[frame][brick]; }
+
+    // Occupancy of every brick of every frame, frames stacked along z (frame f's brick (x,y,z)
+    // at z + f * bricks().z): 255 where some texel value in the brick's range maps, through
+    // transfer coordinate u = texel * tfFromTexel.x + tfFromTexel.y, to a non-zero opacity of
+    // `marchTable` (TransferFunction::marchTable, linearly interpolated as the march reads it).
+    std::vector<std::uint8_t> occupancy(dvec2 tfFromTexel, const std::vector<glm::vec4>& marchTable) const;
+
+private:
+    ivec3 bricks_{0, 0, 0};
+    std::vector<std::vector<float>> lo_, hi_;  // [frame][brick]
+};
+
+}  // namespace phasecast::fusion

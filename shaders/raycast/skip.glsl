@@ -1,0 +1,47 @@
+// Empty-space skipping: each volume's bricks of PC_BRICK^3 voxels carry an occupancy under the
+// current transfer function (fusion::BrickGrid, every frame stacked along z of one R8 texture).
+// Where no volume has an occupied brick at the ray's position, the march leaps to the first
+// sample past the nearest brick exit, keeping the samples of the full march's lattice, so the
+// picture changes only where a transparent brick is skipped. Brick bounds include a one-voxel
+// apron: a trilinear sample in an empty brick is transparent.
+#pragma once
+#include "bindings.glsl"
+
+#if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
+layout(binding = PC_UNIT_OCCUPANCY) uniform sampler3D uOccupancy[NUM_VOLUMES];
+uniform vec3 uBrickScale[NUM_VOLUMES];  // bricks per texture unit: dims / PC_BRICK
+uniform ivec3 uBricks[NUM_VOLUMES];
+uniform ivec2 uOccupancyZ[NUM_VOLUMES];  // z offsets of frame a and frame b in the stack
+
+// Parameter where the ray leaves the axis-aligned box [lo, hi] it is inside of.
+float boxExit(vec3 o, vec3 d, vec3 lo, vec3 hi) {
+    vec3 far = mix(lo, hi, greaterThan(d, vec3(0.0)));
+    vec3 t = (far - o) / d;  // +-inf on axes the ray runs parallel to
+    t = mix(t, vec3(1.0e30), equal(d, vec3(0.0)));
+    return min(t.x, min(t.y, t.z));
+}
+
+// Whether any volume's brick at parameter t is occupied, and where that stops being known:
+// the nearest exit of a current brick, or the entry of a volume the ray has not reached yet.
+bool occupiedAt(VolumeRay rays[NUM_VOLUMES], vec2 spans[NUM_VOLUMES], float t, out float known) {
+    bool occupied = false;
+    known = 1.0e30;
+    for (int i = 0; i < NUM_VOLUMES; ++i) {
+        if (spans[i].x >= spans[i].y) continue;  // the ray misses volume i
+        if (t < spans[i].x) {
+            known = min(known, spans[i].x);
+            continue;
+        }
+        if (t > spans[i].y) continue;
+        vec3 tc = rays[i].origin + t * rays[i].dir;
+        ivec3 b = clamp(ivec3(floor(tc * uBrickScale[i])), ivec3(0), uBricks[i] - 1);
+        known = min(known, boxExit(rays[i].origin + t * rays[i].dir, rays[i].dir, vec3(b) / uBrickScale[i],
+                                   vec3(b + 1) / uBrickScale[i]) + t);
+        occupied = occupied || texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].x), 0).r > 0.0;
+#ifdef TEMPORAL_BLEND
+        occupied = occupied || texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].y), 0).r > 0.0;
+#endif
+    }
+    return occupied;
+}
+#endif

@@ -1,0 +1,97 @@
+// Empty-space skipping: the march leaps over bricks that classify as transparent. Work is
+// measured as counted samples (the COUNT_SAMPLES variant), a deterministic number on llvmpipe
+// and on a GPU. The unskipped march must take exactly the CPU reference's samples; skipping
+// must cut them (>= 2x on the phantom at its default transfer function) while the picture
+// stays within 50 dB of the unskipped one and within the usual bound of the reference.
+#include "support/GlFixture.h"
+#include "support/ImageCompare.h"
+
+#include "fusion/BrickGrid.h"
+#include "fusion/DefaultScene.h"
+#include "fusion/Phantom.h"
+#include "fusion/SceneFrame.h"
+#include "render/GpuScene.h"
+#include "render/RayCaster.h"
+#include "render/reference/CpuRayCaster.h"
+
+using namespace phasecast;
+
+namespace {
+
+const ivec2 Size{128, 128};
+
+fusion::Scene phantomScene() {
+    fusion::PhantomOptions o;
+    o.size = 64;
+    o.phases = 3;
+    fusion::Scene scene = fusion::sceneForVolume(std::make_shared<fusion::VolumeSequence>(fusion::makeHeartPhantom(o)));
+    scene.camera.zoom(1.5);
+    return scene;
+}
+
+class EmptySpaceSkipping : public test::GlTest {};
+
+TEST_F(EmptySpaceSkipping, UnskippedMarchTakesTheReferenceSamples) {
+    fusion::Scene scene = phantomScene();
+    scene.render.skipEmptySpace = false;
+    const fusion::SceneFrame frame = fusion::frameAt(scene, 0.0);
+    std::uint64_t referenceSamples = 0;
+    render::reference::renderReference(scene, frame, Size, &referenceSamples);
+    render::GpuScene gpu;
+    gpu.sync(scene);
+    render::RayCaster caster;
+    const std::uint64_t gpuSamples = caster.countSamples(scene, frame, gpu, Size);
+    EXPECT_GT(referenceSamples, 100000u);
+    // The same ray lattice and termination; a float-vs-double difference in where a ray's
+    // accumulated opacity crosses 0.99 may end a few rays one sample apart.
+    EXPECT_NEAR(double(gpuSamples), double(referenceSamples), 1e-4 * double(referenceSamples));
+}
+
+TEST_F(EmptySpaceSkipping, SkippingCutsSamplesAndKeepsThePicture) {
+    fusion::Scene scene = phantomScene();
+    render::GpuScene gpu;
+    gpu.sync(scene);
+    render::RayCaster caster;
+    for (double phase : {0.0, fusion::PhantomEndSystole}) {
+        const fusion::SceneFrame frame = fusion::frameAt(scene, phase);
+        scene.render.skipEmptySpace = false;
+        const std::uint64_t full = caster.countSamples(scene, frame, gpu, Size);
+        const fusion::RgbaImage unskipped = caster.render(scene, frame, gpu, Size);
+        scene.render.skipEmptySpace = true;
+        const std::uint64_t skipped = caster.countSamples(scene, frame, gpu, Size);
+        const fusion::RgbaImage picture = caster.render(scene, frame, gpu, Size);
+        const fusion::RgbaImage reference = render::reference::renderReference(scene, frame, Size);
+        std::printf("[ SAMPLES  ] phase %.2f: %llu unskipped, %llu skipped (%.2fx fewer)\n", phase,
+                    (unsigned long long)full, (unsigned long long)skipped, double(full) / double(skipped));
+        EXPECT_GE(double(full), 2.0 * double(skipped)) << "skipping should at least halve the samples";
+        const test::ImageDifference vsFull = test::compareImages(picture, unskipped);
+        const test::ImageDifference vsReference = test::compareImages(picture, reference);
+        std::printf("[ PSNR     ] skipped vs unskipped %.1f dB, vs reference %.1f dB\n", vsFull.psnr, vsReference.psnr);
+        EXPECT_GE(vsFull.psnr, 50.0) << test::writeFailureImages("skip-vs-full", picture, unskipped);
+        EXPECT_GE(vsReference.psnr, 40.0) << test::writeFailureImages("skip-vs-reference", picture, reference);
+        EXPECT_GT(test::coveredFraction(picture), 0.05) << "the phantom must show";
+    }
+}
+
+TEST_F(EmptySpaceSkipping, OccupancyFollowsTheTransferFunction) {
+    fusion::Scene scene = phantomScene();
+    render::GpuScene gpu;
+    gpu.sync(scene);
+    render::RayCaster caster;
+    const fusion::SceneFrame frame = fusion::frameAt(scene, 0.0);
+    const std::uint64_t before = caster.countSamples(scene, frame, gpu, Size);
+    const std::size_t uploads = gpu.uploadCount();
+    // Every value visible: nothing can be skipped, and the march takes the full samples.
+    fusion::TransferFunction& tf = scene.volumes[0].transferFunction;
+    for (auto& p : tf.points) p.rgba.a = std::max(p.rgba.a, 0.01);
+    gpu.sync(scene);
+    scene.render.skipEmptySpace = false;
+    const std::uint64_t full = caster.countSamples(scene, frame, gpu, Size);
+    scene.render.skipEmptySpace = true;
+    const std::uint64_t after = caster.countSamples(scene, frame, gpu, Size);
+    EXPECT_EQ(after, full) << "an everywhere-opaque transfer function leaves no brick to skip";
+    EXPECT_GT(after, before);
+    EXPECT_EQ(gpu.uploadCount(), uploads) << "a transfer-function change re-uploads no frame";
+}
+
+}  // namespace
