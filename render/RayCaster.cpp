@@ -3,6 +3,7 @@
 #include "fusion/PlaneTexels.h"
 #include "fusion/VolumeTexels.h"
 #include "render/Bindings.h"
+#include "render/GlContext.h"
 #include "render/gl/Framebuffer.h"
 
 #include <epoxy/gl.h>
@@ -33,6 +34,13 @@ std::vector<glm::vec4> activeClipPlanes(const Scene& scene) {
 
 RayCaster::RayCaster() = default;
 
+// GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS of the current context.
+static int computeSamplerLimit() {
+    GLint units = 0;
+    glGetIntegerv(GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS, &units);
+    return int(units);
+}
+
 // Empty-space skipping needs an occupancy texture for every volume the frame marches.
 static bool canSkip(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu) {
     if (!scene.render.skipEmptySpace || frame.volumes.empty()) return false;
@@ -47,13 +55,33 @@ std::vector<std::string> RayCaster::variantDefines(const Scene& scene, const Sce
     d.push_back("NUM_PLANES " + std::to_string(frame.planes.size()));
     d.push_back("NUM_CLIP_PLANES " + std::to_string(activeClipPlanes(scene).size()));
     if (scene.cropBox.enabled) d.push_back("CROP_BOX");
-    bool blend = false;
-    for (const auto& v : frame.volumes) blend |= scene.volumes[v.layer].interpolateTime;
-    for (const auto& p : frame.planes) blend |= scene.planes[p.layer].interpolateTime;
-    if (blend) d.push_back("TEMPORAL_BLEND");
+    // Temporal blending per layer: only the layers that interpolate fetch their next frame.
+    unsigned volumeBlend = 0, planeBlend = 0;
+    for (std::size_t i = 0; i < frame.volumes.size(); ++i)
+        if (scene.volumes[frame.volumes[i].layer].interpolateTime) volumeBlend |= 1u << i;
+    for (std::size_t i = 0; i < frame.planes.size(); ++i)
+        if (scene.planes[frame.planes[i].layer].interpolateTime) planeBlend |= 1u << i;
+    if (volumeBlend | planeBlend) {
+        d.push_back("TEMPORAL_BLEND");
+        d.push_back("VOLUME_BLEND_MASK " + std::to_string(volumeBlend) + "u");
+        d.push_back("PLANE_BLEND_MASK " + std::to_string(planeBlend) + "u");
+    }
     if (scene.render.overlap == OverlapMode::MaxOpacity) d.push_back("OVERLAP_MAX");
     if (scene.render.jitter) d.push_back("JITTER");
-    if (canSkip(scene, frame, gpu)) d.push_back("SKIP_EMPTY");
+    // Samplers within what this driver offers a compute shader (GL 4.5 guarantees 16; NVIDIA
+    // and llvmpipe offer 32): skipping goes first, then the scene cannot be drawn.
+    const int volumes = int(frame.volumes.size()), planes = int(frame.planes.size());
+    const bool blend = (volumeBlend | planeBlend) != 0;
+    const auto samplers = [&](bool skip) {
+        return volumes * (1 + (blend ? 1 : 0) + (skip ? 1 : 0)) + (volumes > 0 ? 1 : 0) + planes * (blend ? 2 : 1);
+    };
+    const int limit = computeSamplerLimit();
+    const bool skip = canSkip(scene, frame, gpu) && samplers(true) <= limit;
+    if (samplers(skip) > limit)
+        throw ContextError("the scene needs " + std::to_string(samplers(skip)) + " texture samplers in one pass (" +
+                           std::to_string(volumes) + " volumes, " + std::to_string(planes) + " planes" +
+                           (blend ? ", temporal blending" : "") + "), more than this GPU's " + std::to_string(limit));
+    if (skip) d.push_back("SKIP_EMPTY");
     return d;
 }
 

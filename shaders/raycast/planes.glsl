@@ -7,6 +7,9 @@
 #if NUM_PLANES > 0
 layout(binding = PC_UNIT_PLANE_A) uniform sampler2D uPlaneA[NUM_PLANES];
 #ifdef TEMPORAL_BLEND
+#ifndef PLANE_BLEND_MASK
+#define PLANE_BLEND_MASK 0xffu  /* bit i: plane i blends its two frames */
+#endif
 layout(binding = PC_UNIT_PLANE_B) uniform sampler2D uPlaneB[NUM_PLANES];
 uniform float uPlaneBlend[NUM_PLANES];
 #endif
@@ -50,7 +53,7 @@ vec4 shadePlane(int i, vec2 uv) {
         if (j == i) {
             texel = texture(uPlaneA[j], uv);
 #ifdef TEMPORAL_BLEND
-            texel = mix(texel, texture(uPlaneB[j], uv), uPlaneBlend[j]);
+            if (((PLANE_BLEND_MASK >> uint(j)) & 1u) != 0u) texel = mix(texel, texture(uPlaneB[j], uv), uPlaneBlend[j]);
 #endif
         }
     }

@@ -39,7 +39,7 @@ bool occupiedAt(VolumeRay rays[NUM_VOLUMES], vec2 spans[NUM_VOLUMES], float t, o
                                    vec3(b + 1) / uBrickScale[i]) + t);
         occupied = occupied || texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].x), 0).r > 0.0;
 #ifdef TEMPORAL_BLEND
-        occupied = occupied || texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].y), 0).r > 0.0;
+        if (((VOLUME_BLEND_MASK >> uint(i)) & 1u) != 0u) occupied = occupied || texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].y), 0).r > 0.0;
 #endif
     }
     return occupied;

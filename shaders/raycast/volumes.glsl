@@ -9,6 +9,9 @@
 #if NUM_VOLUMES > 0
 layout(binding = PC_UNIT_VOLUME_A) uniform sampler3D uVolumeA[NUM_VOLUMES];
 #ifdef TEMPORAL_BLEND
+#ifndef VOLUME_BLEND_MASK
+#define VOLUME_BLEND_MASK 0xffu  /* bit i: volume i blends its two frames */
+#endif
 layout(binding = PC_UNIT_VOLUME_B) uniform sampler3D uVolumeB[NUM_VOLUMES];
 uniform float uVolumeBlend[NUM_VOLUMES];
 #endif
@@ -33,7 +36,7 @@ vec2 volumeInterval(int i, vec3 o, vec3 d, out VolumeRay ray) {
 vec4 classifyVolume(int i, vec3 tc) {
     float texel = texture(uVolumeA[i], tc).r;
 #ifdef TEMPORAL_BLEND
-    texel = mix(texel, texture(uVolumeB[i], tc).r, uVolumeBlend[i]);
+    if (((VOLUME_BLEND_MASK >> uint(i)) & 1u) != 0u) texel = mix(texel, texture(uVolumeB[i], tc).r, uVolumeBlend[i]);
 #endif
     float u = clamp(texel * uTfFromTexel[i].x + uTfFromTexel[i].y, 0.0, 1.0);
     vec2 at = vec2((u * float(PC_TF_SIZE - 1) + 0.5) / float(PC_TF_SIZE), uTransferRow[i]);

@@ -28,6 +28,8 @@ TEST_F(ShaderVariants, AllCombinationsCompile) {
                     if (flags & 4) d.push_back("OVERLAP_MAX");
                     if (flags & 8) d.push_back("JITTER");
                     if (flags & 8) d.push_back("COUNT_SAMPLES");
+                    if (flags & 8) d.push_back("SKIP_EMPTY");
+                    if (flags & 2) d.push_back("VOLUME_BLEND_MASK 1u");
                     try {
                         render::gl::Program::buildCompute("raycast.comp", d);
                         ++built;
