@@ -7,6 +7,7 @@ add_library(phasecast_render STATIC
   gl/Query.cpp
   gl/Texture.cpp
   GlContext.cpp
+  FrameRing.cpp
   GpuScene.cpp
   RayCaster.cpp
   ShaderPreprocessor.cpp

@@ -3,8 +3,11 @@
 #include "fusion/PlaneTexels.h"
 #include "fusion/VolumeTexels.h"
 #include "render/Bindings.h"
+#include "render/GlContext.h"
 
 #include <set>
+
+#include <unistd.h>
 #include <stdexcept>
 
 namespace phasecast::render {
@@ -56,7 +59,18 @@ std::size_t ResidentSequence::bytes() const {
     return b;
 }
 
-GpuScene::GpuScene() {
+std::size_t GpuScene::defaultBudget() {
+    constexpr GLenum AvailableNvx = 0x9049;  // GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX, KiB
+    constexpr GLenum FreeTextureAti = 0x87FC; // GL_TEXTURE_FREE_MEMORY_ATI, KiB (4 values)
+    GLint kib[4] = {0, 0, 0, 0};
+    if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) glGetIntegerv(AvailableNvx, kib);
+    else if (epoxy_has_gl_extension("GL_ATI_meminfo")) glGetIntegerv(FreeTextureAti, kib);
+    if (kib[0] > 0) return std::size_t(double(kib[0]) * 1024.0 * 0.9);
+    const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
+    return pages > 0 && pageSize > 0 ? std::size_t(pages) * std::size_t(pageSize) / 2 : std::size_t(4) << 30;
+}
+
+GpuScene::GpuScene(std::size_t budgetBytes) : budget_(budgetBytes ? budgetBytes : defaultBudget()) {
     transfer_ = gl::Texture::create2D(GL_RGBA16F, PC_TF_SIZE, PC_MAX_VOLUMES);
     transfer_.setLinearClamp();
 }
@@ -72,15 +86,15 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
     for (const auto& p : scene.planes)
         if (p.images && !planes_.count(planeTexelKey(p))) total += p.images->frameCount();
 
+    std::size_t budgetLeft = budget_ > gpuBytes() ? budget_ - gpuBytes() : 0;
     std::set<const VolumeSequence*> keepVolumes;
     std::set<std::string> keepPlanes;
     for (const auto& v : scene.volumes) {
         if (!v.sequence) continue;
         keepVolumes.insert(v.sequence.get());
         if (volumes_.count(v.sequence.get())) continue;
-        volumes_.emplace(v.sequence.get(),
-                         Resident{v.sequence, ResidentSequence::volume(*v.sequence), BrickGrid::build(*v.sequence)});
-        uploads_ += v.sequence->frameCount();
+        const auto& r = volumes_.emplace(v.sequence.get(), makeResidentVolume(v.sequence, budgetLeft)).first->second;
+        uploads_ += r.ring ? r.ring->uploads() : v.sequence->frameCount();
         done += v.sequence->frameCount();
         if (progress) progress(done, total);
     }
@@ -142,7 +156,56 @@ void GpuScene::syncOccupancy(const Scene& scene) {
     }
 }
 
+GpuScene::Resident GpuScene::makeResidentVolume(const std::shared_ptr<const VolumeSequence>& sequence,
+                                                std::size_t& budgetLeft) {
+    Resident r{sequence, {}, BrickGrid::build(*sequence), nullptr};
+    const std::size_t frameBytes = sequence->bytesPerFrame(), all = frameBytes * sequence->frameCount();
+    if (all <= budgetLeft || sequence->frameCount() <= 2) {
+        r.textures = ResidentSequence::volume(*sequence);
+        budgetLeft -= std::min(budgetLeft, all);
+        return r;
+    }
+    // Over the budget: as many frame slots as fit (two at least), the first frames filled now so
+    // that the first picture has its phase.
+    const std::size_t slots = std::max<std::size_t>(2, budgetLeft / frameBytes);
+    r.ring = std::make_unique<FrameRing>(sequence, slots);
+    std::vector<std::size_t> first;
+    for (std::size_t k = 0; k < r.ring->slotCount(); ++k) first.push_back(k);
+    r.ring->request(first);
+    r.ring->finish();
+    budgetLeft -= std::min(budgetLeft, r.ring->bytes());
+    return r;
+}
+
 const ResidentSequence& GpuScene::volume(const VolumeLayer& layer) const { return volumes_.at(layer.sequence.get()).textures; }
+
+bool GpuScene::streamed(const VolumeLayer& layer) const { return volumes_.at(layer.sequence.get()).ring != nullptr; }
+
+FrameView GpuScene::volumeFrame(const VolumeLayer& layer, std::size_t k) const {
+    const Resident& r = volumes_.at(layer.sequence.get());
+    if (!r.ring) return {&r.textures.frame(k), k, k};
+    const auto shown = r.ring->nearest(k);
+    if (!shown) throw ContextError("no frame of a streamed sequence is resident");
+    return {shown->texture, shown->frame, k};
+}
+
+void GpuScene::prefetch(const Scene& scene, const SceneFrame& frame, int direction) {
+    for (const auto& v : frame.volumes) {
+        const Resident& r = volumes_.at(scene.volumes[v.layer].sequence.get());
+        if (!r.ring) continue;
+        const long n = long(r.source->frameCount());
+        std::vector<std::size_t> wanted{v.frames.a};
+        if (v.frames.b != v.frames.a) wanted.push_back(v.frames.b);
+        for (long j = 1; long(wanted.size()) < long(r.ring->slotCount()) && j < n; ++j)
+            wanted.push_back(std::size_t(((long(v.frames.a) + direction * j) % n + n) % n));
+        r.ring->request(wanted);
+    }
+}
+
+void GpuScene::finishStreaming() {
+    for (auto& [k, r] : volumes_)
+        if (r.ring) r.ring->finish();
+}
 const ResidentSequence& GpuScene::plane(const PlaneLayer& layer) const {
     return planes_.at(planeTexelKey(layer)).textures;
 }
@@ -157,7 +220,7 @@ void GpuScene::overwriteVolumeFrame(const VolumeLayer& layer, std::size_t frame,
 std::size_t GpuScene::gpuBytes() const {
     std::size_t b = transfer_.bytes();
     for (const auto& o : occupancy_) b += o.texture.bytes();
-    for (const auto& [k, v] : volumes_) b += v.textures.bytes();
+    for (const auto& [k, v] : volumes_) b += v.textures.bytes() + (v.ring ? v.ring->bytes() : 0);
     for (const auto& [k, v] : planes_) b += v.textures.bytes();
     return b;
 }

@@ -6,6 +6,8 @@
 
 #include "fusion/BrickGrid.h"
 #include "fusion/Scene.h"
+#include "fusion/SceneFrame.h"
+#include "render/FrameRing.h"
 #include "render/gl/Texture.h"
 
 #include <cstddef>
@@ -40,14 +42,35 @@ private:
 
 using UploadProgress = std::function<void(std::size_t uploadedFrames, std::size_t totalFrames)>;
 
+// The texture a volume layer's frame k is drawn from: frame k itself when resident, else (a
+// streamed sequence whose frame k is still on its way) the nearest resident frame.
+struct FrameView {
+    const gl::Texture* texture = nullptr;
+    std::size_t frame = 0;      // the frame the texture holds
+    std::size_t requested = 0;  // the frame asked for
+    bool substituted() const { return frame != requested; }
+};
+
 class GpuScene {
 public:
-    GpuScene();
+    // `budgetBytes` of GPU memory for frames (0 = defaultBudget()). Sequences that do not fit
+    // stream through a FrameRing; what is reported (gpuBytes) is what is resident.
+    explicit GpuScene(std::size_t budgetBytes = 0);
+    // 90 % of the memory GL_NVX_gpu_memory_info or GL_ATI_meminfo report free now; without
+    // either (Mesa), half of physical RAM, where a software renderer keeps its textures.
+    static std::size_t defaultBudget();
+    std::size_t budget() const { return budget_; }
     // Uploads what the scene holds that is not resident yet, drops what it no longer holds and
     // refreshes the transfer functions (cheap: 256 texels per volume).
     void sync(const fusion::Scene& scene, const UploadProgress& progress = {});
 
     const ResidentSequence& volume(const fusion::VolumeLayer& layer) const;
+    FrameView volumeFrame(const fusion::VolumeLayer& layer, std::size_t frame) const;
+    bool streamed(const fusion::VolumeLayer& layer) const;
+    // Streamed sequences: start uploading what playback at `frame` needs next, in `direction`
+    // (+1 forward, -1 backward); never waits. finishStreaming() waits for started uploads.
+    void prefetch(const fusion::Scene& scene, const fusion::SceneFrame& frame, int direction = 1);
+    void finishStreaming();
     const ResidentSequence& plane(const fusion::PlaneLayer& layer) const;
     const gl::Texture& transferFunctions() const { return transfer_; }
     // Brick occupancy of volume layer `index` (every frame, stacked along z) under its current
@@ -70,7 +93,10 @@ private:
         std::shared_ptr<const fusion::VolumeSequence> source;
         ResidentSequence textures;
         fusion::BrickGrid bricks;  // volumes only: per-frame min/max, built once at upload
+        std::unique_ptr<FrameRing> ring;  // volumes over the budget: streamed, `textures` empty
     };
+    Resident makeResidentVolume(const std::shared_ptr<const fusion::VolumeSequence>& sequence, std::size_t& budgetLeft);
+    std::size_t budget_ = 0;
     // What a layer's occupancy texture was built from: rebuilt only when that changes.
     struct LayerOccupancy {
         std::shared_ptr<const fusion::VolumeSequence> sequence;  // held: its address cannot be reused

@@ -112,9 +112,9 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
     for (std::size_t i = 0; i < frame.volumes.size(); ++i) {
         const VolumeAtPhase& v = frame.volumes[i];
         const VolumeLayer& layer = scene.volumes[v.layer];
-        const ResidentSequence& resident = gpu.volume(layer);
-        resident.frame(v.frames.a).bind(GLuint(PC_UNIT_VOLUME_A + i));
-        resident.frame(v.frames.b).bind(GLuint(PC_UNIT_VOLUME_B + i));
+        const FrameView a = gpu.volumeFrame(layer, v.frames.a), b = gpu.volumeFrame(layer, v.frames.b);
+        a.texture->bind(GLuint(PC_UNIT_VOLUME_A + i));
+        b.texture->bind(GLuint(PC_UNIT_VOLUME_B + i));
         p.set(at("uTextureFromWorld", i), glm::mat4(v.textureFromWorld));
         p.set(at("uTfFromTexel", i), glm::vec2(transferFromTexel(layer)));
         p.set(at("uVolumeBlend", i), float(v.frames.weight));
@@ -124,7 +124,7 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
             occupancy.bind(GLuint(PC_UNIT_OCCUPANCY + i));
             p.set(at("uBrickScale", i), glm::vec3(layer.sequence->geometry.dims) / float(PC_BRICK));
             glProgramUniform3i(p.id(), p.location(at("uBricks", i)), bricks.x, bricks.y, bricks.z);
-            glProgramUniform2i(p.id(), p.location(at("uOccupancyZ", i)), int(v.frames.a) * bricks.z, int(v.frames.b) * bricks.z);
+            glProgramUniform2i(p.id(), p.location(at("uOccupancyZ", i)), int(a.frame) * bricks.z, int(b.frame) * bricks.z);
         }
     }
     gpu.transferFunctions().bind(PC_UNIT_TRANSFER);

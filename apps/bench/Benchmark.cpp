@@ -77,8 +77,12 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
                 v.sequence = single;
             }
         }
-        render::GpuScene gpu;
+        // `streamed`: the GPU budget is a quarter of the MR sequence, which then streams through
+        // a ring of frame textures filled ahead of playback.
+        const std::size_t quarter = source ? source->bytesPerFrame() * source->frameCount() / 4 : 0;
+        render::GpuScene gpu(mode == "streamed" ? quarter : 0);
         gpu.sync(scene);
+        std::size_t substituted = 0;
         report.gpuBytes = std::max(report.gpuBytes, gpu.gpuBytes());
         const std::size_t phases = source ? source->frameCount() : 1;
         target.bindForDrawing();
@@ -88,6 +92,10 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
             const double phi = mode == "static" ? 0.0 : (source ? source->framePhases[k] : 0.0);
             const SceneFrame frame = frameAt(scene, phi);
             const auto start = std::chrono::steady_clock::now();
+            if (mode == "streamed" && !scene.volumes.empty()) {
+                gpu.prefetch(scene, frame, 1);
+                if (i >= 0 && gpu.volumeFrame(scene.volumes[0], frame.volumes[0].frames.a).substituted()) ++substituted;
+            }
             if (i >= 0) queries[std::size_t(i)].begin();
             if (mode == "reupload")
                 for (std::size_t v = 0; v < scene.volumes.size(); ++v) {
@@ -109,9 +117,11 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
         r.medianWallMs = percentile(wallMs, 0.5);
         r.p90WallMs = percentile(wallMs, 0.9);
         r.fps = r.medianWallMs > 0 ? 1000.0 / r.medianWallMs : 0.0;
+        r.substitutedFrames = substituted;
         report.modes.push_back(r);
-        std::fprintf(stderr, "  %-9s median GPU %.3f ms, wall %.3f ms (%.1f FPS)\n", mode.c_str(), r.medianGpuMs,
-                     r.medianWallMs, r.fps);
+        std::fprintf(stderr, "  %-9s median GPU %.3f ms, wall %.3f ms (%.1f FPS)%s\n", mode.c_str(), r.medianGpuMs,
+                     r.medianWallMs, r.fps,
+                     mode == "streamed" ? (", " + std::to_string(substituted) + " frames drawn from a neighbouring phase").c_str() : "");
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return report;
@@ -129,6 +139,7 @@ nlohmann::json BenchReport::toJson() const {
     for (const auto& m : modes) {
         j["modes"][m.mode] = {{"medianGpuMs", m.medianGpuMs}, {"medianWallMs", m.medianWallMs},
                               {"p90WallMs", m.p90WallMs}, {"fps", m.fps}, {"frames", m.frames}};
+        if (m.mode == "streamed") j["modes"][m.mode]["substitutedFrames"] = m.substitutedFrames;
     }
     return j;
 }

@@ -2,7 +2,9 @@
 //   static    one phase, the same textures every frame;
 //   beating   the phase changes every frame, by rebinding resident textures only;
 //   reupload  one texture per volume layer, its contents replaced from host memory every
-//             frame (what a renderer without resident phases does).
+//             frame (what a renderer without resident phases does);
+//   streamed  beating with a GPU budget of a quarter of the MR sequence: frames stream through
+//             a ring of textures ahead of playback (render/FrameRing).
 // GPU time from timer queries around upload + draw, wall time around each frame up to its
 // glFinish (so FPS is per serialized frame, a latency figure). For `reupload` the wall time is
 // the figure: the timer query misses the driver's host-side copy out of client memory.
@@ -23,13 +25,14 @@ struct BenchOptions {
     ivec2 size{1920, 1080};
     int frames = 200;  // measured frames per mode
     int warmup = 20;
-    std::vector<std::string> modes = {"static", "beating", "reupload"};
+    std::vector<std::string> modes = {"static", "beating", "reupload", "streamed"};
 };
 
 struct ModeResult {
     std::string mode;
     double medianGpuMs = 0, medianWallMs = 0, p90WallMs = 0, fps = 0;
     int frames = 0;
+    std::size_t substitutedFrames = 0;  // streamed: frames drawn from a neighbouring phase
 };
 
 struct BenchReport {

@@ -12,6 +12,19 @@ Buffer Buffer::create(std::size_t bytes) {
     return b;
 }
 
+Buffer Buffer::createMapped(std::size_t bytes) {
+    Buffer b;
+    GLuint id = 0;
+    glCreateBuffers(1, &id);
+    b.object_ = Object<BufferKind>::wrap(id);
+    b.bytes_ = bytes;
+    const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
+    // Client storage: the staging frames live in host memory, not in the GPU's budget.
+    glNamedBufferStorage(id, GLsizeiptr(bytes), nullptr, flags | GL_CLIENT_STORAGE_BIT);
+    b.mapped_ = static_cast<std::byte*>(glMapNamedBufferRange(id, 0, GLsizeiptr(bytes), flags));
+    return b;
+}
+
 void Buffer::write(const void* data, std::size_t bytes, std::size_t offset) {
     glNamedBufferSubData(object_.id(), GLintptr(offset), GLsizeiptr(bytes), data);
 }

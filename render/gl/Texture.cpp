@@ -1,6 +1,7 @@
 #include "render/gl/Texture.h"
 
 #include "render/GlContext.h"
+#include "render/gl/Buffer.h"
 
 #include <stdexcept>
 #include <string>
@@ -58,6 +59,13 @@ void Texture::upload2D(GLenum format, GLenum type, const void* data) {
 void Texture::upload3D(GLenum format, GLenum type, const void* data) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTextureSubImage3D(id(), 0, 0, 0, 0, w_, h_, d_, format, type, data);
+}
+
+void Texture::upload3DFrom(const Buffer& buffer, std::size_t offset, GLenum format, GLenum type) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, buffer.id());
+    glTextureSubImage3D(id(), 0, 0, 0, 0, w_, h_, d_, format, type, reinterpret_cast<const void*>(offset));
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
 }
 
 void Texture::setLinearClamp() {

@@ -8,6 +8,8 @@
 
 namespace phasecast::render::gl {
 
+class Buffer;
+
 class Texture {
 public:
     Texture() = default;
@@ -18,6 +20,9 @@ public:
     void upload1D(GLenum format, GLenum type, const void* data);
     void upload2D(GLenum format, GLenum type, const void* data);
     void upload3D(GLenum format, GLenum type, const void* data);
+    // The whole 3D texture from `offset` bytes into a pixel-unpack buffer: the copy runs on the
+    // GPU's DMA engine, and the call returns at once.
+    void upload3DFrom(const Buffer& buffer, std::size_t offset, GLenum format, GLenum type);
     // Linear filtering, clamp to edge on every axis.
     void setLinearClamp();
     void setNearestClamp();

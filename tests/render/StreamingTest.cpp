@@ -1,0 +1,87 @@
+// Sequences over the GPU memory budget stream through a ring of frame textures. With a budget
+// of 3 frames of a 20-frame sequence, playback shows the same pictures, phase for phase, as
+// resident playback once the ring has caught up; while a frame is still on its way the nearest
+// resident one is drawn, and the GPU scene says which (never a wrong phase silently).
+#include "support/GlFixture.h"
+#include "support/ImageCompare.h"
+#include "support/SyntheticVolumes.h"
+
+#include "fusion/DefaultScene.h"
+#include "fusion/SceneFrame.h"
+#include "render/GpuScene.h"
+#include "render/RayCaster.h"
+
+using namespace phasecast;
+
+namespace {
+
+constexpr int Phases = 20;
+const ivec2 Size{64, 64};
+
+fusion::Scene beatingSphere() {
+    fusion::VolumeGeometry g;
+    g.dims = {40, 36, 32};
+    g.spacing = {2.0, 2.0, 2.5};
+    g.origin = -dvec3(g.dims - 1) * g.spacing * 0.5;
+    auto seq = test::sampleOnGrid(g, Phases, [](const dvec3& p, double phi) {
+        const dvec3 centre(20.0 * std::cos(6.2832 * phi), 15.0 * std::sin(6.2832 * phi), 0.0);
+        return glm::length(p - centre) < 10.0 ? 0.9 : 0.05;
+    });
+    fusion::Scene scene = fusion::sceneForVolume(seq);
+    scene.volumes[0].transferFunction = fusion::TransferFunction::grayscaleRamp(0.0, 40000.0);
+    return scene;
+}
+
+class Streaming : public test::GlTest {};
+
+TEST_F(Streaming, ThreeFrameBudgetPlaysTheSamePicturesAsResident) {
+    const fusion::Scene scene = beatingSphere();
+    const std::size_t frameBytes = scene.volumes[0].sequence->bytesPerFrame();
+    render::GpuScene resident;
+    resident.sync(scene);
+    render::GpuScene streamed(3 * frameBytes + 64 * 1024);  // frames + the small textures beside
+    streamed.sync(scene);
+    ASSERT_FALSE(resident.streamed(scene.volumes[0]));
+    ASSERT_TRUE(streamed.streamed(scene.volumes[0]));
+    EXPECT_LE(streamed.gpuBytes(), 3 * frameBytes + 64 * 1024) << "the ring stays within its budget";
+
+    render::RayCaster caster;
+    for (int direction : {1, -1})
+        for (int i = 0; i < 2 * Phases; ++i) {
+            const int k = ((direction * i) % Phases + Phases) % Phases;
+            const fusion::SceneFrame frame = fusion::frameAt(scene, double(k) / Phases);
+            streamed.prefetch(scene, frame, direction);
+            streamed.finishStreaming();
+            const render::FrameView view = streamed.volumeFrame(scene.volumes[0], frame.volumes[0].frames.a);
+            ASSERT_FALSE(view.substituted()) << "frame " << k << " was requested and waited for";
+            const fusion::RgbaImage expected = caster.render(scene, frame, resident, Size);
+            const fusion::RgbaImage actual = caster.render(scene, frame, streamed, Size);
+            const test::ImageDifference d = test::compareImages(actual, expected);
+            ASSERT_EQ(d.maxDifference, 0) << "phase " << k << " direction " << direction;
+        }
+}
+
+TEST_F(Streaming, AFrameNotYetResidentShowsTheNearestAndSaysSo) {
+    const fusion::Scene scene = beatingSphere();
+    const std::size_t frameBytes = scene.volumes[0].sequence->bytesPerFrame();
+    render::GpuScene resident;
+    resident.sync(scene);
+    render::GpuScene streamed(3 * frameBytes + 64 * 1024);
+    streamed.sync(scene);
+    render::RayCaster caster;
+    std::size_t substituted = 0;
+    // Jump around without waiting: what is drawn is always the frame the scene reports.
+    for (int k : {10, 11, 12, 3, 4, 17, 18, 19, 0}) {
+        const fusion::SceneFrame frame = fusion::frameAt(scene, double(k) / Phases);
+        streamed.prefetch(scene, frame, 1);
+        const render::FrameView view = streamed.volumeFrame(scene.volumes[0], frame.volumes[0].frames.a);
+        if (view.substituted()) ++substituted;
+        const fusion::SceneFrame shown = fusion::frameAt(scene, double(view.frame) / Phases);
+        const test::ImageDifference d =
+            test::compareImages(caster.render(scene, frame, streamed, Size), caster.render(scene, shown, resident, Size));
+        EXPECT_EQ(d.maxDifference, 0) << "asked for " << k << ", drew frame " << view.frame;
+    }
+    std::printf("[ STREAM   ] %zu of 9 jumps drew the nearest resident frame\n", substituted);
+}
+
+}  // namespace
