@@ -17,10 +17,14 @@ MovieExport::MovieExport(const fusion::Scene& scene, const MovieRequest& request
     total_ = io::movieFrameCount(request.cycles, request.fps, scene_.playback.bpm, scene_.playback.speed);
 }
 
-bool MovieExport::step(render::RayCaster& caster, const render::GpuScene& gpu) {
+bool MovieExport::step(render::RayCaster& caster, render::GpuScene& gpu) {
     if (done()) return false;
     const double phase = io::movieFramePhase(next_, request_.fps, scene_.playback.bpm, scene_.playback.speed);
-    writer_->write(caster.render(scene_, fusion::frameAt(scene_, phase), gpu, request_.size));
+    const fusion::SceneFrame frame = fusion::frameAt(scene_, phase);
+    // A movie frame shows its own phase: a streamed sequence's frame is waited for.
+    gpu.prefetch(scene_, frame, 1);
+    gpu.finishStreaming();
+    writer_->write(caster.render(scene_, frame, gpu, request_.size));
     ++next_;
     return !done();
 }

@@ -29,7 +29,7 @@ public:
     MovieExport(const fusion::Scene& scene, const MovieRequest& request);
 
     // Renders and writes the next frame; false once every frame is written.
-    bool step(render::RayCaster& caster, const render::GpuScene& gpu);
+    bool step(render::RayCaster& caster, render::GpuScene& gpu);
     bool done() const { return next_ >= total_; }
     double progress() const { return double(next_) / double(total_); }
     std::size_t frameCount() const { return total_; }

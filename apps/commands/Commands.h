@@ -21,6 +21,7 @@ struct RenderArgs {
     std::filesystem::path movie;
     double cycles = 1.0;
     double fps = 25.0;
+    double gpuBudgetMiB = 0.0;  // 0: what the driver reports free (render::GpuScene::defaultBudget)
 };
 int runRender(const RenderArgs& args);
 
@@ -58,6 +59,7 @@ struct ViewArgs {
     int afterFrames = 0;
     std::string size = "1280x800";
     std::string script;  // scripted actions (apps/viewer/Script.h)
+    double gpuBudgetMiB = 0.0;
 };
 int runView(const ViewArgs& args);
 

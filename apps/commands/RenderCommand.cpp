@@ -31,7 +31,7 @@ int renderMovie(const fusion::Scene& scene, const RenderArgs& args, ivec2 size, 
     MovieExport movie(scene, request);  // refuses an existing file before the GPU work
     auto context = render::HeadlessContext::create();
     render::requireGl45();
-    render::GpuScene gpu;
+    render::GpuScene gpu(std::size_t(args.gpuBudgetMiB) << 20);
     gpu.sync(scene, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
     progress.finish();
     render::RayCaster caster;
@@ -82,7 +82,7 @@ int runRender(const RenderArgs& args) {
     auto context = render::HeadlessContext::create();
     render::requireGl45();
     const auto uploadStarted = std::chrono::steady_clock::now();
-    render::GpuScene gpu;
+    render::GpuScene gpu(std::size_t(args.gpuBudgetMiB) << 20);
     gpu.sync(scene, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
     glFinish();
     progress.finish();
@@ -94,7 +94,10 @@ int runRender(const RenderArgs& args) {
     const auto& reference = scene.volumes.empty() ? scene.planes.at(0).images : scene.volumes[0].sequence;
     for (std::size_t i = 0; i < phases.size(); ++i) {
         const double phi = reference->framePhases[phases[i]];
-        const fusion::RgbaImage image = caster.render(scene, fusion::frameAt(scene, phi), gpu, size);
+        const fusion::SceneFrame frame = fusion::frameAt(scene, phi);
+        gpu.prefetch(scene, frame, 1);  // a streamed sequence's frame is waited for: exports are exact
+        gpu.finishStreaming();
+        const fusion::RgbaImage image = caster.render(scene, frame, gpu, size);
         io::writePng(image, targets[i], args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
         progress(double(i + 1) / phases.size(), "rendering phases");
     }

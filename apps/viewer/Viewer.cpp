@@ -187,7 +187,7 @@ int Viewer::run() {
     ImGui_ImplGlfw_InitForOpenGL(s.window, true);
     ImGui_ImplOpenGL3_Init("#version 450 core");
 
-    s.gpu = std::make_unique<render::GpuScene>();
+    s.gpu = std::make_unique<render::GpuScene>(s.options.gpuBudgetBytes);
     s.caster = std::make_unique<render::RayCaster>();
     if (pendingLoad_.load) s.loader = std::make_unique<SceneLoader>(std::move(pendingLoad_.load), pendingLoad_.path);
     else upload(s);
@@ -226,6 +226,8 @@ int Viewer::run() {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glViewport(0, 0, fb.x, fb.y);
         const fusion::SceneFrame frame = s.currentFrame();
+        // Streamed sequences fill their ring ahead of the clock; never waits.
+        s.gpu->prefetch(s.scene, frame, s.scene.playback.speed < 0 ? -1 : 1);
         s.caster->draw(s.scene, frame, *s.gpu, fb);
         drawMovieStep(s);
         ++s.framesDrawn;
@@ -248,9 +250,17 @@ int Viewer::run() {
             break;
         }
         glfwSwapBuffers(s.window);
-        char title[200];
-        std::snprintf(title, sizeof title, "%s  phase %.2f  %.1f ms%s", s.options.title.c_str(), s.clock.phase(), s.frameMs,
-                      s.clock.playing() ? "" : "  (paused)");
+        // A streamed reference sequence whose frame is still on its way: say which one is shown.
+        std::string streaming;
+        if (!s.scene.volumes.empty() && !frame.volumes.empty() && s.gpu->streamed(s.scene.volumes[0])) {
+            const render::FrameView shown = s.gpu->volumeFrame(s.scene.volumes[0], frame.volumes[0].frames.a);
+            streaming = shown.substituted() ? "  (streaming: frame " + std::to_string(shown.frame) + " shown for " +
+                                                  std::to_string(shown.requested) + ")"
+                                            : "  (streaming)";
+        }
+        char title[240];
+        std::snprintf(title, sizeof title, "%s  phase %.2f  %.1f ms%s%s", s.options.title.c_str(), s.clock.phase(), s.frameMs,
+                      s.clock.playing() ? "" : "  (paused)", streaming.c_str());
         glfwSetWindowTitle(s.window, title);
     }
     return s.exitCode;

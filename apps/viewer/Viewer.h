@@ -24,6 +24,7 @@ struct ViewerOptions {
     int afterFrames = 1;
     std::string script;             // scripted actions (Script.h); empty = none
     std::string title = "phasecast";
+    std::size_t gpuBudgetBytes = 0;  // 0: what the driver reports free
 };
 
 struct ViewerState;
