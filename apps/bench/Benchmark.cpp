@@ -25,9 +25,9 @@ double percentile(std::vector<double> v, double p) {
     return v[std::size_t(p * double(v.size() - 1) + 0.5)];
 }
 
-// Volume samples the march takes per frame, without early termination: the sum over pixels
-// and volumes of (ray length inside that volume's box) / step. Estimated on every 4th pixel.
-double estimateSamples(const Scene& scene, ivec2 size) {
+}  // namespace
+
+double estimateVolumeSamples(const Scene& scene, ivec2 size) {
     const SceneFrame frame = frameAt(scene, 0.0);
     const RayBasis basis = scene.camera.rayBasis(double(size.x) / size.y);
     const double step = scene.stepMm();
@@ -48,15 +48,18 @@ double estimateSamples(const Scene& scene, ivec2 size) {
     return total * stride * stride;
 }
 
-}  // namespace
-
 BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
     BenchReport report;
     report.renderer = render::glRendererString();
     report.version = render::glVersionString();
     report.size = o.size;
     report.stepMm = sceneIn.stepMm();
-    report.samplesPerFrame = estimateSamples(sceneIn, o.size);
+    report.samplesPerFrame = estimateVolumeSamples(sceneIn, o.size);
+    if (o.ceiling) {
+        report.ceiling = measureFetchCeiling(o.size, o.frames);
+        std::fprintf(stderr, "  ceiling   median GPU %.3f ms, wall %.3f ms, %.1f G trilinear R16 fetches/s\n", report.ceiling->medianGpuMs, report.ceiling->medianWallMs,
+                     report.ceiling->samplesPerSecond() * 1e-9);
+    }
 
     render::gl::Framebuffer target(o.size.x, o.size.y);
     render::RayCaster caster;
@@ -80,21 +83,25 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
         render::GpuScene gpu;
         gpu.sync(scene);
         report.gpuBytes = std::max(report.gpuBytes, gpu.gpuBytes());
-        const std::size_t phases = source ? source->frameCount() : 1;
+        const std::size_t phases = mode == "static" || !source ? 1 : source->frameCount();
+        // Readies the GPU for reference phase k (re-uploading in `reupload`) and gives its frame.
+        const auto showPhase = [&](std::size_t k) {
+            const double phi = mode == "static" ? 0.0 : (source ? source->framePhases[k] : 0.0);
+            if (mode == "reupload")
+                for (std::size_t v = 0; v < scene.volumes.size(); ++v) {
+                    const VolumeSequence& all = *sources[v];
+                    const std::size_t frameOfLayer = nearestFrame(all.framePhases, phi);
+                    gpu.overwriteVolumeFrame(scene.volumes[v], 0, all.frames[frameOfLayer]->data());
+                }
+            return frameAt(scene, phi);
+        };
         target.bindForDrawing();
         std::vector<double> gpuMs, wallMs;
         for (int i = -o.warmup; i < o.frames; ++i) {
             const std::size_t k = std::size_t(i + o.warmup) % phases;
-            const double phi = mode == "static" ? 0.0 : (source ? source->framePhases[k] : 0.0);
-            const SceneFrame frame = frameAt(scene, phi);
             const auto start = std::chrono::steady_clock::now();
             if (i >= 0) queries[std::size_t(i)].begin();
-            if (mode == "reupload")
-                for (std::size_t v = 0; v < scene.volumes.size(); ++v) {
-                    const VolumeSequence& all = *sources[v];
-                    const std::size_t frameOfLayer = nearestFrame(all.framePhases, source ? source->framePhases[k] : 0.0);
-                    gpu.overwriteVolumeFrame(scene.volumes[v], 0, all.frames[frameOfLayer]->data());
-                }
+            const SceneFrame frame = showPhase(k);
             caster.march(scene, frame, gpu, target, {{0, 0}, o.size});
             if (i >= 0) render::gl::TimerQuery::end();
             glFinish();
@@ -109,12 +116,22 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
         r.medianWallMs = percentile(wallMs, 0.5);
         r.p90WallMs = percentile(wallMs, 0.9);
         r.fps = r.medianWallMs > 0 ? 1000.0 / r.medianWallMs : 0.0;
+        // Counted after the timing (the counting variant is slower): the mean over the phases
+        // the mode cycles through, since the work per picture changes with the phase.
+        double counted = 0.0;
+        for (std::size_t k = 0; k < phases; ++k) counted += double(caster.countSamples(scene, showPhase(k), gpu, o.size));
+        r.countedSamples = counted / double(phases);
         report.modes.push_back(r);
-        std::fprintf(stderr, "  %-9s median GPU %.3f ms, wall %.3f ms (%.1f FPS)\n", mode.c_str(), r.medianGpuMs,
-                     r.medianWallMs, r.fps);
+        std::fprintf(stderr, "  %-9s median GPU %.3f ms, wall %.3f ms (%.1f FPS), %.1f M samples\n", mode.c_str(),
+                     r.medianGpuMs, r.medianWallMs, r.fps, r.countedSamples * 1e-6);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return report;
+}
+
+const std::vector<std::string>& benchModes() {
+    static const std::vector<std::string> modes = {"static", "beating", "reupload"};
+    return modes;
 }
 
 nlohmann::json BenchReport::toJson() const {
@@ -126,9 +143,29 @@ nlohmann::json BenchReport::toJson() const {
     j["gpuTextureBytes"] = gpuBytes;
     j["stepMm"] = stepMm;
     j["volumeSamplesPerFrameNoTermination"] = samplesPerFrame;
+    if (ceiling)
+        j["ceiling"] = {{"gSamplesPerSecond", ceiling->samplesPerSecond() * 1e-9}, {"medianGpuMs", ceiling->medianGpuMs},
+                        {"medianWallMs", ceiling->medianWallMs},
+                        {"clock", ceiling->timedOnGpu() ? "GPU timer query" : "wall (the timer query missed the dispatch)"},
+                        {"samplesPerInvocation", ceiling->samplesPerInvocation}, {"texture", "R16 3D, trilinear"},
+                        {"textureSize", ceiling->volume}, {"size", {ceiling->size.x, ceiling->size.y}},
+                        {"frames", ceiling->frames}};
+    if (psnrAgainstPhasecastDb)
+        j["pictureAgainstPhasecast"] = {{"psnrDb", *psnrAgainstPhasecastDb},
+                                        {"foregroundPsnrDb", foregroundPsnrAgainstPhasecastDb.value_or(0.0)},
+                                        {"foregroundFraction", foregroundFraction},
+                                        {"frame", 0},
+                                        {"what", "RGB PSNR of the peer's picture against phasecast's, same frame and view"}};
     for (const auto& m : modes) {
-        j["modes"][m.mode] = {{"medianGpuMs", m.medianGpuMs}, {"medianWallMs", m.medianWallMs},
-                              {"p90WallMs", m.p90WallMs}, {"fps", m.fps}, {"frames", m.frames}};
+        nlohmann::json& e = j["modes"][m.mode];
+        e = {{"medianGpuMs", m.medianGpuMs}, {"medianWallMs", m.medianWallMs},
+             {"p90WallMs", m.p90WallMs}, {"fps", m.fps}, {"frames", m.frames}};
+        if (m.countedSamples > 0) {
+            e["countedSamples"] = m.countedSamples;
+            e["gSamplesPerSecond"] = m.samplesPerSecond() * 1e-9;
+            if (ceiling && ceiling->samplesPerSecond() > 0)
+                e["fractionOfCeiling"] = m.samplesPerSecond() / ceiling->samplesPerSecond();
+        }
     }
     return j;
 }
@@ -138,12 +175,34 @@ std::string BenchReport::table() const {
     s << "renderer: " << renderer << " (" << version << ")\n";
     s << "size " << size.x << "x" << size.y << ", step " << stepMm << " mm, textures " << (gpuBytes >> 20) << " MiB, "
       << samplesPerFrame / 1e6 << " M volume samples/frame before early termination\n";
-    s << "mode       GPU ms   wall ms   p90 ms    FPS\n";
-    char line[160];
-    for (const auto& m : modes) {
-        std::snprintf(line, sizeof line, "%-9s %7.3f  %8.3f  %7.3f  %6.1f\n", m.mode.c_str(), m.medianGpuMs, m.medianWallMs,
-                      m.p90WallMs, m.fps);
+    char line[200];
+    if (ceiling) {
+        std::snprintf(line, sizeof line, "ceiling: %.2f G trilinear R16 fetches/s (%d per invocation, %.3f ms %s)\n",
+                      ceiling->samplesPerSecond() * 1e-9, ceiling->samplesPerInvocation,
+                      ceiling->timedOnGpu() ? ceiling->medianGpuMs : ceiling->medianWallMs,
+                      ceiling->timedOnGpu() ? "GPU" : "wall");
         s << line;
+    }
+    if (psnrAgainstPhasecastDb) {
+        std::snprintf(line, sizeof line,
+                      "picture: PSNR %.2f dB against phasecast's of the same frame (%.2f dB over the %.1f %% foreground)\n",
+                      *psnrAgainstPhasecastDb, foregroundPsnrAgainstPhasecastDb.value_or(0.0), 100.0 * foregroundFraction);
+        s << line;
+    }
+    s << "mode          GPU ms   wall ms   p90 ms    FPS  M samples  G samples/s  of ceiling\n";
+    for (const auto& m : modes) {
+        std::snprintf(line, sizeof line, "%-12s %7.3f  %8.3f  %7.3f  %6.1f", m.mode.c_str(), m.medianGpuMs,
+                      m.medianWallMs, m.p90WallMs, m.fps);
+        s << line;
+        if (m.countedSamples > 0) {
+            std::snprintf(line, sizeof line, "  %9.2f  %11.2f", m.countedSamples * 1e-6, m.samplesPerSecond() * 1e-9);
+            s << line;
+            if (ceiling && ceiling->samplesPerSecond() > 0) {
+                std::snprintf(line, sizeof line, "  %9.1f %%", 100.0 * m.samplesPerSecond() / ceiling->samplesPerSecond());
+                s << line;
+            }
+        }
+        s << "\n";
     }
     return s.str();
 }

@@ -6,14 +6,19 @@
 // GPU time from timer queries around upload + draw, wall time around each frame up to its
 // glFinish (so FPS is per serialized frame, a latency figure). For `reupload` the wall time is
 // the figure: the timer query misses the driver's host-side copy out of client memory.
+// Optionally first the fetch-rate ceiling (FetchCeiling.h); every mode reports the volume samples
+// its pictures take (RayCaster::countSamples) and samples/s at the median GPU time, as a fraction
+// of the ceiling. The VTK peer (apps/bench/vtkpeer) fills the same report for its modes.
 // Links render + fusion only, so the lean GPU binary can carry it to a machine without our
 // libraries.
 #pragma once
 
+#include "bench/FetchCeiling.h"
 #include "fusion/Scene.h"
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,12 +29,20 @@ struct BenchOptions {
     int frames = 200;  // measured frames per mode
     int warmup = 20;
     std::vector<std::string> modes = {"static", "beating", "reupload"};
+    bool ceiling = false;  // measure the trilinear fetch ceiling first
 };
+
+// The modes runBenchmark knows, in their order.
+const std::vector<std::string>& benchModes();
 
 struct ModeResult {
     std::string mode;
     double medianGpuMs = 0, medianWallMs = 0, p90WallMs = 0, fps = 0;
     int frames = 0;
+    // Volume samples per picture, counted by the shader (mean over the phases the mode cycles
+    // through); 0 where not counted (the VTK peer).
+    double countedSamples = 0;
+    double samplesPerSecond() const { return medianGpuMs > 0 ? countedSamples / (medianGpuMs * 1e-3) : 0.0; }
 };
 
 struct BenchReport {
@@ -39,9 +52,18 @@ struct BenchReport {
     double stepMm = 0;
     double samplesPerFrame = 0;  // volume samples actually taken (estimated from the ray lengths)
     std::vector<ModeResult> modes;
+    std::optional<FetchCeiling> ceiling;
+    // The VTK peer: PSNR (dB, RGB) of its picture against phasecast's of the same frame and view.
+    // The same over the foreground (pixels not black in either picture) and that fraction.
+    std::optional<double> psnrAgainstPhasecastDb, foregroundPsnrAgainstPhasecastDb;
+    double foregroundFraction = 0.0;
     nlohmann::json toJson() const;
     std::string table() const;
 };
+
+// Volume samples a picture of the scene's first phase takes without early termination: the sum
+// over pixels and volumes of (ray length inside that volume's box) / step, on every 4th pixel.
+double estimateVolumeSamples(const fusion::Scene& scene, ivec2 size);
 
 // Needs a current GL 4.5 context. `label` names the scene in the report.
 BenchReport runBenchmark(const fusion::Scene& scene, const BenchOptions& options);

@@ -1,8 +1,20 @@
 # The benchmark (shared by `phasecast bench`) and the lean GPU binary `phasecast-gpu`: render +
 # fusion only (no VTK, no OpenCV), small enough to carry to a GPU machine with its libraries.
-add_library(phasecast_bench STATIC Benchmark.cpp BenchScenes.cpp)
+add_library(phasecast_bench STATIC Benchmark.cpp BenchScenes.cpp FetchCeiling.cpp)
 target_include_directories(phasecast_bench PUBLIC ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(phasecast_bench PUBLIC phasecast_render nlohmann_json::nlohmann_json)
 
+add_library(phasecast_bench_cli STATIC BenchCli.cpp)
+target_link_libraries(phasecast_bench_cli PUBLIC phasecast_bench CLI11::CLI11)
+
 add_executable(phasecast-gpu main.cpp)
-target_link_libraries(phasecast-gpu PRIVATE phasecast_bench CLI11::CLI11)
+target_link_libraries(phasecast-gpu PRIVATE phasecast_bench_cli)
+
+# The VTK peer (`phasecast-vtk-peer bench --peer vtk`): VTK's GPU ray caster on the same data,
+# view, step, transfer function and size, in its own binary so that phasecast-gpu stays lean.
+# On by default where VTK's OpenGL volume mapper is installed.
+find_package(VTK 9.1 QUIET COMPONENTS RenderingVolumeOpenGL2)
+option(PHASECAST_VTK_PEER "Build phasecast-vtk-peer (VTK's GPU ray caster timed beside ours)" ${VTK_FOUND})
+if(PHASECAST_VTK_PEER)
+  add_subdirectory(vtkpeer)
+endif()
