@@ -1,5 +1,6 @@
 // phasecast: a beating heart from 4D cardiac MR, GPU ray-cast in real time, with registered
 // ultrasound in the same picture. Exit codes: 0 ok, 2 usage, 3 bad input, 4 GPU/context.
+#include "bench/Benchmark.h"
 #include "commands/Commands.h"
 #include "Options.h"
 
@@ -70,6 +71,10 @@ int main(int argc, char** argv) {
     benchCmd->add_option("--step", bench.step, "ray step, fraction of the finest voxel spacing")->check(CLI::Range(0.05, 4.0))->capture_default_str();
     benchCmd->add_option("--json", bench.json, "write the figures as JSON");
     benchCmd->add_flag("--fused", bench.fused, "phantom only: add two ultrasound planes and a 3D ultrasound sequence");
+    benchCmd->add_flag("--ceiling", bench.ceiling, "first measure the trilinear R16 fetch rate of the card");
+    benchCmd->add_option("--modes", bench.modes, "modes to time, comma-separated")
+        ->delimiter(',')
+        ->check(CLI::IsMember(bench::benchModes()));
 
     app::ViewArgs view;
     auto* viewCmd = cli.add_subcommand("view", "open the viewer");

@@ -1,5 +1,6 @@
-// phasecast bench [FILE|SCENE] [--size WxH] [--frames N] [--json FILE]: frame times of static,
-// beating and reupload playback on the same data and view (see apps/bench/Benchmark.h).
+// phasecast bench [FILE|SCENE] [--size WxH] [--frames N] [--modes M,..] [--ceiling] [--json FILE]:
+// frame times of static, beating and reupload playback on the same data and view, the samples
+// they take and the card's fetch ceiling (see apps/bench/Benchmark.h).
 #include "Commands.h"
 
 #include "ConsoleProgress.h"
@@ -20,6 +21,8 @@ int runBench(const BenchArgs& args) {
     bench::BenchOptions o;
     o.size = parseSize(args.size);
     o.frames = args.frames;
+    o.ceiling = args.ceiling;
+    if (!args.modes.empty()) o.modes = args.modes;
     ConsoleProgress progress;
     // Without a file: the phantom built in memory (as phasecast-gpu does), optionally fused.
     fusion::Scene scene = args.input.empty() ? bench::phantomMrScene(args.volume, args.phases)

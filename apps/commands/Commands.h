@@ -48,6 +48,8 @@ struct BenchArgs {
     int phases = 20;
     double step = 0.5;
     bool fused = false;  // add the phantom's two ultrasound planes and 3D ultrasound
+    bool ceiling = false;  // measure the trilinear fetch ceiling first
+    std::vector<std::string> modes;  // empty: static, beating, reupload
     std::string json;
 };
 int runBench(const BenchArgs& args);
