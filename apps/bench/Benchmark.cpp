@@ -139,6 +139,7 @@ nlohmann::json BenchReport::toJson() const {
     j["renderer"] = renderer;
     j["glVersion"] = version;
     j["context"] = context;
+    j["drawnBy"] = peer.empty() ? "phasecast" : peer;
     j["size"] = {size.x, size.y};
     j["gpuTextureBytes"] = gpuBytes;
     j["stepMm"] = stepMm;
@@ -173,8 +174,10 @@ nlohmann::json BenchReport::toJson() const {
 std::string BenchReport::table() const {
     std::ostringstream s;
     s << "renderer: " << renderer << " (" << version << ")\n";
-    s << "size " << size.x << "x" << size.y << ", step " << stepMm << " mm, textures " << (gpuBytes >> 20) << " MiB, "
-      << samplesPerFrame / 1e6 << " M volume samples/frame before early termination\n";
+    if (!peer.empty()) s << "drawn by: " << peer << "\n";
+    s << "size " << size.x << "x" << size.y << ", step " << stepMm << " mm, ";
+    if (gpuBytes > 0) s << "textures " << (gpuBytes >> 20) << " MiB, ";
+    s << samplesPerFrame / 1e6 << " M volume samples/frame before early termination\n";
     char line[200];
     if (ceiling) {
         std::snprintf(line, sizeof line, "ceiling: %.2f G trilinear R16 fetches/s (%d per invocation, %.3f ms %s)\n",

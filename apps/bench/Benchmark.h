@@ -47,8 +47,9 @@ struct ModeResult {
 
 struct BenchReport {
     std::string renderer, version, context;
+    std::string peer;  // what drew the pictures when not phasecast (the VTK peer); empty for ours
     ivec2 size{0, 0};
-    std::size_t gpuBytes = 0;
+    std::size_t gpuBytes = 0;  // textures phasecast keeps resident; 0 where not known (the peer)
     double stepMm = 0;
     double samplesPerFrame = 0;  // volume samples actually taken (estimated from the ray lengths)
     std::vector<ModeResult> modes;

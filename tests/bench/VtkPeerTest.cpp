@@ -83,6 +83,7 @@ TEST_F(VtkPeerTest, BinaryReportsBothModesAndThePsnr) {
         EXPECT_EQ(j["modes"][mode]["frames"].get<int>(), 10) << mode;
     }
     EXPECT_EQ(j["size"], nlohmann::json::array({96, 64}));
+    EXPECT_EQ(j["drawnBy"].get<std::string>().rfind("VTK 9.", 0), 0u) << j["drawnBy"];
     EXPECT_GE(j["pictureAgainstPhasecast"]["foregroundPsnrDb"].get<double>(), MinForegroundPsnr);
     // The PNGs hold the two pictures that were compared.
     const fusion::RgbaImage vtk = readPng(dir / "vtk-frame0.png"), ours = readPng(dir / "phasecast-frame0.png");

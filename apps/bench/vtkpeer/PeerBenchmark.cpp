@@ -113,6 +113,7 @@ BenchReport runVtkPeer(const Scene& scene, const PeerOptions& o, std::function<v
     report.renderer = render::glRendererString();
     report.version = render::glVersionString();
     report.size = o.size;
+    report.peer = VtkVolumeView::version();
     report.stepMm = scene.stepMm();
     report.samplesPerFrame = estimateVolumeSamples(scene, o.size);
     // Ours first, before VTK has touched the context; its textures are freed before VTK's.

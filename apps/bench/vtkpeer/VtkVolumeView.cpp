@@ -1,5 +1,7 @@
 #include "VtkVolumeView.h"
 
+#include "render/GlContext.h"
+
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
@@ -15,6 +17,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
+#include <vtkVersion.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
@@ -139,13 +142,15 @@ VtkVolumeView::VtkVolumeView(const Scene& scene, ivec2 size, std::function<void(
     p_->window->SetIsCurrent(true);
     p_->window->SetMapped(1);
     if (!p_->window->InitializeFromCurrentContext())
-        throw std::runtime_error("VTK peer: vtkGenericOpenGLRenderWindow could not use the current context");
+        throw render::ContextError("VTK peer: vtkGenericOpenGLRenderWindow could not use the current context");
 }
 
 VtkVolumeView::~VtkVolumeView() {
     p_->makeCurrent();
     p_->window->Finalize();
 }
+
+std::string VtkVolumeView::version() { return std::string("VTK ") + vtkVersion::GetVTKVersion() + " vtkGPUVolumeRayCastMapper"; }
 
 std::size_t VtkVolumeView::frameCount() const { return p_->frames.size(); }
 
@@ -161,7 +166,8 @@ RgbaImage VtkVolumeView::read() {
     vtkNew<vtkUnsignedCharArray> pixels;
     p_->window->GetRGBACharPixelData(0, 0, w - 1, h - 1, 0, pixels);
     RgbaImage image(w, h);
-    if (pixels->GetNumberOfTuples() != vtkIdType(w) * h) throw std::runtime_error("VTK peer: the picture could not be read");
+    if (pixels->GetNumberOfTuples() != vtkIdType(w) * h)
+        throw render::ContextError("VTK peer: VTK's picture could not be read back");
     // VTK's rows run bottom-up (GL convention); RgbaImage's top-down.
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {

@@ -13,17 +13,21 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 
 namespace phasecast::bench {
 
 class VtkVolumeView {
 public:
-    // `makeCurrent` makes the caller's context current again when VTK asks for it.
+    // `makeCurrent` makes the caller's context current again when VTK asks for it. Throws
+    // render::ContextError when VTK cannot use the context.
     VtkVolumeView(const fusion::Scene& scene, ivec2 size, std::function<void()> makeCurrent);
     ~VtkVolumeView();
     VtkVolumeView(const VtkVolumeView&) = delete;
     VtkVolumeView& operator=(const VtkVolumeView&) = delete;
 
+    // "VTK 9.1.0 vtkGPUVolumeRayCastMapper": what drew the peer's pictures.
+    static std::string version();
     std::size_t frameCount() const;
     // Sets the mapper's input to frame k's image data, as Slicer's sequence browser does on a
     // phase change (VTK re-uploads the volume at the next render).

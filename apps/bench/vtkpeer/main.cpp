@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
         bench::PeerPictures frame0;
         bench::BenchReport report = bench::runVtkPeer(scene, o, [&] { context->makeCurrent(); }, frame0);
         report.context = context->description();
-        std::printf("VTK 9.1 vtkGPUVolumeRayCastMapper; phantom %d^3 x %d phases uint16 built in %.2f s\n%s", args.volume,
+        std::printf("%s; phantom %d^3 x %d phases uint16 built in %.2f s\n%s", report.peer.c_str(), args.volume,
                     args.phases, std::chrono::duration<double>(t1 - t0).count(), report.table().c_str());
         if (!args.json.empty()) {
             std::ofstream out(args.json);
