@@ -8,7 +8,9 @@ void addPhantomBenchOptions(CLI::App& c, PhantomBenchArgs& a) {
     c.add_option("--size", a.size, "picture size WxH")->capture_default_str();
     c.add_option("--volume", a.volume, "phantom voxels per axis")->check(CLI::Range(16, 1024))->capture_default_str();
     c.add_option("--phases", a.phases, "phantom phases")->check(CLI::Range(1, 256))->capture_default_str();
-    c.add_option("--frames", a.frames, "measured frames per mode")->check(CLI::Range(10, 100000))->capture_default_str();
+    c.add_option("--frames", a.frames, "measured frames per mode")
+        ->check(CLI::Range(10, 100000))
+        ->capture_default_str();
     c.add_option("--step", a.stepScale, "ray step as a fraction of the voxel spacing")
         ->check(CLI::Range(0.05, 4.0))
         ->capture_default_str();

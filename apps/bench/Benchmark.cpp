@@ -57,8 +57,9 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
     report.samplesPerFrame = estimateVolumeSamples(sceneIn, o.size);
     if (o.ceiling) {
         report.ceiling = measureFetchCeiling(o.size, o.frames);
-        std::fprintf(stderr, "  ceiling   median GPU %.3f ms, wall %.3f ms, %.1f G trilinear R16 fetches/s\n", report.ceiling->medianGpuMs, report.ceiling->medianWallMs,
-                     report.ceiling->samplesPerSecond() * 1e-9);
+        const FetchCeiling& c = *report.ceiling;
+        std::fprintf(stderr, "  ceiling   median GPU %.3f ms, wall %.3f ms, %.1f G trilinear R16 fetches/s\n",
+                     c.medianGpuMs, c.medianWallMs, c.samplesPerSecond() * 1e-9);
     }
 
     render::gl::Framebuffer target(o.size.x, o.size.y);

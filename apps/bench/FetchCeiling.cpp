@@ -67,7 +67,8 @@ FetchCeiling measureFetchCeiling(ivec2 size, int frames, int samplesPerInvocatio
         program.dispatchCovering(size);
         if (i >= 0) render::gl::TimerQuery::end();
         glFinish();
-        if (i >= 0) wallMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        const auto elapsed = std::chrono::steady_clock::now() - start;
+        if (i >= 0) wallMs.push_back(std::chrono::duration<double, std::milli>(elapsed).count());
     }
     std::vector<double> gpuMs;
     for (const auto& q : queries) gpuMs.push_back(q.milliseconds());

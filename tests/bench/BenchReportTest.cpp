@@ -43,7 +43,8 @@ TEST_F(BenchReportTest, ModesCarryCountedSamplesAndTheCeilingFraction) {
         const nlohmann::json& e = j["modes"][m.mode];
         EXPECT_DOUBLE_EQ(e["countedSamples"].get<double>(), m.countedSamples);
         EXPECT_NEAR(e["gSamplesPerSecond"].get<double>(), m.countedSamples / (m.medianGpuMs * 1e-3) * 1e-9, 1e-12);
-        EXPECT_NEAR(e["fractionOfCeiling"].get<double>(), m.samplesPerSecond() / report.ceiling->samplesPerSecond(), 1e-12);
+        const double fraction = m.samplesPerSecond() / report.ceiling->samplesPerSecond();
+        EXPECT_NEAR(e["fractionOfCeiling"].get<double>(), fraction, 1e-12);
     }
     // Static marches one phase; beating and reupload the same phases from the same data.
     EXPECT_DOUBLE_EQ(report.modes[1].countedSamples, report.modes[2].countedSamples);

@@ -71,9 +71,9 @@ TEST_F(VtkPeerTest, BinaryReportsBothModesAndThePsnr) {
     std::filesystem::create_directories(dir);
     const auto json = dir / "peer.json";
     std::filesystem::remove(json);
-    const test::CommandResult r = test::runPhasecast("bench --peer vtk --size 96x64 --volume 48 --phases 2 --frames 10 --json " +
-                                                     test::quoted(json.string()) + " --pictures " +
-                                                     test::quoted(dir.string()));
+    const test::CommandResult r =
+        test::runPhasecast("bench --peer vtk --size 96x64 --volume 48 --phases 2 --frames 10 --json " +
+                           test::quoted(json.string()) + " --pictures " + test::quoted(dir.string()));
     ASSERT_EQ(r.exitCode, 0) << r.output;
     std::ifstream in(json);
     const nlohmann::json j = nlohmann::json::parse(in);

@@ -17,8 +17,8 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
-#include <vtkVersion.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkVersion.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
@@ -150,7 +150,9 @@ VtkVolumeView::~VtkVolumeView() {
     p_->window->Finalize();
 }
 
-std::string VtkVolumeView::version() { return std::string("VTK ") + vtkVersion::GetVTKVersion() + " vtkGPUVolumeRayCastMapper"; }
+std::string VtkVolumeView::version() {
+    return std::string("VTK ") + vtkVersion::GetVTKVersion() + " vtkGPUVolumeRayCastMapper";
+}
 
 std::size_t VtkVolumeView::frameCount() const { return p_->frames.size(); }
 
