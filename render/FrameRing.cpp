@@ -70,11 +70,12 @@ void FrameRing::request(const std::vector<std::size_t>& wanted) {
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t k = wanted[i];
         if (resident(k) || pending(k)) continue;
+        // One slot always stays drawable: at most slots - 1 uploads in flight.
+        if (pending_.size() + 1 >= slots_.size()) break;
         const long staging = freeStaging();
         if (staging < 0) break;
         const long slot = victim(std::vector<std::size_t>(wanted.begin(), wanted.begin() + std::ptrdiff_t(n)));
         if (slot < 0) break;
-        slots_[std::size_t(slot)].frame = -1;  // not drawable until its transfer completes
         Pending p;
         p.frame = k;
         p.slot = std::size_t(slot);
@@ -95,6 +96,8 @@ void FrameRing::advance(bool wait) {
                 continue;
             }
             it->copy.get();
+            // From here the slot's old frame is being overwritten: not drawable until the fence.
+            slots_[it->slot].frame = -1;
             slots_[it->slot].texture.upload3DFrom(staging_, it->staging * sequence_->bytesPerFrame(), f.format, f.type);
             it->transfer = gl::Fence::insert();
         }

@@ -3,7 +3,8 @@
 # carried (scripts/make-gpu-bundle.sh makes both). In one go, on one card:
 #   1. the GL test binaries (render, bench);
 #   2. phasecast-gpu bench --ceiling: the fetch ceiling, then static, beating, reupload;
-#   3. phasecast-gpu bench --fused --modes static,beating;
+#   3. phasecast-gpu bench --no-skip (static, beating), --fused (static, beating) and
+#      --fused --no-skip (static): what empty-space skipping and the ultrasound layers cost;
 #   4. phasecast-vtk-peer bench --peer vtk: vtk-static, vtk-swapped, and the PSNR of VTK's
 #      picture against ours, both written as PNG.
 # Defaults: 1920x1080, the 20 x 256^3 uint16 phantom, a half-voxel step, 200 frames a mode;
@@ -68,7 +69,9 @@ bench() {
   [ -s "/tmp/pc-$name.json" ] || echo null >"/tmp/pc-$name.json"
 }
 bench phasecast phasecast-gpu --ceiling "$@"
+bench noskip phasecast-gpu --no-skip --modes static,beating "$@"
 bench fused phasecast-gpu --fused --modes static,beating "$@"
+bench fusednoskip phasecast-gpu --fused --no-skip --modes static "$@"
 if [ -x .bundle/phasecast-vtk-peer ]; then
   bench vtk phasecast-vtk-peer --peer vtk --pictures "$OUT" "$@"
 else
@@ -79,8 +82,9 @@ fi
 {
   printf '{\n"machine": {"date": "%s", "gpu": "%s", "arguments": "%s"},\n' "$(date -u +%Y-%m-%dT%H:%MZ)" \
     "$(echo "$gpu" | tr -d '"')" "$(echo "$*" | tr -d '"')"
-  printf '"phasecast": %s,\n"fused": %s,\n"vtk": %s\n}\n' "$(cat /tmp/pc-phasecast.json)" \
-    "$(cat /tmp/pc-fused.json)" "$(cat /tmp/pc-vtk.json)"
+  printf '"phasecast": %s,\n"noskip": %s,\n"fused": %s,\n"fusedNoskip": %s,\n"vtk": %s\n}\n' \
+    "$(cat /tmp/pc-phasecast.json)" "$(cat /tmp/pc-noskip.json)" "$(cat /tmp/pc-fused.json)" \
+    "$(cat /tmp/pc-fusednoskip.json)" "$(cat /tmp/pc-vtk.json)"
 } >"$OUT/gpu-run.json"
 echo "== wrote $(ls "$OUT" | tr '\n' ' ')"
 }

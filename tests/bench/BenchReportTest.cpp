@@ -32,7 +32,7 @@ TEST_F(BenchReportTest, ModesCarryCountedSamplesAndTheCeilingFraction) {
     o.warmup = 2;
     o.ceiling = true;
     const BenchReport report = runBenchmark(scene, o);
-    ASSERT_EQ(report.modes.size(), 3u);
+    ASSERT_EQ(report.modes.size(), bench::benchModes().size());
     ASSERT_TRUE(report.ceiling);
     const nlohmann::json j = report.toJson();
     for (const ModeResult& m : report.modes) {
