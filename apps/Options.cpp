@@ -15,7 +15,7 @@ ivec2 parseSize(const std::string& text) {
     return {w, h};
 }
 
-std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameCount) {
+std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameCount, KeyFrames keys) {
     std::set<std::size_t> out;
     if (text == "all") {
         for (std::size_t k = 0; k < frameCount; ++k) out.insert(k);
@@ -31,13 +31,28 @@ std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameC
         } catch (const std::exception&) {
             used = 0;
         }
-        if (used != s.size() || v < 0) throw UsageError("--phases: expected 'all', N, A-B or a comma list; got '" + text + "'");
+        if (used != s.size() || v < 0)
+            throw UsageError("--phases: expected 'all', 'ed', 'es', N, A-B or a comma list of them; got '" + text + "'");
         if (std::size_t(v) >= frameCount)
             throw UsageError("--phases: frame " + std::to_string(v) + " does not exist (the sequence has " +
                              std::to_string(frameCount) + " frames, 0-" + std::to_string(frameCount - 1) + ")");
         return std::size_t(v);
     };
+    const auto keyFrame = [&](int frame, const char* name, const char* what) {
+        if (frame < 0 || std::size_t(frame) >= frameCount)
+            throw UsageError(std::string("--phases ") + name + ": the sequence does not say which frame is " + what +
+                             " (an ACDC Info.cfg beside the file, or DICOM trigger times, give it)");
+        return std::size_t(frame);
+    };
     while (std::getline(ss, part, ',')) {
+        if (part == "ed" || part == "ED") {
+            out.insert(keyFrame(keys.endDiastole, "ed", "end-diastole"));
+            continue;
+        }
+        if (part == "es" || part == "ES") {
+            out.insert(keyFrame(keys.endSystole, "es", "end-systole"));
+            continue;
+        }
         const auto dash = part.find('-');
         if (dash == std::string::npos) {
             out.insert(number(part));

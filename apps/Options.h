@@ -1,5 +1,6 @@
-// Parsing of command-line values shared by the subcommands: picture sizes ("1920x1080") and
-// phase selections ("all", "3", "0-9", "0,5,10-12"). Bad values throw UsageError (exit 2).
+// Parsing of command-line values shared by the subcommands and `phasecast batch`: picture sizes
+// ("1920x1080") and phase selections ("all", "ed,es", "3", "0-9", "0,5,10-12"). Bad values
+// throw UsageError (exit 2).
 #pragma once
 
 #include "fusion/Math.h"
@@ -16,7 +17,16 @@ public:
 };
 
 ivec2 parseSize(const std::string& text);
-// Frame indices of the reference modality, ascending, each < frameCount.
-std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameCount);
+
+// End-diastole and end-systole frames (0-based) of the reference sequence, -1 where the data
+// does not say (fusion::VolumeSequence::endDiastoleFrame / endSystoleFrame).
+struct KeyFrames {
+    int endDiastole = -1;
+    int endSystole = -1;
+};
+
+// Frame indices of the reference modality, ascending, each < frameCount. "ed" and "es" name the
+// key frames and may stand in a comma list ("ed,es", "ed,5-7"); they are refused when unknown.
+std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameCount, KeyFrames keys = {});
 
 }  // namespace phasecast::app

@@ -1,5 +1,6 @@
 // phasecast: a beating heart from 4D cardiac MR, GPU ray-cast in real time, with registered
 // ultrasound in the same picture. Exit codes: 0 ok, 2 usage, 3 bad input, 4 GPU/context.
+// `batch` exits with the failure class of its failed items (docs/BATCH.md).
 #include "commands/Commands.h"
 #include "Options.h"
 
@@ -15,14 +16,14 @@ using namespace phasecast;
 
 int main(int argc, char** argv) {
     CLI::App cli{"phasecast: 4D cardiac MR ray-casting with registered ultrasound, in step with the heart"};
-    cli.set_version_flag("--version", "phasecast 0.1.0");
+    cli.set_version_flag("--version", "phasecast " PHASECAST_VERSION);
 
     app::RenderArgs render;
     auto* renderCmd = cli.add_subcommand("render", "render phases to PNG files (headless)");
     renderCmd->add_option("input", render.input, "volume file or scene (.json); the demo when omitted");
     renderCmd->add_option("--out", render.outDir, "output folder (needed unless --movie)");
     renderCmd->add_option("--size", render.size, "picture size WxH")->capture_default_str();
-    renderCmd->add_option("--phases", render.phases, "frames of the reference modality: all, 3, 0-9, 0,5,10-12")->capture_default_str();
+    renderCmd->add_option("--phases", render.phases, "frames of the reference modality: all, ed,es, 3, 0-9, 0,5,10-12")->capture_default_str();
     renderCmd->add_option("--view", render.view, "standard view: anterior, posterior, left, right, superior, inferior")
         ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}));
     renderCmd->add_flag("--overwrite", render.overwrite, "replace existing pictures");
@@ -30,6 +31,17 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--cycles", render.cycles, "heart cycles in the movie")->check(CLI::Range(0.01, 1000.0))->capture_default_str();
     renderCmd->add_option("--fps", render.fps, "movie frame rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
     renderCmd->add_flag("--quiet", render.quiet, "no progress output");
+
+    app::BatchArgs batch;
+    auto* batchCmd = cli.add_subcommand("batch", "render a cohort manifest (JSON or CSV), sharded, resumable (docs/BATCH.md)");
+    batchCmd->add_option("cohort", batch.cohort, "cohort manifest (.json or .csv)")->required();
+    batchCmd->add_option("--out", batch.outDir, "output folder: DIR/<item id>/...")->required();
+    batchCmd->add_option("--shard", batch.shard, "render items I, I+N, ... (default: SLURM array task, Kubernetes completion index, or all)");
+    batchCmd->add_option("--jobs", batch.jobs, "items rendered at once on this machine")->check(CLI::Range(1, 64))->capture_default_str();
+    batchCmd->add_flag("--resume", batch.resume, "skip items whose done.json matches and whose outputs verify");
+    batchCmd->add_flag("--summarize", batch.summarize, "merge the shards' records into DIR/summary.json; render nothing");
+    batchCmd->add_flag("--quiet", batch.quiet, "no progress output");
+    batchCmd->add_option("--item", batch.item, "render only this item, in this process (what each worker runs)");
 
     app::PhantomArgs phantom;
     auto* phantomCmd = cli.add_subcommand("phantom", "write the built-in beating-heart phantom");
@@ -88,6 +100,7 @@ int main(int argc, char** argv) {
     try {
         if (renderCmd->parsed()) return app::runRender(render);
         if (phantomCmd->parsed()) return app::runPhantom(phantom);
+        if (batchCmd->parsed()) return app::runBatch(batch);
         if (infoCmd->parsed()) return app::runInfo(info);
         if (benchCmd->parsed()) return app::runBench(bench);
         if (viewCmd->parsed()) return app::runView(view);

@@ -78,6 +78,20 @@ struct LandmarkArgs {
 };
 int runLandmarks(const LandmarkArgs& args);
 
+// phasecast batch COHORT --out DIR [--shard I/N] [--jobs J] [--resume] [--summarize]
+// (docs/BATCH.md); --item ID renders one item in this process (what each worker runs).
+struct BatchArgs {
+    std::filesystem::path cohort;
+    std::filesystem::path outDir;
+    std::string shard;  // "I/N"; empty: from SLURM / Kubernetes, else the whole cohort
+    int jobs = 1;
+    bool resume = false;
+    bool summarize = false;
+    bool quiet = false;
+    std::string item;
+};
+int runBatch(const BatchArgs& args);
+
 // `phasecast` with no arguments: the viewer on the demo, or headless PNGs with no display.
 int runDefault();
 

@@ -1,0 +1,76 @@
+// What `phasecast render` and every `phasecast batch` item make from a loaded scene: one PNG
+// per selected phase and/or a movie of whole heart cycles, rendered offscreen by the ray caster.
+// Both commands build a RenderRequest and call renderScene(), so a setting means the same in
+// both and a new one (layouts, views, annotations) is added in one place.
+#pragma once
+
+#include "ConsoleProgress.h"
+#include "Options.h"
+
+#include "fusion/Scene.h"
+#include "io/AtomicFile.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phasecast::app {
+
+struct RenderRequest {
+    ivec2 size{512, 512};
+    bool pictures = true;             // one PNG per selected phase
+    std::string phases = "all";       // parsePhases syntax: all, ed,es, 3, 0-9, 0,5,10-12
+    std::string view;                 // standard anatomical view; empty = the scene's camera
+    // Issue 8's multi-view rendering. Empty layout / views = the 3D ray-cast alone, which is all
+    // this build draws; anything else is refused by checkRenderable() with the reason.
+    std::string layout;               // 1, 1x2, 2x2, 1+3, plane
+    std::vector<std::string> views;   // 3d, plane:N, axial, coronal, sagittal, oblique, acquired
+    bool annotations = false;         // burnt-in orientation, phase, ED/ES, scale (not in this build)
+    std::optional<bool> jitter;       // overrides the scene's ray jitter when set
+    // When set, phase k is rendered with jitter seed mix(jitterSeed, k): the same item and phase
+    // always get the same seed, whichever process or order renders them.
+    std::optional<std::uint32_t> jitterSeed;
+    std::filesystem::path movie;      // empty = no movie; .mp4 or .avi
+    double cycles = 1.0;
+    double fps = 25.0;
+    io::Overwrite overwrite = io::Overwrite::No;
+};
+
+// Syntax of layout and view names (a manifest or command line that names an unknown one is bad
+// input): throws UsageError naming the value.
+void checkLayoutNames(const std::string& layout, const std::vector<std::string>& views);
+// What this build can draw: throws UsageError with the reason for a layout, a view other than
+// the 3D one, or annotations.
+void checkRenderable(const RenderRequest& request);
+
+// Points the scene's camera at one of the six standard views (fusion::AnatomicalView), fitted to
+// the scene's bounds; an empty name keeps the camera. Throws UsageError for an unknown name.
+void applyStandardView(fusion::Scene& scene, const std::string& view);
+
+// ED/ES of the reference sequence: from the data (ACDC Info.cfg), else end-diastole as the frame
+// at the R wave (phase nearest 0) when the phases come from DICOM trigger times.
+KeyFrames keyFrames(const fusion::Scene& scene);
+std::vector<std::size_t> selectPhases(const fusion::Scene& scene, const std::string& phases);
+
+// The picture of phase (frame) k of the reference modality.
+std::filesystem::path phasePictureName(std::size_t frame);
+
+struct RenderResult {
+    std::vector<std::filesystem::path> written;  // pictures, then the movie (or its PNG folder)
+    std::size_t uploadedFrames = 0;
+    double gpuMiB = 0.0;
+    double uploadSeconds = 0.0;
+    double renderSeconds = 0.0;
+    bool moviePngSequence = false;
+    std::size_t movieFrames = 0;
+};
+
+// Renders what the request asks into outDir (pictures) and request.movie. A headless GL 4.5
+// context must be current. Existing targets are refused before any GPU work unless the request
+// overwrites. Throws UsageError, io::InputError, render::ContextError / ShaderError.
+RenderResult renderScene(const fusion::Scene& scene, const RenderRequest& request, const std::filesystem::path& outDir,
+                         ConsoleProgress& progress);
+
+}  // namespace phasecast::app

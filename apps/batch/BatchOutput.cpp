@@ -1,0 +1,31 @@
+#include "batch/BatchOutput.h"
+
+#include "io/AtomicFile.h"
+#include "io/InputError.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace phasecast::app::batch {
+
+void writeJsonFile(const std::filesystem::path& file, const nlohmann::ordered_json& value) {
+    const std::string text = value.dump(2) + "\n";
+    io::writeAtomically(file, io::Overwrite::Yes, [&](const std::filesystem::path& tmp) {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        out.write(text.data(), std::streamsize(text.size()));
+        out.close();
+        if (!out) throw io::InputError(file, "", "cannot write");
+    });
+}
+
+std::optional<nlohmann::json> readJsonFile(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::stringstream ss;
+    ss << in.rdbuf();
+    auto j = nlohmann::json::parse(ss.str(), nullptr, false);
+    if (j.is_discarded()) return std::nullopt;
+    return j;
+}
+
+}  // namespace phasecast::app::batch

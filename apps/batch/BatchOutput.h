@@ -1,0 +1,21 @@
+// The files `phasecast batch` writes besides the pictures and movies (which renderScene writes
+// through io/PngWriter and io/MovieWriter): done.json, shard records and summary.json, all
+// through the one atomic write here, so that a kill never leaves half a JSON file.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <optional>
+
+namespace phasecast::app::batch {
+
+// Writes the JSON (2-space indent) atomically, replacing an existing file of the batch's own.
+// Throws io::InputError when it cannot be written.
+void writeJsonFile(const std::filesystem::path& file, const nlohmann::ordered_json& value);
+
+// Reads a JSON file the batch wrote; nullopt when it is missing or not valid JSON (a record
+// that cannot be read is one that was never finished).
+std::optional<nlohmann::json> readJsonFile(const std::filesystem::path& file);
+
+}  // namespace phasecast::app::batch
