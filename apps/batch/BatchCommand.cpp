@@ -75,6 +75,9 @@ int runBatch(const BatchArgs& args) {
         if (args.resume) {
             const auto why = whyNotDone(item, args.outDir / item.id);
             if (!why) {
+                // A finished item's folder is whole; what a killed re-run of it left goes.
+                fs::remove_all(partialDir(args.outDir) / item.id, ec);
+                fs::remove_all(partialDir(args.outDir) / (item.id + ".old"), ec);
                 outcomes.push_back({i, item.id, ItemStatus::Skipped, 0, "", "", 0.0});
                 continue;
             }

@@ -106,9 +106,9 @@ CohortItem parseItem(const Json& value, const fs::path& file, const std::string&
         if (p->is_number_unsigned()) item.phases = std::to_string(p->get<unsigned long long>());
         else if (p->is_string()) item.phases = p->get<std::string>();
         else o.fail("phases", "a string: all, none, ed,es, 3, 0-9 or 0,5,10-12");
-        if (item.phases != "none") {
+        if (item.phases != "none" && item.phases != "all") {
             try {  // the syntax now; frame numbers against each input when it is read
-                parsePhases(item.phases, 1u << 20, KeyFrames{0, 0});
+                parsePhases(item.phases, 100000, KeyFrames{0, 0});
             } catch (const UsageError& e) {
                 o.fail("phases", e.what());
             }

@@ -1,0 +1,49 @@
+// Phase selections shared by `render --phases` and batch items: all, ed/es (from the data's
+// key frames), single frames, ranges and comma lists; and ED/ES of a real ACDC patient come
+// from its Info.cfg (1-based there, 0-based frames here).
+#include "Options.h"
+#include "RenderJob.h"
+#include "SceneLoading.h"
+
+#include "io/AcdcInfo.h"
+#include "support/TestData.h"
+
+#include <gtest/gtest.h>
+
+using namespace phasecast;
+using namespace phasecast::app;
+using V = std::vector<std::size_t>;
+
+TEST(PhaseSelection, Syntax) {
+    EXPECT_EQ(parsePhases("all", 4), (V{0, 1, 2, 3}));
+    EXPECT_EQ(parsePhases("3", 10), (V{3}));
+    EXPECT_EQ(parsePhases("0-3", 10), (V{0, 1, 2, 3}));
+    EXPECT_EQ(parsePhases("0,5,10-12", 20), (V{0, 5, 10, 11, 12}));
+    EXPECT_EQ(parsePhases("5,0,5", 20), (V{0, 5}));  // ascending, each once
+    EXPECT_THROW(parsePhases("10", 10), UsageError);
+    EXPECT_THROW(parsePhases("4-2", 10), UsageError);
+    EXPECT_THROW(parsePhases("x", 10), UsageError);
+    EXPECT_THROW(parsePhases("", 10), UsageError);
+}
+
+TEST(PhaseSelection, EndDiastoleAndEndSystole) {
+    const KeyFrames keys{0, 11};
+    EXPECT_EQ(parsePhases("ed,es", 30, keys), (V{0, 11}));
+    EXPECT_EQ(parsePhases("es", 30, keys), (V{11}));
+    EXPECT_EQ(parsePhases("ED,20-21", 30, keys), (V{0, 20, 21}));
+    EXPECT_THROW(parsePhases("ed,es", 30, KeyFrames{}), UsageError);       // the data does not say
+    EXPECT_THROW(parsePhases("es", 30, KeyFrames{0, -1}), UsageError);
+    EXPECT_THROW(parsePhases("es", 10, KeyFrames{0, 11}), UsageError);     // outside the sequence
+}
+
+TEST(PhaseSelection, AcdcEdEsComeFromInfoCfg) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient001/patient001_4d.nii.gz");
+    const auto dir = test::dataDir() / "mr-4d-acdc/patient001";
+    const io::AcdcInfo info = io::readAcdcInfo(dir / "Info.cfg");
+    const fusion::Scene scene = loadScene(dir / "patient001_4d.nii.gz");
+    const V picked = selectPhases(scene, "ed,es");
+    EXPECT_EQ(picked, (V{std::size_t(info.endDiastole - 1), std::size_t(info.endSystole - 1)}));
+    EXPECT_EQ(info.endDiastole, 1);  // patient001: ED 1, ES 12 in the file
+    EXPECT_EQ(info.endSystole, 12);
+    EXPECT_EQ(picked, (V{0, 11}));
+}
