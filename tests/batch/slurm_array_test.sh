@@ -1,0 +1,149 @@
+#!/usr/bin/env bash
+# The single-node SLURM integration test of `phasecast batch`: starts slurmctld and slurmd
+# (Debian's slurm-wlm, auth/none, no munge) under a temporary folder, submits the cohort as a
+# job array (`sbatch --array=0-3 --gres=gpu:1`, one output and error file per task), merges
+# with --summarize, and checks that every output exists exactly once, that the summary is
+# right, and that a resubmission with --resume renders nothing. Stops the daemons by PID (a
+# zombie counts as stopped) whatever happens. Exit 77 (skipped) without SLURM or the data.
+#   usage: slurm_array_test.sh PHASECAST_BINARY DATA_DIR
+set -u
+PHASECAST=$1
+DATA=$2
+skip() { echo "SKIP: $*"; exit 77; }
+fail() { echo "FAIL: $*"; exit 1; }
+
+for tool in slurmctld slurmd sbatch sinfo squeue scancel python3; do
+  command -v "$tool" >/dev/null 2>&1 || skip "$tool not installed (scripts/packages.txt: slurmctld slurmd slurm-client)"
+done
+[ -d "$DATA/mr-4d-acdc" ] || skip "no ACDC data in $DATA/mr-4d-acdc (set PHASECAST_DATA_DIR)"
+
+T=$(mktemp -d /tmp/phasecast-slurm-XXXXXX)
+PIDS=()
+alive() {  # a process that is gone or a zombie counts as stopped
+  local state
+  state=$(awk '/^State:/ {print $2}' "/proc/$1/status" 2>/dev/null) || return 1
+  [ -n "$state" ] && [ "$state" != Z ]
+}
+cleanup() {
+  set +e
+  [ -f "$T/slurm.conf" ] && SLURM_CONF=$T/slurm.conf timeout 5 scancel --quiet --cluster=phasecast-test --user="$(id -un)" 2>/dev/null
+  for pid in "${PIDS[@]}"; do kill -TERM "$pid" 2>/dev/null; done
+  for _ in $(seq 50); do
+    local any=0
+    for pid in "${PIDS[@]}"; do alive "$pid" && any=1; done
+    [ $any = 0 ] && break
+    sleep 0.1
+  done
+  for pid in "${PIDS[@]}"; do alive "$pid" && kill -KILL "$pid" 2>/dev/null; done
+  for pid in "${PIDS[@]}"; do wait "$pid" 2>/dev/null; done
+  local left=0
+  for pid in "${PIDS[@]}"; do alive "$pid" && { echo "daemon $pid is still running"; left=1; }; done
+  [ "${KEEP_SLURM_DIR:-0}" = 1 ] || rm -rf "$T"
+  [ $left = 0 ] || exit 1
+}
+trap cleanup EXIT
+trap 'exit 1' INT TERM
+
+read -r CTLD_PORT SLURMD_PORT < <(python3 -c '
+import socket
+s = [socket.socket() for _ in range(2)]
+for x in s: x.bind(("127.0.0.1", 0))
+print(*[x.getsockname()[1] for x in s])')
+USER_NAME=$(id -un)
+mkdir -p "$T/state" "$T/spool" "$T/logs" "$T/out"
+cat > "$T/slurm.conf" <<CONF
+ClusterName=phasecast-test
+SlurmctldHost=localhost
+SlurmctldPort=$CTLD_PORT
+SlurmdPort=$SLURMD_PORT
+SlurmUser=$USER_NAME
+SlurmdUser=$USER_NAME
+AuthType=auth/none
+CredType=cred/none
+StateSaveLocation=$T/state
+SlurmdSpoolDir=$T/spool
+SlurmctldPidFile=$T/slurmctld.pid
+SlurmdPidFile=$T/slurmd.pid
+SlurmctldLogFile=$T/slurmctld.log
+SlurmdLogFile=$T/slurmd.log
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+MpiDefault=none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+SelectType=select/cons_tres
+SelectTypeParameters=CR_Core
+SlurmdParameters=config_overrides
+ReturnToService=2
+MinJobAge=4
+SchedulerParameters=batch_sched_delay=0
+GresTypes=gpu
+NodeName=localhost NodeAddr=127.0.0.1 CPUs=4 Boards=1 SocketsPerBoard=1 CoresPerSocket=4 ThreadsPerCore=1 RealMemory=2000 Gres=gpu:2 State=UNKNOWN
+PartitionName=test Nodes=localhost Default=YES MaxTime=10 State=UP
+CONF
+echo "Name=gpu File=/dev/null,/dev/zero" > "$T/gres.conf"
+export SLURM_CONF=$T/slurm.conf
+
+slurmctld -D -f "$SLURM_CONF" > "$T/slurmctld.stdout" 2>&1 &
+PIDS+=($!)
+slurmd -D -N localhost -f "$SLURM_CONF" > "$T/slurmd.stdout" 2>&1 &
+PIDS+=($!)
+for _ in $(seq 150); do
+  state=$(timeout 2 sinfo -h -o %T 2>/dev/null | head -1)
+  [ "$state" = idle ] && break
+  sleep 0.1
+done
+[ "$state" = idle ] || { tail -5 "$T/slurmctld.log" "$T/slurmd.log" 2>/dev/null; fail "the node never became idle (state '$state')"; }
+
+# Six patients over four array tasks: shards of 2, 2, 1 and 1 items.
+mapfile -t PATIENTS < <(ls -d "$DATA"/mr-4d-acdc/patient*/ | sort | head -6)
+[ ${#PATIENTS[@]} -ge 4 ] || skip "fewer than 4 ACDC patients in $DATA"
+{
+  echo "id,input"
+  for p in "${PATIENTS[@]}"; do n=$(basename "$p"); echo "$n,$p${n}_4d.nii.gz"; done
+} > "$T/items.csv"
+echo '{"defaults": {"size": "32x32", "phases": "0,1"}, "items": "items.csv"}' > "$T/cohort.json"
+cat > "$T/render.sbatch" <<JOB
+#!/bin/bash
+#SBATCH --job-name=phasecast-batch
+#SBATCH --requeue
+exec "$PHASECAST" batch "$T/cohort.json" --out "$T/out" --resume
+JOB
+
+submit() {
+  timeout 60 sbatch --wait --quiet --array=0-3 --gres=gpu:1 --cpus-per-task=1 \
+    --output="$T/logs/%x-%A_%a.out" --error="$T/logs/%x-%A_%a.err" "$T/render.sbatch"
+}
+started=$(date +%s.%N)
+submit || { tail -n 5 "$T"/logs/*.err; fail "the array job failed"; }
+echo "array of 4 tasks over ${#PATIENTS[@]} items: $(python3 -c "print(round($(date +%s.%N) - $started, 1))") s"
+"$PHASECAST" batch "$T/cohort.json" --out "$T/out" --summarize || fail "--summarize says not every item is done"
+
+# Every output exactly once, nothing else.
+expected=$(for p in "${PATIENTS[@]}"; do n=$(basename "$p"); printf '%s\n' "$n/done.json" "$n/phase_000.png" "$n/phase_001.png"; done | sort)
+actual=$(cd "$T/out" && find . -type f ! -path './shards/*' ! -name summary.json | sed 's|^\./||' | sort)
+[ "$expected" = "$actual" ] || { diff <(echo "$expected") <(echo "$actual"); fail "the outputs are not the expected set"; }
+[ "$(ls "$T/out/shards" | sort | tr '\n' ' ')" = "shard-0-of-4.json shard-1-of-4.json shard-2-of-4.json shard-3-of-4.json " ] ||
+  fail "expected one record per array task: $(ls "$T/out/shards")"
+[ "$(ls "$T"/logs/*.out | wc -l)" = 4 ] && [ "$(ls "$T"/logs/*.err | wc -l)" = 4 ] || fail "expected an output and an error file per task"
+python3 - "$T/out/summary.json" ${#PATIENTS[@]} "done" <<'PY' || fail "the merged summary is wrong"
+import json, sys
+s = json.load(open(sys.argv[1])); n = int(sys.argv[2]); want = sys.argv[3]
+t = s["totals"]
+assert t["items"] == n and t[want] == n and t["failed"] == 0 and t["missing"] == 0, t
+assert all(i["status"] == want for i in s["items"]), s["items"]
+PY
+before=$(cd "$T/out" && sha256sum */done.json */*.png)
+
+# Resubmitted (as a requeue would): every item verifies, nothing is rendered again.
+submit || fail "the resubmitted array job failed"
+"$PHASECAST" batch "$T/cohort.json" --out "$T/out" --summarize || fail "--summarize after the resubmission"
+python3 - "$T/out/summary.json" ${#PATIENTS[@]} "skipped" <<'PY' || fail "the resubmission rendered again"
+import json, sys
+s = json.load(open(sys.argv[1])); n = int(sys.argv[2]); want = sys.argv[3]
+t = s["totals"]
+assert t["items"] == n and t[want] == n and t["failed"] == 0 and t["missing"] == 0, t
+PY
+after=$(cd "$T/out" && sha256sum */done.json */*.png)
+[ "$before" = "$after" ] || fail "done.json or pictures changed on the resubmission"
+echo "PASS: every output once, the summary right, nothing rendered on resubmission"
