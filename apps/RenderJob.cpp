@@ -56,7 +56,7 @@ void checkLayoutNames(const std::string& layout, const std::vector<std::string>&
             throw UsageError("views: expected 3d, plane:N, axial, coronal, sagittal, oblique or acquired; got '" + v + "'");
 }
 
-void checkRenderable(const RenderRequest& request) {
+void checkDrawable(const RenderRequest& request) {
     checkLayoutNames(request.layout, request.views);
     // The views, layouts and annotations of issue 8 are not in this build: refuse rather than
     // hand back a 3D picture under another name.
@@ -106,7 +106,7 @@ std::filesystem::path phasePictureName(std::size_t frame) {
 RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& request, const std::filesystem::path& outDir,
                          ConsoleProgress& progress) {
     namespace fs = std::filesystem;
-    checkRenderable(request);
+    checkDrawable(request);
     fusion::Scene scene = sceneIn;
     if (request.jitter) scene.render.jitter = *request.jitter;
     if (request.jitterSeed) scene.render.jitterSeed = *request.jitterSeed;

@@ -24,7 +24,7 @@ struct RenderRequest {
     std::string phases = "all";       // parsePhases syntax: all, ed,es, 3, 0-9, 0,5,10-12
     std::string view;                 // standard anatomical view; empty = the scene's camera
     // Issue 8's multi-view rendering. Empty layout / views = the 3D ray-cast alone, which is all
-    // this build draws; anything else is refused by checkRenderable() with the reason.
+    // this build draws; anything else is refused by checkDrawable() with the reason.
     std::string layout;               // 1, 1x2, 2x2, 1+3, plane
     std::vector<std::string> views;   // 3d, plane:N, axial, coronal, sagittal, oblique, acquired
     bool annotations = false;         // burnt-in orientation, phase, ED/ES, scale (not in this build)
@@ -43,7 +43,7 @@ struct RenderRequest {
 void checkLayoutNames(const std::string& layout, const std::vector<std::string>& views);
 // What this build can draw: throws UsageError with the reason for a layout, a view other than
 // the 3D one, or annotations.
-void checkRenderable(const RenderRequest& request);
+void checkDrawable(const RenderRequest& request);
 
 // Points the scene's camera at one of the six standard views (fusion::AnatomicalView), fitted to
 // the scene's bounds; an empty name keeps the camera. Throws UsageError for an unknown name.

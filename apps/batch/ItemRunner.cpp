@@ -67,7 +67,7 @@ double since(std::chrono::steady_clock::time_point t) {
 
 void renderInto(const CohortItem& item, const fs::path& staging) {
     const RenderRequest request = requestFor(item, staging);
-    checkRenderable(request);  // refuse what this build cannot draw before reading anything
+    checkDrawable(request);  // refuse what this build cannot draw before reading anything
     const auto started = std::chrono::steady_clock::now();
     fusion::Scene scene = loadScene(item.input);
     applyStandardView(scene, request.view);

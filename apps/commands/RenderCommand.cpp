@@ -27,7 +27,7 @@ int runRender(const RenderArgs& args) {
     request.cycles = args.cycles;
     request.fps = args.fps;
     if (args.outDir.empty() && args.movie.empty()) throw UsageError("render: --out DIR is needed (or --movie FILE)");
-    checkRenderable(request);
+    checkDrawable(request);
 
     ConsoleProgress progress(!args.quiet);
     const auto started = std::chrono::steady_clock::now();

@@ -17,83 +17,12 @@ for tool in slurmctld slurmd sbatch sinfo squeue scancel python3; do
 done
 [ -d "$DATA/mr-4d-acdc" ] || skip "no ACDC data in $DATA/mr-4d-acdc (set PHASECAST_DATA_DIR)"
 
-T=$(mktemp -d /tmp/phasecast-slurm-XXXXXX)
-PIDS=()
-alive() {  # a process that is gone or a zombie counts as stopped
-  local state
-  state=$(awk '/^State:/ {print $2}' "/proc/$1/status" 2>/dev/null) || return 1
-  [ -n "$state" ] && [ "$state" != Z ]
-}
-cleanup() {
-  set +e
-  [ -f "$T/slurm.conf" ] && SLURM_CONF=$T/slurm.conf timeout 5 scancel --quiet --cluster=phasecast-test --user="$(id -un)" 2>/dev/null
-  for pid in "${PIDS[@]}"; do kill -TERM "$pid" 2>/dev/null; done
-  for _ in $(seq 50); do
-    local any=0
-    for pid in "${PIDS[@]}"; do alive "$pid" && any=1; done
-    [ $any = 0 ] && break
-    sleep 0.1
-  done
-  for pid in "${PIDS[@]}"; do alive "$pid" && kill -KILL "$pid" 2>/dev/null; done
-  for pid in "${PIDS[@]}"; do wait "$pid" 2>/dev/null; done
-  local left=0
-  for pid in "${PIDS[@]}"; do alive "$pid" && { echo "daemon $pid is still running"; left=1; }; done
-  [ "${KEEP_SLURM_DIR:-0}" = 1 ] || rm -rf "$T"
-  [ $left = 0 ] || exit 1
-}
-trap cleanup EXIT
+source "$(dirname "$0")/slurm_local.sh"
+trap 'slurm_local_stop || exit 1' EXIT
 trap 'exit 1' INT TERM
-
-read -r CTLD_PORT SLURMD_PORT < <(python3 -c '
-import socket
-s = [socket.socket() for _ in range(2)]
-for x in s: x.bind(("127.0.0.1", 0))
-print(*[x.getsockname()[1] for x in s])')
-USER_NAME=$(id -un)
-mkdir -p "$T/state" "$T/spool" "$T/logs" "$T/out"
-cat > "$T/slurm.conf" <<CONF
-ClusterName=phasecast-test
-SlurmctldHost=localhost
-SlurmctldPort=$CTLD_PORT
-SlurmdPort=$SLURMD_PORT
-SlurmUser=$USER_NAME
-SlurmdUser=$USER_NAME
-AuthType=auth/none
-CredType=cred/none
-StateSaveLocation=$T/state
-SlurmdSpoolDir=$T/spool
-SlurmctldPidFile=$T/slurmctld.pid
-SlurmdPidFile=$T/slurmd.pid
-SlurmctldLogFile=$T/slurmctld.log
-SlurmdLogFile=$T/slurmd.log
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-MpiDefault=none
-JobAcctGatherType=jobacct_gather/none
-AccountingStorageType=accounting_storage/none
-SelectType=select/cons_tres
-SelectTypeParameters=CR_Core
-SlurmdParameters=config_overrides
-ReturnToService=2
-MinJobAge=4
-SchedulerParameters=batch_sched_delay=0
-GresTypes=gpu
-NodeName=localhost NodeAddr=127.0.0.1 CPUs=4 Boards=1 SocketsPerBoard=1 CoresPerSocket=4 ThreadsPerCore=1 RealMemory=2000 Gres=gpu:2 State=UNKNOWN
-PartitionName=test Nodes=localhost Default=YES MaxTime=10 State=UP
-CONF
-echo "Name=gpu File=/dev/null,/dev/zero" > "$T/gres.conf"
-export SLURM_CONF=$T/slurm.conf
-
-slurmctld -D -f "$SLURM_CONF" > "$T/slurmctld.stdout" 2>&1 &
-PIDS+=($!)
-slurmd -D -N localhost -f "$SLURM_CONF" > "$T/slurmd.stdout" 2>&1 &
-PIDS+=($!)
-for _ in $(seq 150); do
-  state=$(timeout 2 sinfo -h -o %T 2>/dev/null | head -1)
-  [ "$state" = idle ] && break
-  sleep 0.1
-done
-[ "$state" = idle ] || { tail -5 "$T/slurmctld.log" "$T/slurmd.log" 2>/dev/null; fail "the node never became idle (state '$state')"; }
+slurm_local_start 4 || fail "no single-node SLURM"
+T=$SLURM_LOCAL_DIR
+mkdir -p "$T/out"
 
 # Six patients over four array tasks: shards of 2, 2, 1 and 1 items.
 mapfile -t PATIENTS < <(ls -d "$DATA"/mr-4d-acdc/patient*/ | sort | head -6)
