@@ -8,6 +8,7 @@
 
 #include "io/AcdcInfo.h"
 #include "io/PngWriter.h"
+#include "io/VideoReader.h"
 
 #include <gtest/gtest.h>
 
@@ -142,4 +143,30 @@ TEST(RenderCommand, PhasesEdEsPickTheInfoCfgFrames) {
         ASSERT_EQ(n.exitCode, 0) << n.output;
         EXPECT_EQ(test::fileBytes(out / "keys" / es), test::fileBytes(out / "numbers" / es));
     }
+}
+
+TEST(BatchCommand, MovieItemsAreWrittenAndRecorded) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc");
+    const auto patients = test::acdcPatients(1);
+    const fs::path dir = test::scratchDir("batch-movie");
+    const fs::path cohort = dir / "cohort.json";
+    std::ofstream(cohort) << nlohmann::json{{"defaults", {{"size", "32x24"}, {"movie", {{"cycles", 1}, {"fps", 5}, {"format", "avi"}}}}},
+                                            {"items", {{{"id", "beat"}, {"input", patients[0].string()}, {"phases", "es"}}}}}.dump();
+    const auto r = test::runPhasecast("batch " + quoted(cohort.string()) + " --out " + quoted((dir / "out").string()) + " --quiet");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const io::AcdcInfo info = io::readAcdcInfo(patients[0].parent_path() / "Info.cfg");
+    char es[32];
+    std::snprintf(es, sizeof es, "phase_%03d.png", info.endSystole - 1);
+    const auto files = test::filesUnder(dir / "out/beat");
+    ASSERT_EQ(files, (std::vector<std::string>{"done.json", "movie.avi", es}));
+    // One cycle at 5 fps and the scene's 60 bpm: 5 frames of the item's size.
+    const fusion::VolumeSequence movie = io::readVideo(dir / "out/beat/movie.avi");
+    EXPECT_EQ(movie.frameCount(), 5u);
+    EXPECT_EQ(movie.geometry.dims.x, 32);
+    EXPECT_EQ(movie.geometry.dims.y, 24);
+    const auto done = test::readJson(dir / "out/beat/done.json");
+    ASSERT_EQ(done["outputs"].size(), 2u);
+    EXPECT_EQ(done["outputs"][0]["path"], "movie.avi");
+    EXPECT_EQ(done["outputs"][0]["sha256"].get<std::string>(), test::sha256sum(dir / "out/beat/movie.avi"));
+    EXPECT_EQ(done["settings"]["movie"]["fps"], 5.0);
 }
