@@ -4,6 +4,7 @@
 // whole cohort or with --summarize, merges every shard's into DIR/summary.json (Summary.h).
 #include "commands/Commands.h"
 
+#include "batch/BatchOutput.h"
 #include "batch/BatchProgress.h"
 #include "batch/Cohort.h"
 #include "batch/DoneRecord.h"

@@ -3,6 +3,7 @@
 #include "io/AtomicFile.h"
 #include "io/InputError.h"
 
+#include <ctime>
 #include <fstream>
 #include <sstream>
 
@@ -26,6 +27,15 @@ std::optional<nlohmann::json> readJsonFile(const std::filesystem::path& file) {
     auto j = nlohmann::json::parse(ss.str(), nullptr, false);
     if (j.is_discarded()) return std::nullopt;
     return j;
+}
+
+std::string utcTimestamp() {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buf;
 }
 
 }  // namespace phasecast::app::batch

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace phasecast::app::batch {
 
@@ -17,5 +18,8 @@ void writeJsonFile(const std::filesystem::path& file, const nlohmann::ordered_js
 // Reads a JSON file the batch wrote; nullopt when it is missing or not valid JSON (a record
 // that cannot be read is one that was never finished).
 std::optional<nlohmann::json> readJsonFile(const std::filesystem::path& file);
+
+// Now, as the records write it: 2026-12-15T02:05:35Z.
+std::string utcTimestamp();
 
 }  // namespace phasecast::app::batch

@@ -101,6 +101,8 @@ CohortItem parseItem(const Json& value, const fs::path& file, const std::string&
         static const std::regex idPattern("[A-Za-z0-9][A-Za-z0-9._-]{0,127}");
         if (!std::regex_match(item.id, idPattern))
             o.fail("id", "letters, digits, '.', '_' or '-' (starting with a letter or digit, at most 128): it names the output folder; got '" + item.id + "'");
+        if (item.id == "shards" || item.id == "summary.json")
+            o.fail("id", "'" + item.id + "' is the batch's own record in the output folder; give the item another id");
     }
     if (const Json* p = o.find("phases")) {
         if (p->is_number_unsigned()) item.phases = std::to_string(p->get<unsigned long long>());
@@ -147,8 +149,7 @@ Json cellValue(const std::string& column, const std::string& cell, const fs::pat
         throw io::InputError(file, where + ", " + column, "expected true/false (yes/no, 1/0); got '" + cell + "'");
     };
     if (column == "annotations" || column == "jitter" || column == "movie") return boolean();
-    if (column == "views") return Json(cell);
-    return Json(cell);
+    return Json(cell);  // strings; views as "3d;axial" (viewList splits them)
 }
 
 Json csvRowToJson(const CsvTable& t, std::size_t r, const fs::path& file) {

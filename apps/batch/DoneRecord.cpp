@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <ctime>
 #include <fstream>
 #include <memory>
 #include <sys/stat.h>
@@ -88,15 +87,6 @@ std::vector<fs::path> outputsIn(const fs::path& itemDir) {
     return out;
 }
 
-std::string utcNow() {
-    const std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
-}
-
 nlohmann::ordered_json stampJson(const FileStamp& s) {
     return {{"path", s.path.string()}, {"size", s.size}, {"mtime_ns", s.mtimeNs}};
 }
@@ -117,7 +107,7 @@ nlohmann::ordered_json makeDoneRecord(const CohortItem& item, const std::vector<
         j["outputs"].push_back({{"path", rel.generic_string()}, {"size", fs::file_size(file)}, {"sha256", sha256File(file)}});
     }
     j["seconds"] = {{"load", p.loadSeconds}, {"upload", p.uploadSeconds}, {"render", p.renderSeconds}};
-    j["finished"] = utcNow();
+    j["finished"] = utcTimestamp();
     return j;
 }
 

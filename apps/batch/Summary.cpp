@@ -3,7 +3,6 @@
 #include "batch/BatchOutput.h"
 #include "batch/DoneRecord.h"
 
-#include <ctime>
 #include <map>
 #include <set>
 #include <unistd.h>
@@ -11,15 +10,6 @@
 namespace phasecast::app::batch {
 
 namespace fs = std::filesystem;
-
-std::string utcTimestamp() {
-    const std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
-}
 
 namespace {
 nlohmann::ordered_json outcomeJson(const ItemOutcome& o) {

@@ -32,6 +32,4 @@ void printTable(std::FILE* out, const std::vector<ItemOutcome>& items, bool all)
 // items share one (2, 3, 4, 5), else 1.
 int exitCodeFor(const std::vector<ItemOutcome>& items);
 
-std::string utcTimestamp();
-
 }  // namespace phasecast::app::batch

@@ -106,6 +106,7 @@ TEST(Cohort, ErrorsNameTheFieldAndTheItem) {
     EXPECT_NE(errorOf(write(dir / "view.json", R"([{"input": "a", "views": ["3d", "plane:x"]}])")).find("plane:x"), std::string::npos);
     EXPECT_NE(errorOf(write(dir / "id.json", R"([{"input": "a", "id": "../escape"}])")).find("/0/id"), std::string::npos);
     EXPECT_NE(errorOf(write(dir / "none.json", R"([{"input": "a", "phases": "none"}])")).find("needs a movie"), std::string::npos);
+    EXPECT_NE(errorOf(write(dir / "reserved.json", R"([{"input": "x/shards.nii"}])")).find("/0/id"), std::string::npos);
     EXPECT_NE(errorOf(write(dir / "empty.json", R"({"items": []})")).find("no items"), std::string::npos);
     EXPECT_NE(errorOf(write(dir / "quote.csv", "id,input\na,\"unclosed\n")).find("never closed"), std::string::npos);
     EXPECT_NE(errorOf(write(dir / "wide.csv", "id,input\na,b,c\n")).find("line 2"), std::string::npos);
