@@ -5,6 +5,7 @@
 #include "RenderJob.h"
 #include "SceneLoading.h"
 
+#include "fusion/DefaultScene.h"
 #include "io/AcdcInfo.h"
 #include "support/TestData.h"
 
@@ -46,4 +47,22 @@ TEST(PhaseSelection, AcdcEdEsComeFromInfoCfg) {
     EXPECT_EQ(info.endDiastole, 1);  // patient001: ED 1, ES 12 in the file
     EXPECT_EQ(info.endSystole, 12);
     EXPECT_EQ(picked, (V{0, 11}));
+}
+
+// A gated DICOM series has no ED/ES tags: end-diastole is the frame at the R-wave trigger
+// (phase nearest 0, either side), and end-systole stays unknown.
+TEST(PhaseSelection, TriggerTimedSeriesHasEndDiastoleAtTheTrigger) {
+    auto seq = std::make_shared<fusion::VolumeSequence>();
+    seq->geometry.dims = {2, 2, 2};
+    seq->scalarType = fusion::ScalarType::UInt8;
+    for (int k = 0; k < 4; ++k) seq->frames.push_back(std::make_shared<const std::vector<std::byte>>(8));
+    seq->framePhases = {0.30, 0.55, 0.97, 0.05};  // sorted by trigger time from a late first trigger
+    seq->phaseSource = fusion::PhaseSource::TriggerTime;
+    const fusion::Scene scene = fusion::sceneForVolume(seq);
+    EXPECT_EQ(keyFrames(scene).endDiastole, 2);  // 0.97 is 0.03 from the trigger, 0.05 is 0.05
+    EXPECT_EQ(keyFrames(scene).endSystole, -1);
+    EXPECT_EQ(selectPhases(scene, "ed"), (V{2}));
+    EXPECT_THROW(selectPhases(scene, "ed,es"), UsageError);
+    seq->phaseSource = fusion::PhaseSource::EvenlySpaced;  // no timing from the file: no ED either
+    EXPECT_THROW(selectPhases(fusion::sceneForVolume(seq), "ed"), UsageError);
 }

@@ -1,0 +1,74 @@
+// done.json and what --resume trusts: a record made over an item's folder verifies as long as
+// nothing changed, and names the reason once a setting, an input, an output or the folder's
+// contents differ. SHA-256 against the FIPS 180-2 test vector.
+#include "batch/BatchOutput.h"
+#include "batch/DoneRecord.h"
+
+#include "fusion/DefaultScene.h"
+#include "support/TestData.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sys/stat.h>
+#include <utime.h>
+
+using namespace phasecast;
+using namespace phasecast::app::batch;
+namespace fs = std::filesystem;
+
+TEST(DoneRecord, Sha256OfAKnownText) {
+    const fs::path dir = test::scratchDir("batch-sha");
+    std::ofstream(dir / "abc") << "abc";
+    EXPECT_EQ(sha256File(dir / "abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+    std::ofstream(dir / "empty");
+    EXPECT_EQ(sha256File(dir / "empty"), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+}
+
+TEST(DoneRecord, VerifiesUntilSomethingChanges) {
+    const fs::path dir = test::scratchDir("batch-done");
+    const fs::path input = dir / "in" / "p_4d.nii.gz";
+    fs::create_directories(input.parent_path());
+    std::ofstream(input) << "voxels";
+    std::ofstream(input.parent_path() / "Info.cfg") << "ED: 1\n";
+    CohortItem item;
+    item.id = "p";
+    item.input = input;
+    const fs::path itemDir = dir / "out" / "p";
+    fs::create_directories(itemDir);
+    std::ofstream(itemDir / "phase_000.png") << "picture 0";
+    std::ofstream(itemDir / "phase_001.png") << "picture 1";
+    const fusion::Scene scene;  // a volume file's scene names no other source
+    const auto inputs = inputStamps(item, scene);
+    ASSERT_EQ(inputs.size(), 2u);  // the file and the Info.cfg the reader applies
+    writeJsonFile(itemDir / "done.json", makeDoneRecord(item, inputs, itemDir, RenderProvenance{"llvmpipe", "4.5", "test"}));
+    EXPECT_EQ(whyNotDone(item, itemDir), std::nullopt);
+
+    CohortItem bigger = item;
+    bigger.size = {512, 512};
+    EXPECT_EQ(whyNotDone(bigger, itemDir).value_or(""), "the item's settings changed");
+
+    std::ofstream(itemDir / "phase_001.png") << "picture X";  // same size, other bytes
+    EXPECT_EQ(whyNotDone(item, itemDir).value_or(""), "output phase_001.png does not match its SHA-256");
+    std::ofstream(itemDir / "phase_001.png") << "picture 1";
+    EXPECT_EQ(whyNotDone(item, itemDir), std::nullopt);
+
+    std::ofstream(itemDir / "stray.png") << "?";
+    EXPECT_EQ(whyNotDone(item, itemDir).value_or(""), "the item's folder holds files done.json does not list");
+    fs::remove(itemDir / "stray.png");
+
+    fs::remove(itemDir / "phase_000.png");
+    EXPECT_EQ(whyNotDone(item, itemDir).value_or(""), "output phase_000.png is missing");
+    std::ofstream(itemDir / "phase_000.png") << "picture 0";
+    EXPECT_EQ(whyNotDone(item, itemDir), std::nullopt);
+
+    // The same bytes, touched later: the input counts as changed.
+    struct ::stat st {};
+    ASSERT_EQ(::stat(input.c_str(), &st), 0);
+    struct utimbuf times {st.st_atime, st.st_mtime + 10};
+    ASSERT_EQ(::utime(input.c_str(), &times), 0);
+    EXPECT_EQ(whyNotDone(item, itemDir).value_or(""), "input " + input.string() + " changed");
+
+    std::ofstream(itemDir / "done.json") << "{ truncated";
+    EXPECT_EQ(whyNotDone(item, itemDir).value_or(""), "no finished record (done.json)");
+}
