@@ -1,7 +1,7 @@
 # phasecast batch: the manifest, shard and phase-selection units (no GL), the command end to end
 # on the real ACDC data (determinism, a broken item, resume after a kill), and a real
 # single-node SLURM running a job array (skips when SLURM or the data are absent).
-add_executable(phasecast_batch_tests CohortTest.cpp ShardTest.cpp PhaseSelectionTest.cpp SummaryTest.cpp DoneRecordTest.cpp)
+add_executable(phasecast_batch_tests CohortTest.cpp ShardTest.cpp PhaseSelectionTest.cpp SummaryTest.cpp DoneRecordTest.cpp RenderSlotTest.cpp)
 target_link_libraries(phasecast_batch_tests PRIVATE phasecast_app phasecast_test_support)
 gtest_discover_tests(phasecast_batch_tests DISCOVERY_TIMEOUT 60)
 
