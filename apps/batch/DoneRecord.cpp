@@ -67,8 +67,10 @@ std::vector<FileStamp> inputStamps(const CohortItem& item, const fusion::Scene& 
     }
     for (const auto& v : scene.volumes)
         if (!v.source.empty()) files.emplace_back(v.source);
-    for (const auto& p : scene.planes)
+    for (const auto& p : scene.planes) {
         if (!p.source.empty()) files.emplace_back(p.source);
+        if (!p.tracking.calibration.empty()) files.emplace_back(p.tracking.calibration);
+    }
     for (auto& f : files) f = f.lexically_normal();
     std::sort(files.begin(), files.end());
     files.erase(std::unique(files.begin(), files.end()), files.end());

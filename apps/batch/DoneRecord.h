@@ -33,7 +33,8 @@ struct FileStamp {
 std::optional<FileStamp> stampOf(const std::filesystem::path& file);
 
 // Every file the item's rendering read: the input file (with an ACDC Info.cfg beside it, which
-// the readers apply), every file of an input folder, and a scene's modality sources.
+// the readers apply), every file of an input folder, a scene's modality sources and tracking
+// calibrations. A scene's registration files are not kept in fusion::Scene and so not listed.
 std::vector<FileStamp> inputStamps(const CohortItem& item, const fusion::Scene& scene);
 
 struct RenderProvenance {
