@@ -38,19 +38,20 @@ std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameC
                              std::to_string(frameCount) + " frames, 0-" + std::to_string(frameCount - 1) + ")");
         return std::size_t(v);
     };
-    const auto keyFrame = [&](int frame, const char* name, const char* what) {
+    const auto keyFrame = [&](int frame, const char* name, const char* what, const char* sources) {
         if (frame < 0 || std::size_t(frame) >= frameCount)
-            throw UsageError(std::string("--phases ") + name + ": the sequence does not say which frame is " + what +
-                             " (an ACDC Info.cfg beside the file, or DICOM trigger times, give it)");
+            throw UsageError(std::string("--phases ") + name + ": the sequence does not say which frame is " + what + " (" +
+                             sources + ")");
         return std::size_t(frame);
     };
     while (std::getline(ss, part, ',')) {
         if (part == "ed" || part == "ED") {
-            out.insert(keyFrame(keys.endDiastole, "ed", "end-diastole"));
+            out.insert(keyFrame(keys.endDiastole, "ed", "end-diastole",
+                                "an ACDC Info.cfg beside the file or the trigger times of a gated DICOM series tell it"));
             continue;
         }
         if (part == "es" || part == "ES") {
-            out.insert(keyFrame(keys.endSystole, "es", "end-systole"));
+            out.insert(keyFrame(keys.endSystole, "es", "end-systole", "an ACDC Info.cfg beside the file tells it"));
             continue;
         }
         const auto dash = part.find('-');
