@@ -96,16 +96,20 @@ std::vector<ItemOutcome> mergeShardRecords(const Cohort& cohort, const fs::path&
         o.id = item.id;
         const auto it = latest.find(item.id);
         if (it == latest.end()) {
-            o.status = ItemStatus::Missing;
-            o.reason = "no shard has run it";
-        } else {
-            const nlohmann::json& j = it->second;
-            o.status = statusFrom(j.value("status", ""));
-            o.seconds = j.value("seconds", 0.0);
-            o.exitCode = j.value("exit_code", 0);
-            o.failureClass = j.value("class", "");
-            o.reason = j.value("reason", "");
+            // A shard killed before it wrote its record (a time limit, a lost node) may still
+            // have finished the item: its verified done.json says so.
+            const auto why = whyNotDone(item, outDir / item.id);
+            o.status = why ? ItemStatus::Missing : ItemStatus::Done;
+            o.reason = why ? "no shard has run it" : "";
+            out.push_back(o);
+            continue;
         }
+        const nlohmann::json& j = it->second;
+        o.status = statusFrom(j.value("status", ""));
+        o.seconds = j.value("seconds", 0.0);
+        o.exitCode = j.value("exit_code", 0);
+        o.failureClass = j.value("class", "");
+        o.reason = j.value("reason", "");
         if (o.status == ItemStatus::Done || o.status == ItemStatus::Skipped)
             if (const auto why = whyNotDone(item, outDir / item.id)) {
                 o.status = ItemStatus::Missing;

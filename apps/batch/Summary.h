@@ -19,8 +19,8 @@ void writeShardRecord(const std::filesystem::path& outDir, const Cohort& cohort,
                       const std::vector<ItemOutcome>& outcomes, const std::string& startedUtc);
 
 // One outcome per cohort item, in cohort order: from the newest shard record that has the
-// item; an item that no record has, or whose done/skipped outputs no longer verify
-// (whyNotDone), is Missing with the reason.
+// item, else Done when its done.json verifies (a shard killed before its record); an item
+// with neither, or whose done/skipped outputs no longer verify (whyNotDone), is Missing.
 std::vector<ItemOutcome> mergeShardRecords(const Cohort& cohort, const std::filesystem::path& outDir);
 void writeSummary(const std::filesystem::path& outDir, const Cohort& cohort, const std::vector<ItemOutcome>& items);
 

@@ -1,7 +1,9 @@
 // Merging shard records into the summary: the newest record of an item wins, an item that no
 // shard ran or whose outputs do not verify is missing, and the exit code follows the failure
 // classes. And the progress line's rate and time left.
+#include "batch/BatchOutput.h"
 #include "batch/BatchProgress.h"
+#include "batch/DoneRecord.h"
 #include "batch/Summary.h"
 
 #include "support/TestData.h"
@@ -28,7 +30,8 @@ ItemOutcome outcome(const std::string& id, ItemStatus s, int exitCode = 0) {
 
 TEST(Summary, NewestRecordWinsAndUnverifiedOrUnrunItemsAreMissing) {
     const fs::path dir = test::scratchDir("batch-summary");
-    std::ofstream(dir / "c.json") << R"([{"id": "a", "input": "a.nii"}, {"id": "b", "input": "b.nii"}, {"id": "c", "input": "c.nii"}])";
+    std::ofstream(dir / "c.json") << R"([{"id": "a", "input": "a.nii"}, {"id": "b", "input": "b.nii"}, {"id": "c", "input": "c.nii"},
+                                   {"id": "d", "input": "d.nii"}])";
     const Cohort cohort = readCohort(dir / "c.json");
     const fs::path out = dir / "out";
     fs::create_directories(out / "shards");
@@ -37,8 +40,13 @@ TEST(Summary, NewestRecordWinsAndUnverifiedOrUnrunItemsAreMissing) {
     std::ofstream(out / "shards/shard-0-of-1.json")
         << R"({"finished": "2026-01-02T00:00:00Z", "items": [{"id": "a", "status": "done"}, {"id": "b", "status": "failed", "exit_code": 4, "class": "gpu", "reason": "no context"}]})";
     std::ofstream(out / "shards/garbage.json") << "{ not json";
+    // d: finished by a shard that was killed before it wrote its record.
+    std::ofstream(dir / "d.nii") << "voxels";
+    fs::create_directories(out / "d");
+    std::ofstream(out / "d/phase_000.png") << "picture";
+    writeJsonFile(out / "d/done.json", makeDoneRecord(cohort.items[3], {*stampOf(dir / "d.nii")}, out / "d", {}));
     const auto merged = mergeShardRecords(cohort, out);
-    ASSERT_EQ(merged.size(), 3u);
+    ASSERT_EQ(merged.size(), 4u);
     // a: the newer record says done, but there is no done.json to back it.
     EXPECT_EQ(merged[0].status, ItemStatus::Missing);
     EXPECT_NE(merged[0].reason.find("recorded as done, but no finished record"), std::string::npos) << merged[0].reason;
@@ -47,6 +55,7 @@ TEST(Summary, NewestRecordWinsAndUnverifiedOrUnrunItemsAreMissing) {
     EXPECT_EQ(merged[1].reason, "no context");
     EXPECT_EQ(merged[2].status, ItemStatus::Missing);
     EXPECT_EQ(merged[2].reason, "no shard has run it");
+    EXPECT_EQ(merged[3].status, ItemStatus::Done) << merged[3].reason;
     EXPECT_EQ(exitCodeFor(merged), 1);  // a gpu failure and missing items: mixed
 }
 
