@@ -94,7 +94,9 @@ TEST(BatchResume, AfterAKillDoneItemsAreSkippedAndTheRestRedone) {
         const std::string id = item["id"];
         const bool wasDone = records.count(id) && id != torn;
         EXPECT_EQ(item["status"], wasDone ? "skipped" : "done") << id;
-        if (wasDone) EXPECT_EQ(test::fileBytes(out / id / "done.json"), records[id]) << id << " was rendered again";
+        if (wasDone) {
+            EXPECT_EQ(test::fileBytes(out / id / "done.json"), records[id]) << id << " was rendered again";
+        }
     }
     EXPECT_EQ(test::fileBytes(tornPicture), goodBytes) << "the torn item was redone to the same picture";
     // No partial item, no temporary file of an atomic write, anywhere.
