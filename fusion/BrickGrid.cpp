@@ -14,9 +14,9 @@ namespace {
 
 // Min/max of one frame per brick, apron included: a sample at texture coordinate x reads
 // voxels floor(x*n - 0.5) and the next, so brick b (voxels [bB, bB+B)) can touch b*B-1 .. b*B+B.
-void frameBounds(const VolumeSequence& s, std::size_t frame, ivec3 bricks, std::vector<float>& lo, std::vector<float>& hi) {
+void frameBounds(const VolumeSequence& s, std::size_t frame, ivec3 bricks, ivec3 shape, std::vector<float>& lo,
+                 std::vector<float>& hi) {
     const ivec3 d = s.geometry.dims;
-    const int B = BrickGrid::BrickSize;
     lo.assign(std::size_t(bricks.x) * bricks.y * bricks.z, 1e30f);
     hi.assign(lo.size(), -1e30f);
     // First per voxel row: texel value, then spread into every brick whose apron covers it.
@@ -29,14 +29,14 @@ void frameBounds(const VolumeSequence& s, std::size_t frame, ivec3 bricks, std::
                 row[std::size_t(x)] = float(texelFromRaw(s.scalarType, raw));
             }
             // Bricks along an axis whose range [b*B - 1, b*B + B] holds coordinate c.
-            const auto span = [&](int c, int n) {
+            const auto span = [&](int c, int n, int B) {
                 const int a = c - B;
                 return std::pair{a <= 0 ? 0 : (a + B - 1) / B, std::min(n - 1, (c + 1) / B)};
             };
-            const auto [bz0, bz1] = span(z, bricks.z);
-            const auto [by0, by1] = span(y, bricks.y);
+            const auto [bz0, bz1] = span(z, bricks.z, shape.z);
+            const auto [by0, by1] = span(y, bricks.y, shape.y);
             for (int x = 0; x < d.x; ++x) {
-                const auto [bx0, bx1] = span(x, bricks.x);
+                const auto [bx0, bx1] = span(x, bricks.x, shape.x);
                 const float v = row[std::size_t(x)];
                 for (int bz = bz0; bz <= bz1; ++bz)
                     for (int by = by0; by <= by1; ++by)
@@ -51,11 +51,18 @@ void frameBounds(const VolumeSequence& s, std::size_t frame, ivec3 bricks, std::
 
 }  // namespace
 
+ivec3 BrickGrid::brickShape(const VolumeGeometry& g) {
+    ivec3 shape;
+    for (int a = 0; a < 3; ++a) shape[a] = std::clamp(int(std::lround(TargetMm / g.spacing[a])), 1, MaxVoxels);
+    return shape;
+}
+
 BrickGrid BrickGrid::build(const VolumeSequence& s) {
     if (s.components != 1) throw std::invalid_argument("BrickGrid: scalar volumes only");
     BrickGrid g;
     const ivec3 d = s.geometry.dims;
-    g.bricks_ = (d + ivec3(BrickSize - 1)) / BrickSize;
+    g.shape_ = brickShape(s.geometry);
+    g.bricks_ = (d + g.shape_ - ivec3(1)) / g.shape_;
     g.lo_.resize(s.frameCount());
     g.hi_.resize(s.frameCount());
     std::atomic<std::size_t> next{0};
@@ -63,7 +70,7 @@ BrickGrid BrickGrid::build(const VolumeSequence& s) {
     std::vector<std::thread> pool;
     for (unsigned w = 0; w < workers; ++w)
         pool.emplace_back([&] {
-            for (std::size_t f = next++; f < s.frameCount(); f = next++) frameBounds(s, f, g.bricks_, g.lo_[f], g.hi_[f]);
+            for (std::size_t f = next++; f < s.frameCount(); f = next++) frameBounds(s, f, g.bricks_, g.shape_, g.lo_[f], g.hi_[f]);
         });
     for (auto& t : pool) t.join();
     return g;

@@ -1,6 +1,6 @@
 // Empty-space skipping, the scene side: per frame of a volume sequence, the minimum and maximum
-// texel value (what the GPU's normalized texture reads) of each brick of PC_BRICK^3 voxels,
-// taken over the brick and a one-voxel apron so that every trilinear sample whose texture
+// texel value (what the GPU's normalized texture reads) of each brick of voxels, taken over the
+// brick and a one-voxel apron so that every trilinear sample whose texture
 // coordinate lies in the brick is bounded by them. Built once per sequence (at upload), on
 // worker threads. A brick's occupancy under a transfer function (does any texel value in its
 // range classify with non-zero opacity?) is recomputed only when the transfer function, the
@@ -17,13 +17,18 @@ namespace phasecast::fusion {
 
 class BrickGrid {
 public:
-    static constexpr int BrickSize = 8;  // voxels per brick side (shaders/bindings.glsl PC_BRICK)
+    // Bricks about this many mm on a side, at most MaxVoxels and at least one voxel along each
+    // axis: a stack of 10 mm slices (cine MR) gets one slice per brick, not eight.
+    static constexpr double TargetMm = 8.0;
+    static constexpr int MaxVoxels = 8;
+    static ivec3 brickShape(const VolumeGeometry& geometry);
 
     BrickGrid() = default;
     // Scalar sequences only (colour volumes are not marched).
     static BrickGrid build(const VolumeSequence& sequence);
 
     ivec3 bricks() const { return bricks_; }
+    ivec3 brickVoxels() const { return shape_; }
     std::size_t frameCount() const { return lo_.size(); }
     std::size_t bricksPerFrame() const { return std::size_t(bricks_.x) * bricks_.y * bricks_.z; }
     float lo(std::size_t frame, std::size_t brick) const { return lo_[frame][brick]; }
@@ -37,6 +42,7 @@ public:
 
 private:
     ivec3 bricks_{0, 0, 0};
+    ivec3 shape_{MaxVoxels, MaxVoxels, MaxVoxels};
     std::vector<std::vector<float>> lo_, hi_;  // [frame][brick]
 };
 

@@ -146,6 +146,7 @@ void GpuScene::syncOccupancy(const Scene& scene) {
         o.sequence = layer.sequence;
         o.tfFromTexel = tf;
         o.bricks = b;
+        o.brickVoxels = grid.brickVoxels();
         o.texture = gl::Texture{};
         if (depth <= maxSide && b.x <= maxSide && b.y <= maxSide) {
             o.texture = gl::Texture::create3D(GL_R8, b.x, b.y, depth);

@@ -77,6 +77,7 @@ public:
     // transfer function; empty when the layer cannot skip (its stack exceeds the 3D texture size).
     const gl::Texture& occupancy(std::size_t index) const { return occupancy_.at(index).texture; }
     ivec3 bricks(std::size_t index) const { return occupancy_.at(index).bricks; }
+    ivec3 brickVoxels(std::size_t index) const { return occupancy_.at(index).brickVoxels; }
     // Bytes of texture memory held: frames plus transfer functions.
     std::size_t gpuBytes() const;
     // Frames uploaded since creation (a test checks that playback uploads nothing).
@@ -102,7 +103,7 @@ private:
         std::shared_ptr<const fusion::VolumeSequence> sequence;  // held: its address cannot be reused
         glm::dvec2 tfFromTexel{0.0};
         std::vector<glm::vec4> table;
-        ivec3 bricks{0};
+        ivec3 bricks{0}, brickVoxels{1};
         gl::Texture texture;
     };
     void syncOccupancy(const fusion::Scene& scene);

@@ -15,7 +15,6 @@ namespace phasecast::render {
 using namespace fusion;
 
 static_assert(TransferFunction::TableSize == PC_TF_SIZE, "transfer table size must match the shader");
-static_assert(BrickGrid::BrickSize == PC_BRICK, "brick size must match the shader");
 
 namespace {
 std::string at(const char* name, std::size_t i) { return std::string(name) + "[" + std::to_string(i) + "]"; }
@@ -122,7 +121,7 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
         if (const gl::Texture& occupancy = gpu.occupancy(v.layer)) {
             const ivec3 bricks = gpu.bricks(v.layer);
             occupancy.bind(GLuint(PC_UNIT_OCCUPANCY + i));
-            p.set(at("uBrickScale", i), glm::vec3(layer.sequence->geometry.dims) / float(PC_BRICK));
+            p.set(at("uBrickScale", i), glm::vec3(layer.sequence->geometry.dims) / glm::vec3(gpu.brickVoxels(v.layer)));
             glProgramUniform3i(p.id(), p.location(at("uBricks", i)), bricks.x, bricks.y, bricks.z);
             glProgramUniform2i(p.id(), p.location(at("uOccupancyZ", i)), int(a.frame) * bricks.z, int(b.frame) * bricks.z);
         }

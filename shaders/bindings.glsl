@@ -15,7 +15,6 @@
 #define PC_UNIT_PLANE_B 17    /* PC_MAX_PLANES units */
 
 #define PC_UNIT_OCCUPANCY 25  /* PC_MAX_VOLUMES units: brick occupancy, frames stacked in z */
-#define PC_BRICK 8            /* voxels per brick side (fusion::BrickGrid::BrickSize) */
 
 #define PC_IMAGE_OUTPUT 0     /* image unit: the RGBA8 picture a compute pass writes */
 #define PC_BUFFER_COUNTERS 0  /* shader storage: work counters (samples taken), COUNT_SAMPLES */

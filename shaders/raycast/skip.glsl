@@ -1,4 +1,5 @@
-// Empty-space skipping: each volume's bricks of PC_BRICK^3 voxels carry an occupancy under the
+// Empty-space skipping: each volume's bricks of voxels (fusion::BrickGrid::brickShape, about 8 mm
+// a side) carry an occupancy under the
 // current transfer function (fusion::BrickGrid, every frame stacked along z of one R8 texture).
 // Where no volume has an occupied brick at the ray's position, the march leaps to the first
 // sample past the nearest brick exit, keeping the samples of the full march's lattice, so the
@@ -9,7 +10,7 @@
 
 #if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
 layout(binding = PC_UNIT_OCCUPANCY) uniform sampler3D uOccupancy[NUM_VOLUMES];
-uniform vec3 uBrickScale[NUM_VOLUMES];  // bricks per texture unit: dims / PC_BRICK
+uniform vec3 uBrickScale[NUM_VOLUMES];  // bricks per texture unit: dims / brick voxels
 uniform ivec3 uBricks[NUM_VOLUMES];
 uniform ivec2 uOccupancyZ[NUM_VOLUMES];  // z offsets of frame a and frame b in the stack
 

@@ -23,9 +23,9 @@ dvec3 markerAt(double phi) { return dvec3(-40.0 + 80.0 * phi, 0.0, 20.0 * std::s
 
 class PhaseBinding : public test::GlTest {};
 
-// Bytes of a sequence's brick-occupancy texture: one byte per 8^3 brick per frame.
+// Bytes of a sequence's brick-occupancy texture: one byte per brick per frame.
 std::size_t occupancyBytes(const fusion::VolumeGeometry& g, std::size_t frames) {
-    const ivec3 b = (g.dims + ivec3(7)) / 8;
+    const ivec3 b = (g.dims + fusion::BrickGrid::brickShape(g) - 1) / fusion::BrickGrid::brickShape(g);
     return std::size_t(b.x) * b.y * b.z * frames;
 }
 
