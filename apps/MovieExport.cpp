@@ -20,7 +20,8 @@ MovieExport::MovieExport(const fusion::Scene& scene, const MovieRequest& request
 bool MovieExport::step(render::RayCaster& caster, const render::GpuScene& gpu) {
     if (done()) return false;
     const double phase = io::movieFramePhase(next_, request_.fps, scene_.playback.bpm, scene_.playback.speed);
-    writer_->write(caster.render(scene_, fusion::frameAt(scene_, phase), gpu, request_.size));
+    if (!view_) view_ = std::make_unique<annotations::AnnotatedView>(request_.annotations);
+    writer_->write(view_->render(caster, scene_, fusion::frameAt(scene_, phase), gpu, request_.size));
     ++next_;
     return !done();
 }

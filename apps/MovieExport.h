@@ -3,6 +3,7 @@
 // (and cancel) between frames; `phasecast render --movie` runs the same steps in a loop.
 #pragma once
 
+#include "annotations/AnnotatedView.h"
 #include "fusion/Scene.h"
 #include "io/MovieWriter.h"
 #include "render/GpuScene.h"
@@ -20,6 +21,7 @@ struct MovieRequest {
     ivec2 size{512, 512};
     io::Overwrite overwrite = io::Overwrite::No;
     bool forcePngSequence = false;
+    bool annotations = true;  // burnt into every frame (--no-annotations turns them off)
 };
 
 class MovieExport {
@@ -42,6 +44,7 @@ private:
     fusion::Scene scene_;
     MovieRequest request_;
     std::unique_ptr<io::MovieWriter> writer_;
+    std::unique_ptr<annotations::AnnotatedView> view_;  // made on the first frame, in the GL context
     std::size_t total_ = 1;
     std::size_t next_ = 0;
 };

@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--cycles", render.cycles, "heart cycles in the movie")->check(CLI::Range(0.01, 1000.0))->capture_default_str();
     renderCmd->add_option("--fps", render.fps, "movie frame rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
     renderCmd->add_flag("--quiet", render.quiet, "no progress output");
+    renderCmd->add_flag("!--no-annotations", render.annotations,
+                        "no orientation marker, phase/time, ED/ES tag or legend in the pictures");
 
     app::PhantomArgs phantom;
     auto* phantomCmd = cli.add_subcommand("phantom", "write the built-in beating-heart phantom");
@@ -77,6 +79,7 @@ int main(int argc, char** argv) {
     viewCmd->add_option("--capture", view.capture, "write the view to this PNG after --after-frames frames and quit");
     viewCmd->add_option("--after-frames", view.afterFrames, "frames to render before the capture")->check(CLI::Range(1, 100000));
     viewCmd->add_option("--size", view.size, "window size WxH")->capture_default_str();
+    viewCmd->add_flag("!--no-annotations", view.annotations, "start with annotations off (key A toggles them)");
     viewCmd->add_option("--script", view.script, "actions to run, e.g. \"pause; phase 0.25; opacity 1 0.5; save s.json\" (docs/USER_GUIDE.md)");
 
     try {

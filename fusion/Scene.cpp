@@ -15,15 +15,40 @@ std::pair<dvec3, dvec3> Scene::worldBounds() const {
             hi = glm::max(hi, p);
         }
     };
-    const SceneFrame frame = frameAt(*this, 0.0);
-    for (const auto& v : frame.volumes) add(glm::inverse(v.textureFromWorld));
-    for (const auto& p : frame.planes) add(p.worldFromTexture);
+    // Every layer's frame phases: a tracked plane moves from frame to frame, and registrations
+    // may differ per phase. Thinned to at most 1024 phases (a few ms of work).
+    std::vector<double> phases{0.0};
+    const auto addPhases = [&](const std::shared_ptr<const VolumeSequence>& s) {
+        if (s) phases.insert(phases.end(), s->framePhases.begin(), s->framePhases.end());
+    };
+    for (const auto& v : volumes) addPhases(v.sequence);
+    for (const auto& p : planes) addPhases(p.images);
+    std::sort(phases.begin(), phases.end());
+    phases.erase(std::unique(phases.begin(), phases.end()), phases.end());
+    const std::size_t stride = phases.size() / 1024 + 1;
+    for (std::size_t i = 0; i < phases.size(); i += stride) {
+        const SceneFrame frame = frameAt(*this, phases[i]);
+        for (const auto& v : frame.volumes) add(glm::inverse(v.textureFromWorld));
+        for (const auto& p : frame.planes) add(p.worldFromTexture);
+    }
     if (lo.x > hi.x) return {dvec3(-1.0), dvec3(1.0)};
     return {lo, hi};
 }
 
+const VolumeSequence* Scene::referenceSequence() const {
+    if (!volumes.empty() && volumes[0].sequence) return volumes[0].sequence.get();
+    if (volumes.empty() && !planes.empty() && planes[0].images) return planes[0].images.get();
+    return nullptr;
+}
+
 std::size_t Scene::referenceFrameCount() const {
-    return volumes.empty() || !volumes[0].sequence ? 1 : volumes[0].sequence->frameCount();
+    const VolumeSequence* reference = referenceSequence();
+    return reference ? std::max<std::size_t>(reference->frameCount(), 1) : 1;
+}
+
+Camera fittedCamera(const Scene& scene, AnatomicalView view, double fovYDegrees) {
+    const auto [lo, hi] = scene.worldBounds();
+    return Camera::standardView(view, lo, hi, fovYDegrees);
 }
 
 double Scene::stepMm() const {

@@ -52,6 +52,8 @@ struct Playback {
     bool loop = true;
     bool playing = true;
     double phase = 0.0;
+    // End-diastole / end-systole set by the user (cardiac phases); they override the data's.
+    std::optional<double> endDiastolePhase, endSystolePhase;
 };
 
 struct VolumeLayer {
@@ -106,12 +108,20 @@ struct Scene {
     RenderSettings render;
     Playback playback;
 
-    // World bounds of every modality's frame 0 (volumes and planes).
+    // World bounds of every visible modality (volumes and planes) over the cycle: at every
+    // frame phase of every layer, so that tracked planes and per-phase registrations count.
     std::pair<dvec3, dvec3> worldBounds() const;
-    // The frame count of the reference modality (what `step` walks through).
+    // The reference modality: the first volume, or in a plane-only scene the first plane; null
+    // when the scene has neither.
+    const VolumeSequence* referenceSequence() const;
+    // The frame count of the reference modality (what `step` walks through); 1 without one.
     std::size_t referenceFrameCount() const;
     // The world-space ray step in mm: stepScale times the finest spacing of the visible volumes.
     double stepMm() const;
 };
+
+// A camera that looks at every layer's bounds (Scene::worldBounds) from a side of the patient,
+// fitted into a view at least as wide as it is tall: for scenes that bring no camera.
+Camera fittedCamera(const Scene& scene, AnatomicalView view = AnatomicalView::Anterior, double fovYDegrees = 60.0);
 
 }  // namespace phasecast::fusion

@@ -162,6 +162,7 @@ TransferFunction readTransferFunction(JsonObject& layer, PendingLoad& pending, b
 struct Parsed {
     Scene scene;
     std::vector<PendingLoad> loads;  // one per layer, in file order
+    bool hasCamera = false;          // without one the scene opens fitted to its layers
 };
 
 void readVolume(JsonObject& o, Parsed& out) {
@@ -301,6 +302,13 @@ void readView(JsonObject& root, Scene& scene) {
         s.playing = p->boolean("playing", s.playing);
         s.phase = p->number("phase", s.phase);
         if (!(s.phase >= 0.0 && s.phase < 1.0)) p->fail("phase", "expected a phase in [0,1)");
+        for (auto [key, field] : {std::pair{"endDiastolePhase", &Playback::endDiastolePhase},
+                                  std::pair{"endSystolePhase", &Playback::endSystolePhase}}) {
+            if (!p->has(key)) continue;
+            const double phi = p->number(key, 0.0);
+            if (!(phi >= 0.0 && phi < 1.0)) p->fail(key, "expected a cardiac phase in [0,1)");
+            s.*field = phi;
+        }
         p->rejectUnknownKeys();
     }
 }
@@ -326,6 +334,7 @@ Parsed parseScene(const Json& json, const fs::path& file) {
         if (kind == "volume") readVolume(m, out);
         else readPlane(m, out);
     }
+    out.hasCamera = root.has("camera");
     readView(root, out.scene);
     root.rejectUnknownKeys();
     return out;
@@ -443,6 +452,7 @@ Scene readScene(const fs::path& file, const Progress& progress) {
                 layer.registration = registrationFromFiles(pending, layer.registration, file);
         }
     }
+    if (!parsed.hasCamera) parsed.scene.camera = fittedCamera(parsed.scene);
     if (progress) progress(1.0, "scene loaded");
     return std::move(parsed.scene);
 }

@@ -121,6 +121,8 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
     const Playback& pb = scene.playback;
     root["playback"] = {{"bpm", pb.bpm},   {"rPeaks", pb.rPeaks},   {"speed", pb.speed},
                         {"loop", pb.loop}, {"playing", pb.playing}, {"phase", pb.phase}};
+    if (pb.endDiastolePhase) root["playback"]["endDiastolePhase"] = *pb.endDiastolePhase;
+    if (pb.endSystolePhase) root["playback"]["endSystolePhase"] = *pb.endSystolePhase;
     return prettyJson(root);
 }
 

@@ -16,6 +16,7 @@ struct RenderArgs {
     std::string view;  // a standard anatomical view; empty = the scene's camera
     bool overwrite = false;
     bool quiet = false;
+    bool annotations = true;  // orientation, phase/time, ED/ES, legend burnt in (--no-annotations)
     // A movie instead of PNG files: `cycles` heart beats at `fps` (MP4 or AVI; PNG frames when
     // no codec opens).
     std::filesystem::path movie;
@@ -58,6 +59,7 @@ struct ViewArgs {
     int afterFrames = 0;
     std::string size = "1280x800";
     std::string script;  // scripted actions (apps/viewer/Script.h)
+    bool annotations = true;
 };
 int runView(const ViewArgs& args);
 

@@ -1,12 +1,14 @@
 // phasecast render FILE|SCENE --out DIR [--size WxH] [--phases all|3|0-9]: one PNG per phase,
 // DIR/phase_NNN.png numbered by the reference modality's frame; with --movie FILE [--cycles N]
-// [--fps F], a movie of whole heart cycles instead (MovieExport).
+// [--fps F], a movie of whole heart cycles instead (MovieExport). Annotations are burnt in
+// unless --no-annotations.
 #include "Commands.h"
 
 #include "ConsoleProgress.h"
 #include "MovieExport.h"
 #include "Options.h"
 #include "SceneLoading.h"
+#include "annotations/AnnotatedView.h"
 
 #include "fusion/SceneFrame.h"
 #include "io/InputError.h"
@@ -28,6 +30,7 @@ int renderMovie(const fusion::Scene& scene, const RenderArgs& args, ivec2 size, 
     request.fps = args.fps;
     request.size = size;
     request.overwrite = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
+    request.annotations = args.annotations;
     MovieExport movie(scene, request);  // refuses an existing file before the GPU work
     auto context = render::HeadlessContext::create();
     render::requireGl45();
@@ -91,10 +94,11 @@ int runRender(const RenderArgs& args) {
         std::printf("read in %.2f s, uploaded %zu frames (%.1f MiB) in %.2f s\n", loadSeconds, gpu.uploadCount(),
                     gpu.gpuBytes() / 1048576.0, uploadSeconds);
     render::RayCaster caster;
-    const auto& reference = scene.volumes.empty() ? scene.planes.at(0).images : scene.volumes[0].sequence;
+    annotations::AnnotatedView view(args.annotations);
+    const fusion::VolumeSequence& reference = *scene.referenceSequence();
     for (std::size_t i = 0; i < phases.size(); ++i) {
-        const double phi = reference->framePhases[phases[i]];
-        const fusion::RgbaImage image = caster.render(scene, fusion::frameAt(scene, phi), gpu, size);
+        const double phi = reference.framePhases[phases[i]];
+        const fusion::RgbaImage image = view.render(caster, scene, fusion::frameAt(scene, phi), gpu, size);
         io::writePng(image, targets[i], args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
         progress(double(i + 1) / phases.size(), "rendering phases");
     }

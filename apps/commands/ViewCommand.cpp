@@ -19,6 +19,7 @@ int runView(const ViewArgs& args) {
     o.capture = args.capture;
     o.afterFrames = std::max(1, args.afterFrames);
     o.script = args.script;
+    o.annotations = args.annotations;
     o.title = args.input.empty() ? "phasecast - demo" : "phasecast - " + args.input;
     const std::filesystem::path file = args.input;
     // A missing file is refused at once (exit 3); one that fails to parse is shown in the window.

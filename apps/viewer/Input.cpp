@@ -106,7 +106,13 @@ void onKey(ViewerState& s, int key, int action, int mods) {
             break;
         case GLFW_KEY_TAB: s.showUi = !s.showUi; break;
         case GLFW_KEY_H:
-        case GLFW_KEY_F1: s.showHelp = !s.showHelp; break;
+        case GLFW_KEY_F1:
+            s.showHelp = !s.showHelp;
+            s.scrollToHelp = s.showHelp;
+            if (s.showHelp) s.showUi = true;  // the help is a section of the side panel
+            break;
+        case GLFW_KEY_A: s.view->setAnnotations(!s.view->annotations()); break;
+        case GLFW_KEY_E: markCardiacEvent(s, shift ? fusion::CardiacEvent::EndSystole : fusion::CardiacEvent::EndDiastole); break;
         case GLFW_KEY_ESCAPE:
             if (s.movie) {
                 s.movie.reset();
@@ -131,7 +137,11 @@ void onMouseButton(ViewerState& s, int button, int action, int mods) {
         if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
         glfwGetCursorPos(s.window, &s.lastX, &s.lastY);
         if (button == GLFW_MOUSE_BUTTON_LEFT && s.sceneReady && s.landmarks.mode != Landmarking::Mode::Off) {
-            pickLandmark(s, s.landmarks.mode == Landmarking::Mode::Reference, framebufferPixel(s, s.lastX, s.lastY));
+            // Window pixel -> pixel of the docked view (rows top-down from the view's top edge).
+            const dvec2 p = framebufferPixel(s, s.lastX, s.lastY);
+            const render::ViewRect r = s.viewRect;
+            const double top = s.framebufferSize().y - r.origin.y - r.size.y;
+            pickLandmark(s, s.landmarks.mode == Landmarking::Mode::Reference, {p.x - r.origin.x, p.y - top}, r.size);
             return;
         }
         s.dragButton = button;
@@ -190,7 +200,9 @@ const std::vector<Shortcut>& shortcuts() {
         {"S", "screenshot at window size (new file name, with JSON sidecar)"},
         {"Ctrl+S", "save the session (scene file)"},
         {"M", "export a movie with the Export panel's settings"},
-        {"Tab", "hide / show the panels"},
+        {"A", "annotations on / off (view, screenshots, movies)"},
+        {"E / Shift+E", "mark the frame shown as end-diastole / end-systole"},
+        {"Tab", "hide / show the panels (the view takes the window)"},
         {"H / F1", "this help"},
         {"Esc", "cancel an export, leave landmark mode, or quit"},
     };

@@ -65,7 +65,7 @@ void ScriptRunner::step(ViewerState& s) {
         if (!(phi >= 0.0 && phi < 1.0)) throw UsageError("--script: '" + c.text + "': expected a phase in [0,1)");
         scrubPhase(s, phi);
     } else if (n == "frame") {
-        const auto& phases = scene.volumes.empty() ? scene.planes[0].images->framePhases : scene.volumes[0].sequence->framePhases;
+        const auto& phases = scene.referenceSequence()->framePhases;
         const double k = number(c, 0);
         if (!(k >= 0 && k < double(phases.size()) && k == std::floor(k)))
             throw UsageError("--script: '" + c.text + "': no such frame (0-" + std::to_string(phases.size() - 1) + ")");
@@ -143,7 +143,8 @@ void ScriptRunner::step(ViewerState& s) {
         s.landmarks.modality = modality(s, c);
     } else if (n == "pick") {
         if (c.args[0] != "ref" && c.args[0] != "mod") throw UsageError("--script: '" + c.text + "': expected ref or mod");
-        if (!pickLandmark(s, c.args[0] == "ref", {number(c, 1), number(c, 2)}))
+        // Pixels of the capture (the view at window size), so that scripts can pick what they see there.
+        if (!pickLandmark(s, c.args[0] == "ref", {number(c, 1), number(c, 2)}, s.framebufferSize()))
             throw UsageError("--script: '" + c.text + "': " + s.status.text);
     } else if (n == "target") {
         if (s.landmarks.pairs.empty()) throw UsageError("--script: 'target': no landmark pair yet");
@@ -178,7 +179,7 @@ void ScriptRunner::step(ViewerState& s) {
         r.overwrite = overwriteFlag(c, i);
         startMovie(s, r);
     } else if (n == "capture") {
-        io::writePng(s.caster->render(scene, s.currentFrame(), *s.gpu, s.framebufferSize()), c.args[0], io::Overwrite::Yes);
+        io::writePng(s.renderView(s.framebufferSize()), c.args[0], io::Overwrite::Yes);
         s.report("capture: " + c.args[0]);
     } else if (n == "grab") {
         s.pendingGrab = c.args[0];
@@ -186,8 +187,15 @@ void ScriptRunner::step(ViewerState& s) {
         static const char* names[] = {"modalities", "playback", "camera", "registration", "export", "help"};
         if (std::find(std::begin(names), std::end(names), c.args[0]) == std::end(names))
             throw UsageError("--script: '" + c.text + "': expected modalities, playback, camera, registration, export or help");
-        if (c.args[0] == "help") s.showHelp = true;
+        if (c.args[0] == "help") s.showHelp = s.scrollToHelp = true;
         else s.openPanel = c.args[0];
+    } else if (n == "annotations") {
+        s.view->setAnnotations(onOff(c, 0));
+    } else if (n == "mark") {
+        if (c.args[0] == "ed") markCardiacEvent(s, fusion::CardiacEvent::EndDiastole);
+        else if (c.args[0] == "es") markCardiacEvent(s, fusion::CardiacEvent::EndSystole);
+        else if (c.args[0] == "clear") clearCardiacEvents(s);
+        else throw UsageError("--script: '" + c.text + "': expected ed, es or clear");
     } else if (n == "wait") wait_ = std::max(0, int(number(c, 0)));
     else if (n == "quit") s.quit = true;
 }

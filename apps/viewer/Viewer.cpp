@@ -103,6 +103,27 @@ void drawMovieStep(ViewerState& s) {
     }
 }
 
+// The 3D view in its docked rectangle (the rest of the window is the panels'), annotated, then
+// blitted to the window.
+void drawViewDocked(ViewerState& s) {
+    const ivec2 fb = s.framebufferSize();
+    s.viewRect = s.dockedViewRect(fb);
+    if (!s.windowTarget || s.windowTarget->width() != fb.x || s.windowTarget->height() != fb.y)
+        s.windowTarget = std::make_unique<render::gl::Framebuffer>(fb.x, fb.y);
+    const float background[4] = {0.08f, 0.08f, 0.1f, 1.0f};
+    glClearNamedFramebufferfv(s.windowTarget->id(), GL_COLOR, 0, background);
+    s.view->draw(*s.caster, s.scene, s.currentFrame(), *s.gpu, *s.windowTarget, s.viewRect);
+    s.windowTarget->blitTo(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb.x, fb.y);
+}
+
+// Scripted runs say when a panel's text does not fit (the tests read it).
+void reportCutOffText(const ViewerState& s) {
+    for (const std::string& line : textCutOff()) std::printf("text cut off: %s\n", line.c_str());
+    std::fflush(stdout);
+}
+
 // The back buffer as drawn, panels included: pictures of the interface for the user guide.
 void grabWindow(ViewerState& s) {
     const ivec2 fb = s.framebufferSize();
@@ -116,7 +137,11 @@ void grabWindow(ViewerState& s) {
     for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
     try {
         io::writePng(image, s.pendingGrab, io::Overwrite::Yes);
-        s.report("grab: " + s.pendingGrab.string());
+        reportCutOffText(s);
+        const render::ViewRect r = s.viewRect;
+        char view[96];  // where the view is in the grab, rows top-down (tests crop it)
+        std::snprintf(view, sizeof view, " (view at %d,%d size %dx%d)", r.origin.x, fb.y - r.origin.y - r.size.y, r.size.x, r.size.y);
+        s.report("grab: " + s.pendingGrab.string() + view);
     } catch (const io::InputError& e) {
         s.report(e.what(), true);
     }
@@ -145,6 +170,8 @@ Viewer::~Viewer() {
     s.loader.reset();
     if (s.window) {
         s.movie.reset();
+        s.view.reset();
+        s.windowTarget.reset();
         s.caster.reset();
         s.gpu.reset();
         ImGui_ImplOpenGL3_Shutdown();
@@ -189,6 +216,7 @@ int Viewer::run() {
 
     s.gpu = std::make_unique<render::GpuScene>();
     s.caster = std::make_unique<render::RayCaster>();
+    s.view = std::make_unique<annotations::AnnotatedView>(s.options.annotations);
     if (pendingLoad_.load) s.loader = std::make_unique<SceneLoader>(std::move(pendingLoad_.load), pendingLoad_.path);
     else upload(s);
 
@@ -222,20 +250,14 @@ int Viewer::run() {
         if (!s.movie) s.clock.advance(dt);
         s.gpu->sync(s.scene);
 
-        const ivec2 fb = s.framebufferSize();
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glViewport(0, 0, fb.x, fb.y);
-        const fusion::SceneFrame frame = s.currentFrame();
-        s.caster->draw(s.scene, frame, *s.gpu, fb);
+        drawViewDocked(s);
         drawMovieStep(s);
         ++s.framesDrawn;
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        drawOrientationMarker(s);
         if (s.showUi) drawPanels(s);
-        if (s.showHelp) drawHelpPanel(s);
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (!s.pendingGrab.empty()) grabWindow(s);
@@ -243,7 +265,9 @@ int Viewer::run() {
         if (!s.options.capture.empty() && (!s.script || s.script->done()) && !s.movie &&
             s.framesDrawn >= s.options.afterFrames) {
             // Offscreen at the window's size, without the interface: what `render` writes.
-            io::writePng(s.caster->render(s.scene, s.currentFrame(), *s.gpu, fb), s.options.capture, io::Overwrite::Yes);
+            const ivec2 fb = s.framebufferSize();
+            reportCutOffText(s);
+            io::writePng(s.renderView(fb), s.options.capture, io::Overwrite::Yes);
             std::printf("capture: %s (%dx%d, phase %.4f)\n", s.options.capture.string().c_str(), fb.x, fb.y, s.clock.phase());
             break;
         }

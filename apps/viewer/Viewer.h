@@ -3,8 +3,11 @@
 // functions, playback timeline, camera, clip plane and crop box, registration and landmarks,
 // export). docs/USER_GUIDE.md describes it; shortcuts() lists the keys.
 //
+// The panels dock beside the view (a side panel on the left, a status bar below) and never
+// cover it: the 3D view is marched into the rest of the window, annotations on top.
+//
 // For tests and batch jobs: a capture file writes the view (rendered offscreen at the window's
-// size: what `phasecast render` writes, never the interface) once the script has run and N
+// size with its annotations: what `phasecast render` writes, never the interface) once the script has run and N
 // frames are drawn, then quits; a script (Script.h) drives the same actions as the panels.
 #pragma once
 
@@ -24,6 +27,7 @@ struct ViewerOptions {
     int afterFrames = 1;
     std::string script;             // scripted actions (Script.h); empty = none
     std::string title = "phasecast";
+    bool annotations = true;        // burnt into the view, screenshots and movies (key A)
 };
 
 struct ViewerState;

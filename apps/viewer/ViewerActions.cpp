@@ -2,6 +2,7 @@
 #include "viewer/Modality.h"
 #include "viewer/ViewerState.h"
 
+#include "fusion/CardiacEvents.h"
 #include "fusion/RayPick.h"
 #include "io/InputError.h"
 #include "io/ItkTransformFile.h"
@@ -24,6 +25,21 @@ ivec2 ViewerState::framebufferSize() const {
     int w = 0, h = 0;
     glfwGetFramebufferSize(window, &w, &h);
     return {std::max(w, 1), std::max(h, 1)};
+}
+
+int ViewerState::sidePanelWidth(ivec2 fb) const {
+    // 420 px holds every panel's labels at the default size; small windows keep 40 % for it.
+    return showUi ? std::min(420, int(0.4 * fb.x)) : 0;
+}
+
+render::ViewRect ViewerState::dockedViewRect(ivec2 fb) const {
+    const int left = sidePanelWidth(fb);
+    const int bottom = showUi ? std::min(int(std::ceil(statusHeight)), fb.y / 3) : 0;
+    return {{left, bottom}, {std::max(1, fb.x - left), std::max(1, fb.y - bottom)}};
+}
+
+fusion::RgbaImage ViewerState::renderView(ivec2 size) {
+    return view->render(*caster, scene, currentFrame(), *gpu, size);
 }
 
 void ViewerState::report(std::string text, bool error) {
@@ -60,9 +76,24 @@ void adoptScene(ViewerState& s, fusion::Scene scene, fs::path path) {
 
 void stepPhase(ViewerState& s, int direction) {
     s.clock.pause();
-    const auto& reference = !s.scene.volumes.empty() && s.scene.volumes[0].sequence ? s.scene.volumes[0].sequence
-                            : !s.scene.planes.empty() ? s.scene.planes[0].images : nullptr;
-    if (reference) s.clock.stepFrames(direction, reference->framePhases);
+    if (const fusion::VolumeSequence* reference = s.scene.referenceSequence()) s.clock.stepFrames(direction, reference->framePhases);
+}
+
+void markCardiacEvent(ViewerState& s, fusion::CardiacEvent event) {
+    const fusion::VolumeSequence* reference = s.scene.referenceSequence();
+    if (!reference || event == fusion::CardiacEvent::None) return;
+    // The phase of the reference frame shown now: the tag then marks exactly that frame.
+    const double phase = reference->framePhases[fusion::nearestFrame(reference->framePhases, s.clock.phase())];
+    (event == fusion::CardiacEvent::EndDiastole ? s.scene.playback.endDiastolePhase : s.scene.playback.endSystolePhase) = phase;
+    char text[96];
+    std::snprintf(text, sizeof text, "%s set at phase %.3f", fusion::cardiacEventTag(event), phase);
+    s.report(text);
+}
+
+void clearCardiacEvents(ViewerState& s) {
+    s.scene.playback.endDiastolePhase.reset();
+    s.scene.playback.endSystolePhase.reset();
+    s.report("ED/ES: back to the data's");
 }
 
 void scrubPhase(ViewerState& s, double phase) {
@@ -100,7 +131,7 @@ void saveScreenshot(ViewerState& s, const fs::path& file, ivec2 size, io::Overwr
             if (fs::exists(p)) throw io::InputError(p, "", "exists already; not overwriting it (tick 'overwrite' to replace it)");
     // Rendered offscreen at the chosen size by the same ray caster: not a stretched grab.
     const double phase = s.clock.phase();
-    const fusion::RgbaImage image = s.caster->render(s.scene, fusion::frameAt(s.scene, phase), *s.gpu, size);
+    const fusion::RgbaImage image = s.renderView(size);
     // The sidecar is a scene file paused at this phase: `phasecast render FILE.json` (or `view`)
     // reproduces the picture.
     fusion::Scene state = s.scene;
@@ -118,7 +149,9 @@ void saveScreenshot(ViewerState& s, const fs::path& file, ivec2 size, io::Overwr
 
 void startMovie(ViewerState& s, const MovieRequest& request) {
     setPlaybackFromClock(s);
-    s.movie = std::make_unique<MovieExport>(s.scene, request);
+    MovieRequest r = request;
+    r.annotations = s.view->annotations();  // what the view shows is what the movie gets
+    s.movie = std::make_unique<MovieExport>(s.scene, r);
     s.report("exporting " + std::to_string(s.movie->frameCount()) + " frames to " + request.file.string());
 }
 
@@ -152,7 +185,7 @@ void nudgeRegistration(ViewerState& s, std::size_t m, const dvec3& translationMm
     }
     // One phase: make the registration per reference frame (keys at every reference frame's
     // phase, keeping what it was), then change the key of the frame nearest the current phase.
-    const auto& phases = s.scene.volumes.empty() ? s.scene.planes[0].images->framePhases : s.scene.volumes[0].sequence->framePhases;
+    const auto& phases = s.scene.referenceSequence()->framePhases;
     fusion::Registration perFrame;
     for (double phi : phases) {
         perFrame.phases.push_back(phi);
@@ -190,9 +223,9 @@ void moveClipPlane(ViewerState& s, double mm) {
     c.point += mm * glm::normalize(c.normal);
 }
 
-bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel) {
+bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel, ivec2 pictureSize) {
     const fusion::SceneFrame frame = s.currentFrame();
-    const fusion::PickRay ray = fusion::rayThroughPixel(s.scene.camera, s.framebufferSize(), pixel);
+    const fusion::PickRay ray = fusion::rayThroughPixel(s.scene.camera, pictureSize, pixel);
     if (reference) {
         if (s.scene.volumes.empty()) {
             s.report("landmarks: the scene has no reference volume", true);
@@ -219,7 +252,7 @@ bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel) {
         s.report("landmarks: the ray misses " + *fieldsOf(s.scene, m).name, true);
         return false;
     }
-    const auto& phases = s.scene.volumes[0].sequence->framePhases;
+    const auto& phases = s.scene.referenceSequence()->framePhases;
     const double phase = phases[fusion::nearestFrame(phases, s.clock.phase())];
     const dmat4 modalityFromReference = glm::inverse(fieldsOf(s.scene, m).registration->at(s.clock.phase()));
     s.landmarks.pairs.push_back({phase, *s.landmarks.pendingReference, transformPoint(modalityFromReference, hit->world), false});

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "MovieExport.h"
+#include "annotations/AnnotatedView.h"
 #include "viewer/Landmarking.h"
 #include "viewer/SceneLoader.h"
 #include "viewer/Script.h"
@@ -16,6 +17,8 @@
 #include "fusion/SceneFrame.h"
 #include "render/GpuScene.h"
 #include "render/RayCaster.h"
+#include "render/ViewRect.h"
+#include "render/gl/Framebuffer.h"
 
 #include <filesystem>
 #include <map>
@@ -59,6 +62,13 @@ struct ViewerState {
     GLFWwindow* window = nullptr;
     std::unique_ptr<render::GpuScene> gpu;
     std::unique_ptr<render::RayCaster> caster;
+    std::unique_ptr<annotations::AnnotatedView> view;    // march + annotations, for every picture
+    std::unique_ptr<render::gl::Framebuffer> windowTarget;  // the window's picture before the blit
+
+    // Docking: the side panel and the status bar take their strips, the view the rest
+    // (framebuffer pixels, GL convention: origin at the lower left).
+    render::ViewRect viewRect;
+    float statusHeight = 30;  // measured from the wrapped status text, one frame late
 
     // Input
     double lastX = 0, lastY = 0;
@@ -68,6 +78,7 @@ struct ViewerState {
     // Panels
     bool showUi = true;
     bool showHelp = false;
+    bool scrollToHelp = false;
     std::size_t selected = 0;  // modality (volumes first, then planes)
     std::size_t selectedPoint = 0;  // control point of the selected volume's transfer function
     float nudgeMm = 1.0f, nudgeDegrees = 1.0f;
@@ -90,6 +101,11 @@ struct ViewerState {
 
     fusion::SceneFrame currentFrame() const { return fusion::frameAt(scene, clock.phase()); }
     ivec2 framebufferSize() const;
+    // Where the view goes in a framebuffer of this size, given which panels are shown.
+    render::ViewRect dockedViewRect(ivec2 framebuffer) const;
+    int sidePanelWidth(ivec2 framebuffer) const;
+    // The 3D view offscreen at `size` with annotations (when on): captures, screenshots.
+    fusion::RgbaImage renderView(ivec2 size);
     void report(std::string text, bool error = false);
 };
 
@@ -119,20 +135,27 @@ void moveClipPlane(ViewerState& s, double mm);
 // Places half a landmark pair at framebuffer pixel (x, y), rows top-down: on the reference
 // volume (its first opaque hit), or on the landmark modality (its plane or its first opaque hit)
 // completing the pending pair. False, with the reason in s.status, when the ray hits nothing.
-bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel);
+// `pixel` is in a picture of `pictureSize` through the scene's camera (the view on screen, or a
+// capture at window size for scripts).
+bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel, ivec2 pictureSize);
+// End-diastole / end-systole at the reference frame shown now (the user's, over the data's).
+void markCardiacEvent(ViewerState& s, fusion::CardiacEvent event);
+void clearCardiacEvents(ViewerState& s);
+// Panels whose text does not fit their width (or, without a scroll bar, their height) in the
+// last frame: "status bar: needs 812 px, has 640". Capture and grab runs print them.
+std::vector<std::string> textCutOff();
 
 // Input (Input.cpp) and panels (ViewerUi*.cpp).
 void installInputCallbacks(ViewerState& s);
 void drawPanels(ViewerState& s);
 void drawLoadingPanel(ViewerState& s);
-void drawOrientationMarker(ViewerState& s);
 void drawModalitiesPanel(ViewerState& s);
 void drawTransferFunctionEditor(ViewerState& s, std::size_t volumeLayer);
 void drawPlaybackPanel(ViewerState& s);
 void drawCameraPanel(ViewerState& s);
 void drawRegistrationPanel(ViewerState& s);
 void drawExportPanel(ViewerState& s);
-void drawHelpPanel(ViewerState& s);
+void drawHelpSection(ViewerState& s);
 
 // The keyboard shortcuts, for the help panel and docs/USER_GUIDE.md.
 struct Shortcut {

@@ -1,4 +1,5 @@
-// The panel layout, the status bar, the loading and help panels and the orientation marker.
+// The docked panel layout (side panel and status bar beside the view), the loading panel, the
+// help section, and the check that no panel's text is cut off.
 #include "viewer/Modality.h"
 #include "viewer/Script.h"
 #include "viewer/ViewerState.h"
@@ -6,18 +7,68 @@
 #include "SceneLoading.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace phasecast::app {
 
+namespace {
+// Framebuffer pixels to ImGui's window coordinates (they differ on high-DPI screens).
+float toUi(float pixels) { return pixels / std::max(ImGui::GetIO().DisplayFramebufferScale.x, 1.0f); }
+
+std::string statusText(const ViewerState& s) {
+    char head[128];
+    std::snprintf(head, sizeof head, "%6.1f ms/frame (%5.1f fps)  phase %.3f  %s", s.frameMs, s.frameMs > 0 ? 1000.0 / s.frameMs : 0.0,
+                  s.clock.phase(), s.clock.playing() ? "playing" : "paused");
+    return head;
+}
+
+// The status bar: frame time, phase, what happened last; as tall as its wrapped text.
+void drawStatusBar(ViewerState& s, const ImGuiViewport* vp) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float width = vp->WorkSize.x;
+    std::string text = statusText(s);
+    if (s.landmarks.mode != Landmarking::Mode::Off)
+        text += std::string("   LANDMARKS: click the ") + (s.landmarks.mode == Landmarking::Mode::Reference ? "reference volume" : "modality");
+    const float wrap = width - 2 * style.WindowPadding.x;
+    float height = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap).y;
+    if (!s.status.text.empty()) height += style.ItemSpacing.y + ImGui::CalcTextSize(s.status.text.c_str(), nullptr, false, wrap).y;
+    height += 2 * style.WindowPadding.y;
+    s.statusHeight = height * std::max(ImGui::GetIO().DisplayFramebufferScale.y, 1.0f);
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x, vp->WorkPos.y + vp->WorkSize.y - height));
+    ImGui::SetNextWindowSize(ImVec2(width, height));
+    ImGui::Begin("status bar", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoBringToFrontOnFocus);
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(text.c_str());
+    if (!s.status.text.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, s.status.error ? ImVec4(1, 0.4f, 0.4f, 1) : ImVec4(0.7f, 0.9f, 0.7f, 1));
+        ImGui::TextUnformatted(s.status.text.c_str());
+        ImGui::PopStyleColor();
+    }
+    ImGui::PopTextWrapPos();
+    ImGui::End();
+}
+}  // namespace
+
 void drawPanels(ViewerState& s) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + 8, vp->WorkPos.y + 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(450, vp->WorkSize.y - 56), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowBgAlpha(0.85f);
-    if (ImGui::Begin("phasecast")) {
-        ImGui::PushItemWidth(-160);  // room for the labels
+    drawStatusBar(s, vp);
+    // The side panel is docked on the left, from the top to the status bar: the view is
+    // marched into the rest of the window (ViewerState::dockedViewRect), so no panel covers it.
+    const ivec2 fb = s.framebufferSize();
+    const render::ViewRect view = s.dockedViewRect(fb);
+    ImGui::SetNextWindowPos(vp->WorkPos);
+    ImGui::SetNextWindowSize(ImVec2(toUi(float(s.sidePanelWidth(fb))), toUi(float(fb.y - view.origin.y))));
+    ImGui::SetNextWindowBgAlpha(1.0f);
+    if (ImGui::Begin("phasecast", nullptr,
+                     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                         ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus)) {
+        ImGui::PushItemWidth(-150);  // room for the labels
         if (s.movie) ImGui::BeginDisabled();  // the export renders a frozen copy; no edits meanwhile
         // A panel the script opens (for documentation pictures) opens alone.
         const auto header = [&](const char* label, const char* key, bool open) {
@@ -31,28 +82,10 @@ void drawPanels(ViewerState& s) {
         if (s.movie) ImGui::EndDisabled();
         if (header("Export and session", "export", bool(s.movie))) drawExportPanel(s);
         s.openPanel.clear();
-        if (ImGui::Button("Keyboard shortcuts (H)")) s.showHelp = !s.showHelp;
+        ImGui::SetNextItemOpen(s.showHelp, ImGuiCond_Always);
+        s.showHelp = ImGui::CollapsingHeader("Keyboard shortcuts (H)");
+        if (s.showHelp) drawHelpSection(s);
         ImGui::PopItemWidth();
-    }
-    ImGui::End();
-
-    // Status bar: frame time, phase, what happened last.
-    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x, vp->WorkPos.y + vp->WorkSize.y - 30));
-    ImGui::SetNextWindowSize(ImVec2(vp->WorkSize.x, 30));
-    ImGui::SetNextWindowBgAlpha(0.7f);
-    ImGui::Begin("##status", nullptr,
-                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                     ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
-    ImGui::Text("%6.1f ms/frame (%5.1f fps)  phase %.3f  %s", s.frameMs, s.frameMs > 0 ? 1000.0 / s.frameMs : 0.0,
-                s.clock.phase(), s.clock.playing() ? "playing" : "paused");
-    if (s.landmarks.mode != Landmarking::Mode::Off) {
-        ImGui::SameLine();
-        ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "  LANDMARKS: click the %s",
-                           s.landmarks.mode == Landmarking::Mode::Reference ? "reference volume" : "modality");
-    }
-    if (!s.status.text.empty()) {
-        ImGui::SameLine();
-        ImGui::TextColored(s.status.error ? ImVec4(1, 0.4f, 0.4f, 1) : ImVec4(0.7f, 0.9f, 0.7f, 1), "  %s", s.status.text.c_str());
     }
     ImGui::End();
 }
@@ -83,48 +116,50 @@ void drawLoadingPanel(ViewerState& s) {
     ImGui::End();
 }
 
-void drawHelpPanel(ViewerState& s) {
-    ImGui::SetNextWindowSize(ImVec2(560, 0), ImGuiCond_FirstUseEver);
-    if (ImGui::Begin("Keyboard shortcuts", &s.showHelp)) {
-        if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
-            for (const Shortcut& k : shortcuts()) {
-                ImGui::TableNextRow();
-                ImGui::TableNextColumn();
-                ImGui::TextUnformatted(k.keys);
-                ImGui::TableNextColumn();
-                ImGui::TextUnformatted(k.action);
-            }
-            ImGui::EndTable();
-        }
-        if (ImGui::TreeNode("Scripted actions (--script)")) {
-            for (const std::string& line : scriptCommandHelp()) ImGui::TextUnformatted(line.c_str());
-            ImGui::TreePop();
-        }
+void drawHelpSection(ViewerState& s) {
+    if (s.scrollToHelp) {
+        ImGui::SetScrollHereY(0.0f);
+        s.scrollToHelp = false;
     }
-    ImGui::End();
+    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+        ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthStretch, 0.42f);
+        ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthStretch, 0.58f);
+        for (const Shortcut& k : shortcuts()) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextWrapped("%s", k.keys);
+            ImGui::TableNextColumn();
+            ImGui::TextWrapped("%s", k.action);
+        }
+        ImGui::EndTable();
+    }
+    if (ImGui::TreeNode("Scripted actions (--script)")) {
+        ImGui::PushTextWrapPos(0.0f);
+        for (const std::string& line : scriptCommandHelp()) ImGui::TextUnformatted(line.c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::TreePop();
+    }
 }
 
-void drawOrientationMarker(ViewerState& s) {
-    // The patient axes (LPS: +x left, +y posterior, +z superior) as the camera sees them, in
-    // the bottom-right corner; in the window only, never in captures or exports.
-    const fusion::RayBasis b = s.scene.camera.rayBasis(1.0);
-    const dvec3 right = glm::normalize(b.rightStep), up = glm::normalize(b.upStep);
-    const ImGuiViewport* vp = ImGui::GetMainViewport();
-    const float r = 42.0f;
-    const ImVec2 c(vp->WorkPos.x + vp->WorkSize.x - r - 24, vp->WorkPos.y + vp->WorkSize.y - r - 52);
-    ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    dl->AddCircleFilled(c, r + 14, IM_COL32(0, 0, 0, 110));
-    struct Axis { dvec3 dir; const char* pos; const char* neg; ImU32 colour; };
-    const Axis axes[3] = {{{1, 0, 0}, "L", "R", IM_COL32(235, 80, 80, 255)},
-                          {{0, 1, 0}, "P", "A", IM_COL32(90, 220, 90, 255)},
-                          {{0, 0, 1}, "S", "I", IM_COL32(100, 150, 255, 255)}};
-    for (const Axis& a : axes) {
-        const ImVec2 tip(c.x + r * float(glm::dot(a.dir, right)), c.y - r * float(glm::dot(a.dir, up)));
-        const ImVec2 tail(2 * c.x - tip.x, 2 * c.y - tip.y);
-        dl->AddLine(tail, tip, a.colour, 2.0f);
-        dl->AddText(ImVec2(tip.x - 4, tip.y - 7), a.colour, a.pos);
-        dl->AddText(ImVec2(tail.x - 4, tail.y - 7), (a.colour & 0x00FFFFFF) | 0x90000000, a.neg);
+std::vector<std::string> textCutOff() {
+    // A window's content wider than its content region is clipped at its edge (ImGui keeps
+    // the widest item of the frame in ContentSize); without a scroll bar, taller is clipped too.
+    std::vector<std::string> out;
+    const ImGuiContext& g = *ImGui::GetCurrentContext();
+    for (const ImGuiWindow* w : g.Windows) {
+        if (!w->WasActive || w->Hidden || (w->Flags & ImGuiWindowFlags_ChildWindow)) continue;
+        const float haveX = w->ContentRegionRect.GetWidth(), haveY = w->ContentRegionRect.GetHeight();
+        char text[200];
+        if (w->ContentSize.x > haveX + 1.0f) {
+            std::snprintf(text, sizeof text, "%s: needs %.0f px of width, has %.0f", w->Name, w->ContentSize.x, haveX);
+            out.push_back(text);
+        }
+        if ((w->Flags & ImGuiWindowFlags_NoScrollbar) && w->ContentSize.y > haveY + 1.0f) {
+            std::snprintf(text, sizeof text, "%s: needs %.0f px of height, has %.0f", w->Name, w->ContentSize.y, haveY);
+            out.push_back(text);
+        }
     }
+    return out;
 }
 
 }  // namespace phasecast::app

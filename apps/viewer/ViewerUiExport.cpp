@@ -17,6 +17,8 @@ io::Overwrite overwriteOf(const ViewerState& s) { return s.form.overwrite ? io::
 void drawExportPanel(ViewerState& s) {
     ExportForm& f = s.form;
     ImGui::Checkbox("overwrite existing files", &f.overwrite);
+    bool annotations = s.view->annotations();
+    if (ImGui::Checkbox("annotations (A)", &annotations)) guarded(s, [&] { s.view->setAnnotations(annotations); });
     ImGui::Separator();
     ImGui::InputText("screenshot", f.screenshotFile, sizeof f.screenshotFile);
     ImGui::Checkbox("window size", &f.windowSize);

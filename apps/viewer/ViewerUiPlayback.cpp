@@ -1,8 +1,10 @@
 // The playback panel: play/pause, steps, heart rate, speed, loop, and a timeline with one row
-// per modality showing where its frames fall in the cycle; click or drag it to scrub.
+// per modality showing where its frames fall in the cycle, ED and ES marked above them; click or
+// drag it to scrub. ED/ES can be set at the frame shown.
 #include "viewer/Modality.h"
 #include "viewer/ViewerState.h"
 
+#include "fusion/CardiacEvents.h"
 #include "fusion/PhaseMapping.h"
 
 #include <imgui.h>
@@ -10,6 +12,24 @@
 #include <algorithm>
 
 namespace phasecast::app {
+
+namespace {
+// Where ED and ES are and where they came from; buttons set them at the frame shown.
+void drawCardiacEvents(ViewerState& s) {
+    const fusion::CardiacEventPhases e = fusion::cardiacEventPhases(s.scene);
+    const auto describe = [](const char* tag, const std::optional<double>& phase, fusion::EventSource source) {
+        if (phase) ImGui::Text("%s at phase %.3f (%s)", tag, *phase, fusion::eventSourceName(source));
+        else ImGui::TextDisabled("%s unknown: set it at the frame shown", tag);
+    };
+    describe("ED", e.endDiastole, e.endDiastoleSource);
+    describe("ES", e.endSystole, e.endSystoleSource);
+    if (ImGui::Button("ED here (E)")) markCardiacEvent(s, fusion::CardiacEvent::EndDiastole);
+    ImGui::SameLine();
+    if (ImGui::Button("ES here (Shift+E)")) markCardiacEvent(s, fusion::CardiacEvent::EndSystole);
+    ImGui::SameLine();
+    if (ImGui::Button("Data's ED/ES")) clearCardiacEvents(s);
+}
+}  // namespace
 
 void drawPlaybackPanel(ViewerState& s) {
     if (ImGui::Button(s.clock.playing() ? "Pause" : "Play", ImVec2(60, 0))) s.clock.toggle();
@@ -30,8 +50,11 @@ void drawPlaybackPanel(ViewerState& s) {
     float phase = float(s.clock.phase());
     if (ImGui::SliderFloat("phase", &phase, 0.0f, 0.9999f, "%.3f")) scrubPhase(s, phase);
 
-    // Timeline
-    const std::size_t rows = modalityCount(s.scene);
+    drawCardiacEvents(s);
+
+    // Timeline: a row of ED/ES marks, then one row per modality.
+    const fusion::CardiacEventPhases events = fusion::cardiacEventPhases(s.scene);
+    const std::size_t rows = modalityCount(s.scene) + 1;
     const float rowHeight = 16.0f, labelWidth = 110.0f;
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const float width = std::max(100.0f, ImGui::GetContentRegionAvail().x);
@@ -40,9 +63,16 @@ void drawPlaybackPanel(ViewerState& s) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(25, 25, 30, 255));
     const double phi = s.clock.phase();
-    for (std::size_t i = 0; i < rows; ++i) {
+    dl->AddText(ImVec2(origin.x + 4, origin.y + 2), IM_COL32(220, 220, 220, 255), "ED / ES");
+    for (auto [phase, tag] : {std::pair{events.endDiastole, "ED"}, std::pair{events.endSystole, "ES"}}) {
+        if (!phase) continue;
+        const float x = origin.x + labelWidth + float(*phase) * trackWidth;
+        dl->AddLine(ImVec2(x, origin.y + 2), ImVec2(x, origin.y + size.y - 2), IM_COL32(255, 196, 40, 200), 1.0f);
+        dl->AddText(ImVec2(std::min(x + 2, origin.x + width - 18), origin.y + 2), IM_COL32(255, 196, 40, 255), tag);
+    }
+    for (std::size_t i = 0; i + 1 < rows; ++i) {
         ModalityFields f = fieldsOf(s.scene, i);
-        const float y0 = origin.y + 2 + rowHeight * float(i), y1 = y0 + rowHeight - 3;
+        const float y0 = origin.y + 2 + rowHeight * float(i + 1), y1 = y0 + rowHeight - 3;
         dl->AddText(ImVec2(origin.x + 4, y0), *f.visible ? IM_COL32(220, 220, 220, 255) : IM_COL32(120, 120, 120, 255),
                     f.name->substr(0, 14).c_str());
         const auto& phases = f.sequence->framePhases;

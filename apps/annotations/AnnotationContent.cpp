@@ -1,0 +1,74 @@
+#include "annotations/AnnotationContent.h"
+
+#include "fusion/ColourMaps.h"
+
+#include <algorithm>
+
+namespace phasecast::annotations {
+
+namespace {
+constexpr int RampSteps = 24;
+
+std::array<std::uint8_t, 3> bytes(const dvec3& rgb) {
+    const dvec3 c = glm::clamp(rgb, 0.0, 1.0) * 255.0 + 0.5;
+    return {std::uint8_t(c.r), std::uint8_t(c.g), std::uint8_t(c.b)};
+}
+
+// A transfer function's colours over its range, dimmed where it is transparent (as it shows
+// over a dark background).
+LegendEntry volumeLegend(const fusion::VolumeLayer& layer) {
+    LegendEntry e{layer.name, "transfer function", {}};
+    const fusion::TransferFunction& tf = layer.transferFunction;
+    for (int k = 0; k < RampSteps; ++k) {
+        const glm::dvec4 c = tf.evaluate(tf.lo() + (tf.hi() - tf.lo()) * (k + 0.5) / RampSteps);
+        e.ramp.push_back(bytes(dvec3(c) * (0.25 + 0.75 * std::sqrt(std::clamp(c.a, 0.0, 1.0)))));
+    }
+    return e;
+}
+
+LegendEntry planeLegend(const fusion::PlaneLayer& layer) {
+    const bool colour = layer.images && layer.images->components >= 3;
+    LegendEntry e{layer.name, colour ? "colour" : fusion::colourMapName(layer.colorMap), {}};
+    for (int k = 0; k < RampSteps; ++k) {
+        const double g = (k + 0.5) / RampSteps;
+        e.ramp.push_back(bytes(colour ? dvec3(g) : fusion::colourMapped(layer.colorMap, g)));
+    }
+    return e;
+}
+}  // namespace
+
+double cycleMilliseconds(const fusion::Playback& playback) {
+    const std::vector<double>& r = playback.rPeaks;
+    if (r.size() >= 2) return 1000.0 * (r.back() - r.front()) / double(r.size() - 1);
+    return playback.bpm > 0.0 ? 60000.0 / playback.bpm : 1000.0;
+}
+
+ViewAnnotations sceneAnnotations(const fusion::Scene& scene, const fusion::SceneFrame& frame) {
+    ViewAnnotations a;
+    a.phase = frame.phase;
+    a.cycleMs = cycleMilliseconds(scene.playback);
+    a.event = fusion::cardiacEventAt(scene, frame.phase);
+    const auto shownFrame = [](const fusion::FrameBlend& b) { return b.weight < 0.5 ? b.a : b.b; };
+    for (const fusion::VolumeAtPhase& v : frame.volumes) {
+        const fusion::VolumeLayer& layer = scene.volumes[v.layer];
+        a.frames.push_back({layer.name, shownFrame(v.frames), layer.sequence->frameCount()});
+        a.legend.push_back(volumeLegend(layer));
+    }
+    for (const fusion::PlaneAtPhase& p : frame.planes) {
+        const fusion::PlaneLayer& layer = scene.planes[p.layer];
+        a.frames.push_back({layer.name, shownFrame(p.frames), layer.images->frameCount()});
+        a.legend.push_back(planeLegend(layer));
+    }
+    return a;
+}
+
+ViewAnnotations annotations3d(const fusion::Scene& scene, const fusion::SceneFrame& frame, const fusion::Camera& camera) {
+    ViewAnnotations a = sceneAnnotations(scene, frame);
+    const fusion::RayBasis b = camera.rayBasis(1.0);
+    a.screenRight = glm::normalize(b.rightStep);
+    a.screenUp = glm::normalize(b.upStep);
+    a.viewDirection = glm::normalize(b.forward);
+    return a;
+}
+
+}  // namespace phasecast::annotations

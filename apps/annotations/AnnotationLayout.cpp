@@ -1,0 +1,123 @@
+#include "annotations/AnnotationLayout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace phasecast::annotations {
+
+std::array<MarkerAxis, 3> orientationAxes(const ViewAnnotations& a) {
+    const dvec3 right = glm::normalize(a.screenRight), up = glm::normalize(a.screenUp);
+    const dvec3 toward = -glm::normalize(a.viewDirection);
+    // LPS: +x is the patient's left, +y posterior, +z superior.
+    const dvec3 dirs[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const char* positive[3] = {"L", "P", "S"};
+    const char* negative[3] = {"R", "A", "I"};
+    std::array<MarkerAxis, 3> axes;
+    for (int i = 0; i < 3; ++i) {
+        MarkerAxis& m = axes[i];
+        m.tip = {glm::dot(dirs[i], right), -glm::dot(dirs[i], up)};
+        m.positive = positive[i];
+        m.negative = negative[i];
+        m.towardViewer = glm::dot(dirs[i], toward);
+        // Seen nearly end-on, both letters would sit on the centre: name only the axes that lie
+        // in the picture (projected length at least 0.3 of the radius, about 73 degrees off it).
+        m.labelled = glm::length(m.tip) >= 0.3;
+    }
+    return axes;
+}
+
+ScaleBar chooseScaleBar(double mmPerPixel, int viewWidthPixels) {
+    ScaleBar bar;
+    if (!(mmPerPixel > 0.0) || !std::isfinite(mmPerPixel) || viewWidthPixels <= 0) return bar;
+    const double maxMm = 0.2 * viewWidthPixels * mmPerPixel;
+    double best = 0.0;
+    for (int e = -3; e <= 6; ++e)
+        for (double m : {1.0, 2.0, 5.0}) {
+            const double mm = m * std::pow(10.0, e);
+            if (mm <= maxMm) best = std::max(best, mm);
+        }
+    if (best <= 0.0) return bar;
+    bar.mm = best;
+    bar.pixels = int(std::lround(best / mmPerPixel));
+    return bar;
+}
+
+float annotationFontPixels(int viewHeight) { return std::clamp(std::round(float(viewHeight) / 32.0f), 12.0f, 32.0f); }
+
+namespace {
+std::string percent(double phase) {
+    char text[96];
+    std::snprintf(text, sizeof text, "phase %.0f %%", 100.0 * phase);
+    return text;
+}
+
+std::vector<std::string> timingLines(const ViewAnnotations& a, bool compact) {
+    char line[160];
+    std::vector<std::string> lines;
+    std::snprintf(line, sizeof line, "%s  \xC2\xB7  %.0f ms of %.0f ms", percent(a.phase).c_str(), a.phase * a.cycleMs, a.cycleMs);
+    lines.push_back(line);
+    if (compact) return lines;
+    const std::size_t shown = std::min<std::size_t>(a.frames.size(), 5);
+    for (std::size_t i = 0; i < shown; ++i) {
+        const ModalityFrame& f = a.frames[i];
+        std::snprintf(line, sizeof line, "%.28s  frame %zu / %zu", f.name.c_str(), f.frame + 1, f.frameCount);
+        lines.push_back(line);
+    }
+    if (a.frames.size() > shown) lines.push_back("+ " + std::to_string(a.frames.size() - shown) + " more modalities");
+    return lines;
+}
+
+float textWidth(const ImFont* font, const std::string& text) {
+    return font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text.c_str()).x;
+}
+}  // namespace
+
+AnnotationLayout layoutAnnotations(const AnnotationFonts& fonts, ivec2 targetSize, render::ViewRect rect,
+                                   const ViewAnnotations& a) {
+    AnnotationLayout l;
+    l.view = {rect.origin.x, targetSize.y - rect.origin.y - rect.size.y, rect.size.x, rect.size.y};
+    l.fontPixels = annotationFontPixels(rect.size.y);
+    const ImFont* font = fonts.font(l.fontPixels);
+    const ImFont* big = fonts.font(l.fontPixels * 1.5f);
+    const float f = font->FontSize;
+    l.compact = rect.size.x < 240 || rect.size.y < 200;
+    const int pad = int(std::lround(0.4f * f)), line = int(std::lround(font->FontSize * 1.2f));
+    const Box& v = l.view;
+
+    l.timingLines = timingLines(a, l.compact);
+    float widest = 0;
+    for (const std::string& s : l.timingLines) widest = std::max(widest, textWidth(font, s));
+    l.timing = {v.x + pad, v.y + pad, std::min(int(std::ceil(widest)) + 2 * pad, v.w - 2 * pad),
+                int(l.timingLines.size()) * line + 2 * pad};
+
+    const int tagW = int(std::ceil(std::max(textWidth(big, "ED"), textWidth(big, "ES")))) + 2 * pad;
+    const int tagH = int(std::lround(big->FontSize * 1.2f)) + 2 * pad;
+    l.tag = {v.x + v.w - pad - tagW, v.y + pad, tagW, tagH};
+
+    const int markerSide = int(std::lround((l.compact ? 4.0f : 5.5f) * f));
+    l.marker = {v.x + v.w - pad - markerSide, v.y + v.h - pad - markerSide, markerSide, markerSide};
+
+    int left = v.x + pad;  // the legend's right edge is whatever the bar and marker leave
+    int right = l.marker.x - pad;
+    if (a.mmPerPixel) {
+        l.bar = chooseScaleBar(*a.mmPerPixel, v.w);
+        if (l.bar.pixels > 0) {
+            const int w = l.bar.pixels + 2 * pad;
+            const int h = line + std::max(2, int(f / 5)) + 3 * pad;
+            l.scaleBar = {right - w, v.y + v.h - pad - h, w, h};
+            right = l.scaleBar.x - pad;
+        }
+    }
+    if (!l.compact && !a.legend.empty()) {
+        const std::size_t rows = std::min<std::size_t>(a.legend.size(), 6);
+        float legendW = 0;
+        for (std::size_t i = 0; i < rows; ++i)
+            legendW = std::max(legendW, 3.5f * f + textWidth(font, a.legend[i].name + "  " + a.legend[i].colourMap));
+        const int h = int(rows) * line + 2 * pad;
+        l.legend = {left, v.y + v.h - pad - h, std::max(0, std::min(int(std::ceil(legendW)) + 2 * pad, right - left)), h};
+    }
+    return l;
+}
+
+}  // namespace phasecast::annotations

@@ -1,0 +1,61 @@
+// What a view's annotations say, as plain data: orientation (the view's screen axes in the
+// LPS world), cardiac phase and time with each modality's current frame, the ED/ES tag, the
+// scale of a slice view and a legend of the layers. AnnotationContent.h fills it from a scene;
+// a slice view fills its own (screen axes of the slice, mm per pixel).
+#pragma once
+
+#include "fusion/CardiacEvents.h"
+#include "fusion/Math.h"
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phasecast::annotations {
+
+struct ModalityFrame {
+    std::string name;
+    std::size_t frame = 0;  // 0-based; shown 1-based ("frame 8 / 30"), as ACDC Info.cfg counts
+    std::size_t frameCount = 1;
+};
+
+struct LegendEntry {
+    std::string name;       // the layer
+    std::string colourMap;  // "transfer function", "grey", "hot", "cool", "colour"
+    std::vector<std::array<std::uint8_t, 3>> ramp;  // swatch colours, low to high values
+};
+
+struct ViewAnnotations {
+    // World (LPS, mm) directions of the view's screen right and screen up, and of the view
+    // direction (into the screen): from the camera for a 3D view, from the slice for slices.
+    dvec3 screenRight{1, 0, 0}, screenUp{0, 0, 1}, viewDirection{0, 1, 0};
+    double phase = 0.0;      // cardiac phase in [0,1)
+    double cycleMs = 1000.0; // one heart cycle (RR interval)
+    std::vector<ModalityFrame> frames;
+    fusion::CardiacEvent event = fusion::CardiacEvent::None;
+    std::optional<double> mmPerPixel;  // slice views: draws a scale bar
+    std::vector<LegendEntry> legend;
+};
+
+// The orientation marker's axes: for each LPS axis, where its positive end points on screen
+// (unit radius, y down as in pictures) and its letters. An axis seen end-on gets no letters.
+struct MarkerAxis {
+    dvec2 tip{0.0};
+    const char* positive = "";  // "L", "P", "S"
+    const char* negative = "";  // "R", "A", "I"
+    double towardViewer = 0.0;  // > 0: the positive end points out of the screen
+    bool labelled = true;
+};
+std::array<MarkerAxis, 3> orientationAxes(const ViewAnnotations& a);
+
+// The scale bar of a slice view: the longest of 1, 2, 5 x 10^k mm not over a fifth of the
+// view's width, and its length in whole pixels.
+struct ScaleBar {
+    double mm = 0.0;
+    int pixels = 0;
+};
+ScaleBar chooseScaleBar(double mmPerPixel, int viewWidthPixels);
+
+}  // namespace phasecast::annotations
