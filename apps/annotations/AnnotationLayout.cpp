@@ -43,7 +43,7 @@ ScaleBar chooseScaleBar(double mmPerPixel, int viewWidthPixels) {
     return bar;
 }
 
-float annotationFontPixels(int viewHeight) { return std::clamp(std::round(float(viewHeight) / 32.0f), 12.0f, 32.0f); }
+float annotationFontPixels(int viewHeight) { return std::clamp(std::round(float(viewHeight) / 36.0f), 12.0f, 32.0f); }
 
 namespace {
 std::string percent(double phase) {

@@ -29,7 +29,7 @@ struct AnnotationLayout {
     std::vector<Box> all() const { return {timing, tag, marker, scaleBar, legend}; }
 };
 
-// The text size for a view of this height: about a 32nd of it, 12 to 32 pixels.
+// The text size for a view of this height: about a 36th of it, 12 to 32 pixels.
 float annotationFontPixels(int viewHeight);
 AnnotationLayout layoutAnnotations(const AnnotationFonts& fonts, ivec2 targetSize, render::ViewRect rect,
                                    const ViewAnnotations& a);

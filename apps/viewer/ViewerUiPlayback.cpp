@@ -55,9 +55,13 @@ void drawPlaybackPanel(ViewerState& s) {
     // Timeline: a row of ED/ES marks, then one row per modality.
     const fusion::CardiacEventPhases events = fusion::cardiacEventPhases(s.scene);
     const std::size_t rows = modalityCount(s.scene) + 1;
-    const float rowHeight = 16.0f, labelWidth = 110.0f;
+    const float rowHeight = 16.0f;
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const float width = std::max(100.0f, ImGui::GetContentRegionAvail().x);
+    // Room for the longest name (whole, not cut), up to 40 % of the track.
+    float labelWidth = ImGui::CalcTextSize("ED / ES").x;
+    for (std::size_t i = 0; i + 1 < rows; ++i) labelWidth = std::max(labelWidth, ImGui::CalcTextSize(fieldsOf(s.scene, i).name->c_str()).x);
+    labelWidth = std::min(labelWidth + 10.0f, 0.4f * width);
     const float trackWidth = width - labelWidth;
     const ImVec2 size(width, rowHeight * float(rows) + 4);
     ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -73,8 +77,10 @@ void drawPlaybackPanel(ViewerState& s) {
     for (std::size_t i = 0; i + 1 < rows; ++i) {
         ModalityFields f = fieldsOf(s.scene, i);
         const float y0 = origin.y + 2 + rowHeight * float(i + 1), y1 = y0 + rowHeight - 3;
+        dl->PushClipRect(ImVec2(origin.x, y0), ImVec2(origin.x + labelWidth - 4, y1 + 3), true);  // names over 40 %
         dl->AddText(ImVec2(origin.x + 4, y0), *f.visible ? IM_COL32(220, 220, 220, 255) : IM_COL32(120, 120, 120, 255),
-                    f.name->substr(0, 14).c_str());
+                    f.name->c_str());
+        dl->PopClipRect();
         const auto& phases = f.sequence->framePhases;
         const std::size_t current = fusion::nearestFrame(phases, phi);
         for (std::size_t k = 0; k < phases.size(); ++k) {

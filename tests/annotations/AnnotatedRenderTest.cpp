@@ -1,0 +1,181 @@
+// `phasecast render` with annotations (the default) and with --no-annotations: only the
+// annotation boxes differ, and each of them does; on real ACDC MR the ED/ES tag shows on the
+// Info.cfg frames only; a scene file without a camera opens fitted to all its layers; a scene
+// of planes only renders one picture per frame of its first plane.
+#include "support/ImageCompare.h"
+#include "support/RunCommand.h"
+#include "support/TestData.h"
+
+#include "annotations/AnnotationContent.h"
+#include "annotations/AnnotationLayout.h"
+#include "fusion/SceneFrame.h"
+#include "io/AcdcInfo.h"
+#include "io/PngWriter.h"
+#include "io/SceneFile.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstring>
+#include <fstream>
+
+using namespace phasecast;
+using namespace phasecast::annotations;
+using test::quoted;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path phaseFile(const fs::path& dir, int k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "phase_%03d.png", k);
+    return dir / name;
+}
+
+fs::path renderPhases(const fs::path& input, const fs::path& out, const std::string& size, const std::string& phases,
+                const std::string& extra = "") {
+    const test::CommandResult r = test::runPhasecast("render " + quoted(input.string()) + " --out " + quoted(out.string()) + " --size " +
+                                                     size + " --phases " + phases + " --quiet --overwrite " + extra);
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    return out;
+}
+
+int differingPixels(const fusion::RgbaImage& a, const fusion::RgbaImage& b, const Box& box) {
+    int n = 0;
+    for (int y = box.y; y < box.y + box.h; ++y)
+        for (int x = box.x; x < box.x + box.w; ++x) n += std::memcmp(a.at(x, y), b.at(x, y), 3) != 0;
+    return n;
+}
+
+// The tag's amber fill (255, 196, 40).
+double amberFraction(const fusion::RgbaImage& image, const Box& box) {
+    int n = 0;
+    for (int y = box.y; y < box.y + box.h; ++y)
+        for (int x = box.x; x < box.x + box.w; ++x) {
+            const std::uint8_t* p = image.at(x, y);
+            n += p[0] > 235 && p[1] > 176 && p[1] < 216 && p[2] < 70;
+        }
+    return double(n) / double(std::max(1, box.w * box.h));
+}
+
+nlohmann::json readJson(const fs::path& file) {
+    std::ifstream in(file);
+    return nlohmann::json::parse(in);
+}
+
+class AnnotatedRender : public ::testing::Test {
+protected:
+    static inline fs::path root, scene;
+    static void SetUpTestSuite() {
+        root = test::scratchDir("annotated-render");
+        scene = root / "phantom" / "scene.json";
+        const test::CommandResult r = test::runPhasecast("phantom --out " + quoted((root / "phantom").string()) + " --size 32 --phases 8");
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+    }
+};
+
+}  // namespace
+
+TEST_F(AnnotatedRender, NoAnnotationsChangesOnlyTheAnnotationBoxes) {
+    const ivec2 size{320, 240};
+    const fs::path with = renderPhases(scene, root / "with", "320x240", "2");
+    const fs::path without = renderPhases(scene, root / "without", "320x240", "2", "--no-annotations");
+    const fusion::RgbaImage a = io::readPng(phaseFile(with, 2)), b = io::readPng(phaseFile(without, 2));
+    ASSERT_EQ(a.width, size.x);
+    // The boxes the command used, from the same scene at the same phase.
+    const fusion::Scene s = io::readScene(scene);
+    const fusion::SceneFrame frame = fusion::frameAt(s, s.volumes[0].sequence->framePhases[2]);
+    const AnnotationFonts fonts;
+    const AnnotationLayout l = layoutAnnotations(fonts, size, {{0, 0}, size}, annotations3d(s, frame, s.camera));
+    int outside = 0;
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x) {
+            bool inBox = false;
+            for (const Box& box : l.all()) inBox = inBox || box.contains(x, y);
+            if (!inBox) outside += std::memcmp(a.at(x, y), b.at(x, y), 4) != 0;
+        }
+    EXPECT_EQ(outside, 0) << "outside the annotation boxes the pictures are the same: " << test::writeFailureImages("annotations", a, b);
+    EXPECT_GT(differingPixels(a, b, l.timing), 100) << "phase and time";
+    EXPECT_GT(differingPixels(a, b, l.marker), 100) << "orientation marker";
+    EXPECT_GT(differingPixels(a, b, l.legend), 100) << "legend";
+    EXPECT_EQ(differingPixels(a, b, l.tag), 0) << "the phantom has no ED/ES";
+    EXPECT_GT(test::coveredFraction(b), 0.03) << "the heart is there";
+}
+
+TEST(AcdcAnnotations, EdEsTagOnTheInfoCfgFramesOnly) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient001/patient001_4d.nii.gz");
+    const fs::path patient = test::dataDir() / "mr-4d-acdc" / "patient001";
+    const io::AcdcInfo info = io::readAcdcInfo(patient / "Info.cfg");
+    const int ed = info.endDiastole - 1, es = info.endSystole - 1, middle = (ed + es) / 2;
+    ASSERT_NE(middle, ed);
+    ASSERT_NE(middle, es);
+    const fs::path out = test::scratchDir("acdc-annotations");
+    const fs::path nii = patient / "patient001_4d.nii.gz";
+    const std::string phases = std::to_string(ed) + "," + std::to_string(es) + "," + std::to_string(middle);
+    renderPhases(nii, out / "with", "256x256", phases);
+    renderPhases(nii, out / "without", "256x256", std::to_string(middle), "--no-annotations");
+    const AnnotationFonts fonts;
+    const Box tag = layoutAnnotations(fonts, {256, 256}, {{0, 0}, {256, 256}}, {}).tag;  // placed by the size alone
+    const fusion::RgbaImage edPicture = io::readPng(phaseFile(out / "with", ed));
+    const fusion::RgbaImage esPicture = io::readPng(phaseFile(out / "with", es));
+    const fusion::RgbaImage middlePicture = io::readPng(phaseFile(out / "with", middle));
+    EXPECT_GT(amberFraction(edPicture, tag), 0.4) << "ED tag on frame " << ed;
+    EXPECT_GT(amberFraction(esPicture, tag), 0.4) << "ES tag on frame " << es;
+    EXPECT_GT(differingPixels(edPicture, esPicture, tag), 20) << "the tags read differently (ED, ES)";
+    EXPECT_EQ(amberFraction(middlePicture, tag), 0.0);
+    EXPECT_EQ(differingPixels(middlePicture, io::readPng(phaseFile(out / "without", middle)), tag), 0)
+        << "frame " << middle << " is neither ED nor ES: no tag";
+}
+
+TEST_F(AnnotatedRender, SceneWithoutACameraOpensFittedToAllLayers) {
+    nlohmann::json j = readJson(scene);
+    ASSERT_TRUE(j.contains("camera"));
+    j.erase("camera");
+    const fs::path noCamera = root / "phantom" / "no-camera.json";
+    std::ofstream(noCamera) << j.dump(2);
+    const fusion::Scene s = io::readScene(noCamera);
+    // Every corner of every layer, at every frame of the reference, projects inside the picture.
+    const double aspect = 320.0 / 240.0;
+    const dmat4 clipFromWorld = s.camera.clipFromView(aspect) * s.camera.viewFromWorld();
+    int corners = 0;
+    for (double phi : s.volumes[0].sequence->framePhases) {
+        const fusion::SceneFrame f = fusion::frameAt(s, phi);
+        std::vector<dmat4> worldFromTexture;
+        for (const auto& v : f.volumes) worldFromTexture.push_back(glm::inverse(v.textureFromWorld));
+        for (const auto& p : f.planes) worldFromTexture.push_back(p.worldFromTexture);
+        for (const dmat4& m : worldFromTexture)
+            for (int i = 0; i < 8; ++i) {
+                const dvec4 q = clipFromWorld * dvec4(transformPoint(m, dvec3(i & 1, (i >> 1) & 1, (i >> 2) & 1)), 1.0);
+                ASSERT_GT(q.w, 0.0) << "in front of the camera";
+                EXPECT_LE(std::abs(q.x / q.w), 1.0);
+                EXPECT_LE(std::abs(q.y / q.w), 1.0);
+                ++corners;
+            }
+    }
+    EXPECT_EQ(corners, 8 * 8 * 4) << "8 frames x 4 layers x 8 corners";
+    // And the picture shows the heart with nothing reaching its edges.
+    const fusion::RgbaImage picture = io::readPng(phaseFile(renderPhases(noCamera, root / "fitted", "320x240", "0", "--no-annotations"), 0));
+    EXPECT_GT(test::coveredFraction(picture), 0.03);
+    for (int x = 0; x < picture.width; ++x)
+        for (int y : {0, picture.height - 1}) ASSERT_LE(picture.at(x, y)[0] + picture.at(x, y)[1] + picture.at(x, y)[2], 3 * 8);
+    for (int y = 0; y < picture.height; ++y)
+        for (int x : {0, picture.width - 1}) ASSERT_LE(picture.at(x, y)[0] + picture.at(x, y)[1] + picture.at(x, y)[2], 3 * 8);
+}
+
+TEST_F(AnnotatedRender, PlaneOnlySceneCountsItsOwnFrames) {
+    nlohmann::json j = readJson(scene);
+    nlohmann::json planes = nlohmann::json::array();
+    for (const auto& m : j["modalities"])
+        if (m["kind"] == "plane") planes.push_back(m);
+    ASSERT_FALSE(planes.empty());
+    j["modalities"] = nlohmann::json::array({planes[0]});
+    const fs::path planeOnly = root / "phantom" / "plane-only.json";
+    std::ofstream(planeOnly) << j.dump(2);
+    const std::size_t frames = io::readScene(planeOnly).planes[0].images->frameCount();
+    ASSERT_GT(frames, 8u) << "the plane has its own frame count, unlike the MR's 8";
+    const fs::path out = renderPhases(planeOnly, root / "plane-only", "48x32", "all");
+    std::size_t pngs = 0;
+    for (const auto& f : fs::directory_iterator(out)) pngs += f.path().extension() == ".png";
+    EXPECT_EQ(pngs, frames);
+    EXPECT_TRUE(fs::exists(phaseFile(out, int(frames) - 1)));
+}
