@@ -31,8 +31,10 @@ int renderMovie(const fusion::Scene& scene, const RenderArgs& args, ivec2 size, 
     request.size = size;
     request.overwrite = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
     request.annotations = args.annotations;
+    // Declared first so that it outlives the export, whose annotator frees GL objects.
+    std::unique_ptr<render::HeadlessContext> context;
     MovieExport movie(scene, request);  // refuses an existing file before the GPU work
-    auto context = render::HeadlessContext::create();
+    context = render::HeadlessContext::create();
     render::requireGl45();
     render::GpuScene gpu;
     gpu.sync(scene, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
@@ -60,6 +62,7 @@ int runRender(const RenderArgs& args) {
     fusion::Scene scene = args.input.empty() ? demoScene({}, std::ref(progress)) : loadScene(args.input, std::ref(progress));
     progress.finish();
     const double loadSeconds = secondsSince(started);
+    if (!scene.referenceSequence()) throw io::InputError(args.input, "modalities", "expected a volume or plane modality to render");
     if (!args.view.empty()) {
         const auto [lo, hi] = scene.worldBounds();
         for (int v = 0; v < 6; ++v)

@@ -49,7 +49,7 @@ TEST(AcdcRender, EveryPatientRendersAllPhasesAndContracts) {
         const io::AcdcInfo info = io::readAcdcInfo(entry.path() / "Info.cfg");
         const auto out = test::scratchDir("acdc-" + id);
         const auto r = test::runPhasecast("render " + quoted(nii.string()) + " --out " + quoted(out.string()) +
-                                          " --size 96x96 --quiet");
+                                          " --size 96x96 --quiet --no-annotations");  // the heart alone: the ED tag would differ too
         ASSERT_EQ(r.exitCode, 0) << id << ": " << r.output;
         int pngs = 0;
         for (const auto& f : std::filesystem::directory_iterator(out)) pngs += f.path().extension() == ".png";

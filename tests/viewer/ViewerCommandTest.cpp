@@ -5,15 +5,21 @@
 #include "support/ImageCompare.h"
 #include "support/RunCommand.h"
 
+#include "annotations/AnnotationContent.h"
+#include "annotations/AnnotationLayout.h"
+#include "fusion/SceneFrame.h"
 #include "io/PngWriter.h"
+#include "io/SceneFile.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 using namespace phasecast;
 using namespace phasecast::test;
@@ -74,10 +80,10 @@ protected:
                             (capture.empty() ? std::string() : " --capture " + quoted(capture.string())));
     }
     // `phasecast render` of frame k (the reference modality's), one PNG.
-    fs::path render(const fs::path& sceneFile, int frame, const std::string& size = Window) {
-        const fs::path out = dir / ("render-" + sceneFile.stem().string() + "-" + std::to_string(frame) + "-" + size);
+    fs::path render(const fs::path& sceneFile, int frame, const std::string& size = Window, const std::string& extra = "") {
+        const fs::path out = dir / ("render-" + sceneFile.stem().string() + "-" + std::to_string(frame) + "-" + size + extra);
         const CommandResult r = runPhasecast("render " + quoted(sceneFile.string()) + " --out " + quoted(out.string()) +
-                                             " --size " + size + " --phases " + std::to_string(frame) + " --quiet --overwrite");
+                                             " --size " + size + " --phases " + std::to_string(frame) + " --quiet --overwrite " + extra);
         EXPECT_EQ(r.exitCode, 0) << r.output;
         char name[32];
         std::snprintf(name, sizeof name, "phase_%03d.png", frame);
@@ -200,4 +206,84 @@ TEST_F(ViewerTest, BadInputAndBadScripts) {
     EXPECT_EQ(view(dir / "missing.json", "pause; quit", {}).exitCode, 3);
     EXPECT_EQ(view(scene, "pause; fly 3; quit", {}).exitCode, 2);
     EXPECT_EQ(view(scene, "pause; opacity 9 0.5; quit", {}).exitCode, 2);
+}
+
+namespace {
+int differingPixels(const fusion::RgbaImage& a, const fusion::RgbaImage& b, const annotations::Box& box) {
+    int n = 0;
+    for (int y = box.y; y < box.y + box.h; ++y)
+        for (int x = box.x; x < box.x + box.w; ++x) n += std::memcmp(a.at(x, y), b.at(x, y), 3) != 0;
+    return n;
+}
+
+// The boxes `render` and the viewer use for the 3D view of `sceneFile` at reference frame k.
+annotations::AnnotationLayout layoutOf(const fs::path& sceneFile, int k, ivec2 size) {
+    const fusion::Scene s = io::readScene(sceneFile);
+    const fusion::SceneFrame frame = fusion::frameAt(s, s.referenceSequence()->framePhases[std::size_t(k)]);
+    const annotations::AnnotationFonts fonts;
+    return annotations::layoutAnnotations(fonts, size, {{0, 0}, size}, annotations::annotations3d(s, frame, s.camera));
+}
+}  // namespace
+
+TEST_F(ViewerTest, CaptureCarriesTheAnnotationsAndTheKeyTurnsThemOff) {
+    ASSERT_EQ(runPhasecast("view " + quoted(scene.string()) + " --size 320x240 --script 'pause; frame 2' --capture " +
+                           quoted((dir / "on.png").string())).exitCode, 0);
+    ASSERT_EQ(runPhasecast("view " + quoted(scene.string()) + " --size 320x240 --script 'pause; frame 2; annotations off' --capture " +
+                           quoted((dir / "off.png").string())).exitCode, 0);
+    const fusion::RgbaImage on = io::readPng(dir / "on.png"), off = io::readPng(dir / "off.png");
+    expectSamePicture(dir / "on.png", render(scene, 2, "320x240"), "annotated-capture-vs-render");
+    expectSamePicture(dir / "off.png", render(scene, 2, "320x240", "--no-annotations"), "plain-capture-vs-render");
+    const annotations::AnnotationLayout l = layoutOf(scene, 2, {320, 240});
+    EXPECT_GT(differingPixels(on, off, l.timing), 100) << "phase and time in the capture";
+    EXPECT_GT(differingPixels(on, off, l.marker), 100) << "orientation marker in the capture";
+    EXPECT_GT(differingPixels(on, off, l.legend), 100) << "legend in the capture";
+}
+
+TEST_F(ViewerTest, EndDiastoleSetInTheViewerIsTaggedSavedAndRendered) {
+    const fs::path session = dir / "marked.json";
+    const CommandResult r = view(scene, "pause; frame 3; mark ed; frame 6; mark es; frame 3; save " + session.string(), dir / "ed.png");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const nlohmann::json saved = readJson(session);
+    EXPECT_NEAR(saved["playback"]["endDiastolePhase"].get<double>(), 3.0 / 8.0, 1e-12);
+    EXPECT_NEAR(saved["playback"]["endSystolePhase"].get<double>(), 6.0 / 8.0, 1e-12);
+    // The session renders with the tag on frames 3 and 6 and none on frame 4.
+    const ivec2 size{320, 240};
+    const annotations::Box tag = layoutOf(session, 3, size).tag;
+    const auto tagged = [&](int k) {
+        const fusion::RgbaImage with = io::readPng(render(session, k, "320x240"));
+        const fusion::RgbaImage without = io::readPng(render(session, k, "320x240", "--no-annotations"));
+        return differingPixels(with, without, tag) > tag.w * tag.h / 2;
+    };
+    EXPECT_TRUE(tagged(3)) << "ED";
+    EXPECT_TRUE(tagged(6)) << "ES";
+    EXPECT_FALSE(tagged(4));
+}
+
+// At the default size the panels dock beside the view: the view in the window is exactly the
+// picture `render` makes at the view's size (nothing covers it), and no panel's text is cut off.
+TEST_F(ViewerTest, DockedPanelsLeaveTheViewWholeAndNoTextIsCutOff) {
+    // The 3D ultrasound hidden (it stays listed in the panels): a llvmpipe frame at this size
+    // then takes about a second on the 2-core CI machine.
+    nlohmann::json j = readJson(scene);
+    j["modalities"][1]["visible"] = false;
+    const fs::path cheap = scene.parent_path() / "docked.json";
+    std::ofstream(cheap) << j.dump(2);
+    const fs::path grab = dir / "window.png";
+    const CommandResult r = runPhasecast("view " + quoted(cheap.string()) + " --size 1280x800 --script " +
+                                         quoted("pause; frame 2; panel help; wait 1; grab " + grab.string() + "; quit"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(r.output.find("text cut off"), std::string::npos) << r.output;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.output, m, std::regex("view at (\\d+),(\\d+) size (\\d+)x(\\d+)"))) << r.output;
+    const int x0 = std::stoi(m[1]), y0 = std::stoi(m[2]), w = std::stoi(m[3]), h = std::stoi(m[4]);
+    EXPECT_GE(x0, 300) << "a side panel on the left";
+    EXPECT_GE(w, 700) << "the view keeps most of the window";
+    EXPECT_LE(y0 + h, 800 - 20) << "a status bar below";
+    const fusion::RgbaImage window = io::readPng(grab);
+    fusion::RgbaImage crop(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) std::memcpy(crop.at(x, y), window.at(x0 + x, y0 + y), 4);
+    const fusion::RgbaImage expected = io::readPng(render(cheap, 2, std::to_string(w) + "x" + std::to_string(h)));
+    const ImageDifference d = compareImages(crop, expected);
+    EXPECT_LE(d.maxDifference, 1) << writeFailureImages("docked-view", crop, expected);
 }
