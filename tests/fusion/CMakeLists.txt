@@ -1,4 +1,5 @@
 add_executable(phasecast_fusion_tests
+  CardiacEventsTest.cpp
   PhaseClockTest.cpp
   PhaseMappingTest.cpp
   GeometryTest.cpp
