@@ -71,4 +71,15 @@ ViewAnnotations annotations3d(const fusion::Scene& scene, const fusion::SceneFra
     return a;
 }
 
+ViewAnnotations annotationsForSlice(const fusion::Scene& scene, const fusion::SceneFrame& frame, const dvec3& screenRight,
+                                    const dvec3& screenUp, double mmPerPixel) {
+    ViewAnnotations a = sceneAnnotations(scene, frame);
+    a.screenRight = glm::normalize(screenRight);
+    a.screenUp = glm::normalize(screenUp);
+    // Screen right, up and into the screen as a camera has them: right = forward x up.
+    a.viewDirection = glm::normalize(glm::cross(a.screenUp, a.screenRight));
+    a.mmPerPixel = mmPerPixel;
+    return a;
+}
+
 }  // namespace phasecast::annotations

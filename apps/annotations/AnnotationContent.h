@@ -17,5 +17,10 @@ double cycleMilliseconds(const fusion::Playback& playback);
 ViewAnnotations sceneAnnotations(const fusion::Scene& scene, const fusion::SceneFrame& frame);
 // The same with the orientation of a 3D view through `camera`.
 ViewAnnotations annotations3d(const fusion::Scene& scene, const fusion::SceneFrame& frame, const fusion::Camera& camera);
+// A slice view: its screen axes in the world (LPS; right and up as the picture shows them) and
+// its scale (mm per pixel at the view's zoom), which adds the scale bar. Slice views call this
+// per view rectangle, then Annotator::draw(target, rect, ...).
+ViewAnnotations annotationsForSlice(const fusion::Scene& scene, const fusion::SceneFrame& frame, const dvec3& screenRight,
+                                    const dvec3& screenUp, double mmPerPixel);
 
 }  // namespace phasecast::annotations

@@ -141,7 +141,8 @@ Annotator::Annotator() {
     if (!ImGui_ImplOpenGL3_Init("#version 450 core")) {
         ImGui::DestroyContext(context_);
         context_ = nullptr;
-        throw render::ContextError("annotations: the ImGui OpenGL backend could not load OpenGL (libGL.so.1)");
+        throw render::ContextError("annotations: the ImGui OpenGL backend could not load OpenGL through libGL.so.1 "
+                                   "(install libgl1, or pass --no-annotations)");
     }
 }
 

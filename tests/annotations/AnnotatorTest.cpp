@@ -3,6 +3,7 @@
 // its millimetres at the view's scale; annotations stay inside their boxes.
 #include "support/GlFixture.h"
 
+#include "annotations/AnnotationContent.h"
 #include "annotations/Annotator.h"
 #include "render/gl/Framebuffer.h"
 
@@ -63,6 +64,26 @@ TEST(OrientationMarker, LettersPointWhereTheCameraShowsThePatientAxes) {
     EXPECT_NEAR(m[0].tip.x, 1.0, 1e-9);
     EXPECT_NEAR(m[2].tip.y, -1.0, 1e-9);
     EXPECT_FALSE(m[1].labelled) << "A/P is seen end-on from the front";
+}
+
+TEST(OrientationMarker, SliceViewsLookIntoTheScreenAsACameraDoes) {
+    // An axial slice as radiologists show it (from the feet: left on the right, anterior up)
+    // looks along +z (superior), and its marker names L to the right and A up.
+    const fusion::Scene scene;
+    const ViewAnnotations a = annotationsForSlice(scene, {}, {1, 0, 0}, {0, -1, 0}, 0.5);
+    EXPECT_NEAR(glm::dot(a.viewDirection, dvec3(0, 0, 1)), 1.0, 1e-12);
+    const auto m = orientationAxes(a);
+    EXPECT_NEAR(m[0].tip.x, 1.0, 1e-12) << "L to the right";
+    EXPECT_NEAR(m[1].tip.y, 1.0, 1e-12) << "P down, so A up";
+    EXPECT_FALSE(m[2].labelled) << "S/I is seen end-on";
+    ASSERT_TRUE(a.mmPerPixel);
+    EXPECT_EQ(*a.mmPerPixel, 0.5);
+    // The same basis from a camera gives the same direction.
+    fusion::Camera c;
+    c.eye = {0, 0, -100};
+    c.target = {0, 0, 0};
+    c.up = {0, -1, 0};
+    EXPECT_NEAR(glm::dot(glm::normalize(c.rayBasis(1.0).rightStep), dvec3(1, 0, 0)), 1.0, 1e-12);
 }
 
 TEST(ScaleBar, NiceLengthsUpToAFifthOfTheView) {
