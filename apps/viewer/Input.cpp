@@ -197,7 +197,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"Page Up / Page Down", "move the clip plane 2 mm (Shift: 10 mm)"},
         {"B", "crop box on/off"},
         {"L", "landmark mode: click the reference volume, then the modality"},
-        {"S", "screenshot at window size (new file name, with JSON sidecar)"},
+        {"S", "screenshot of the view at its size on screen (new file name, with JSON sidecar)"},
         {"Ctrl+S", "save the session (scene file)"},
         {"M", "export a movie with the Export panel's settings"},
         {"A", "annotations on / off (view, screenshots, movies)"},

@@ -123,7 +123,8 @@ void saveSession(ViewerState& s, const fs::path& file, io::Overwrite overwrite) 
 }
 
 void saveScreenshot(ViewerState& s, const fs::path& file, ivec2 size, io::Overwrite overwrite) {
-    if (size.x <= 0 || size.y <= 0) size = s.framebufferSize();
+    // The view as it is on screen (its docked rectangle), before the first frame the window.
+    if (size.x <= 0 || size.y <= 0) size = s.viewRect.size.x > 0 ? s.viewRect.size : s.framebufferSize();
     fs::path sidecar = file;
     sidecar.replace_extension(".json");
     if (overwrite == io::Overwrite::No)

@@ -121,7 +121,7 @@ void scrubPhase(ViewerState& s, double phase);  // pauses
 void applyStandardView(ViewerState& s, fusion::AnatomicalView view);
 void setPlaybackFromClock(ViewerState& s);  // scene.playback <- clock (before saving)
 void saveSession(ViewerState& s, const std::filesystem::path& file, io::Overwrite overwrite);
-// PNG at `size` (the framebuffer's when zero) plus FILE.json: a scene file that reproduces it.
+// PNG at `size` (the docked view's when zero) plus FILE.json: a scene file that reproduces it.
 void saveScreenshot(ViewerState& s, const std::filesystem::path& file, ivec2 size, io::Overwrite overwrite);
 void startMovie(ViewerState& s, const MovieRequest& request);
 // Moves/rotates modality `m` in the reference world: translation in mm along the LPS axes,

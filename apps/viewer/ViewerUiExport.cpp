@@ -1,4 +1,4 @@
-// The export and session panel: screenshot (window size or chosen size, JSON sidecar), movie
+// The export and session panel: screenshot (the view's size or a chosen size, JSON sidecar), movie
 // (cycles, fps, size; progress and cancel), save and open the session's scene file.
 #include "viewer/ViewerState.h"
 
@@ -21,7 +21,7 @@ void drawExportPanel(ViewerState& s) {
     if (ImGui::Checkbox("annotations (A)", &annotations)) guarded(s, [&] { s.view->setAnnotations(annotations); });
     ImGui::Separator();
     ImGui::InputText("screenshot", f.screenshotFile, sizeof f.screenshotFile);
-    ImGui::Checkbox("window size", &f.windowSize);
+    ImGui::Checkbox("the view's size", &f.windowSize);
     if (!f.windowSize) ImGui::InputInt2("size (px)", f.size);
     if (ImGui::Button("Save screenshot + sidecar"))
         guarded(s, [&] {

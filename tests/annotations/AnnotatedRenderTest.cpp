@@ -138,6 +138,9 @@ TEST_F(AnnotatedRender, SceneWithoutACameraOpensFittedToAllLayers) {
     const double aspect = 320.0 / 240.0;
     const dmat4 clipFromWorld = s.camera.clipFromView(aspect) * s.camera.viewFromWorld();
     int corners = 0;
+    double reach = 0.0;  // how far out the farthest corner lands: a fitted view is filled
+    double unfittedReach = 0.0;  // the same through the default camera a scene file had before
+    const dmat4 unfittedClipFromWorld = fusion::Camera{}.clipFromView(aspect) * fusion::Camera{}.viewFromWorld();
     for (double phi : s.volumes[0].sequence->framePhases) {
         const fusion::SceneFrame f = fusion::frameAt(s, phi);
         std::vector<dmat4> worldFromTexture;
@@ -149,10 +152,17 @@ TEST_F(AnnotatedRender, SceneWithoutACameraOpensFittedToAllLayers) {
                 ASSERT_GT(q.w, 0.0) << "in front of the camera";
                 EXPECT_LE(std::abs(q.x / q.w), 1.0);
                 EXPECT_LE(std::abs(q.y / q.w), 1.0);
+                reach = std::max({reach, std::abs(q.x / q.w), std::abs(q.y / q.w)});
+                const dvec4 u = unfittedClipFromWorld * dvec4(transformPoint(m, dvec3(i & 1, (i >> 1) & 1, (i >> 2) & 1)), 1.0);
+                unfittedReach = std::max({unfittedReach, std::abs(u.x / u.w), std::abs(u.y / u.w)});
                 ++corners;
             }
     }
     EXPECT_EQ(corners, 8 * 8 * 4) << "8 frames x 4 layers x 8 corners";
+    // Fitted, not merely inside: the bounding sphere fills the field of view, so the box's
+    // corners reach past half of it, farther out than through the unfitted default camera.
+    EXPECT_GT(reach, 0.5);
+    EXPECT_GT(reach, 1.2 * unfittedReach) << "unfitted: " << unfittedReach;
     // And the picture shows the heart with nothing reaching its edges.
     const fusion::RgbaImage picture = io::readPng(phaseFile(renderPhases(noCamera, root / "fitted", "320x240", "0", "--no-annotations"), 0));
     EXPECT_GT(test::coveredFraction(picture), 0.03);
