@@ -55,7 +55,9 @@ std::string percent(double phase) {
 std::vector<std::string> timingLines(const ViewAnnotations& a, bool compact) {
     char line[160];
     std::vector<std::string> lines;
-    std::snprintf(line, sizeof line, "%s  \xC2\xB7  %.0f ms of %.0f ms", percent(a.phase).c_str(), a.phase * a.cycleMs, a.cycleMs);
+    // Small views: the phase and time only, so that the line fits beside the tag.
+    if (compact) std::snprintf(line, sizeof line, "%.0f %%  \xC2\xB7  %.0f ms", 100.0 * a.phase, a.phase * a.cycleMs);
+    else std::snprintf(line, sizeof line, "%s  \xC2\xB7  %.0f ms of %.0f ms", percent(a.phase).c_str(), a.phase * a.cycleMs, a.cycleMs);
     lines.push_back(line);
     if (compact) return lines;
     const std::size_t shown = std::min<std::size_t>(a.frames.size(), 5);
@@ -85,15 +87,16 @@ AnnotationLayout layoutAnnotations(const AnnotationFonts& fonts, ivec2 targetSiz
     const int pad = int(std::lround(0.4f * f)), line = int(std::lround(font->FontSize * 1.2f));
     const Box& v = l.view;
 
-    l.timingLines = timingLines(a, l.compact);
-    float widest = 0;
-    for (const std::string& s : l.timingLines) widest = std::max(widest, textWidth(font, s));
-    l.timing = {v.x + pad, v.y + pad, std::min(int(std::ceil(widest)) + 2 * pad, v.w - 2 * pad),
-                int(l.timingLines.size()) * line + 2 * pad};
-
     const int tagW = int(std::ceil(std::max(textWidth(big, "ED"), textWidth(big, "ES")))) + 2 * pad;
     const int tagH = int(std::lround(big->FontSize * 1.2f)) + 2 * pad;
     l.tag = {v.x + v.w - pad - tagW, v.y + pad, tagW, tagH};
+
+    l.timingLines = timingLines(a, l.compact);
+    float widest = 0;
+    for (const std::string& s : l.timingLines) widest = std::max(widest, textWidth(font, s));
+    const int maxW = l.tag.x - v.x - 2 * pad;  // never under the tag
+    l.timing = {v.x + pad, v.y + pad, std::max(0, std::min(int(std::ceil(widest)) + 2 * pad, maxW)),
+                int(l.timingLines.size()) * line + 2 * pad};
 
     const int markerSide = int(std::lround((l.compact ? 4.0f : 5.5f) * f));
     l.marker = {v.x + v.w - pad - markerSide, v.y + v.h - pad - markerSide, markerSide, markerSide};
