@@ -74,6 +74,8 @@ Scene richScene(const fs::path& dir) {
     s.playback.loop = false;
     s.playback.playing = false;
     s.playback.phase = 0.3;
+    s.playback.endDiastolePhase = 0.05;
+    s.playback.endSystolePhase = 0.4;
     return s;
 }
 
@@ -158,6 +160,8 @@ void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.playback.loop, b.playback.loop);
     EXPECT_EQ(a.playback.playing, b.playback.playing);
     EXPECT_EQ(a.playback.phase, b.playback.phase);
+    EXPECT_EQ(a.playback.endDiastolePhase, b.playback.endDiastolePhase);
+    EXPECT_EQ(a.playback.endSystolePhase, b.playback.endSystolePhase);
 }
 
 // The InputError that reading `file` throws; fails the test when none is thrown.
@@ -286,6 +290,7 @@ TEST(SceneFile, WrongValuesPointAtTheirJsonPath) {
         {"\"range\": [0, 100]", "\"range\": [100, 0]", "/modalities/0/transferFunction/range", "lo < hi"},
         {"\"preset\": \"cardiac-mr\"", "\"preset\": \"bone\"", "/modalities/0/transferFunction/preset", "\"cardiac-mr\""},
         {"\"bpm\": 75", "\"bpm\": 0", "/playback/bpm", "(0,400]"},
+        {"\"bpm\": 75", "\"bpm\": 75, \"endSystolePhase\": 1.2", "/playback/endSystolePhase", "[0,1)"},
         {"\"bpm\": 75", "\"bpm\": 75, \"rPeaks\": [1, \"x\"]", "/playback/rPeaks/1", "expected a number"},
         {"\"version\": 1", "\"version\": 2", "/version", "newer phasecast"},
         {"\"version\": 1", "\"version\": \"1\"", "/version", "integer"},
