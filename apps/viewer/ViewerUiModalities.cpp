@@ -38,18 +38,20 @@ ImU32 colourOf(const glm::dvec4& c, float alpha = 1.0f) {
     return ImGui::ColorConvertFloat4ToU32(ImVec4(float(c.r), float(c.g), float(c.b), alpha));
 }
 
-const char* frameText(const fusion::SceneFrame& frame, const ModalityRef& m, char* buf, std::size_t n) {
+// Counted from 1, as the annotations and ACDC's Info.cfg count ("frame 5 / 12").
+const char* frameText(const fusion::SceneFrame& frame, const ModalityRef& m, std::size_t count, char* buf, std::size_t n) {
     for (const auto& v : frame.volumes)
         if (!m.plane && v.layer == m.index) {
-            std::snprintf(buf, n, "frame %zu%s", v.frames.a, v.frames.weight > 0 ? " (blending)" : "");
+            std::snprintf(buf, n, "frame %zu / %zu%s", v.frames.a + 1, count, v.frames.weight > 0 ? " (blending)" : "");
             return buf;
         }
     for (const auto& p : frame.planes)
         if (m.plane && p.layer == m.index) {
-            std::snprintf(buf, n, "frame %zu%s", p.frames.a, p.frames.weight > 0 ? " (blending)" : "");
+            std::snprintf(buf, n, "frame %zu / %zu%s", p.frames.a + 1, count, p.frames.weight > 0 ? " (blending)" : "");
             return buf;
         }
-    return "hidden";
+    std::snprintf(buf, n, "%zu frames, hidden", count);
+    return buf;
 }
 
 }  // namespace
@@ -65,8 +67,8 @@ void drawModalitiesPanel(ViewerState& s) {
         ImGui::SameLine();
         if (ImGui::Selectable(f.name->c_str(), s.selected == i, 0, ImVec2(170, 0))) s.selected = i;
         ImGui::SameLine();
-        ImGui::TextDisabled("%s, %zu fr, %s", m.plane ? "plane" : (i == 0 ? "reference" : "volume"), f.sequence->frameCount(),
-                            frameText(frame, m, buf, sizeof buf));
+        ImGui::TextDisabled("%s, %s", m.plane ? "plane" : (i == 0 ? "reference" : "volume"),
+                            frameText(frame, m, f.sequence->frameCount(), buf, sizeof buf));
         ImGui::PopID();
     }
     ImGui::Separator();
