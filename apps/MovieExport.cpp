@@ -24,7 +24,8 @@ bool MovieExport::step(render::RayCaster& caster, render::GpuScene& gpu) {
     // A movie frame shows its own phase: a streamed sequence's frame is waited for.
     gpu.prefetch(scene_, frame, 1);
     gpu.finishStreaming();
-    writer_->write(caster.render(scene_, frame, gpu, request_.size));
+    if (!view_) view_ = std::make_unique<annotations::AnnotatedView>(request_.annotations);
+    writer_->write(view_->render(caster, scene_, frame, gpu, request_.size));
     ++next_;
     return !done();
 }

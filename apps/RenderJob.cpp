@@ -6,6 +6,7 @@
 #include "io/InputError.h"
 #include "io/PngWriter.h"
 #include "render/GlContext.h"
+#include "annotations/AnnotatedView.h"
 #include "render/GpuScene.h"
 #include "render/RayCaster.h"
 
@@ -43,8 +44,12 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// The modality whose frames the phases count (fusion::Scene::referenceSequence); a scene with
+// none is refused before this is reached.
 const fusion::VolumeSequence& referenceSequence(const fusion::Scene& scene) {
-    return scene.volumes.empty() ? *scene.planes.at(0).images : *scene.volumes[0].sequence;
+    const fusion::VolumeSequence* s = scene.referenceSequence();
+    if (!s) throw std::invalid_argument("a scene without a volume or plane modality has no phases");
+    return *s;
 }
 }  // namespace
 
@@ -58,13 +63,12 @@ void checkLayoutNames(const std::string& layout, const std::vector<std::string>&
 
 void checkDrawable(const RenderRequest& request) {
     checkLayoutNames(request.layout, request.views);
-    // The views, layouts and annotations of issue 8 are not in this build: refuse rather than
-    // hand back a 3D picture under another name.
+    // The views and layouts of issue 8 are not in this build: refuse rather than hand back a 3D
+    // picture under another name.
     if (!request.layout.empty() && request.layout != "1")
         throw UsageError("layout '" + request.layout + "' is not available in this build: only the 3D view (layout 1)");
     for (const auto& v : request.views)
         if (v != "3d") throw UsageError("view '" + v + "' is not available in this build: only the 3D view (3d)");
-    if (request.annotations) throw UsageError("annotations are not available in this build (set annotations to false)");
 }
 
 void applyStandardView(fusion::Scene& scene, const std::string& view) {
@@ -93,7 +97,7 @@ KeyFrames keyFrames(const fusion::Scene& scene) {
 }
 
 std::vector<std::size_t> selectPhases(const fusion::Scene& scene, const std::string& phases) {
-    const std::size_t frames = scene.volumes.empty() ? referenceSequence(scene).frameCount() : scene.referenceFrameCount();
+    const std::size_t frames = scene.referenceFrameCount();
     return parsePhases(phases, frames, keyFrames(scene));
 }
 
@@ -133,6 +137,7 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
         m.fps = request.fps;
         m.size = request.size;
         m.overwrite = request.overwrite;
+        m.annotations = request.annotations;
         movie = std::make_unique<MovieExport>(scene, m);  // refuses an existing file here
     }
 
@@ -149,6 +154,7 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
 
     const auto renderStarted = std::chrono::steady_clock::now();
     render::RayCaster caster;
+    annotations::AnnotatedView view(request.annotations);
     const fusion::VolumeSequence& reference = referenceSequence(scene);
     for (std::size_t i = 0; i < phases.size(); ++i) {
         if (request.jitterSeed) scene.render.jitterSeed = mixSeed(*request.jitterSeed, std::uint32_t(phases[i]));
@@ -156,7 +162,7 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
         const fusion::SceneFrame frame = fusion::frameAt(scene, phi);
         gpu.prefetch(scene, frame, 1);  // a streamed sequence's frame is waited for: exports are exact
         gpu.finishStreaming();
-        const fusion::RgbaImage image = caster.render(scene, frame, gpu, request.size);
+        const fusion::RgbaImage image = view.render(caster, scene, frame, gpu, request.size);
         io::writePng(image, targets[i], request.overwrite);
         result.written.push_back(targets[i]);
         progress(double(i + 1) / phases.size(), "rendering phases");

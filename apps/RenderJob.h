@@ -27,7 +27,7 @@ struct RenderRequest {
     // this build draws; anything else is refused by checkDrawable() with the reason.
     std::string layout;               // 1, 1x2, 2x2, 1+3, plane
     std::vector<std::string> views;   // 3d, plane:N, axial, coronal, sagittal, oblique, acquired
-    bool annotations = false;         // burnt-in orientation, phase, ED/ES, scale (not in this build)
+    bool annotations = true;          // burnt-in orientation marker, phase/time, ED/ES tag, legend
     std::optional<bool> jitter;       // overrides the scene's ray jitter when set
     // When set, phase k is rendered with jitter seed mix(jitterSeed, k): the same item and phase
     // always get the same seed, whichever process or order renders them.
@@ -42,8 +42,8 @@ struct RenderRequest {
 // Syntax of layout and view names (a manifest or command line that names an unknown one is bad
 // input): throws UsageError naming the value.
 void checkLayoutNames(const std::string& layout, const std::vector<std::string>& views);
-// What this build can draw: throws UsageError with the reason for a layout, a view other than
-// the 3D one, or annotations.
+// What this build can draw: throws UsageError with the reason for a layout or a view other than
+// the 3D one.
 void checkDrawable(const RenderRequest& request);
 
 // Points the scene's camera at one of the six standard views (fusion::AnatomicalView), fitted to

@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
     batchCmd->add_flag("--summarize", batch.summarize, "merge the shards' records into DIR/summary.json; render nothing");
     batchCmd->add_flag("--quiet", batch.quiet, "no progress output");
     batchCmd->add_option("--item", batch.item, "render only this item, in this process (what each worker runs)");
+    renderCmd->add_flag("!--no-annotations", render.annotations,
+                        "no orientation marker, phase/time, ED/ES tag or legend in the pictures");
 
     app::PhantomArgs phantom;
     auto* phantomCmd = cli.add_subcommand("phantom", "write the built-in beating-heart phantom");
@@ -98,6 +100,7 @@ int main(int argc, char** argv) {
     viewCmd->add_option("--size", view.size, "window size WxH")->capture_default_str();
     viewCmd->add_option("--gpu-budget", view.gpuBudgetMiB, "GPU memory for frames in MiB; sequences over it stream")
         ->check(CLI::Range(1.0, 1e7));
+    viewCmd->add_flag("!--no-annotations", view.annotations, "start with annotations off (key A toggles them)");
     viewCmd->add_option("--script", view.script, "actions to run, e.g. \"pause; phase 0.25; opacity 1 0.5; save s.json\" (docs/USER_GUIDE.md)");
 
     try {

@@ -2,6 +2,8 @@
 add_library(phasecast_fusion STATIC
   BrickGrid.cpp
   Camera.cpp
+  CardiacEvents.cpp
+  ColourMaps.cpp
   DefaultScene.cpp
   Landmarks.cpp
   PhaseClock.cpp

@@ -129,7 +129,7 @@ CohortItem parseItem(const Json& value, const fs::path& file, const std::string&
     } catch (const UsageError& e) {
         o.fail(item.views.empty() ? "layout" : "views", e.what());
     }
-    item.annotations = o.boolean("annotations", false);
+    item.annotations = o.boolean("annotations", true);
     if (const Json* j = o.find("jitter"); j && !j->is_null()) {
         if (!j->is_boolean()) o.fail("jitter", "true or false");
         item.jitter = j->get<bool>();

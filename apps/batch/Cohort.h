@@ -30,7 +30,7 @@ struct CohortItem {
     std::string view;             // standard anatomical view; empty = the scene's camera
     std::string layout;           // issue 8's layouts; empty = the 3D view
     std::vector<std::string> views;
-    bool annotations = false;
+    bool annotations = true;   // burnt into pictures and movies unless the item says false
     std::optional<bool> jitter;   // empty: the scene's setting
     std::optional<MovieSettings> movie;
 

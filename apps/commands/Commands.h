@@ -16,6 +16,7 @@ struct RenderArgs {
     std::string view;  // a standard anatomical view; empty = the scene's camera
     bool overwrite = false;
     bool quiet = false;
+    bool annotations = true;  // orientation, phase/time, ED/ES, legend burnt in (--no-annotations)
     // A movie instead of PNG files: `cycles` heart beats at `fps` (MP4 or AVI; PNG frames when
     // no codec opens).
     std::filesystem::path movie;
@@ -62,6 +63,7 @@ struct ViewArgs {
     std::string size = "1280x800";
     std::string script;  // scripted actions (apps/viewer/Script.h)
     double gpuBudgetMiB = 0.0;
+    bool annotations = true;
 };
 int runView(const ViewArgs& args);
 

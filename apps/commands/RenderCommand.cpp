@@ -1,7 +1,8 @@
 // phasecast render FILE|SCENE --out DIR [--size WxH] [--phases all|ed,es|3|0-9]: one PNG per
 // phase, DIR/phase_NNN.png numbered by the reference modality's frame; with --movie FILE
 // [--cycles N] [--fps F], a movie of whole heart cycles instead. The rendering itself is
-// renderScene() (RenderJob.h), which `phasecast batch` runs for every item.
+// renderScene() (RenderJob.h), which `phasecast batch` runs for every item. Annotations are
+// burnt in unless --no-annotations.
 #include "Commands.h"
 
 #include "ConsoleProgress.h"
@@ -9,6 +10,7 @@
 #include "RenderJob.h"
 #include "SceneLoading.h"
 
+#include "io/InputError.h"
 #include "render/GlContext.h"
 
 #include <chrono>
@@ -27,6 +29,7 @@ int runRender(const RenderArgs& args) {
     request.cycles = args.cycles;
     request.fps = args.fps;
     request.gpuBudgetBytes = std::size_t(args.gpuBudgetMiB * 1048576.0);
+    request.annotations = args.annotations;
     if (args.outDir.empty() && args.movie.empty()) throw UsageError("render: --out DIR is needed (or --movie FILE)");
     checkDrawable(request);
 
@@ -35,6 +38,7 @@ int runRender(const RenderArgs& args) {
     fusion::Scene scene = args.input.empty() ? demoScene({}, std::ref(progress)) : loadScene(args.input, std::ref(progress));
     progress.finish();
     const double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (!scene.referenceSequence()) throw io::InputError(args.input, "modalities", "expected a volume or plane modality to render");
     applyStandardView(scene, request.view);
 
     auto context = render::HeadlessContext::create();

@@ -1,0 +1,26 @@
+// A 3D view's annotations from the scene at one phase: screen axes from the camera, the phase
+// and time in the heart cycle, each visible modality's frame, the ED/ES tag, the legend.
+#pragma once
+
+#include "annotations/Annotations.h"
+
+#include "fusion/Scene.h"
+#include "fusion/SceneFrame.h"
+
+namespace phasecast::annotations {
+
+// One heart cycle in ms: from the R peaks when the scene has them (their mean interval), else
+// from the heart rate.
+double cycleMilliseconds(const fusion::Playback& playback);
+
+// Phase, time, frames, ED/ES and legend of the scene at `frame` (no orientation).
+ViewAnnotations sceneAnnotations(const fusion::Scene& scene, const fusion::SceneFrame& frame);
+// The same with the orientation of a 3D view through `camera`.
+ViewAnnotations annotations3d(const fusion::Scene& scene, const fusion::SceneFrame& frame, const fusion::Camera& camera);
+// A slice view: its screen axes in the world (LPS; right and up as the picture shows them) and
+// its scale (mm per pixel at the view's zoom), which adds the scale bar. Slice views call this
+// per view rectangle, then Annotator::draw(target, rect, ...).
+ViewAnnotations annotationsForSlice(const fusion::Scene& scene, const fusion::SceneFrame& frame, const dvec3& screenRight,
+                                    const dvec3& screenUp, double mmPerPixel);
+
+}  // namespace phasecast::annotations
