@@ -3,6 +3,7 @@ add_library(phasecast_fusion STATIC
   Camera.cpp
   DefaultScene.cpp
   Landmarks.cpp
+  Layout.cpp
   PhaseClock.cpp
   PhaseMapping.cpp
   PlaneTexels.cpp
@@ -16,7 +17,9 @@ add_library(phasecast_fusion STATIC
   Speckle.cpp
   SymmetricEigen.cpp
   TransferFunction.cpp
+  Views.cpp
   VolumeSequence.cpp
+  Workspace.cpp
 )
 target_include_directories(phasecast_fusion PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phasecast_fusion PUBLIC glm::glm Threads::Threads)

@@ -4,10 +4,12 @@
 #pragma once
 
 #include "fusion/Camera.h"
+#include "fusion/ColourMap.h"
 #include "fusion/Registration.h"
 #include "fusion/SimulatedUltrasound.h"
 #include "fusion/TransferFunction.h"
 #include "fusion/VolumeSequence.h"
+#include "fusion/Workspace.h"
 
 #include <memory>
 #include <optional>
@@ -65,7 +67,6 @@ struct VolumeLayer {
     Registration registration;
 };
 
-enum class ColorMap { Gray, Hot, Cool };
 // Which pixels of a 2D ultrasound frame are part of the scan (the fan): derived from the frame
 // (its non-zero region, closed over speckle holes), every pixel, or an explicit fan geometry.
 enum class SectorMode { NonZero, All, Fan };
@@ -105,6 +106,7 @@ struct Scene {
     CropBox cropBox;
     RenderSettings render;
     Playback playback;
+    Workspace workspace;  // layout, views, cursor and slice styles of the review workspace
 
     // World bounds of every modality's frame 0 (volumes and planes).
     std::pair<dvec3, dvec3> worldBounds() const;

@@ -1,0 +1,46 @@
+// Layouts of the review workspace: which views a layout holds by default and where each view's
+// rectangle lies in one render target (GL convention: lower-left origin, y up, as
+// render::ViewRect), with a gap of `Gap` pixels between views.
+//   1     one view (3d)
+//   1x2   two side by side (3d | acquired)
+//   2x2   3d | axial over coronal | sagittal
+//   1+3   a large 3d on the left, axial, coronal and sagittal stacked on the right
+//   plane 3d | plane:0 (the registration check beside the volume)
+#pragma once
+
+#include "fusion/ViewSpec.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phasecast::fusion {
+
+enum class LayoutKind { Single, OneByTwo, TwoByTwo, OnePlusThree, PlaneCheck };
+
+const char* layoutName(LayoutKind layout);
+std::optional<LayoutKind> parseLayout(const std::string& name);
+std::size_t layoutSlots(LayoutKind layout);
+// The views a layout shows when the scene names none; `plane` falls back to `acquired` when the
+// scene has no ultrasound plane.
+std::vector<ViewSpec> defaultLayoutViews(LayoutKind layout, std::size_t planeCount);
+
+struct PixelRect {
+    ivec2 origin{0, 0};  // lower-left pixel, y up
+    ivec2 size{0, 0};
+};
+
+inline constexpr int LayoutGap = 2;
+// One rectangle per slot, in slot order, tiling `target` with gaps; every rectangle at least
+// one pixel.
+std::vector<PixelRect> layoutRects(LayoutKind layout, ivec2 target);
+
+// The slot under a point of the target in picture coordinates (top-down, as mouse positions)
+// and that point in the slot's own picture coordinates; nothing in a gap or outside.
+struct SlotHit {
+    std::size_t slot = 0;
+    dvec2 pixel{0.0};
+};
+std::optional<SlotHit> slotAt(const std::vector<PixelRect>& rects, ivec2 target, dvec2 topDown);
+
+}  // namespace phasecast::fusion
