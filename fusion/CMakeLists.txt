@@ -12,6 +12,7 @@ add_library(phasecast_fusion STATIC
   PhantomUltrasound.cpp
   Registration.cpp
   Scene.cpp
+  SliceDrawing.cpp
   TrackedSequence.cpp
   SimulatedUltrasound.cpp
   Speckle.cpp

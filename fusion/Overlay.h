@@ -3,7 +3,8 @@
 // the layer goes over the layers below it (the reference MR first):
 // - Blend: alpha blend with the style's opacity;
 // - Checkerboard: squares of `checkerMm` on the view, alternately this layer and what is below;
-// - ColourFusion: what is below in gray, this layer in a colour map (hot when its map is gray);
+// - ColourFusion: what is below in gray, this layer in a colour map (hot when its map is gray),
+//   its opacity weighted by its own gray (dark ultrasound, i.e. blood, lets the MR through);
 // - Edges: the edges of this layer (its gradient on the view) drawn over what is below;
 // - Swipe: this layer left of `swipe` (a fraction of the view's width), what is below right of it;
 // - Flicker: this layer and what is below in turn, `flickerHz` times a second of wall time.

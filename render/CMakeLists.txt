@@ -9,6 +9,7 @@ add_library(phasecast_render STATIC
   GlContext.cpp
   GpuScene.cpp
   RayCaster.cpp
+  ReslicePass.cpp
   ShaderPreprocessor.cpp
   ShaderSources.cpp
   ${PHASECAST_EMBEDDED_SHADERS}
@@ -18,6 +19,6 @@ target_include_directories(phasecast_render PUBLIC ${PROJECT_SOURCE_DIR} ${PROJE
 target_link_libraries(phasecast_render PUBLIC phasecast_fusion PkgConfig::EPOXY)
 
 # The CPU reference ray-caster: double precision, the same optical model, no GL.
-add_library(phasecast_reference STATIC reference/CpuRayCaster.cpp)
+add_library(phasecast_reference STATIC reference/CpuRayCaster.cpp reference/CpuReslice.cpp)
 target_include_directories(phasecast_reference PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(phasecast_reference PUBLIC phasecast_fusion)

@@ -7,6 +7,7 @@
 #define PC_MAX_PLANES 8       /* ultrasound planes in one ray march */
 #define PC_MAX_CLIP_PLANES 4
 #define PC_TF_SIZE 256        /* entries of every transfer-function row */
+#define PC_MAX_VIEW_LINES 16  /* lines a slice view draws on top: crosshair, plane intersections */
 
 #define PC_UNIT_VOLUME_A 0    /* PC_MAX_VOLUMES units: frame at or before the phase */
 #define PC_UNIT_VOLUME_B 4    /* PC_MAX_VOLUMES units: frame after (temporal blending) */

@@ -1,0 +1,122 @@
+#include "fusion/SliceDrawing.h"
+
+#include <algorithm>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+namespace phasecast::fusion {
+
+namespace {
+
+double modeParameter(const LayerSliceStyle& s, double seconds) {
+    switch (s.mode) {
+    case OverlayMode::Checkerboard: return std::max(s.checkerMm, 0.1);
+    case OverlayMode::Swipe: return std::clamp(s.swipe, 0.0, 1.0);
+    case OverlayMode::Flicker: return flickerShowsLayer(seconds, s.flickerHz) ? 1.0 : 0.0;
+    default: return 0.0;
+    }
+}
+
+// The crosshair through the cursor's pixel, across the view, with a gap of 5 pixels around the
+// cursor so that the anatomy under it stays visible.
+void addCrosshair(std::vector<ColouredSegment>& lines, dvec2 c, ivec2 size) {
+    const double gap = 5.0;
+    const dvec2 s(size);
+    if (c.x < 0.0 || c.y < 0.0 || c.x > s.x || c.y > s.y) return;
+    for (const PixelSegment seg : {PixelSegment{{0.0, c.y}, {c.x - gap, c.y}}, PixelSegment{{c.x + gap, c.y}, {s.x, c.y}},
+                                   PixelSegment{{c.x, 0.0}, {c.x, c.y - gap}}, PixelSegment{{c.x, c.y + gap}, {c.x, s.y}}})
+        lines.push_back({seg, CrosshairColour});
+}
+
+}  // namespace
+
+dvec3 planeLineColour(std::size_t planeLayer) {
+    static const dvec3 colours[] = {{1.0, 0.6, 0.1}, {0.2, 0.8, 1.0}, {1.0, 0.3, 0.9}, {1.0, 1.0, 0.2},
+                                    {0.5, 0.5, 1.0}, {1.0, 0.4, 0.4}, {0.6, 1.0, 0.8}, {0.9, 0.9, 0.9}};
+    return colours[planeLayer % 8];
+}
+
+dvec2 automaticWindow(const std::shared_ptr<const VolumeSequence>& sequence) {
+    struct Entry {
+        std::weak_ptr<const VolumeSequence> sequence;
+        dvec2 window;
+    };
+    static std::mutex mutex;
+    static std::map<const VolumeSequence*, Entry> cache;
+    const std::lock_guard<std::mutex> lock(mutex);
+    std::erase_if(cache, [](const auto& e) { return e.second.sequence.expired(); });
+    const auto it = cache.find(sequence.get());
+    if (it != cache.end() && it->second.sequence.lock() == sequence) return it->second.window;
+    // A strided subset of at most ~1M voxels is enough for percentiles.
+    const std::size_t n = sequence->geometry.voxelCount();
+    const std::size_t stride = std::max<std::size_t>(1, n / (1u << 20));
+    std::vector<double> values;
+    values.reserve(n / stride + 1);
+    for (std::size_t i = 0; i < n; i += stride) values.push_back(sequence->value(0, i));
+    const auto at = [&](double q) {
+        auto k = values.begin() + std::ptrdiff_t(q * double(values.size() - 1));
+        std::nth_element(values.begin(), k, values.end());
+        return *k;
+    };
+    dvec2 w(at(0.01), at(0.99));
+    if (!(w.y > w.x)) w = dvec2(sequence->valueRange().first, sequence->valueRange().second);
+    if (!(w.y > w.x)) w.y = w.x + 1.0;
+    cache[sequence.get()] = {sequence, w};
+    return w;
+}
+
+SliceDrawing describeSlice(const Scene& scene, const SceneFrame& frame, const ViewState& view, ivec2 size,
+                           double seconds) {
+    const Workspace& ws = scene.workspace;
+    const WorldCursor cursor = ws.cursor.value_or(centredCursor(scene));
+    SliceDrawing d;
+    d.geometry = sliceGeometry(scene, frame, view, cursor, size);
+    d.background = scene.render.background;
+    d.lineHalfWidth = std::max(0.5, std::min(size.x, size.y) / 512.0);
+    for (std::size_t i = 0; i < frame.volumes.size(); ++i) {
+        const std::size_t layer = frame.volumes[i].layer;
+        SliceVolume v;
+        v.inFrame = i;
+        v.style = volumeStyle(ws, layer);
+        if (v.style.window > 0.0) {
+            v.windowLo = v.style.level - 0.5 * v.style.window;
+            v.windowHi = v.style.level + 0.5 * v.style.window;
+        } else {
+            const dvec2 w = automaticWindow(scene.volumes[layer].sequence);
+            v.windowLo = w.x, v.windowHi = w.y;
+        }
+        v.modeParameter = modeParameter(v.style, seconds);
+        d.volumes.push_back(v);
+    }
+    if (view.spec.kind == ViewKind::Plane) {
+        for (std::size_t i = 0; i < frame.planes.size(); ++i)
+            if (int(frame.planes[i].layer) == view.spec.plane) {
+                SlicePlane p;
+                p.inFrame = i;
+                p.style = planeStyle(ws, frame.planes[i].layer);
+                p.modeParameter = modeParameter(p.style, seconds);
+                d.plane = p;
+            }
+    }
+    if (ws.intersectionLines)
+        for (std::size_t i = 0; i < frame.planes.size(); ++i) {
+            if (d.plane && d.plane->inFrame == i) continue;
+            if (const auto seg = planeIntersection(frame, i, d.geometry))
+                d.lines.push_back({*seg, planeLineColour(frame.planes[i].layer)});
+        }
+    // In a plane view the cursor is drawn only when it lies on the plane (within 1 mm).
+    if (ws.crosshair && (!d.plane || std::abs(d.geometry.distance(cursor.world)) <= 1.0))
+        addCrosshair(d.lines, d.geometry.pixelAt(cursor.world), size);
+    if (d.lines.size() > MaxSliceLines) d.lines.resize(MaxSliceLines);
+    return d;
+}
+
+double distanceToSegment(dvec2 p, const PixelSegment& s) {
+    const dvec2 ab = s.b - s.a;
+    const double len2 = glm::dot(ab, ab);
+    const double t = len2 > 0.0 ? std::clamp(glm::dot(p - s.a, ab) / len2, 0.0, 1.0) : 0.0;
+    return glm::length(p - (s.a + t * ab));
+}
+
+}  // namespace phasecast::fusion
