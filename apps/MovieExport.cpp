@@ -17,10 +17,11 @@ MovieExport::MovieExport(const fusion::Scene& scene, const MovieRequest& request
     total_ = io::movieFrameCount(request.cycles, request.fps, scene_.playback.bpm, scene_.playback.speed);
 }
 
-bool MovieExport::step(render::RayCaster& caster, const render::GpuScene& gpu) {
+bool MovieExport::step(render::LayoutRenderer& renderer, const render::GpuScene& gpu) {
     if (done()) return false;
     const double phase = io::movieFramePhase(next_, request_.fps, scene_.playback.bpm, scene_.playback.speed);
-    writer_->write(caster.render(scene_, fusion::frameAt(scene_, phase), gpu, request_.size));
+    const double seconds = double(next_) / request_.fps;  // wall time of the frame (flicker)
+    writer_->write(renderer.render(scene_, fusion::frameAt(scene_, phase), gpu, request_.size, seconds));
     ++next_;
     return !done();
 }

@@ -1,12 +1,12 @@
 // A movie export of a scene: one or more heart cycles at a frame rate and size, rendered
-// offscreen by the ray caster, one frame per step() so that the viewer can draw a progress bar
+// offscreen by the layout renderer, one frame per step() so that the viewer can draw a progress bar
 // (and cancel) between frames; `phasecast render --movie` runs the same steps in a loop.
 #pragma once
 
 #include "fusion/Scene.h"
 #include "io/MovieWriter.h"
 #include "render/GpuScene.h"
-#include "render/RayCaster.h"
+#include "render/LayoutRenderer.h"
 
 #include <filesystem>
 #include <memory>
@@ -29,7 +29,8 @@ public:
     MovieExport(const fusion::Scene& scene, const MovieRequest& request);
 
     // Renders and writes the next frame; false once every frame is written.
-    bool step(render::RayCaster& caster, const render::GpuScene& gpu);
+    // Each frame is the scene's workspace layout (one 3D view unless the scene sets another).
+    bool step(render::LayoutRenderer& renderer, const render::GpuScene& gpu);
     bool done() const { return next_ >= total_; }
     double progress() const { return double(next_) / double(total_); }
     std::size_t frameCount() const { return total_; }

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--phases", render.phases, "frames of the reference modality: all, 3, 0-9, 0,5,10-12")->capture_default_str();
     renderCmd->add_option("--view", render.view, "standard view: anterior, posterior, left, right, superior, inferior")
         ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}));
+    renderCmd->add_option("--layout", render.layout, "views composed into one picture: 1, 1x2, 2x2, 1+3, plane");
+    renderCmd->add_option("--views", render.views, "one picture per view: 3d,plane:N,axial,coronal,sagittal,oblique,acquired (files DIR/<view>/phase_NNN.png; plane:N as plane-N)");
     renderCmd->add_flag("--overwrite", render.overwrite, "replace existing pictures");
     renderCmd->add_option("--movie", render.movie, "write a movie (.mp4 or .avi) of whole heart cycles instead of PNGs");
     renderCmd->add_option("--cycles", render.cycles, "heart cycles in the movie")->check(CLI::Range(0.01, 1000.0))->capture_default_str();
@@ -77,6 +79,7 @@ int main(int argc, char** argv) {
     viewCmd->add_option("--capture", view.capture, "write the view to this PNG after --after-frames frames and quit");
     viewCmd->add_option("--after-frames", view.afterFrames, "frames to render before the capture")->check(CLI::Range(1, 100000));
     viewCmd->add_option("--size", view.size, "window size WxH")->capture_default_str();
+    viewCmd->add_option("--layout", view.layout, "views: 1, 1x2, 2x2, 1+3, plane (the scene's when omitted)");
     viewCmd->add_option("--script", view.script, "actions to run, e.g. \"pause; phase 0.25; opacity 1 0.5; save s.json\" (docs/USER_GUIDE.md)");
 
     try {

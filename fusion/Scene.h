@@ -98,7 +98,8 @@ struct PlaneLayer {
 };
 
 struct Scene {
-    static constexpr int Version = 1;
+    // 2: the review workspace (layout, views, cursor, slice styles); 1 still loads.
+    static constexpr int Version = 2;
     std::vector<VolumeLayer> volumes;  // volumes[0] is the reference modality
     std::vector<PlaneLayer> planes;
     Camera camera;

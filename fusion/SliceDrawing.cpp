@@ -99,15 +99,17 @@ SliceDrawing describeSlice(const Scene& scene, const SceneFrame& frame, const Vi
                 d.plane = p;
             }
     }
+    // In a plane view the cursor is drawn only when it lies on the plane (within 1 mm). Later
+    // lines go over earlier ones: plane intersections over the crosshair, which often runs
+    // along them (planes through the cursor).
+    if (ws.crosshair && (!d.plane || std::abs(d.geometry.distance(cursor.world)) <= 1.0))
+        addCrosshair(d.lines, d.geometry.pixelAt(cursor.world), size);
     if (ws.intersectionLines)
         for (std::size_t i = 0; i < frame.planes.size(); ++i) {
             if (d.plane && d.plane->inFrame == i) continue;
             if (const auto seg = planeIntersection(frame, i, d.geometry))
                 d.lines.push_back({*seg, planeLineColour(frame.planes[i].layer)});
         }
-    // In a plane view the cursor is drawn only when it lies on the plane (within 1 mm).
-    if (ws.crosshair && (!d.plane || std::abs(d.geometry.distance(cursor.world)) <= 1.0))
-        addCrosshair(d.lines, d.geometry.pixelAt(cursor.world), size);
     if (d.lines.size() > MaxSliceLines) d.lines.resize(MaxSliceLines);
     return d;
 }

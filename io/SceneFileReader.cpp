@@ -8,6 +8,7 @@
 #include "io/ItkTransformFile.h"
 #include "io/JsonFields.h"
 #include "io/MatrixText.h"
+#include "io/SceneWorkspace.h"
 #include "io/TrackedSequenceReader.h"
 #include "io/VolumeReader.h"
 
@@ -327,6 +328,7 @@ Parsed parseScene(const Json& json, const fs::path& file) {
         else readPlane(m, out);
     }
     readView(root, out.scene);
+    readWorkspace(root, out.scene);
     root.rejectUnknownKeys();
     return out;
 }

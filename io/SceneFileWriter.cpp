@@ -4,6 +4,7 @@
 
 #include "io/InputError.h"
 #include "io/JsonFields.h"
+#include "io/SceneWorkspace.h"
 
 #include <fstream>
 
@@ -121,6 +122,7 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
     const Playback& pb = scene.playback;
     root["playback"] = {{"bpm", pb.bpm},   {"rPeaks", pb.rPeaks},   {"speed", pb.speed},
                         {"loop", pb.loop}, {"playing", pb.playing}, {"phase", pb.phase}};
+    writeWorkspace(scene, root);
     return prettyJson(root);
 }
 

@@ -8,6 +8,7 @@ add_library(phasecast_render STATIC
   gl/Texture.cpp
   GlContext.cpp
   GpuScene.cpp
+  LayoutRenderer.cpp
   RayCaster.cpp
   ReslicePass.cpp
   ShaderPreprocessor.cpp

@@ -14,6 +14,10 @@ struct RenderArgs {
     std::string size = "512x512";
     std::string phases = "all";
     std::string view;  // a standard anatomical view; empty = the scene's camera
+    // The review workspace: a layout composed into one picture per phase (empty = the scene's),
+    // or a list of views written one picture each, DIR/<view>/phase_NNN.png.
+    std::string layout;
+    std::string views;
     bool overwrite = false;
     bool quiet = false;
     // A movie instead of PNG files: `cycles` heart beats at `fps` (MP4 or AVI; PNG frames when
@@ -58,6 +62,7 @@ struct ViewArgs {
     int afterFrames = 0;
     std::string size = "1280x800";
     std::string script;  // scripted actions (apps/viewer/Script.h)
+    std::string layout;  // empty = the scene's
 };
 int runView(const ViewArgs& args);
 

@@ -9,6 +9,7 @@
 #include "viewer/Viewer.h"
 
 #include <cstdio>
+#include <optional>
 #include <ctime>
 
 namespace phasecast::app {
@@ -23,8 +24,17 @@ int runView(const ViewArgs& args) {
     const std::filesystem::path file = args.input;
     // A missing file is refused at once (exit 3); one that fails to parse is shown in the window.
     if (!file.empty() && !std::filesystem::exists(file)) throw io::InputError(file, "", "no such file");
-    Viewer viewer(file.empty() ? SceneSource([](const io::Progress& p) { return demoScene({}, p); })
-                               : SceneSource([file](const io::Progress& p) { return loadScene(file, p); }),
+    std::optional<fusion::LayoutKind> layout;
+    if (!args.layout.empty()) {
+        layout = fusion::parseLayout(args.layout);
+        if (!layout) throw UsageError("view: --layout expects 1, 1x2, 2x2, 1+3 or plane, got '" + args.layout + "'");
+    }
+    const auto withLayout = [layout](fusion::Scene scene) {
+        if (layout) scene.workspace.layout = *layout;
+        return scene;
+    };
+    Viewer viewer(file.empty() ? SceneSource([withLayout](const io::Progress& p) { return withLayout(demoScene({}, p)); })
+                               : SceneSource([file, withLayout](const io::Progress& p) { return withLayout(loadScene(file, p)); }),
                   file, o);
     return viewer.run();
 }

@@ -105,6 +105,12 @@ void onKey(ViewerState& s, int key, int action, int mods) {
             }
             break;
         case GLFW_KEY_TAB: s.showUi = !s.showUi; break;
+        case GLFW_KEY_V: {
+            const fusion::LayoutKind next = fusion::LayoutKind((int(s.scene.workspace.layout) + 1) % 5);
+            setLayout(s, next);
+            s.report(std::string("layout ") + fusion::layoutName(next));
+            break;
+        }
         case GLFW_KEY_H:
         case GLFW_KEY_F1: s.showHelp = !s.showHelp; break;
         case GLFW_KEY_ESCAPE:
@@ -134,11 +140,18 @@ void onMouseButton(ViewerState& s, int button, int action, int mods) {
             pickLandmark(s, s.landmarks.mode == Landmarking::Mode::Reference, framebufferPixel(s, s.lastX, s.lastY));
             return;
         }
+        // In a slice view the left button moves the world cursor (and drags it); the camera
+        // belongs to the 3D view.
+        if (button == GLFW_MOUSE_BUTTON_LEFT && s.sceneReady && clickSliceView(s, framebufferPixel(s, s.lastX, s.lastY))) {
+            s.cursorDragSlot = 1;
+            return;
+        }
         s.dragButton = button;
         s.dragMovesClipPlane = (mods & GLFW_MOD_CONTROL) && button == GLFW_MOUSE_BUTTON_LEFT;
         if ((mods & GLFW_MOD_SHIFT) && button == GLFW_MOUSE_BUTTON_LEFT) s.dragButton = GLFW_MOUSE_BUTTON_MIDDLE;
     } else {
         s.dragButton = -1;
+        s.cursorDragSlot = -1;
     }
 }
 
@@ -146,6 +159,10 @@ void onCursor(ViewerState& s, double x, double y) {
     const double dx = x - s.lastX, dy = y - s.lastY;
     s.lastX = x;
     s.lastY = y;
+    if (s.cursorDragSlot >= 0 && s.sceneReady) {
+        clickSliceView(s, framebufferPixel(s, x, y));
+        return;
+    }
     if (s.dragButton < 0 || !s.sceneReady) return;
     int w = 0, h = 0;
     glfwGetWindowSize(s.window, &w, &h);
@@ -165,13 +182,22 @@ void installInputCallbacks(ViewerState& s) {
     glfwSetCursorPosCallback(s.window, [](GLFWwindow* w, double x, double y) { onCursor(*stateOf(w), x, y); });
     glfwSetScrollCallback(s.window, [](GLFWwindow* w, double, double dy) {
         if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
-        if (stateOf(w)->sceneReady) stateOf(w)->scene.camera.zoom(std::pow(1.1, dy));
+        ViewerState& s = *stateOf(w);
+        if (!s.sceneReady) return;
+        // Over a slice view the wheel steps the slice (one voxel or acquired slice a notch).
+        const dvec2 pixel = framebufferPixel(s, s.lastX, s.lastY);
+        const int notches = int(std::lround(dy));
+        if (notches != 0 && scrollSliceView(s, pixel, notches)) return;
+        s.scene.camera.zoom(std::pow(1.1, dy));
     });
 }
 
 const std::vector<Shortcut>& shortcuts() {
     static const std::vector<Shortcut> list = {
-        {"Left drag", "orbit the camera about its target"},
+        {"Left drag", "orbit the camera about its target (3D view)"},
+        {"Left click / drag in a slice view", "move the world cursor there: every slice view follows"},
+        {"Wheel in a slice view", "step the slice by one voxel (acquired: one slice)"},
+        {"V", "next layout: 1, 1x2, 2x2, 1+3, plane"},
         {"Right drag / wheel", "zoom"},
         {"Middle drag / Shift+left drag", "pan"},
         {"Ctrl+left drag", "move the clip plane along its normal"},

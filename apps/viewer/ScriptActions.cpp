@@ -188,6 +188,44 @@ void ScriptRunner::step(ViewerState& s) {
             throw UsageError("--script: '" + c.text + "': expected modalities, playback, camera, registration, export or help");
         if (c.args[0] == "help") s.showHelp = true;
         else s.openPanel = c.args[0];
+    } else if (n == "layout") {
+        const auto layout = fusion::parseLayout(c.args[0]);
+        if (!layout) throw UsageError("--script: '" + c.text + "': expected 1, 1x2, 2x2, 1+3 or plane");
+        setLayout(s, *layout);
+    } else if (n == "views") {
+        try {
+            scene.workspace.views.clear();
+            for (const fusion::ViewSpec& v : fusion::parseViewList(c.args[0])) {
+                fusion::ViewState state;
+                state.spec = v;
+                scene.workspace.views.push_back(state);
+            }
+        } catch (const std::invalid_argument& e) {
+            throw UsageError("--script: '" + c.text + "': " + e.what());
+        }
+    } else if (n == "cursor") {
+        scene.workspace.cursor = fusion::WorldCursor{{number(c, 0), number(c, 1), number(c, 2)}};
+    } else if (n == "click") {
+        if (!clickSliceView(s, {number(c, 0), number(c, 1)}))
+            throw UsageError("--script: '" + c.text + "': no slice view at that pixel");
+    } else if (n == "scroll") {
+        if (!scrollSliceView(s, {number(c, 0), number(c, 1)}, int(number(c, 2))))
+            throw UsageError("--script: '" + c.text + "': no slice view at that pixel");
+    } else if (n == "overlay") {
+        const std::size_t m = modality(s, c);
+        const ModalityRef ref = modalityAt(scene, m);
+        fusion::LayerSliceStyle& style =
+            ref.plane ? fusion::editPlaneStyle(scene.workspace, ref.index) : fusion::editVolumeStyle(scene.workspace, ref.index);
+        const auto mode = fusion::parseOverlayMode(c.args[1]);
+        if (!mode) throw UsageError("--script: '" + c.text + "': expected blend, checkerboard, fusion, edges, swipe or flicker");
+        style.mode = *mode;
+        if (c.args.size() > 2) {
+            const double x = number(c, 2);
+            if (*mode == fusion::OverlayMode::Checkerboard) style.checkerMm = std::max(x, 0.1);
+            else if (*mode == fusion::OverlayMode::Swipe) style.swipe = std::clamp(x, 0.0, 1.0);
+            else if (*mode == fusion::OverlayMode::Flicker) style.flickerHz = std::max(x, 0.01);
+            else style.opacity = std::clamp(x, 0.0, 1.0);
+        }
     } else if (n == "wait") wait_ = std::max(0, int(number(c, 0)));
     else if (n == "quit") s.quit = true;
 }

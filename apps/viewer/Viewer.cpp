@@ -188,7 +188,7 @@ int Viewer::run() {
     ImGui_ImplOpenGL3_Init("#version 450 core");
 
     s.gpu = std::make_unique<render::GpuScene>();
-    s.caster = std::make_unique<render::RayCaster>();
+    s.caster = std::make_unique<render::LayoutRenderer>();
     if (pendingLoad_.load) s.loader = std::make_unique<SceneLoader>(std::move(pendingLoad_.load), pendingLoad_.path);
     else upload(s);
 
@@ -226,7 +226,7 @@ int Viewer::run() {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glViewport(0, 0, fb.x, fb.y);
         const fusion::SceneFrame frame = s.currentFrame();
-        s.caster->draw(s.scene, frame, *s.gpu, fb);
+        s.views = s.caster->draw(s.scene, frame, *s.gpu, fb, glfwGetTime());
         drawMovieStep(s);
         ++s.framesDrawn;
 

@@ -15,7 +15,7 @@
 #include "fusion/Scene.h"
 #include "fusion/SceneFrame.h"
 #include "render/GpuScene.h"
-#include "render/RayCaster.h"
+#include "render/LayoutRenderer.h"
 
 #include <filesystem>
 #include <map>
@@ -58,7 +58,11 @@ struct ViewerState {
 
     GLFWwindow* window = nullptr;
     std::unique_ptr<render::GpuScene> gpu;
-    std::unique_ptr<render::RayCaster> caster;
+    // The layout renderer (3D views through its ray caster, slice views through the reslice
+    // pass) and where the last frame placed each view (for clicks and scrolling).
+    std::unique_ptr<render::LayoutRenderer> caster;
+    std::vector<render::PlacedView> views;
+    int cursorDragSlot = -1;  // a left drag in a slice view moves the cursor
 
     // Input
     double lastX = 0, lastY = 0;
@@ -116,6 +120,12 @@ void nudgeRegistration(ViewerState& s, std::size_t m, const dvec3& translationMm
 // The modality's registration at the current phase as an ITK transform file (movingFromFixed).
 void saveRegistrationItk(ViewerState& s, std::size_t m, const std::filesystem::path& file, io::Overwrite overwrite);
 void moveClipPlane(ViewerState& s, double mm);
+// The review workspace (ViewLinking.cpp): a click at framebuffer pixel (x, y), rows top-down, in
+// a slice view moves the world cursor there; scrolling there steps the slice. Both return
+// false, doing nothing, when the pixel is not in a slice view.
+bool clickSliceView(ViewerState& s, dvec2 pixel);
+bool scrollSliceView(ViewerState& s, dvec2 pixel, int steps);
+void setLayout(ViewerState& s, fusion::LayoutKind layout);
 // Places half a landmark pair at framebuffer pixel (x, y), rows top-down: on the reference
 // volume (its first opaque hit), or on the landmark modality (its plane or its first opaque hit)
 // completing the pending pair. False, with the reason in s.status, when the ray hits nothing.

@@ -173,7 +173,7 @@ TEST_F(ResliceReference, CrosshairAndIntersectionLinesOnTheirComputedPixels) {
         const int x = int(std::floor(column));
         const double planeTop = drawing.geometry.pixelAt(dvec3(0.0, -40.0, 3.0)).y;
         const double planeBottom = drawing.geometry.pixelAt(dvec3(0.0, 40.0, 3.0)).y;
-        if (y + 0.5 < planeTop + 1 || y + 0.5 > planeBottom - 1 || std::abs(y + 0.5 - cursor.y) < 2) continue;
+        if (y + 0.5 < planeTop + 1 || y + 0.5 > planeBottom - 1) continue;
         EXPECT_TRUE(is(x, y, lineColour)) << "row " << y << " column " << x;
         EXPECT_FALSE(is(x + 2, y, lineColour)) << "row " << y;
         ++onLine;

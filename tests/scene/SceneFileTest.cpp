@@ -287,7 +287,7 @@ TEST(SceneFile, WrongValuesPointAtTheirJsonPath) {
         {"\"preset\": \"cardiac-mr\"", "\"preset\": \"bone\"", "/modalities/0/transferFunction/preset", "\"cardiac-mr\""},
         {"\"bpm\": 75", "\"bpm\": 0", "/playback/bpm", "(0,400]"},
         {"\"bpm\": 75", "\"bpm\": 75, \"rPeaks\": [1, \"x\"]", "/playback/rPeaks/1", "expected a number"},
-        {"\"version\": 1", "\"version\": 2", "/version", "newer phasecast"},
+        {"\"version\": 1", "\"version\": 99", "/version", "newer phasecast"},
         {"\"version\": 1", "\"version\": \"1\"", "/version", "integer"},
         {"\"playback\": {\"bpm\": 75}", "\"camera\": {\"eye\": [0, \"far\", 0]}", "/camera/eye/1", "expected a number"},
         {"\"playback\": {\"bpm\": 75}", "\"clipPlanes\": [{\"normal\": [0, 0, 0]}]", "/clipPlanes/0/normal", "non-zero"},

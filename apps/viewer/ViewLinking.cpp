@@ -1,0 +1,46 @@
+// The review workspace in the viewer: clicks and scrolling in slice views move the one world
+// cursor that every slice view follows; the layout switch.
+#include "viewer/ViewerState.h"
+
+#include "fusion/Views.h"
+
+namespace phasecast::app {
+
+namespace {
+// The slice view under a framebuffer pixel (rows top-down) and the pixel in that view.
+const render::PlacedView* sliceViewAt(const ViewerState& s, dvec2 pixel, dvec2& local) {
+    const ivec2 fb = s.framebufferSize();
+    for (const render::PlacedView& v : s.views) {
+        const double top = fb.y - (v.rect.origin.y + v.rect.size.y);
+        local = dvec2(pixel.x - v.rect.origin.x, pixel.y - top);
+        if (local.x >= 0 && local.y >= 0 && local.x < v.rect.size.x && local.y < v.rect.size.y)
+            return v.geometry ? &v : nullptr;
+    }
+    return nullptr;
+}
+}  // namespace
+
+bool clickSliceView(ViewerState& s, dvec2 pixel) {
+    dvec2 local;
+    const render::PlacedView* v = sliceViewAt(s, pixel, local);
+    if (!v) return false;
+    s.scene.workspace.cursor = fusion::clickCursor(*v->geometry, local);
+    return true;
+}
+
+bool scrollSliceView(ViewerState& s, dvec2 pixel, int steps) {
+    dvec2 local;
+    const render::PlacedView* v = sliceViewAt(s, pixel, local);
+    if (!v) return false;
+    const fusion::SceneFrame frame = s.currentFrame();
+    const fusion::WorldCursor cursor = s.scene.workspace.cursor.value_or(fusion::centredCursor(s.scene));
+    s.scene.workspace.cursor = fusion::scrollCursor(s.scene, frame, v->view, *v->geometry, cursor, steps);
+    return true;
+}
+
+void setLayout(ViewerState& s, fusion::LayoutKind layout) {
+    s.scene.workspace.layout = layout;
+    s.views.clear();  // placed again by the next frame
+}
+
+}  // namespace phasecast::app

@@ -1,0 +1,88 @@
+#include "render/LayoutRenderer.h"
+
+#include <epoxy/gl.h>
+
+namespace phasecast::render {
+
+using namespace fusion;
+
+namespace {
+// The colour of the gaps between views: dark gray, so that black backgrounds stay apart.
+constexpr std::uint8_t GapColour[4] = {48, 48, 52, 255};
+constexpr std::uint8_t EmptyColour[4] = {16, 16, 20, 255};
+
+bool viewable(const SceneFrame& frame, int planeLayer) {
+    for (const PlaneAtPhase& p : frame.planes)
+        if (int(p.layer) == planeLayer) return true;
+    return false;
+}
+}  // namespace
+
+std::vector<ViewRect> layoutViewRects(LayoutKind layout, ivec2 size) {
+    std::vector<ViewRect> rects;
+    for (const PixelRect& r : layoutRects(layout, size)) rects.push_back({r.origin, r.size});
+    return rects;
+}
+
+PlacedView LayoutRenderer::renderView(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
+                                      const ViewState& view, const gl::Framebuffer& target, ViewRect rect, double seconds) {
+    PlacedView placed{view, rect, std::nullopt};
+    if (!view.spec.isSlice()) {
+        caster_.march(scene, frame, gpu, target, rect);
+        return placed;
+    }
+    if (view.spec.kind == ViewKind::Plane && !viewable(frame, view.spec.plane)) {
+        // The plane is hidden (or gone): an empty view rather than another plane's picture.
+        glClearTexSubImage(target.colour().id(), 0, rect.origin.x, rect.origin.y, 0, rect.size.x, rect.size.y, 1, GL_RGBA,
+                           GL_UNSIGNED_BYTE, EmptyColour);
+        return placed;
+    }
+    const SliceDrawing drawing = describeSlice(scene, frame, view, rect.size, seconds);
+    reslice_.draw(scene, frame, gpu, drawing, target, rect);
+    placed.geometry = drawing.geometry;
+    return placed;
+}
+
+std::vector<PlacedView> LayoutRenderer::render(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
+                                               const gl::Framebuffer& target, double seconds) {
+    const ivec2 size(target.width(), target.height());
+    const std::vector<ViewState> views = slotViews(scene.workspace, scene.planes.size());
+    const std::vector<ViewRect> rects = layoutViewRects(scene.workspace.layout, size);
+    if (rects.size() > 1) glClearTexImage(target.colour().id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GapColour);
+    std::vector<PlacedView> placed;
+    for (std::size_t i = 0; i < rects.size() && i < views.size(); ++i)
+        placed.push_back(renderView(scene, frame, gpu, views[i], target, rects[i], seconds));
+    return placed;
+}
+
+const gl::Framebuffer& LayoutRenderer::offscreen(ivec2 size) {
+    if (!offscreen_ || offscreen_->width() != size.x || offscreen_->height() != size.y)
+        offscreen_ = std::make_unique<gl::Framebuffer>(size.x, size.y);
+    return *offscreen_;
+}
+
+RgbaImage LayoutRenderer::render(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, ivec2 size,
+                                  double seconds) {
+    const gl::Framebuffer& target = offscreen(size);
+    render(scene, frame, gpu, target, seconds);
+    return target.read();
+}
+
+RgbaImage LayoutRenderer::renderSingle(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
+                                       const ViewState& view, ivec2 size, double seconds) {
+    const gl::Framebuffer& target = offscreen(size);
+    renderView(scene, frame, gpu, view, target, {{0, 0}, size}, seconds);
+    return target.read();
+}
+
+std::vector<PlacedView> LayoutRenderer::draw(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
+                                             ivec2 viewport, double seconds) {
+    GLint window = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &window);
+    const gl::Framebuffer& target = offscreen(viewport);
+    std::vector<PlacedView> placed = render(scene, frame, gpu, target, seconds);
+    target.blitTo(GLuint(window));
+    return placed;
+}
+
+}  // namespace phasecast::render
