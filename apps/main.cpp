@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
     benchCmd->add_option("--phases", bench.phases, "phantom phases")->check(CLI::Range(1, 256))->capture_default_str();
     benchCmd->add_option("--step", bench.step, "ray step, fraction of the finest voxel spacing")->check(CLI::Range(0.05, 4.0))->capture_default_str();
     benchCmd->add_option("--json", bench.json, "write the figures as JSON");
+    benchCmd->add_option("--layout", bench.layout, "instead: the layout's cost (1, 1x2, 2x2, 1+3, plane) against the 3D view alone, and a slice view's");
     benchCmd->add_flag("--fused", bench.fused, "phantom only: add two ultrasound planes and a 3D ultrasound sequence");
 
     app::ViewArgs view;

@@ -1,6 +1,6 @@
 # The benchmark (shared by `phasecast bench`) and the lean GPU binary `phasecast-gpu`: render +
 # fusion only (no VTK, no OpenCV), small enough to carry to a GPU machine with its libraries.
-add_library(phasecast_bench STATIC Benchmark.cpp BenchScenes.cpp)
+add_library(phasecast_bench STATIC Benchmark.cpp BenchScenes.cpp LayoutBench.cpp)
 target_include_directories(phasecast_bench PUBLIC ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(phasecast_bench PUBLIC phasecast_render nlohmann_json::nlohmann_json)
 

@@ -3,6 +3,7 @@
 //   phasecast-gpu bench [--size WxH] [--volume N] [--phases P] [--frames F] [--json FILE]
 #include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
+#include "bench/LayoutBench.h"
 
 #include "fusion/DefaultScene.h"
 #include "fusion/Phantom.h"
@@ -43,6 +44,8 @@ int main(int argc, char** argv) {
     int usVolume = 96;
     bench->add_flag("--fused", fused, "add two ultrasound planes and a 3D ultrasound sequence to the MR");
     bench->add_option("--us-volume", usVolume, "voxels per axis of the 3D ultrasound")->check(CLI::Range(8, 512));
+    std::string layoutName;
+    bench->add_option("--layout", layoutName, "instead: the layout's cost (1, 1x2, 2x2, 1+3, plane) against the 3D view alone");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -58,6 +61,14 @@ int main(int argc, char** argv) {
         if (fused) scene = bench::withPhantomUltrasound(std::move(scene), usVolume);
         const auto t1 = std::chrono::steady_clock::now();
         scene.render.stepScale = stepScale;
+        if (!layoutName.empty()) {
+            const auto layout = fusion::parseLayout(layoutName);
+            if (!layout) throw std::invalid_argument("--layout expects 1, 1x2, 2x2, 1+3 or plane");
+            const bench::LayoutCost cost = bench::runLayoutBenchmark(scene, *layout, parseSize(size), frames);
+            std::printf("%s", cost.table().c_str());
+            if (!json.empty()) std::ofstream(json) << cost.toJson().dump(2) << "\n";
+            return 0;
+        }
         bench::BenchOptions o;
         o.size = parseSize(size);
         o.frames = frames;

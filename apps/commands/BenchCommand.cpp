@@ -8,11 +8,13 @@
 
 #include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
+#include "bench/LayoutBench.h"
 #include "io/AtomicFile.h"
 #include "render/GlContext.h"
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 
 namespace phasecast::app {
 
@@ -27,9 +29,21 @@ int runBench(const BenchArgs& args) {
     if (args.input.empty() && args.fused) scene = bench::withPhantomUltrasound(std::move(scene));
     progress.finish();
     scene.render.stepScale = args.step;
+    std::optional<fusion::LayoutKind> layout;
+    if (!args.layout.empty() && !(layout = fusion::parseLayout(args.layout)))
+        throw UsageError("bench: --layout expects 1, 1x2, 2x2, 1+3 or plane, got '" + args.layout + "'");
     auto context = render::HeadlessContext::create();
     render::requireGl45();
     std::printf("GL_RENDERER %s\n", render::glRendererString().c_str());
+    if (layout) {
+        const bench::LayoutCost cost = bench::runLayoutBenchmark(scene, *layout, o.size, o.frames);
+        std::printf("%s", cost.table().c_str());
+        if (!args.json.empty())
+            io::writeAtomically(args.json, io::Overwrite::Yes, [&](const std::filesystem::path& tmp) {
+                std::ofstream(tmp) << cost.toJson().dump(2) << "\n";
+            });
+        return 0;
+    }
     bench::BenchReport report = bench::runBenchmark(scene, o);
     report.context = context->description();
     std::printf("%s", report.table().c_str());

@@ -52,6 +52,7 @@ struct BenchArgs {
     int phases = 20;
     double step = 0.5;
     bool fused = false;  // add the phantom's two ultrasound planes and 3D ultrasound
+    std::string layout;  // non-empty: the layout's cost against the 3D view alone (LayoutBench.h)
     std::string json;
 };
 int runBench(const BenchArgs& args);

@@ -1,0 +1,37 @@
+// What a layout costs against the 3D view alone (`bench --layout L`): median GPU and wall time per
+// beating frame (the phase changes every frame, by rebinding resident textures) of the 3D view
+// alone, of layout L, and of one slice view (axial) alone, all at the same picture size.
+// The targets (issue 8): 2x2 <= 1.3 x the 3D view at 1920x1080; a slice view <= 5 % of it.
+#pragma once
+
+#include "fusion/Scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace phasecast::bench {
+
+struct LayoutCost {
+    std::string layout;
+    ivec2 size{0, 0};
+    int frames = 0;
+    double threeDGpuMs = 0, layoutGpuMs = 0, sliceGpuMs = 0;
+    double threeDWallMs = 0, layoutWallMs = 0, sliceWallMs = 0;  // up to glFinish, per frame
+    // Ratios from GPU time where the driver times (a 3D view takes more than a microsecond),
+    // else from wall time (llvmpipe's timer reads about 0).
+    bool gpuTimed() const { return threeDGpuMs > 1e-3; }
+    double layoutRatio() const {
+        return gpuTimed() ? layoutGpuMs / threeDGpuMs : threeDWallMs > 0 ? layoutWallMs / threeDWallMs : 0.0;
+    }
+    double sliceRatio() const {
+        return gpuTimed() ? sliceGpuMs / threeDGpuMs : threeDWallMs > 0 ? sliceWallMs / threeDWallMs : 0.0;
+    }
+    nlohmann::json toJson() const;
+    std::string table() const;
+};
+
+// Needs a current GL 4.5 context.
+LayoutCost runLayoutBenchmark(const fusion::Scene& scene, fusion::LayoutKind layout, ivec2 size, int frames, int warmup = 10);
+
+}  // namespace phasecast::bench
