@@ -42,7 +42,8 @@ struct SliceGeometry {
     dvec3 stepDown() const { return -up * mmPerPixel; }
 };
 
-// The cursor at the centre of the reference volume (or of the scene's bounds).
+// The cursor at the centre of the reference volume (or of the scene's bounds). Slice views fit
+// the same box: the reference volume's, else the scene's.
 WorldCursor centredCursor(const Scene& scene);
 
 // The reference volume's voxel grid at this frame (registration applied): world from index.
