@@ -114,6 +114,29 @@ SliceDrawing describeSlice(const Scene& scene, const SceneFrame& frame, const Vi
     return d;
 }
 
+std::vector<ColouredSegment> cursorMarker(const Camera& camera, ivec2 size, const WorldCursor& cursor, double halfLengthMm) {
+    const RayBasis b = camera.rayBasis(double(size.x) / double(size.y));
+    // The inverse of dir ~ forward + ndc.x * rightStep + ndc.y * upStep (rightStep and upStep are
+    // orthogonal to forward).
+    const auto project = [&](const dvec3& p, dvec2& pixel) {
+        const dvec3 d = p - b.eye;
+        const double depth = glm::dot(d, b.forward);
+        if (depth <= 1e-6) return false;
+        const double x = glm::dot(d, b.rightStep) / (glm::dot(b.rightStep, b.rightStep) * depth);
+        const double y = glm::dot(d, b.upStep) / (glm::dot(b.upStep, b.upStep) * depth);
+        pixel = {(x + 1.0) * 0.5 * size.x, (1.0 - y) * 0.5 * size.y};
+        return true;
+    };
+    std::vector<ColouredSegment> lines;
+    for (int axis = 0; axis < 3; ++axis) {
+        dvec3 offset(0.0);
+        offset[axis] = halfLengthMm;
+        dvec2 a, c;
+        if (project(cursor.world - offset, a) && project(cursor.world + offset, c)) lines.push_back({{a, c}, CrosshairColour});
+    }
+    return lines;
+}
+
 double distanceToSegment(dvec2 p, const PixelSegment& s) {
     const dvec2 ab = s.b - s.a;
     const double len2 = glm::dot(ab, ab);

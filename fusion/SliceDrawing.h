@@ -56,6 +56,11 @@ dvec2 automaticWindow(const std::shared_ptr<const VolumeSequence>& sequence);
 SliceDrawing describeSlice(const Scene& scene, const SceneFrame& frame, const ViewState& view, ivec2 size,
                            double seconds = 0.0);
 
+// The world cursor as a marker in a 3D view of `size` pixels: three segments along the LPS
+// axes through it, `halfLengthMm` each way, projected through the camera's ray basis (the rays
+// the march sends), in the view's top-down pixels. Segments behind the eye are left out.
+std::vector<ColouredSegment> cursorMarker(const Camera& camera, ivec2 size, const WorldCursor& cursor, double halfLengthMm);
+
 // Distance from a point to a segment, in pixels (the line test of the pass and the reference).
 double distanceToSegment(dvec2 p, const PixelSegment& s);
 

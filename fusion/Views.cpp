@@ -53,21 +53,6 @@ double fittedMmPerPixel(const dvec3& lo, const dvec3& hi, const dvec3& right, co
     return 1.04 * std::max(2.0 * r / size.x, 2.0 * u / size.y);
 }
 
-// What slice views fit: the reference volume's box (the first visible volume), else the
-// scene's bounds. Ultrasound planes often reach far beyond the MR; fitting them would shrink
-// the anatomy.
-std::pair<dvec3, dvec3> fittedBounds(const Scene& scene, const SceneFrame& frame) {
-    if (frame.volumes.empty()) return scene.worldBounds();
-    const dmat4 worldFromTexture = glm::inverse(frame.volumes[0].textureFromWorld);
-    dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-    for (int i = 0; i < 8; ++i) {
-        const dvec3 p = transformPoint(worldFromTexture, dvec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    return {lo, hi};
-}
-
 }  // namespace
 
 std::string ViewSpec::name() const {
@@ -135,8 +120,23 @@ std::optional<dmat4> referenceWorldFromIndex(const Scene& scene, const SceneFram
     return std::nullopt;
 }
 
+// What slice views fit: the reference volume's box (the first visible volume), else the
+// scene's bounds. Ultrasound planes often reach far beyond the MR; fitting them would shrink
+// the anatomy.
+std::pair<dvec3, dvec3> sliceFitBounds(const Scene& scene, const SceneFrame& frame) {
+    if (frame.volumes.empty()) return scene.worldBounds();
+    const dmat4 worldFromTexture = glm::inverse(frame.volumes[0].textureFromWorld);
+    dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+    for (int i = 0; i < 8; ++i) {
+        const dvec3 p = transformPoint(worldFromTexture, dvec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    return {lo, hi};
+}
+
 WorldCursor centredCursor(const Scene& scene) {
-    const auto [lo, hi] = fittedBounds(scene, frameAt(scene, 0.0));
+    const auto [lo, hi] = sliceFitBounds(scene, frameAt(scene, 0.0));
     return {0.5 * (lo + hi)};
 }
 
@@ -153,7 +153,7 @@ SliceGeometry sliceGeometry(const Scene& scene, const SceneFrame& frame, const V
     if (size.x < 1 || size.y < 1) throw std::invalid_argument("a view needs at least one pixel");
     SliceGeometry g;
     g.size = size;
-    const auto [lo, hi] = fittedBounds(scene, frame);
+    const auto [lo, hi] = sliceFitBounds(scene, frame);
     dvec3 through = cursor.world;  // a point of the slice plane
     switch (view.spec.kind) {
     case ViewKind::ThreeD: throw std::invalid_argument("the 3d view has no slice geometry");

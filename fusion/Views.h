@@ -45,6 +45,7 @@ struct SliceGeometry {
 // The cursor at the centre of the reference volume (or of the scene's bounds). Slice views fit
 // the same box: the reference volume's, else the scene's.
 WorldCursor centredCursor(const Scene& scene);
+std::pair<dvec3, dvec3> sliceFitBounds(const Scene& scene, const SceneFrame& frame);
 
 // The reference volume's voxel grid at this frame (registration applied): world from index.
 // Nothing when the scene has no visible volume.

@@ -9,6 +9,7 @@ add_library(phasecast_render STATIC
   GlContext.cpp
   GpuScene.cpp
   LayoutRenderer.cpp
+  LinePass.cpp
   RayCaster.cpp
   ReslicePass.cpp
   ShaderPreprocessor.cpp

@@ -2,6 +2,8 @@
 
 #include <epoxy/gl.h>
 
+#include <algorithm>
+
 namespace phasecast::render {
 
 using namespace fusion;
@@ -29,6 +31,13 @@ PlacedView LayoutRenderer::renderView(const Scene& scene, const SceneFrame& fram
     PlacedView placed{view, rect, std::nullopt};
     if (!view.spec.isSlice()) {
         caster_.march(scene, frame, gpu, target, rect);
+        if (markCursor_ && scene.workspace.crosshair) {
+            // The cursor's marker: 4 % of the reference volume's diagonal each way.
+            const WorldCursor cursor = scene.workspace.cursor.value_or(centredCursor(scene));
+            const auto [lo, hi] = sliceFitBounds(scene, frame);
+            lines_.draw(cursorMarker(scene.camera, rect.size, cursor, 0.04 * glm::length(hi - lo)),
+                        std::max(0.5, std::min(rect.size.x, rect.size.y) / 512.0), target, rect);
+        }
         return placed;
     }
     if (view.spec.kind == ViewKind::Plane && !viewable(frame, view.spec.plane)) {
@@ -49,9 +58,13 @@ std::vector<PlacedView> LayoutRenderer::render(const Scene& scene, const SceneFr
     const std::vector<ViewState> views = slotViews(scene.workspace, scene.planes.size());
     const std::vector<ViewRect> rects = layoutViewRects(scene.workspace.layout, size);
     if (rects.size() > 1) glClearTexImage(target.colour().id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GapColour);
+    // The 3D views mark the cursor only where slice views follow it.
+    markCursor_ = std::any_of(views.begin(), views.begin() + std::ptrdiff_t(std::min(views.size(), rects.size())),
+                              [](const ViewState& v) { return v.spec.isSlice(); });
     std::vector<PlacedView> placed;
     for (std::size_t i = 0; i < rects.size() && i < views.size(); ++i)
         placed.push_back(renderView(scene, frame, gpu, views[i], target, rects[i], seconds));
+    markCursor_ = false;
     return placed;
 }
 

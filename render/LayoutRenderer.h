@@ -1,5 +1,6 @@
 // Renders a scene's workspace layout into one render target: each view of the layout into its
-// rectangle, 3D views through RayCaster::march and slice/plane views through ReslicePass, over
+// rectangle, 3D views through RayCaster::march (with the world cursor's marker, when the layout
+// has slice views that follow it) and slice/plane views through ReslicePass, over
 // one GpuScene (every view reads the same resident textures). Used by `phasecast render`, the
 // viewer, movies and the benchmark.
 //
@@ -11,6 +12,7 @@
 #include "fusion/Image.h"
 #include "fusion/SliceDrawing.h"
 #include "render/GpuScene.h"
+#include "render/LinePass.h"
 #include "render/RayCaster.h"
 #include "render/ReslicePass.h"
 #include "render/ViewRect.h"
@@ -56,6 +58,8 @@ private:
     const gl::Framebuffer& offscreen(ivec2 size);
     RayCaster caster_;
     ReslicePass reslice_;
+    LinePass lines_;
+    bool markCursor_ = false;  // while rendering a layout with slice views
     std::unique_ptr<gl::Framebuffer> offscreen_;
 };
 

@@ -38,6 +38,26 @@ bool scrollSliceView(ViewerState& s, dvec2 pixel, int steps) {
     return true;
 }
 
+bool threeDViewAt(const ViewerState& s, dvec2 pixel, ivec2& size, dvec2& local) {
+    if (s.views.empty()) {
+        size = s.framebufferSize();
+        local = pixel;
+        return true;
+    }
+    const ivec2 fb = s.framebufferSize();
+    for (const render::PlacedView& v : s.views) {
+        const double top = fb.y - (v.rect.origin.y + v.rect.size.y);
+        const dvec2 p(pixel.x - v.rect.origin.x, pixel.y - top);
+        if (p.x >= 0 && p.y >= 0 && p.x < v.rect.size.x && p.y < v.rect.size.y &&
+            v.view.spec.kind == fusion::ViewKind::ThreeD) {
+            size = v.rect.size;
+            local = p;
+            return true;
+        }
+    }
+    return false;
+}
+
 void setLayout(ViewerState& s, fusion::LayoutKind layout) {
     s.scene.workspace.layout = layout;
     s.views.clear();  // placed again by the next frame

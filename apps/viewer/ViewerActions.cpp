@@ -192,7 +192,13 @@ void moveClipPlane(ViewerState& s, double mm) {
 
 bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel) {
     const fusion::SceneFrame frame = s.currentFrame();
-    const fusion::PickRay ray = fusion::rayThroughPixel(s.scene.camera, s.framebufferSize(), pixel);
+    // In a layout, the ray goes through the 3D view under the pixel, in that view's rectangle.
+    ivec2 viewSize = s.framebufferSize();
+    if (!threeDViewAt(s, pixel, viewSize, pixel)) {
+        s.report("landmarks: click in a 3D view", true);
+        return false;
+    }
+    const fusion::PickRay ray = fusion::rayThroughPixel(s.scene.camera, viewSize, pixel);
     if (reference) {
         if (s.scene.volumes.empty()) {
             s.report("landmarks: the scene has no reference volume", true);

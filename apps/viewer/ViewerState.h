@@ -126,6 +126,9 @@ void moveClipPlane(ViewerState& s, double mm);
 bool clickSliceView(ViewerState& s, dvec2 pixel);
 bool scrollSliceView(ViewerState& s, dvec2 pixel, int steps);
 void setLayout(ViewerState& s, fusion::LayoutKind layout);
+// The 3D view under framebuffer pixel `pixel`: its size and the pixel in it. Before the first
+// frame placed any view, the whole framebuffer counts as one 3D view.
+bool threeDViewAt(const ViewerState& s, dvec2 pixel, ivec2& size, dvec2& local);
 // Places half a landmark pair at framebuffer pixel (x, y), rows top-down: on the reference
 // volume (its first opaque hit), or on the landmark modality (its plane or its first opaque hit)
 // completing the pending pair. False, with the reason in s.status, when the ray hits nothing.

@@ -1,13 +1,14 @@
 // The review workspace through the viewer under Xvfb: every layout's capture equals
 // `phasecast render --layout` of the same phase and shows what it should (each view is not
 // blank, the slice views differ from one another); a click in the axial view moves the world
-// cursor to the computed point (saved in the session) and moves the crosshair of the coronal and
-// sagittal views but not the 3D view; the wheel steps the slice by one voxel.
+// cursor to the computed point (saved in the session), moves the crosshair of the coronal and
+// sagittal views and, in the 3D view, only the cursor's marker; the wheel steps one voxel.
 #include "support/ImageCompare.h"
 #include "support/RunCommand.h"
 
 #include "fusion/Layout.h"
 #include "fusion/SceneFrame.h"
+#include "fusion/SliceDrawing.h"
 #include "fusion/Views.h"
 #include "io/PngWriter.h"
 #include "io/SceneFile.h"
@@ -124,7 +125,26 @@ TEST_F(ViewerLayoutTest, AClickInAxialMovesTheCursorAndTheOtherSlicesFollow) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(saved["workspace"]["cursor"][c].get<double>(), expected[c], 1e-6) << c;
 
     const fusion::RgbaImage before = io::readPng(dir / "before.png"), after = io::readPng(dir / "after.png");
-    EXPECT_EQ(compareImages(crop(before, rects[0]), crop(after, rects[0])).maxDifference, 0) << "the 3D view changed";
+    // In the 3D view only the cursor's marker moved: every changed pixel lies on the marker at
+    // the old or the new cursor (segments projected by the view model), and some did change.
+    {
+        const auto [lo, hi] = fusion::sliceFitBounds(s, frame);
+        const double half = 0.04 * glm::length(hi - lo);
+        std::vector<fusion::ColouredSegment> marks = fusion::cursorMarker(s.camera, rects[0].size, fusion::centredCursor(s), half);
+        for (const auto& m : fusion::cursorMarker(s.camera, rects[0].size, fusion::WorldCursor{expected}, half)) marks.push_back(m);
+        ASSERT_EQ(marks.size(), 6u);
+        const fusion::RgbaImage a = crop(before, rects[0]), b = crop(after, rects[0]);
+        int changed = 0;
+        for (int y = 0; y < a.height; ++y)
+            for (int x = 0; x < a.width; ++x) {
+                if (std::equal(a.at(x, y), a.at(x, y) + 3, b.at(x, y))) continue;
+                ++changed;
+                double nearest = 1e9;
+                for (const auto& m : marks) nearest = std::min(nearest, fusion::distanceToSegment({x + 0.5, y + 0.5}, m.segment));
+                EXPECT_LE(nearest, 1.0) << "3D view pixel (" << x << ", " << y << ") changed off the cursor marker";
+            }
+        EXPECT_GT(changed, 4) << "the 3D cursor marker did not move";
+    }
     for (std::size_t slot : {2u, 3u})
         EXPECT_GT(compareImages(crop(before, rects[slot]), crop(after, rects[slot])).meanDifference, 0.5)
             << "slice view " << slot << " did not follow the cursor";
