@@ -48,7 +48,7 @@ const std::map<std::string, Signature>& signatures() {
         {"movie", {1, 5, "movie FILE [CYCLES] [FPS] [WxH] [overwrite]   MP4/AVI export (waits for it)"}},
         {"capture", {1, 1, "capture FILE              the view at window size, replacing FILE"}},
         {"grab", {1, 1, "grab FILE                 the whole window with its panels (for documentation)"}},
-        {"panel", {1, 1, "panel NAME                open a panel: modalities, playback, camera, registration, export, help"}},
+        {"panel", {1, 1, "panel NAME                open a panel: modalities, playback, camera, views, registration, export, help"}},
         {"layout", {1, 1, "layout 1|1x2|2x2|1+3|plane   the views' layout"}},
         {"views", {1, 1, "views V,V,...             the view of each slot: 3d, plane:N, axial, coronal, sagittal, oblique, acquired"}},
         {"cursor", {3, 3, "cursor X Y Z              move the world cursor to (X, Y, Z) mm"}},

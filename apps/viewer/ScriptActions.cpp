@@ -183,9 +183,9 @@ void ScriptRunner::step(ViewerState& s) {
     } else if (n == "grab") {
         s.pendingGrab = c.args[0];
     } else if (n == "panel") {
-        static const char* names[] = {"modalities", "playback", "camera", "registration", "export", "help"};
+        static const char* names[] = {"modalities", "playback", "camera", "views", "registration", "export", "help"};
         if (std::find(std::begin(names), std::end(names), c.args[0]) == std::end(names))
-            throw UsageError("--script: '" + c.text + "': expected modalities, playback, camera, registration, export or help");
+            throw UsageError("--script: '" + c.text + "': expected modalities, playback, camera, views, registration, export or help");
         if (c.args[0] == "help") s.showHelp = true;
         else s.openPanel = c.args[0];
     } else if (n == "layout") {

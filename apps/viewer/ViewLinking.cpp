@@ -59,7 +59,9 @@ bool threeDViewAt(const ViewerState& s, dvec2 pixel, ivec2& size, dvec2& local) 
 }
 
 void setLayout(ViewerState& s, fusion::LayoutKind layout) {
+    // A new layout shows its own views (as `render --layout` does).
     s.scene.workspace.layout = layout;
+    s.scene.workspace.views.clear();
     s.views.clear();  // placed again by the next frame
 }
 

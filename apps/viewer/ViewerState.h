@@ -143,6 +143,7 @@ void drawModalitiesPanel(ViewerState& s);
 void drawTransferFunctionEditor(ViewerState& s, std::size_t volumeLayer);
 void drawPlaybackPanel(ViewerState& s);
 void drawCameraPanel(ViewerState& s);
+void drawViewsPanel(ViewerState& s);
 void drawRegistrationPanel(ViewerState& s);
 void drawExportPanel(ViewerState& s);
 void drawHelpPanel(ViewerState& s);
