@@ -50,6 +50,14 @@ void drawSlots(ViewerState& s) {
                 changed = true;
             }
         }
+        if (slots[i].spec.kind == fusion::ViewKind::Oblique) {
+            const dvec3 n = slots[i].obliqueNormal;
+            float f[3] = {float(n.x), float(n.y), float(n.z)};
+            if (ImGui::DragFloat3("oblique normal", f, 0.01f, -1.0f, 1.0f, "%.2f") && glm::length(glm::vec3(f[0], f[1], f[2])) > 1e-3f) {
+                slots[i].obliqueNormal = glm::normalize(dvec3(f[0], f[1], f[2]));
+                changed = true;
+            }
+        }
         ImGui::PopID();
     }
     if (changed) w.views = slots;

@@ -8,7 +8,9 @@
 
 #include "fusion/Phantom.h"
 #include "fusion/SliceDrawing.h"
+#include "render/Bindings.h"
 #include "render/GpuScene.h"
+#include "render/ShaderPreprocessor.h"
 #include "render/ReslicePass.h"
 #include "render/reference/CpuReslice.h"
 
@@ -201,4 +203,31 @@ TEST_F(ResliceReference, ViewsBindResidentPhasesWithoutUploading) {
         previous = now;
     }
     EXPECT_EQ(gpu.uploadCount(), uploads);
+}
+
+// Every variant the reslice pass can ask for compiles and links (a shipped shader that fails is
+// a test failure): each overlay mode for a volume above the reference and for the plane, with
+// and without temporal blending, no volume at all, the most volumes; and the line pass.
+TEST_F(ResliceReference, EveryVariantCompiles) {
+    std::vector<std::vector<std::string>> variants;
+    for (int mode = 0; mode < 6; ++mode)
+        for (bool blend : {false, true}) {
+            std::vector<std::string> d = {"NUM_VOLUMES 2", "VOLUME_MODES 0," + std::to_string(mode), "PLANE_OVERLAY",
+                                          "PLANE_MODE " + std::to_string(mode)};
+            if (blend) d.push_back("TEMPORAL_BLEND");
+            variants.push_back(d);
+        }
+    variants.push_back({"NUM_VOLUMES 0", "PLANE_OVERLAY", "PLANE_MODE 3"});
+    variants.push_back({"NUM_VOLUMES 0"});
+    variants.push_back({"NUM_VOLUMES " + std::to_string(PC_MAX_VOLUMES), "VOLUME_MODES 0,3,1,2"});
+    for (const auto& d : variants) {
+        try {
+            render::gl::Program::buildCompute("reslice.comp", d);
+        } catch (const render::ShaderError& e) {
+            std::string v;
+            for (const auto& s : d) v += s + "; ";
+            ADD_FAILURE() << "variant " << v << "\n" << e.what();
+        }
+    }
+    EXPECT_NO_THROW(render::gl::Program::buildCompute("lines.comp", {}));
 }
