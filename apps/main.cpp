@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--view", render.view, "standard view: anterior, posterior, left, right, superior, inferior")
         ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}));
     renderCmd->add_option("--layout", render.layout, "views composed into one picture: 1, 1x2, 2x2, 1+3, plane");
-    renderCmd->add_option("--views", render.views, "one picture per view: 3d,plane:N,axial,coronal,sagittal,oblique,acquired (files DIR/<view>/phase_NNN.png; plane:N as plane-N)");
+    auto* viewsOption = renderCmd->add_option("--views", render.views, "one picture per view: 3d,plane:N,axial,coronal,sagittal,oblique,acquired (files DIR/<view>/phase_NNN.png; plane:N as plane-N)");
     renderCmd->add_flag("--overwrite", render.overwrite, "replace existing pictures");
     renderCmd->add_option("--movie", render.movie, "write a movie (.mp4 or .avi) of whole heart cycles instead of PNGs");
     renderCmd->add_option("--cycles", render.cycles, "heart cycles in the movie")->check(CLI::Range(0.01, 1000.0))->capture_default_str();
@@ -90,6 +90,8 @@ int main(int argc, char** argv) {
         return code == 0 ? 0 : 2;
     }
     try {
+        if (renderCmd->parsed() && viewsOption->count() > 0 && render.views.empty())
+            throw app::UsageError("render: --views: no view given");
         if (renderCmd->parsed()) return app::runRender(render);
         if (phantomCmd->parsed()) return app::runPhantom(phantom);
         if (infoCmd->parsed()) return app::runInfo(info);
