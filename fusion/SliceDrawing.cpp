@@ -26,7 +26,7 @@ void addCrosshair(std::vector<ColouredSegment>& lines, dvec2 c, ivec2 size) {
     if (c.x < 0.0 || c.y < 0.0 || c.x > s.x || c.y > s.y) return;
     for (const PixelSegment seg : {PixelSegment{{0.0, c.y}, {c.x - gap, c.y}}, PixelSegment{{c.x + gap, c.y}, {s.x, c.y}},
                                    PixelSegment{{c.x, 0.0}, {c.x, c.y - gap}}, PixelSegment{{c.x, c.y + gap}, {c.x, s.y}}})
-        lines.push_back({seg, CrosshairColour});
+        if (seg.b.x > seg.a.x || seg.b.y > seg.a.y) lines.push_back({seg, CrosshairColour});  // none for a cursor at the edge
 }
 
 }  // namespace
