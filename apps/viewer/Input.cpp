@@ -146,10 +146,16 @@ void onMouseButton(ViewerState& s, int button, int action, int mods) {
             s.cursorDragSlot = 1;
             return;
         }
+        s.pressX = s.lastX, s.pressY = s.lastY;
         s.dragButton = button;
         s.dragMovesClipPlane = (mods & GLFW_MOD_CONTROL) && button == GLFW_MOUSE_BUTTON_LEFT;
         if ((mods & GLFW_MOD_SHIFT) && button == GLFW_MOUSE_BUTTON_LEFT) s.dragButton = GLFW_MOUSE_BUTTON_MIDDLE;
     } else {
+        // A left click that did not drag, in a 3D view beside slice views: the cursor goes to
+        // the volume under it (the camera has not moved: orbiting needs a drag).
+        if (button == GLFW_MOUSE_BUTTON_LEFT && s.dragButton == GLFW_MOUSE_BUTTON_LEFT && !s.dragMovesClipPlane && s.sceneReady &&
+            std::abs(s.lastX - s.pressX) + std::abs(s.lastY - s.pressY) < 3.0)
+            clickThreeDView(s, framebufferPixel(s, s.lastX, s.lastY));
         s.dragButton = -1;
         s.cursorDragSlot = -1;
     }
@@ -196,6 +202,7 @@ const std::vector<Shortcut>& shortcuts() {
     static const std::vector<Shortcut> list = {
         {"Left drag", "orbit the camera about its target (3D view)"},
         {"Left click / drag in a slice view", "move the world cursor there: every slice view follows"},
+        {"Left click in a 3D view (layouts)", "move the cursor to the volume's first opaque point there"},
         {"Wheel in a slice view", "step the slice by one voxel (acquired: one slice)"},
         {"V", "next layout: 1, 1x2, 2x2, 1+3, plane"},
         {"Right drag / wheel", "zoom"},

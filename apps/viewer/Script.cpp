@@ -52,7 +52,7 @@ const std::map<std::string, Signature>& signatures() {
         {"layout", {1, 1, "layout 1|1x2|2x2|1+3|plane   the views' layout"}},
         {"views", {1, 1, "views V,V,...             the view of each slot: 3d, plane:N, axial, coronal, sagittal, oblique, acquired"}},
         {"cursor", {3, 3, "cursor X Y Z              move the world cursor to (X, Y, Z) mm"}},
-        {"click", {2, 2, "click X Y                 a left click at window pixel (X, Y): in a slice view, moves the cursor"}},
+        {"click", {2, 2, "click X Y                 a left click at window pixel (X, Y): moves the cursor there (slice view) or to the volume there (3D view of a layout)"}},
         {"scroll", {3, 3, "scroll X Y N              N wheel notches at window pixel (X, Y): in a slice view, steps the slice"}},
         {"overlay", {2, 3, "overlay M MODE [X]        how modality M goes over the layers below in slice views: blend|checkerboard|fusion|edges|swipe|flicker, X = opacity, square mm, swipe fraction or Hz"}},
         {"wait", {1, 1, "wait N                    draw N frames"}},

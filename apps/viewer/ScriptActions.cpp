@@ -206,8 +206,9 @@ void ScriptRunner::step(ViewerState& s) {
     } else if (n == "cursor") {
         scene.workspace.cursor = fusion::WorldCursor{{number(c, 0), number(c, 1), number(c, 2)}};
     } else if (n == "click") {
-        if (!clickSliceView(s, {number(c, 0), number(c, 1)}))
-            throw UsageError("--script: '" + c.text + "': no slice view at that pixel");
+        const dvec2 pixel{number(c, 0), number(c, 1)};
+        if (!clickSliceView(s, pixel) && !clickThreeDView(s, pixel))
+            throw UsageError("--script: '" + c.text + "': neither a slice view nor the volume in a 3D view at that pixel");
     } else if (n == "scroll") {
         if (!scrollSliceView(s, {number(c, 0), number(c, 1)}, int(number(c, 2))))
             throw UsageError("--script: '" + c.text + "': no slice view at that pixel");

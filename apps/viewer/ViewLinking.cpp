@@ -2,7 +2,10 @@
 // cursor that every slice view follows; the layout switch.
 #include "viewer/ViewerState.h"
 
+#include "fusion/RayPick.h"
 #include "fusion/Views.h"
+
+#include <algorithm>
 
 namespace phasecast::app {
 
@@ -56,6 +59,21 @@ bool threeDViewAt(const ViewerState& s, dvec2 pixel, ivec2& size, dvec2& local) 
         }
     }
     return false;
+}
+
+bool clickThreeDView(ViewerState& s, dvec2 pixel) {
+    const bool linked = std::any_of(s.views.begin(), s.views.end(), [](const render::PlacedView& v) { return bool(v.geometry); });
+    ivec2 size;
+    dvec2 local;
+    if (!linked || s.scene.volumes.empty() || !threeDViewAt(s, pixel, size, local)) return false;
+    const fusion::SceneFrame frame = s.currentFrame();
+    const auto hit = fusion::pickVolume(s.scene, frame, 0, fusion::rayThroughPixel(s.scene.camera, size, local));
+    if (!hit) {
+        s.report("cursor: nothing opaque of " + s.scene.volumes[0].name + " under the mouse");
+        return false;
+    }
+    s.scene.workspace.cursor = fusion::WorldCursor{hit->world};
+    return true;
 }
 
 void setLayout(ViewerState& s, fusion::LayoutKind layout) {

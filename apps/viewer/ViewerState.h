@@ -63,6 +63,7 @@ struct ViewerState {
     std::unique_ptr<render::LayoutRenderer> caster;
     std::vector<render::PlacedView> views;
     int cursorDragSlot = -1;  // a left drag in a slice view moves the cursor
+    double pressX = 0, pressY = 0;  // where the left button went down (a click or a drag?)
 
     // Input
     double lastX = 0, lastY = 0;
@@ -125,6 +126,9 @@ void moveClipPlane(ViewerState& s, double mm);
 // false, doing nothing, when the pixel is not in a slice view.
 bool clickSliceView(ViewerState& s, dvec2 pixel);
 bool scrollSliceView(ViewerState& s, dvec2 pixel, int steps);
+// A click (press and release without a drag) in a 3D view of a layout with slice views moves
+// the cursor to the reference volume's first opaque point under it (fusion::pickVolume).
+bool clickThreeDView(ViewerState& s, dvec2 pixel);
 void setLayout(ViewerState& s, fusion::LayoutKind layout);
 // The 3D view under framebuffer pixel `pixel`: its size and the pixel in it. Before the first
 // frame placed any view, the whole framebuffer counts as one 3D view.

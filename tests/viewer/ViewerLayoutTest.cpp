@@ -2,11 +2,13 @@
 // `phasecast render --layout` of the same phase and shows what it should (each view is not
 // blank, the slice views differ from one another); a click in the axial view moves the world
 // cursor to the computed point (saved in the session), moves the crosshair of the coronal and
-// sagittal views and, in the 3D view, only the cursor's marker; the wheel steps one voxel.
+// sagittal views and, in the 3D view, only the cursor's marker; the wheel steps one voxel; a
+// click in the 3D view puts the cursor on the volume's first opaque point under it.
 #include "support/ImageCompare.h"
 #include "support/RunCommand.h"
 
 #include "fusion/Layout.h"
+#include "fusion/RayPick.h"
 #include "fusion/SceneFrame.h"
 #include "fusion/SliceDrawing.h"
 #include "fusion/Views.h"
@@ -176,4 +178,21 @@ TEST_F(ViewerLayoutTest, TheWheelInAxialStepsOneVoxel) {
     EXPECT_NEAR(saved["workspace"]["cursor"][2].get<double>(), start.z - 2 * spacing, 1e-6);
     EXPECT_NEAR(saved["workspace"]["cursor"][0].get<double>(), start.x, 1e-6);
     EXPECT_NEAR(saved["workspace"]["cursor"][1].get<double>(), start.y, 1e-6);
+}
+
+TEST_F(ViewerLayoutTest, AClickInThe3DViewPutsTheCursorOnTheVolume) {
+    const fs::path session = dir / "picked.json";
+    const fusion::PixelRect r = fusion::layoutRects(fusion::LayoutKind::TwoByTwo, WindowSize)[0];
+    const dvec2 local(0.5 * r.size.x, 0.5 * r.size.y);  // the heart is in the middle
+    char click[64];
+    std::snprintf(click, sizeof click, "click %g %g", r.origin.x + local.x, WindowSize.y - r.origin.y - r.size.y + local.y);
+    const CommandResult result = view("2x2", std::string("pause; frame 0; wait 1; ") + click + "; save " + session.string() + "; quit", {});
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    // The first opaque point of the MR along the ray through that pixel of the 3D view.
+    const fusion::Scene s = io::readScene(scene);
+    const auto hit = fusion::pickVolume(s, fusion::frameAt(s, 0.0), 0, fusion::rayThroughPixel(s.camera, r.size, local));
+    ASSERT_TRUE(hit);
+    std::ifstream in(session);
+    const nlohmann::json saved = nlohmann::json::parse(in);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(saved["workspace"]["cursor"][c].get<double>(), hit->world[c], 1e-6) << c;
 }
