@@ -17,15 +17,16 @@ MovieExport::MovieExport(const fusion::Scene& scene, const MovieRequest& request
     total_ = io::movieFrameCount(request.cycles, request.fps, scene_.playback.bpm, scene_.playback.speed);
 }
 
-bool MovieExport::step(render::RayCaster& caster, render::GpuScene& gpu) {
+bool MovieExport::step(render::LayoutRenderer& renderer, render::GpuScene& gpu) {
     if (done()) return false;
     const double phase = io::movieFramePhase(next_, request_.fps, scene_.playback.bpm, scene_.playback.speed);
+    const double seconds = double(next_) / request_.fps;  // wall time of the frame (flicker)
     const fusion::SceneFrame frame = fusion::frameAt(scene_, phase);
     // A movie frame shows its own phase: a streamed sequence's frame is waited for.
     gpu.prefetch(scene_, frame, 1);
     gpu.finishStreaming();
     if (!view_) view_ = std::make_unique<annotations::AnnotatedView>(request_.annotations);
-    writer_->write(view_->render(caster, scene_, frame, gpu, request_.size));
+    writer_->write(view_->render(renderer, scene_, frame, gpu, request_.size, seconds));
     ++next_;
     return !done();
 }

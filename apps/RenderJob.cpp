@@ -8,7 +8,7 @@
 #include "render/GlContext.h"
 #include "annotations/AnnotatedView.h"
 #include "render/GpuScene.h"
-#include "render/RayCaster.h"
+#include "render/LayoutRenderer.h"
 
 #include <algorithm>
 #include <array>
@@ -19,16 +19,6 @@
 namespace phasecast::app {
 
 namespace {
-constexpr std::array<const char*, 5> Layouts{"1", "1x2", "2x2", "1+3", "plane"};
-constexpr std::array<const char*, 6> SliceViews{"3d", "axial", "coronal", "sagittal", "oblique", "acquired"};
-
-bool isViewName(const std::string& v) {
-    if (std::find(SliceViews.begin(), SliceViews.end(), v) != SliceViews.end()) return true;
-    // plane:N, N a plane modality's index
-    if (v.rfind("plane:", 0) != 0 || v.size() == 6) return false;
-    return std::all_of(v.begin() + 6, v.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
-
 // A 32-bit mix (the finaliser of MurmurHash3): neighbouring phases get unrelated seeds.
 std::uint32_t mixSeed(std::uint32_t seed, std::uint32_t phase) {
     std::uint32_t h = seed ^ (phase * 0x9e3779b9u);
@@ -54,21 +44,17 @@ const fusion::VolumeSequence& referenceSequence(const fusion::Scene& scene) {
 }  // namespace
 
 void checkLayoutNames(const std::string& layout, const std::vector<std::string>& views) {
-    if (!layout.empty() && std::find(Layouts.begin(), Layouts.end(), layout) == Layouts.end())
+    if (!layout.empty() && !fusion::parseLayout(layout))
         throw UsageError("layout: expected one of 1, 1x2, 2x2, 1+3, plane; got '" + layout + "'");
     for (const auto& v : views)
-        if (!isViewName(v))
+        if (!fusion::ViewSpec::parse(v))
             throw UsageError("views: expected 3d, plane:N, axial, coronal, sagittal, oblique or acquired; got '" + v + "'");
 }
 
 void checkDrawable(const RenderRequest& request) {
     checkLayoutNames(request.layout, request.views);
-    // The views and layouts of issue 8 are not in this build: refuse rather than hand back a 3D
-    // picture under another name.
-    if (!request.layout.empty() && request.layout != "1")
-        throw UsageError("layout '" + request.layout + "' is not available in this build: only the 3D view (layout 1)");
-    for (const auto& v : request.views)
-        if (v != "3d") throw UsageError("view '" + v + "' is not available in this build: only the 3D view (3d)");
+    if (!request.layout.empty() && !request.views.empty()) throw UsageError("give a layout or views, not both");
+    if (!request.views.empty() && !request.movie.empty()) throw UsageError("views write pictures; a movie takes a layout");
 }
 
 void applyStandardView(fusion::Scene& scene, const std::string& view) {
@@ -81,6 +67,25 @@ void applyStandardView(fusion::Scene& scene, const std::string& view) {
         }
     throw UsageError("view: expected anterior, posterior, left, right, superior or inferior; got '" + view + "'");
 }
+
+namespace {
+// The scene's own state of a view (zoom, pan, oblique orientation) when it has one.
+fusion::ViewState stateOf(const fusion::Scene& scene, const fusion::ViewSpec& spec) {
+    for (const fusion::ViewState& v : scene.workspace.views)
+        if (v.spec == spec) return v;
+    fusion::ViewState v;
+    v.spec = spec;
+    return v;
+}
+
+void checkPlaneViews(const fusion::Scene& scene, const std::vector<fusion::ViewState>& views) {
+    for (const auto& v : views)
+        if (v.spec.kind == fusion::ViewKind::Plane &&
+            (v.spec.plane >= int(scene.planes.size()) || !scene.planes[std::size_t(v.spec.plane)].visible))
+            throw UsageError("view " + v.spec.name() + ": the scene has " + std::to_string(scene.planes.size()) +
+                             " ultrasound plane(s)" + (v.spec.plane < int(scene.planes.size()) ? " and this one is hidden" : ""));
+}
+}  // namespace
 
 KeyFrames keyFrames(const fusion::Scene& scene) {
     const fusion::VolumeSequence& s = referenceSequence(scene);
@@ -114,19 +119,40 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
     fusion::Scene scene = sceneIn;
     if (request.jitter) scene.render.jitter = *request.jitter;
     if (request.jitterSeed) scene.render.jitterSeed = *request.jitterSeed;
+    if (!request.layout.empty()) {
+        // A layout named by the request shows its own views.
+        scene.workspace.layout = *fusion::parseLayout(request.layout);
+        scene.workspace.views.clear();
+    }
+    // --views: one picture per view per phase, each the scene with that view alone.
+    std::vector<fusion::Scene> single;
+    for (const std::string& name : request.views) {
+        fusion::Scene s = scene;
+        s.workspace.layout = fusion::LayoutKind::Single;
+        s.workspace.views = {stateOf(scene, *fusion::ViewSpec::parse(name))};
+        single.push_back(std::move(s));
+    }
+    for (const fusion::Scene& s : single.empty() ? std::vector<fusion::Scene>{scene} : single)
+        checkPlaneViews(s, fusion::slotViews(s.workspace, s.planes.size()));
 
     // Everything that can be refused is refused before the upload.
     std::vector<std::size_t> phases;
-    std::vector<fs::path> targets;
+    std::vector<std::vector<fs::path>> targets;  // [view][phase]; one composed picture without --views
     if (request.pictures) {
         phases = selectPhases(scene, request.phases);
-        std::error_code ec;
-        fs::create_directories(outDir, ec);
-        if (!fs::is_directory(outDir)) throw io::InputError(outDir, "--out", "cannot create the output folder");
-        for (std::size_t k : phases) {
-            targets.push_back(outDir / phasePictureName(k));
-            if (request.overwrite == io::Overwrite::No && fs::exists(targets.back()))
-                throw io::InputError(targets.back(), "", "exists already; not overwriting it (pass --overwrite)");
+        std::vector<fs::path> folders;
+        if (request.views.empty()) folders.push_back(outDir);
+        for (const std::string& name : request.views) folders.push_back(outDir / fusion::ViewSpec::parse(name)->fileName());
+        for (const fs::path& folder : folders) {
+            std::error_code ec;
+            fs::create_directories(folder, ec);
+            if (!fs::is_directory(folder)) throw io::InputError(folder, "--out", "cannot create the output folder");
+            targets.emplace_back();
+            for (std::size_t k : phases) {
+                targets.back().push_back(folder / phasePictureName(k));
+                if (request.overwrite == io::Overwrite::No && fs::exists(targets.back().back()))
+                    throw io::InputError(targets.back().back(), "", "exists already; not overwriting it (pass --overwrite)");
+            }
         }
     }
     std::unique_ptr<MovieExport> movie;
@@ -153,7 +179,7 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
     result.gpuMiB = gpu.gpuBytes() / 1048576.0;
 
     const auto renderStarted = std::chrono::steady_clock::now();
-    render::RayCaster caster;
+    render::LayoutRenderer renderer;
     annotations::AnnotatedView view(request.annotations);
     const fusion::VolumeSequence& reference = referenceSequence(scene);
     for (std::size_t i = 0; i < phases.size(); ++i) {
@@ -162,14 +188,17 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
         const fusion::SceneFrame frame = fusion::frameAt(scene, phi);
         gpu.prefetch(scene, frame, 1);  // a streamed sequence's frame is waited for: exports are exact
         gpu.finishStreaming();
-        const fusion::RgbaImage image = view.render(caster, scene, frame, gpu, request.size);
-        io::writePng(image, targets[i], request.overwrite);
-        result.written.push_back(targets[i]);
+        for (std::size_t v = 0; v < targets.size(); ++v) {
+            fusion::Scene& shown = single.empty() ? scene : single[v];
+            shown.render.jitterSeed = scene.render.jitterSeed;
+            io::writePng(view.render(renderer, shown, frame, gpu, request.size), targets[v][i], request.overwrite);
+            result.written.push_back(targets[v][i]);
+        }
         progress(double(i + 1) / phases.size(), "rendering phases");
     }
     progress.finish();
     if (movie) {
-        while (movie->step(caster, gpu)) progress(movie->progress(), "rendering the movie");
+        while (movie->step(renderer, gpu)) progress(movie->progress(), "rendering the movie");
         progress.finish();
         result.written.push_back(movie->finish());
         result.moviePngSequence = movie->isPngSequence();

@@ -23,8 +23,8 @@ struct RenderRequest {
     bool pictures = true;             // one PNG per selected phase
     std::string phases = "all";       // parsePhases syntax: all, ed,es, 3, 0-9, 0,5,10-12
     std::string view;                 // standard anatomical view; empty = the scene's camera
-    // Issue 8's multi-view rendering. Empty layout / views = the 3D ray-cast alone, which is all
-    // this build draws; anything else is refused by checkDrawable() with the reason.
+    // The review workspace: a layout composed into one picture per phase (empty = the scene's
+    // own), or views written one picture each into DIR/<view>/ (not both).
     std::string layout;               // 1, 1x2, 2x2, 1+3, plane
     std::vector<std::string> views;   // 3d, plane:N, axial, coronal, sagittal, oblique, acquired
     bool annotations = true;          // burnt-in orientation marker, phase/time, ED/ES tag, legend
@@ -42,8 +42,8 @@ struct RenderRequest {
 // Syntax of layout and view names (a manifest or command line that names an unknown one is bad
 // input): throws UsageError naming the value.
 void checkLayoutNames(const std::string& layout, const std::vector<std::string>& views);
-// What this build can draw: throws UsageError with the reason for a layout or a view other than
-// the 3D one.
+// A request that cannot be drawn as asked (a layout and views together, views in a movie):
+// throws UsageError with the reason.
 void checkDrawable(const RenderRequest& request);
 
 // Points the scene's camera at one of the six standard views (fusion::AnatomicalView), fitted to

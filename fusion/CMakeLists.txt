@@ -6,6 +6,7 @@ add_library(phasecast_fusion STATIC
   ColourMaps.cpp
   DefaultScene.cpp
   Landmarks.cpp
+  Layout.cpp
   PhaseClock.cpp
   PhaseMapping.cpp
   PlaneTexels.cpp
@@ -14,12 +15,15 @@ add_library(phasecast_fusion STATIC
   PhantomUltrasound.cpp
   Registration.cpp
   Scene.cpp
+  SliceDrawing.cpp
   TrackedSequence.cpp
   SimulatedUltrasound.cpp
   Speckle.cpp
   SymmetricEigen.cpp
   TransferFunction.cpp
+  Views.cpp
   VolumeSequence.cpp
+  Workspace.cpp
 )
 target_include_directories(phasecast_fusion PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phasecast_fusion PUBLIC glm::glm Threads::Threads)

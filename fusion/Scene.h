@@ -4,10 +4,12 @@
 #pragma once
 
 #include "fusion/Camera.h"
+#include "fusion/ColourMap.h"
 #include "fusion/Registration.h"
 #include "fusion/SimulatedUltrasound.h"
 #include "fusion/TransferFunction.h"
 #include "fusion/VolumeSequence.h"
+#include "fusion/Workspace.h"
 
 #include <memory>
 #include <optional>
@@ -70,7 +72,6 @@ struct VolumeLayer {
     Registration registration;
 };
 
-enum class ColorMap { Gray, Hot, Cool };
 // Which pixels of a 2D ultrasound frame are part of the scan (the fan): derived from the frame
 // (its non-zero region, closed over speckle holes), every pixel, or an explicit fan geometry.
 enum class SectorMode { NonZero, All, Fan };
@@ -102,7 +103,8 @@ struct PlaneLayer {
 };
 
 struct Scene {
-    static constexpr int Version = 1;
+    // 2: the review workspace (layout, views, cursor, slice styles); 1 still loads.
+    static constexpr int Version = 2;
     std::vector<VolumeLayer> volumes;  // volumes[0] is the reference modality
     std::vector<PlaneLayer> planes;
     Camera camera;
@@ -110,6 +112,7 @@ struct Scene {
     CropBox cropBox;
     RenderSettings render;
     Playback playback;
+    Workspace workspace;  // layout, views, cursor and slice styles of the review workspace
 
     // World bounds of every visible modality (volumes and planes) over the cycle: at every
     // frame phase of every layer, so that tracked planes and per-phase registrations count.

@@ -8,6 +8,7 @@
 #include "io/ItkTransformFile.h"
 #include "io/JsonFields.h"
 #include "io/MatrixText.h"
+#include "io/SceneWorkspace.h"
 #include "io/TrackedSequenceReader.h"
 #include "io/VolumeReader.h"
 
@@ -336,6 +337,7 @@ Parsed parseScene(const Json& json, const fs::path& file) {
     }
     out.hasCamera = root.has("camera");
     readView(root, out.scene);
+    readWorkspace(root, out.scene);
     root.rejectUnknownKeys();
     return out;
 }

@@ -4,6 +4,7 @@
 
 #include "io/InputError.h"
 #include "io/JsonFields.h"
+#include "io/SceneWorkspace.h"
 
 #include <fstream>
 
@@ -123,6 +124,7 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
                         {"loop", pb.loop}, {"playing", pb.playing}, {"phase", pb.phase}};
     if (pb.endDiastolePhase) root["playback"]["endDiastolePhase"] = *pb.endDiastolePhase;
     if (pb.endSystolePhase) root["playback"]["endSystolePhase"] = *pb.endSystolePhase;
+    writeWorkspace(scene, root);
     return prettyJson(root);
 }
 

@@ -19,16 +19,27 @@ const render::gl::Framebuffer& AnnotatedView::target(ivec2 size) {
     return *target_;
 }
 
-void AnnotatedView::draw(render::RayCaster& caster, const fusion::Scene& scene, const fusion::SceneFrame& frame,
-                         const render::GpuScene& gpu, const render::gl::Framebuffer& target, render::ViewRect rect) {
-    caster.march(scene, frame, gpu, target, rect);
-    if (annotations_) annotator_->draw(target, rect, annotations3d(scene, frame, scene.camera));
+std::vector<render::PlacedView> AnnotatedView::draw(render::LayoutRenderer& renderer, const fusion::Scene& scene,
+                                                    const fusion::SceneFrame& frame, const render::GpuScene& gpu,
+                                                    const render::gl::Framebuffer& target, render::ViewRect rect,
+                                                    double seconds) {
+    std::vector<render::PlacedView> placed = renderer.render(scene, frame, gpu, target, rect, seconds);
+    if (!annotations_) return placed;
+    for (const render::PlacedView& v : placed) {
+        if (v.geometry)
+            annotator_->draw(target, v.rect,
+                             annotationsForSlice(scene, frame, v.geometry->right, v.geometry->up, v.geometry->mmPerPixel));
+        else
+            annotator_->draw(target, v.rect, annotations3d(scene, frame, scene.camera));
+    }
+    return placed;
 }
 
-fusion::RgbaImage AnnotatedView::render(render::RayCaster& caster, const fusion::Scene& scene, const fusion::SceneFrame& frame,
-                                        const render::GpuScene& gpu, ivec2 size) {
+fusion::RgbaImage AnnotatedView::render(render::LayoutRenderer& renderer, const fusion::Scene& scene,
+                                        const fusion::SceneFrame& frame, const render::GpuScene& gpu, ivec2 size,
+                                        double seconds) {
     const render::gl::Framebuffer& t = target(size);
-    draw(caster, scene, frame, gpu, t, {{0, 0}, size});
+    draw(renderer, scene, frame, gpu, t, {{0, 0}, size}, seconds);
     return t.read();
 }
 

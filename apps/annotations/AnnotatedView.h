@@ -1,7 +1,8 @@
-// The 3D view as exported and shown: the ray caster's march into a view rectangle, then the
-// view's annotations over it (unless turned off with --no-annotations). `render`, movie export,
-// viewer screenshots and the viewer's window all draw through it, so that what is exported is
-// what is shown.
+// The views as exported and shown: the scene's workspace layout drawn by the layout renderer
+// (3D views marched, slice and plane views resliced) into a rectangle of a render target, then
+// each view's annotations over it (orientation, phase/time, ED/ES, legend; a scale bar in slice
+// views), unless turned off with --no-annotations. `render`, movie export, viewer screenshots
+// and the viewer's window all draw through it, so that what is exported is what is shown.
 #pragma once
 
 #include "annotations/Annotator.h"
@@ -10,10 +11,11 @@
 #include "fusion/Scene.h"
 #include "fusion/SceneFrame.h"
 #include "render/GpuScene.h"
-#include "render/RayCaster.h"
+#include "render/LayoutRenderer.h"
 #include "render/gl/Framebuffer.h"
 
 #include <memory>
+#include <vector>
 
 namespace phasecast::annotations {
 
@@ -26,12 +28,14 @@ public:
     bool annotations() const { return annotations_; }
     void setAnnotations(bool on);
 
-    // Marches the scene into `rect` of `target` and annotates it.
-    void draw(render::RayCaster& caster, const fusion::Scene& scene, const fusion::SceneFrame& frame,
-              const render::GpuScene& gpu, const render::gl::Framebuffer& target, render::ViewRect rect);
+    // The layout into `rect` of `target`, annotated; `seconds` is wall time (flicker overlays).
+    std::vector<render::PlacedView> draw(render::LayoutRenderer& renderer, const fusion::Scene& scene,
+                                         const fusion::SceneFrame& frame, const render::GpuScene& gpu,
+                                         const render::gl::Framebuffer& target, render::ViewRect rect,
+                                         double seconds = 0.0);
     // Offscreen at `size`, read back (rows top-down): what `render` writes.
-    fusion::RgbaImage render(render::RayCaster& caster, const fusion::Scene& scene, const fusion::SceneFrame& frame,
-                             const render::GpuScene& gpu, ivec2 size);
+    fusion::RgbaImage render(render::LayoutRenderer& renderer, const fusion::Scene& scene, const fusion::SceneFrame& frame,
+                             const render::GpuScene& gpu, ivec2 size, double seconds = 0.0);
     // A render target of this size, reused while the size stays.
     const render::gl::Framebuffer& target(ivec2 size);
 

@@ -6,6 +6,7 @@
 #include "bench/BenchCli.h"
 #include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
+#include "bench/LayoutBench.h"
 
 #include "render/GlContext.h"
 #include "render/ShaderPreprocessor.h"
@@ -35,6 +36,8 @@ int main(int argc, char** argv) {
     bool noSkip = false;
     bench->add_flag("--no-skip", noSkip, "march every sample: no empty-space skipping");
     bench::BenchOptions o;
+    std::string layoutName;
+    bench->add_option("--layout", layoutName, "instead: the layout's cost (1, 1x2, 2x2, 1+3, plane) against the 3D view alone");
     try {
         app.parse(argc, argv);
         o.size = bench::parseSize(args.size);
@@ -55,6 +58,14 @@ int main(int argc, char** argv) {
         const auto t1 = std::chrono::steady_clock::now();
         scene.render.stepScale = args.stepScale;
         scene.render.skipEmptySpace = !noSkip;
+        if (!layoutName.empty()) {
+            const auto layout = fusion::parseLayout(layoutName);
+            if (!layout) throw std::invalid_argument("--layout expects 1, 1x2, 2x2, 1+3 or plane");
+            const bench::LayoutCost cost = bench::runLayoutBenchmark(scene, *layout, o.size, args.frames);
+            std::printf("%s", cost.table().c_str());
+            if (!args.json.empty()) std::ofstream(args.json) << cost.toJson().dump(2) << "\n";
+            return 0;
+        }
         bench::BenchReport report = bench::runBenchmark(scene, o);
         report.context = context->description();
         std::printf("phantom %d^3 x %d phases uint16%s built in %.2f s\n%s", args.volume, args.phases,

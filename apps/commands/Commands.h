@@ -14,6 +14,10 @@ struct RenderArgs {
     std::string size = "512x512";
     std::string phases = "all";
     std::string view;  // a standard anatomical view; empty = the scene's camera
+    // The review workspace: a layout composed into one picture per phase (empty = the scene's),
+    // or a list of views written one picture each, DIR/<view>/phase_NNN.png.
+    std::string layout;
+    std::string views;
     bool overwrite = false;
     bool quiet = false;
     bool annotations = true;  // orientation, phase/time, ED/ES, legend burnt in (--no-annotations)
@@ -52,6 +56,7 @@ struct BenchArgs {
     bool fused = false;  // add the phantom's two ultrasound planes and 3D ultrasound
     bool ceiling = false;  // measure the trilinear fetch ceiling first
     std::vector<std::string> modes;  // empty: static, beating, reupload
+    std::string layout;  // non-empty: the layout's cost against the 3D view alone (LayoutBench.h)
     std::string json;
 };
 int runBench(const BenchArgs& args);
@@ -64,6 +69,7 @@ struct ViewArgs {
     std::string script;  // scripted actions (apps/viewer/Script.h)
     double gpuBudgetMiB = 0.0;
     bool annotations = true;
+    std::string layout;  // empty = the scene's
 };
 int runView(const ViewArgs& args);
 

@@ -1,8 +1,10 @@
 // phasecast render FILE|SCENE --out DIR [--size WxH] [--phases all|ed,es|3|0-9]: one PNG per
-// phase, DIR/phase_NNN.png numbered by the reference modality's frame; with --movie FILE
-// [--cycles N] [--fps F], a movie of whole heart cycles instead. The rendering itself is
-// renderScene() (RenderJob.h), which `phasecast batch` runs for every item. Annotations are
-// burnt in unless --no-annotations.
+// phase, DIR/phase_NNN.png numbered by the reference modality's frame, of the scene's layout
+// (or --layout L, composed into one picture); with --views 3d,plane:0,axial one PNG per view
+// per phase, DIR/<view>/phase_NNN.png (plane:N is written plane-N); with --movie FILE
+// [--cycles N] [--fps F], a movie of whole heart cycles of the layout instead. The rendering
+// itself is renderScene() (RenderJob.h), which `phasecast batch` runs for every item.
+// Annotations are burnt in unless --no-annotations.
 #include "Commands.h"
 
 #include "ConsoleProgress.h"
@@ -11,12 +13,24 @@
 #include "SceneLoading.h"
 
 #include "io/InputError.h"
+#include "fusion/ViewSpec.h"
 #include "render/GlContext.h"
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 namespace phasecast::app {
+
+namespace {
+std::vector<fusion::ViewSpec> parseViews(const std::string& list) {
+    try {
+        return fusion::parseViewList(list);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("render: --views: ") + e.what());
+    }
+}
+}  // namespace
 
 int runRender(const RenderArgs& args) {
     RenderRequest request;
@@ -30,6 +44,10 @@ int runRender(const RenderArgs& args) {
     request.fps = args.fps;
     request.gpuBudgetBytes = std::size_t(args.gpuBudgetMiB * 1048576.0);
     request.annotations = args.annotations;
+    request.layout = args.layout;
+    if (!args.views.empty()) {
+        for (const fusion::ViewSpec& v : parseViews(args.views)) request.views.push_back(v.name());
+    }
     if (args.outDir.empty() && args.movie.empty()) throw UsageError("render: --out DIR is needed (or --movie FILE)");
     checkDrawable(request);
 

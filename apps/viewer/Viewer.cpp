@@ -115,7 +115,7 @@ void drawViewDocked(ViewerState& s) {
     const fusion::SceneFrame frame = s.currentFrame();
     // Streamed sequences fill their ring ahead of the clock; never waits.
     s.gpu->prefetch(s.scene, frame, s.scene.playback.speed < 0 ? -1 : 1);
-    s.view->draw(*s.caster, s.scene, frame, *s.gpu, *s.windowTarget, s.viewRect);
+    s.views = s.view->draw(*s.caster, s.scene, frame, *s.gpu, *s.windowTarget, s.viewRect, glfwGetTime());
     s.windowTarget->blitTo(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fb.x, fb.y);
@@ -218,7 +218,7 @@ int Viewer::run() {
     ImGui_ImplOpenGL3_Init("#version 450 core");
 
     s.gpu = std::make_unique<render::GpuScene>(s.options.gpuBudgetBytes);
-    s.caster = std::make_unique<render::RayCaster>();
+    s.caster = std::make_unique<render::LayoutRenderer>();
     s.view = std::make_unique<annotations::AnnotatedView>(s.options.annotations);
     if (pendingLoad_.load) s.loader = std::make_unique<SceneLoader>(std::move(pendingLoad_.load), pendingLoad_.path);
     else upload(s);

@@ -19,6 +19,7 @@
 #include "render/RayCaster.h"
 #include "render/ViewRect.h"
 #include "render/gl/Framebuffer.h"
+#include "render/LayoutRenderer.h"
 
 #include <filesystem>
 #include <map>
@@ -61,11 +62,17 @@ struct ViewerState {
 
     GLFWwindow* window = nullptr;
     std::unique_ptr<render::GpuScene> gpu;
-    std::unique_ptr<render::RayCaster> caster;
-    std::unique_ptr<annotations::AnnotatedView> view;    // march + annotations, for every picture
+    // The layout renderer (3D views through its ray caster, slice views through the reslice
+    // pass), drawn through the annotated view, and where the last frame placed each view (window
+    // framebuffer pixels; for clicks and scrolling).
+    std::unique_ptr<render::LayoutRenderer> caster;
+    std::unique_ptr<annotations::AnnotatedView> view;    // layout + annotations, for every picture
     std::unique_ptr<render::gl::Framebuffer> windowTarget;  // the window's picture before the blit
+    std::vector<render::PlacedView> views;
+    int cursorDragSlot = -1;  // a left drag in a slice view moves the cursor
+    double pressX = 0, pressY = 0;  // where the left button went down (a click or a drag?)
 
-    // Docking: the side panel and the status bar take their strips, the view the rest
+    // Docking: the side panel and the status bar take their strips, the views the rest
     // (framebuffer pixels, GL convention: origin at the lower left).
     render::ViewRect viewRect;
     float statusHeight = 30;  // measured from the wrapped status text, one frame late
@@ -132,6 +139,18 @@ void nudgeRegistration(ViewerState& s, std::size_t m, const dvec3& translationMm
 // The modality's registration at the current phase as an ITK transform file (movingFromFixed).
 void saveRegistrationItk(ViewerState& s, std::size_t m, const std::filesystem::path& file, io::Overwrite overwrite);
 void moveClipPlane(ViewerState& s, double mm);
+// The review workspace (ViewLinking.cpp): a click at framebuffer pixel (x, y), rows top-down, in
+// a slice view moves the world cursor there; scrolling there steps the slice. Both return
+// false, doing nothing, when the pixel is not in a slice view.
+bool clickSliceView(ViewerState& s, dvec2 pixel);
+bool scrollSliceView(ViewerState& s, dvec2 pixel, int steps);
+// A click (press and release without a drag) in a 3D view of a layout with slice views moves
+// the cursor to the reference volume's first opaque point under it (fusion::pickVolume).
+bool clickThreeDView(ViewerState& s, dvec2 pixel);
+void setLayout(ViewerState& s, fusion::LayoutKind layout);
+// The 3D view under framebuffer pixel `pixel`: its size and the pixel in it. Before the first
+// frame placed any view, the whole framebuffer counts as one 3D view.
+bool threeDViewAt(const ViewerState& s, dvec2 pixel, ivec2& size, dvec2& local);
 // Places half a landmark pair at framebuffer pixel (x, y), rows top-down: on the reference
 // volume (its first opaque hit), or on the landmark modality (its plane or its first opaque hit)
 // completing the pending pair. False, with the reason in s.status, when the ray hits nothing.
@@ -153,6 +172,7 @@ void drawModalitiesPanel(ViewerState& s);
 void drawTransferFunctionEditor(ViewerState& s, std::size_t volumeLayer);
 void drawPlaybackPanel(ViewerState& s);
 void drawCameraPanel(ViewerState& s);
+void drawViewsPanel(ViewerState& s);
 void drawRegistrationPanel(ViewerState& s);
 void drawExportPanel(ViewerState& s);
 void drawHelpSection(ViewerState& s);

@@ -179,6 +179,8 @@ TEST_F(AnnotatedRender, PlaneOnlySceneCountsItsOwnFrames) {
         if (m["kind"] == "plane") planes.push_back(m);
     ASSERT_FALSE(planes.empty());
     j["modalities"] = nlohmann::json::array({planes[0]});
+    // The phantom's workspace styles each modality; only the remaining plane's may stay.
+    j.erase("workspace");
     const fs::path planeOnly = root / "phantom" / "plane-only.json";
     std::ofstream(planeOnly) << j.dump(2);
     const std::size_t frames = io::readScene(planeOnly).planes[0].images->frameCount();

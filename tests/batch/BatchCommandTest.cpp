@@ -109,19 +109,37 @@ TEST(BatchCommand, BrokenFileFailsItsItemOnly) {
     EXPECT_FALSE(fs::exists(out / ".partial")) << "nothing half-made is left";
 }
 
-TEST(BatchCommand, LayoutsThisBuildCannotDrawFailWithTheReason) {
+TEST(BatchCommand, LayoutItemsComposeTheirViewsAndUnknownLayoutsFailWithTheReason) {
     PHASECAST_REQUIRE_DATA("mr-4d-acdc");
     const auto patients = test::acdcPatients(1);
     const fs::path dir = test::scratchDir("batch-layout");
     const fs::path cohort = dir / "cohort.json";
-    std::ofstream(cohort) << nlohmann::json{{"items", {{{"id", "quad"}, {"input", patients[0].string()}, {"layout", "2x2"}, {"size", "16x16"}},
+    std::ofstream(cohort) << nlohmann::json{{"items", {{{"id", "quad"}, {"input", patients[0].string()}, {"layout", "2x2"}, {"size", "64x64"}, {"phases", "0"}},
                                                         {{"id", "plain"}, {"input", patients[0].string()}, {"size", "16x16"}, {"phases", "0"}}}}}.dump();
     const auto r = test::runPhasecast("batch " + quoted(cohort.string()) + " --out " + quoted((dir / "out").string()));
-    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_EQ(r.exitCode, 0) << r.output;
     const auto summary = test::readJson(dir / "out/summary.json");
-    EXPECT_EQ(summary["items"][0]["status"], "failed");
-    EXPECT_NE(summary["items"][0]["reason"].get<std::string>().find("layout '2x2' is not available"), std::string::npos);
+    EXPECT_EQ(summary["items"][0]["status"], "done");
     EXPECT_EQ(summary["items"][1]["status"], "done");
+    // The 2x2 picture holds four different views (3D, axial, coronal, sagittal), none blank.
+    const fusion::RgbaImage quad = io::readPng(dir / "out/quad/phase_000.png");
+    std::vector<std::vector<int>> quadrants;
+    for (int qy = 0; qy < 2; ++qy)
+        for (int qx = 0; qx < 2; ++qx) {
+            std::vector<int> v;
+            for (int y = qy * 32 + 4; y < qy * 32 + 28; ++y)
+                for (int x = qx * 32 + 4; x < qx * 32 + 28; ++x) v.push_back(quad.at(x, y)[0] + quad.at(x, y)[1] + quad.at(x, y)[2]);
+            EXPECT_GT(*std::max_element(v.begin(), v.end()), 60) << "quadrant " << qx << "," << qy << " is blank";
+            quadrants.push_back(std::move(v));
+        }
+    for (std::size_t a = 0; a < 4; ++a)
+        for (std::size_t b = a + 1; b < 4; ++b) EXPECT_NE(quadrants[a], quadrants[b]) << "quadrants " << a << " and " << b;
+
+    // A layout that does not exist fails its item with the reason (usage class, exit 2).
+    std::ofstream(cohort) << nlohmann::json{{"items", {{{"id", "bad"}, {"input", patients[0].string()}, {"layout", "3x3"}}}}}.dump();
+    const auto bad = test::runPhasecast("batch " + quoted(cohort.string()) + " --out " + quoted((dir / "bad").string()));
+    EXPECT_NE(bad.exitCode, 0) << bad.output;
+    EXPECT_NE(bad.output.find("3x3"), std::string::npos) << bad.output;
 }
 
 TEST(RenderCommand, PhasesEdEsPickTheInfoCfgFrames) {
