@@ -143,11 +143,9 @@ void onMouseButton(ViewerState& s, int button, int action, int mods) {
         if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
         glfwGetCursorPos(s.window, &s.lastX, &s.lastY);
         if (button == GLFW_MOUSE_BUTTON_LEFT && s.sceneReady && s.landmarks.mode != Landmarking::Mode::Off) {
-            // Window pixel -> pixel of the docked view (rows top-down from the view's top edge).
-            const dvec2 p = framebufferPixel(s, s.lastX, s.lastY);
-            const render::ViewRect r = s.viewRect;
-            const double top = s.framebufferSize().y - r.origin.y - r.size.y;
-            pickLandmark(s, s.landmarks.mode == Landmarking::Mode::Reference, {p.x - r.origin.x, p.y - top}, r.size);
+            // The views as the last frame placed them in the window (docked).
+            pickLandmark(s, s.landmarks.mode == Landmarking::Mode::Reference, framebufferPixel(s, s.lastX, s.lastY),
+                         s.framebufferSize());
             return;
         }
         // In a slice view the left button moves the world cursor (and drags it); the camera

@@ -143,7 +143,8 @@ void ScriptRunner::step(ViewerState& s) {
         s.landmarks.modality = modality(s, c);
     } else if (n == "pick") {
         if (c.args[0] != "ref" && c.args[0] != "mod") throw UsageError("--script: '" + c.text + "': expected ref or mod");
-        // Pixels of the capture (the view at window size), so that scripts can pick what they see there.
+        // Pixels of the capture (the views at window size), so that scripts can pick what they see there.
+        placeViewsAsCaptured(s);
         if (!pickLandmark(s, c.args[0] == "ref", {number(c, 1), number(c, 2)}, s.framebufferSize()))
             throw UsageError("--script: '" + c.text + "': " + s.status.text);
     } else if (n == "target") {
@@ -208,9 +209,11 @@ void ScriptRunner::step(ViewerState& s) {
         scene.workspace.cursor = fusion::WorldCursor{{number(c, 0), number(c, 1), number(c, 2)}};
     } else if (n == "click") {
         const dvec2 pixel{number(c, 0), number(c, 1)};
+        placeViewsAsCaptured(s);
         if (!clickSliceView(s, pixel) && !clickThreeDView(s, pixel))
             throw UsageError("--script: '" + c.text + "': neither a slice view nor the volume in a 3D view at that pixel");
     } else if (n == "scroll") {
+        placeViewsAsCaptured(s);
         if (!scrollSliceView(s, {number(c, 0), number(c, 1)}, int(number(c, 2))))
             throw UsageError("--script: '" + c.text + "': no slice view at that pixel");
     } else if (n == "overlay") {

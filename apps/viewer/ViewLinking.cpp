@@ -76,6 +76,13 @@ bool clickThreeDView(ViewerState& s, dvec2 pixel) {
     return true;
 }
 
+void placeViewsAsCaptured(ViewerState& s) {
+    const ivec2 fb = s.framebufferSize();
+    if (!s.captureTarget || s.captureTarget->width() != fb.x || s.captureTarget->height() != fb.y)
+        s.captureTarget = std::make_unique<render::gl::Framebuffer>(fb.x, fb.y);
+    s.views = s.caster->render(s.scene, s.currentFrame(), *s.gpu, *s.captureTarget);
+}
+
 void setLayout(ViewerState& s, fusion::LayoutKind layout) {
     // A new layout shows its own views (as `render --layout` does).
     s.scene.workspace.layout = layout;

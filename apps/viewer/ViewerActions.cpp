@@ -226,13 +226,12 @@ void moveClipPlane(ViewerState& s, double mm) {
 
 bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel, ivec2 pictureSize) {
     const fusion::SceneFrame frame = s.currentFrame();
-    // `pixel` is in the docked view's picture (what a capture shows); in a layout the ray goes
-    // through the 3D view under it, in that view's rectangle.
-    const ivec2 fb = s.framebufferSize();
-    const dvec2 window(pixel.x + s.viewRect.origin.x, pixel.y + (fb.y - (s.viewRect.origin.y + s.viewRect.size.y)));
+    // `pixel` is in a picture of `pictureSize` (the window, rows top-down) where s.views says
+    // how the layout was placed; the ray goes through the 3D view under it, in that view's
+    // rectangle.
     ivec2 viewSize = pictureSize;
     dvec2 local = pixel;
-    if (!s.views.empty() && !threeDViewAt(s, window, viewSize, local)) {
+    if (!s.views.empty() && !threeDViewAt(s, pixel, viewSize, local)) {
         s.report("landmarks: click in a 3D view", true);
         return false;
     }

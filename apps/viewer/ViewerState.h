@@ -68,6 +68,7 @@ struct ViewerState {
     std::unique_ptr<render::LayoutRenderer> caster;
     std::unique_ptr<annotations::AnnotatedView> view;    // layout + annotations, for every picture
     std::unique_ptr<render::gl::Framebuffer> windowTarget;  // the window's picture before the blit
+    std::unique_ptr<render::gl::Framebuffer> captureTarget; // placing views as a capture shows them
     std::vector<render::PlacedView> views;
     int cursorDragSlot = -1;  // a left drag in a slice view moves the cursor
     double pressX = 0, pressY = 0;  // where the left button went down (a click or a drag?)
@@ -143,6 +144,9 @@ void moveClipPlane(ViewerState& s, double mm);
 // a slice view moves the world cursor there; scrolling there steps the slice. Both return
 // false, doing nothing, when the pixel is not in a slice view.
 bool clickSliceView(ViewerState& s, dvec2 pixel);
+// Places the views as a capture shows them (the layout over the whole window, not docked), so
+// that script commands address the pixels of the pictures they capture.
+void placeViewsAsCaptured(ViewerState& s);
 bool scrollSliceView(ViewerState& s, dvec2 pixel, int steps);
 // A click (press and release without a drag) in a 3D view of a layout with slice views moves
 // the cursor to the reference volume's first opaque point under it (fusion::pickVolume).
