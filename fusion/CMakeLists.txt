@@ -1,6 +1,7 @@
 # fusion: the scene as plain data and math. No OpenGL, no file formats.
 add_library(phasecast_fusion STATIC
   Camera.cpp
+  Clipping.cpp
   DefaultScene.cpp
   Landmarks.cpp
   PhaseClock.cpp

@@ -30,6 +30,29 @@ struct CropBox {
     bool enabled = false;
 };
 
+// Clip planes and a crop box that apply to one layer alone, on top of the scene's: the MR can be
+// cut open along an ultrasound plane while the plane itself stays whole.
+struct LayerClipping {
+    std::vector<ClipPlane> planes;
+    CropBox cropBox;
+    bool any() const;  // an enabled plane or an enabled crop box
+};
+
+// Blinn-Phong gradient shading of one volume layer, lit by a headlight (a directional light
+// along the view direction). Gradients are central differences of the voxel grid taken into
+// world space, so they are right for anisotropic and oblique volumes.
+struct Shading {
+    bool enabled = false;
+    double ambient = 0.35;
+    double diffuse = 0.65;
+    double specular = 0.25;
+    double shininess = 24.0;
+};
+
+// What a 3D view shows along each ray: the composited optical model, or the maximum or minimum
+// of each volume's values (MIP, MinIP), classified by its transfer function.
+enum class RenderMode { Composite, MaximumIntensity, MinimumIntensity };
+
 // How the samples of overlapping volumes combine at one point of a ray.
 enum class OverlapMode {
     Composite,   // opacities combine as independent absorbers, colours weighted by opacity
@@ -43,6 +66,7 @@ struct RenderSettings {
     std::uint32_t jitterSeed = 1;
     dvec3 background{0.0, 0.0, 0.0};
     OverlapMode overlap = OverlapMode::Composite;
+    RenderMode mode = RenderMode::Composite;
 };
 
 struct Playback {
@@ -63,6 +87,8 @@ struct VolumeLayer {
     bool visible = true;
     bool interpolateTime = false;
     Registration registration;
+    Shading shading;
+    LayerClipping clipping;
 };
 
 enum class ColorMap { Gray, Hot, Cool };
@@ -94,6 +120,7 @@ struct PlaneLayer {
     bool visible = true;
     bool interpolateTime = false;
     Registration registration;
+    LayerClipping clipping;
 };
 
 struct Scene {

@@ -26,4 +26,17 @@ inline dvec2 transferFromTexel(const VolumeLayer& layer) {
     return {m * s.rescaleSlope / span, (s.rescaleIntercept - lo) / span};
 }
 
+// Gradient shading: central differences one voxel apart along each texture axis...
+inline dvec3 gradientDelta(const VolumeLayer& layer) { return 1.0 / dvec3(layer.sequence->geometry.dims); }
+
+// ...taken into a world gradient in transfer units per mm: g = M * (f(tc + d) - f(tc - d)) per
+// axis. d/dtc = differences / (2 delta); world = transpose(textureFromWorld's linear part), the
+// inverse-transpose of worldFromTexture's, which is right for anisotropic and oblique grids.
+inline dmat3 gradientFromDifferences(const VolumeLayer& layer, const dmat4& textureFromWorld) {
+    const dvec3 perDifference = 0.5 * dvec3(layer.sequence->geometry.dims) * transferFromTexel(layer).x;
+    dmat3 scale(1.0);
+    for (int k = 0; k < 3; ++k) scale[k][k] = perDifference[k];
+    return glm::transpose(dmat3(textureFromWorld)) * scale;
+}
+
 }  // namespace phasecast::fusion

@@ -1,5 +1,6 @@
 #include "render/RayCaster.h"
 
+#include "fusion/Clipping.h"
 #include "fusion/PlaneTexels.h"
 #include "fusion/VolumeTexels.h"
 #include "render/Bindings.h"
@@ -18,15 +19,40 @@ static_assert(TransferFunction::TableSize == PC_TF_SIZE, "transfer table size mu
 namespace {
 std::string at(const char* name, std::size_t i) { return std::string(name) + "[" + std::to_string(i) + "]"; }
 
-std::vector<glm::vec4> activeClipPlanes(const Scene& scene) {
+std::vector<glm::vec4> floatPlanes(const ClipSet& set) {
     std::vector<glm::vec4> planes;
-    for (const auto& c : scene.clipPlanes) {
-        if (!c.enabled) continue;
-        const dvec3 n = glm::normalize(c.normal);
-        planes.emplace_back(glm::vec3(n), float(-glm::dot(n, c.point)));
-    }
-    if (planes.size() > PC_MAX_CLIP_PLANES) planes.resize(PC_MAX_CLIP_PLANES);
+    for (const dvec4& p : set.planes) planes.emplace_back(p);
     return planes;
+}
+
+// Every layer's own clip planes of this frame, with the layer index the shader compares them to
+// (volume i of the frame is i, plane j is PC_MAX_VOLUMES + j).
+struct LayerClip { glm::vec4 plane; int owner; };
+std::vector<LayerClip> layerClipPlanes(const Scene& scene, const SceneFrame& frame) {
+    std::vector<LayerClip> out;
+    const auto add = [&](const LayerClipping& c, int owner) {
+        for (const dvec4& p : layerClipping(c, PC_MAX_CLIP_PLANES).planes) out.push_back({glm::vec4(p), owner});
+    };
+    for (std::size_t i = 0; i < frame.volumes.size(); ++i) add(scene.volumes[frame.volumes[i].layer].clipping, int(i));
+    for (std::size_t j = 0; j < frame.planes.size(); ++j)
+        add(scene.planes[frame.planes[j].layer].clipping, PC_MAX_VOLUMES + int(j));
+    return out;
+}
+
+bool anyLayerCrop(const Scene& scene, const SceneFrame& frame) {
+    for (const auto& v : frame.volumes)
+        if (scene.volumes[v.layer].clipping.cropBox.enabled) return true;
+    for (const auto& p : frame.planes)
+        if (scene.planes[p.layer].clipping.cropBox.enabled) return true;
+    return false;
+}
+
+// Bit i set when volume i of the frame is shaded.
+unsigned shadingMask(const Scene& scene, const SceneFrame& frame) {
+    unsigned mask = 0;
+    for (std::size_t i = 0; i < frame.volumes.size(); ++i)
+        if (scene.volumes[frame.volumes[i].layer].shading.enabled) mask |= 1u << i;
+    return mask;
 }
 }  // namespace
 
@@ -36,8 +62,13 @@ std::vector<std::string> RayCaster::variantDefines(const Scene& scene, const Sce
     std::vector<std::string> d;
     d.push_back("NUM_VOLUMES " + std::to_string(frame.volumes.size()));
     d.push_back("NUM_PLANES " + std::to_string(frame.planes.size()));
-    d.push_back("NUM_CLIP_PLANES " + std::to_string(activeClipPlanes(scene).size()));
+    d.push_back("NUM_CLIP_PLANES " + std::to_string(sceneClipping(scene, PC_MAX_CLIP_PLANES).planes.size()));
     if (scene.cropBox.enabled) d.push_back("CROP_BOX");
+    d.push_back("LAYER_CLIP_PLANES " + std::to_string(layerClipPlanes(scene, frame).size()));
+    if (anyLayerCrop(scene, frame)) d.push_back("LAYER_CROP");
+    if (const unsigned mask = shadingMask(scene, frame)) d.push_back("SHADING_MASK " + std::to_string(mask));
+    if (!frame.volumes.empty() && scene.render.mode == RenderMode::MaximumIntensity) d.push_back("PROJECTION_MAX");
+    if (!frame.volumes.empty() && scene.render.mode == RenderMode::MinimumIntensity) d.push_back("PROJECTION_MIN");
     bool blend = false;
     for (const auto& v : frame.volumes) blend |= scene.volumes[v.layer].interpolateTime;
     for (const auto& p : frame.planes) blend |= scene.planes[p.layer].interpolateTime;
@@ -81,6 +112,7 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
         p.set(at("uTfFromTexel", i), glm::vec2(transferFromTexel(layer)));
         p.set(at("uVolumeBlend", i), float(v.frames.weight));
         p.set(at("uTransferRow", i), (float(v.layer) + 0.5f) / float(PC_MAX_VOLUMES));
+        p.set(at("uUnitStepsPerStep", i), float(layer.transferFunction.unitDistanceMm / step));
     }
     gpu.transferFunctions().bind(PC_UNIT_TRANSFER);
     for (std::size_t i = 0; i < frame.planes.size(); ++i) {
@@ -95,14 +127,44 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
         p.set(at("uPlaneColourMap", i), layer.images->components >= 3 ? -1 : int(layer.colorMap));
         p.set(at("uPlaneBlend", i), float(pl.frames.weight));
     }
-    const std::vector<glm::vec4> clips = activeClipPlanes(scene);
+    setClipUniforms(p, scene, frame);
+    setShadingUniforms(p, scene, frame, rays.forward);
+
+    glProgramUniform2i(p.id(), p.location("uViewportOrigin"), rect.origin.x, rect.origin.y);
+}
+
+void RayCaster::setClipUniforms(const gl::Program& p, const Scene& scene, const SceneFrame& frame) {
+    const std::vector<glm::vec4> clips = floatPlanes(sceneClipping(scene, PC_MAX_CLIP_PLANES));
     for (std::size_t i = 0; i < clips.size(); ++i) p.set(at("uClipPlanes", i), clips[i]);
     if (scene.cropBox.enabled) {
         p.set("uCropLo", glm::vec3(scene.cropBox.lo));
         p.set("uCropHi", glm::vec3(scene.cropBox.hi));
     }
+    const std::vector<LayerClip> layerClips = layerClipPlanes(scene, frame);
+    for (std::size_t i = 0; i < layerClips.size(); ++i) {
+        p.set(at("uLayerClipPlanes", i), layerClips[i].plane);
+        p.set(at("uLayerClipOwner", i), layerClips[i].owner);
+    }
+    if (!anyLayerCrop(scene, frame)) return;
+    const auto setCrop = [&](const CropBox& box, std::size_t index) {
+        p.set(at("uLayerCropLo", index), box.enabled ? glm::vec3(box.lo) : glm::vec3(-1e30f));
+        p.set(at("uLayerCropHi", index), box.enabled ? glm::vec3(box.hi) : glm::vec3(1e30f));
+    };
+    for (std::size_t i = 0; i < frame.volumes.size(); ++i) setCrop(scene.volumes[frame.volumes[i].layer].clipping.cropBox, i);
+    for (std::size_t j = 0; j < frame.planes.size(); ++j)
+        setCrop(scene.planes[frame.planes[j].layer].clipping.cropBox, PC_MAX_VOLUMES + j);
+}
 
-    glProgramUniform2i(p.id(), p.location("uViewportOrigin"), rect.origin.x, rect.origin.y);
+void RayCaster::setShadingUniforms(const gl::Program& p, const Scene& scene, const SceneFrame& frame, const dvec3& forward) {
+    if (!shadingMask(scene, frame)) return;
+    p.set("uLightDirection", glm::vec3(-glm::normalize(forward)));
+    for (std::size_t i = 0; i < frame.volumes.size(); ++i) {
+        const VolumeLayer& layer = scene.volumes[frame.volumes[i].layer];
+        const Shading& s = layer.shading;
+        p.set(at("uGradientDelta", i), glm::vec3(gradientDelta(layer)));
+        p.set(at("uGradientFromDifferences", i), glm::mat3(gradientFromDifferences(layer, frame.volumes[i].textureFromWorld)));
+        p.set(at("uShading", i), glm::vec4(float(s.ambient), float(s.diffuse), float(s.specular), float(s.shininess)));
+    }
 }
 
 void RayCaster::march(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, const gl::Framebuffer& target,

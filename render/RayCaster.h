@@ -45,6 +45,9 @@ private:
     const gl::Program& program(const std::vector<std::string>& defines);
     void setUniforms(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame,
                      const GpuScene& gpu, ViewRect rect) const;
+    static void setClipUniforms(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame);
+    static void setShadingUniforms(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame,
+                                   const dvec3& forward);
     const gl::Framebuffer& offscreen(ivec2 size);
     std::map<std::string, gl::Program> programs_;
     std::unique_ptr<gl::Framebuffer> offscreen_;

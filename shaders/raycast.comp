@@ -4,7 +4,8 @@
 // a fragment shader runs on a few graphics-capable units only (the same march measured
 // 17.5 ms as a fragment shader and 0.73 ms as a compute shader on an H200).
 // Variants by prepended defines: NUM_VOLUMES, NUM_PLANES, NUM_CLIP_PLANES, CROP_BOX,
-// TEMPORAL_BLEND, OVERLAP_MAX, JITTER, COUNT_SAMPLES. The CPU reference (render/reference/
+// TEMPORAL_BLEND, OVERLAP_MAX, JITTER, COUNT_SAMPLES, LAYER_CLIP_PLANES, LAYER_CROP, SHADING_MASK,
+// PROJECTION_MAX / PROJECTION_MIN (MIP / MinIP: planes composite over the projected volumes). The CPU reference (render/reference/
 // CpuRayCaster.cpp) implements the same optical model step by step.
 #include "bindings.glsl"
 
@@ -62,7 +63,7 @@ void main() {
     int hitCount = 0;
     for (int i = 0; i < NUM_PLANES; ++i) {
         PlaneHit h = intersectPlane(i, eye, dir);
-        if (h.t > 0.0 && survivesClipping(eye + h.t * dir)) {
+        if (h.t > 0.0 && survivesPlaneClipping(i, eye + h.t * dir)) {
             // Insertion into the sorted list of hits (front to back).
             int j = hitCount++;
             while (j > 0 && hits[j - 1].t > h.t) {
@@ -80,6 +81,10 @@ void main() {
     clipInterval(eye, dir, t0, t1);
 
     vec4 acc = vec4(0.0);
+#ifdef PROJECTION
+    float extremes[NUM_VOLUMES];
+    startProjection(extremes);
+#endif
 #ifdef COUNT_SAMPLES
     uint samples = 0u;
 #endif
@@ -100,7 +105,11 @@ void main() {
             }
 #endif
 #if NUM_VOLUMES > 0
+#ifdef PROJECTION
+            projectVolumes(rays, t, extremes);
+#else
             compositeUnder(acc, sampleVolumes(rays, t));
+#endif
 #ifdef COUNT_SAMPLES
             ++samples;
 #endif
@@ -114,6 +123,9 @@ void main() {
         compositeUnder(acc, shadePlane(hits[nextHit].index, hits[nextHit].uv));
         ++nextHit;
     }
+#endif
+#ifdef PROJECTION
+    compositeUnder(acc, projectedSample(extremes));
 #endif
 #ifdef COUNT_SAMPLES
     if (samples > 0u) atomicAdd(samplesTaken, samples);

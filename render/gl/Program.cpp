@@ -100,6 +100,9 @@ void Program::set(const std::string& n, float v) const { glProgramUniform1f(id()
 void Program::set(const std::string& n, const glm::vec2& v) const { glProgramUniform2fv(id(), location(n), 1, &v[0]); }
 void Program::set(const std::string& n, const glm::vec3& v) const { glProgramUniform3fv(id(), location(n), 1, &v[0]); }
 void Program::set(const std::string& n, const glm::vec4& v) const { glProgramUniform4fv(id(), location(n), 1, &v[0]); }
+void Program::set(const std::string& n, const glm::mat3& v) const {
+    glProgramUniformMatrix3fv(id(), location(n), 1, GL_FALSE, &v[0][0]);
+}
 void Program::set(const std::string& n, const glm::mat4& v) const {
     glProgramUniformMatrix4fv(id(), location(n), 1, GL_FALSE, &v[0][0]);
 }

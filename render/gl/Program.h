@@ -34,6 +34,7 @@ public:
     void set(const std::string& name, const glm::vec2& v) const;
     void set(const std::string& name, const glm::vec3& v) const;
     void set(const std::string& name, const glm::vec4& v) const;
+    void set(const std::string& name, const glm::mat3& v) const;
     void set(const std::string& name, const glm::mat4& v) const;
     GLuint id() const { return object_.id(); }
 

@@ -1,6 +1,7 @@
 #include "render/reference/CpuRayCaster.h"
 
 #include "bindings.glsl"
+#include "fusion/Clipping.h"
 #include "fusion/PlaneTexels.h"
 #include "fusion/VolumeTexels.h"
 
@@ -41,6 +42,11 @@ struct VolumeSampler {
     dmat4 textureFromWorld;
     dvec2 tfFromTexel;
     const std::vector<glm::vec4>* table;  // TransferFunction::marchTable: opacity already step-corrected
+    double unitStepsPerStep;
+    Shading shading;
+    dvec3 gradientDelta;
+    dmat3 gradientFromDifferences;
+    ClipSet clipping;  // the layer's own
 
     double texel(std::size_t frame, int x, int y, int z) const {
         const ivec3 d = seq->geometry.dims;
@@ -60,14 +66,56 @@ struct VolumeSampler {
         }
         return v;
     }
-    dvec4 classify(const dvec3& tc) const {
+    double texel(const dvec3& tc) const {
         double t = fetch(frameA, tc);
         if (blend != 0.0) t = glm::mix(t, fetch(frameB, tc), blend);
+        return t;
+    }
+    dvec4 classifyTexel(double t) const {
         const double u = std::clamp(t * tfFromTexel.x + tfFromTexel.y, 0.0, 1.0);
         const double x = u * (PC_TF_SIZE - 1);
         const int i0 = std::min(int(std::floor(x)), PC_TF_SIZE - 1), i1 = std::min(i0 + 1, PC_TF_SIZE - 1);
         return glm::mix(dvec4((*table)[i0]), dvec4((*table)[i1]), x - i0);
     }
+    // Blinn-Phong with the headlight, as shaders/raycast/shading.glsl.
+    dvec3 shade(const dvec3& tc, const dvec3& rgb, const dvec3& light, const dvec3& halfway) const {
+        dvec3 differences;
+        for (int k = 0; k < 3; ++k) {
+            dvec3 h(0.0);
+            h[k] = gradientDelta[k];
+            differences[k] = texel(tc + h) - texel(tc - h);
+        }
+        const dvec3 g = gradientFromDifferences * differences;
+        const double magnitude = glm::length(g);
+        if (magnitude < 1e-4) return rgb * shading.ambient;
+        const dvec3 n = g / magnitude;
+        const double diffuse = std::abs(glm::dot(n, light));
+        const double specular = std::pow(std::abs(glm::dot(n, halfway)), shading.shininess);
+        return rgb * (shading.ambient + shading.diffuse * diffuse) + shading.specular * specular;
+    }
+    dvec4 classify(const dvec3& tc, const dvec3& light, const dvec3& halfway) const {
+        dvec4 c = classifyTexel(texel(tc));
+        if (shading.enabled && c.a > 0.0) c = dvec4(shade(tc, dvec3(c), light, halfway), c.a);
+        return c;
+    }
+    // Opacity of a MIP/MinIP extreme: the layer's own, the table's step correction undone.
+    dvec4 classifyProjected(double t) const {
+        dvec4 c = classifyTexel(t);
+        c.a = 1.0 - std::pow(std::max(1.0 - c.a, 0.0), unitStepsPerStep);
+        return c;
+    }
+};
+
+// Independent absorbers with opacity-weighted colour, as sampleVolumes() in the shader.
+struct Absorbers {
+    double transparency = 1.0, alphaSum = 0.0;
+    dvec3 colour{0.0};
+    void add(const dvec4& c) {
+        transparency *= 1.0 - c.a;
+        colour += c.a * dvec3(c);
+        alphaSum += c.a;
+    }
+    dvec4 sample() const { return alphaSum > 0.0 ? dvec4(colour / alphaSum, 1.0 - transparency) : dvec4(0.0); }
 };
 
 struct PlaneSampler {
@@ -126,8 +174,11 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
     for (std::size_t i = 0; i < frame.volumes.size(); ++i) {
         const VolumeAtPhase& v = frame.volumes[i];
         const VolumeLayer& layer = scene.volumes[v.layer];
+        // The GPU reads the same in float: round the gradient matrix the same way.
         volumes.push_back({layer.sequence.get(), v.frames.a, v.frames.b, v.frames.weight, v.textureFromWorld,
-                           transferFromTexel(layer), &tables[i]});
+                           transferFromTexel(layer), &tables[i], layer.transferFunction.unitDistanceMm / step, layer.shading,
+                           gradientDelta(layer), dmat3(glm::mat3(gradientFromDifferences(layer, v.textureFromWorld))),
+                           layerClipping(layer.clipping, PC_MAX_CLIP_PLANES)});
     }
     std::map<std::pair<std::size_t, std::size_t>, std::vector<std::uint8_t>> texels;
     for (const auto& p : frame.planes) {
@@ -136,27 +187,18 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
             if (!texels.count({p.layer, f})) texels[{p.layer, f}] = planeTexels(*layer.images, f, layer.sector, layer.fan);
     }
     std::vector<PlaneSampler> planes;
+    std::vector<ClipSet> planeClipping;  // each plane's own
     for (const auto& p : frame.planes) {
         const PlaneLayer& layer = scene.planes[p.layer];
         planes.push_back({&texels[{p.layer, p.frames.a}], &texels[{p.layer, p.frames.b}], layer.images->geometry.dims.x,
                           layer.images->geometry.dims.y, p.frames.weight, planeFromWorld(p.worldFromTexture),
                           planeWindowTransform(layer), layer.opacity,
                           layer.images->components >= 3 ? -1 : int(layer.colorMap)});
+        planeClipping.push_back(layerClipping(layer.clipping, PC_MAX_CLIP_PLANES));
     }
-    std::vector<dvec4> clips;
-    for (const auto& c : scene.clipPlanes) {
-        if (!c.enabled || clips.size() >= PC_MAX_CLIP_PLANES) continue;
-        const dvec3 n = glm::normalize(c.normal);
-        clips.emplace_back(n, -glm::dot(n, c.point));
-    }
-    const auto survives = [&](const dvec3& x) {
-        for (const auto& c : clips)
-            if (glm::dot(dvec3(c), x) + c.w < 0.0) return false;
-        if (scene.cropBox.enabled &&
-            (glm::any(glm::lessThan(x, scene.cropBox.lo)) || glm::any(glm::greaterThan(x, scene.cropBox.hi))))
-            return false;
-        return true;
-    };
+    const ClipSet clips = sceneClipping(scene, PC_MAX_CLIP_PLANES);
+    const RenderMode mode = scene.render.mode;
+    const dvec3 light = -glm::normalize(basis.forward);
 
     RgbaImage image(size.x, size.y);
     const auto renderRow = [&](int row) {
@@ -166,18 +208,21 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
             const dvec3 dir = glm::normalize(basis.forward + ndc.x * basis.rightStep + ndc.y * basis.upStep);
             const dvec3 eye = basis.eye;
             double t0 = 1e30, t1 = -1e30;
-            std::vector<std::pair<dvec3, dvec3>> rays;  // per volume: texture origin, direction
+            struct Ray { dvec3 origin, dir; double t0, t1; };
+            std::vector<Ray> rays;  // per volume: texture origin and direction, interval
+            const dvec3 halfway = glm::normalize(light - dir);
             for (const auto& v : volumes) {
                 const dvec3 o = transformPoint(v.textureFromWorld, eye), d = transformVector(v.textureFromWorld, dir);
                 const dvec3 inv = 1.0 / d;
                 const dvec3 a = -o * inv, b = (dvec3(1.0) - o) * inv;
                 const dvec3 lo = glm::min(a, b), hi = glm::max(a, b);
-                const double e = std::max({lo.x, lo.y, lo.z}), l = std::min({hi.x, hi.y, hi.z});
+                double e = std::max({lo.x, lo.y, lo.z}), l = std::min({hi.x, hi.y, hi.z});
+                v.clipping.clipInterval(eye, dir, e, l);
                 if (e < l) {
                     t0 = std::min(t0, e);
                     t1 = std::max(t1, l);
                 }
-                rays.emplace_back(o, d);
+                rays.push_back({o, d, e, l});
             }
             struct Hit { double t; dvec2 uv; std::size_t index; };
             std::vector<Hit> hits;
@@ -186,7 +231,8 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
                 if (std::abs(pd.z) < 1e-12) continue;
                 const double t = -po.z / pd.z;
                 const dvec2 uv = dvec2(po) + t * dvec2(pd);
-                if (t > 0.0 && uv.x >= 0 && uv.y >= 0 && uv.x <= 1 && uv.y <= 1 && survives(eye + t * dir)) {
+                if (t > 0.0 && uv.x >= 0 && uv.y >= 0 && uv.x <= 1 && uv.y <= 1 && clips.survives(eye + t * dir) &&
+                    planeClipping[i].survives(eye + t * dir)) {
                     hits.push_back({t, uv, i});
                     t0 = std::min(t0, t);
                     t1 = std::max(t1, t);
@@ -194,25 +240,11 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
             }
             std::stable_sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.t < b.t; });
             t0 = std::max(t0, 0.0);
-            for (const auto& c : clips) {
-                const double s = glm::dot(dvec3(c), eye) + c.w, r = glm::dot(dvec3(c), dir);
-                if (std::abs(r) < 1e-12) {
-                    if (s < 0.0) t1 = -1e30;
-                } else if (r > 0.0) {
-                    t0 = std::max(t0, -s / r);
-                } else {
-                    t1 = std::min(t1, -s / r);
-                }
-            }
-            if (scene.cropBox.enabled) {
-                const dvec3 inv = 1.0 / dir;
-                const dvec3 a = (scene.cropBox.lo - eye) * inv, b = (scene.cropBox.hi - eye) * inv;
-                const dvec3 lo = glm::min(a, b), hi = glm::max(a, b);
-                t0 = std::max({t0, lo.x, lo.y, lo.z});
-                t1 = std::min({t1, hi.x, hi.y, hi.z});
-            }
+            clips.clipInterval(eye, dir, t0, t1);
             dvec4 acc(0.0);
             std::size_t nextHit = 0;
+            const double noSample = mode == RenderMode::MaximumIntensity ? -1e30 : 1e30;
+            std::vector<double> extremes(volumes.size(), noSample);
             if (t0 < t1) {
                 const double offset = scene.render.jitter ? jitterOffset(std::uint32_t(x), std::uint32_t(y), scene.render.jitterSeed) : 0.5;
                 const int steps = std::min(int(std::ceil((t1 - t0) / step)), 16384);
@@ -223,25 +255,22 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
                         compositeUnder(acc, planes[hits[nextHit].index].shade(hits[nextHit].uv));
                         ++nextHit;
                     }
-                    if (!volumes.empty()) {
-                        dvec4 sample(0.0);
-                        double transparency = 1.0, alphaSum = 0.0;
-                        dvec3 colour(0.0);
+                    if (!volumes.empty() && mode != RenderMode::Composite) {
                         for (std::size_t i = 0; i < volumes.size(); ++i) {
-                            const dvec3 tc = rays[i].first + t * rays[i].second;
-                            if (!(tc.x >= 0 && tc.y >= 0 && tc.z >= 0 && tc.x <= 1 && tc.y <= 1 && tc.z <= 1)) continue;
-                            const dvec4 c = volumes[i].classify(tc);
-                            if (scene.render.overlap == OverlapMode::MaxOpacity) {
-                                if (c.a > sample.a) sample = c;
-                            } else {
-                                transparency *= 1.0 - c.a;
-                                colour += c.a * dvec3(c);
-                                alphaSum += c.a;
-                            }
+                            if (!(t >= rays[i].t0 && t <= rays[i].t1)) continue;
+                            const double v = volumes[i].texel(rays[i].origin + t * rays[i].dir);
+                            extremes[i] = mode == RenderMode::MaximumIntensity ? std::max(extremes[i], v) : std::min(extremes[i], v);
                         }
-                        if (scene.render.overlap == OverlapMode::Composite)
-                            sample = alphaSum > 0.0 ? dvec4(colour / alphaSum, 1.0 - transparency) : dvec4(0.0);
-                        compositeUnder(acc, sample);
+                    } else if (!volumes.empty()) {
+                        dvec4 best(0.0);
+                        Absorbers absorbers;
+                        for (std::size_t i = 0; i < volumes.size(); ++i) {
+                            if (!(t >= rays[i].t0 && t <= rays[i].t1)) continue;
+                            const dvec4 c = volumes[i].classify(rays[i].origin + t * rays[i].dir, light, halfway);
+                            if (c.a > best.a) best = c;
+                            absorbers.add(c);
+                        }
+                        compositeUnder(acc, scene.render.overlap == OverlapMode::MaxOpacity ? best : absorbers.sample());
                     }
                     if (acc.a >= scene.render.terminationOpacity) break;
                 }
@@ -249,6 +278,12 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
             while (acc.a < scene.render.terminationOpacity && nextHit < hits.size()) {
                 compositeUnder(acc, planes[hits[nextHit].index].shade(hits[nextHit].uv));
                 ++nextHit;
+            }
+            if (mode != RenderMode::Composite) {
+                Absorbers projected;
+                for (std::size_t i = 0; i < volumes.size(); ++i)
+                    if (extremes[i] != noSample) projected.add(volumes[i].classifyProjected(extremes[i]));
+                compositeUnder(acc, projected.sample());
             }
             const dvec3 rgb = dvec3(acc) + (1.0 - acc.a) * scene.render.background;
             std::uint8_t* out = image.at(x, row);

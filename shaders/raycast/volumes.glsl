@@ -1,8 +1,10 @@
 // Volume modalities: each entered through its own texture-from-world matrix, sampled
 // trilinearly from the texture of its current frame (blended with the next frame when
 // TEMPORAL_BLEND), classified by its row of the transfer-function texture, whose opacity is
-// baked for the step length. Overlapping samples combine by OVERLAP_MAX (most opaque wins) or, by
-// default, as independent absorbers with opacity-weighted colour.
+// baked for the step length, and lit when its bit of SHADING_MASK is set (raycast/shading.glsl).
+// Overlapping samples combine by OVERLAP_MAX (most opaque wins) or, by default, as independent
+// absorbers with opacity-weighted colour. PROJECTION_MAX / PROJECTION_MIN keep each volume's
+// extreme value along the ray instead (MIP, MinIP), classified once at the end.
 #pragma once
 #include "bindings.glsl"
 
@@ -17,24 +19,37 @@ uniform mat4 uTextureFromWorld[NUM_VOLUMES];
 uniform vec2 uTfFromTexel[NUM_VOLUMES];  // transfer coordinate = texel * x + y
 uniform float uTransferRow[NUM_VOLUMES];  // texture row of the layer's transfer function
 
-// Per-ray: each volume's texture coordinate at t = 0 and its change per mm.
-struct VolumeRay { vec3 origin; vec3 dir; };
+// Per-ray: each volume's texture coordinate at t = 0 and its change per mm, the parameter
+// interval inside its texture box and its own clipping, and the headlight's half vector.
+struct VolumeRay { vec3 origin; vec3 dir; vec2 span; vec3 halfway; };
 
-// Entry and exit of the ray o + t d through volume i's [0,1]^3 texture box.
+#include "raycast/shading.glsl"
+
+// Entry and exit of the ray o + t d through volume i's [0,1]^3 texture box, cut by the layer's
+// own clipping (the scene's is applied to the whole ray by the caller).
 vec2 volumeInterval(int i, vec3 o, vec3 d, out VolumeRay ray) {
     ray.origin = (uTextureFromWorld[i] * vec4(o, 1.0)).xyz;
     ray.dir = (uTextureFromWorld[i] * vec4(d, 0.0)).xyz;
     vec3 inv = 1.0 / ray.dir;
     vec3 a = (vec3(0.0) - ray.origin) * inv, b = (vec3(1.0) - ray.origin) * inv;
     vec3 lo = min(a, b), hi = max(a, b);
-    return vec2(max(lo.x, max(lo.y, lo.z)), min(hi.x, min(hi.y, hi.z)));
+    ray.span = vec2(max(lo.x, max(lo.y, lo.z)), min(hi.x, min(hi.y, hi.z)));
+    clipLayerInterval(i, o, d, ray.span.x, ray.span.y);
+    ray.halfway = headlightHalfway(d);
+    return ray.span;
 }
 
-vec4 classifyVolume(int i, vec3 tc) {
+// The texel of volume i at texture coordinate tc, blended in time.
+float volumeTexel(int i, vec3 tc) {
     float texel = texture(uVolumeA[i], tc).r;
 #ifdef TEMPORAL_BLEND
     texel = mix(texel, texture(uVolumeB[i], tc).r, uVolumeBlend[i]);
 #endif
+    return texel;
+}
+
+// Colour and step-corrected opacity of a texel of volume i.
+vec4 classifyTexel(int i, float texel) {
     float u = clamp(texel * uTfFromTexel[i].x + uTfFromTexel[i].y, 0.0, 1.0);
     vec2 at = vec2((u * float(PC_TF_SIZE - 1) + 0.5) / float(PC_TF_SIZE), uTransferRow[i]);
     // Opacity is already scaled by the layer's opacity and corrected for the step
@@ -42,14 +57,23 @@ vec4 classifyVolume(int i, vec3 tc) {
     return texture(uTransfer, at);
 }
 
+vec4 classifyVolume(int i, vec3 tc, VolumeRay ray) {
+    vec4 c = classifyTexel(i, volumeTexel(i, tc));
+#ifdef SHADING_MASK
+    if (((SHADING_MASK >> i) & 1) != 0 && c.a > 0.0) c.rgb = shadeSample(i, tc, c.rgb, ray.halfway);
+#endif
+    return c;
+}
+
+bool insideVolume(VolumeRay ray, float t) { return t >= ray.span.x && t <= ray.span.y; }
+
 // The combined sample of every volume at parameter t (premultiplied colour not applied yet).
 vec4 sampleVolumes(VolumeRay rays[NUM_VOLUMES], float t) {
 #ifdef OVERLAP_MAX
     vec4 best = vec4(0.0);
     for (int i = 0; i < NUM_VOLUMES; ++i) {
-        vec3 tc = rays[i].origin + t * rays[i].dir;
-        if (all(greaterThanEqual(tc, vec3(0.0))) && all(lessThanEqual(tc, vec3(1.0)))) {
-            vec4 c = classifyVolume(i, tc);
+        if (insideVolume(rays[i], t)) {
+            vec4 c = classifyVolume(i, rays[i].origin + t * rays[i].dir, rays[i]);
             if (c.a > best.a) best = c;
         }
     }
@@ -59,9 +83,8 @@ vec4 sampleVolumes(VolumeRay rays[NUM_VOLUMES], float t) {
     vec3 colour = vec3(0.0);
     float alphaSum = 0.0;
     for (int i = 0; i < NUM_VOLUMES; ++i) {
-        vec3 tc = rays[i].origin + t * rays[i].dir;
-        if (all(greaterThanEqual(tc, vec3(0.0))) && all(lessThanEqual(tc, vec3(1.0)))) {
-            vec4 c = classifyVolume(i, tc);
+        if (insideVolume(rays[i], t)) {
+            vec4 c = classifyVolume(i, rays[i].origin + t * rays[i].dir, rays[i]);
             transparency *= 1.0 - c.a;
             colour += c.a * c.rgb;
             alphaSum += c.a;
@@ -70,4 +93,50 @@ vec4 sampleVolumes(VolumeRay rays[NUM_VOLUMES], float t) {
     return alphaSum > 0.0 ? vec4(colour / alphaSum, 1.0 - transparency) : vec4(0.0);
 #endif
 }
+
+#if defined(PROJECTION_MAX) || defined(PROJECTION_MIN)
+#define PROJECTION
+uniform float uUnitStepsPerStep[NUM_VOLUMES];  // unitDistanceMm / step: undoes the table's step correction
+
+#ifdef PROJECTION_MAX
+const float NO_SAMPLE = -1.0e30;
+#else
+const float NO_SAMPLE = 1.0e30;
+#endif
+
+void startProjection(out float extremes[NUM_VOLUMES]) {
+    for (int i = 0; i < NUM_VOLUMES; ++i) extremes[i] = NO_SAMPLE;
+}
+
+// Keeps each volume's largest (smallest) texel along the ray.
+void projectVolumes(VolumeRay rays[NUM_VOLUMES], float t, inout float extremes[NUM_VOLUMES]) {
+    for (int i = 0; i < NUM_VOLUMES; ++i) {
+        if (insideVolume(rays[i], t)) {
+            float texel = volumeTexel(i, rays[i].origin + t * rays[i].dir);
+#ifdef PROJECTION_MAX
+            extremes[i] = max(extremes[i], texel);
+#else
+            extremes[i] = min(extremes[i], texel);
+#endif
+        }
+    }
+}
+
+// The projected volumes as one sample: each extreme classified with the layer's opacity (the
+// table's step correction undone, once per pixel), combined as independent absorbers.
+vec4 projectedSample(float extremes[NUM_VOLUMES]) {
+    float transparency = 1.0;
+    vec3 colour = vec3(0.0);
+    float alphaSum = 0.0;
+    for (int i = 0; i < NUM_VOLUMES; ++i) {
+        if (extremes[i] == NO_SAMPLE) continue;
+        vec4 c = classifyTexel(i, extremes[i]);
+        c.a = 1.0 - pow(max(1.0 - c.a, 0.0), uUnitStepsPerStep[i]);
+        transparency *= 1.0 - c.a;
+        colour += c.a * c.rgb;
+        alphaSum += c.a;
+    }
+    return alphaSum > 0.0 ? vec4(colour / alphaSum, 1.0 - transparency) : vec4(0.0);
+}
+#endif
 #endif

@@ -39,3 +39,18 @@ TEST_F(ShaderVariants, AllCombinationsCompile) {
                 }
     EXPECT_GT(built, 40);
 }
+
+TEST_F(ShaderVariants, PictureQualityVariantsCompile) {
+    // Shading masks, MIP/MinIP and per-layer clipping, alone and with the other flags.
+    const std::vector<std::vector<std::string>> extras = {
+        {"SHADING_MASK 1"}, {"SHADING_MASK 5", "TEMPORAL_BLEND"}, {"PROJECTION_MAX"}, {"PROJECTION_MIN", "COUNT_SAMPLES"},
+        {"LAYER_CLIP_PLANES 3"}, {"LAYER_CROP"}, {"LAYER_CLIP_PLANES 2", "LAYER_CROP", "SHADING_MASK 2", "CROP_BOX"}};
+    for (int volumes : {1, 3})
+        for (int planes : {0, 2})
+            for (const auto& extra : extras) {
+                std::vector<std::string> d = {"NUM_VOLUMES " + std::to_string(volumes), "NUM_PLANES " + std::to_string(planes),
+                                              "NUM_CLIP_PLANES 1"};
+                d.insert(d.end(), extra.begin(), extra.end());
+                EXPECT_NO_THROW(render::gl::Program::buildCompute("raycast.comp", d)) << extra.front();
+            }
+}

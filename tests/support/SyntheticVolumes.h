@@ -5,6 +5,7 @@
 #include "fusion/Phantom.h"
 #include "fusion/VolumeSequence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -33,6 +34,12 @@ inline std::shared_ptr<fusion::VolumeSequence> sampleOnGrid(const fusion::Volume
     }
     seq->setEvenPhases();
     return seq;
+}
+
+// A solid ball of radius r (mm) about `centre`, its edge a linear ramp `edgeMm` wide: smooth
+// enough for central-difference normals. Values 1 inside, 0 outside.
+inline std::function<double(const dvec3&, double)> ball(const dvec3& centre, double r, double edgeMm = 4.0) {
+    return [=](const dvec3& p, double) { return std::clamp((r - glm::length(p - centre)) / edgeMm + 0.5, 0.0, 1.0); };
 }
 
 inline fusion::VolumeGeometry obliqueGeometry() {
