@@ -7,6 +7,7 @@
 #include "io/InputError.h"
 #include "io/ItkTransformFile.h"
 #include "io/JsonFields.h"
+#include "io/SceneQualityFields.h"
 #include "io/MatrixText.h"
 #include "io/TrackedSequenceReader.h"
 #include "io/VolumeReader.h"
@@ -178,6 +179,8 @@ void readVolume(JsonObject& o, Parsed& out) {
     pending.framePhases = framePhasesOf(o);
     layer.transferFunction = readTransferFunction(o, pending, out.scene.volumes.empty());
     readRegistration(o, layer.registration, pending);
+    readShading(o, layer.shading);
+    readLayerClipping(o, layer.clipping);
     o.rejectUnknownKeys();
     out.scene.volumes.push_back(std::move(layer));
     out.loads.push_back(std::move(pending));
@@ -238,6 +241,7 @@ void readPlane(JsonObject& o, Parsed& out) {
     layer.interpolateTime = o.boolean("interpolateTime", layer.interpolateTime);
     pending.framePhases = framePhasesOf(o);
     readRegistration(o, layer.registration, pending);
+    readLayerClipping(o, layer.clipping);
     o.rejectUnknownKeys();
     out.scene.planes.push_back(std::move(layer));
     out.loads.push_back(std::move(pending));
@@ -253,27 +257,8 @@ void readView(JsonObject& root, Scene& scene) {
         if (glm::length(scene.camera.up) == 0.0) c->fail("up", "expected a non-zero up direction");
         c->rejectUnknownKeys();
     }
-    if (const Json* planes = root.find("clipPlanes")) {
-        jsonArray(*planes, root.file(), root.pointer("clipPlanes"));
-        for (std::size_t i = 0; i < planes->size(); ++i) {
-            JsonObject p((*planes)[i], root.file(), childPointer(root.pointer("clipPlanes"), i));
-            ClipPlane clip;
-            clip.point = p.vec3("point", clip.point);
-            clip.normal = p.vec3("normal", clip.normal);
-            if (glm::length(clip.normal) == 0.0) p.fail("normal", "expected a non-zero normal");
-            clip.enabled = p.boolean("enabled", clip.enabled);
-            p.rejectUnknownKeys();
-            scene.clipPlanes.push_back(clip);
-        }
-    }
-    if (std::optional<JsonObject> b = root.optionalObject("cropBox")) {
-        scene.cropBox.lo = b->vec3("lo", scene.cropBox.lo);
-        scene.cropBox.hi = b->vec3("hi", scene.cropBox.hi);
-        scene.cropBox.enabled = b->boolean("enabled", scene.cropBox.enabled);
-        for (int c = 0; c < 3; ++c)
-            if (scene.cropBox.lo[c] > scene.cropBox.hi[c]) b->fail("hi", "expected hi >= lo on every axis");
-        b->rejectUnknownKeys();
-    }
+    scene.clipPlanes = readClipPlanes(root, "clipPlanes");
+    scene.cropBox = readCropBox(root, "cropBox", scene.cropBox);
     if (std::optional<JsonObject> r = root.optionalObject("render")) {
         RenderSettings& s = scene.render;
         s.stepScale = r->numberIn("stepScale", s.stepScale, 0.0, 100.0, true);
@@ -286,6 +271,7 @@ void readView(JsonObject& root, Scene& scene) {
                 failAt(r->file(), childPointer(r->pointer("background"), std::size_t(c)), "expected a number in [0,1]");
         s.overlap = r->choice("overlap", "composite", {"composite", "max-opacity"}) == "max-opacity" ? OverlapMode::MaxOpacity
                                                                                                    : OverlapMode::Composite;
+        s.mode = readRenderMode(*r);
         r->rejectUnknownKeys();
     }
     if (std::optional<JsonObject> p = root.optionalObject("playback")) {

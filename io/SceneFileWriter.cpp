@@ -4,6 +4,7 @@
 
 #include "io/InputError.h"
 #include "io/JsonFields.h"
+#include "io/SceneQualityFields.h"
 
 #include <fstream>
 
@@ -75,6 +76,8 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
         for (const ControlPoint& p : v.transferFunction.points)
             points.push_back({{"value", p.value}, {"rgba", {p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a}}});
         o["transferFunction"] = {{"points", points}, {"unitDistanceMm", v.transferFunction.unitDistanceMm}};
+        writeShading(o, v.shading);
+        writeLayerClipping(o, v.clipping);
         modalities.push_back(o);
     }
     for (const PlaneLayer& p : scene.planes) {
@@ -101,23 +104,22 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
         if (p.sector == SectorMode::Fan)
             o["fan"] = {{"apexPixel", {p.fan.apexPixel.x, p.fan.apexPixel.y}}, {"halfAngleDegrees", p.fan.halfAngleDegrees},
                         {"nearMm", p.fan.nearMm}, {"farMm", p.fan.farMm}};
+        writeLayerClipping(o, p.clipping);
         modalities.push_back(o);
     }
     root["modalities"] = modalities;
     const Camera& c = scene.camera;
     root["camera"] = {{"eye", toJson(c.eye)}, {"target", toJson(c.target)}, {"up", toJson(c.up)}, {"fovYDegrees", c.fovYDegrees}};
-    OrderedJson clips = OrderedJson::array();
-    for (const ClipPlane& p : scene.clipPlanes)
-        clips.push_back({{"point", toJson(p.point)}, {"normal", toJson(p.normal)}, {"enabled", p.enabled}});
-    root["clipPlanes"] = clips;
-    root["cropBox"] = {{"lo", toJson(scene.cropBox.lo)}, {"hi", toJson(scene.cropBox.hi)}, {"enabled", scene.cropBox.enabled}};
+    root["clipPlanes"] = clipPlanesJson(scene.clipPlanes);
+    root["cropBox"] = cropBoxJson(scene.cropBox);
     const RenderSettings& r = scene.render;
     root["render"] = {{"stepScale", r.stepScale},
                       {"terminationOpacity", r.terminationOpacity},
                       {"jitter", r.jitter},
                       {"jitterSeed", r.jitterSeed},
                       {"background", toJson(r.background)},
-                      {"overlap", r.overlap == OverlapMode::MaxOpacity ? "max-opacity" : "composite"}};
+                      {"overlap", r.overlap == OverlapMode::MaxOpacity ? "max-opacity" : "composite"},
+                      {"mode", renderModeName(r.mode)}};
     const Playback& pb = scene.playback;
     root["playback"] = {{"bpm", pb.bpm},   {"rPeaks", pb.rPeaks},   {"speed", pb.speed},
                         {"loop", pb.loop}, {"playing", pb.playing}, {"phase", pb.phase}};

@@ -68,6 +68,11 @@ Scene richScene(const fs::path& dir) {
     s.render.jitterSeed = 4000000000u;
     s.render.background = {0.1, 0.2, 0.3};
     s.render.overlap = OverlapMode::MaxOpacity;
+    s.render.mode = RenderMode::MaximumIntensity;
+    s.volumes[0].shading = {true, 0.2, 0.7, 0.45, 33.5};
+    s.volumes[0].clipping.planes = {{{3, 4, 5}, {0, 1, 0}, true}, {{0, 0, 0}, {1, 0, 0}, false}};
+    s.volumes[1].clipping.cropBox = {{-10, -20, -30}, {10, 20, 30.5}, true};
+    s.planes[0].clipping.planes = {{{1, 1, 1}, {0, 0, -1}, true}};
     s.playback.bpm = 72.0;
     s.playback.rPeaks = {0.1, 0.95, 1.81};
     s.playback.speed = 0.5;
@@ -99,6 +104,20 @@ void expectSameTransferFunction(const TransferFunction& a, const TransferFunctio
 }
 
 // Every field of the scene that a file holds (the data itself is compared by frame count).
+void expectSameClipping(const LayerClipping& a, const LayerClipping& b) {
+    ASSERT_EQ(a.planes.size(), b.planes.size());
+    for (std::size_t i = 0; i < a.planes.size(); ++i) {
+        EXPECT_EQ(a.planes[i].point, b.planes[i].point);
+        EXPECT_EQ(a.planes[i].normal, b.planes[i].normal);
+        EXPECT_EQ(a.planes[i].enabled, b.planes[i].enabled);
+    }
+    EXPECT_EQ(a.cropBox.enabled, b.cropBox.enabled);
+    if (a.cropBox.enabled) {
+        EXPECT_EQ(a.cropBox.lo, b.cropBox.lo);
+        EXPECT_EQ(a.cropBox.hi, b.cropBox.hi);
+    }
+}
+
 void expectSameScene(const Scene& a, const Scene& b) {
     ASSERT_EQ(a.volumes.size(), b.volumes.size());
     for (std::size_t i = 0; i < a.volumes.size(); ++i) {
@@ -110,6 +129,12 @@ void expectSameScene(const Scene& a, const Scene& b) {
         EXPECT_EQ(x.visible, y.visible);
         EXPECT_EQ(x.interpolateTime, y.interpolateTime);
         expectSameRegistration(x.registration, y.registration);
+        EXPECT_EQ(x.shading.enabled, y.shading.enabled);
+        EXPECT_EQ(x.shading.ambient, y.shading.ambient);
+        EXPECT_EQ(x.shading.diffuse, y.shading.diffuse);
+        EXPECT_EQ(x.shading.specular, y.shading.specular);
+        EXPECT_EQ(x.shading.shininess, y.shading.shininess);
+        expectSameClipping(x.clipping, y.clipping);
         if (x.sequence && y.sequence) {
             EXPECT_EQ(x.sequence->frameCount(), y.sequence->frameCount());
         }
@@ -132,7 +157,9 @@ void expectSameScene(const Scene& a, const Scene& b) {
         EXPECT_EQ(x.visible, y.visible);
         EXPECT_EQ(x.interpolateTime, y.interpolateTime);
         expectSameRegistration(x.registration, y.registration);
+        expectSameClipping(x.clipping, y.clipping);
     }
+    EXPECT_EQ(a.render.mode, b.render.mode);
     EXPECT_EQ(a.camera.eye, b.camera.eye);
     EXPECT_EQ(a.camera.target, b.camera.target);
     EXPECT_EQ(a.camera.up, b.camera.up);
@@ -229,6 +256,30 @@ TEST(SceneFile, ReadsAHandWrittenScene) {
     EXPECT_EQ(transformPoint(s.planes[0].worldFromImage[0], dvec3(1, 0, 0)), dvec3(10, 1, 0));
     EXPECT_EQ(s.playback.bpm, 75.0);
     EXPECT_EQ(s.planes[0].opacity, PlaneLayer{}.opacity);  // defaults where the file is silent
+    // A file without the picture-quality fields (format version 1 as first written): unshaded,
+    // no layer clipping, composited.
+    EXPECT_FALSE(s.volumes[0].shading.enabled);
+    EXPECT_FALSE(s.volumes[0].clipping.any());
+    EXPECT_FALSE(s.planes[0].clipping.any());
+    EXPECT_EQ(s.render.mode, RenderMode::Composite);
+}
+
+TEST(SceneFile, ShadingAndLayerClippingAsWrittenByHand) {
+    const fs::path dir = validSceneDir("scene-quality");
+    std::string text = validSceneText;
+    const std::string tf = "\"transferFunction\"";
+    text.replace(text.find(tf), tf.size(),
+                 "\"shading\": {\"specular\": 0.5}, \"clipping\": {\"clipPlanes\": [{\"point\": [0, 2, 0], "
+                 "\"normal\": [0, 1, 0]}]}, " + tf);
+    test::writeText(dir / "scene.json", text);
+    const Scene s = io::readScene(dir / "scene.json");
+    EXPECT_TRUE(s.volumes[0].shading.enabled);  // an object means on
+    EXPECT_EQ(s.volumes[0].shading.specular, 0.5);
+    EXPECT_EQ(s.volumes[0].shading.ambient, Shading{}.ambient);
+    ASSERT_EQ(s.volumes[0].clipping.planes.size(), 1u);
+    EXPECT_EQ(s.volumes[0].clipping.planes[0].point, dvec3(0, 2, 0));
+    EXPECT_TRUE(s.volumes[0].clipping.planes[0].enabled);
+    EXPECT_FALSE(s.volumes[1].clipping.any());
 }
 
 TEST(SceneFile, RoundTripGivesTheSameScene) {
@@ -292,6 +343,13 @@ TEST(SceneFile, WrongValuesPointAtTheirJsonPath) {
         {"\"playback\": {\"bpm\": 75}", "\"camera\": {\"eye\": [0, \"far\", 0]}", "/camera/eye/1", "expected a number"},
         {"\"playback\": {\"bpm\": 75}", "\"clipPlanes\": [{\"normal\": [0, 0, 0]}]", "/clipPlanes/0/normal", "non-zero"},
         {"\"playback\": {\"bpm\": 75}", "\"render\": {\"overlap\": \"max\"}", "/render/overlap", "\"max-opacity\""},
+        {"\"playback\": {\"bpm\": 75}", "\"render\": {\"mode\": \"max\"}", "/render/mode", "\"mip\""},
+        {"\"opacity\": 0.5", "\"opacity\": 0.5, \"shading\": {\"ambient\": 2}", "/modalities/1/shading/ambient", "[0,1]"},
+        {"\"opacity\": 0.5", "\"opacity\": 0.5, \"shading\": {\"shiny\": 2}", "/modalities/1/shading/shiny", "unknown key"},
+        {"\"opacity\": 0.5", "\"opacity\": 0.5, \"clipping\": {\"clipPlanes\": [{\"normal\": [0, 0, 0]}]}",
+         "/modalities/1/clipping/clipPlanes/0/normal", "non-zero"},
+        {"\"opacity\": 0.5", "\"opacity\": 0.5, \"clipping\": {\"cropBox\": {\"lo\": [1, 0, 0], \"hi\": [0, 1, 1]}}",
+         "/modalities/1/clipping/cropBox/hi", "hi >= lo"},
     };
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const Case& c = cases[i];
