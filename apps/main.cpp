@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
     benchCmd->add_option("--step", bench.step, "ray step, fraction of the finest voxel spacing")->check(CLI::Range(0.05, 4.0))->capture_default_str();
     benchCmd->add_option("--json", bench.json, "write the figures as JSON");
     benchCmd->add_flag("--fused", bench.fused, "phantom only: add two ultrasound planes and a 3D ultrasound sequence");
+    benchCmd->add_flag("--shading", bench.shading, "also time static and beating with gradient shading on (shaded vs unshaded)");
 
     app::ViewArgs view;
     auto* viewCmd = cli.add_subcommand("view", "open the viewer");

@@ -63,8 +63,11 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
     std::vector<render::gl::TimerQuery> queries;
     for (int i = 0; i < o.frames; ++i) queries.push_back(render::gl::TimerQuery::create());
 
-    for (const std::string& mode : o.modes) {
+    for (const std::string& name : o.modes) {
+        const bool shaded = name.ends_with("-shaded");
+        const std::string mode = shaded ? name.substr(0, name.size() - 7) : name;
         Scene scene = sceneIn;
+        for (auto& v : scene.volumes) v.shading.enabled = shaded;
         const VolumeSequence* source = scene.volumes.empty() ? nullptr : scene.volumes[0].sequence.get();
         std::vector<std::shared_ptr<const VolumeSequence>> sources;  // every volume layer's frames
         for (const auto& v : sceneIn.volumes) sources.push_back(v.sequence);
@@ -103,18 +106,28 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
         }
         for (int i = 0; i < o.frames; ++i) gpuMs.push_back(queries[std::size_t(i)].milliseconds());
         ModeResult r;
-        r.mode = mode;
+        r.mode = name;
         r.frames = o.frames;
         r.medianGpuMs = percentile(gpuMs, 0.5);
         r.medianWallMs = percentile(wallMs, 0.5);
         r.p90WallMs = percentile(wallMs, 0.9);
         r.fps = r.medianWallMs > 0 ? 1000.0 / r.medianWallMs : 0.0;
         report.modes.push_back(r);
-        std::fprintf(stderr, "  %-9s median GPU %.3f ms, wall %.3f ms (%.1f FPS)\n", mode.c_str(), r.medianGpuMs,
+        std::fprintf(stderr, "  %-14s median GPU %.3f ms, wall %.3f ms (%.1f FPS)\n", name.c_str(), r.medianGpuMs,
                      r.medianWallMs, r.fps);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return report;
+}
+
+double BenchReport::gpuRatio(const std::string& mode, const std::string& over) const {
+    const auto find = [&](const std::string& m) -> const ModeResult* {
+        for (const auto& r : modes)
+            if (r.mode == m) return &r;
+        return nullptr;
+    };
+    const ModeResult *a = find(mode), *b = find(over);
+    return a && b && b->medianGpuMs > 0 ? a->medianGpuMs / b->medianGpuMs : 0.0;
 }
 
 nlohmann::json BenchReport::toJson() const {
@@ -130,6 +143,8 @@ nlohmann::json BenchReport::toJson() const {
         j["modes"][m.mode] = {{"medianGpuMs", m.medianGpuMs}, {"medianWallMs", m.medianWallMs},
                               {"p90WallMs", m.p90WallMs}, {"fps", m.fps}, {"frames", m.frames}};
     }
+    for (const char* m : {"static", "beating"})
+        if (const double r = gpuRatio(std::string(m) + "-shaded", m); r > 0) j["shadedOverUnshadedGpu"][m] = r;
     return j;
 }
 
@@ -138,13 +153,18 @@ std::string BenchReport::table() const {
     s << "renderer: " << renderer << " (" << version << ")\n";
     s << "size " << size.x << "x" << size.y << ", step " << stepMm << " mm, textures " << (gpuBytes >> 20) << " MiB, "
       << samplesPerFrame / 1e6 << " M volume samples/frame before early termination\n";
-    s << "mode       GPU ms   wall ms   p90 ms    FPS\n";
+    s << "mode            GPU ms   wall ms   p90 ms    FPS\n";
     char line[160];
     for (const auto& m : modes) {
-        std::snprintf(line, sizeof line, "%-9s %7.3f  %8.3f  %7.3f  %6.1f\n", m.mode.c_str(), m.medianGpuMs, m.medianWallMs,
+        std::snprintf(line, sizeof line, "%-14s %7.3f  %8.3f  %7.3f  %6.1f\n", m.mode.c_str(), m.medianGpuMs, m.medianWallMs,
                       m.p90WallMs, m.fps);
         s << line;
     }
+    for (const char* m : {"static", "beating"})
+        if (const double r = gpuRatio(std::string(m) + "-shaded", m); r > 0) {
+            std::snprintf(line, sizeof line, "shading costs %.2fx unshaded (%s, GPU time)\n", r, m);
+            s << line;
+        }
     return s.str();
 }
 

@@ -2,7 +2,9 @@
 //   static    one phase, the same textures every frame;
 //   beating   the phase changes every frame, by rebinding resident textures only;
 //   reupload  one texture per volume layer, its contents replaced from host memory every
-//             frame (what a renderer without resident phases does).
+//             frame (what a renderer without resident phases does);
+//   static-shaded, beating-shaded   as static and beating with gradient shading on for every
+//             volume (`bench --shading`): the report gives shaded / unshaded.
 // GPU time from timer queries around upload + draw, wall time around each frame up to its
 // glFinish (so FPS is per serialized frame, a latency figure). For `reupload` the wall time is
 // the figure: the timer query misses the driver's host-side copy out of client memory.
@@ -24,6 +26,7 @@ struct BenchOptions {
     int frames = 200;  // measured frames per mode
     int warmup = 20;
     std::vector<std::string> modes = {"static", "beating", "reupload"};
+    void addShadedModes() { modes.insert(modes.end(), {"static-shaded", "beating-shaded"}); }
 };
 
 struct ModeResult {
@@ -39,6 +42,8 @@ struct BenchReport {
     double stepMm = 0;
     double samplesPerFrame = 0;  // volume samples actually taken (estimated from the ray lengths)
     std::vector<ModeResult> modes;
+    // GPU time of a mode over another's; 0 when either is missing.
+    double gpuRatio(const std::string& mode, const std::string& over) const;
     nlohmann::json toJson() const;
     std::string table() const;
 };

@@ -1,6 +1,6 @@
 // phasecast-gpu: the benchmark on the built-in phantom, in a binary that needs only libepoxy
 // and the GL loaders, for GPU machines that have none of phasecast's other libraries.
-//   phasecast-gpu bench [--size WxH] [--volume N] [--phases P] [--frames F] [--json FILE]
+//   phasecast-gpu bench [--size WxH] [--volume N] [--phases P] [--frames F] [--fused] [--shading] [--json FILE]
 #include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
 
@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
     bench->add_option("--frames", frames, "measured frames per mode")->check(CLI::Range(10, 100000));
     bench->add_option("--step", stepScale, "ray step as a fraction of the voxel spacing")->check(CLI::Range(0.05, 4.0));
     bench->add_option("--json", json, "write the figures as JSON");
-    bool fused = false;
+    bool fused = false, shading = false;
+    bench->add_flag("--shading", shading, "also time static and beating with gradient shading on (shaded vs unshaded)");
     int usVolume = 96;
     bench->add_flag("--fused", fused, "add two ultrasound planes and a 3D ultrasound sequence to the MR");
     bench->add_option("--us-volume", usVolume, "voxels per axis of the 3D ultrasound")->check(CLI::Range(8, 512));
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
         bench::BenchOptions o;
         o.size = parseSize(size);
         o.frames = frames;
+        if (shading) o.addShadedModes();
         bench::BenchReport report = bench::runBenchmark(scene, o);
         report.context = context->description();
         std::printf("phantom %d^3 x %d phases uint16%s built in %.2f s\n%s", volume, phases,

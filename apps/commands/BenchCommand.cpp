@@ -20,6 +20,7 @@ int runBench(const BenchArgs& args) {
     bench::BenchOptions o;
     o.size = parseSize(args.size);
     o.frames = args.frames;
+    if (args.shading) o.addShadedModes();
     ConsoleProgress progress;
     // Without a file: the phantom built in memory (as phasecast-gpu does), optionally fused.
     fusion::Scene scene = args.input.empty() ? bench::phantomMrScene(args.volume, args.phases)

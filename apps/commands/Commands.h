@@ -48,6 +48,7 @@ struct BenchArgs {
     int phases = 20;
     double step = 0.5;
     bool fused = false;  // add the phantom's two ultrasound planes and 3D ultrasound
+    bool shading = false;  // also time static and beating shaded
     std::string json;
 };
 int runBench(const BenchArgs& args);
