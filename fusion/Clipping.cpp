@@ -1,7 +1,11 @@
 #include "fusion/Clipping.h"
 
+#include "fusion/SceneFrame.h"
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace phasecast::fusion {
 
@@ -47,6 +51,20 @@ bool ClipSet::survives(const dvec3& x) const {
         if (glm::dot(dvec3(c), x) + c.w < 0.0) return false;
     if (crop && (glm::any(glm::lessThan(x, lo)) || glm::any(glm::greaterThan(x, hi)))) return false;
     return true;
+}
+
+ClipPlane clipAlongPlane(const Scene& scene, std::size_t planeLayer, double phase, const dvec3& eye) {
+    Scene only = scene;  // layers share their data: a cheap copy
+    only.volumes.clear();
+    for (std::size_t i = 0; i < only.planes.size(); ++i) only.planes[i].visible = i == planeLayer;
+    const SceneFrame frame = frameAt(only, phase);
+    if (frame.planes.empty()) throw std::invalid_argument("no ultrasound plane " + std::to_string(planeLayer) + " with images");
+    const dmat4& worldFromTexture = frame.planes[0].worldFromTexture;
+    ClipPlane c;
+    c.point = transformPoint(worldFromTexture, dvec3(0.5));
+    c.normal = glm::normalize(glm::cross(dvec3(worldFromTexture[0]), dvec3(worldFromTexture[1])));
+    if (glm::dot(eye - c.point, c.normal) > 0.0) c.normal = -c.normal;
+    return c;
 }
 
 }  // namespace phasecast::fusion

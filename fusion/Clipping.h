@@ -28,4 +28,9 @@ inline ClipSet sceneClipping(const Scene& scene, std::size_t maxPlanes) {
 }
 inline ClipSet layerClipping(const LayerClipping& c, std::size_t maxPlanes) { return clipSet(c.planes, c.cropBox, maxPlanes); }
 
+// A clip plane along ultrasound plane `planeLayer` (its pose at `phase`) that keeps the side away
+// from `eye`: given to the MR alone, it cuts the MR open along the plane, which then shows whole
+// in front of the cut surface. The plane need not be visible.
+ClipPlane clipAlongPlane(const Scene& scene, std::size_t planeLayer, double phase, const dvec3& eye);
+
 }  // namespace phasecast::fusion

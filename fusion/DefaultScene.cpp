@@ -5,7 +5,7 @@
 
 namespace phasecast::fusion {
 
-std::pair<double, double> robustValueRange(const VolumeSequence& s) {
+std::pair<double, double> valuePercentiles(const VolumeSequence& s, double loFraction, double hiFraction) {
     const std::size_t n = s.geometry.voxelCount();
     const std::size_t stride = std::max<std::size_t>(1, n / 200000);
     std::vector<double> values;
@@ -15,11 +15,30 @@ std::pair<double, double> robustValueRange(const VolumeSequence& s) {
         if (std::isfinite(v)) values.push_back(v);
     }
     if (values.empty()) return {0.0, 1.0};
-    std::sort(values.begin(), values.end());
-    const double lo = values[std::size_t(0.005 * (values.size() - 1))];
-    double hi = values[std::size_t(0.995 * (values.size() - 1))];
+    const auto at = [&](double f) {
+        const auto k = values.begin() + std::ptrdiff_t(std::clamp(f, 0.0, 1.0) * double(values.size() - 1));
+        std::nth_element(values.begin(), k, values.end());
+        return *k;
+    };
+    const double lo = at(loFraction);
+    double hi = at(hiFraction);
     if (!(hi > lo)) hi = lo + 1.0;
     return {lo, hi};
+}
+
+std::pair<double, double> robustValueRange(const VolumeSequence& s) { return valuePercentiles(s, 0.005, 0.995); }
+
+std::pair<double, double> presetWindow(const std::string& preset, const VolumeSequence& s) {
+    if (preset == "cardiac-mr" || preset == "grayscale") return valuePercentiles(s, 0.01, 0.995);
+    return robustValueRange(s);
+}
+
+TransferFunction presetForData(const std::string& preset, const VolumeSequence& s) {
+    const auto [lo, hi] = presetWindow(preset, s);
+    TransferFunction tf = TransferFunction::preset(preset, lo, hi);
+    const dvec3 sp = s.geometry.spacing;
+    tf.unitDistanceMm = std::min({sp.x, sp.y, sp.z});
+    return tf;
 }
 
 Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::string& name, const std::string& source) {
@@ -27,12 +46,8 @@ Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::
     VolumeLayer layer;
     layer.name = name;
     layer.source = source;
-    const auto [lo, hi] = robustValueRange(*sequence);
-    layer.transferFunction = TransferFunction::cardiacMr(lo, hi);
-    // Opacity per reference length of the finest voxel spacing: the look does not depend on
-    // how finely the ray samples.
+    layer.transferFunction = presetForData("cardiac-mr", *sequence);
     const dvec3 sp = sequence->geometry.spacing;
-    layer.transferFunction.unitDistanceMm = std::min({sp.x, sp.y, sp.z});
     layer.sequence = std::move(sequence);
     scene.volumes.push_back(std::move(layer));
     const auto [blo, bhi] = scene.worldBounds();

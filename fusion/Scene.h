@@ -45,8 +45,8 @@ struct Shading {
     bool enabled = false;
     double ambient = 0.35;
     double diffuse = 0.65;
-    double specular = 0.25;
-    double shininess = 24.0;
+    double specular = 0.2;
+    double shininess = 32.0;
 };
 
 // What a 3D view shows along each ray: the composited optical model, or the maximum or minimum

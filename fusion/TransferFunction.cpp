@@ -39,6 +39,14 @@ std::vector<glm::vec4> TransferFunction::marchTable(double layerOpacity, double 
     return t;
 }
 
+TransferFunction TransferFunction::withWindow(double window, double level) const {
+    TransferFunction out = *this;
+    const double oldLo = lo(), oldWindow = this->window();
+    for (ControlPoint& p : out.points)
+        p.value = oldWindow > 0.0 ? level - 0.5 * window + (p.value - oldLo) / oldWindow * window : level;
+    return out;
+}
+
 void TransferFunction::sort() {
     std::stable_sort(points.begin(), points.end(),
                      [](const ControlPoint& a, const ControlPoint& b) { return a.value < b.value; });
@@ -77,6 +85,17 @@ TransferFunction TransferFunction::grayscaleRamp(double lo, double hi) {
     return tf;
 }
 
+TransferFunction TransferFunction::grayscaleMr(double lo, double hi) {
+    // Grey by signal, opacity rising from above the noise floor of air and lung, so that a cine
+    // reads as tissue (wall grey, blood pool white) rather than as one opaque body surface.
+    const auto at = [&](double f) { return lo + f * (hi - lo); };
+    TransferFunction tf;
+    tf.points = {{at(0.00), {0.0, 0.0, 0.0, 0.0}}, {at(0.20), {0.20, 0.20, 0.20, 0.0}},
+                 {at(0.45), {0.55, 0.55, 0.55, 0.12}}, {at(0.75), {0.85, 0.85, 0.85, 0.30}},
+                 {at(1.00), {1.0, 1.0, 1.0, 0.55}}};
+    return tf;
+}
+
 TransferFunction TransferFunction::ultrasound(double lo, double hi) {
     const auto at = [&](double f) { return lo + f * (hi - lo); };
     TransferFunction tf;
@@ -89,7 +108,7 @@ std::vector<std::string> TransferFunction::presetNames() { return {"cardiac-mr",
 
 TransferFunction TransferFunction::preset(const std::string& name, double lo, double hi) {
     if (name == "cardiac-mr") return cardiacMr(lo, hi);
-    if (name == "grayscale") return grayscaleRamp(lo, hi);
+    if (name == "grayscale") return grayscaleMr(lo, hi);
     if (name == "ultrasound") return ultrasound(lo, hi);
     throw std::invalid_argument("preset: unknown transfer-function preset '" + name + "'");
 }

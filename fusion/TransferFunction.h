@@ -35,13 +35,20 @@ public:
     // the CPU reference and picking all read this same table (one optical model).
     std::vector<glm::vec4> marchTable(double layerOpacity, double stepMm) const;
 
+    // Window/level: the width and middle of the value range the points span. withWindow places
+    // the same shape across [level - window/2, level + window/2] (every point moved linearly).
+    double window() const { return hi() - lo(); }
+    double level() const { return 0.5 * (lo() + hi()); }
+    TransferFunction withWindow(double window, double level) const;
+
     void sort();
     // Throws std::invalid_argument unless points are finite, in range and at least two.
     void validate() const;
 
     // Presets for cardiac imaging over a value range [lo, hi] of the data.
     static TransferFunction cardiacMr(double lo, double hi);      // blood bright, myocardium red
-    static TransferFunction grayscaleRamp(double lo, double hi);  // linear white ramp
+    static TransferFunction grayscaleRamp(double lo, double hi);  // linear white ramp, opaque at hi
+    static TransferFunction grayscaleMr(double lo, double hi);    // the "grayscale" preset: MR as grey tissue
     static TransferFunction ultrasound(double lo, double hi);     // warm, speckle suppressed
     static std::vector<std::string> presetNames();
     static TransferFunction preset(const std::string& name, double lo, double hi);

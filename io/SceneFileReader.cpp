@@ -8,6 +8,7 @@
 #include "io/ItkTransformFile.h"
 #include "io/JsonFields.h"
 #include "io/SceneQualityFields.h"
+#include "io/TransferFunctionFile.h"
 #include "io/MatrixText.h"
 #include "io/TrackedSequenceReader.h"
 #include "io/VolumeReader.h"
@@ -136,25 +137,7 @@ TransferFunction readTransferFunction(JsonObject& layer, PendingLoad& pending, b
             pending.presetRange = std::make_pair(range[0], range[1]);
         }
     } else {
-        jsonArray(*points, o->file(), o->pointer("points"));
-        for (std::size_t i = 0; i < points->size(); ++i) {
-            JsonObject p((*points)[i], o->file(), childPointer(o->pointer("points"), i));
-            ControlPoint cp;
-            cp.value = jsonNumber(p.require("value"), p.file(), p.pointer("value"));
-            const Json& rgba = p.require("rgba");
-            if (!rgba.is_array() || rgba.size() != 4) p.fail("rgba", "expected [r, g, b, opacity], each in [0,1]");
-            for (int c = 0; c < 4; ++c) {
-                cp.rgba[c] = jsonNumber(rgba[c], p.file(), childPointer(p.pointer("rgba"), std::size_t(c)));
-                if (!(cp.rgba[c] >= 0.0 && cp.rgba[c] <= 1.0))
-                    failAt(p.file(), childPointer(p.pointer("rgba"), std::size_t(c)), "expected a number in [0,1]");
-            }
-            if (!tf.points.empty() && cp.value < tf.points.back().value)
-                p.fail("value", "expected control points in ascending order of value");
-            p.rejectUnknownKeys();
-            tf.points.push_back(cp);
-        }
-        if (tf.points.size() < 2) o->fail("points", "expected at least two control points");
-        if (!(tf.points.back().value > tf.points.front().value)) o->fail("points", "expected a non-empty value range");
+        tf.points = readControlPoints(*o, "points");
     }
     o->rejectUnknownKeys();
     return tf;
@@ -350,7 +333,7 @@ void loadVolume(VolumeLayer& layer, const PendingLoad& pending, const fs::path& 
     VolumeSequence seq = readVolumeSequence(layer.source, progress);
     applyFramePhases(seq, pending, sceneFile);
     if (pending.preset) {
-        const auto [lo, hi] = pending.presetRange ? *pending.presetRange : robustValueRange(seq);
+        const auto [lo, hi] = pending.presetRange ? *pending.presetRange : presetWindow(*pending.preset, seq);
         const double unit = layer.transferFunction.unitDistanceMm;
         layer.transferFunction = TransferFunction::preset(*pending.preset, lo, hi);
         const dvec3 sp = seq.geometry.spacing;

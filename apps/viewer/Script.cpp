@@ -27,7 +27,7 @@ const std::map<std::string, Signature>& signatures() {
         {"opacity", {2, 2, "opacity M X               opacity of modality M (index or name) to X"}},
         {"visible", {2, 2, "visible M on|off          show or hide modality M"}},
         {"interpolate", {2, 2, "interpolate M on|off      temporal interpolation of modality M"}},
-        {"preset", {2, 2, "preset M NAME             transfer-function preset of volume M over its value range"}},
+        {"preset", {2, 2, "preset M NAME             transfer-function preset of volume M, windowed by its histogram"}},
         {"window", {3, 3, "window M W L              window and level of plane M"}},
         {"colormap", {2, 2, "colormap M gray|hot|cool  colour map of plane M"}},
         {"view", {1, 1, "view NAME                 anterior, posterior, left, right, superior, inferior"}},

@@ -1,6 +1,8 @@
 // What each scripted command does (the list and its syntax are in Script.cpp).
 #include "viewer/Modality.h"
 #include "viewer/Script.h"
+
+#include "fusion/DefaultScene.h"
 #include "viewer/ViewerState.h"
 
 #include "Options.h"
@@ -89,9 +91,8 @@ void ScriptRunner::step(ViewerState& s) {
         const ModalityRef m = modalityAt(scene, modality(s, c));
         if (m.plane) throw UsageError("--script: '" + c.text + "': presets are for volumes");
         fusion::VolumeLayer& v = scene.volumes[m.index];
-        const auto [lo, hi] = v.sequence->valueRange();
         try {
-            v.transferFunction = fusion::TransferFunction::preset(c.args[1], lo, hi > lo ? hi : lo + 1);
+            v.transferFunction = fusion::presetForData(c.args[1], *v.sequence);
         } catch (const std::invalid_argument& e) {
             throw UsageError("--script: '" + c.text + "': " + e.what());
         }

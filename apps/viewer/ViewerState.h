@@ -45,6 +45,7 @@ struct ExportForm {
     char sessionFile[512] = "session.json";
     char openFile[512] = "";
     char itkFile[512] = "registration.tfm";
+    char transferFunctionFile[512] = "transfer-function.json";
     bool overwrite = false;
 };
 

@@ -1,6 +1,7 @@
 // The camera panel: standard anatomical views, reset, field of view; the clip plane and the crop
 // box, numerically (they also move in the view: Ctrl+drag, Page Up/Down, C, B).
 #include "viewer/ViewerState.h"
+#include "viewer/ViewerUiQuality.h"
 
 #include <imgui.h>
 
@@ -26,6 +27,7 @@ void drawCameraPanel(ViewerState& s) {
     if (ImGui::SliderFloat("field of view", &fov, 10.0f, 100.0f, "%.0f deg")) s.scene.camera.fovYDegrees = fov;
     dragVector("eye", s.scene.camera.eye, 1.0f);
     dragVector("target", s.scene.camera.target, 1.0f);
+    drawRenderMode(s);
 
     const auto [lo, hi] = s.scene.worldBounds();
     const float speed = float(glm::length(hi - lo) / 400.0);

@@ -3,6 +3,9 @@
 // colour map of planes.
 #include "viewer/Modality.h"
 #include "viewer/ViewerState.h"
+#include "viewer/ViewerUiQuality.h"
+
+#include "fusion/DefaultScene.h"
 
 #include <imgui.h>
 
@@ -90,7 +93,9 @@ void drawModalitiesPanel(ViewerState& s) {
         if (ImGui::Combo("colour map", &map, "gray\0hot\0cool\0")) p.colorMap = fusion::ColorMap(map);
     } else {
         drawTransferFunctionEditor(s, m.index);
+        drawVolumeQuality(s, m.index);
     }
+    drawLayerClipping(s, m);
 }
 
 void drawTransferFunctionEditor(ViewerState& s, std::size_t layer) {
@@ -106,7 +111,7 @@ void drawTransferFunctionEditor(ViewerState& s, std::size_t layer) {
             if (ImGui::Selectable(names[i].c_str(), i == preset)) {
                 preset = i;
                 const double unit = tf.unitDistanceMm;
-                tf = fusion::TransferFunction::preset(names[i], dataLo, dataHi > dataLo ? dataHi : dataLo + 1);
+                tf = fusion::presetForData(names[i], *v.sequence);  // windowed by the histogram
                 tf.unitDistanceMm = unit;
                 s.selectedPoint = 0;
             }

@@ -87,11 +87,12 @@ struct VolumeSampler {
         }
         const dvec3 g = gradientFromDifferences * differences;
         const double magnitude = glm::length(g);
-        if (magnitude < 1e-4) return rgb * shading.ambient;
+        if (magnitude < 1e-6) return rgb;
         const dvec3 n = g / magnitude;
         const double diffuse = std::abs(glm::dot(n, light));
         const double specular = std::pow(std::abs(glm::dot(n, halfway)), shading.shininess);
-        return rgb * (shading.ambient + shading.diffuse * diffuse) + shading.specular * specular;
+        const dvec3 lit = rgb * (shading.ambient + shading.diffuse * diffuse) + shading.specular * specular;
+        return glm::mix(rgb, lit, std::min(magnitude / PC_SURFACE_GRADIENT, 1.0));
     }
     dvec4 classify(const dvec3& tc, const dvec3& light, const dvec3& halfway) const {
         dvec4 c = classifyTexel(texel(tc));

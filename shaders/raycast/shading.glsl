@@ -3,6 +3,7 @@
 // differences one voxel apart in texture space, taken into world space by the transpose of the
 // volume's texture-from-world matrix (the inverse-transpose of world-from-texture), so normals
 // are right for anisotropic and oblique grids. The CPU reference (render/reference) does the same.
+#include "bindings.glsl"
 #pragma once
 
 #ifdef SHADING_MASK
@@ -22,14 +23,14 @@ vec3 shadeSample(int i, vec3 tc, vec3 rgb, vec3 halfway) {
                             volumeTexel(i, tc + vec3(0.0, 0.0, h.z)) - volumeTexel(i, tc - vec3(0.0, 0.0, h.z)));
     vec3 g = uGradientFromDifferences[i] * differences;
     float magnitude = length(g);
-    vec4 k = uShading[i];
-    // No boundary, no normal: a homogeneous region gets the ambient term alone (as VTK does), so
-    // that the inside of a solid does not glow through its lit surface.
-    if (magnitude < 1.0e-4) return rgb * k.x;
+    if (magnitude < 1.0e-6) return rgb;
     vec3 n = g / magnitude;
+    vec4 k = uShading[i];
     float diffuse = abs(dot(n, uLightDirection));
     float specular = pow(abs(dot(n, halfway)), k.w);
-    return rgb * (k.x + k.y * diffuse) + k.z * specular;
+    // Lit as much as the sample is a surface: noise in a homogeneous region (a blood pool) has
+    // no meaningful normal and keeps its colour; a boundary (|g| >= PC_SURFACE_GRADIENT) is fully lit.
+    return mix(rgb, rgb * (k.x + k.y * diffuse) + k.z * specular, min(magnitude / PC_SURFACE_GRADIENT, 1.0));
 }
 #else
 vec3 headlightHalfway(vec3 rayDir) { return vec3(0.0); }

@@ -30,3 +30,34 @@ TEST(TransferFunction, ValidationRejectsBadPoints) {
     tf.points = {{0.0, {0, 0, 0, 0}}, {1.0, {2, 0, 0, 0}}};
     EXPECT_THROW(tf.validate(), std::invalid_argument);
 }
+
+TEST(TransferFunction, WindowLevelMovesTheShapeLinearly) {
+    const TransferFunction tf = TransferFunction::cardiacMr(100.0, 500.0);
+    EXPECT_DOUBLE_EQ(tf.window(), 400.0);
+    EXPECT_DOUBLE_EQ(tf.level(), 300.0);
+    const TransferFunction w = tf.withWindow(200.0, 1000.0);
+    EXPECT_DOUBLE_EQ(w.lo(), 900.0);
+    EXPECT_DOUBLE_EQ(w.hi(), 1100.0);
+    // The same colour and opacity at corresponding values: f(lo + x * window).
+    for (double f : {0.1, 0.3, 0.55, 0.9}) {
+        const glm::dvec4 a = tf.evaluate(100.0 + f * 400.0), b = w.evaluate(900.0 + f * 200.0);
+        for (int c = 0; c < 4; ++c) EXPECT_NEAR(a[c], b[c], 1e-12) << f;
+    }
+}
+
+TEST(TransferFunction, GrayscalePresetIsGreyAndTranslucent) {
+    // MR shown as grey tissue: colour equal in r, g, b and rising with the value; air clear; no
+    // value so opaque that the body surface hides the heart.
+    const TransferFunction tf = TransferFunction::preset("grayscale", 0.0, 1000.0);
+    EXPECT_EQ(tf.evaluate(100.0).a, 0.0);
+    double lastGrey = -1.0;
+    for (double v = 0.0; v <= 1000.0; v += 50.0) {
+        const glm::dvec4 c = tf.evaluate(v);
+        EXPECT_EQ(c.r, c.g);
+        EXPECT_EQ(c.g, c.b);
+        EXPECT_GE(c.r, lastGrey);
+        EXPECT_LE(c.a, 0.6);
+        lastGrey = c.r;
+    }
+    EXPECT_GT(tf.evaluate(800.0).a, tf.evaluate(500.0).a);
+}

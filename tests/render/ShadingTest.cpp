@@ -27,13 +27,17 @@ fusion::Shading lit(double ambient, double diffuse, double specular) {
     return s;
 }
 
-fusion::Scene ballScene() {
+// `top`: the value where the transfer function ends (the ball's inside is 40000); a lower one
+// steepens the ball's gradient in transfer units.
+fusion::Scene ballScene(double top = 40000.0) {
     auto seq = test::sampleOnGrid(test::obliqueGeometry(), 1, test::ball(BallCentre, BallRadius, 8.0));
     fusion::Scene scene = fusion::sceneForVolume(seq);
     // White throughout, opaque from the middle of the edge on (the sphere of radius r): unshaded,
     // the ball is a flat white disc; shaded, its surface is lit by its normals.
-    scene.volumes[0].transferFunction.points = {
-        {0.0, {1.0, 1.0, 1.0, 0.0}}, {12000.0, {1.0, 1.0, 1.0, 0.0}}, {20000.0, {1.0, 1.0, 1.0, 1.0}}, {40000.0, {1.0, 1.0, 1.0, 1.0}}};
+    scene.volumes[0].transferFunction.points = {{0.0, {1.0, 1.0, 1.0, 0.0}},
+                                                {0.3 * top, {1.0, 1.0, 1.0, 0.0}},
+                                                {0.5 * top, {1.0, 1.0, 1.0, 1.0}},
+                                                {top, {1.0, 1.0, 1.0, 1.0}}};
     scene.volumes[0].transferFunction.unitDistanceMm = 1.0;
     scene.camera.orbit(25.0, 15.0);
     scene.camera.zoom(2.5);
@@ -113,13 +117,25 @@ TEST_F(Shading, LitSideOfABallIsBrighterThanItsFarSide) {
 }
 
 TEST_F(Shading, AmbientAloneScalesTheUnshadedPicture) {
-    fusion::Scene scene = ballScene();
+    // Over half the value range the ball's edge is a surface everywhere (>= 0.17 transfer units
+    // per mm on every axis, above PC_SURFACE_GRADIENT), so it is fully lit.
+    fusion::Scene scene = ballScene(20000.0);
     const test::MatchedPictures flat = test::expectReferenceMatch(scene, 0.0, Size, "ambient-unshaded");
     scene.volumes[0].shading = lit(0.5, 0.0, 0.0);
     const test::MatchedPictures half = test::expectReferenceMatch(scene, 0.0, Size, "ambient-only");
-    // Compositing is linear in colour over a black background: every pixel halves.
-    int worst = 0;
-    for (std::size_t i = 0; i < half.gpu.pixels.size(); i += 4)
-        worst = std::max(worst, std::abs(2 * int(half.gpu.pixels[i]) - int(flat.gpu.pixels[i])));
+    // Compositing is linear in colour over a black background: every pixel of the disc halves
+    // (inside 0.7 of its radius, where the ray meets the surface squarely and the gradient is
+    // that of a surface, PC_SURFACE_GRADIENT or more).
+    const fusion::RayBasis b = scene.camera.rayBasis(1.0);
+    const ivec2 centre = pixelOf(scene, BallCentre);
+    const double radiusPx = glm::length(dvec2(pixelOf(scene, BallCentre + BallRadius * glm::normalize(b.rightStep)) - centre));
+    int worst = 0, compared = 0;
+    for (int y = 0; y < Size.y; ++y)
+        for (int x = 0; x < Size.x; ++x) {
+            if (glm::length(dvec2(x, y) - dvec2(centre)) > 0.7 * radiusPx) continue;
+            worst = std::max(worst, std::abs(2 * int(half.gpu.at(x, y)[0]) - int(flat.gpu.at(x, y)[0])));
+            ++compared;
+        }
+    EXPECT_GT(compared, 500);
     EXPECT_LE(worst, 3);
 }
