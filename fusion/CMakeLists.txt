@@ -3,6 +3,7 @@ add_library(phasecast_fusion STATIC
   Camera.cpp
   Clipping.cpp
   DefaultScene.cpp
+  EchoModel.cpp
   Landmarks.cpp
   PhaseClock.cpp
   PhaseMapping.cpp

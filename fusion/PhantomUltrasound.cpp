@@ -133,7 +133,7 @@ SimulatedUltrasoundVolume simulatePhantomVolume(const PhantomVolumeOptions& o) {
                             dst[i] = 0;
                             continue;
                         }
-                        double v = phantomIntensity(transformPoint(referenceFromModality, m), phi);
+                        double v = o.echo.brightness(phantomIntensity(transformPoint(referenceFromModality, m), phi));
                         if (!speckle.empty()) v *= speckle[i];
                         dst[i] = std::uint8_t(1 + std::lround(254.0 * std::clamp(v, 0.0, 1.0)));
                     }

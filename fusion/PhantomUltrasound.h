@@ -42,6 +42,7 @@ struct PhantomVolumeOptions {
     double spacingMm = 3.0;   // coarser than the default MR phantom's 2.5 mm
     double coneHalfAngleDegrees = 38.0;
     SpeckleOptions speckle{true, 11, 0.0};
+    EchoModel echo;  // phantom intensity -> echo brightness, as the planes
 };
 
 // The known motion of the 3D probe: referenceFromModality at phase phi, a few mm and degrees,

@@ -37,27 +37,29 @@ std::vector<std::uint8_t> closeMask(const std::vector<std::uint8_t>& m, int w, i
 
 }  // namespace
 
-std::vector<std::uint8_t> planeTexels(const VolumeSequence& images, std::size_t frame, SectorMode sector,
-                                      const Sector& fan) {
+PlaneTexels planeTexels(const VolumeSequence& images, std::size_t frame, SectorMode sector, const Sector& fan) {
     const int w = images.geometry.dims.x, h = images.geometry.dims.y;
     const std::size_t n = std::size_t(w) * std::size_t(h);
-    std::vector<std::uint8_t> texels(n * 4);
+    PlaneTexels t;
+    t.width = w;
+    t.height = h;
+    t.colour = images.components >= 3;
+    if (t.colour) t.rgba.resize(n * 4);
+    else t.valueMask.resize(n * 2);
     std::vector<std::uint8_t> mask(n, 1);
     const auto [lo, hi] = images.valueRange();
-    const double scale = hi > lo ? 255.0 / (hi - lo) : 0.0;
-    const bool colour = images.components >= 3;
+    const double scale = hi > lo ? 65535.0 / (hi - lo) : 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         bool nonZero = false;
-        if (colour) {
+        if (t.colour) {
             for (int c = 0; c < 3; ++c) {
                 const double v = images.value(frame, i, c);
-                texels[i * 4 + c] = std::uint8_t(std::clamp(std::lround(v), 0L, 255L));
+                t.rgba[i * 4 + c] = std::uint8_t(std::clamp(std::lround(v), 0L, 255L));
                 nonZero |= v != 0.0;
             }
         } else {
             const double v = images.value(frame, i, 0);
-            const auto g = std::uint8_t(std::clamp(std::lround((v - lo) * scale), 0L, 255L));
-            texels[i * 4 + 0] = texels[i * 4 + 1] = texels[i * 4 + 2] = g;
+            t.valueMask[i * 2] = std::uint16_t(std::clamp(std::lround((v - lo) * scale), 0L, 65535L));
             nonZero = v != 0.0;
         }
         mask[i] = sector == SectorMode::All || nonZero ? 1 : 0;
@@ -70,8 +72,11 @@ std::vector<std::uint8_t> planeTexels(const VolumeSequence& images, std::size_t 
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) mask[std::size_t(y) * w + x] = fan.contains(pose, x, y) ? 1 : 0;
     }
-    for (std::size_t i = 0; i < n; ++i) texels[i * 4 + 3] = mask[i] ? 255 : 0;
-    return texels;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (t.colour) t.rgba[i * 4 + 3] = mask[i] ? 255 : 0;
+        else t.valueMask[i * 2 + 1] = mask[i] ? 65535 : 0;
+    }
+    return t;
 }
 
 std::string planeTexelKey(const PlaneLayer& layer) {

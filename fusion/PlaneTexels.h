@@ -1,7 +1,8 @@
-// The RGBA8 texels of one 2D ultrasound frame, as the GPU and the CPU reference both read
-// them: gray frames map the sequence's value range onto 0..255 (R = G = B), colour frames keep
-// their RGB, and alpha is the scan-sector mask (255 in the fan, 0 outside), so that the
-// rectangle around the fan is transparent rather than black.
+// The texels of one 2D ultrasound frame, as the GPU and the CPU reference both read them. Gray
+// frames keep their full bit depth: two 16-bit channels (an RG16 texture), the value range mapped
+// onto 0..65535 and the scan-sector mask beside it (65535 in the fan, 0 outside). Colour frames
+// are RGBA8, their RGB kept and alpha the mask. The mask makes the rectangle around the fan
+// transparent rather than black.
 #pragma once
 
 #include "fusion/Scene.h"
@@ -12,8 +13,19 @@
 
 namespace phasecast::fusion {
 
-std::vector<std::uint8_t> planeTexels(const VolumeSequence& images, std::size_t frame, SectorMode sector,
-                                      const Sector& fan = {});
+struct PlaneTexels {
+    bool colour = false;                 // RGBA8 in `rgba`; else RG16 (value, mask) in `valueMask`
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgba;
+    std::vector<std::uint16_t> valueMask;
+    // Whether pixel (x, y) is part of the scan.
+    bool inSector(int x, int y) const {
+        const std::size_t i = std::size_t(y) * width + x;
+        return colour ? rgba[i * 4 + 3] != 0 : valueMask[i * 2 + 1] != 0;
+    }
+};
+
+PlaneTexels planeTexels(const VolumeSequence& images, std::size_t frame, SectorMode sector, const Sector& fan = {});
 // Identifies the texels a layer's frames become (its images and sector settings): layers that
 // share it share their resident textures.
 std::string planeTexelKey(const PlaneLayer& layer);

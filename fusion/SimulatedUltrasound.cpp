@@ -1,5 +1,6 @@
 #include "fusion/SimulatedUltrasound.h"
 
+#include "fusion/DefaultScene.h"
 #include "fusion/Speckle.h"
 
 #include <algorithm>
@@ -89,6 +90,15 @@ VolumeGeometry planeGeometry(const PlanePose& pose, double thicknessMm) {
     return g;
 }
 
+std::pair<double, double> simulationWindow(const VolumeSequence& source, const UltrasoundSimulation& sim) {
+    if (sim.valueLo < sim.valueHi) return {sim.valueLo, sim.valueHi};
+    return valuePercentiles(source, 0.01, 0.995);
+}
+
+double echoTruth(const UltrasoundSimulation& sim, double lo, double hi, double value) {
+    return std::clamp(sim.echo.brightness((value - lo) / (hi - lo)), 0.0, 1.0);
+}
+
 namespace {
 
 // Samples one frame through `value(world)` into 1..255 inside the fan, 0 outside.
@@ -111,7 +121,7 @@ FrameData renderFrame(const UltrasoundSimulation& sim, double lo, double hi, std
                 out[k] = 0;
                 continue;
             }
-            double v = (value(pose.pixelCentre(i, j)) - lo) / (hi - lo);
+            double v = echoTruth(sim, lo, hi, value(pose.pixelCentre(i, j)));
             if (!speckle.empty()) v *= speckle[k];
             out[k] = std::uint8_t(1 + std::lround(254.0 * std::clamp(v, 0.0, 1.0)));
         }
@@ -135,9 +145,8 @@ std::uint32_t frameSeed(std::uint32_t seed, std::size_t frame) { return seed * 7
 VolumeSequence simulatePlane(const VolumeSequence& source, const UltrasoundSimulation& sim) {
     if (source.components != 1) throw std::invalid_argument("simulate: the source must have one component");
     if (source.frames.empty()) throw std::invalid_argument("simulate: the source has no frames");
-    double lo = sim.valueLo, hi = sim.valueHi;
-    if (!(lo < hi)) std::tie(lo, hi) = source.valueRange();
-    if (!(lo < hi)) hi = lo + 1.0;
+    const std::pair<double, double> window = simulationWindow(source, sim);
+    const double lo = window.first, hi = window.second > window.first ? window.second : window.first + 1.0;
     VolumeSequence out = emptyPlaneSequence(sim);
     const TrilinearSampler sample(source);
     for (std::size_t f = 0; f < source.frameCount(); ++f)

@@ -1,10 +1,12 @@
 // Simulated 2D ultrasound with ground truth: a plane cut from a volume sequence (or from any
 // field of world position and phase) at a known pose, by trilinear interpolation in physical
-// units, with seeded multiplicative speckle and a scan sector (fan). Pixels outside the fan are
+// units, turned into echo brightness by an EchoModel (blood dark, tissue bright), with seeded
+// multiplicative speckle and a scan sector (fan). Pixels outside the fan are
 // exactly 0 and pixels inside are at least 1, so that the renderer's non-zero sector rule finds
 // the fan. The result is a 2D+t VolumeSequence whose geometry places every pixel on the plane.
 #pragma once
 
+#include "fusion/EchoModel.h"
 #include "fusion/VolumeSequence.h"
 
 #include <cstdint>
@@ -55,9 +57,18 @@ struct UltrasoundSimulation {
     PlanePose pose;
     Sector sector;
     SpeckleOptions speckle;
-    // Physical values mapped onto 1..255 inside the fan. lo >= hi means: the source's range.
+    // The source window [lo, hi] normalized to [0,1] for the echo model, whose brightness maps
+    // onto 1..255 inside the fan. lo >= hi means: the 1st to the 99.5th percentile of the source
+    // (simulationWindow()).
     double valueLo = 0.0, valueHi = 0.0;
+    EchoModel echo;
 };
+
+// The source window a simulation uses (valueLo, valueHi if given, else from the histogram).
+std::pair<double, double> simulationWindow(const VolumeSequence& source, const UltrasoundSimulation& sim);
+// The echo brightness in [0,1] that a source value becomes, before speckle: the ground truth a
+// simulated pixel is compared with.
+double echoTruth(const UltrasoundSimulation& sim, double lo, double hi, double value);
 
 // Physical values of a sequence's frames at world points, trilinear; points further than half a
 // voxel outside the grid read as `outside`. Holds a reference to the sequence.

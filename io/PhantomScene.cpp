@@ -1,5 +1,6 @@
 #include "io/PhantomScene.h"
 
+#include "fusion/Clipping.h"
 #include "fusion/DefaultScene.h"
 #include "io/InputError.h"
 #include "io/NiftiWriter.h"
@@ -26,6 +27,15 @@ PlaneLayer planeLayer(const std::string& name, const fs::path& source, const Vol
     PlaneLayer layer = phantomPlaneLayer(name, images);
     layer.source = fs::absolute(source).lexically_normal().string();
     return layer;
+}
+
+// The ultrasound visible as the scene opens: the MR (and any 3D ultrasound) cut open along plane
+// `plane`, keeping the side away from the camera, so that the plane shows whole in front of the
+// cut with the anatomy around and behind it; the MR shaded, so the cut surface reads in depth.
+void showUltrasound(Scene& scene, std::size_t plane) {
+    const ClipPlane cut = clipAlongPlane(scene, plane, 0.0, scene.camera.eye);
+    for (VolumeLayer& v : scene.volumes) v.clipping.planes = {cut};
+    scene.volumes[0].shading.enabled = true;
 }
 
 // Where progress of one step of `count` goes.
@@ -82,6 +92,7 @@ PhantomSceneFiles writePhantomScene(const fs::path& dir, const PhantomSceneOptio
     scene.volumes.push_back(std::move(volume));
     scene.planes.push_back(planeLayer("apical 4-chamber", files.apical, apicalImages));
     scene.planes.push_back(planeLayer("short axis", files.shortAxis, shortImages));
+    showUltrasound(scene, 0);
     writeScene(scene, files.scene, Overwrite::Yes);
     if (progress) progress(1.0, "phantom scene written");
     return files;
@@ -134,6 +145,7 @@ SimulatedUltrasoundFiles simulateUltrasoundFromFile(const fs::path& mrFile, cons
         files.planes.push_back(file);
         scene.planes.push_back(planeLayer(planes[i].name, file, images));
     }
+    if (!scene.planes.empty()) showUltrasound(scene, 0);
     writePlanePoses(planes, files.poses);
     writeScene(scene, files.scene, Overwrite::Yes);
     if (progress) progress(1.0, "simulated ultrasound written");

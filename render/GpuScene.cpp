@@ -40,9 +40,11 @@ ResidentSequence ResidentSequence::plane(const PlaneLayer& layer) {
     const VolumeSequence& images = *layer.images;
     ResidentSequence r;
     for (std::size_t k = 0; k < images.frameCount(); ++k) {
-        const std::vector<std::uint8_t> texels = planeTexels(images, k, layer.sector, layer.fan);
-        gl::Texture t = gl::Texture::create2D(GL_RGBA8, images.geometry.dims.x, images.geometry.dims.y);
-        t.upload2D(GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+        const PlaneTexels texels = planeTexels(images, k, layer.sector, layer.fan);
+        // Gray frames at 16 bits with the sector mask beside (RG16), colour frames RGBA8.
+        gl::Texture t = gl::Texture::create2D(texels.colour ? GL_RGBA8 : GL_RG16, texels.width, texels.height);
+        if (texels.colour) t.upload2D(GL_RGBA, GL_UNSIGNED_BYTE, texels.rgba.data());
+        else t.upload2D(GL_RG, GL_UNSIGNED_SHORT, texels.valueMask.data());
         t.setLinearClamp();
         r.frames_.push_back(std::move(t));
     }

@@ -1,5 +1,6 @@
 // Every frame of every modality of a scene, resident on the GPU: one immutable texture per
-// frame (3D for volumes, 16-bit where the data is 16-bit; RGBA8 2D for planes), uploaded once.
+// frame (3D for volumes, 16-bit where the data is 16-bit; 2D for planes: RG16 value + sector
+// mask for gray frames, RGBA8 for colour ones), uploaded once.
 // Playback binds the textures of the current phase; nothing is re-uploaded while playing.
 // Also the transfer-function texture (one row per volume layer). GPU memory is counted.
 #pragma once
@@ -20,7 +21,7 @@ namespace phasecast::render {
 class ResidentSequence {
 public:
     ResidentSequence() = default;
-    // Volumes: one 3D texture per frame. Planes: RGBA8 2D texels with the sector mask.
+    // Volumes: one 3D texture per frame. Planes: 2D texels with the sector mask (PlaneTexels).
     static ResidentSequence volume(const fusion::VolumeSequence& sequence);
     static ResidentSequence plane(const fusion::PlaneLayer& layer);
 

@@ -15,6 +15,7 @@ std::size_t bytesPerTexel(GLenum f) {
     case GL_R16_SNORM:
     case GL_R16F: return 2;
     case GL_RGBA8:
+    case GL_RG16:
     case GL_R32F: return 4;
     case GL_RGBA16F: return 8;
     case GL_RGBA32F: return 16;

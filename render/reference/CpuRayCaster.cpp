@@ -120,8 +120,8 @@ struct Absorbers {
 };
 
 struct PlaneSampler {
-    const std::vector<std::uint8_t>* texA;
-    const std::vector<std::uint8_t>* texB;
+    const PlaneTexels* texA;
+    const PlaneTexels* texB;
     int w, h;
     double blend;
     dmat4 planeFromWorld;
@@ -129,28 +129,33 @@ struct PlaneSampler {
     double opacity;
     int colourMap;
 
-    dvec4 fetch(const std::vector<std::uint8_t>& tex, const dvec2& uv) const {
+    // Bilinear as GL_LINEAR: RGBA8 for colour frames, RG16 (value, mask) for gray ones, which
+    // read as (value, mask, 0, 1) as an RG texture does.
+    dvec4 fetch(const PlaneTexels& tex, const dvec2& uv) const {
         const Tap tx = tap(uv.x, w), ty = tap(uv.y, h);
         dvec4 v(0.0);
         for (int c = 0; c < 4; ++c) {
             const double wt = ((c & 1) ? tx.w : 1 - tx.w) * ((c & 2) ? ty.w : 1 - ty.w);
             const int x = (c & 1) ? tx.i1 : tx.i0, y = (c & 2) ? ty.i1 : ty.i0;
-            const std::uint8_t* p = tex.data() + (std::size_t(y) * w + x) * 4;
-            v += wt * dvec4(p[0], p[1], p[2], p[3]) / 255.0;
+            const std::size_t i = std::size_t(y) * w + x;
+            if (tex.colour) {
+                const std::uint8_t* p = tex.rgba.data() + i * 4;
+                v += wt * dvec4(p[0], p[1], p[2], p[3]) / 255.0;
+            } else {
+                v += wt * dvec4(tex.valueMask[i * 2] / 65535.0, tex.valueMask[i * 2 + 1] / 65535.0, 0.0, 1.0);
+            }
         }
         return v;
     }
     dvec4 shade(const dvec2& uv) const {
         dvec4 t = fetch(*texA, uv);
         if (blend != 0.0) t = glm::mix(t, fetch(*texB, uv), blend);
-        dvec3 rgb(t);
-        if (colourMap >= 0) {
-            const double g = std::clamp(t.r * window.x + window.y, 0.0, 1.0);
-            if (colourMap == 1) rgb = glm::clamp(dvec3(3 * g, 3 * g - 1, 3 * g - 2), 0.0, 1.0);
-            else if (colourMap == 2) rgb = dvec3(g, 1 - g, 1);
-            else rgb = dvec3(g);
-        }
-        return {rgb, t.a * opacity};
+        if (colourMap < 0) return {dvec3(t), t.a * opacity};
+        const double g = std::clamp(t.r * window.x + window.y, 0.0, 1.0);
+        dvec3 rgb(g);
+        if (colourMap == 1) rgb = glm::clamp(dvec3(3 * g, 3 * g - 1, 3 * g - 2), 0.0, 1.0);
+        else if (colourMap == 2) rgb = dvec3(g, 1 - g, 1);
+        return {rgb, t.g * opacity};  // the mask beside the value
     }
 };
 
@@ -181,7 +186,7 @@ RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 siz
                            gradientDelta(layer), dmat3(glm::mat3(gradientFromDifferences(layer, v.textureFromWorld))),
                            layerClipping(layer.clipping, PC_MAX_CLIP_PLANES)});
     }
-    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::uint8_t>> texels;
+    std::map<std::pair<std::size_t, std::size_t>, PlaneTexels> texels;
     for (const auto& p : frame.planes) {
         const PlaneLayer& layer = scene.planes[p.layer];
         for (std::size_t f : {p.frames.a, p.frames.b})

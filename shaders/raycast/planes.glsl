@@ -1,6 +1,7 @@
 // Ultrasound planes: each intersected analytically (plane coordinates u, v in [0,1] on the
-// frame, w = 0 on the plane) and composited at its exact depth inside the march. Texels are
-// RGBA8 with alpha = scan-sector mask; gray frames go through window/level and a colour map.
+// frame, w = 0 on the plane) and composited at its exact depth inside the march. Gray frames are
+// RG16 (value at full bit depth, scan-sector mask in G) through window/level and a colour map;
+// colour frames RGBA8 with the mask in alpha (fusion/PlaneTexels.h).
 #pragma once
 #include "bindings.glsl"
 
@@ -54,8 +55,8 @@ vec4 shadePlane(int i, vec2 uv) {
 #endif
         }
     }
-    vec3 rgb = texel.rgb;
-    if (uPlaneColourMap[i] >= 0) rgb = colourMap(uPlaneColourMap[i], clamp(texel.r * uPlaneWindow[i].x + uPlaneWindow[i].y, 0.0, 1.0));
-    return vec4(rgb, texel.a * uPlaneOpacity[i]);
+    if (uPlaneColourMap[i] < 0) return vec4(texel.rgb, texel.a * uPlaneOpacity[i]);
+    vec3 rgb = colourMap(uPlaneColourMap[i], clamp(texel.r * uPlaneWindow[i].x + uPlaneWindow[i].y, 0.0, 1.0));
+    return vec4(rgb, texel.g * uPlaneOpacity[i]);
 }
 #endif

@@ -1,6 +1,7 @@
 // Alignment on real anatomy, through the whole render path: a plane simulated from an ACDC
 // cine at pose P (no speckle) and shown at P must match the MR's own section at P — the
-// rendered pixel values against the MR sampled at the world points those pixels show,
+// rendered pixel values against the ground-truth tissue map (the MR sampled at the world points
+// those pixels show, through the simulation's window and echo model: blood dark, tissue bright),
 // normalized correlation >= 0.95 — for every phase; shown 5 mm off, it must clearly not.
 #include "support/GlFixture.h"
 #include "support/TestData.h"
@@ -38,14 +39,15 @@ protected:
     // Correlation between what the plane shows at each pixel and the MR at that pixel's world
     // point, at MR frame k, for the plane layer displaced by `shiftMm` along its normal.
     double showAndCompare(fusion::Scene& scene, const fusion::VolumeSequence& mr, std::size_t k, render::GpuScene& gpu,
-                          render::RayCaster& caster) {
+                          render::RayCaster& caster, const fusion::UltrasoundSimulation& sim) {
+        const auto [lo, hi] = fusion::simulationWindow(mr, sim);
         const ivec2 size{128, 128};
         const double phi = mr.framePhases[k];
         const fusion::SceneFrame frame = fusion::frameAt(scene, phi);
         const fusion::RgbaImage image = caster.render(scene, frame, gpu, size);
         const fusion::PlaneAtPhase& plane = frame.planes.at(0);
         const fusion::PlaneLayer& layer = scene.planes[plane.layer];
-        const std::vector<std::uint8_t> texels = fusion::planeTexels(*layer.images, plane.frames.a, layer.sector);
+        const fusion::PlaneTexels texels = fusion::planeTexels(*layer.images, plane.frames.a, layer.sector);
         const dmat4 planeFromWorld = fusion::planeFromWorld(plane.worldFromTexture);
         const fusion::RayBasis basis = scene.camera.rayBasis(1.0);
         const fusion::TrilinearSampler sampleMr(mr);
@@ -66,13 +68,13 @@ protected:
                 for (int dy = -2; dy <= 2; ++dy)
                     for (int dx = -2; dx <= 2; ++dx) {
                         const int xx = std::clamp(cx + dx, 0, w - 1), yy = std::clamp(cy + dy, 0, h - 1);
-                        inside &= texels[(std::size_t(yy) * w + xx) * 4 + 3] == 255;
+                        inside &= texels.inSector(xx, yy);
                     }
                 if (!inside) continue;
                 const double mrValue = sampleMr(k, basis.eye + t * dir, std::nan(""));
                 if (!std::isfinite(mrValue)) continue;
                 shown.push_back(image.at(x, row)[0]);
-                truth.push_back(mrValue);
+                truth.push_back(fusion::echoTruth(sim, lo, hi, mrValue));
             }
         EXPECT_GT(shown.size(), 1000u) << "too few plane pixels in view";
         return correlation(shown, truth);
@@ -116,9 +118,9 @@ TEST_F(Alignment, SimulatedAcdcPlaneMatchesTheMrSectionAtItsPoseForEveryPhase) {
     render::RayCaster caster;
     for (std::size_t k = 0; k < mr->frameCount(); ++k) {
         scene.planes[0].worldFromImage.clear();
-        const double atPose = showAndCompare(scene, *mr, k, gpu, caster);
+        const double atPose = showAndCompare(scene, *mr, k, gpu, caster, sim);
         scene.planes[0].worldFromImage = {glm::translate(dmat4(1.0), P.pose.normal() * 5.0)};
-        const double off = showAndCompare(scene, *mr, k, gpu, caster);
+        const double off = showAndCompare(scene, *mr, k, gpu, caster, sim);
         EXPECT_GE(atPose, 0.95) << "frame " << k;
         // Anatomy is smooth, so 5 mm off still correlates (about 0.93 here); "clearly lower" is
         // measured on what is left unexplained: at least ten times the mismatch at the pose.

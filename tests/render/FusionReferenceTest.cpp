@@ -132,14 +132,47 @@ TEST_F(FusionReference, ExplicitFanSectorMakesTheRestOfThePlaneTransparent) {
     p.fan.halfAngleDegrees = 30.0;
     p.fan.nearMm = 10.0;
     p.fan.farMm = 90.0;
-    const std::vector<std::uint8_t> texels = fusion::planeTexels(*p.images, 0, p.sector, p.fan);
+    const fusion::PlaneTexels texels = fusion::planeTexels(*p.images, 0, p.sector, p.fan);
     const int w = p.images->geometry.dims.x;
-    EXPECT_EQ(texels[(std::size_t(w / 2 + 0) + std::size_t(40) * w) * 4 + 3], 255) << "on the beam axis, 40 px deep";
-    EXPECT_EQ(texels[(std::size_t(2) + std::size_t(10) * w) * 4 + 3], 0) << "top-left corner, outside the fan";
-    EXPECT_EQ(texels[(std::size_t(w / 2) + std::size_t(2) * w) * 4 + 3], 0) << "nearer than nearMm";
+    EXPECT_TRUE(texels.inSector(w / 2, 40)) << "on the beam axis, 40 px deep";
+    EXPECT_FALSE(texels.inSector(2, 10)) << "top-left corner, outside the fan";
+    EXPECT_FALSE(texels.inSector(w / 2, 2)) << "nearer than nearMm";
     scene.planes.push_back(p);
     const auto fan = expectMatch(scene, 0.0, "fan-sector");
     scene.planes.back().sector = fusion::SectorMode::All;
     const auto rectangle = expectMatch(scene, 0.0, "no-sector");
     EXPECT_LT(test::compareImages(fan, rectangle).psnr, 30.0) << "the fan geometry did not shape the plane";
+}
+
+TEST_F(FusionReference, SixteenBitPlaneKeepsDetailBelowAnEightBitStep) {
+    // A uint16 plane over the full 0..65535 range whose detail is a checkerboard of 60 levels
+    // (a quarter of one 8-bit step): windowed onto that detail, it must show black and white
+    // squares, which an 8-bit texture would have flattened into one grey.
+    fusion::Scene scene = baseScene();
+    scene.volumes[0].visible = false;
+    fusion::PlaneLayer p = facingPlane(-60.0);
+    auto seq = std::make_shared<fusion::VolumeSequence>(*p.images);
+    seq->scalarType = fusion::ScalarType::UInt16;
+    const int w = seq->geometry.dims.x, h = seq->geometry.dims.y;
+    auto data = std::make_shared<std::vector<std::byte>>(std::size_t(w) * h * 2);
+    auto* v = reinterpret_cast<std::uint16_t*>(data->data());
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) v[std::size_t(y) * w + x] = std::uint16_t(30000 + (((x / 8) + (y / 8)) % 2) * 60);
+    v[0] = 0;
+    v[1] = 65535;  // the value range spans the whole 16 bits
+    seq->frames = {data};
+    p.images = seq;
+    p.sector = fusion::SectorMode::All;
+    p.opacity = 1.0;
+    p.window = 60.0;
+    p.level = 30030.0;
+    scene.planes.push_back(p);
+    const fusion::RgbaImage image = expectMatch(scene, 0.0, "plane-16-bit");
+    int dark = 0, bright = 0;
+    for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
+        dark += image.pixels[i] < 40;
+        bright += image.pixels[i] > 215;
+    }
+    EXPECT_GT(dark, int(image.pixels.size() / 4 / 10)) << "no black squares: the detail was quantized away";
+    EXPECT_GT(bright, int(image.pixels.size() / 4 / 10)) << "no white squares: the detail was quantized away";
 }

@@ -103,6 +103,14 @@ TEST(PhantomScene, SimulatedPlanesFromAcdcMatchTheMrAtTheirPose) {
 
     const VolumeSequence mr = io::readVolumeSequence(mrFile);
     const TrilinearSampler sampleMr(mr);
+    // The ground-truth tissue map: the MR at a point through the simulation's window and echo
+    // model (blood dark, myocardium bright), before speckle.
+    const UltrasoundSimulation sim;
+    const auto [lo, hi] = simulationWindow(mr, sim);
+    const auto tissue = [&](std::size_t f, const dvec3& w) {
+        const double m = sampleMr(f, w, std::nan(""));
+        return std::isnan(m) ? m : echoTruth(sim, lo, hi, m);
+    };
     const std::vector<io::NamedPlanePose> poses = io::readPlanePoses(files.poses);
     const Scene scene = io::readScene(files.scene);
     ASSERT_EQ(scene.planes.size(), 3u);
@@ -114,7 +122,7 @@ TEST(PhantomScene, SimulatedPlanesFromAcdcMatchTheMrAtTheirPose) {
         const PlanePose& pose = poses[p].pose;
         const dmat4 worldFromIndex = plane.geometry.worldFromIndex();
         for (std::size_t f = 0; f < mr.frameCount(); f += 5) {
-            // Pixels inside the fan and inside the MR, against the MR at the same world points
+            // Pixels inside the fan and inside the MR, against the tissue map at the same world points
             // (the plane read back from its file, placed by its own geometry), and 5 mm off
             // in-plane.
             std::vector<double> simulated, atPose, offPose;
@@ -123,8 +131,8 @@ TEST(PhantomScene, SimulatedPlanesFromAcdcMatchTheMrAtTheirPose) {
                     const double v = plane.value(f, std::size_t(j) * pose.size.x + i);
                     if (v == 0.0) continue;
                     const dvec3 w = transformPoint(worldFromIndex, dvec3(i, j, 0));
-                    const double m = sampleMr(f, w, std::nan(""));
-                    const double mOff = sampleMr(f, w + pose.uAxis * 5.0, std::nan(""));
+                    const double m = tissue(f, w);
+                    const double mOff = tissue(f, w + pose.uAxis * 5.0);
                     if (std::isnan(m) || std::isnan(mOff)) continue;
                     simulated.push_back(v);
                     atPose.push_back(m);

@@ -29,14 +29,19 @@ std::uint8_t pixel(const VolumeSequence& planes, std::size_t frame, int i, int j
     return std::uint8_t((*planes.frames[frame])[std::size_t(j) * planes.geometry.dims.x + i]);
 }
 
-// Correlation of a simulated frame with the analytic phantom at `truthPose`'s pixels, over the fan.
+// Correlation of a simulated frame with the ground-truth tissue map at `truthPose`'s pixels,
+// over the fan: the analytic phantom (as the MR phantom stores it, 0..40000) through the same
+// window and echo model as the simulation (blood dark, myocardium bright).
 double correlationWithPhantom(const VolumeSequence& planes, std::size_t frame, const CardiacView& truth) {
+    const UltrasoundSimulation sim;  // the default echo model and window
+    const auto [lo, hi] = simulationWindow(mrPhantom(), sim);
     std::vector<double> simulated, analytic;
     for (int j = 0; j < truth.pose.size.y; ++j)
         for (int i = 0; i < truth.pose.size.x; ++i) {
             if (!truth.sector.contains(truth.pose, i, j)) continue;
             simulated.push_back(pixel(planes, frame, i, j));
-            analytic.push_back(phantomIntensity(truth.pose.pixelCentre(i, j), planes.framePhases[frame]));
+            const double mr = 40000.0 * phantomIntensity(truth.pose.pixelCentre(i, j), planes.framePhases[frame]);
+            analytic.push_back(echoTruth(sim, lo, hi, mr));
         }
     return normalizedCorrelation(simulated, analytic);
 }
@@ -204,8 +209,8 @@ TEST(SimulatedUltrasound, VolumeLinesUpWithThePhantomOnlyWhenRegistered) {
                     }
                     const dvec3 m = transformPoint(worldFromIndex, dvec3(x, y, z));
                     values.push_back(v);
-                    truthRegistered.push_back(phantomIntensity(transformPoint(registered, m), phi));
-                    truthUnregistered.push_back(phantomIntensity(m, phi));
+                    truthRegistered.push_back(o.echo.brightness(phantomIntensity(transformPoint(registered, m), phi)));
+                    truthUnregistered.push_back(o.echo.brightness(phantomIntensity(m, phi)));
                 }
         EXPECT_GT(zeros, 0);  // the cone leaves the box corners empty
         const double with = normalizedCorrelation(values, truthRegistered);
@@ -217,4 +222,33 @@ TEST(SimulatedUltrasound, VolumeLinesUpWithThePhantomOnlyWhenRegistered) {
     const dmat4 r0 = us.registration.referenceFromModality[0], r6 = us.registration.referenceFromModality[6];
     EXPECT_NEAR(glm::determinant(dmat3(r0)), 1.0, 1e-12);
     EXPECT_GT(glm::length(dvec3(r0[3]) - dvec3(r6[3])), 1.0);
+}
+
+TEST(SimulatedUltrasound, EchoDefaultHasDarkBloodBrightMyocardiumAndVisibleSpeckle) {
+    // The phantom's apical four-chamber view as the demo writes it (1.5 mm grains).
+    const CardiacView view = phantomApicalFourChamber(0.6, 224);
+    const VolumeSequence echo = simulatePhantomView(view, 1, {true, 1, 1.5});
+    const PhantomHeartGeometry h = phantomHeartGeometry();
+    const auto pixelOf = [&](const dvec3& p) {
+        const dvec3 d = p - view.pose.origin;
+        return ivec2(int(std::lround(glm::dot(d, view.pose.uAxis) / 0.6)), int(std::lround(glm::dot(d, view.pose.vAxis) / 0.6)));
+    };
+    // Mean and relative spread of a 9 x 9 patch.
+    const auto patch = [&](ivec2 c) {
+        double sum = 0.0, sq = 0.0;
+        for (int dy = -4; dy <= 4; ++dy)
+            for (int dx = -4; dx <= 4; ++dx) {
+                const double v = pixel(echo, 0, c.x + dx, c.y + dy);
+                sum += v;
+                sq += v * v;
+            }
+        const double mean = sum / 81.0;
+        return dvec2(mean, std::sqrt(std::max(sq / 81.0 - mean * mean, 0.0)) / mean);
+    };
+    const dvec2 blood = patch(pixelOf(h.lvCentre));
+    const dvec2 wall = patch(pixelOf(h.lvCentre + h.baseToApex * 41.0));  // the apical wall
+    EXPECT_LT(blood.x, 40.0) << "the blood pool is not dark";
+    EXPECT_GT(wall.x, 120.0) << "the myocardium is not bright";
+    EXPECT_GT(wall.x, 4.0 * blood.x);
+    EXPECT_GT(wall.y, 0.15) << "no speckle texture in the myocardium";
 }
