@@ -1,10 +1,13 @@
 #include "fusion/RayPick.h"
 
+#include "fusion/Clipping.h"
+
 #include "fusion/PlaneTexels.h"
 #include "fusion/VolumeTexels.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace phasecast::fusion {
 
@@ -35,14 +38,14 @@ double trilinear(const VolumeSequence& s, std::size_t frame, const dvec3& tc) {
     return v;
 }
 
-bool survives(const Scene& scene, const dvec3& x) {
-    for (const auto& c : scene.clipPlanes)
-        if (c.enabled && glm::dot(x - c.point, glm::normalize(c.normal)) < 0.0) return false;
-    if (scene.cropBox.enabled &&
-        (glm::any(glm::lessThan(x, scene.cropBox.lo)) || glm::any(glm::greaterThan(x, scene.cropBox.hi))))
-        return false;
-    return true;
-}
+// The scene's clipping and a layer's own, as the renderer applies them (fusion/Clipping.h).
+struct LayerClip {
+    ClipSet scene, own;
+    LayerClip(const Scene& s, const LayerClipping& layer)
+        : scene(sceneClipping(s, std::numeric_limits<std::size_t>::max())),
+          own(layerClipping(layer, std::numeric_limits<std::size_t>::max())) {}
+    bool survives(const dvec3& x) const { return scene.survives(x) && own.survives(x); }
+};
 
 }  // namespace
 
@@ -71,12 +74,13 @@ std::optional<PickHit> pickVolume(const Scene& scene, const SceneFrame& frame, s
     const std::vector<glm::vec4> table = v.transferFunction.marchTable(v.opacity, step);
     const dvec2 tf = transferFromTexel(v);
     double accumulated = 0.0;
+    const LayerClip clip(scene, v.clipping);
     const int steps = std::min(int(std::ceil((t1 - t0) / step)), 1 << 16);
     for (int k = 0; k < steps; ++k) {
         const double t = t0 + (k + 0.5) * step;
         if (t > t1) break;
         const dvec3 world = ray.origin + t * ray.direction;
-        if (!survives(scene, world)) continue;
+        if (!clip.survives(world)) continue;
         const dvec3 tc = o + t * d;
         double texelValue = trilinear(s, at->frames.a, tc);
         if (at->frames.weight != 0.0) texelValue = glm::mix(texelValue, trilinear(s, at->frames.b, tc), at->frames.weight);
@@ -101,7 +105,7 @@ std::optional<PickHit> pickPlane(const Scene& scene, const SceneFrame& frame, st
     const dvec2 uv = dvec2(po) + t * dvec2(pd);
     if (!(t > 0.0 && uv.x >= 0 && uv.y >= 0 && uv.x <= 1 && uv.y <= 1)) return std::nullopt;
     const dvec3 world = ray.origin + t * ray.direction;
-    if (!survives(scene, world)) return std::nullopt;
+    if (!LayerClip(scene, scene.planes[layer].clipping).survives(world)) return std::nullopt;
     return PickHit{world, t};
 }
 

@@ -86,6 +86,20 @@ TEST(RayPick, ClipPlaneAndCropBoxMoveTheHit) {
     EXPECT_NEAR(hit->world.y, 2.0, 0.6);
 }
 
+TEST(RayPick, ALayersOwnClippingMovesItsHitAsTheRendererCutsIt) {
+    Scene scene = sphereScene();
+    scene.volumes[0].clipping.planes.push_back({{0, -5, 0}, {0, 1, 0}, true});
+    const PickRay ray = rayThroughPixel(scene.camera, Viewport, Centre);
+    auto hit = pickVolume(scene, frameAt(scene, 0.0), 0, ray);
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->world.y, -5.0, 0.6);
+    scene.volumes[0].clipping.planes.clear();
+    scene.volumes[0].clipping.cropBox = {{-20, 3, -20}, {20, 20, 20}, true};
+    hit = pickVolume(scene, frameAt(scene, 0.0), 0, ray);
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->world.y, 3.0, 0.6);
+}
+
 TEST(RayPick, MissesAndTransparentLayersGiveNothing) {
     Scene scene = sphereScene();
     EXPECT_FALSE(pickVolume(scene, frameAt(scene, 0.0), 0, rayThroughPixel(scene.camera, Viewport, {0, 0})));
