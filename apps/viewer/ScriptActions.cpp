@@ -2,6 +2,7 @@
 #include "viewer/Modality.h"
 #include "viewer/Script.h"
 
+#include "fusion/Clipping.h"
 #include "fusion/DefaultScene.h"
 #include "viewer/ViewerState.h"
 
@@ -107,6 +108,25 @@ void ScriptRunner::step(ViewerState& s) {
         else if (c.args[1] == "hot") p.colorMap = fusion::ColorMap::Hot;
         else if (c.args[1] == "cool") p.colorMap = fusion::ColorMap::Cool;
         else throw UsageError("--script: '" + c.text + "': expected gray, hot or cool");
+    } else if (n == "shading") {
+        const ModalityRef m = modalityAt(scene, modality(s, c));
+        if (m.plane) throw UsageError("--script: '" + c.text + "': shading is for volumes");
+        scene.volumes[m.index].shading.enabled = onOff(c, 1);
+    } else if (n == "mode") {
+        if (c.args[0] == "composite") scene.render.mode = fusion::RenderMode::Composite;
+        else if (c.args[0] == "mip") scene.render.mode = fusion::RenderMode::MaximumIntensity;
+        else if (c.args[0] == "minip") scene.render.mode = fusion::RenderMode::MinimumIntensity;
+        else throw UsageError("--script: '" + c.text + "': expected composite, mip or minip");
+    } else if (n == "cut") {
+        const ModalityRef m = modalityAt(scene, modality(s, c));
+        fusion::LayerClipping& clip = m.plane ? scene.planes[m.index].clipping : scene.volumes[m.index].clipping;
+        if (c.args[1] == "off") {
+            clip.planes.clear();
+        } else {
+            const ModalityRef p = modalityAt(scene, modality(s, c, 1));
+            if (!p.plane) throw UsageError("--script: '" + c.text + "': '" + c.args[1] + "' is not an ultrasound plane");
+            clip.planes = {fusion::clipAlongPlane(scene, p.index, s.clock.phase(), scene.camera.eye)};
+        }
     } else if (n == "view") {
         bool found = false;
         for (int v = 0; v < 6; ++v)
