@@ -121,7 +121,12 @@ FrameData renderFrame(const UltrasoundSimulation& sim, double lo, double hi, std
                 out[k] = 0;
                 continue;
             }
-            double v = echoTruth(sim, lo, hi, value(pose.pixelCentre(i, j)));
+            const double source = value(pose.pixelCentre(i, j));
+            if (std::isnan(source)) {  // beyond the source's grid: no tissue, no echo
+                out[k] = 0;
+                continue;
+            }
+            double v = echoTruth(sim, lo, hi, source);
             if (!speckle.empty()) v *= speckle[k];
             out[k] = std::uint8_t(1 + std::lround(254.0 * std::clamp(v, 0.0, 1.0)));
         }
@@ -151,7 +156,7 @@ VolumeSequence simulatePlane(const VolumeSequence& source, const UltrasoundSimul
     const TrilinearSampler sample(source);
     for (std::size_t f = 0; f < source.frameCount(); ++f)
         out.frames.push_back(renderFrame(sim, lo, hi, frameSeed(sim.speckle.seed, f),
-                                         [&](const dvec3& w) { return sample(f, w, lo); }));
+                                         [&](const dvec3& w) { return sample(f, w, std::nan("")); }));
     out.framePhases = source.framePhases;
     out.phaseSource = source.phaseSource;
     out.frameTimeMs = source.frameTimeMs;

@@ -1,9 +1,9 @@
 // Simulated 2D ultrasound with ground truth: a plane cut from a volume sequence (or from any
 // field of world position and phase) at a known pose, by trilinear interpolation in physical
 // units, turned into echo brightness by an EchoModel (blood dark, tissue bright), with seeded
-// multiplicative speckle and a scan sector (fan). Pixels outside the fan are
-// exactly 0 and pixels inside are at least 1, so that the renderer's non-zero sector rule finds
-// the fan. The result is a 2D+t VolumeSequence whose geometry places every pixel on the plane.
+// multiplicative speckle and a scan sector (fan). Pixels outside the fan, and fan pixels beyond
+// a source volume's grid (no tissue there), are exactly 0; the others are at least 1, so that the
+// renderer's non-zero sector rule finds the scanned region and leaves the rest transparent. The result is a 2D+t VolumeSequence whose geometry places every pixel on the plane.
 #pragma once
 
 #include "fusion/EchoModel.h"
