@@ -5,8 +5,9 @@
 // 17.5 ms as a fragment shader and 0.73 ms as a compute shader on an H200).
 // Variants by prepended defines: NUM_VOLUMES, NUM_PLANES, NUM_CLIP_PLANES, CROP_BOX,
 // TEMPORAL_BLEND, OVERLAP_MAX, JITTER, COUNT_SAMPLES, LAYER_CLIP_PLANES, LAYER_CROP, SHADING_MASK,
-// PROJECTION_MAX / PROJECTION_MIN (MIP / MinIP: planes composite over the projected volumes). The CPU reference (render/reference/
-// CpuRayCaster.cpp) implements the same optical model step by step.
+// PROJECTION_MAX / PROJECTION_MIN (MIP / MinIP: planes composite over the projected volumes).
+// The CPU reference (render/reference/CpuRayCaster.cpp) implements the same optical model step
+// by step.
 #include "bindings.glsl"
 
 layout(local_size_x = PC_TILE_X, local_size_y = PC_TILE_Y) in;

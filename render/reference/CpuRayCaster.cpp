@@ -164,133 +164,170 @@ void compositeUnder(dvec4& acc, const dvec4& c) {
     acc += dvec4(w * dvec3(c), w);
 }
 
+// The frame's samplers, clipping and light, set up once; march() is one pixel's ray.
+class ReferenceMarch {
+public:
+    ReferenceMarch(const Scene& scene, const SceneFrame& frame, double aspect)
+        : scene_(scene), basis_(scene.camera.rayBasis(aspect)), step_(scene.stepMm()),
+          clips_(sceneClipping(scene, PC_MAX_CLIP_PLANES)), light_(-glm::normalize(basis_.forward)) {
+        for (const auto& v : frame.volumes) {
+            const VolumeLayer& layer = scene.volumes[v.layer];
+            tables_.push_back(layer.transferFunction.marchTable(layer.opacity, step_));
+        }
+        for (std::size_t i = 0; i < frame.volumes.size(); ++i) {
+            const VolumeAtPhase& v = frame.volumes[i];
+            const VolumeLayer& layer = scene.volumes[v.layer];
+            // The GPU reads the same in float: round the gradient matrix the same way.
+            volumes_.push_back({layer.sequence.get(), v.frames.a, v.frames.b, v.frames.weight, v.textureFromWorld,
+                                transferFromTexel(layer), &tables_[i], layer.transferFunction.unitDistanceMm / step_,
+                                layer.shading, gradientDelta(layer),
+                                dmat3(glm::mat3(gradientFromDifferences(layer, v.textureFromWorld))),
+                                layerClipping(layer.clipping, PC_MAX_CLIP_PLANES)});
+        }
+        for (const auto& p : frame.planes) {
+            const PlaneLayer& layer = scene.planes[p.layer];
+            for (std::size_t f : {p.frames.a, p.frames.b})
+                if (!texels_.count({p.layer, f})) texels_[{p.layer, f}] = planeTexels(*layer.images, f, layer.sector, layer.fan);
+        }
+        for (const auto& p : frame.planes) {
+            const PlaneLayer& layer = scene.planes[p.layer];
+            planes_.push_back({&texels_[{p.layer, p.frames.a}], &texels_[{p.layer, p.frames.b}], layer.images->geometry.dims.x,
+                               layer.images->geometry.dims.y, p.frames.weight, planeFromWorld(p.worldFromTexture),
+                               planeWindowTransform(layer), layer.opacity,
+                               layer.images->components >= 3 ? -1 : int(layer.colorMap)});
+            planeClipping_.push_back(layerClipping(layer.clipping, PC_MAX_CLIP_PLANES));
+        }
+    }
+    ReferenceMarch(const ReferenceMarch&) = delete;  // the samplers point into the tables and texels
+    ReferenceMarch& operator=(const ReferenceMarch&) = delete;
+
+    const RayBasis& basis() const { return basis_; }
+
+    // The composited colour and opacity along the ray from the eye through `dir`; (x, y) is the
+    // pixel in window coordinates (bottom-up), for the jitter hash.
+    dvec4 march(const dvec3& dir, std::uint32_t x, std::uint32_t y) const {
+        const dvec3 eye = basis_.eye;
+        Span span;
+        std::vector<Ray> rays = enterVolumes(eye, dir, span);
+        std::vector<Hit> hits = hitPlanes(eye, dir, span);
+        span.t0 = std::max(span.t0, 0.0);
+        clips_.clipInterval(eye, dir, span.t0, span.t1);
+        const RenderMode mode = scene_.render.mode;
+        const double termination = scene_.render.terminationOpacity;
+        const dvec3 halfway = glm::normalize(light_ - dir);
+        dvec4 acc(0.0);
+        std::size_t nextHit = 0;
+        const double noSample = mode == RenderMode::MaximumIntensity ? -1e30 : 1e30;
+        std::vector<double> extremes(volumes_.size(), noSample);
+        if (span.t0 < span.t1) {
+            const double offset = scene_.render.jitter ? jitterOffset(x, y, scene_.render.jitterSeed) : 0.5;
+            const int steps = std::min(int(std::ceil((span.t1 - span.t0) / step_)), 16384);
+            for (int k = 0; k < steps; ++k) {
+                const double t = span.t0 + (k + offset) * step_;
+                if (t > span.t1) break;
+                for (; nextHit < hits.size() && hits[nextHit].t <= t; ++nextHit)
+                    compositeUnder(acc, planes_[hits[nextHit].index].shade(hits[nextHit].uv));
+                if (!volumes_.empty() && mode != RenderMode::Composite) project(rays, t, mode, extremes);
+                else if (!volumes_.empty()) compositeUnder(acc, sampleVolumes(rays, t, halfway));
+                if (acc.a >= termination) break;
+            }
+        }
+        for (; acc.a < termination && nextHit < hits.size(); ++nextHit)
+            compositeUnder(acc, planes_[hits[nextHit].index].shade(hits[nextHit].uv));
+        if (mode != RenderMode::Composite) {
+            Absorbers projected;
+            for (std::size_t i = 0; i < volumes_.size(); ++i)
+                if (extremes[i] != noSample) projected.add(volumes_[i].classifyProjected(extremes[i]));
+            compositeUnder(acc, projected.sample());
+        }
+        return acc;
+    }
+
+private:
+    struct Span { double t0 = 1e30, t1 = -1e30; };
+    struct Ray { dvec3 origin, dir; double t0, t1; };  // per volume: texture origin, direction, interval
+    struct Hit { double t; dvec2 uv; std::size_t index; };
+
+    // Each volume's texture-space ray and interval (its box, cut by its own clipping); the span
+    // grows to cover them.
+    std::vector<Ray> enterVolumes(const dvec3& eye, const dvec3& dir, Span& span) const {
+        std::vector<Ray> rays;
+        for (const auto& v : volumes_) {
+            const dvec3 o = transformPoint(v.textureFromWorld, eye), d = transformVector(v.textureFromWorld, dir);
+            const dvec3 inv = 1.0 / d;
+            const dvec3 a = -o * inv, b = (dvec3(1.0) - o) * inv;
+            const dvec3 lo = glm::min(a, b), hi = glm::max(a, b);
+            double e = std::max({lo.x, lo.y, lo.z}), l = std::min({hi.x, hi.y, hi.z});
+            v.clipping.clipInterval(eye, dir, e, l);
+            if (e < l) {
+                span.t0 = std::min(span.t0, e);
+                span.t1 = std::max(span.t1, l);
+            }
+            rays.push_back({o, d, e, l});
+        }
+        return rays;
+    }
+    // The plane hits that survive the scene's and their own clipping, front to back.
+    std::vector<Hit> hitPlanes(const dvec3& eye, const dvec3& dir, Span& span) const {
+        std::vector<Hit> hits;
+        for (std::size_t i = 0; i < planes_.size(); ++i) {
+            const dvec3 po = transformPoint(planes_[i].planeFromWorld, eye), pd = transformVector(planes_[i].planeFromWorld, dir);
+            if (std::abs(pd.z) < 1e-12) continue;
+            const double t = -po.z / pd.z;
+            const dvec2 uv = dvec2(po) + t * dvec2(pd);
+            const dvec3 x = eye + t * dir;
+            if (t > 0.0 && uv.x >= 0 && uv.y >= 0 && uv.x <= 1 && uv.y <= 1 && clips_.survives(x) && planeClipping_[i].survives(x)) {
+                hits.push_back({t, uv, i});
+                span.t0 = std::min(span.t0, t);
+                span.t1 = std::max(span.t1, t);
+            }
+        }
+        std::stable_sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.t < b.t; });
+        return hits;
+    }
+    dvec4 sampleVolumes(const std::vector<Ray>& rays, double t, const dvec3& halfway) const {
+        dvec4 best(0.0);
+        Absorbers absorbers;
+        for (std::size_t i = 0; i < volumes_.size(); ++i) {
+            if (!(t >= rays[i].t0 && t <= rays[i].t1)) continue;
+            const dvec4 c = volumes_[i].classify(rays[i].origin + t * rays[i].dir, light_, halfway);
+            if (c.a > best.a) best = c;
+            absorbers.add(c);
+        }
+        return scene_.render.overlap == OverlapMode::MaxOpacity ? best : absorbers.sample();
+    }
+    void project(const std::vector<Ray>& rays, double t, RenderMode mode, std::vector<double>& extremes) const {
+        for (std::size_t i = 0; i < volumes_.size(); ++i) {
+            if (!(t >= rays[i].t0 && t <= rays[i].t1)) continue;
+            const double v = volumes_[i].texel(rays[i].origin + t * rays[i].dir);
+            extremes[i] = mode == RenderMode::MaximumIntensity ? std::max(extremes[i], v) : std::min(extremes[i], v);
+        }
+    }
+
+    const Scene& scene_;
+    RayBasis basis_;
+    double step_;
+    ClipSet clips_;
+    dvec3 light_;
+    std::vector<std::vector<glm::vec4>> tables_;
+    std::vector<VolumeSampler> volumes_;
+    std::map<std::pair<std::size_t, std::size_t>, PlaneTexels> texels_;
+    std::vector<PlaneSampler> planes_;
+    std::vector<ClipSet> planeClipping_;  // each plane's own
+};
+
 }  // namespace
 
 RgbaImage renderReference(const Scene& scene, const SceneFrame& frame, ivec2 size) {
-    const double aspect = double(size.x) / double(size.y);
-    const RayBasis basis = scene.camera.rayBasis(aspect);
-    const double step = scene.stepMm();
-
-    std::vector<std::vector<glm::vec4>> tables;
-    for (const auto& v : frame.volumes) {
-        const VolumeLayer& layer = scene.volumes[v.layer];
-        tables.push_back(layer.transferFunction.marchTable(layer.opacity, step));
-    }
-    std::vector<VolumeSampler> volumes;
-    for (std::size_t i = 0; i < frame.volumes.size(); ++i) {
-        const VolumeAtPhase& v = frame.volumes[i];
-        const VolumeLayer& layer = scene.volumes[v.layer];
-        // The GPU reads the same in float: round the gradient matrix the same way.
-        volumes.push_back({layer.sequence.get(), v.frames.a, v.frames.b, v.frames.weight, v.textureFromWorld,
-                           transferFromTexel(layer), &tables[i], layer.transferFunction.unitDistanceMm / step, layer.shading,
-                           gradientDelta(layer), dmat3(glm::mat3(gradientFromDifferences(layer, v.textureFromWorld))),
-                           layerClipping(layer.clipping, PC_MAX_CLIP_PLANES)});
-    }
-    std::map<std::pair<std::size_t, std::size_t>, PlaneTexels> texels;
-    for (const auto& p : frame.planes) {
-        const PlaneLayer& layer = scene.planes[p.layer];
-        for (std::size_t f : {p.frames.a, p.frames.b})
-            if (!texels.count({p.layer, f})) texels[{p.layer, f}] = planeTexels(*layer.images, f, layer.sector, layer.fan);
-    }
-    std::vector<PlaneSampler> planes;
-    std::vector<ClipSet> planeClipping;  // each plane's own
-    for (const auto& p : frame.planes) {
-        const PlaneLayer& layer = scene.planes[p.layer];
-        planes.push_back({&texels[{p.layer, p.frames.a}], &texels[{p.layer, p.frames.b}], layer.images->geometry.dims.x,
-                          layer.images->geometry.dims.y, p.frames.weight, planeFromWorld(p.worldFromTexture),
-                          planeWindowTransform(layer), layer.opacity,
-                          layer.images->components >= 3 ? -1 : int(layer.colorMap)});
-        planeClipping.push_back(layerClipping(layer.clipping, PC_MAX_CLIP_PLANES));
-    }
-    const ClipSet clips = sceneClipping(scene, PC_MAX_CLIP_PLANES);
-    const RenderMode mode = scene.render.mode;
-    const dvec3 light = -glm::normalize(basis.forward);
-
+    const ReferenceMarch march(scene, frame, double(size.x) / double(size.y));
+    const RayBasis& basis = march.basis();
     RgbaImage image(size.x, size.y);
     const auto renderRow = [&](int row) {
         const int y = size.y - 1 - row;  // OpenGL's window y runs bottom-up
         for (int x = 0; x < size.x; ++x) {
             const dvec2 ndc((x + 0.5) / size.x * 2.0 - 1.0, (y + 0.5) / size.y * 2.0 - 1.0);
             const dvec3 dir = glm::normalize(basis.forward + ndc.x * basis.rightStep + ndc.y * basis.upStep);
-            const dvec3 eye = basis.eye;
-            double t0 = 1e30, t1 = -1e30;
-            struct Ray { dvec3 origin, dir; double t0, t1; };
-            std::vector<Ray> rays;  // per volume: texture origin and direction, interval
-            const dvec3 halfway = glm::normalize(light - dir);
-            for (const auto& v : volumes) {
-                const dvec3 o = transformPoint(v.textureFromWorld, eye), d = transformVector(v.textureFromWorld, dir);
-                const dvec3 inv = 1.0 / d;
-                const dvec3 a = -o * inv, b = (dvec3(1.0) - o) * inv;
-                const dvec3 lo = glm::min(a, b), hi = glm::max(a, b);
-                double e = std::max({lo.x, lo.y, lo.z}), l = std::min({hi.x, hi.y, hi.z});
-                v.clipping.clipInterval(eye, dir, e, l);
-                if (e < l) {
-                    t0 = std::min(t0, e);
-                    t1 = std::max(t1, l);
-                }
-                rays.push_back({o, d, e, l});
-            }
-            struct Hit { double t; dvec2 uv; std::size_t index; };
-            std::vector<Hit> hits;
-            for (std::size_t i = 0; i < planes.size(); ++i) {
-                const dvec3 po = transformPoint(planes[i].planeFromWorld, eye), pd = transformVector(planes[i].planeFromWorld, dir);
-                if (std::abs(pd.z) < 1e-12) continue;
-                const double t = -po.z / pd.z;
-                const dvec2 uv = dvec2(po) + t * dvec2(pd);
-                if (t > 0.0 && uv.x >= 0 && uv.y >= 0 && uv.x <= 1 && uv.y <= 1 && clips.survives(eye + t * dir) &&
-                    planeClipping[i].survives(eye + t * dir)) {
-                    hits.push_back({t, uv, i});
-                    t0 = std::min(t0, t);
-                    t1 = std::max(t1, t);
-                }
-            }
-            std::stable_sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.t < b.t; });
-            t0 = std::max(t0, 0.0);
-            clips.clipInterval(eye, dir, t0, t1);
-            dvec4 acc(0.0);
-            std::size_t nextHit = 0;
-            const double noSample = mode == RenderMode::MaximumIntensity ? -1e30 : 1e30;
-            std::vector<double> extremes(volumes.size(), noSample);
-            if (t0 < t1) {
-                const double offset = scene.render.jitter ? jitterOffset(std::uint32_t(x), std::uint32_t(y), scene.render.jitterSeed) : 0.5;
-                const int steps = std::min(int(std::ceil((t1 - t0) / step)), 16384);
-                for (int k = 0; k < steps; ++k) {
-                    const double t = t0 + (k + offset) * step;
-                    if (t > t1) break;
-                    while (nextHit < hits.size() && hits[nextHit].t <= t) {
-                        compositeUnder(acc, planes[hits[nextHit].index].shade(hits[nextHit].uv));
-                        ++nextHit;
-                    }
-                    if (!volumes.empty() && mode != RenderMode::Composite) {
-                        for (std::size_t i = 0; i < volumes.size(); ++i) {
-                            if (!(t >= rays[i].t0 && t <= rays[i].t1)) continue;
-                            const double v = volumes[i].texel(rays[i].origin + t * rays[i].dir);
-                            extremes[i] = mode == RenderMode::MaximumIntensity ? std::max(extremes[i], v) : std::min(extremes[i], v);
-                        }
-                    } else if (!volumes.empty()) {
-                        dvec4 best(0.0);
-                        Absorbers absorbers;
-                        for (std::size_t i = 0; i < volumes.size(); ++i) {
-                            if (!(t >= rays[i].t0 && t <= rays[i].t1)) continue;
-                            const dvec4 c = volumes[i].classify(rays[i].origin + t * rays[i].dir, light, halfway);
-                            if (c.a > best.a) best = c;
-                            absorbers.add(c);
-                        }
-                        compositeUnder(acc, scene.render.overlap == OverlapMode::MaxOpacity ? best : absorbers.sample());
-                    }
-                    if (acc.a >= scene.render.terminationOpacity) break;
-                }
-            }
-            while (acc.a < scene.render.terminationOpacity && nextHit < hits.size()) {
-                compositeUnder(acc, planes[hits[nextHit].index].shade(hits[nextHit].uv));
-                ++nextHit;
-            }
-            if (mode != RenderMode::Composite) {
-                Absorbers projected;
-                for (std::size_t i = 0; i < volumes.size(); ++i)
-                    if (extremes[i] != noSample) projected.add(volumes[i].classifyProjected(extremes[i]));
-                compositeUnder(acc, projected.sample());
-            }
+            const dvec4 acc = march.march(dir, std::uint32_t(x), std::uint32_t(y));
             const dvec3 rgb = dvec3(acc) + (1.0 - acc.a) * scene.render.background;
             std::uint8_t* out = image.at(x, row);
             for (int c = 0; c < 3; ++c) out[c] = std::uint8_t(std::lround(std::clamp(rgb[c], 0.0, 1.0) * 255.0));
