@@ -17,6 +17,19 @@ add_library(phasecast_fusion STATIC
   SymmetricEigen.cpp
   TransferFunction.cpp
   VolumeSequence.cpp
+  registration/SimilarityMetrics.cpp
+  registration/RegistrationSamples.cpp
+  registration/IntensityRegistration.cpp
+  registration/PhaseRegistration.cpp
 )
 target_include_directories(phasecast_fusion PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phasecast_fusion PUBLIC glm::glm Threads::Threads)
+
+# The registration optimiser: NLopt (BOBYQA). Debian ships two configs named NLoptConfig
+# (libnlopt-dev, libnlopt-cxx-dev); either target serves nlopt.hpp, a header over the C API.
+find_package(NLopt REQUIRED CONFIG)
+if(TARGET NLopt::nlopt)
+  target_link_libraries(phasecast_fusion PRIVATE NLopt::nlopt)
+else()
+  target_link_libraries(phasecast_fusion PRIVATE NLopt::nlopt_cxx)
+endif()

@@ -3,6 +3,7 @@ add_executable(phasecast_fusion_tests
   PhaseMappingTest.cpp
   GeometryTest.cpp
   TransferFunctionTest.cpp
+  SimilarityMetricsTest.cpp
 )
 target_link_libraries(phasecast_fusion_tests PRIVATE phasecast_fusion phasecast_test_support)
 gtest_discover_tests(phasecast_fusion_tests)

@@ -1,0 +1,169 @@
+#include "fusion/registration/IntensityRegistration.h"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace phasecast::fusion {
+
+const char* registrationMetricName(RegistrationMetric metric) { return metric == RegistrationMetric::Nmi ? "nmi" : "lc2"; }
+
+namespace {
+
+// Parameters: translation (mm), rotation vector (degrees), and with similarity 100 * ln(scale),
+// so that one unit of each moves the sector by roughly one millimetre.
+dmat4 poseFromParameters(const std::vector<double>& x, const dvec3& centre, const dmat4& start) {
+    const dvec3 t(x[0], x[1], x[2]), r(x[3], x[4], x[5]);
+    const double angle = glm::radians(glm::length(r));
+    dmat4 rotation(1.0);
+    if (angle > 0.0) rotation = glm::mat4_cast(glm::angleAxis(angle, glm::normalize(r)));
+    const double scale = x.size() > 6 ? std::exp(x[6] / 100.0) : 1.0;
+    return glm::translate(dmat4(1.0), centre + t) * rotation * glm::scale(dmat4(1.0), dvec3(scale)) *
+           glm::translate(dmat4(1.0), -centre) * start;
+}
+
+dvec3 sectorCentre(const MovingGrid& grid, const dmat4& start) {
+    dvec3 sum(0.0);
+    double n = 0.0;
+    for (std::size_t i = 0; i < grid.points.size(); ++i)
+        if (grid.mask[i]) sum += grid.points[i], n += 1.0;
+    if (n == 0.0) throw std::invalid_argument("registration: the scan sector of the moving frame is empty");
+    return transformPoint(start, sum / n);
+}
+
+double overlapFraction(const MetricSamples& s) {
+    std::size_t sector = 0, both = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        sector += s.mask[i] != 0;
+        both += s.counts(i);
+    }
+    return sector ? double(both) / double(sector) : 0.0;
+}
+
+double metricOf(const MetricSamples& s, double gridSpacingMm, const IntensityRegistrationOptions& o,
+                std::pair<double, double> mrRange, std::pair<double, double> usRange) {
+    if (overlapFraction(s) < o.minimumOverlap) return 0.0;
+    if (o.metric == RegistrationMetric::Nmi) {
+        NmiOptions n;
+        n.bins = o.bins;
+        // Fixed ranges: the bins must not move with the pose.
+        n.mrRange = {mrRange.first, mrRange.second};
+        n.usRange = {usRange.first, usRange.second};
+        return normalizedMutualInformation(s, n) - 1.0;
+    }
+    Lc2Options l;
+    l.patchRadius = std::max(1, int(std::lround(0.5 * o.lc2PatchMm / gridSpacingMm)));
+    return linearCorrelationOfLinearCombination(s, l);
+}
+
+std::pair<double, double> usRangeOf(const MovingGrid& grid) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t i = 0; i < grid.values.size(); ++i)
+        if (grid.mask[i]) lo = std::min(lo, grid.values[i]), hi = std::max(hi, grid.values[i]);
+    return {lo, hi};
+}
+
+}  // namespace
+
+double metricAt(const FixedVolume& fixed, const MovingGrid& grid, const dmat4& referenceFromModality,
+                const IntensityRegistrationOptions& options) {
+    MetricSamples s;
+    fixed.resample(grid, referenceFromModality, s);
+    return metricOf(s, grid.spacingMm, options, fixed.valueRange(), usRangeOf(grid));
+}
+
+PoseDifference poseDifference(const dmat4& a, const dmat4& b, const std::vector<dvec3>& points) {
+    PoseDifference d;
+    double sum2 = 0.0;
+    for (const dvec3& p : points) {
+        const dvec3 e = transformPoint(a, p) - transformPoint(b, p);
+        sum2 += glm::dot(e, e);
+    }
+    d.rmsMm = points.empty() ? 0.0 : std::sqrt(sum2 / double(points.size()));
+    // The rotation of a * inverse(b), from the trace of its (scale-free) linear part.
+    const dmat3 rel = dmat3(a) * glm::inverse(dmat3(b));
+    const double s = std::cbrt(std::abs(glm::determinant(rel)));
+    const double c = std::clamp(((rel[0][0] + rel[1][1] + rel[2][2]) / s - 1.0) / 2.0, -1.0, 1.0);
+    d.degrees = glm::degrees(std::acos(c));
+    return d;
+}
+
+IntensityRegistrationResult registerFrame(const FixedVolume& fixed, const MovingFrame& moving, const dmat4& start,
+                                          const IntensityRegistrationOptions& o) {
+    if (!moving.images) throw std::invalid_argument("registration: no moving images");
+    if (o.levels.empty()) throw std::invalid_argument("registration: no resolution levels");
+    const auto clock0 = std::chrono::steady_clock::now();
+    const MovingGrid finest = movingGrid(*moving.images, moving.frame, moving.modalityFromIndex, moving.sector, o.levels.back());
+    const dvec3 centre = sectorCentre(finest, start);
+    const unsigned n = o.similarity ? 7 : 6;
+    std::vector<double> x(n, 0.0), lower(n), upper(n);
+    for (unsigned i = 0; i < n; ++i) {
+        const double bound = i < 3 ? o.searchMm : i < 6 ? o.searchDegrees : 100.0 * std::log1p(o.maxScaleChange);
+        lower[i] = -bound, upper[i] = bound;
+    }
+    IntensityRegistrationResult result;
+    result.metricBefore = metricAt(fixed, finest, start, o);
+    for (const int factor : o.levels) {
+        const MovingGrid grid = factor == o.levels.back()
+                                    ? finest
+                                    : movingGrid(*moving.images, moving.frame, moving.modalityFromIndex, moving.sector, factor);
+        const auto usRange = usRangeOf(grid);
+        MetricSamples samples;
+        struct Context {
+            const FixedVolume& fixed;
+            const MovingGrid& grid;
+            const IntensityRegistrationOptions& o;
+            std::pair<double, double> usRange;
+            MetricSamples& samples;
+            const dvec3& centre;
+            const dmat4& start;
+            int evaluations = 0;
+        } context{fixed, grid, o, usRange, samples, centre, start};
+        nlopt::opt opt(nlopt::LN_BOBYQA, n);
+        opt.set_lower_bounds(lower);
+        opt.set_upper_bounds(upper);
+        // The first trust region: a grid step, so that the coarse levels look around widely.
+        std::vector<double> step(n, std::max(grid.spacingMm, 0.5));
+        for (unsigned i = 0; i < n; ++i) {
+            const double room = std::min(x[i] - lower[i], upper[i] - x[i]);
+            step[i] = std::max(1e-3, std::min(step[i], 0.5 * room));
+        }
+        opt.set_initial_step(step);
+        opt.set_xtol_abs(o.toleranceMm);
+        opt.set_maxeval(o.evaluationsPerLevel);
+        opt.set_max_objective(
+            [](const std::vector<double>& p, std::vector<double>&, void* data) {
+                auto& c = *static_cast<Context*>(data);
+                ++c.evaluations;
+                c.fixed.resample(c.grid, poseFromParameters(p, c.centre, c.start), c.samples);
+                return metricOf(c.samples, c.grid.spacingMm, c.o, c.fixed.valueRange(), c.usRange);
+            },
+            &context);
+        double best = 0.0;
+        try {
+            opt.optimize(x, best);
+        } catch (const nlopt::roundoff_limited&) {
+            // BOBYQA stopped at the precision of the metric: x holds the best point found.
+        }
+        result.evaluations += context.evaluations;
+    }
+    result.referenceFromModality = poseFromParameters(x, centre, start);
+    result.metricAfter = metricAt(fixed, finest, result.referenceFromModality, o);
+    if (result.metricAfter < result.metricBefore) {
+        // Never hand back a pose worse than the start by the finest level's measure.
+        result.referenceFromModality = start;
+        result.metricAfter = result.metricBefore;
+    }
+    std::vector<dvec3> centrePoint{transformPoint(glm::inverse(start), centre)};
+    const PoseDifference change = poseDifference(result.referenceFromModality, start, centrePoint);
+    result.translationMm = change.rmsMm;
+    result.rotationDegrees = change.degrees;
+    result.scale = std::cbrt(std::abs(glm::determinant(dmat3(result.referenceFromModality) * glm::inverse(dmat3(start)))));
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+    return result;
+}
+
+}  // namespace phasecast::fusion
