@@ -60,6 +60,38 @@ int main(int argc, char** argv) {
     landmarkCmd->add_flag("--similarity", landmarks.similarity, "also fit one isotropic scale");
     landmarkCmd->add_flag("--overwrite", landmarks.overwrite, "replace an existing --out file");
 
+    app::RegisterArgs reg;
+    auto* registerCmd = cli.add_subcommand("register", "intensity-based rigid registration of an ultrasound layer to the MR, per phase");
+    registerCmd->add_option("scene", reg.scene, "scene file (.json)")->required();
+    registerCmd->add_option("--moving", reg.moving, "name of the plane or volume layer to register")->required();
+    registerCmd->add_option("--phases", reg.phases, "keys of the moving layer: all, 3, 0-9, 0,5,10-12")->capture_default_str();
+    registerCmd->add_option("--init", reg.init, "ITK transform file (MR as fixed image) to start from; default: the scene's pose");
+    registerCmd->add_option("--metric", reg.metric, "similarity metric")->check(CLI::IsMember({"lc2", "nmi"}))->capture_default_str();
+    registerCmd->add_flag("--similarity", reg.similarity, "also fit one isotropic scale");
+    registerCmd->add_option("--out", reg.out, "ITK transform file T.tfm (several phases: T_K.tfm each and T.phases.json)")->required();
+    registerCmd->add_option("--scene-out", reg.sceneOut, "the updated scene (default: beside --out, STEM.scene.json)");
+    registerCmd->add_flag("--json", reg.json, "print the per-phase results as JSON");
+    registerCmd->add_flag("--overwrite", reg.overwrite, "replace existing output files");
+    registerCmd->add_flag("--quiet", reg.quiet, "no progress output");
+
+    app::RegisterBenchArgs regBench;
+    auto* regBenchCmd = cli.add_subcommand("register-bench", "registration accuracy on ultrasound simulated from the ACDC MR");
+    regBenchCmd->add_option("acdc", regBench.acdcDir, "folder of patientNNN/patientNNN_4d.nii.gz")->required();
+    regBenchCmd->add_option("--trials", regBench.trials, "seeded starts per patient")->check(CLI::Range(1, 10000))->capture_default_str();
+    regBenchCmd->add_option("--patients", regBench.patients, "first N patients (0 = all)")->check(CLI::Range(0, 1000));
+    regBenchCmd->add_option("--seed", regBench.seed, "first seed")->capture_default_str();
+    regBenchCmd->add_option("--max-mm", regBench.maxMm, "largest start translation")->check(CLI::Range(0.0, 100.0))->capture_default_str();
+    regBenchCmd->add_option("--max-degrees", regBench.maxDegrees, "largest start rotation")->check(CLI::Range(0.0, 90.0))->capture_default_str();
+    regBenchCmd->add_option("--min-mm", regBench.minMm, "smallest start translation")->check(CLI::Range(0.0, 100.0));
+    regBenchCmd->add_option("--min-degrees", regBench.minDegrees, "smallest start rotation")->check(CLI::Range(0.0, 90.0));
+    regBenchCmd->add_option("--metric", regBench.metric, "similarity metric")->check(CLI::IsMember({"lc2", "nmi"}))->capture_default_str();
+    regBenchCmd->add_option("--json", regBench.json, "write the table as JSON");
+    regBenchCmd->add_flag("--verbose", regBench.verbose, "one line per trial");
+    regBenchCmd->add_flag("!--no-speckle", regBench.speckle, "simulate without speckle");
+    regBenchCmd->add_option("--levels", regBench.levels, "coarsening factors of the ultrasound grid, coarse to fine")->capture_default_str();
+    regBenchCmd->add_option("--patch-mm", regBench.patchMm, "LC² patch width")->check(CLI::Range(2.0, 100.0))->capture_default_str();
+    regBenchCmd->add_option("--bins", regBench.bins, "NMI bins per image")->check(CLI::Range(2, 1024))->capture_default_str();
+
     app::BenchArgs bench;
     auto* benchCmd = cli.add_subcommand("bench", "time static, beating and reupload playback");
     benchCmd->add_option("input", bench.input, "volume file or scene; the 256^3 x 20 phantom when omitted");
@@ -93,6 +125,8 @@ int main(int argc, char** argv) {
         if (viewCmd->parsed()) return app::runView(view);
         if (simulateCmd->parsed()) return app::runSimulateUs(simulate);
         if (landmarkCmd->parsed()) return app::runLandmarks(landmarks);
+        if (registerCmd->parsed()) return app::runRegister(reg);
+        if (regBenchCmd->parsed()) return app::runRegisterBench(regBench);
         return app::runDefault();
     } catch (const app::UsageError& e) {
         std::fprintf(stderr, "phasecast: %s\n", e.what());

@@ -21,6 +21,7 @@ add_library(phasecast_fusion STATIC
   registration/RegistrationSamples.cpp
   registration/IntensityRegistration.cpp
   registration/PhaseRegistration.cpp
+  registration/SimulatedTrials.cpp
 )
 target_include_directories(phasecast_fusion PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phasecast_fusion PUBLIC glm::glm Threads::Threads)

@@ -2,6 +2,7 @@
 // io::InputError (3), app::UsageError (2), render::ContextError / ShaderError (4).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -77,6 +78,37 @@ struct LandmarkArgs {
     bool overwrite = false;
 };
 int runLandmarks(const LandmarkArgs& args);
+
+struct RegisterArgs {
+    std::filesystem::path scene;
+    std::string moving;          // the plane or volume layer to register
+    std::string phases = "all";  // keys of the moving layer: all, 3, 0-9, 0,5,10-12
+    std::filesystem::path init;  // ITK transform (MR fixed) to start from; else the scene's pose
+    std::string metric = "nmi";
+    bool similarity = false;
+    std::filesystem::path out;       // T.tfm (one key) or T_k.tfm per key plus T.phases.json
+    std::filesystem::path sceneOut;  // default: beside --out, <stem>.scene.json
+    bool json = false;
+    bool overwrite = false;
+    bool quiet = false;
+};
+int runRegister(const RegisterArgs& args);
+
+struct RegisterBenchArgs {
+    std::filesystem::path acdcDir;
+    int trials = 50;
+    int patients = 0;  // 0 = all
+    std::uint32_t seed = 1;
+    double maxMm = 10.0, maxDegrees = 10.0, minMm = 0.0, minDegrees = 0.0;
+    std::string metric = "nmi";
+    std::filesystem::path json;
+    bool verbose = false;
+    bool speckle = true;
+    std::string levels = "4,2,1";  // coarsening factors, coarse to fine
+    double patchMm = 9.0;          // LC² patch width
+    int bins = 16;                 // NMI bins
+};
+int runRegisterBench(const RegisterBenchArgs& args);
 
 // `phasecast` with no arguments: the viewer on the demo, or headless PNGs with no display.
 int runDefault();

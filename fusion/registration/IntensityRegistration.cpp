@@ -44,8 +44,8 @@ double overlapFraction(const MetricSamples& s) {
 }
 
 double metricOf(const MetricSamples& s, double gridSpacingMm, const IntensityRegistrationOptions& o,
-                std::pair<double, double> mrRange, std::pair<double, double> usRange) {
-    if (overlapFraction(s) < o.minimumOverlap) return 0.0;
+                std::pair<double, double> mrRange, std::pair<double, double> usRange, double minimumOverlap) {
+    if (overlapFraction(s) < minimumOverlap) return 0.0;
     if (o.metric == RegistrationMetric::Nmi) {
         NmiOptions n;
         n.bins = o.bins;
@@ -72,8 +72,22 @@ double metricAt(const FixedVolume& fixed, const MovingGrid& grid, const dmat4& r
                 const IntensityRegistrationOptions& options) {
     MetricSamples s;
     fixed.resample(grid, referenceFromModality, s);
-    return metricOf(s, grid.spacingMm, options, fixed.valueRange(), usRangeOf(grid));
+    return metricOf(s, grid.spacingMm, options, fixed.valueRange(), usRangeOf(grid), 0.0);
 }
+
+namespace {
+
+// The share of the sector inside the MR at the start: poses that keep less than
+// options.minimumOverlap of it score 0, so that the optimiser cannot escape the MR.
+double startOverlap(const FixedVolume& fixed, const MovingGrid& grid, const dmat4& start) {
+    MetricSamples s;
+    fixed.resample(grid, start, s);
+    const double overlap = overlapFraction(s);
+    if (!(overlap > 0.0)) throw std::invalid_argument("registration: at its start pose the moving frame lies outside the reference MR");
+    return overlap;
+}
+
+}  // namespace
 
 PoseDifference poseDifference(const dmat4& a, const dmat4& b, const std::vector<dvec3>& points) {
     PoseDifference d;
@@ -117,11 +131,12 @@ IntensityRegistrationResult registerFrame(const FixedVolume& fixed, const Moving
             const MovingGrid& grid;
             const IntensityRegistrationOptions& o;
             std::pair<double, double> usRange;
+            double minimumOverlap;
             MetricSamples& samples;
             const dvec3& centre;
             const dmat4& start;
             int evaluations = 0;
-        } context{fixed, grid, o, usRange, samples, centre, start};
+        } context{fixed, grid, o, usRange, o.minimumOverlap * startOverlap(fixed, grid, start), samples, centre, start};
         nlopt::opt opt(nlopt::LN_BOBYQA, n);
         opt.set_lower_bounds(lower);
         opt.set_upper_bounds(upper);
@@ -139,7 +154,7 @@ IntensityRegistrationResult registerFrame(const FixedVolume& fixed, const Moving
                 auto& c = *static_cast<Context*>(data);
                 ++c.evaluations;
                 c.fixed.resample(c.grid, poseFromParameters(p, c.centre, c.start), c.samples);
-                return metricOf(c.samples, c.grid.spacingMm, c.o, c.fixed.valueRange(), c.usRange);
+                return metricOf(c.samples, c.grid.spacingMm, c.o, c.fixed.valueRange(), c.usRange, c.minimumOverlap);
             },
             &context);
         double best = 0.0;

@@ -16,17 +16,19 @@ enum class RegistrationMetric { Nmi, Lc2 };
 const char* registrationMetricName(RegistrationMetric metric);
 
 struct IntensityRegistrationOptions {
-    RegistrationMetric metric = RegistrationMetric::Lc2;
+    RegistrationMetric metric = RegistrationMetric::Nmi;
     bool similarity = false;           // also one isotropic scale (about the sector's centre)
     std::vector<int> levels{4, 2, 1};  // coarsening factors of the moving grid, coarse to fine
     // Bounds of the search about the start: translation in mm, rotation in degrees (each
     // component of the rotation vector), scale +-maxScaleChange.
     double searchMm = 20.0, searchDegrees = 20.0, maxScaleChange = 0.2;
-    int bins = 32;               // NMI histogram bins per image
+    int bins = 16;               // NMI histogram bins per image (16 beat 32 and 64 under speckle)
     double lc2PatchMm = 9.0;     // LC² patch width (at least 3 samples at every level)
     int evaluationsPerLevel = 400;
     double toleranceMm = 0.005;  // stop when a step changes every parameter less (mm, degrees)
-    double minimumOverlap = 0.3; // poses where less of the sector falls inside the MR score 0
+    // Poses that keep less than this share of the sector's overlap with the MR at the start
+    // score 0 (the metric alone would reward sliding off the MR onto a few lucky samples).
+    double minimumOverlap = 0.5;
 };
 
 struct IntensityRegistrationResult {

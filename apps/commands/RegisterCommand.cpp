@@ -1,0 +1,136 @@
+// phasecast register SCENE --moving NAME [--phases all|K] [--init T.tfm] [--metric lc2|nmi]
+// --out T.tfm: intensity-based rigid (or similarity) registration of one ultrasound layer to
+// the scene's reference MR at each phase (fusion/registration/PhaseRegistration). Writes one
+// ITK transform per registered phase (MR as the fixed image, as Slicer expects), the whole
+// per-phase registration as a phase transform list, and the scene with the new registration;
+// prints the metric before and after and the change in mm and degrees per phase.
+#include "Commands.h"
+
+#include "ConsoleProgress.h"
+#include "Options.h"
+
+#include "fusion/registration/PhaseRegistration.h"
+#include "io/InputError.h"
+#include "io/ItkTransformFile.h"
+#include "io/PhaseTransformList.h"
+#include "io/SceneFile.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+namespace phasecast::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outputs {
+    std::vector<fs::path> transforms;  // one per registered key
+    fs::path phaseList;                // empty for a single key
+    fs::path scene;
+};
+
+Outputs outputPaths(const RegisterArgs& args, const std::vector<std::size_t>& keys) {
+    Outputs o;
+    const fs::path stem = args.out.parent_path() / args.out.stem();
+    const std::string ext = args.out.has_extension() ? args.out.extension().string() : ".tfm";
+    if (keys.size() == 1) {
+        o.transforms.push_back(args.out);
+    } else {
+        for (const std::size_t k : keys) o.transforms.push_back(fs::path(stem.string() + "_" + std::to_string(k) + ext));
+        o.phaseList = fs::path(stem.string() + ".phases.json");
+    }
+    o.scene = args.sceneOut.empty() ? fs::path(stem.string() + ".scene.json") : args.sceneOut;
+    std::vector<fs::path> all = o.transforms;
+    all.push_back(o.scene);
+    if (!o.phaseList.empty()) all.push_back(o.phaseList);
+    // Before the work, not after it.
+    for (const fs::path& p : all) {
+        const fs::path folder = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+        if (!fs::is_directory(folder)) throw io::InputError(p, "", "the folder " + folder.string() + " does not exist");
+        if (!args.overwrite && fs::exists(p)) throw io::InputError(p, "", "exists already; not overwriting it (pass --overwrite)");
+    }
+    return o;
+}
+
+nlohmann::ordered_json resultJson(std::size_t key, const fusion::PhaseResult& r, const fs::path& file) {
+    return {{"key", key},
+            {"phase", r.key.phase},
+            {"movingFrame", r.key.movingFrame},
+            {"referenceFrame", r.key.referenceFrame},
+            {"metricBefore", r.fit.metricBefore},
+            {"metricAfter", r.fit.metricAfter},
+            {"translationMm", r.fit.translationMm},
+            {"rotationDegrees", r.fit.rotationDegrees},
+            {"scale", r.fit.scale},
+            {"evaluations", r.fit.evaluations},
+            {"seconds", r.fit.seconds},
+            {"transform", file.string()}};
+}
+
+}  // namespace
+
+int runRegister(const RegisterArgs& args) {
+    fusion::Scene scene = io::readScene(args.scene);
+    const std::optional<fusion::MovingLayer> layer = fusion::findMovingLayer(scene, args.moving);
+    if (!layer) throw io::InputError(args.scene, "", "no plane or (non-reference) volume layer named '" + args.moving + "'");
+    std::vector<fusion::PhaseKey> keys;
+    try {
+        keys = fusion::registrationKeys(scene, *layer);
+    } catch (const std::invalid_argument& e) {
+        throw io::InputError(args.scene, "", e.what());
+    }
+    const std::vector<std::size_t> selected = parsePhases(args.phases, keys.size());
+    const Outputs outputs = outputPaths(args, selected);
+    std::optional<dmat4> start;
+    // The file holds movingFromFixed with the MR fixed: the layer's referenceFromModality is its inverse.
+    if (!args.init.empty()) start = io::readItkTransform(args.init).fixedFromMoving();
+
+    fusion::IntensityRegistrationOptions options;
+    options.metric = args.metric == "nmi" ? fusion::RegistrationMetric::Nmi : fusion::RegistrationMetric::Lc2;
+    options.similarity = args.similarity;
+    ConsoleProgress progress(!args.quiet);
+    progress(0.0, "registering " + args.moving);
+    fusion::LayerRegistration result;
+    try {
+        result = fusion::registerLayer(scene, *layer, selected, start, options,
+                                       [&](std::size_t done, std::size_t total, const fusion::PhaseResult&) {
+                                           progress(double(done) / double(total),
+                                                    "registering " + args.moving + " " + std::to_string(done) + "/" + std::to_string(total));
+                                       });
+    } catch (const std::invalid_argument& e) {
+        throw io::InputError(args.scene, "", e.what());
+    }
+    progress.finish();
+
+    const io::Overwrite overwrite = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
+    for (std::size_t i = 0; i < result.results.size(); ++i)
+        io::writeItkTransform(glm::inverse(result.results[i].fit.referenceFromModality), outputs.transforms[i], overwrite);
+    if (!outputs.phaseList.empty()) io::writePhaseTransformList(result.registration, outputs.phaseList, overwrite);
+    (layer->plane ? scene.planes[layer->index].registration : scene.volumes[layer->index].registration) = result.registration;
+    io::writeScene(scene, outputs.scene, overwrite);
+
+    if (args.json) {
+        nlohmann::ordered_json phases = nlohmann::ordered_json::array();
+        for (std::size_t i = 0; i < result.results.size(); ++i)
+            phases.push_back(resultJson(selected[i], result.results[i], outputs.transforms[i]));
+        nlohmann::ordered_json out{{"moving", args.moving}, {"metric", fusion::registrationMetricName(options.metric)},
+                                   {"similarity", args.similarity}, {"phases", phases},
+                                   {"phaseList", outputs.phaseList.string()}, {"scene", outputs.scene.string()}};
+        std::printf("%s\n", out.dump(2).c_str());
+        return 0;
+    }
+    std::printf("%4s %7s %5s %10s %10s %9s %9s %7s\n", "key", "phase", "MR", "before", "after", "mm", "degrees", "s");
+    for (std::size_t i = 0; i < result.results.size(); ++i) {
+        const fusion::PhaseResult& r = result.results[i];
+        std::printf("%4zu %7.4f %5zu %10.5f %10.5f %9.3f %9.3f %7.2f\n", selected[i], r.key.phase, r.key.referenceFrame,
+                    r.fit.metricBefore, r.fit.metricAfter, r.fit.translationMm, r.fit.rotationDegrees, r.fit.seconds);
+    }
+    std::printf("metric %s; wrote %zu transform file(s)%s%s and %s\n", fusion::registrationMetricName(options.metric),
+                outputs.transforms.size(), outputs.phaseList.empty() ? "" : ", ", outputs.phaseList.string().c_str(),
+                outputs.scene.string().c_str());
+    return 0;
+}
+
+}  // namespace phasecast::app

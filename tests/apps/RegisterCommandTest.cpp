@@ -1,0 +1,89 @@
+// `phasecast register` end to end: a plane cine simulated from an ACDC MR at a known oblique
+// pose (`simulate-us --poses`), started 6 mm and 5 degrees off through --init, comes back to
+// the truth within 1 mm and 1 degree for each phase asked; the ITK files, the phase list and
+// the updated scene all say so; bad input exits with 3 and names what was wrong.
+#include "support/RunCommand.h"
+#include "support/TestData.h"
+
+#include "fusion/registration/PhaseRegistration.h"
+#include "fusion/registration/SimulatedTrials.h"
+#include "io/ItkTransformFile.h"
+#include "io/PhaseTransformList.h"
+#include "io/PlanePosesFile.h"
+#include "io/SceneFile.h"
+#include "io/VolumeReader.h"
+
+#include <nlohmann/json.hpp>
+
+using namespace phasecast;
+using test::quoted;
+
+TEST(RegisterCommand, RecoversASimulatedObliquePlanePerPhaseAndWritesTransformsAndScene) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient030/patient030_4d.nii.gz");
+    const auto dir = test::scratchDir("register");
+    const auto mrFile = test::dataDir() / "mr-4d-acdc/patient030/patient030_4d.nii.gz";
+    const fusion::VolumeSequence mr = io::readVolumeSequence(mrFile);
+    const fusion::UltrasoundSimulation sim = fusion::obliqueTrialPlane(mr, 96.0, 1.0, 1);
+    io::writePlanePoses({{"oblique", sim.pose, sim.sector}}, dir / "poses.json");
+    const auto simulated = test::runPhasecast("simulate-us " + quoted(mrFile.string()) + " --out " + quoted((dir / "sim").string()) +
+                                              " --poses " + quoted((dir / "poses.json").string()));
+    ASSERT_EQ(simulated.exitCode, 0) << simulated.output;
+
+    // The start: the truth (identity) moved 6 mm and rotated 5 degrees about the plane centre.
+    fusion::TrialOptions offset;
+    offset.minMm = offset.maxMm = 6.0;
+    offset.minDegrees = offset.maxDegrees = 5.0;
+    const dvec3 centre = sim.pose.pixelCentre(sim.pose.size.x / 2, sim.pose.size.y / 2);
+    const dmat4 start = fusion::randomRigidOffset(3, centre, offset);
+    io::writeItkTransform(glm::inverse(start), dir / "init.tfm", io::Overwrite::Yes);
+
+    const auto scene = dir / "sim" / "scene.json";
+    const auto r = test::runPhasecast("register " + quoted(scene.string()) + " --moving oblique --phases 0,9 --init " +
+                                      quoted((dir / "init.tfm").string()) + " --out " + quoted((dir / "T.tfm").string()) +
+                                      " --json --quiet");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const nlohmann::json j = nlohmann::json::parse(r.output);
+    ASSERT_EQ(j["phases"].size(), 2u);
+    // Points of the fan, in the plane's own world (where the simulation put them).
+    std::vector<dvec3> fan;
+    for (int y = 0; y < sim.pose.size.y; y += 8)
+        for (int x = 0; x < sim.pose.size.x; x += 8)
+            if (sim.sector.contains(sim.pose, x, y)) fan.push_back(sim.pose.pixelCentre(x, y));
+    for (const auto& phase : j["phases"]) {
+        EXPECT_GT(phase["metricAfter"].get<double>(), phase["metricBefore"].get<double>());
+        const io::ItkTransform t = io::readItkTransform(phase["transform"].get<std::string>());
+        const fusion::PoseDifference e = fusion::poseDifference(t.fixedFromMoving(), dmat4(1.0), fan);
+        EXPECT_LT(e.rmsMm, 1.0) << "key " << phase["key"];
+        EXPECT_LT(e.degrees, 1.0) << "key " << phase["key"];
+    }
+    // The first key moved by about the start offset; the second started from the first's result.
+    EXPECT_NEAR(j["phases"][0]["rotationDegrees"].get<double>(), 5.0, 1.0);
+    EXPECT_LT(j["phases"][1]["translationMm"].get<double>(), 1.5);
+    EXPECT_EQ(j["phases"][1]["referenceFrame"].get<int>(), 9);
+
+    // The updated scene and the phase list carry the registered keys; the other keys keep the
+    // scene's own pose (the identity here).
+    const fusion::Scene updated = io::readScene(dir / "T.scene.json");
+    const fusion::Registration& reg = updated.planes.at(0).registration;
+    const fusion::Registration list = io::readPhaseTransformList(dir / "T.phases.json");
+    ASSERT_EQ(reg.referenceFromModality.size(), mr.frameCount());
+    ASSERT_EQ(list.referenceFromModality.size(), mr.frameCount());
+    const dmat4 key0 = io::readItkTransform(dir / "T_0.tfm").fixedFromMoving();
+    EXPECT_LT(fusion::poseDifference(reg.referenceFromModality[0], key0, fan).rmsMm, 1e-4);  // text precision
+    EXPECT_LT(fusion::poseDifference(list.referenceFromModality[0], key0, fan).rmsMm, 1e-4);  // text precision
+    EXPECT_EQ(reg.referenceFromModality[1], dmat4(1.0));
+
+    // Again without --overwrite: refused before any work, naming the file.
+    const auto again = test::runPhasecast("register " + quoted(scene.string()) + " --moving oblique --phases 0,9 --out " +
+                                          quoted((dir / "T.tfm").string()) + " --quiet");
+    EXPECT_EQ(again.exitCode, 3) << again.output;
+    EXPECT_NE(again.output.find("T_0.tfm"), std::string::npos) << again.output;
+    const auto unknown = test::runPhasecast("register " + quoted(scene.string()) + " --moving nothing --out " +
+                                            quoted((dir / "U.tfm").string()) + " --quiet");
+    EXPECT_EQ(unknown.exitCode, 3) << unknown.output;
+    EXPECT_NE(unknown.output.find("nothing"), std::string::npos) << unknown.output;
+    EXPECT_EQ(test::runPhasecast("register " + quoted(scene.string()) + " --moving oblique --phases 99 --out " +
+                                 quoted((dir / "U.tfm").string()))
+                  .exitCode,
+              2);
+}
