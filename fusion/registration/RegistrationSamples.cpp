@@ -22,7 +22,9 @@ MovingGrid movingGrid(const VolumeSequence& images, std::size_t frame, const dma
     out.points.resize(n);
     out.values.assign(n, 0.0);
     out.mask.assign(n, 0);
-    out.spacingMm = std::min({g.spacing.x * f.x, g.spacing.y * f.y, g.dims.z > 1 ? g.spacing.z * f.z : INFINITY});
+    // From the placement, not the geometry: a tracked frame's calibration carries its scale.
+    const auto step = [&](int axis) { return glm::length(dvec3(modalityFromIndex[axis])) * f[axis]; };
+    out.spacingMm = std::min({step(0), step(1), g.dims.z > 1 ? step(2) : INFINITY});
     for (int z = 0; z < out.dims.z; ++z)
         for (int y = 0; y < out.dims.y; ++y)
             for (int x = 0; x < out.dims.x; ++x) {

@@ -20,7 +20,7 @@ struct MovingGrid {
     std::vector<dvec3> points;  // modality world, mm
     std::vector<double> values;
     std::vector<std::uint8_t> mask;  // 1 where the whole block lies in the scan sector
-    double spacingMm = 1.0;          // the finest grid spacing after coarsening
+    double spacingMm = 1.0;          // the finest grid spacing after coarsening, in the modality world
 };
 
 // `modalityFromIndex` places voxel (i, j, k) of the frame in the modality world; `sector` has
