@@ -14,7 +14,6 @@ add_library(phasecast_fusion STATIC
   TrackedSequence.cpp
   SimulatedUltrasound.cpp
   Speckle.cpp
-  SymmetricEigen.cpp
   TransferFunction.cpp
   VolumeSequence.cpp
   registration/SimilarityMetrics.cpp
@@ -24,7 +23,8 @@ add_library(phasecast_fusion STATIC
   registration/SimulatedTrials.cpp
 )
 target_include_directories(phasecast_fusion PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(phasecast_fusion PUBLIC glm::glm Threads::Threads)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(phasecast_fusion PUBLIC glm::glm Threads::Threads PRIVATE Eigen3::Eigen)
 
 # The registration optimiser: NLopt (BOBYQA). Debian ships two configs named NLoptConfig
 # (libnlopt-dev, libnlopt-cxx-dev); either target serves nlopt.hpp, a header over the C API.

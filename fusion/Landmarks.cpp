@@ -1,6 +1,7 @@
 #include "fusion/Landmarks.h"
 
-#include "fusion/SymmetricEigen.h"
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -31,55 +32,38 @@ void checkPairs(const LandmarkPairs& pairs) {
 // Rejects points on (or near) one line: the second principal extent must be a fair fraction of
 // the first, else the rotation about the line is noise.
 void checkSpread(const std::vector<dvec3>& points, const dvec3& centre, const char* which) {
-    std::array<std::array<double, 3>, 3> cov{};
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
     for (const dvec3& p : points) {
-        const dvec3 d = p - centre;
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) cov[r][c] += d[r] * d[c];
+        const Eigen::Vector3d d(p.x - centre.x, p.y - centre.y, p.z - centre.z);
+        cov += d * d.transpose();
     }
-    const SymmetricEigen<3> e = symmetricEigen<3>(cov);
-    if (!(e.values[0] > 0.0) || e.values[1] < 1e-6 * e.values[0])
+    const Eigen::Vector3d values = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov, Eigen::EigenvaluesOnly).eigenvalues();
+    // Ascending: values(2) is the largest extent, values(1) the second.
+    if (!(values(2) > 0.0) || values(1) < 1e-6 * values(2))
         throw std::invalid_argument(std::string("landmarks: the points in ") + which +
                                     " are collinear or coincide; pick at least 3 points not on one line");
+}
+
+Eigen::Matrix3Xd columns(const std::vector<dvec3>& points) {
+    Eigen::Matrix3Xd m(3, Eigen::Index(points.size()));
+    for (std::size_t i = 0; i < points.size(); ++i) m.col(Eigen::Index(i)) << points[i].x, points[i].y, points[i].z;
+    return m;
 }
 
 }  // namespace
 
 LandmarkFitResult fitLandmarks(const LandmarkPairs& pairs, LandmarkFit fit) {
     checkPairs(pairs);
-    const dvec3 ca = centroid(pairs.a), cb = centroid(pairs.b);
-    checkSpread(pairs.a, ca, "A");
-    checkSpread(pairs.b, cb, "B");
+    checkSpread(pairs.a, centroid(pairs.a), "A");
+    checkSpread(pairs.b, centroid(pairs.b), "B");
 
-    // Horn (1987): with S = sum (b_i - cb)(a_i - ca)^T, the rotation taking B onto A is the unit
-    // quaternion of the largest eigenvalue of the symmetric 4x4 matrix N built from S.
-    double s[3][3] = {};
-    double sumB2 = 0.0;
-    for (std::size_t i = 0; i < pairs.a.size(); ++i) {
-        const dvec3 da = pairs.a[i] - ca, db = pairs.b[i] - cb;
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) s[r][c] += db[r] * da[c];
-        sumB2 += glm::dot(db, db);
-    }
-    const double sxx = s[0][0], sxy = s[0][1], sxz = s[0][2];
-    const double syx = s[1][0], syy = s[1][1], syz = s[1][2];
-    const double szx = s[2][0], szy = s[2][1], szz = s[2][2];
-    const std::array<std::array<double, 4>, 4> n{{
-        {sxx + syy + szz, syz - szy, szx - sxz, sxy - syx},
-        {syz - szy, sxx - syy - szz, sxy + syx, szx + sxz},
-        {szx - sxz, sxy + syx, -sxx + syy - szz, syz + szy},
-        {sxy - syx, szx + sxz, syz + szy, -sxx - syy + szz},
-    }};
-    const SymmetricEigen<4> e = symmetricEigen<4>(n);
-    const auto& q = e.vectors[0];  // (w, x, y, z)
-    const dmat3 rotation = glm::mat3_cast(glm::normalize(glm::dquat(q[0], q[1], q[2], q[3])));
-
+    // Umeyama (1991), the least-squares rotation (never a reflection), translation and, for a
+    // similarity, isotropic scale taking the B points onto the A points.
+    const Eigen::Matrix4d aFromB = Eigen::umeyama(columns(pairs.b), columns(pairs.a), fit == LandmarkFit::Similarity);
     LandmarkFitResult out;
-    // The largest eigenvalue equals sum (a_i - ca) . R (b_i - cb): Umeyama's optimal scale is
-    // that over the spread of B.
-    out.scale = fit == LandmarkFit::Similarity ? e.values[0] / sumB2 : 1.0;
-    out.aFromB = dmat4(rotation * out.scale);
-    out.aFromB[3] = dvec4(ca - out.scale * (rotation * cb), 1.0);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) out.aFromB[c][r] = aFromB(r, c);
+    out.scale = fit == LandmarkFit::Similarity ? std::cbrt(glm::determinant(dmat3(out.aFromB))) : 1.0;
 
     double sum2 = 0.0;
     for (std::size_t i = 0; i < pairs.a.size(); ++i) {

@@ -1,6 +1,6 @@
 // Landmark registration: paired points picked in two modalities (MR <-> ultrasound) give the
 // rigid (optionally similarity) transform that best aligns them in the least-squares sense
-// (Horn's closed form with unit quaternions), with the fiducial registration error (FRE) of the
+// (Umeyama's closed form, through Eigen), with the fiducial registration error (FRE) of the
 // points used and the target registration error (TRE) of held-out points, both RMS in mm.
 #pragma once
 

@@ -4,6 +4,7 @@
 #include "Commands.h"
 
 #include "fusion/Landmarks.h"
+#include "io/InputError.h"
 #include "io/ItkTransformFile.h"
 #include "io/LandmarkFile.h"
 
@@ -13,8 +14,13 @@ namespace phasecast::app {
 
 int runLandmarks(const LandmarkArgs& args) {
     const io::LandmarkFile pairs = io::readLandmarkPairs(args.pairs);
-    const fusion::LandmarkFitResult fit =
-        fusion::fitLandmarks(pairs.fit, args.similarity ? fusion::LandmarkFit::Similarity : fusion::LandmarkFit::Rigid);
+    fusion::LandmarkFitResult fit;
+    try {
+        fit = fusion::fitLandmarks(pairs.fit, args.similarity ? fusion::LandmarkFit::Similarity : fusion::LandmarkFit::Rigid);
+    } catch (const std::invalid_argument& e) {
+        // Too few pairs, or points on one line: bad input, named by its file (exit 3).
+        throw io::InputError(args.pairs, "", e.what());
+    }
     std::printf("fitted %zu pairs (%s): FRE %.3f mm", pairs.fit.a.size(), args.similarity ? "similarity" : "rigid", fit.freMm);
     if (!pairs.heldOut.a.empty())
         std::printf(", TRE %.3f mm over %zu held-out pairs", fusion::registrationErrorMm(fit.aFromB, pairs.heldOut),

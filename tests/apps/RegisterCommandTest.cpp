@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+
 using namespace phasecast;
 using test::quoted;
 
@@ -86,4 +88,16 @@ TEST(RegisterCommand, RecoversASimulatedObliquePlanePerPhaseAndWritesTransformsA
                                  quoted((dir / "U.tfm").string()))
                   .exitCode,
               2);
+}
+
+TEST(LandmarkCommand, CollinearPairsAreRefusedWithExitThreeNamingTheFile) {
+    const auto dir = test::scratchDir("landmarks-collinear");
+    // Four pairs on one line in the MR: the rotation about that line is undetermined.
+    std::ofstream(dir / "line.txt") << "0 0 0  1 2 3\n10 10 10  5 2 1\n20 20 20  4 4 9\n-5 -5 -5  0 7 1\n";
+    const auto r = test::runPhasecast("landmarks " + quoted((dir / "line.txt").string()));
+    EXPECT_EQ(r.exitCode, 3) << r.output;
+    EXPECT_NE(r.output.find("line.txt"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("collinear"), std::string::npos) << r.output;
+    std::ofstream(dir / "two.txt") << "0 0 0  1 2 3\n10 0 0  5 2 1\n";
+    EXPECT_EQ(test::runPhasecast("landmarks " + quoted((dir / "two.txt").string())).exitCode, 3);
 }

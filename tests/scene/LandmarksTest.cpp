@@ -16,8 +16,11 @@ double rotationErrorDegrees(const dmat4& truth, const dmat4& estimate) {
     const dmat3 rt = dmat3(truth) / std::cbrt(glm::determinant(dmat3(truth)));
     const dmat3 re = dmat3(estimate) / std::cbrt(glm::determinant(dmat3(estimate)));
     const dmat3 d = glm::transpose(rt) * re;
-    const double c = std::clamp((d[0][0] + d[1][1] + d[2][2] - 1.0) / 2.0, -1.0, 1.0);
-    return glm::degrees(std::acos(c));
+    // The angle from both its cosine (trace) and its sine (skew part): acos of the trace alone
+    // cannot resolve angles below ~1e-6 degrees, where one rounding of the trace already lies.
+    const double c = (d[0][0] + d[1][1] + d[2][2] - 1.0) / 2.0;
+    const double s = 0.5 * glm::length(dvec3(d[1][2] - d[2][1], d[2][0] - d[0][2], d[0][1] - d[1][0]));
+    return glm::degrees(std::atan2(s, c));
 }
 
 // The largest displacement between the two transforms over the given points, mm.
