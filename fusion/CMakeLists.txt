@@ -2,6 +2,7 @@
 add_library(phasecast_fusion STATIC
   Camera.cpp
   DefaultScene.cpp
+  FanDetection.cpp
   Landmarks.cpp
   PhaseClock.cpp
   PhaseMapping.cpp
