@@ -5,9 +5,11 @@
 
 #include "io/CardiacTiming.h"
 #include "io/DicomObject.h"
+#include "io/DicomUltrasoundRegions.h"
 #include "io/InputError.h"
 #include "io/SliceStack.h"
 
+#include <cstdio>
 #include <numeric>
 
 namespace phasecast::io {
@@ -67,6 +69,9 @@ VolumeSequence readDicomFile(const std::filesystem::path& file, const Progress& 
     seq.frames = std::move(obj.frames);
     placePlane(h, seq);
     timeFrames(h, seq);
+    // Ultrasound: phases by R wave (0018,6060), and say where the pixel scale came from.
+    if (h.modality == "US")
+        std::fprintf(stderr, "%s\n", applyUltrasoundCineFields(readUltrasoundCineFields(file), seq, file).c_str());
     validateRead(seq, file);
     if (progress) progress(1.0, "reading DICOM");
     return seq;

@@ -1,0 +1,147 @@
+// An ultrasound cine written with GDCM carrying a Sequence of Ultrasound Regions (0018,6011),
+// a Frame Time Vector (0018,1065), R Wave Time Vector (0018,6060) and Heart Rate (0018,1088):
+// the reader takes the pixel size from the 2D tissue region in cm (and says so), keeps every
+// region's bounds, and puts the frames at their phase from the R waves (frames of a second
+// beat get that beat's phase).
+#include "io/DicomUltrasoundRegions.h"
+#include "io/VolumeReader.h"
+#include "support/TestData.h"
+
+#include <gdcmAttribute.h>
+#include <gdcmSequenceOfItems.h>
+#include <gdcmUIDGenerator.h>
+#include <gdcmWriter.h>
+
+using namespace phasecast;
+
+namespace {
+
+struct Region {
+    int x0, y0, x1, y1, format, type, units;
+    double delta;
+};
+
+void writeEcho(const std::filesystem::path& file, const std::vector<Region>& regions, const std::vector<float>& rWavesMs,
+               int heartRate) {
+    const int columns = 40, rows = 30, frames = 10;
+    gdcm::Writer writer;
+    gdcm::File& f = writer.GetFile();
+    f.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+    gdcm::DataSet& ds = f.GetDataSet();
+    const auto put = [&](auto attribute) { ds.Replace(attribute.GetAsDataElement()); };
+    gdcm::UIDGenerator uid;
+    put(gdcm::Attribute<0x0008, 0x0016>{"1.2.840.10008.5.1.4.1.1.3.1"});  // Ultrasound Multi-frame Image Storage
+    put(gdcm::Attribute<0x0008, 0x0018>{uid.Generate()});
+    put(gdcm::Attribute<0x0008, 0x0060>{"US"});
+    put(gdcm::Attribute<0x0020, 0x000d>{"1.2.826.0.1.3680043.2.1125.98"});
+    put(gdcm::Attribute<0x0020, 0x000e>{"1.2.826.0.1.3680043.2.1125.98.1"});
+    put(gdcm::Attribute<0x0028, 0x0008>{frames});
+    // 0, 50, ..., 450 ms.
+    gdcm::Attribute<0x0018, 0x1065> frameTimes;
+    std::vector<double> vector(frames, 50.0);
+    vector[0] = 0.0;
+    frameTimes.SetValues(vector.data(), unsigned(vector.size()));
+    put(frameTimes);
+    gdcm::Attribute<0x0018, 0x6060> rWaves;
+    rWaves.SetValues(rWavesMs.data(), unsigned(rWavesMs.size()));
+    if (!rWavesMs.empty()) put(rWaves);
+    if (heartRate > 0) put(gdcm::Attribute<0x0018, 0x1088>{heartRate});
+    gdcm::SmartPointer<gdcm::SequenceOfItems> sq = new gdcm::SequenceOfItems;
+    sq->SetLengthToUndefined();
+    for (const Region& r : regions) {
+        gdcm::Item item;
+        item.SetVLToUndefined();
+        gdcm::DataSet& n = item.GetNestedDataSet();
+        const auto add = [&](auto attribute) { n.Replace(attribute.GetAsDataElement()); };
+        add(gdcm::Attribute<0x0018, 0x6012>{static_cast<unsigned short>(r.format)});
+        add(gdcm::Attribute<0x0018, 0x6014>{static_cast<unsigned short>(r.type)});
+        add(gdcm::Attribute<0x0018, 0x6018>{static_cast<unsigned int>(r.x0)});
+        add(gdcm::Attribute<0x0018, 0x601a>{static_cast<unsigned int>(r.y0)});
+        add(gdcm::Attribute<0x0018, 0x601c>{static_cast<unsigned int>(r.x1)});
+        add(gdcm::Attribute<0x0018, 0x601e>{static_cast<unsigned int>(r.y1)});
+        add(gdcm::Attribute<0x0018, 0x6024>{static_cast<unsigned short>(r.units)});
+        add(gdcm::Attribute<0x0018, 0x6026>{static_cast<unsigned short>(r.units)});
+        add(gdcm::Attribute<0x0018, 0x602c>{r.delta});
+        add(gdcm::Attribute<0x0018, 0x602e>{r.delta});
+        sq->AddItem(item);
+    }
+    if (!regions.empty()) {
+        gdcm::DataElement de(gdcm::Tag(0x0018, 0x6011));
+        de.SetVR(gdcm::VR::SQ);
+        de.SetValue(*sq);
+        de.SetVLToUndefined();
+        ds.Replace(de);
+    }
+    put(gdcm::Attribute<0x0028, 0x0002>{1});
+    put(gdcm::Attribute<0x0028, 0x0004>{"MONOCHROME2"});
+    put(gdcm::Attribute<0x0028, 0x0010>{static_cast<unsigned short>(rows)});
+    put(gdcm::Attribute<0x0028, 0x0011>{static_cast<unsigned short>(columns)});
+    put(gdcm::Attribute<0x0028, 0x0100>{8});
+    put(gdcm::Attribute<0x0028, 0x0101>{8});
+    put(gdcm::Attribute<0x0028, 0x0102>{7});
+    put(gdcm::Attribute<0x0028, 0x0103>{0});
+    std::vector<char> pixels(std::size_t(columns) * rows * frames);
+    for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = char(i % 200);
+    gdcm::DataElement pixelData(gdcm::Tag(0x7fe0, 0x0010));
+    pixelData.SetVR(gdcm::VR::OB);
+    pixelData.SetByteValue(pixels.data(), std::uint32_t(pixels.size()));
+    ds.Replace(pixelData);
+    writer.SetFileName(file.string().c_str());
+    if (!writer.Write()) throw std::runtime_error("could not write " + file.string());
+}
+
+}  // namespace
+
+TEST(DicomUltrasoundRegions, PixelSizeAndBoundsComeFromTheTissueRegionInCm) {
+    const auto dir = test::scratchDir("us-regions");
+    // A spectral (Doppler) region in cm/s and seconds first, then the 2D tissue region in cm.
+    writeEcho(dir / "echo.dcm", {{0, 20, 39, 29, 3, 3, 4, 0.01}, {2, 1, 37, 18, 1, 1, 3, 0.03}}, {120.0f, 420.0f}, 0);
+    const io::UltrasoundCineFields f = io::readUltrasoundCineFields(dir / "echo.dcm");
+    ASSERT_EQ(f.regions.size(), 2u);
+    const auto r = io::calibratingRegion(f.regions);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->bounds.x0, 2);
+    EXPECT_EQ(r->bounds.y0, 1);
+    EXPECT_EQ(r->bounds.x1, 37);
+    EXPECT_EQ(r->bounds.y1, 18);
+    EXPECT_EQ(r->dataType, 1);
+    const fusion::VolumeSequence seq = io::readVolumeSequence(dir / "echo.dcm");
+    EXPECT_TRUE(seq.spatiallyCalibrated);
+    EXPECT_NEAR(seq.geometry.spacing.x, 0.3, 1e-9);  // 0.03 cm
+    EXPECT_NEAR(seq.geometry.spacing.y, 0.3, 1e-9);
+    fusion::VolumeSequence copy = seq;
+    const std::string note = io::applyUltrasoundCineFields(f, copy, dir / "echo.dcm");
+    EXPECT_NE(note.find("(0018,6011)"), std::string::npos) << note;
+    EXPECT_NE(note.find("0.3000 x 0.3000"), std::string::npos) << note;
+}
+
+TEST(DicomUltrasoundRegions, WithoutAScaleTheNoteIsAWarning) {
+    const auto dir = test::scratchDir("us-regions-none");
+    writeEcho(dir / "echo.dcm", {}, {}, 0);
+    fusion::VolumeSequence seq = io::readVolumeSequence(dir / "echo.dcm");
+    EXPECT_FALSE(seq.spatiallyCalibrated);
+    const std::string note = io::applyUltrasoundCineFields(io::readUltrasoundCineFields(dir / "echo.dcm"), seq, dir / "echo.dcm");
+    EXPECT_NE(note.find("warning"), std::string::npos) << note;
+    EXPECT_NE(note.find("1 mm per pixel"), std::string::npos) << note;
+}
+
+TEST(DicomUltrasoundRegions, RWavesPlaceFramesInTheCycleByRPeak) {
+    const auto dir = test::scratchDir("us-rwaves");
+    // Frames at 0, 50, ..., 450 ms; R waves at 120 and 420 ms (R-R 300 ms). Before the first R
+    // the first interval is extended back: 0 ms is (0 - 120 + 300) / 300 = 0.6 of the beat.
+    const std::vector<double> expected = {0.6, 0.7 + 1.0 / 15, 0.9 + 1.0 / 30, 0.1, 0.2 + 1.0 / 15,
+                                          0.4 + 1.0 / 30, 0.6, 0.7 + 1.0 / 15, 0.9 + 1.0 / 30, 0.1};
+    writeEcho(dir / "two.dcm", {}, {120.0f, 420.0f}, 0);
+    const fusion::VolumeSequence two = io::readVolumeSequence(dir / "two.dcm");
+    ASSERT_EQ(two.framePhases.size(), 10u);
+    for (std::size_t k = 0; k < 10; ++k) EXPECT_NEAR(two.framePhases[k], expected[k], 1e-6) << "frame " << k;
+    EXPECT_EQ(two.phaseSource, fusion::PhaseSource::FileTiming);
+    // One R wave with the heart rate (200 bpm: 300 ms) gives the same phases.
+    writeEcho(dir / "one.dcm", {}, {120.0f}, 200);
+    const fusion::VolumeSequence one = io::readVolumeSequence(dir / "one.dcm");
+    for (std::size_t k = 0; k < 10; ++k) EXPECT_NEAR(one.framePhases[k], expected[k], 1e-6) << "frame " << k;
+    // Without R waves the cine is one cycle: 10 frames of 50 ms, so frame 3 is at 150 / 500.
+    writeEcho(dir / "none.dcm", {}, {}, 0);
+    const fusion::VolumeSequence none = io::readVolumeSequence(dir / "none.dcm");
+    EXPECT_NEAR(none.framePhases[3], 0.3, 1e-9);
+}
