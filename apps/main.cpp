@@ -55,9 +55,11 @@ int main(int argc, char** argv) {
 
     app::LandmarkArgs landmarks;
     auto* landmarkCmd = cli.add_subcommand("landmarks", "rigid/similarity registration from MR-US landmark pairs");
-    landmarkCmd->add_option("pairs", landmarks.pairs, "text file: mrX mrY mrZ usX usY usZ [fit|test] per line")->required();
+    landmarkCmd->add_option("pairs", landmarks.pairs, "text file: mrX mrY mrZ usX usY usZ [fit|test] per line, or the MR's Slicer .mrk.json")->required();
     landmarkCmd->add_option("--out", landmarks.out, "write the transform as an ITK .tfm file (for 3D Slicer)");
     landmarkCmd->add_flag("--similarity", landmarks.similarity, "also fit one isotropic scale");
+    landmarkCmd->add_option("--moving-markups", landmarks.movingMarkups, "with a Slicer .mrk.json for the MR: the ultrasound's .mrk.json (pairs by label)");
+    landmarkCmd->add_option("--export-markups", landmarks.exportMarkups, "write the fitted pairs as STEM-mr.mrk.json and STEM-us.mrk.json (Slicer, LPS)");
     landmarkCmd->add_flag("--overwrite", landmarks.overwrite, "replace an existing --out file");
 
     app::RegisterArgs reg;

@@ -7,13 +7,47 @@
 #include "io/InputError.h"
 #include "io/ItkTransformFile.h"
 #include "io/LandmarkFile.h"
+#include "io/SlicerMarkups.h"
+#include "Options.h"
 
 #include <cstdio>
 
 namespace phasecast::app {
 
+namespace {
+
+bool isMarkups(const std::filesystem::path& p) {
+    const std::string name = p.filename().string();
+    return name.size() > 9 && name.compare(name.size() - 9, 9, ".mrk.json") == 0;
+}
+
+// The first point list of each Slicer file, paired by label (all of them fitted).
+io::LandmarkFile readMarkupPairs(const LandmarkArgs& args) {
+    if (args.movingMarkups.empty()) throw UsageError("a .mrk.json of the MR needs --moving-markups with the ultrasound's");
+    const auto mr = io::readSlicerMarkups(args.pairs), us = io::readSlicerMarkups(args.movingMarkups);
+    if (mr.empty()) throw io::InputError(args.pairs, "/markups", "no point list (\"Fiducial\") in the file");
+    if (us.empty()) throw io::InputError(args.movingMarkups, "/markups", "no point list (\"Fiducial\") in the file");
+    io::LandmarkFile out;
+    out.fit = io::pairByLabel(mr[0], us[0], args.movingMarkups);
+    return out;
+}
+
+void exportMarkups(const io::LandmarkFile& pairs, const LandmarkArgs& args) {
+    io::MarkupList mr{"mr", {}}, us{"us", {}};
+    for (std::size_t i = 0; i < pairs.fit.a.size(); ++i) {
+        mr.points.push_back({std::to_string(i + 1), pairs.fit.a[i]});
+        us.points.push_back({std::to_string(i + 1), pairs.fit.b[i]});
+    }
+    const io::Overwrite o = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
+    io::writeSlicerMarkups({mr}, args.exportMarkups.string() + "-mr.mrk.json", o);
+    io::writeSlicerMarkups({us}, args.exportMarkups.string() + "-us.mrk.json", o);
+    std::printf("wrote %s-mr.mrk.json and %s-us.mrk.json\n", args.exportMarkups.string().c_str(), args.exportMarkups.string().c_str());
+}
+
+}  // namespace
+
 int runLandmarks(const LandmarkArgs& args) {
-    const io::LandmarkFile pairs = io::readLandmarkPairs(args.pairs);
+    const io::LandmarkFile pairs = isMarkups(args.pairs) ? readMarkupPairs(args) : io::readLandmarkPairs(args.pairs);
     fusion::LandmarkFitResult fit;
     try {
         fit = fusion::fitLandmarks(pairs.fit, args.similarity ? fusion::LandmarkFit::Similarity : fusion::LandmarkFit::Rigid);
@@ -35,6 +69,7 @@ int runLandmarks(const LandmarkArgs& args) {
         io::writeItkTransform(glm::inverse(fit.aFromB), args.out, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
         std::printf("wrote %s\n", args.out.string().c_str());
     }
+    if (!args.exportMarkups.empty()) exportMarkups(pairs, args);
     return 0;
 }
 

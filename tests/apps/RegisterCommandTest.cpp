@@ -11,6 +11,7 @@
 #include "io/PhaseTransformList.h"
 #include "io/PlanePosesFile.h"
 #include "io/SceneFile.h"
+#include "io/SlicerMarkups.h"
 #include "io/VolumeReader.h"
 
 #include <nlohmann/json.hpp>
@@ -100,4 +101,30 @@ TEST(LandmarkCommand, CollinearPairsAreRefusedWithExitThreeNamingTheFile) {
     EXPECT_NE(r.output.find("collinear"), std::string::npos) << r.output;
     std::ofstream(dir / "two.txt") << "0 0 0  1 2 3\n10 0 0  5 2 1\n";
     EXPECT_EQ(test::runPhasecast("landmarks " + quoted((dir / "two.txt").string())).exitCode, 3);
+}
+
+TEST(LandmarkCommand, SlicerMarkupsInAndOut) {
+    // MR and US fiducials as Slicer saves them, labels in different orders; the US points are
+    // the MR points moved by a known rigid transform, so the fit is exact.
+    const auto dir = test::scratchDir("landmarks-mrk");
+    const dmat4 usFromMr = glm::translate(dmat4(1.0), dvec3(5, -3, 2)) * glm::rotate(dmat4(1.0), 0.3, dvec3(0, 0, 1));
+    const std::vector<dvec3> mr = {{0, 0, 0}, {40, 0, 0}, {0, 30, 0}, {0, 0, 20}, {25, 25, 10}};
+    std::vector<io::MarkupList> a{{"mr", {}}}, b{{"us", {}}};
+    for (std::size_t i = 0; i < mr.size(); ++i) a[0].points.push_back({"P" + std::to_string(i), mr[i]});
+    for (std::size_t i = mr.size(); i-- > 0;) b[0].points.push_back({"P" + std::to_string(i), transformPoint(usFromMr, mr[i])});
+    io::writeSlicerMarkups(a, dir / "mr.mrk.json", io::Overwrite::Yes);
+    io::writeSlicerMarkups(b, dir / "us.mrk.json", io::Overwrite::Yes);
+    const auto r = test::runPhasecast("landmarks " + quoted((dir / "mr.mrk.json").string()) + " --moving-markups " +
+                                      quoted((dir / "us.mrk.json").string()) + " --out " + quoted((dir / "t.tfm").string()) +
+                                      " --export-markups " + quoted((dir / "pairs").string()));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("fitted 5 pairs (rigid): FRE 0.000 mm"), std::string::npos) << r.output;
+    // The transform file maps MR (fixed) points to US (moving) points.
+    const dmat4 movingFromFixed = io::readItkTransform(dir / "t.tfm").movingFromFixed;
+    EXPECT_LT(glm::length(transformPoint(movingFromFixed, mr[4]) - transformPoint(usFromMr, mr[4])), 1e-6);
+    const auto back = io::readSlicerMarkups(dir / "pairs-us.mrk.json");
+    ASSERT_EQ(back.at(0).points.size(), 5u);
+    EXPECT_LT(glm::length(back[0].points[1].lps - transformPoint(usFromMr, mr[1])), 1e-9);
+    // Without the partner file: a usage error.
+    EXPECT_EQ(test::runPhasecast("landmarks " + quoted((dir / "mr.mrk.json").string())).exitCode, 2);
 }

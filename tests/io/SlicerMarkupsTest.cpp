@@ -1,0 +1,108 @@
+// 3D Slicer markups (.mrk.json): a file written as Slicer writes it (schema v1.0.3, with the
+// display block, an unplaced point and a RAS list) reads into LPS mm; our files read back the
+// same; pairs form by label; bad fields are named.
+#include "io/InputError.h"
+#include "io/SlicerMarkups.h"
+#include "support/TestData.h"
+
+#include <fstream>
+
+using namespace phasecast;
+
+namespace {
+
+// The shape of a Slicer 5 point-list file (Markups module, Save), trimmed of display settings
+// that do not matter here.
+const char* SlicerFile = R"({
+    "@schema": "https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/Markups/Resources/Schema/markups-schema-v1.0.3.json#",
+    "markups": [
+        {
+            "type": "Fiducial",
+            "coordinateSystem": "LPS",
+            "coordinateUnits": "mm",
+            "locked": false,
+            "fixedNumberOfControlPoints": false,
+            "labelFormat": "%N-%d",
+            "lastUsedControlPointNumber": 3,
+            "controlPoints": [
+                { "id": "1", "label": "apex", "description": "", "associatedNodeID": "vtkMRMLScalarVolumeNode1",
+                  "position": [-12.5, 40.25, 7.0], "orientation": [-1.0, -0.0, -0.0, -0.0, -1.0, -0.0, 0.0, 0.0, 1.0],
+                  "selected": true, "locked": false, "visibility": true, "positionStatus": "defined" },
+                { "id": "2", "label": "mitral", "description": "", "associatedNodeID": "",
+                  "position": [3.0, -8.0, 22.5], "orientation": [-1.0, -0.0, -0.0, -0.0, -1.0, -0.0, 0.0, 0.0, 1.0],
+                  "selected": true, "locked": false, "visibility": true, "positionStatus": "defined" },
+                { "id": "3", "label": "unplaced", "position": [0.0, 0.0, 0.0], "positionStatus": "undefined" }
+            ],
+            "measurements": [],
+            "display": { "visibility": true, "opacity": 1.0, "color": [0.4, 1.0, 1.0], "glyphType": "Sphere3D" }
+        },
+        { "type": "Line", "coordinateSystem": "LPS", "controlPoints": [ { "label": "L-1", "position": [1, 2, 3] } ] },
+        {
+            "type": "Fiducial", "name": "us", "coordinateSystem": "RAS", "coordinateUnits": "um",
+            "controlPoints": [ { "label": "mitral", "position": [1000.0, 2000.0, 3000.0] },
+                               { "label": "apex", "position": [-4000.0, 5000.0, 6000.0] } ]
+        }
+    ]
+})";
+
+}  // namespace
+
+TEST(SlicerMarkups, ReadsAFileWrittenToSlicersSchemaInLpsMillimetres) {
+    const auto dir = test::scratchDir("mrk");
+    std::ofstream(dir / "f.mrk.json") << SlicerFile;
+    const auto lists = io::readSlicerMarkups(dir / "f.mrk.json");
+    ASSERT_EQ(lists.size(), 2u);  // the Line is not a point list
+    ASSERT_EQ(lists[0].points.size(), 2u);  // the unplaced point is left out
+    EXPECT_EQ(lists[0].points[0].label, "apex");
+    EXPECT_EQ(lists[0].points[0].lps, dvec3(-12.5, 40.25, 7.0));
+    // RAS in micrometres: x and y flip sign, and 1000 um is 1 mm.
+    EXPECT_EQ(lists[1].name, "us");
+    EXPECT_EQ(lists[1].points[0].lps, dvec3(-1.0, -2.0, 3.0));
+    EXPECT_EQ(lists[1].points[1].lps, dvec3(4.0, -5.0, 6.0));
+    // Paired by label, in the reference's order.
+    const fusion::LandmarkPairs pairs = io::pairByLabel(lists[0], lists[1], dir / "f.mrk.json");
+    ASSERT_EQ(pairs.a.size(), 2u);
+    EXPECT_EQ(pairs.a[1], dvec3(3.0, -8.0, 22.5));
+    EXPECT_EQ(pairs.b[1], dvec3(-1.0, -2.0, 3.0));
+    EXPECT_EQ(pairs.b[0], dvec3(4.0, -5.0, 6.0));
+}
+
+TEST(SlicerMarkups, WrittenFilesReadBackExactlyAndCarryTheSchema) {
+    const auto dir = test::scratchDir("mrk-roundtrip");
+    const std::vector<io::MarkupList> lists = {{"mr", {{"a", {1.0 / 3.0, -2.5, 1e-7}}, {"b", {100.25, 0.0, -40.0}}}},
+                                               {"us", {{"a", {5.0, 6.0, 7.0}}}}};
+    io::writeSlicerMarkups(lists, dir / "out.mrk.json", io::Overwrite::No);
+    const auto back = io::readSlicerMarkups(dir / "out.mrk.json");
+    ASSERT_EQ(back.size(), 2u);
+    EXPECT_EQ(back[0].name, "mr");
+    ASSERT_EQ(back[0].points.size(), 2u);
+    EXPECT_EQ(back[0].points[0].lps, lists[0].points[0].lps);  // every digit
+    EXPECT_EQ(back[0].points[1].label, "b");
+    EXPECT_EQ(back[1].points[0].lps, dvec3(5.0, 6.0, 7.0));
+    std::ifstream in(dir / "out.mrk.json");
+    const std::string body((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(body.find("markups-schema-v1.0.3.json"), std::string::npos);
+    EXPECT_NE(body.find("\"coordinateSystem\": \"LPS\""), std::string::npos) << body;
+    EXPECT_THROW(io::writeSlicerMarkups(lists, dir / "out.mrk.json", io::Overwrite::No), io::InputError);
+}
+
+TEST(SlicerMarkups, BadFieldsAndMissingPartnersAreNamed) {
+    const auto dir = test::scratchDir("mrk-bad");
+    std::ofstream(dir / "sys.mrk.json") << R"({"@schema": "x", "markups": [{"type": "Fiducial", "coordinateSystem": "XYZ"}]})";
+    try {
+        io::readSlicerMarkups(dir / "sys.mrk.json");
+        FAIL() << "an unknown coordinate system must be refused";
+    } catch (const io::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/markups/0/coordinateSystem"), std::string::npos) << e.what();
+    }
+    std::ofstream(dir / "pos.mrk.json") << R"({"markups": [{"type": "Fiducial", "controlPoints": [{"label": "a", "position": [1, 2]}]}]})";
+    EXPECT_THROW(io::readSlicerMarkups(dir / "pos.mrk.json"), io::InputError);
+    const io::MarkupList mr{"mr", {{"a", {0, 0, 0}}, {"b", {1, 0, 0}}}}, us{"us", {{"a", {0, 0, 0}}}};
+    try {
+        io::pairByLabel(mr, us, dir / "us.mrk.json");
+        FAIL() << "a label without a partner must be refused";
+    } catch (const io::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("us.mrk.json"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("label b"), std::string::npos) << e.what();
+    }
+}
