@@ -6,6 +6,7 @@
 
 #include "fusion/Registration.h"
 
+#include <string>
 #include <vector>
 
 namespace phasecast::fusion {
@@ -35,6 +36,16 @@ LandmarkFitResult fitLandmarks(const LandmarkPairs& pairs, LandmarkFit fit = Lan
 
 // RMS distance |a[i] - aFromB * b[i]| in mm: the FRE of fitted pairs, the TRE of held-out ones.
 double registrationErrorMm(const dmat4& aFromB, const LandmarkPairs& pairs);
+
+// A landmark pair kept with a scene (its "landmarks"): picked at one phase on the reference and
+// on the modality named `modality`, each point in its own world (mm, LPS). Targets are held out.
+struct SceneLandmark {
+    std::string modality;
+    double phase = 0.0;
+    dvec3 reference{0.0};
+    dvec3 moving{0.0};
+    bool target = false;
+};
 
 // Landmarks picked at one cardiac phase.
 struct PhaseLandmarks {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "fusion/Camera.h"
+#include "fusion/Landmarks.h"
 #include "fusion/Registration.h"
 #include "fusion/SimulatedUltrasound.h"
 #include "fusion/TransferFunction.h"
@@ -105,6 +106,7 @@ struct Scene {
     CropBox cropBox;
     RenderSettings render;
     Playback playback;
+    std::vector<SceneLandmark> landmarks;  // registration landmark pairs, with their phase
 
     // World bounds of every modality's frame 0 (volumes and planes).
     std::pair<dvec3, dvec3> worldBounds() const;

@@ -2,6 +2,7 @@
 // (so that a typo in the last modality fails before any volume is loaded), then every source
 // is read, in order, with progress.
 #include "io/SceneFile.h"
+#include "io/SceneLandmarks.h"
 
 #include "fusion/DefaultScene.h"
 #include "io/InputError.h"
@@ -327,6 +328,7 @@ Parsed parseScene(const Json& json, const fs::path& file) {
         else readPlane(m, out);
     }
     readView(root, out.scene);
+    readSceneLandmarks(root, out.scene);
     root.rejectUnknownKeys();
     return out;
 }

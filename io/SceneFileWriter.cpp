@@ -1,6 +1,7 @@
 // Writing scene files: every setting inline (registrations, poses, transfer-function points),
 // sources relative to the scene file's folder, numbers with enough digits to read back exactly.
 #include "io/SceneFile.h"
+#include "io/SceneLandmarks.h"
 
 #include "io/InputError.h"
 #include "io/JsonFields.h"
@@ -121,6 +122,7 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
     const Playback& pb = scene.playback;
     root["playback"] = {{"bpm", pb.bpm},   {"rPeaks", pb.rPeaks},   {"speed", pb.speed},
                         {"loop", pb.loop}, {"playing", pb.playing}, {"phase", pb.phase}};
+    if (!scene.landmarks.empty()) root["landmarks"] = landmarksToJson(scene.landmarks);
     return prettyJson(root);
 }
 

@@ -1,5 +1,7 @@
 #include "viewer/Landmarking.h"
 
+#include "viewer/Modality.h"
+
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -43,6 +45,33 @@ bool Landmarking::fit() {
         message = e.what();
         return false;
     }
+}
+
+namespace {
+
+std::string modalityName(const fusion::Scene& scene, std::size_t i) {
+    const ModalityRef m = modalityAt(scene, i);
+    return m.plane ? scene.planes[m.index].name : scene.volumes[m.index].name;
+}
+
+}  // namespace
+
+void loadLandmarks(Landmarking& landmarks, const fusion::Scene& scene) {
+    if (scene.landmarks.empty()) return;
+    const std::optional<std::size_t> m = findModality(scene, scene.landmarks.front().modality);
+    if (!m) return;
+    landmarks.modality = *m;
+    landmarks.pairs.clear();
+    for (const fusion::SceneLandmark& l : scene.landmarks)
+        if (l.modality == scene.landmarks.front().modality)
+            landmarks.pairs.push_back({l.phase, l.reference, l.moving, l.target});
+}
+
+void storeLandmarks(const Landmarking& landmarks, fusion::Scene& scene) {
+    if (landmarks.modality == 0 || landmarks.modality >= modalityCount(scene)) return;
+    const std::string name = modalityName(scene, landmarks.modality);
+    std::erase_if(scene.landmarks, [&](const fusion::SceneLandmark& l) { return l.modality == name; });
+    for (const LandmarkPair& p : landmarks.pairs) scene.landmarks.push_back({name, p.phase, p.reference, p.modality, p.target});
 }
 
 }  // namespace phasecast::app

@@ -38,4 +38,10 @@ struct Landmarking {
     bool fit();
 };
 
+// Sessions keep the pairs in scene.landmarks (by modality name): the pairs of the first
+// modality that has any become the editable ones (and that modality the selected one); saving
+// replaces that modality's entries and keeps the others'.
+void loadLandmarks(Landmarking& landmarks, const fusion::Scene& scene);
+void storeLandmarks(const Landmarking& landmarks, fusion::Scene& scene);
+
 }  // namespace phasecast::app

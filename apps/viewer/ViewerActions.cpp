@@ -54,6 +54,7 @@ void adoptScene(ViewerState& s, fusion::Scene scene, fs::path path) {
     s.selected = std::min<std::size_t>(s.selected, modalityCount(s.scene) - 1);
     s.landmarks = {};
     s.landmarks.modality = modalityCount(s.scene) > 1 ? 1 : 0;
+    loadLandmarks(s.landmarks, s.scene);
     s.histograms.clear();
     s.sceneReady = true;
 }
@@ -86,6 +87,7 @@ void setPlaybackFromClock(ViewerState& s) {
 
 void saveSession(ViewerState& s, const fs::path& file, io::Overwrite overwrite) {
     setPlaybackFromClock(s);
+    storeLandmarks(s.landmarks, s.scene);
     io::writeScene(s.scene, file, overwrite);
     s.scenePath = file;
     s.report("saved the session to " + file.string());

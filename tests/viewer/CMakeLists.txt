@@ -5,6 +5,7 @@ add_executable(phasecast_viewer_unit_tests
   RayPickTest.cpp
   ScriptTest.cpp
   MovieWriterTest.cpp
+  LandmarkSessionTest.cpp
 )
 target_link_libraries(phasecast_viewer_unit_tests PRIVATE phasecast_app phasecast_io phasecast_test_support)
 gtest_discover_tests(phasecast_viewer_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
