@@ -34,6 +34,31 @@ dvec2 framebufferPixel(const ViewerState& s, double x, double y) {
     return {x * fb.x / std::max(w, 1), y * fb.y / std::max(h, 1)};
 }
 
+// Alt + arrows / Page Up / Page Down: the selected modality 0.1 mm along L (left, right),
+// P (up, down) and S (page keys); with Shift, 0.1 degree about those axes. Per phase or for all
+// phases as the registration panel says.
+static bool fineNudge(ViewerState& s, int key, bool rotate) {
+    int axis = -1;
+    double sign = 1.0;
+    switch (key) {
+    case GLFW_KEY_RIGHT: axis = 0; break;
+    case GLFW_KEY_LEFT: axis = 0, sign = -1.0; break;
+    case GLFW_KEY_UP: axis = 1; break;
+    case GLFW_KEY_DOWN: axis = 1, sign = -1.0; break;
+    case GLFW_KEY_PAGE_UP: axis = 2; break;
+    case GLFW_KEY_PAGE_DOWN: axis = 2, sign = -1.0; break;
+    default: return false;
+    }
+    if (s.selected == 0 || s.selected >= modalityCount(s.scene)) {
+        s.report("select a modality other than the reference to move it");
+        return true;
+    }
+    dvec3 t(0.0), r(0.0);
+    (rotate ? r : t)[axis] = 0.1 * sign;
+    nudgeRegistration(s, s.selected, t, r, s.nudgeAllPhases);
+    return true;
+}
+
 void onKey(ViewerState& s, int key, int action, int mods) {
     if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
     if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard) return;
@@ -41,6 +66,7 @@ void onKey(ViewerState& s, int key, int action, int mods) {
     const bool shift = mods & GLFW_MOD_SHIFT, ctrl = mods & GLFW_MOD_CONTROL;
     fusion::Camera& cam = s.scene.camera;
     try {
+        if ((mods & GLFW_MOD_ALT) && fineNudge(s, key, shift)) return;
         switch (key) {
         case GLFW_KEY_SPACE: s.clock.toggle(); break;
         case GLFW_KEY_RIGHT:
@@ -187,6 +213,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"Page Up / Page Down", "move the clip plane 2 mm (Shift: 10 mm)"},
         {"B", "crop box on/off"},
         {"L", "landmark mode: click the reference volume, then the modality"},
+        {"Alt + arrows, Page Up/Down", "move the selected modality 0.1 mm along L, P, S (Shift: rotate 0.1 degree)"},
         {"S", "screenshot at window size (new file name, with JSON sidecar)"},
         {"Ctrl+S", "save the session (scene file)"},
         {"M", "export a movie with the Export panel's settings"},

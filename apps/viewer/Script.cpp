@@ -41,6 +41,8 @@ const std::map<std::string, Signature>& signatures() {
         {"pick", {3, 3, "pick ref|mod X Y          place a landmark at window pixel (X, Y)"}},
         {"target", {0, 0, "target                    mark the last pair as a target (TRE)"}},
         {"fit", {0, 0, "fit                       fit the landmark pairs and apply the registration"}},
+        {"register", {1, 2, "register M [nmi|lc2]      intensity registration of modality M to the MR, every phase"}},
+        {"add", {1, 1, "add FILE                  add a plane, cine or volume file to the open scene"}},
         {"itk", {2, 3, "itk M FILE [overwrite]    save modality M's registration at this phase as ITK"}},
         {"save", {1, 2, "save FILE [overwrite]     save the session as a scene file"}},
         {"open", {1, 1, "open FILE                 open a scene or volume file"}},

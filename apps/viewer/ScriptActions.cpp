@@ -154,6 +154,12 @@ void ScriptRunner::step(ViewerState& s) {
         char text[96];
         std::snprintf(text, sizeof text, "landmark fit: FRE %.3f mm, TRE %.3f mm", s.landmarks.freMm, s.landmarks.treMm);
         s.report(text);
+    } else if (n == "register") {
+        if (c.args.size() > 1 && c.args[1] != "nmi" && c.args[1] != "lc2") throw UsageError("--script: '" + c.text + "': expected nmi or lc2");
+        registerModality(s, modality(s, c), c.args.size() > 1 && c.args[1] == "lc2" ? fusion::RegistrationMetric::Lc2
+                                                                                     : fusion::RegistrationMetric::Nmi);
+    } else if (n == "add") {
+        addModality(s, c.args[0]);
     } else if (n == "itk") saveRegistrationItk(s, modality(s, c), c.args[1], overwriteFlag(c, 2));
     else if (n == "save") saveSession(s, c.args[0], overwriteFlag(c, 1));
     else if (n == "open") {

@@ -7,6 +7,7 @@
 
 #include "MovieExport.h"
 #include "viewer/Landmarking.h"
+#include "fusion/registration/IntensityRegistration.h"
 #include "viewer/SceneLoader.h"
 #include "viewer/Script.h"
 #include "viewer/Viewer.h"
@@ -120,6 +121,11 @@ void moveClipPlane(ViewerState& s, double mm);
 // volume (its first opaque hit), or on the landmark modality (its plane or its first opaque hit)
 // completing the pending pair. False, with the reason in s.status, when the ray hits nothing.
 bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel);
+// Adds the modality in `file` to the open scene (a 2D(+t) file as a plane with its fan detected,
+// else a volume); RegistrationActions.cpp.
+void addModality(ViewerState& s, const std::filesystem::path& file);
+// `phasecast register` on modality m: every phase, from its current pose, applied.
+void registerModality(ViewerState& s, std::size_t m, fusion::RegistrationMetric metric);
 
 // Input (Input.cpp) and panels (ViewerUi*.cpp).
 void installInputCallbacks(ViewerState& s);

@@ -59,6 +59,8 @@ void drawExportPanel(ViewerState& s) {
         const std::filesystem::path file = f.openFile;
         s.loader = std::make_unique<SceneLoader>([file](const io::Progress& p) { return loadScene(file, p); }, file);
     }
+    ImGui::SameLine();
+    if (ImGui::Button("Add to the scene") && !s.loader) guarded(s, [&] { addModality(s, f.openFile); });
 }
 
 }  // namespace phasecast::app

@@ -49,6 +49,12 @@ void drawRegistrationPanel(ViewerState& s) {
         ImGui::PopID();
     }
     if (ImGui::Button("Clear the registration")) *f.registration = {};
+    ImGui::SameLine();
+    // The same registration as `phasecast register`, every phase from the current pose.
+    if (ImGui::Button("Register (NMI)")) guarded(s, [&] { registerModality(s, s.selected, fusion::RegistrationMetric::Nmi); });
+    ImGui::SameLine();
+    if (ImGui::Button("Register (LC2)")) guarded(s, [&] { registerModality(s, s.selected, fusion::RegistrationMetric::Lc2); });
+    ImGui::TextDisabled("fine steps: Alt + arrows / Page Up/Down, 0.1 mm; with Shift 0.1 deg");
 
     ImGui::Separator();
     Landmarking& l = s.landmarks;
@@ -62,9 +68,11 @@ void drawRegistrationPanel(ViewerState& s) {
         ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "click the %s",
                            l.mode == Landmarking::Mode::Reference ? "reference volume (first opaque hit)" : "same point on the modality");
     ImGui::Checkbox("one transform for all phases (pooled)", &l.pooled);
-    if (ImGui::BeginTable("pairs", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+    if (ImGui::BeginTable("pairs", 6, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
         ImGui::TableSetupColumn("#");
         ImGui::TableSetupColumn("phase");
+        ImGui::TableSetupColumn("reference L P S (mm)");
+        ImGui::TableSetupColumn("modality L P S (mm)");
         ImGui::TableSetupColumn("target");
         ImGui::TableSetupColumn("residual");
         ImGui::TableHeadersRow();
@@ -79,6 +87,13 @@ void drawRegistrationPanel(ViewerState& s) {
             ImGui::Text("%zu", i + 1);
             ImGui::TableNextColumn();
             ImGui::Text("%.3f", p.phase);
+            // LPS coordinates, editable (a drag of 0.1 mm per pixel, or typed).
+            ImGui::TableNextColumn();
+            ImGui::SetNextItemWidth(200);
+            ImGui::DragScalarN("##ref", ImGuiDataType_Double, &p.reference.x, 3, 0.1f, nullptr, nullptr, "%.1f");
+            ImGui::TableNextColumn();
+            ImGui::SetNextItemWidth(200);
+            ImGui::DragScalarN("##mod", ImGuiDataType_Double, &p.modality.x, 3, 0.1f, nullptr, nullptr, "%.1f");
             ImGui::TableNextColumn();
             ImGui::Checkbox("##t", &p.target);
             ImGui::TableNextColumn();

@@ -1,0 +1,67 @@
+// Viewer actions of issue 11: adding a modality (a plane, cine or volume file) to the open
+// scene instead of replacing it, and the intensity registration of `phasecast register` as a
+// button and a script command (the same fusion/registration code, every phase, warm-started).
+#include "Options.h"
+#include "viewer/Modality.h"
+#include "viewer/ViewerState.h"
+
+#include "fusion/DefaultScene.h"
+#include "fusion/FanDetection.h"
+#include "fusion/registration/PhaseRegistration.h"
+#include "io/InputError.h"
+#include "io/VolumeReader.h"
+
+#include <cstdio>
+
+namespace phasecast::app {
+
+namespace fs = std::filesystem;
+
+void addModality(ViewerState& s, const fs::path& file) {
+    if (s.scene.volumes.empty()) throw io::InputError(file, "", "open a reference volume (the MR) before adding modalities");
+    auto seq = std::make_shared<fusion::VolumeSequence>(io::readVolumeSequence(file));
+    const std::string name = file.stem().stem().string();  // "echo.nii.gz" -> "echo"
+    const std::string source = fs::absolute(file).lexically_normal().string();
+    const bool calibrated = seq->spatiallyCalibrated;
+    if (seq->isPlanar()) {
+        fusion::PlaneLayer p;
+        p.name = name;
+        p.source = source;
+        // The fan from the pixels (the burnt-in text and ECG stay out); the non-zero rule otherwise.
+        if (const auto fan = fusion::detectFan(*seq)) {
+            p.sector = fusion::SectorMode::Fan;
+            p.fan = fan->sector;
+        }
+        p.images = std::move(seq);
+        s.scene.planes.push_back(std::move(p));
+    } else {
+        fusion::Scene one = fusion::sceneForVolume(seq, name, source);
+        s.scene.volumes.push_back(std::move(one.volumes[0]));
+    }
+    s.report("added " + name + (calibrated ? "" : " (warning: no pixel size in the file, shown at 1 mm per pixel)"));
+}
+
+void registerModality(ViewerState& s, std::size_t m, fusion::RegistrationMetric metric) {
+    if (m == 0 || m >= modalityCount(s.scene)) throw UsageError("register: pick a modality other than the reference");
+    const ModalityRef ref = modalityAt(s.scene, m);
+    const fusion::MovingLayer layer{ref.plane, ref.index};
+    fusion::IntensityRegistrationOptions options;
+    options.metric = metric;
+    fusion::LayerRegistration result;
+    try {
+        result = fusion::registerLayer(s.scene, layer, {}, std::nullopt, options);
+    } catch (const std::invalid_argument& e) {
+        throw io::InputError(*fieldsOf(s.scene, m).name, "", e.what());
+    }
+    *fieldsOf(s.scene, m).registration = result.registration;
+    double before = 0.0, after = 0.0, seconds = 0.0;
+    for (const auto& r : result.results) before += r.fit.metricBefore, after += r.fit.metricAfter, seconds += r.fit.seconds;
+    const double n = double(std::max<std::size_t>(result.results.size(), 1));
+    char text[160];
+    std::snprintf(text, sizeof text, "registered %s over %zu phases (%s): metric %.4f -> %.4f, %.2f s per phase",
+                  fieldsOf(s.scene, m).name->c_str(), result.results.size(), fusion::registrationMetricName(metric), before / n,
+                  after / n, seconds / n);
+    s.report(text);
+}
+
+}  // namespace phasecast::app
