@@ -6,6 +6,8 @@
 // the capture range is not claimed to be recovered, and the per-phase driver warm-starts.
 #include "support/TestData.h"
 
+#include "fusion/Phantom.h"
+#include "fusion/PhantomUltrasound.h"
 #include "fusion/registration/PhaseRegistration.h"
 #include "fusion/registration/SimulatedTrials.h"
 #include "io/VolumeReader.h"
@@ -133,4 +135,46 @@ TEST(RegistrationAccuracy, EveryPhaseOfACineIsRecoveredStartingFromItsNeighbour)
         EXPECT_EQ(result.registration.referenceFromModality[keys[i]], r.fit.referenceFromModality);
     }
     EXPECT_EQ(result.registration.referenceFromModality[1], dmat4(1.0));
+}
+
+TEST(RegistrationAccuracy, A3dUltrasoundVolumeReturnsToItsKnownProbePose) {
+    // The phantom's 3D ultrasound (40^3 at 3 mm, speckled, in a probe frame whose pose per phase
+    // is known) shown 4 mm and 4 degrees off at phase 0: the registration brings it back onto
+    // the phantom MR (64^3 at 2.5 mm) within 1 mm and 1 degree over the scanned cone.
+    fusion::PhantomOptions mrOptions;
+    auto mr = std::make_shared<fusion::VolumeSequence>(fusion::makeHeartPhantom(mrOptions));
+    fusion::SimulatedUltrasoundVolume us = fusion::simulatePhantomVolume();
+    const dmat4 truth = us.registration.at(us.sequence.framePhases[0]);
+    fusion::Scene scene;
+    fusion::VolumeLayer mrLayer;
+    mrLayer.sequence = mr;
+    scene.volumes.push_back(mrLayer);
+    fusion::VolumeLayer usLayer;
+    usLayer.name = "us3d";
+    usLayer.sequence = std::make_shared<fusion::VolumeSequence>(std::move(us.sequence));
+    scene.volumes.push_back(usLayer);
+    const auto layer = fusion::findMovingLayer(scene, "us3d");
+    ASSERT_TRUE(layer);
+    ASSERT_FALSE(layer->plane);
+    const fusion::PhaseKey key = fusion::registrationKeys(scene, *layer).at(0);
+    const fusion::MovingFrame frame = fusion::movingFrameOf(scene, *layer, key);
+    const fusion::MovingGrid cone = fusion::movingGrid(*frame.images, 0, frame.modalityFromIndex, frame.sector, 2);
+    std::vector<dvec3> points;
+    dvec3 centre(0.0);
+    for (std::size_t i = 0; i < cone.points.size(); ++i)
+        if (cone.mask[i]) points.push_back(cone.points[i]), centre += cone.points[i];
+    centre = transformPoint(truth, centre / double(points.size()));
+    fusion::TrialOptions offset;
+    offset.minMm = offset.maxMm = 4.0;
+    offset.minDegrees = offset.maxDegrees = 4.0;
+    const dmat4 start = fusion::randomRigidOffset(21, centre, offset) * truth;
+    const fusion::LayerRegistration r = fusion::registerLayer(scene, *layer, {0}, start, {});
+    ASSERT_EQ(r.results.size(), 1u);
+    const fusion::PoseDifference before = fusion::poseDifference(start, truth, points);
+    const fusion::PoseDifference after = fusion::poseDifference(r.results[0].fit.referenceFromModality, truth, points);
+    std::printf("[ REG 3D   ] from %.2f mm %.2f deg to %.3f mm %.3f deg in %.2f s\n", before.rmsMm, before.degrees, after.rmsMm,
+                after.degrees, r.results[0].fit.seconds);
+    EXPECT_GT(before.rmsMm, 3.0);
+    EXPECT_LT(after.rmsMm, 1.0);
+    EXPECT_LT(after.degrees, 1.0);
 }
