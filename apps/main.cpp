@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
     registerCmd->add_option("--moving", reg.moving, "name of the plane or volume layer to register")->required();
     registerCmd->add_option("--phases", reg.phases, "keys of the moving layer: all, 3, 0-9, 0,5,10-12")->capture_default_str();
     registerCmd->add_option("--init", reg.init, "ITK transform file (MR as fixed image) to start from; default: the scene's pose");
+    registerCmd->add_flag("--from-landmarks", reg.fromLandmarks, "start from the rigid fit of the scene's landmark pairs of --moving")->excludes("--init");
     registerCmd->add_option("--metric", reg.metric, "similarity metric")->check(CLI::IsMember({"lc2", "nmi"}))->capture_default_str();
     registerCmd->add_flag("--similarity", reg.similarity, "also fit one isotropic scale");
     registerCmd->add_option("--out", reg.out, "ITK transform file T.tfm (several phases: T_K.tfm each and T.phases.json)")->required();

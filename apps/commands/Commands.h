@@ -86,6 +86,7 @@ struct RegisterArgs {
     std::string moving;          // the plane or volume layer to register
     std::string phases = "all";  // keys of the moving layer: all, 3, 0-9, 0,5,10-12
     std::filesystem::path init;  // ITK transform (MR fixed) to start from; else the scene's pose
+    bool fromLandmarks = false;  // start from the rigid fit of the scene's landmark pairs of --moving
     std::string metric = "nmi";
     bool similarity = false;
     std::filesystem::path out;       // T.tfm (one key) or T_k.tfm per key plus T.phases.json

@@ -9,6 +9,7 @@
 #include "ConsoleProgress.h"
 #include "Options.h"
 
+#include "fusion/Landmarks.h"
 #include "fusion/registration/PhaseRegistration.h"
 #include "io/InputError.h"
 #include "io/ItkTransformFile.h"
@@ -69,6 +70,19 @@ nlohmann::ordered_json resultJson(std::size_t key, const fusion::PhaseResult& r,
             {"transform", file.string()}};
 }
 
+// The rigid fit of every landmark pair of the moving layer kept in the scene (all phases pooled;
+// targets left out).
+dmat4 landmarkStart(const fusion::Scene& scene, const RegisterArgs& args) {
+    fusion::LandmarkPairs pairs;
+    for (const fusion::SceneLandmark& l : scene.landmarks)
+        if (l.modality == args.moving && !l.target) pairs.a.push_back(l.reference), pairs.b.push_back(l.moving);
+    try {
+        return fusion::fitLandmarks(pairs).aFromB;
+    } catch (const std::invalid_argument& e) {
+        throw io::InputError(args.scene, "/landmarks", std::string("--from-landmarks: ") + e.what());
+    }
+}
+
 }  // namespace
 
 int runRegister(const RegisterArgs& args) {
@@ -86,6 +100,7 @@ int runRegister(const RegisterArgs& args) {
     std::optional<dmat4> start;
     // The file holds movingFromFixed with the MR fixed: the layer's referenceFromModality is its inverse.
     if (!args.init.empty()) start = io::readItkTransform(args.init).fixedFromMoving();
+    if (args.fromLandmarks) start = landmarkStart(scene, args);
 
     fusion::IntensityRegistrationOptions options;
     options.metric = args.metric == "nmi" ? fusion::RegistrationMetric::Nmi : fusion::RegistrationMetric::Lc2;

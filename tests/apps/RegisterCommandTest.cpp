@@ -91,6 +91,52 @@ TEST(RegisterCommand, RecoversASimulatedObliquePlanePerPhaseAndWritesTransformsA
               2);
 }
 
+TEST(RegisterCommand, StartsFromTheScenesLandmarkPairs) {
+    // Landmarks picked 6 mm / 5 degrees off (the moving points are where the anatomy would be
+    // under that wrong pose) start the registration there; it comes back to the truth. Too few
+    // pairs are bad input naming /landmarks.
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient030/patient030_4d.nii.gz");
+    const auto dir = test::scratchDir("register-landmarks");
+    const auto mrFile = test::dataDir() / "mr-4d-acdc/patient030/patient030_4d.nii.gz";
+    const fusion::VolumeSequence mr = io::readVolumeSequence(mrFile);
+    const fusion::UltrasoundSimulation sim = fusion::obliqueTrialPlane(mr, 96.0, 1.0, 1);
+    io::writePlanePoses({{"oblique", sim.pose, sim.sector}}, dir / "poses.json");
+    ASSERT_EQ(test::runPhasecast("simulate-us " + quoted(mrFile.string()) + " --out " + quoted((dir / "sim").string()) +
+                                 " --poses " + quoted((dir / "poses.json").string()))
+                  .exitCode,
+              0);
+    fusion::TrialOptions offset;
+    offset.minMm = offset.maxMm = 6.0;
+    offset.minDegrees = offset.maxDegrees = 5.0;
+    const dvec3 centre = sim.pose.pixelCentre(sim.pose.size.x / 2, sim.pose.size.y / 2);
+    const dmat4 wrong = fusion::randomRigidOffset(4, centre, offset);
+    fusion::Scene scene = io::readScene(dir / "sim" / "scene.json");
+    for (const ivec2 px : {ivec2(48, 10), ivec2(20, 70), ivec2(76, 70), ivec2(48, 50)}) {
+        const dvec3 reference = sim.pose.pixelCentre(px.x, px.y) + dvec3(0.0, 0.0, 2.0 * px.x / 48.0);
+        scene.landmarks.push_back({"oblique", 0.0, reference, transformPoint(glm::inverse(wrong), reference), false});
+    }
+    io::writeScene(scene, dir / "with-landmarks.json");
+    const auto r = test::runPhasecast("register " + quoted((dir / "with-landmarks.json").string()) +
+                                      " --moving oblique --phases 0 --from-landmarks --out " + quoted((dir / "T.tfm").string()) +
+                                      " --json --quiet");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const nlohmann::json j = nlohmann::json::parse(r.output);
+    EXPECT_NEAR(j["phases"][0]["rotationDegrees"].get<double>(), 5.0, 1.0) << "it started from the landmark fit";
+    std::vector<dvec3> fan;
+    for (int y = 0; y < sim.pose.size.y; y += 8)
+        for (int x = 0; x < sim.pose.size.x; x += 8)
+            if (sim.sector.contains(sim.pose, x, y)) fan.push_back(sim.pose.pixelCentre(x, y));
+    const fusion::PoseDifference e = fusion::poseDifference(io::readItkTransform(dir / "T.tfm").fixedFromMoving(), dmat4(1.0), fan);
+    EXPECT_LT(e.rmsMm, 1.0);
+    EXPECT_LT(e.degrees, 1.0);
+    scene.landmarks.resize(2);
+    io::writeScene(scene, dir / "two.json");
+    const auto bad = test::runPhasecast("register " + quoted((dir / "two.json").string()) +
+                                        " --moving oblique --phases 0 --from-landmarks --out " + quoted((dir / "U.tfm").string()) + " --quiet");
+    EXPECT_EQ(bad.exitCode, 3) << bad.output;
+    EXPECT_NE(bad.output.find("/landmarks"), std::string::npos) << bad.output;
+}
+
 TEST(LandmarkCommand, CollinearPairsAreRefusedWithExitThreeNamingTheFile) {
     const auto dir = test::scratchDir("landmarks-collinear");
     // Four pairs on one line in the MR: the rotation about that line is undetermined.
