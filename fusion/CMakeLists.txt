@@ -4,6 +4,7 @@ add_library(phasecast_fusion STATIC
   Clipping.cpp
   DefaultScene.cpp
   EchoModel.cpp
+  FanDetection.cpp
   Landmarks.cpp
   PhaseClock.cpp
   PhaseMapping.cpp
@@ -16,9 +17,23 @@ add_library(phasecast_fusion STATIC
   TrackedSequence.cpp
   SimulatedUltrasound.cpp
   Speckle.cpp
-  SymmetricEigen.cpp
   TransferFunction.cpp
   VolumeSequence.cpp
+  registration/SimilarityMetrics.cpp
+  registration/RegistrationSamples.cpp
+  registration/IntensityRegistration.cpp
+  registration/PhaseRegistration.cpp
+  registration/SimulatedTrials.cpp
 )
 target_include_directories(phasecast_fusion PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(phasecast_fusion PUBLIC glm::glm Threads::Threads)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(phasecast_fusion PUBLIC glm::glm Threads::Threads PRIVATE Eigen3::Eigen)
+
+# The registration optimiser: NLopt (BOBYQA). Debian ships two configs named NLoptConfig
+# (libnlopt-dev, libnlopt-cxx-dev); either target serves nlopt.hpp, a header over the C API.
+find_package(NLopt REQUIRED CONFIG)
+if(TARGET NLopt::nlopt)
+  target_link_libraries(phasecast_fusion PRIVATE NLopt::nlopt)
+else()
+  target_link_libraries(phasecast_fusion PRIVATE NLopt::nlopt_cxx)
+endif()

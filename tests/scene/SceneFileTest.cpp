@@ -79,6 +79,9 @@ Scene richScene(const fs::path& dir) {
     s.playback.loop = false;
     s.playback.playing = false;
     s.playback.phase = 0.3;
+    // Landmark pairs (issue 11) beside the quality fields (issue 8): both optional, both kept.
+    s.landmarks = {{"apical", 0.25, {12.0, -30.5, 8.125}, {3.1, 40.2, 0.0}, false},
+                   {"3D US", 2.0 / 3.0, {-1.0, 2.0, 3.0}, {4.0, 5.0, 6.000000000001}, true}};
     return s;
 }
 
@@ -185,6 +188,14 @@ void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.playback.loop, b.playback.loop);
     EXPECT_EQ(a.playback.playing, b.playback.playing);
     EXPECT_EQ(a.playback.phase, b.playback.phase);
+    ASSERT_EQ(a.landmarks.size(), b.landmarks.size());
+    for (std::size_t i = 0; i < a.landmarks.size(); ++i) {
+        EXPECT_EQ(a.landmarks[i].modality, b.landmarks[i].modality);
+        EXPECT_EQ(a.landmarks[i].phase, b.landmarks[i].phase);
+        EXPECT_EQ(a.landmarks[i].reference, b.landmarks[i].reference);
+        EXPECT_EQ(a.landmarks[i].moving, b.landmarks[i].moving);
+        EXPECT_EQ(a.landmarks[i].target, b.landmarks[i].target);
+    }
 }
 
 // The InputError that reading `file` throws; fails the test when none is thrown.
