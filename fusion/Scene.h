@@ -5,6 +5,7 @@
 
 #include "fusion/Camera.h"
 #include "fusion/ColourMap.h"
+#include "fusion/Landmarks.h"
 #include "fusion/Registration.h"
 #include "fusion/SimulatedUltrasound.h"
 #include "fusion/TransferFunction.h"
@@ -32,6 +33,29 @@ struct CropBox {
     bool enabled = false;
 };
 
+// Clip planes and a crop box that apply to one layer alone, on top of the scene's: the MR can be
+// cut open along an ultrasound plane while the plane itself stays whole.
+struct LayerClipping {
+    std::vector<ClipPlane> planes;
+    CropBox cropBox;
+    bool any() const;  // an enabled plane or an enabled crop box
+};
+
+// Blinn-Phong gradient shading of one volume layer, lit by a headlight (a directional light
+// along the view direction). Gradients are central differences of the voxel grid taken into
+// world space, so they are right for anisotropic and oblique volumes.
+struct Shading {
+    bool enabled = false;
+    double ambient = 0.35;
+    double diffuse = 0.65;
+    double specular = 0.2;
+    double shininess = 32.0;
+};
+
+// What a 3D view shows along each ray: the composited optical model, or the maximum or minimum
+// of each volume's values (MIP, MinIP), classified by its transfer function.
+enum class RenderMode { Composite, MaximumIntensity, MinimumIntensity };
+
 // How the samples of overlapping volumes combine at one point of a ray.
 enum class OverlapMode {
     Composite,   // opacities combine as independent absorbers, colours weighted by opacity
@@ -48,6 +72,7 @@ struct RenderSettings {
     // Leap over bricks whose voxels all classify as transparent (fusion::BrickGrid). The
     // samples taken are the same ones the full march would take where anything is visible.
     bool skipEmptySpace = true;
+    RenderMode mode = RenderMode::Composite;
 };
 
 struct Playback {
@@ -70,6 +95,8 @@ struct VolumeLayer {
     bool visible = true;
     bool interpolateTime = false;
     Registration registration;
+    Shading shading;
+    LayerClipping clipping;
 };
 
 // Which pixels of a 2D ultrasound frame are part of the scan (the fan): derived from the frame
@@ -100,6 +127,7 @@ struct PlaneLayer {
     bool visible = true;
     bool interpolateTime = false;
     Registration registration;
+    LayerClipping clipping;
 };
 
 struct Scene {
@@ -113,6 +141,7 @@ struct Scene {
     RenderSettings render;
     Playback playback;
     Workspace workspace;  // layout, views, cursor and slice styles of the review workspace
+    std::vector<SceneLandmark> landmarks;  // registration landmark pairs, with their phase
 
     // World bounds of every visible modality (volumes and planes) over the cycle: at every
     // frame phase of every layer, so that tracked planes and per-phase registrations count.

@@ -2,11 +2,14 @@
 // (so that a typo in the last modality fails before any volume is loaded), then every source
 // is read, in order, with progress.
 #include "io/SceneFile.h"
+#include "io/SceneLandmarks.h"
 
 #include "fusion/DefaultScene.h"
 #include "io/InputError.h"
 #include "io/ItkTransformFile.h"
 #include "io/JsonFields.h"
+#include "io/SceneQualityFields.h"
+#include "io/TransferFunctionFile.h"
 #include "io/MatrixText.h"
 #include "io/SceneWorkspace.h"
 #include "io/TrackedSequenceReader.h"
@@ -136,25 +139,7 @@ TransferFunction readTransferFunction(JsonObject& layer, PendingLoad& pending, b
             pending.presetRange = std::make_pair(range[0], range[1]);
         }
     } else {
-        jsonArray(*points, o->file(), o->pointer("points"));
-        for (std::size_t i = 0; i < points->size(); ++i) {
-            JsonObject p((*points)[i], o->file(), childPointer(o->pointer("points"), i));
-            ControlPoint cp;
-            cp.value = jsonNumber(p.require("value"), p.file(), p.pointer("value"));
-            const Json& rgba = p.require("rgba");
-            if (!rgba.is_array() || rgba.size() != 4) p.fail("rgba", "expected [r, g, b, opacity], each in [0,1]");
-            for (int c = 0; c < 4; ++c) {
-                cp.rgba[c] = jsonNumber(rgba[c], p.file(), childPointer(p.pointer("rgba"), std::size_t(c)));
-                if (!(cp.rgba[c] >= 0.0 && cp.rgba[c] <= 1.0))
-                    failAt(p.file(), childPointer(p.pointer("rgba"), std::size_t(c)), "expected a number in [0,1]");
-            }
-            if (!tf.points.empty() && cp.value < tf.points.back().value)
-                p.fail("value", "expected control points in ascending order of value");
-            p.rejectUnknownKeys();
-            tf.points.push_back(cp);
-        }
-        if (tf.points.size() < 2) o->fail("points", "expected at least two control points");
-        if (!(tf.points.back().value > tf.points.front().value)) o->fail("points", "expected a non-empty value range");
+        tf.points = readControlPoints(*o, "points");
     }
     o->rejectUnknownKeys();
     return tf;
@@ -180,6 +165,8 @@ void readVolume(JsonObject& o, Parsed& out) {
     pending.framePhases = framePhasesOf(o);
     layer.transferFunction = readTransferFunction(o, pending, out.scene.volumes.empty());
     readRegistration(o, layer.registration, pending);
+    readShading(o, layer.shading);
+    readLayerClipping(o, layer.clipping);
     o.rejectUnknownKeys();
     out.scene.volumes.push_back(std::move(layer));
     out.loads.push_back(std::move(pending));
@@ -240,6 +227,7 @@ void readPlane(JsonObject& o, Parsed& out) {
     layer.interpolateTime = o.boolean("interpolateTime", layer.interpolateTime);
     pending.framePhases = framePhasesOf(o);
     readRegistration(o, layer.registration, pending);
+    readLayerClipping(o, layer.clipping);
     o.rejectUnknownKeys();
     out.scene.planes.push_back(std::move(layer));
     out.loads.push_back(std::move(pending));
@@ -255,27 +243,8 @@ void readView(JsonObject& root, Scene& scene) {
         if (glm::length(scene.camera.up) == 0.0) c->fail("up", "expected a non-zero up direction");
         c->rejectUnknownKeys();
     }
-    if (const Json* planes = root.find("clipPlanes")) {
-        jsonArray(*planes, root.file(), root.pointer("clipPlanes"));
-        for (std::size_t i = 0; i < planes->size(); ++i) {
-            JsonObject p((*planes)[i], root.file(), childPointer(root.pointer("clipPlanes"), i));
-            ClipPlane clip;
-            clip.point = p.vec3("point", clip.point);
-            clip.normal = p.vec3("normal", clip.normal);
-            if (glm::length(clip.normal) == 0.0) p.fail("normal", "expected a non-zero normal");
-            clip.enabled = p.boolean("enabled", clip.enabled);
-            p.rejectUnknownKeys();
-            scene.clipPlanes.push_back(clip);
-        }
-    }
-    if (std::optional<JsonObject> b = root.optionalObject("cropBox")) {
-        scene.cropBox.lo = b->vec3("lo", scene.cropBox.lo);
-        scene.cropBox.hi = b->vec3("hi", scene.cropBox.hi);
-        scene.cropBox.enabled = b->boolean("enabled", scene.cropBox.enabled);
-        for (int c = 0; c < 3; ++c)
-            if (scene.cropBox.lo[c] > scene.cropBox.hi[c]) b->fail("hi", "expected hi >= lo on every axis");
-        b->rejectUnknownKeys();
-    }
+    scene.clipPlanes = readClipPlanes(root, "clipPlanes");
+    scene.cropBox = readCropBox(root, "cropBox", scene.cropBox);
     if (std::optional<JsonObject> r = root.optionalObject("render")) {
         RenderSettings& s = scene.render;
         s.stepScale = r->numberIn("stepScale", s.stepScale, 0.0, 100.0, true);
@@ -288,6 +257,7 @@ void readView(JsonObject& root, Scene& scene) {
                 failAt(r->file(), childPointer(r->pointer("background"), std::size_t(c)), "expected a number in [0,1]");
         s.overlap = r->choice("overlap", "composite", {"composite", "max-opacity"}) == "max-opacity" ? OverlapMode::MaxOpacity
                                                                                                    : OverlapMode::Composite;
+        s.mode = readRenderMode(*r);
         r->rejectUnknownKeys();
     }
     if (std::optional<JsonObject> p = root.optionalObject("playback")) {
@@ -338,6 +308,7 @@ Parsed parseScene(const Json& json, const fs::path& file) {
     out.hasCamera = root.has("camera");
     readView(root, out.scene);
     readWorkspace(root, out.scene);
+    readSceneLandmarks(root, out.scene);
     root.rejectUnknownKeys();
     return out;
 }
@@ -375,7 +346,7 @@ void loadVolume(VolumeLayer& layer, const PendingLoad& pending, const fs::path& 
     VolumeSequence seq = readVolumeSequence(layer.source, progress);
     applyFramePhases(seq, pending, sceneFile);
     if (pending.preset) {
-        const auto [lo, hi] = pending.presetRange ? *pending.presetRange : robustValueRange(seq);
+        const auto [lo, hi] = pending.presetRange ? *pending.presetRange : presetWindow(*pending.preset, seq);
         const double unit = layer.transferFunction.unitDistanceMm;
         layer.transferFunction = TransferFunction::preset(*pending.preset, lo, hi);
         const dvec3 sp = seq.geometry.spacing;

@@ -98,7 +98,9 @@ uniform int uPlaneColourMap;  // -1 colour frame
 uniform float uPlaneOpacity;
 uniform float uPlaneParam;
 
-// Colour, gray and coverage (the sector mask) of the plane at a world point.
+// Colour, gray and coverage (the sector mask) of the plane at a world point. Gray frames are
+// RG16 (value, mask; fusion/PlaneTexels.h) and come back as (value, value, value, mask), colour
+// frames RGBA8 with the mask in alpha.
 vec4 planeTexel(vec3 world) {
     vec2 uv = (uPlaneFromWorld * vec4(world, 1.0)).xy;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return vec4(0.0);
@@ -106,7 +108,7 @@ vec4 planeTexel(vec3 world) {
 #ifdef TEMPORAL_BLEND
     t = mix(t, texture(uPlaneB, uv), uPlaneBlend);
 #endif
-    return t;
+    return uPlaneColourMap >= 0 ? vec4(t.rrr, t.g) : t;
 }
 float planeGray(vec4 t) {
     return uPlaneColourMap >= 0 ? clamp(t.r * uPlaneWindow.x + uPlaneWindow.y, 0.0, 1.0) : luminance(t.rgb);

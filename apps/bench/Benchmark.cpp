@@ -67,8 +67,11 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
     std::vector<render::gl::TimerQuery> queries;
     for (int i = 0; i < o.frames; ++i) queries.push_back(render::gl::TimerQuery::create());
 
-    for (const std::string& mode : o.modes) {
+    for (const std::string& name : o.modes) {
+        const bool shaded = name.ends_with("-shaded");
+        const std::string mode = shaded ? name.substr(0, name.size() - 7) : name;
         Scene scene = sceneIn;
+        for (auto& v : scene.volumes) v.shading.enabled = shaded;
         const VolumeSequence* source = scene.volumes.empty() ? nullptr : scene.volumes[0].sequence.get();
         std::vector<std::shared_ptr<const VolumeSequence>> sources;  // every volume layer's frames
         for (const auto& v : sceneIn.volumes) sources.push_back(v.sequence);
@@ -119,7 +122,7 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
         }
         for (int i = 0; i < o.frames; ++i) gpuMs.push_back(queries[std::size_t(i)].milliseconds());
         ModeResult r;
-        r.mode = mode;
+        r.mode = name;
         r.frames = o.frames;
         r.medianGpuMs = percentile(gpuMs, 0.5);
         r.medianWallMs = percentile(wallMs, 0.5);
@@ -132,7 +135,7 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
         for (std::size_t k = 0; k < phases; ++k) counted += double(caster.countSamples(scene, showPhase(k), gpu, o.size));
         r.countedSamples = counted / double(phases);
         report.modes.push_back(r);
-        std::fprintf(stderr, "  %-9s median GPU %.3f ms, wall %.3f ms (%.1f FPS), %.1f M samples%s\n", mode.c_str(),
+        std::fprintf(stderr, "  %-14s median GPU %.3f ms, wall %.3f ms (%.1f FPS), %.1f M samples%s\n", name.c_str(),
                      r.medianGpuMs, r.medianWallMs, r.fps, r.countedSamples * 1e-6,
                      mode == "streamed" ? (", " + std::to_string(substituted) + " frames drawn from a neighbouring phase").c_str() : "");
     }
@@ -141,8 +144,19 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
 }
 
 const std::vector<std::string>& benchModes() {
-    static const std::vector<std::string> modes = {"static", "beating", "reupload", "streamed"};
+    static const std::vector<std::string> modes = {"static", "beating", "reupload", "streamed", "static-shaded",
+                                                   "beating-shaded"};
     return modes;
+}
+
+double BenchReport::gpuRatio(const std::string& mode, const std::string& over) const {
+    const auto find = [&](const std::string& m) -> const ModeResult* {
+        for (const auto& r : modes)
+            if (r.mode == m) return &r;
+        return nullptr;
+    };
+    const ModeResult *a = find(mode), *b = find(over);
+    return a && b && b->medianGpuMs > 0 ? a->medianGpuMs / b->medianGpuMs : 0.0;
 }
 
 nlohmann::json BenchReport::toJson() const {
@@ -180,6 +194,8 @@ nlohmann::json BenchReport::toJson() const {
         }
         if (m.mode == "streamed") e["substitutedFrames"] = m.substitutedFrames;
     }
+    for (const char* m : {"static", "beating"})
+        if (const double r = gpuRatio(std::string(m) + "-shaded", m); r > 0) j["shadedOverUnshadedGpu"][m] = r;
     return j;
 }
 
@@ -219,6 +235,11 @@ std::string BenchReport::table() const {
         }
         s << "\n";
     }
+    for (const char* m : {"static", "beating"})
+        if (const double r = gpuRatio(std::string(m) + "-shaded", m); r > 0) {
+            std::snprintf(line, sizeof line, "shading costs %.2fx unshaded (%s, GPU time)\n", r, m);
+            s << line;
+        }
     return s.str();
 }
 

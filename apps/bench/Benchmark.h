@@ -5,6 +5,8 @@
 //             frame (what a renderer without resident phases does);
 //   streamed  beating with a GPU budget of a quarter of the MR sequence: frames stream through
 //             a ring of textures ahead of playback (render/FrameRing).
+//   static-shaded, beating-shaded   as static and beating with gradient shading on for every
+//             volume (`bench --shading`): the report gives shaded / unshaded.
 // GPU time from timer queries around upload + draw, wall time around each frame up to its
 // glFinish (so FPS is per serialized frame, a latency figure). For `reupload` the wall time is
 // the figure: the timer query misses the driver's host-side copy out of client memory.
@@ -32,6 +34,7 @@ struct BenchOptions {
     int warmup = 20;
     std::vector<std::string> modes = {"static", "beating", "reupload", "streamed"};
     bool ceiling = false;  // measure the trilinear fetch ceiling first
+    void addShadedModes() { modes.insert(modes.end(), {"static-shaded", "beating-shaded"}); }
 };
 
 // The modes runBenchmark knows, in their order.
@@ -61,6 +64,8 @@ struct BenchReport {
     // The same over the foreground (pixels not black in either picture) and that fraction.
     std::optional<double> psnrAgainstPhasecastDb, foregroundPsnrAgainstPhasecastDb;
     double foregroundFraction = 0.0;
+    // GPU time of a mode over another's; 0 when either is missing.
+    double gpuRatio(const std::string& mode, const std::string& over) const;
     nlohmann::json toJson() const;
     std::string table() const;
 };

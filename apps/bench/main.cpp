@@ -1,7 +1,8 @@
 // phasecast-gpu: the benchmark on the built-in phantom, in a binary that needs only libepoxy
 // and the GL loaders, for GPU machines that have none of phasecast's other libraries.
 //   phasecast-gpu bench [--size WxH] [--volume N] [--phases P] [--frames F] [--step S]
-//                       [--modes static,beating,reupload] [--ceiling] [--fused] [--json FILE]
+//                       [--modes static,beating,reupload,streamed] [--ceiling] [--fused] [--shading]
+//                       [--no-skip] [--layout L] [--json FILE]
 // The VTK figures come from the separate phasecast-vtk-peer (apps/bench/vtkpeer).
 #include "bench/BenchCli.h"
 #include "bench/BenchScenes.h"
@@ -30,6 +31,8 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember(bench::benchModes()));
     bool ceiling = false, fused = false;
     bench->add_flag("--ceiling", ceiling, "first measure the trilinear R16 fetch rate of the card");
+    bool shading = false;
+    bench->add_flag("--shading", shading, "also time static and beating with gradient shading on (shaded vs unshaded)");
     int usVolume = 96;
     bench->add_flag("--fused", fused, "add two ultrasound planes and a 3D ultrasound sequence to the MR");
     bench->add_option("--us-volume", usVolume, "voxels per axis of the 3D ultrasound")->check(CLI::Range(8, 512));
@@ -66,6 +69,7 @@ int main(int argc, char** argv) {
             if (!args.json.empty()) std::ofstream(args.json) << cost.toJson().dump(2) << "\n";
             return 0;
         }
+        if (shading) o.addShadedModes();
         bench::BenchReport report = bench::runBenchmark(scene, o);
         report.context = context->description();
         std::printf("phantom %d^3 x %d phases uint16%s built in %.2f s\n%s", args.volume, args.phases,

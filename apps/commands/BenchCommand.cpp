@@ -25,6 +25,7 @@ int runBench(const BenchArgs& args) {
     o.frames = args.frames;
     o.ceiling = args.ceiling;
     if (!args.modes.empty()) o.modes = args.modes;
+    if (args.shading) o.addShadedModes();
     ConsoleProgress progress;
     // Without a file: the phantom built in memory (as phasecast-gpu does), optionally fused.
     fusion::Scene scene = args.input.empty() ? bench::phantomMrScene(args.volume, args.phases)

@@ -2,6 +2,7 @@
 // io::InputError (3), app::UsageError (2), render::ContextError / ShaderError (4).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -57,6 +58,7 @@ struct BenchArgs {
     bool ceiling = false;  // measure the trilinear fetch ceiling first
     std::vector<std::string> modes;  // empty: static, beating, reupload
     std::string layout;  // non-empty: the layout's cost against the 3D view alone (LayoutBench.h)
+    bool shading = false;  // also time static and beating shaded
     std::string json;
 };
 int runBench(const BenchArgs& args);
@@ -83,7 +85,9 @@ struct SimulateArgs {
 int runSimulateUs(const SimulateArgs& args);
 
 struct LandmarkArgs {
-    std::filesystem::path pairs;
+    std::filesystem::path pairs;           // text pairs, or the MR's Slicer markups (.mrk.json)
+    std::filesystem::path movingMarkups;   // with .mrk.json pairs: the ultrasound's, paired by label
+    std::filesystem::path exportMarkups;   // STEM: write STEM-mr.mrk.json and STEM-us.mrk.json
     std::filesystem::path out;  // ITK transform file for Slicer (optional)
     bool similarity = false;
     bool overwrite = false;
@@ -103,6 +107,37 @@ struct BatchArgs {
     std::string item;
 };
 int runBatch(const BatchArgs& args);
+struct RegisterArgs {
+    std::filesystem::path scene;
+    std::string moving;          // the plane or volume layer to register
+    std::string phases = "all";  // keys of the moving layer: all, 3, 0-9, 0,5,10-12
+    std::filesystem::path init;  // ITK transform (MR fixed) to start from; else the scene's pose
+    bool fromLandmarks = false;  // start from the rigid fit of the scene's landmark pairs of --moving
+    std::string metric = "nmi";
+    bool similarity = false;
+    std::filesystem::path out;       // T.tfm (one key) or T_k.tfm per key plus T.phases.json
+    std::filesystem::path sceneOut;  // default: beside --out, <stem>.scene.json
+    bool json = false;
+    bool overwrite = false;
+    bool quiet = false;
+};
+int runRegister(const RegisterArgs& args);
+
+struct RegisterBenchArgs {
+    std::filesystem::path acdcDir;
+    int trials = 50;
+    int patients = 0;  // 0 = all
+    std::uint32_t seed = 1;
+    double maxMm = 10.0, maxDegrees = 10.0, minMm = 0.0, minDegrees = 0.0;
+    std::string metric = "nmi";
+    std::filesystem::path json;
+    bool verbose = false;
+    bool speckle = true;
+    std::string levels = "4,2,1";  // coarsening factors, coarse to fine
+    double patchMm = 9.0;          // LC² patch width
+    int bins = 16;                 // NMI bins
+};
+int runRegisterBench(const RegisterBenchArgs& args);
 
 // `phasecast` with no arguments: the viewer on the demo, or headless PNGs with no display.
 int runDefault();

@@ -1,6 +1,9 @@
 // What each scripted command does (the list and its syntax are in Script.cpp).
 #include "viewer/Modality.h"
 #include "viewer/Script.h"
+
+#include "fusion/Clipping.h"
+#include "fusion/DefaultScene.h"
 #include "viewer/ViewerState.h"
 
 #include "Options.h"
@@ -89,9 +92,8 @@ void ScriptRunner::step(ViewerState& s) {
         const ModalityRef m = modalityAt(scene, modality(s, c));
         if (m.plane) throw UsageError("--script: '" + c.text + "': presets are for volumes");
         fusion::VolumeLayer& v = scene.volumes[m.index];
-        const auto [lo, hi] = v.sequence->valueRange();
         try {
-            v.transferFunction = fusion::TransferFunction::preset(c.args[1], lo, hi > lo ? hi : lo + 1);
+            v.transferFunction = fusion::presetForData(c.args[1], *v.sequence);
         } catch (const std::invalid_argument& e) {
             throw UsageError("--script: '" + c.text + "': " + e.what());
         }
@@ -106,6 +108,25 @@ void ScriptRunner::step(ViewerState& s) {
         else if (c.args[1] == "hot") p.colorMap = fusion::ColorMap::Hot;
         else if (c.args[1] == "cool") p.colorMap = fusion::ColorMap::Cool;
         else throw UsageError("--script: '" + c.text + "': expected gray, hot or cool");
+    } else if (n == "shading") {
+        const ModalityRef m = modalityAt(scene, modality(s, c));
+        if (m.plane) throw UsageError("--script: '" + c.text + "': shading is for volumes");
+        scene.volumes[m.index].shading.enabled = onOff(c, 1);
+    } else if (n == "mode") {
+        if (c.args[0] == "composite") scene.render.mode = fusion::RenderMode::Composite;
+        else if (c.args[0] == "mip") scene.render.mode = fusion::RenderMode::MaximumIntensity;
+        else if (c.args[0] == "minip") scene.render.mode = fusion::RenderMode::MinimumIntensity;
+        else throw UsageError("--script: '" + c.text + "': expected composite, mip or minip");
+    } else if (n == "cut") {
+        const ModalityRef m = modalityAt(scene, modality(s, c));
+        fusion::LayerClipping& clip = m.plane ? scene.planes[m.index].clipping : scene.volumes[m.index].clipping;
+        if (c.args[1] == "off") {
+            clip.planes.clear();
+        } else {
+            const ModalityRef p = modalityAt(scene, modality(s, c, 1));
+            if (!p.plane) throw UsageError("--script: '" + c.text + "': '" + c.args[1] + "' is not an ultrasound plane");
+            clip.planes = {fusion::clipAlongPlane(scene, p.index, s.clock.phase(), scene.camera.eye)};
+        }
     } else if (n == "view") {
         bool found = false;
         for (int v = 0; v < 6; ++v)
@@ -156,6 +177,12 @@ void ScriptRunner::step(ViewerState& s) {
         char text[96];
         std::snprintf(text, sizeof text, "landmark fit: FRE %.3f mm, TRE %.3f mm", s.landmarks.freMm, s.landmarks.treMm);
         s.report(text);
+    } else if (n == "register") {
+        if (c.args.size() > 1 && c.args[1] != "nmi" && c.args[1] != "lc2") throw UsageError("--script: '" + c.text + "': expected nmi or lc2");
+        registerModality(s, modality(s, c), c.args.size() > 1 && c.args[1] == "lc2" ? fusion::RegistrationMetric::Lc2
+                                                                                     : fusion::RegistrationMetric::Nmi);
+    } else if (n == "add") {
+        addModality(s, c.args[0]);
     } else if (n == "itk") saveRegistrationItk(s, modality(s, c), c.args[1], overwriteFlag(c, 2));
     else if (n == "save") saveSession(s, c.args[0], overwriteFlag(c, 1));
     else if (n == "open") {

@@ -8,6 +8,7 @@
 #include "MovieExport.h"
 #include "annotations/AnnotatedView.h"
 #include "viewer/Landmarking.h"
+#include "fusion/registration/IntensityRegistration.h"
 #include "viewer/SceneLoader.h"
 #include "viewer/Script.h"
 #include "viewer/Viewer.h"
@@ -49,6 +50,7 @@ struct ExportForm {
     char sessionFile[512] = "session.json";
     char openFile[512] = "";
     char itkFile[512] = "registration.tfm";
+    char transferFunctionFile[512] = "transfer-function.json";
     bool overwrite = false;
 };
 
@@ -167,6 +169,11 @@ void clearCardiacEvents(ViewerState& s);
 // Panels whose text does not fit their width (or, without a scroll bar, their height) in the
 // last frame: "status bar: needs 812 px, has 640". Capture and grab runs print them.
 std::vector<std::string> textCutOff();
+// Adds the modality in `file` to the open scene (a 2D(+t) file as a plane with its fan detected,
+// else a volume); RegistrationActions.cpp.
+void addModality(ViewerState& s, const std::filesystem::path& file);
+// `phasecast register` on modality m: every phase, from its current pose, applied.
+void registerModality(ViewerState& s, std::size_t m, fusion::RegistrationMetric metric);
 
 // Input (Input.cpp) and panels (ViewerUi*.cpp).
 void installInputCallbacks(ViewerState& s);

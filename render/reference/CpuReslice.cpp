@@ -48,14 +48,14 @@ struct VolumeSampler {
 // The plane's RGBA8 texels read as a GL_LINEAR, clamp-to-edge texture: RGBA in [0,1].
 struct PlaneSampler {
     int w = 0, h = 0;
-    std::vector<std::uint8_t> a, b;
+    PlaneTexels a, b;
     double weight = 0.0;
     dmat4 planeFromWorld{1.0};
     dvec2 window{1.0, 0.0};
     bool colour = false;
     ColorMap map = ColorMap::Gray;
 
-    dvec4 bilinear(const std::vector<std::uint8_t>& t, dvec2 uv) const {
+    dvec4 bilinear(const PlaneTexels& t, dvec2 uv) const {
         const dvec2 p = uv * dvec2(w, h) - 0.5;
         const ivec2 i0(glm::floor(p));
         const dvec2 f = p - dvec2(i0);
@@ -64,8 +64,15 @@ struct PlaneSampler {
             const int dx = c & 1, dy = c >> 1;
             const int x = std::clamp(i0.x + dx, 0, w - 1), y = std::clamp(i0.y + dy, 0, h - 1);
             const double wt = (dx ? f.x : 1 - f.x) * (dy ? f.y : 1 - f.y);
-            const std::uint8_t* px = t.data() + (std::size_t(y) * w + x) * 4;
-            out += wt * dvec4(px[0], px[1], px[2], px[3]) / 255.0;
+            const std::size_t i = std::size_t(y) * w + x;
+            if (t.colour) {
+                const std::uint8_t* px = t.rgba.data() + i * 4;
+                out += wt * dvec4(px[0], px[1], px[2], px[3]) / 255.0;
+            } else {
+                // RG16 (value, mask) as the pass reads it: (value, value, value, mask).
+                const double v = t.valueMask[i * 2] / 65535.0, m = t.valueMask[i * 2 + 1] / 65535.0;
+                out += wt * dvec4(v, v, v, m);
+            }
         }
         return out;
     }
