@@ -25,7 +25,7 @@ struct MovieRequest {
 class MovieExport {
 public:
     // Copies the scene (display settings are frozen for the export); opens the writer, so a
-    // refused target throws io::InputError here, before any frame is rendered.
+    // refused target throws io::OutputError here, before any frame is rendered.
     MovieExport(const fusion::Scene& scene, const MovieRequest& request);
 
     // Renders and writes the next frame; false once every frame is written.

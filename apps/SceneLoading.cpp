@@ -7,6 +7,7 @@
 #include "io/PhantomScene.h"
 #include "io/SceneFile.h"
 #include "io/VolumeReader.h"
+#include "io/output/InputRegistry.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -74,7 +75,9 @@ fusion::Scene demoScene(const DemoOptions& options, const io::Progress& progress
     try {
         return io::readScene(demoScenePath(options, progress), progress);
     } catch (const io::InputError&) {
-        // A cache left half-made by an older build or a crash: make it again.
+        // A cache left half-made by an older build or a crash: make it again. The files it read
+        // are the cache's own, made again now: no longer inputs to protect.
+        io::forgetInputs();
         std::filesystem::remove_all(demoCacheDir(options));
         return io::readScene(demoScenePath(options, progress), progress);
     }

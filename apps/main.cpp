@@ -1,9 +1,11 @@
 // phasecast: a beating heart from 4D cardiac MR, GPU ray-cast in real time, with registered
-// ultrasound in the same picture. Exit codes: 0 ok, 2 usage, 3 bad input, 4 GPU/context.
+// ultrasound in the same picture. Exit codes: 0 ok, 2 usage, 3 bad input, 4 GPU/context,
+// 5 an output could not be written.
 #include "commands/Commands.h"
 #include "Options.h"
 
 #include "io/InputError.h"
+#include "io/output/OutputError.h"
 #include "render/GlContext.h"
 #include "render/ShaderPreprocessor.h"
 
@@ -69,12 +71,14 @@ int main(int argc, char** argv) {
     benchCmd->add_option("--phases", bench.phases, "phantom phases")->check(CLI::Range(1, 256))->capture_default_str();
     benchCmd->add_option("--step", bench.step, "ray step, fraction of the finest voxel spacing")->check(CLI::Range(0.05, 4.0))->capture_default_str();
     benchCmd->add_option("--json", bench.json, "write the figures as JSON");
+    benchCmd->add_flag("--overwrite", bench.overwrite, "replace an existing --json file");
     benchCmd->add_flag("--fused", bench.fused, "phantom only: add two ultrasound planes and a 3D ultrasound sequence");
 
     app::ViewArgs view;
     auto* viewCmd = cli.add_subcommand("view", "open the viewer");
     viewCmd->add_option("input", view.input, "volume file or scene (.json); the demo when omitted");
     viewCmd->add_option("--capture", view.capture, "write the view to this PNG after --after-frames frames and quit");
+    viewCmd->add_flag("--overwrite", view.overwrite, "replace an existing --capture file");
     viewCmd->add_option("--after-frames", view.afterFrames, "frames to render before the capture")->check(CLI::Range(1, 100000));
     viewCmd->add_option("--size", view.size, "window size WxH")->capture_default_str();
     viewCmd->add_option("--script", view.script, "actions to run, e.g. \"pause; phase 0.25; opacity 1 0.5; save s.json\" (docs/USER_GUIDE.md)");
@@ -100,6 +104,9 @@ int main(int argc, char** argv) {
     } catch (const io::InputError& e) {
         std::fprintf(stderr, "phasecast: %s\n", e.what());
         return 3;
+    } catch (const io::OutputError& e) {
+        std::fprintf(stderr, "phasecast: output not written: %s\n", e.what());
+        return 5;
     } catch (const render::ContextError& e) {
         std::fprintf(stderr, "phasecast: GPU/context: %s\n", e.what());
         return 4;

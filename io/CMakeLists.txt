@@ -10,7 +10,7 @@ pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 file(GLOB PHASECAST_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(phasecast_io STATIC ${PHASECAST_IO_SOURCES})
 target_include_directories(phasecast_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(phasecast_io PUBLIC phasecast_fusion nlohmann_json::nlohmann_json
+target_link_libraries(phasecast_io PUBLIC phasecast_fusion phasecast_output nlohmann_json::nlohmann_json
                       PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS} ZLIB::ZLIB PkgConfig::LIBDEFLATE)
 
 # DICOM through GDCM (Debian libgdcm-dev). Its config also declares the gdcm command-line tools,

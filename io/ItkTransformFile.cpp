@@ -142,12 +142,7 @@ void writeItkTransform(const dmat4& m, const std::filesystem::path& file, Overwr
     }
     out << "\nFixedParameters: 0 0 0\n";
     const std::string text = out.str();
-    writeAtomically(file, overwrite, [&](const std::filesystem::path& tmp) {
-        std::ofstream f(tmp, std::ios::binary);
-        f << text;
-        f.close();
-        if (!f) throw InputError(file, "", "writing failed");
-    });
+    writeOutputFile(file, overwrite, text);
 }
 
 }  // namespace phasecast::io

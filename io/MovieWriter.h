@@ -1,13 +1,15 @@
 // Movies of a rendered sequence: MP4 (MPEG-4 part 2, "mp4v") or AVI (Motion JPEG) through
 // OpenCV's videoio; where no codec opens, a numbered PNG sequence in a folder instead
-// (FILE without its extension + "_frames/frame_00000.png"). The movie is written under a
-// temporary name beside the target and renamed into place by finish(), so a cancelled or failed
-// export leaves nothing behind; an existing target is never replaced unless asked.
+// (FILE without its extension + "_frames/frame_00000.png"). Both go through the output module
+// (io/output/OutputFile.h): written under a temporary name beside the target, opened again and
+// their frames counted, then renamed into place by finish(); a cancelled, failed or interrupted
+// export leaves nothing behind. An existing movie file is replaced only when asked; an existing
+// frames folder, never.
 #pragma once
 
 #include "fusion/Image.h"
 #include "fusion/Math.h"
-#include "io/AtomicFile.h"
+#include "io/output/OutputFile.h"
 
 #include <filesystem>
 #include <memory>
@@ -23,8 +25,9 @@ struct MovieOptions {
 
 class MovieWriter {
 public:
-    // Throws InputError: the target exists (and overwrite is No), its folder is missing, the
-    // extension is neither .mp4 nor .avi, or not even the PNG fallback can be written.
+    // Throws InputError for a bad request (extension, fps, size); OutputError when the target is
+    // refused (it exists and overwrite is No, it is not a regular file, its folder is missing)
+    // or not even the PNG fallback can be written.
     MovieWriter(const std::filesystem::path& file, const MovieOptions& options);
     ~MovieWriter();  // without finish(): removes what was written
     MovieWriter(const MovieWriter&) = delete;
@@ -32,8 +35,9 @@ public:
 
     // Appends one frame; its size must be options.size.
     void write(const fusion::RgbaImage& frame);
-    // Closes the movie and moves it into place; returns where it went (the file, or the PNG
-    // folder when the codecs were unavailable).
+    // Closes the movie, opens it again to count its frames, moves it into place; returns where
+    // it went (the file, or the PNG folder when the codecs were unavailable). OutputError when
+    // the movie is not whole.
     std::filesystem::path finish();
 
     bool isPngSequence() const;

@@ -1,6 +1,6 @@
 #include "io/NiftiWriter.h"
 
-#include "io/AtomicFile.h"
+#include "io/output/OutputFile.h"
 #include "io/InputError.h"
 #include "io/VtkErrorGuard.h"
 
@@ -10,7 +10,12 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 
+#include <zlib.h>
+
 #include <cstring>
+#include <fstream>
+#include <memory>
+#include <type_traits>
 
 namespace phasecast::io {
 
@@ -27,9 +32,39 @@ int vtkTypeOf(ScalarType t) {
     }
     return VTK_UNSIGNED_CHAR;
 }
+// VTK's writer does not report every failed write (a full disk, a file size limit): the file it
+// left is checked instead. Its length must be the header's vox_offset plus the voxel bytes; for
+// .nii.gz, the gzip trailer's ISIZE holds that length modulo 2^32 and is present only when the
+// stream was written to its end.
+void verifyNiftiLength(const std::filesystem::path& written, std::uint64_t dataBytes, const std::filesystem::path& target) {
+    std::unique_ptr<std::remove_pointer_t<gzFile>, int (*)(gzFile)> gz(gzopen(written.c_str(), "rb"), &gzclose);
+    unsigned char header[348];
+    if (!gz || gzread(gz.get(), header, sizeof header) != int(sizeof header))
+        throw OutputError(target, "the written NIfTI file is cut short (no complete header)");
+    float voxOffset = 0.0f;
+    std::memcpy(&voxOffset, header + 108, sizeof voxOffset);
+    const std::uint64_t expected = std::uint64_t(voxOffset) + dataBytes;
+    std::error_code ec;
+    const std::uint64_t size = std::filesystem::file_size(written, ec);
+    if (ec) throw OutputError(target, "the written NIfTI file cannot be measured: " + ec.message());
+    if (gzdirect(gz.get())) {
+        if (size != expected)
+            throw OutputError(target, "the written NIfTI file has " + std::to_string(size) + " bytes, expected " + std::to_string(expected));
+        return;
+    }
+    std::ifstream in(written, std::ios::binary);
+    unsigned char isize[4] = {};
+    in.seekg(-4, std::ios::end);
+    in.read(reinterpret_cast<char*>(isize), 4);
+    const std::uint32_t stored = std::uint32_t(isize[0]) | std::uint32_t(isize[1]) << 8 | std::uint32_t(isize[2]) << 16 |
+                                 std::uint32_t(isize[3]) << 24;
+    if (!in || stored != std::uint32_t(expected & 0xffffffffu))
+        throw OutputError(target, "the written NIfTI file is incomplete (its gzip stream does not end with the expected length)");
+}
+
 }  // namespace
 
-void writeNifti(const VolumeSequence& seq, const std::filesystem::path& file, const Progress& progress) {
+void writeNifti(const VolumeSequence& seq, const std::filesystem::path& file, const Progress& progress, Overwrite overwrite) {
     const ivec3 d = seq.geometry.dims;
     const int frames = int(seq.frameCount());
     const int comps = frames * seq.components;
@@ -57,7 +92,8 @@ void writeNifti(const VolumeSequence& seq, const std::filesystem::path& file, co
     for (int r = 0; r < 4; ++r)
         for (int c = 0; c < 4; ++c) m->SetElement(r, c, rasFromData[c][r]);
 
-    writeAtomically(file, Overwrite::Yes, [&](const std::filesystem::path& tmp) {
+    const std::uint64_t dataBytes = std::uint64_t(voxels) * bps * std::uint64_t(frames);
+    writeOutputWithLibrary(file, overwrite, [&](const std::filesystem::path& tmp) {
         vtkNew<vtkNIFTIImageWriter> writer;
         VtkErrorGuard guard(writer);
         writer->SetInputData(image);
@@ -69,8 +105,8 @@ void writeNifti(const VolumeSequence& seq, const std::filesystem::path& file, co
         writer->SetQFormMatrix(m);
         writer->SetSFormMatrix(m);
         writer->Write();
-        if (guard.failed()) throw InputError(file, "", "writing failed: " + guard.message());
-    });
+        if (guard.failed()) throw OutputError(file, "writing failed: " + guard.message());
+    }, [&](const std::filesystem::path& tmp) { verifyNiftiLength(tmp, dataBytes, file); });
     if (progress) progress(1.0, "written");
 }
 

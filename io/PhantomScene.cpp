@@ -16,12 +16,6 @@ using namespace fusion;
 
 namespace {
 
-void makeFolder(const fs::path& dir) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (!fs::is_directory(dir, ec)) throw InputError(dir, "", "cannot create the folder");
-}
-
 PlaneLayer planeLayer(const std::string& name, const fs::path& source, const VolumeSequence& images) {
     PlaneLayer layer = phantomPlaneLayer(name, images);
     layer.source = fs::absolute(source).lexically_normal().string();
@@ -38,7 +32,7 @@ Progress stepProgress(const Progress& progress, int step, int count) {
 }  // namespace
 
 PhantomSceneFiles writePhantomScene(const fs::path& dir, const PhantomSceneOptions& o, const Progress& progress) {
-    makeFolder(dir);
+    makeOutputFolder(dir);
     PhantomSceneFiles files;
     files.scene = dir / "scene.json";
     files.mr = dir / "mr.nii.gz";
@@ -46,13 +40,15 @@ PhantomSceneFiles writePhantomScene(const fs::path& dir, const PhantomSceneOptio
     files.shortAxis = dir / "us-short-axis.nii.gz";
     files.volume = dir / "us-3d.nii.gz";
     files.poses = dir / "us-planes.json";
+    for (const fs::path& f : {files.scene, files.mr, files.apical, files.shortAxis, files.volume, files.poses})
+        checkOutputTarget(f, o.overwrite);
     constexpr int Steps = 5;
 
     const Progress mrProgress = stepProgress(progress, 0, Steps);
     auto mr = std::make_shared<const VolumeSequence>(makeHeartPhantom(o.mr, [&](int done, int total) {
         mrProgress(0.5 * done / total, "phantom MR");
     }));
-    writeNifti(*mr, files.mr, [&](double f, std::string_view) { mrProgress(0.5 + 0.5 * f, "writing mr.nii.gz"); });
+    writeNifti(*mr, files.mr, [&](double f, std::string_view) { mrProgress(0.5 + 0.5 * f, "writing mr.nii.gz"); }, o.overwrite);
 
     const CardiacView apical = phantomApicalFourChamber(o.planePixelMm, o.planeSizePixels);
     const CardiacView shortAxis = phantomShortAxis(o.planePixelMm, o.planeSizePixels);
@@ -60,16 +56,16 @@ PhantomSceneFiles writePhantomScene(const fs::path& dir, const PhantomSceneOptio
     const SpeckleOptions speckle{true, o.speckleSeed, 1.5};
     if (progress) progress(1.0 / Steps, "simulating the apical four-chamber view");
     const VolumeSequence apicalImages = simulatePhantomView(apical, o.apicalFrames, speckle);
-    writeNifti(apicalImages, files.apical);
+    writeNifti(apicalImages, files.apical, {}, o.overwrite);
     if (progress) progress(2.0 / Steps, "simulating the short-axis view");
     const VolumeSequence shortImages = simulatePhantomView(shortAxis, o.shortAxisFrames, {true, o.speckleSeed + 1, 1.5});
-    writeNifti(shortImages, files.shortAxis);
+    writeNifti(shortImages, files.shortAxis, {}, o.overwrite);
     writePlanePoses({{apical.name, apical.pose, apical.sector}, {shortAxis.name, shortAxis.pose, shortAxis.sector}},
-                    files.poses);
+                    files.poses, o.overwrite);
 
     if (progress) progress(3.0 / Steps, "simulating the 3D ultrasound");
     SimulatedUltrasoundVolume us = simulatePhantomVolume(o.volume);
-    writeNifti(us.sequence, files.volume);
+    writeNifti(us.sequence, files.volume, {}, o.overwrite);
 
     if (progress) progress(4.0 / Steps, "writing scene.json");
     Scene scene = sceneForVolume(mr, "MR phantom", fs::absolute(files.mr).lexically_normal().string());
@@ -82,7 +78,7 @@ PhantomSceneFiles writePhantomScene(const fs::path& dir, const PhantomSceneOptio
     scene.volumes.push_back(std::move(volume));
     scene.planes.push_back(planeLayer("apical 4-chamber", files.apical, apicalImages));
     scene.planes.push_back(planeLayer("short axis", files.shortAxis, shortImages));
-    writeScene(scene, files.scene, Overwrite::Yes);
+    writeScene(scene, files.scene, o.overwrite);
     if (progress) progress(1.0, "phantom scene written");
     return files;
 }
@@ -112,14 +108,18 @@ std::vector<NamedPlanePose> centralPlanePoses(const VolumeSequence& volume) {
 
 SimulatedUltrasoundFiles simulateUltrasoundFromFile(const fs::path& mrFile, const std::vector<NamedPlanePose>& poses,
                                                     const fs::path& outDir, const SpeckleOptions& speckle,
-                                                    const Progress& progress) {
+                                                    const Progress& progress, Overwrite overwrite) {
     auto mr = std::make_shared<const VolumeSequence>(readVolumeSequence(mrFile, stepProgress(progress, 0, 2)));
     if (mr->components != 1) throw InputError(mrFile, "", "expected a scalar (one component) MR sequence");
-    makeFolder(outDir);
+    makeOutputFolder(outDir);
     const std::vector<NamedPlanePose> planes = poses.empty() ? centralPlanePoses(*mr) : poses;
     SimulatedUltrasoundFiles files;
     files.scene = outDir / "scene.json";
     files.poses = outDir / "us-planes.json";
+    const auto planeFile = [&](std::size_t i) { return outDir / ("us-" + planes[i].name + ".nii.gz"); };
+    checkOutputTarget(files.scene, overwrite);
+    checkOutputTarget(files.poses, overwrite);
+    for (std::size_t i = 0; i < planes.size(); ++i) checkOutputTarget(planeFile(i), overwrite);
     Scene scene = sceneForVolume(mr, mrFile.filename().string(), fs::absolute(mrFile).lexically_normal().string());
     for (std::size_t i = 0; i < planes.size(); ++i) {
         if (progress) progress(0.5 + 0.5 * double(i) / double(planes.size()), "simulating " + planes[i].name);
@@ -129,13 +129,13 @@ SimulatedUltrasoundFiles simulateUltrasoundFromFile(const fs::path& mrFile, cons
         sim.speckle = speckle;
         sim.speckle.seed = speckle.seed + std::uint32_t(i);
         const VolumeSequence images = simulatePlane(*mr, sim);
-        const fs::path file = outDir / ("us-" + planes[i].name + ".nii.gz");
-        writeNifti(images, file);
+        const fs::path file = planeFile(i);
+        writeNifti(images, file, {}, overwrite);
         files.planes.push_back(file);
         scene.planes.push_back(planeLayer(planes[i].name, file, images));
     }
-    writePlanePoses(planes, files.poses);
-    writeScene(scene, files.scene, Overwrite::Yes);
+    writePlanePoses(planes, files.poses, overwrite);
+    writeScene(scene, files.scene, overwrite);
     if (progress) progress(1.0, "simulated ultrasound written");
     return files;
 }

@@ -22,6 +22,7 @@ struct PhantomSceneOptions {
     int planeSizePixels = 224;
     fusion::PhantomVolumeOptions volume;    // 13 frames, 40^3 at 3 mm
     std::uint32_t speckleSeed = 1;
+    Overwrite overwrite = Overwrite::Yes;   // replace files of these names (the demo cache does)
 };
 
 struct PhantomSceneFiles {
@@ -33,7 +34,8 @@ struct PhantomSceneFiles {
     std::filesystem::path poses;   // DIR/us-planes.json: the planes' poses (ground truth)
 };
 
-// Writes the files into `dir` (created if needed; existing files of these names are replaced).
+// Writes the files into `dir` (created if needed). With overwrite No, an existing file of these
+// names is refused (OutputError) before anything is computed or written.
 PhantomSceneFiles writePhantomScene(const std::filesystem::path& dir, const PhantomSceneOptions& options = {},
                                     const Progress& progress = {});
 
@@ -48,11 +50,13 @@ struct SimulatedUltrasoundFiles {
 };
 
 // Reads an MR sequence, cuts a plane sequence (one frame per MR frame) at every pose, or at
-// centralPlanePoses() when `poses` is empty, and writes them with a scene into `outDir`.
+// centralPlanePoses() when `poses` is empty, and writes them with a scene into `outDir`. Every
+// target is checked (io/output/OutputFile.h) before the first plane is cut: none may be the MR.
 SimulatedUltrasoundFiles simulateUltrasoundFromFile(const std::filesystem::path& mrFile,
                                                     const std::vector<NamedPlanePose>& poses,
                                                     const std::filesystem::path& outDir,
                                                     const fusion::SpeckleOptions& speckle = {},
-                                                    const Progress& progress = {});
+                                                    const Progress& progress = {},
+                                                    Overwrite overwrite = Overwrite::Yes);
 
 }  // namespace phasecast::io

@@ -85,12 +85,7 @@ void writePhaseTransformList(const fusion::Registration& reg, const std::filesys
         j["transforms"].push_back({{"phase", reg.phases[i]}, {"referenceFromModality", rows}});
     }
     const std::string text = j.dump(2) + "\n";
-    writeAtomically(file, overwrite, [&](const std::filesystem::path& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.close();
-        if (!out) throw InputError(file, "", "writing failed");
-    });
+    writeOutputFile(file, overwrite, text);
 }
 
 }  // namespace phasecast::io

@@ -87,12 +87,7 @@ void writePlanePoses(const std::vector<NamedPlanePose>& planes, const fs::path& 
                           {"farMm", p.sector.farMm}}}});
     }
     const std::string text = prettyJson(OrderedJson{{"planes", list}});
-    writeAtomically(file, overwrite, [&](const fs::path& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.close();
-        if (!out) throw InputError(file, "", "writing failed");
-    });
+    writeOutputFile(file, overwrite, text);
 }
 
 }  // namespace phasecast::io

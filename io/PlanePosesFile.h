@@ -11,7 +11,7 @@
 #pragma once
 
 #include "fusion/SimulatedUltrasound.h"
-#include "io/AtomicFile.h"
+#include "io/output/OutputFile.h"
 
 #include <filesystem>
 #include <string>

@@ -6,17 +6,31 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cstring>
+#include <string>
+#include <vector>
 
 namespace phasecast::io {
 
 void writePng(const fusion::RgbaImage& image, const std::filesystem::path& file, Overwrite overwrite) {
-    if (image.width <= 0 || image.height <= 0) throw InputError(file, "", "empty image");
+    if (image.width <= 0 || image.height <= 0) throw OutputError(file, "empty image");
     cv::Mat rgba(image.height, image.width, CV_8UC4, const_cast<std::uint8_t*>(image.pixels.data()));
     cv::Mat bgra;
     cv::cvtColor(rgba, bgra, cv::COLOR_RGBA2BGRA);
-    writeAtomically(file, overwrite, [&](const std::filesystem::path& tmp) {
-        if (!cv::imwrite(tmp.string(), bgra)) throw InputError(file, "", "OpenCV could not write the PNG");
-    });
+    writeOutputFile(file, overwrite, encodePng(bgra, file));
+}
+
+std::string encodePng(const cv::Mat& bgra, const std::filesystem::path& file) {
+    // Encoded in memory, so that every byte reaches the disk through the output module's checked
+    // writes (libpng's own stdio writes report nothing of a full disk).
+    std::vector<unsigned char> bytes;
+    bool encoded = false;
+    try {
+        encoded = cv::imencode(".png", bgra, bytes);
+    } catch (const cv::Exception& e) {
+        throw OutputError(file, std::string("OpenCV could not encode the PNG: ") + e.what());
+    }
+    if (!encoded || bytes.empty()) throw OutputError(file, "OpenCV could not encode the PNG");
+    return std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
 fusion::RgbaImage readPng(const std::filesystem::path& file) {

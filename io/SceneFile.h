@@ -9,7 +9,7 @@
 #pragma once
 
 #include "fusion/Scene.h"
-#include "io/AtomicFile.h"
+#include "io/output/OutputFile.h"
 #include "io/Progress.h"
 
 #include <filesystem>

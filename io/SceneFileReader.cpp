@@ -1,6 +1,7 @@
 // Reading scene files: first the whole JSON is checked and turned into a scene without data
 // (so that a typo in the last modality fails before any volume is loaded), then every source
 // is read, in order, with progress.
+#include "io/output/InputRegistry.h"
 #include "io/SceneFile.h"
 
 #include "fusion/DefaultScene.h"
@@ -335,6 +336,7 @@ Registration registrationFromFiles(const PendingLoad& pending, const Registratio
     Registration reg;
     reg.phases = parsed.phases;
     for (const auto& [pointer, path] : pending.registrationFiles) {
+        registerInput(path);
         // An ITK file maps fixed (reference) points to moving (modality) points; the scene wants
         // referenceFromModality = fixedFromMoving. A plain matrix file is referenceFromModality.
         if (isItkTransformFile(path))
@@ -416,6 +418,7 @@ void loadPlane(PlaneLayer& layer, const PendingLoad& pending, const fs::path& sc
 Scene readScene(const fs::path& file, const Progress& progress) {
     std::error_code ec;
     if (!fs::exists(file, ec)) throw InputError(file, "", "no such file");
+    registerInput(file);
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file, "", "cannot open the file");
     std::ostringstream text;

@@ -126,12 +126,7 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
 
 void writeScene(const Scene& scene, const fs::path& file, Overwrite overwrite) {
     const std::string text = sceneToJsonText(scene, file);
-    writeAtomically(file, overwrite, [&](const fs::path& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.close();
-        if (!out) throw InputError(file, "", "writing failed (disk full or not writable?)");
-    });
+    writeOutputFile(file, overwrite, text);
 }
 
 }  // namespace phasecast::io

@@ -9,6 +9,7 @@
 #include "io/TextFields.h"
 #include "io/TrackedSequenceReader.h"
 #include "io/VtiReader.h"
+#include "io/output/InputRegistry.h"
 
 namespace phasecast::io {
 
@@ -26,6 +27,7 @@ std::string volumeFormatOf(const std::filesystem::path& file) {
 fusion::VolumeSequence readVolumeSequence(const std::filesystem::path& file, const Progress& progress) {
     std::error_code ec;
     if (!std::filesystem::exists(file, ec)) throw InputError(file, "", "no such file or directory");
+    registerInput(file);  // no output of this command may replace it
     const std::string format = volumeFormatOf(file);
     fusion::VolumeSequence seq;
     if (format == "NIfTI") {

@@ -5,4 +5,4 @@ target_include_directories(phasecast_bench PUBLIC ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(phasecast_bench PUBLIC phasecast_render nlohmann_json::nlohmann_json)
 
 add_executable(phasecast-gpu main.cpp)
-target_link_libraries(phasecast-gpu PRIVATE phasecast_bench CLI11::CLI11)
+target_link_libraries(phasecast-gpu PRIVATE phasecast_bench phasecast_output CLI11::CLI11)

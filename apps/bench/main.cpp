@@ -1,11 +1,13 @@
 // phasecast-gpu: the benchmark on the built-in phantom, in a binary that needs only libepoxy
 // and the GL loaders, for GPU machines that have none of phasecast's other libraries.
-//   phasecast-gpu bench [--size WxH] [--volume N] [--phases P] [--frames F] [--json FILE]
+//   phasecast-gpu bench [--size WxH] [--volume N] [--phases P] [--frames F] [--json FILE [--overwrite]]
+// Exit codes as phasecast's: 2 usage, 4 GPU/context, 5 the JSON could not be written.
 #include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
 
 #include "fusion/DefaultScene.h"
 #include "fusion/Phantom.h"
+#include "io/output/OutputFile.h"
 #include "render/GlContext.h"
 #include "render/ShaderPreprocessor.h"
 
@@ -13,7 +15,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 
 using namespace phasecast;
 
@@ -39,6 +40,8 @@ int main(int argc, char** argv) {
     bench->add_option("--frames", frames, "measured frames per mode")->check(CLI::Range(10, 100000));
     bench->add_option("--step", stepScale, "ray step as a fraction of the voxel spacing")->check(CLI::Range(0.05, 4.0));
     bench->add_option("--json", json, "write the figures as JSON");
+    bool overwrite = false;
+    bench->add_flag("--overwrite", overwrite, "replace an existing --json file");
     bool fused = false;
     int usVolume = 96;
     bench->add_flag("--fused", fused, "add two ultrasound planes and a 3D ultrasound sequence to the MR");
@@ -49,6 +52,7 @@ int main(int argc, char** argv) {
         return app.exit(e) == 0 ? 0 : 2;
     }
     try {
+        if (!json.empty()) io::checkOutputTarget(json, overwrite ? io::Overwrite::Yes : io::Overwrite::No);
         auto context = render::HeadlessContext::create();
         render::requireGl45();
         std::printf("GL_RENDERER %s\nGL_VERSION  %s\ncontext     %s\n", render::glRendererString().c_str(),
@@ -66,8 +70,11 @@ int main(int argc, char** argv) {
         std::printf("phantom %d^3 x %d phases uint16%s built in %.2f s\n%s", volume, phases,
                     fused ? (" + 2 US planes + 3D US " + std::to_string(usVolume) + "^3").c_str() : "",
                     std::chrono::duration<double>(t1 - t0).count(), report.table().c_str());
-        if (!json.empty()) std::ofstream(json) << report.toJson().dump(2) << "\n";
+        if (!json.empty()) io::writeOutputFile(json, overwrite ? io::Overwrite::Yes : io::Overwrite::No, report.toJson().dump(2) + "\n");
         return 0;
+    } catch (const io::OutputError& e) {
+        std::fprintf(stderr, "phasecast-gpu: output not written: %s\n", e.what());
+        return 5;
     } catch (const render::ContextError& e) {
         std::fprintf(stderr, "phasecast-gpu: %s\n", e.what());
         return 4;

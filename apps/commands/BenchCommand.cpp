@@ -8,7 +8,7 @@
 
 #include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
-#include "io/AtomicFile.h"
+#include "io/output/OutputFile.h"
 #include "render/GlContext.h"
 
 #include <cstdio>
@@ -17,6 +17,8 @@
 namespace phasecast::app {
 
 int runBench(const BenchArgs& args) {
+    const io::Overwrite overwrite = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
+    if (!args.json.empty()) io::checkOutputTarget(args.json, overwrite);  // before minutes of timing
     bench::BenchOptions o;
     o.size = parseSize(args.size);
     o.frames = args.frames;
@@ -34,9 +36,7 @@ int runBench(const BenchArgs& args) {
     report.context = context->description();
     std::printf("%s", report.table().c_str());
     if (!args.json.empty())
-        io::writeAtomically(args.json, io::Overwrite::Yes, [&](const std::filesystem::path& tmp) {
-            std::ofstream(tmp) << report.toJson().dump(2) << "\n";
-        });
+        io::writeOutputFile(args.json, overwrite, report.toJson().dump(2) + "\n");
     return 0;
 }
 

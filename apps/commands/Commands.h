@@ -1,5 +1,6 @@
 // The subcommands of `phasecast`. Each returns the process exit code; errors are thrown as
-// io::InputError (3), app::UsageError (2), render::ContextError / ShaderError (4).
+// io::InputError (3), app::UsageError (2), render::ContextError / ShaderError (4),
+// io::OutputError (5).
 #pragma once
 
 #include <filesystem>
@@ -49,12 +50,14 @@ struct BenchArgs {
     double step = 0.5;
     bool fused = false;  // add the phantom's two ultrasound planes and 3D ultrasound
     std::string json;
+    bool overwrite = false;  // replace an existing --json file
 };
 int runBench(const BenchArgs& args);
 
 struct ViewArgs {
     std::string input;  // empty = the built-in demo
     std::filesystem::path capture;
+    bool overwrite = false;  // replace an existing capture file
     int afterFrames = 0;
     std::string size = "1280x800";
     std::string script;  // scripted actions (apps/viewer/Script.h)

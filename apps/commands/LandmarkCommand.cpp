@@ -6,12 +6,15 @@
 #include "fusion/Landmarks.h"
 #include "io/ItkTransformFile.h"
 #include "io/LandmarkFile.h"
+#include "io/output/InputRegistry.h"
 
 #include <cstdio>
 
 namespace phasecast::app {
 
 int runLandmarks(const LandmarkArgs& args) {
+    io::registerInput(args.pairs);
+    if (!args.out.empty()) io::checkOutputTarget(args.out, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     const io::LandmarkFile pairs = io::readLandmarkPairs(args.pairs);
     const fusion::LandmarkFitResult fit =
         fusion::fitLandmarks(pairs.fit, args.similarity ? fusion::LandmarkFit::Similarity : fusion::LandmarkFit::Rigid);

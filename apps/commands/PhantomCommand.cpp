@@ -13,13 +13,9 @@
 namespace phasecast::app {
 
 int runPhantom(const PhantomArgs& args) {
-    namespace fs = std::filesystem;
-    if (!args.overwrite)
-        for (const char* name : {"scene.json", "mr.nii.gz"})
-            if (fs::exists(args.outDir / name))
-                throw io::InputError(args.outDir / name, "", "exists already; not overwriting it (pass --overwrite)");
     ConsoleProgress progress;
     io::PhantomSceneOptions o;
+    o.overwrite = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
     o.mr.size = args.size;
     o.mr.phases = args.phases;
     const io::PhantomSceneFiles files = io::writePhantomScene(args.outDir, o, std::ref(progress));

@@ -67,16 +67,14 @@ int runRender(const RenderArgs& args) {
     const std::size_t frames = scene.referenceFrameCount();
     const std::vector<std::size_t> phases = parsePhases(args.phases, frames);
 
-    std::error_code ec;
-    fs::create_directories(args.outDir, ec);
-    if (!fs::is_directory(args.outDir)) throw io::InputError(args.outDir, "--out", "cannot create the output folder");
+    const io::Overwrite overwrite = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
+    io::makeOutputFolder(args.outDir);
     std::vector<fs::path> targets;
     for (std::size_t k : phases) {
         char name[32];
         std::snprintf(name, sizeof name, "phase_%03zu.png", k);
         targets.push_back(args.outDir / name);
-        if (!args.overwrite && fs::exists(targets.back()))
-            throw io::InputError(targets.back(), "", "exists already; not overwriting it (pass --overwrite)");
+        io::checkOutputTarget(targets.back(), overwrite);  // every picture refused before the first is rendered
     }
 
     auto context = render::HeadlessContext::create();
@@ -95,7 +93,7 @@ int runRender(const RenderArgs& args) {
     for (std::size_t i = 0; i < phases.size(); ++i) {
         const double phi = reference->framePhases[phases[i]];
         const fusion::RgbaImage image = caster.render(scene, fusion::frameAt(scene, phi), gpu, size);
-        io::writePng(image, targets[i], args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
+        io::writePng(image, targets[i], overwrite);
         progress(double(i + 1) / phases.size(), "rendering phases");
     }
     progress.finish();

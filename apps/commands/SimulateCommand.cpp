@@ -7,21 +7,26 @@
 #include "io/InputError.h"
 #include "io/PhantomScene.h"
 #include "io/PlanePosesFile.h"
+#include "io/output/InputRegistry.h"
 
 #include <cstdio>
 
 namespace phasecast::app {
 
 int runSimulateUs(const SimulateArgs& args) {
-    if (!args.overwrite && std::filesystem::exists(args.outDir / "scene.json"))
-        throw io::InputError(args.outDir / "scene.json", "", "exists already; not overwriting it (pass --overwrite)");
+    const io::Overwrite overwrite = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
+    // The MR and the poses are inputs: no output of this command may replace them.
+    io::registerInput(args.mr);
+    io::registerInput(args.poses);
+    io::makeOutputFolder(args.outDir);
+    io::checkOutputTarget(args.outDir / "scene.json", overwrite);  // before the MR is read
     std::vector<io::NamedPlanePose> poses;
     if (!args.poses.empty()) poses = io::readPlanePoses(args.poses);
     fusion::SpeckleOptions speckle;
     speckle.enabled = args.speckle;
     ConsoleProgress progress;
     const io::SimulatedUltrasoundFiles files =
-        io::simulateUltrasoundFromFile(args.mr, poses, args.outDir, speckle, std::ref(progress));
+        io::simulateUltrasoundFromFile(args.mr, poses, args.outDir, speckle, std::ref(progress), overwrite);
     progress.finish();
     std::printf("wrote %zu simulated plane sequence(s), their poses (%s) and %s\n", files.planes.size(),
                 files.poses.string().c_str(), files.scene.string().c_str());

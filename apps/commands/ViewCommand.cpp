@@ -5,6 +5,7 @@
 #include "Options.h"
 #include "SceneLoading.h"
 #include "io/InputError.h"
+#include "io/output/OutputFile.h"
 #include "viewer/SceneLoader.h"
 #include "viewer/Viewer.h"
 
@@ -17,6 +18,9 @@ int runView(const ViewArgs& args) {
     ViewerOptions o;
     o.size = parseSize(args.size);
     o.capture = args.capture;
+    o.overwriteCapture = args.overwrite;
+    // Refused at once (exit 5), before the window opens and the scene loads.
+    if (!args.capture.empty()) io::checkOutputTarget(args.capture, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     o.afterFrames = std::max(1, args.afterFrames);
     o.script = args.script;
     o.title = args.input.empty() ? "phasecast - demo" : "phasecast - " + args.input;

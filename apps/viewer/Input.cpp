@@ -3,6 +3,7 @@
 #include "viewer/ViewerState.h"
 
 #include "io/InputError.h"
+#include "io/output/OutputError.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -120,6 +121,8 @@ void onKey(ViewerState& s, int key, int action, int mods) {
         default: break;
         }
     } catch (const io::InputError& e) {
+        s.report(e.what(), true);
+    } catch (const io::OutputError& e) {
         s.report(e.what(), true);
     } catch (const std::invalid_argument& e) {
         s.report(e.what(), true);

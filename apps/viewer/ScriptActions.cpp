@@ -178,10 +178,11 @@ void ScriptRunner::step(ViewerState& s) {
         r.overwrite = overwriteFlag(c, i);
         startMovie(s, r);
     } else if (n == "capture") {
-        io::writePng(s.caster->render(scene, s.currentFrame(), *s.gpu, s.framebufferSize()), c.args[0], io::Overwrite::Yes);
+        io::writePng(s.caster->render(scene, s.currentFrame(), *s.gpu, s.framebufferSize()), c.args[0], overwriteFlag(c, 1));
         s.report("capture: " + c.args[0]);
     } else if (n == "grab") {
         s.pendingGrab = c.args[0];
+        s.pendingGrabOverwrite = overwriteFlag(c, 1);
     } else if (n == "panel") {
         static const char* names[] = {"modalities", "playback", "camera", "registration", "export", "help"};
         if (std::find(std::begin(names), std::end(names), c.args[0]) == std::end(names))

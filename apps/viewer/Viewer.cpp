@@ -4,6 +4,7 @@
 
 #include "Options.h"
 #include "io/InputError.h"
+#include "io/output/OutputError.h"
 #include "io/PngWriter.h"
 #include "render/GlContext.h"
 
@@ -99,7 +100,7 @@ void drawMovieStep(ViewerState& s) {
     } catch (const std::exception& e) {
         s.movie.reset();
         s.report(std::string("movie export failed: ") + e.what(), true);
-        if (scripted(s)) s.exitCode = 3, s.quit = true;
+        if (scripted(s)) s.exitCode = dynamic_cast<const io::OutputError*>(&e) ? 5 : 3, s.quit = true;
     }
 }
 
@@ -115,10 +116,11 @@ void grabWindow(ViewerState& s) {
         std::copy_n(rows.data() + std::size_t(fb.y - 1 - y) * fb.x * 4, std::size_t(fb.x) * 4, image.at(0, y));
     for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
     try {
-        io::writePng(image, s.pendingGrab, io::Overwrite::Yes);
+        io::writePng(image, s.pendingGrab, s.pendingGrabOverwrite);
         s.report("grab: " + s.pendingGrab.string());
-    } catch (const io::InputError& e) {
+    } catch (const io::OutputError& e) {
         s.report(e.what(), true);
+        if (scripted(s)) s.exitCode = 5, s.quit = true;
     }
     s.pendingGrab.clear();
 }
@@ -215,6 +217,9 @@ int Viewer::run() {
             } catch (const io::InputError& e) {
                 s.report(e.what(), true);
                 return 3;
+            } catch (const io::OutputError& e) {
+                s.report(e.what(), true);
+                return 5;
             }
             if (s.quit) break;
             if (s.loader) continue;
@@ -243,7 +248,8 @@ int Viewer::run() {
         if (!s.options.capture.empty() && (!s.script || s.script->done()) && !s.movie &&
             s.framesDrawn >= s.options.afterFrames) {
             // Offscreen at the window's size, without the interface: what `render` writes.
-            io::writePng(s.caster->render(s.scene, s.currentFrame(), *s.gpu, fb), s.options.capture, io::Overwrite::Yes);
+            io::writePng(s.caster->render(s.scene, s.currentFrame(), *s.gpu, fb), s.options.capture,
+                         s.options.overwriteCapture ? io::Overwrite::Yes : io::Overwrite::No);
             std::printf("capture: %s (%dx%d, phase %.4f)\n", s.options.capture.string().c_str(), fb.x, fb.y, s.clock.phase());
             break;
         }

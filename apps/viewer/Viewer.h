@@ -21,6 +21,7 @@ namespace phasecast::app {
 struct ViewerOptions {
     ivec2 size{1280, 800};
     std::filesystem::path capture;  // empty = interactive
+    bool overwriteCapture = false;  // replace an existing capture file (--overwrite)
     int afterFrames = 1;
     std::string script;             // scripted actions (Script.h); empty = none
     std::string title = "phasecast";
@@ -36,8 +37,9 @@ public:
     ~Viewer();
     Viewer(const Viewer&) = delete;
     Viewer& operator=(const Viewer&) = delete;
-    // Opens the window and runs until closed. Returns the exit code: 0, or 2/3 when a script
-    // command was malformed or refused (a bad scene in a scripted or capture run is 3).
+    // Opens the window and runs until closed. Returns the exit code: 0, or 2/3/5 when a script
+    // command was malformed or refused (a bad scene in a scripted or capture run is 3; an
+    // output that could not be written, 5).
     // Throws render::ContextError without a display; UsageError for a malformed script.
     int run();
 

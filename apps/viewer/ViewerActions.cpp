@@ -4,6 +4,7 @@
 
 #include "fusion/RayPick.h"
 #include "io/InputError.h"
+#include "io/output/InputRegistry.h"
 #include "io/ItkTransformFile.h"
 #include "io/PngWriter.h"
 #include "io/SceneFile.h"
@@ -86,6 +87,8 @@ void setPlaybackFromClock(ViewerState& s) {
 
 void saveSession(ViewerState& s, const fs::path& file, io::Overwrite overwrite) {
     setPlaybackFromClock(s);
+    // Saving over the scene the viewer opened is its Save (still only with overwrite).
+    if (!s.scenePath.empty() && fs::weakly_canonical(s.scenePath) == fs::weakly_canonical(file)) io::forgetInput(file);
     io::writeScene(s.scene, file, overwrite);
     s.scenePath = file;
     s.report("saved the session to " + file.string());
@@ -95,9 +98,8 @@ void saveScreenshot(ViewerState& s, const fs::path& file, ivec2 size, io::Overwr
     if (size.x <= 0 || size.y <= 0) size = s.framebufferSize();
     fs::path sidecar = file;
     sidecar.replace_extension(".json");
-    if (overwrite == io::Overwrite::No)
-        for (const fs::path& p : {file, sidecar})
-            if (fs::exists(p)) throw io::InputError(p, "", "exists already; not overwriting it (tick 'overwrite' to replace it)");
+    // Both refused before either is written.
+    for (const fs::path& p : {file, sidecar}) io::checkOutputTarget(p, overwrite);
     // Rendered offscreen at the chosen size by the same ray caster: not a stretched grab.
     const double phase = s.clock.phase();
     const fusion::RgbaImage image = s.caster->render(s.scene, fusion::frameAt(s.scene, phase), *s.gpu, size);
@@ -110,7 +112,7 @@ void saveScreenshot(ViewerState& s, const fs::path& file, ivec2 size, io::Overwr
     state.playback.phase = phase;
     const std::string json = io::sceneToJsonText(state, sidecar);
     io::writePng(image, file, overwrite);
-    io::writeAtomically(sidecar, overwrite, [&](const fs::path& tmp) { std::ofstream(tmp) << json; });
+    io::writeOutputFile(sidecar, overwrite, json);
     char text[64];
     std::snprintf(text, sizeof text, " (%dx%d, phase %.3f)", size.x, size.y, phase);
     s.report("screenshot: " + file.string() + text + " + " + sidecar.filename().string());

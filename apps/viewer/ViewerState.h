@@ -83,6 +83,7 @@ struct ViewerState {
     Landmarking landmarks;
     std::unique_ptr<ScriptRunner> script;
     std::filesystem::path pendingGrab;  // the window with its panels, after this frame
+    io::Overwrite pendingGrabOverwrite = io::Overwrite::No;
     std::string openPanel;              // a panel the script asked to open
     int framesDrawn = 0;
     bool quit = false;
@@ -98,7 +99,7 @@ struct ViewerState {
 void guarded(ViewerState& s, const std::function<void()>& action);
 
 // Actions shared by the keys, the panels and the script (ViewerActions.cpp). Those that
-// write files throw io::InputError when refused; callers report it.
+// write files throw io::OutputError when refused or failed; callers report it.
 void adoptScene(ViewerState& s, fusion::Scene scene, std::filesystem::path path);
 void stepPhase(ViewerState& s, int direction);
 void scrubPhase(ViewerState& s, double phase);  // pauses

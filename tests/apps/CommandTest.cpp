@@ -35,9 +35,10 @@ TEST(Command, PhantomWritesA4DNiftiThatReadsBack) {
     EXPECT_NEAR(s.geometry.origin.x, -77.5, 1e-3);
     EXPECT_NEAR(s.geometry.origin.y, -77.5, 1e-3);
     EXPECT_NEAR(s.geometry.origin.z, -77.5, 1e-3);
-    // Writing again without --overwrite refuses, with exit code 3, and keeps the file.
+    // Writing again without --overwrite refuses, with exit code 5 (output not written), and
+    // keeps the file.
     const auto again = test::runPhasecast("phantom --out " + quoted(dir.string()) + " --size 32 --phases 5");
-    EXPECT_EQ(again.exitCode, 3) << again.output;
+    EXPECT_EQ(again.exitCode, 5) << again.output;
     EXPECT_NE(again.output.find("exists"), std::string::npos);
 }
 
@@ -57,7 +58,7 @@ TEST(Command, RenderNumbersPicturesByReferenceFrame) {
     EXPECT_FALSE(std::filesystem::exists(out / "phase_000.png"));
     // Existing pictures are not replaced unless asked.
     EXPECT_EQ(test::runPhasecast("render " + quoted((dir / "mr.nii.gz").string()) + " --out " + quoted(out.string()) +
-                                 " --size 64x48 --phases 2 --quiet").exitCode, 3);
+                                 " --size 64x48 --phases 2 --quiet").exitCode, 5);
 }
 
 TEST(Command, InfoJsonDescribesGeometryAndPhases) {

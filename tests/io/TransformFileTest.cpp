@@ -59,7 +59,7 @@ TEST(ItkTransform, WrittenFileReadsBackExactly) {
     EXPECT_EQ(back.type, "AffineTransform_double_3_3");
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r) EXPECT_DOUBLE_EQ(back.movingFromFixed[c][r], m[c][r]);
-    EXPECT_THROW(io::writeItkTransform(m, dir / "out.tfm", io::Overwrite::No), io::InputError);  // never replaced silently
+    EXPECT_THROW(io::writeItkTransform(m, dir / "out.tfm", io::Overwrite::No), io::OutputError);  // never replaced silently
     EXPECT_THROW(io::writeItkTransform(dmat4(0.0), dir / "zero.tfm", io::Overwrite::Yes), io::InputError);
     EXPECT_FALSE(std::filesystem::exists(dir / "zero.tfm"));
 }

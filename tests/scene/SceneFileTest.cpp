@@ -253,7 +253,7 @@ TEST(SceneFile, WriteRefusesToOverwriteWhenAsked) {
     const fs::path dir = test::scratchDir("scene-overwrite");
     const Scene s = richScene(dir);
     io::writeScene(s, dir / "scene.json");
-    EXPECT_THROW(io::writeScene(s, dir / "scene.json", io::Overwrite::No), io::InputError);
+    EXPECT_THROW(io::writeScene(s, dir / "scene.json", io::Overwrite::No), io::OutputError);
     EXPECT_NO_THROW(io::writeScene(s, dir / "scene.json", io::Overwrite::Yes));
 }
 

@@ -58,7 +58,7 @@ TEST_P(MovieWriterFormats, ReadsBackWithTheFrameCountAndSize) {
     EXPECT_EQ(countFrames(file, size), 7);
     EXPECT_EQ(size, cv::Size(64, 48));
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << "no temporary left";
-    EXPECT_THROW(io::MovieWriter(file, o), io::InputError) << "an existing movie is not replaced unless asked";
+    EXPECT_THROW(io::MovieWriter(file, o), io::OutputError) << "an existing movie is not replaced unless asked";
     o.overwrite = io::Overwrite::Yes;
     EXPECT_NO_THROW(io::MovieWriter(file, o));
     fs::remove_all(dir);
@@ -91,7 +91,7 @@ TEST(MovieWriter, CancelledMovieLeavesNothingAndBadTargetsAreRefused) {
     }
     EXPECT_TRUE(fs::is_empty(dir));
     EXPECT_THROW(io::MovieWriter(dir / "c.gif", o), io::InputError);
-    EXPECT_THROW(io::MovieWriter(dir / "missing" / "c.avi", o), io::InputError);
+    EXPECT_THROW(io::MovieWriter(dir / "missing" / "c.avi", o), io::OutputError);
     fs::remove_all(dir);
 }
 

@@ -128,7 +128,7 @@ TEST_F(ViewerTest, PlayAdvancesThePhaseAndSaveRefusesToOverwrite) {
     EXPECT_NE(saved["playback"]["phase"].get<double>(), 0.25) << "20 frames at 4 beats a second move the phase";
     const auto before = fs::last_write_time(session);
     const CommandResult again = view(scene, "pause; save " + session.string() + "; quit", {});
-    EXPECT_EQ(again.exitCode, 3) << again.output;
+    EXPECT_EQ(again.exitCode, 5) << again.output;
     EXPECT_NE(again.output.find("not overwriting"), std::string::npos) << again.output;
     EXPECT_EQ(fs::last_write_time(session), before);
     EXPECT_EQ(view(scene, "pause; save " + session.string() + " overwrite; quit", {}).exitCode, 0);
@@ -146,7 +146,7 @@ TEST_F(ViewerTest, ScreenshotAtAChosenSizeWithASidecarThatReproducesIt) {
     EXPECT_NEAR(readJson(dir / "shot.json")["playback"]["phase"].get<double>(), 5.0 / 8.0, 1e-12);
     expectSamePicture(shot, render(dir / "shot.json", 5, "120x80"), "screenshot-sidecar");
     const CommandResult again = view(scene, "pause; screenshot " + shot.string() + "; quit", {});
-    EXPECT_EQ(again.exitCode, 3) << "never overwrites without being told: " << again.output;
+    EXPECT_EQ(again.exitCode, 5) << "never overwrites without being told: " << again.output;
 }
 
 TEST_F(ViewerTest, MovieExportHasTheExpectedFramesAndSize) {
@@ -179,7 +179,7 @@ TEST_F(ViewerTest, RenderCommandWritesAMovie) {
         for (cv::Mat m; cap.read(m); ++frames) EXPECT_EQ(m.size(), cv::Size(48, 32));
         EXPECT_EQ(frames, 15);
     }
-    EXPECT_EQ(runPhasecast("render " + quoted(scene.string()) + " --movie " + quoted(movie.string()) + " --quiet").exitCode, 3)
+    EXPECT_EQ(runPhasecast("render " + quoted(scene.string()) + " --movie " + quoted(movie.string()) + " --quiet").exitCode, 5)
         << "an existing movie is not replaced without --overwrite";
 }
 
