@@ -1,6 +1,7 @@
 #include "io/AcdcInfo.h"
 
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 
 #include <charconv>
 #include <fstream>
@@ -30,6 +31,7 @@ double number(const std::map<std::string, std::string>& kv, const std::string& k
 }  // namespace
 
 AcdcInfo readAcdcInfo(const std::filesystem::path& file) {
+    requireRegularFile(file);
     std::ifstream in(file);
     if (!in) throw InputError(file, "", "cannot open");
     std::map<std::string, std::string> kv;

@@ -1,6 +1,7 @@
 #include "io/FramePhases.h"
 
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 #include "io/TextFields.h"
 
 #include <algorithm>
@@ -52,6 +53,7 @@ bool assignFramePhases(fusion::VolumeSequence& seq, const std::vector<double>& t
 }
 
 std::vector<double> readRPeakTimes(const std::filesystem::path& file) {
+    requireRegularFile(file);
     std::ifstream in(file);
     if (!in) throw InputError(file, "", "cannot open");
     std::string text, line;

@@ -1,6 +1,7 @@
 #include "io/ImagePayload.h"
 
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 
 #include <zlib.h>
 
@@ -141,8 +142,7 @@ std::vector<std::byte> readDeflated(std::ifstream& in, const PayloadSource& src,
 std::vector<std::byte> readPayload(const PayloadSource& src, std::uint64_t expected,
                                    const std::filesystem::path& header, const std::string& field) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(src.file, ec))
-        throw InputError(header, field == "data" ? "data" : "data file", "the data file " + src.file.string() + " does not exist");
+    requireRegularFile(src.file, src.file == header ? "" : "data file");
     const std::uint64_t size = std::filesystem::file_size(src.file, ec);
     if (ec) throw InputError(src.file, "", "cannot read the file size");
     if (src.offset > size) throw InputError(header, field, "the header is longer than the file");

@@ -1,6 +1,7 @@
 #include "io/ItkTransformFile.h"
 
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 #include "io/MatrixText.h"
 #include "io/TextFields.h"
 
@@ -111,6 +112,7 @@ ItkTransform parseItkTransform(std::string_view text, const std::filesystem::pat
 }
 
 ItkTransform readItkTransform(const std::filesystem::path& file) {
+    requireRegularFile(file);
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file, "", "cannot open");
     std::string text(1000001, '\0');
@@ -120,6 +122,8 @@ ItkTransform readItkTransform(const std::filesystem::path& file) {
 }
 
 bool isItkTransformFile(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) return false;  // never opens a FIFO; the reader says why
     std::ifstream in(file, std::ios::binary);
     std::string start(24, '\0');
     in.read(start.data(), std::streamsize(start.size()));

@@ -1,6 +1,7 @@
 #include "io/LandmarkFile.h"
 
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 
 #include <cmath>
 #include <fstream>
@@ -52,6 +53,7 @@ LandmarkFile parseLandmarkPairs(const std::string& text, const std::filesystem::
 }
 
 LandmarkFile readLandmarkPairs(const std::filesystem::path& file) {
+    requireRegularFile(file);
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file, "", "no such file or it cannot be read");
     std::ostringstream s;

@@ -1,6 +1,7 @@
 #include "io/MatrixText.h"
 
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 #include "io/TextFields.h"
 
 #include <cmath>
@@ -35,6 +36,7 @@ dmat4 parseMatrix4(std::string_view text, const std::filesystem::path& file, con
 }
 
 dmat4 readMatrixFile(const std::filesystem::path& file) {
+    requireRegularFile(file);
     std::ifstream in(file);
     if (!in) throw InputError(file, "", "cannot open");
     std::string text, line;

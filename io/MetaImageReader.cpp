@@ -1,6 +1,7 @@
 #include "io/MetaImageReader.h"
 
 #include "io/GridGeometry.h"
+#include "io/InputFiles.h"
 #include "io/ImagePayload.h"
 #include "io/InputError.h"
 #include "io/TextFields.h"
@@ -135,7 +136,7 @@ VolumeSequence readMetaImage(const std::filesystem::path& file, const Progress& 
     } else {
         if (df.empty() || lowercase(df).rfind("list", 0) == 0 || df.find('%') != std::string::npos)
             throw InputError(file, "ElementDataFile", "'" + df.substr(0, 60) + "': only LOCAL or a single data file is supported");
-        src.file = file.parent_path() / df;
+        src.file = resolveDetachedData(file, file.parent_path() / df, "ElementDataFile");
         if (const std::string* hs = h.find("HeaderSize")) {
             const long long skip = parseInteger(*hs, file, "HeaderSize", -1, 1ll << 50);
             if (skip == -1) {  // data at the end of the file

@@ -2,6 +2,7 @@
 
 #include "io/GridGeometry.h"
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 #include "io/TextFields.h"
 
 #include <cstring>
@@ -22,7 +23,7 @@ VolumeSequence readNrrd(const std::filesystem::path& file, const Progress& progr
         src.file = file;
         src.offset = h.dataOffset;
     } else {
-        src.file = L.dataFile;
+        src.file = resolveDetachedData(file, L.dataFile, "data file");
     }
     if (L.byteSkip > 0) src.offset += std::uint64_t(L.byteSkip);
     if (L.byteSkip == -1) {  // the data is the last dataBytes of the file

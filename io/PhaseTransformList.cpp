@@ -1,6 +1,7 @@
 #include "io/PhaseTransformList.h"
 
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 #include "io/ItkTransformFile.h"
 #include "io/MatrixText.h"
 
@@ -12,6 +13,7 @@
 namespace phasecast::io {
 
 fusion::Registration readPhaseTransformList(const std::filesystem::path& file) {
+    requireRegularFile(file);
     std::ifstream in(file);
     if (!in) throw InputError(file, "", "cannot open");
     nlohmann::json j;

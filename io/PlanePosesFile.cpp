@@ -1,6 +1,7 @@
 #include "io/PlanePosesFile.h"
 
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 #include "io/JsonFields.h"
 
 #include <fstream>
@@ -14,6 +15,7 @@ using namespace fusion;
 std::vector<NamedPlanePose> readPlanePoses(const fs::path& file) {
     std::error_code ec;
     if (!fs::exists(file, ec)) throw InputError(file, "", "no such file");
+    requireRegularFile(file);
     std::ifstream in(file, std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();

@@ -1,6 +1,7 @@
 #include "io/PlusConfig.h"
 
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 #include "io/MatrixText.h"
 #include "io/VtkErrorGuard.h"
 
@@ -12,7 +13,7 @@ namespace phasecast::io {
 
 std::map<std::string, dmat4> readPlusCoordinateDefinitions(const std::filesystem::path& file) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file, "", "no such file");
+    requireRegularFile(file);
     if (std::filesystem::file_size(file, ec) > (64u << 20)) throw InputError(file, "", "too large for a PLUS configuration");
     vtkNew<vtkXMLDataParser> parser;
     VtkErrorGuard guard(parser);

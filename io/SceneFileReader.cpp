@@ -6,6 +6,7 @@
 
 #include "fusion/DefaultScene.h"
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 #include "io/ItkTransformFile.h"
 #include "io/JsonFields.h"
 #include "io/MatrixText.h"
@@ -418,6 +419,7 @@ void loadPlane(PlaneLayer& layer, const PendingLoad& pending, const fs::path& sc
 Scene readScene(const fs::path& file, const Progress& progress) {
     std::error_code ec;
     if (!fs::exists(file, ec)) throw InputError(file, "", "no such file");
+    requireRegularFile(file);
     registerInput(file);
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file, "", "cannot open the file");

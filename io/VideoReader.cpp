@@ -1,6 +1,7 @@
 #include "io/VideoReader.h"
 
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 #include "io/PlanarCineBuilder.h"
 
 #include <opencv2/videoio.hpp>
@@ -28,7 +29,7 @@ bool isVideoFile(const std::filesystem::path& file) {
 
 fusion::VolumeSequence readVideo(const std::filesystem::path& file, const Progress& progress) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file, "", "no such file");
+    requireRegularFile(file);
     if (progress) progress(0.0, "decoding video");
 
     // Only file backends: GStreamer would also take URLs and pipelines, OpenCV's image-sequence

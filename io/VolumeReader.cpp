@@ -3,6 +3,7 @@
 #include "io/AcdcInfo.h"
 #include "io/CineFormats.h"
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 #include "io/MetaImageReader.h"
 #include "io/NiftiReader.h"
 #include "io/NrrdReader.h"
@@ -27,8 +28,11 @@ std::string volumeFormatOf(const std::filesystem::path& file) {
 fusion::VolumeSequence readVolumeSequence(const std::filesystem::path& file, const Progress& progress) {
     std::error_code ec;
     if (!std::filesystem::exists(file, ec)) throw InputError(file, "", "no such file or directory");
-    registerInput(file);  // no output of this command may replace it
     const std::string format = volumeFormatOf(file);
+    // Folders only where a format is a folder (DICOM series, numbered pictures); anything else
+    // must be a regular file, never a FIFO or a device (reading one would wait or never end).
+    if (!std::filesystem::is_directory(file, ec) || format != cineFormatOf(file)) requireRegularFile(file);
+    registerInput(file);  // no output of this command may replace it
     fusion::VolumeSequence seq;
     if (format == "NIfTI") {
         seq = readNifti(file, progress);
