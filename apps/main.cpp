@@ -5,6 +5,7 @@
 #include "Options.h"
 
 #include "io/InputError.h"
+#include "io/SourceSize.h"
 #include "io/output/OutputError.h"
 #include "render/GlContext.h"
 #include "render/ShaderPreprocessor.h"
@@ -19,6 +20,14 @@ int main(int argc, char** argv) {
     CLI::App cli{"phasecast: 4D cardiac MR ray-casting with registered ultrasound, in step with the heart"};
     cli.set_version_flag("--version", "phasecast 0.1.0");
 
+    // Host memory for the sources of a scene, checked from their headers before any voxel is
+    // read (io/SourceSize.h); the commands that load scenes take it.
+    double memoryBudgetMiB = 0.0;
+    const auto addMemoryBudget = [&](CLI::App* command) {
+        command->add_option("--memory-budget", memoryBudgetMiB, "host memory for the data, MiB (default 3/4 of the physical memory)")
+            ->check(CLI::Range(1.0, 1.0e9));
+    };
+
     app::RenderArgs render;
     auto* renderCmd = cli.add_subcommand("render", "render phases to PNG files (headless)");
     renderCmd->add_option("input", render.input, "volume file or scene (.json); the demo when omitted");
@@ -32,6 +41,7 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--cycles", render.cycles, "heart cycles in the movie")->check(CLI::Range(0.01, 1000.0))->capture_default_str();
     renderCmd->add_option("--fps", render.fps, "movie frame rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
     renderCmd->add_flag("--quiet", render.quiet, "no progress output");
+    addMemoryBudget(renderCmd);
 
     app::PhantomArgs phantom;
     auto* phantomCmd = cli.add_subcommand("phantom", "write the built-in beating-heart phantom");
@@ -39,6 +49,7 @@ int main(int argc, char** argv) {
     phantomCmd->add_option("--size", phantom.size, "voxels per axis")->check(CLI::Range(8, 512))->capture_default_str();
     phantomCmd->add_option("--phases", phantom.phases, "phases over one cycle")->check(CLI::Range(1, 256))->capture_default_str();
     phantomCmd->add_flag("--overwrite", phantom.overwrite, "replace existing files");
+    addMemoryBudget(phantomCmd);
 
     app::InfoArgs info;
     auto* infoCmd = cli.add_subcommand("info", "describe image files: geometry, frames, phases");
@@ -54,6 +65,7 @@ int main(int argc, char** argv) {
     simulateCmd->add_option("--poses", simulate.poses, "plane poses (JSON, docs/SCENE_FORMAT.md); default: three central planes");
     simulateCmd->add_flag("!--no-speckle", simulate.speckle, "no speckle (for exact comparisons)");
     simulateCmd->add_flag("--overwrite", simulate.overwrite, "replace existing files");
+    addMemoryBudget(simulateCmd);
 
     app::LandmarkArgs landmarks;
     auto* landmarkCmd = cli.add_subcommand("landmarks", "rigid/similarity registration from MR-US landmark pairs");
@@ -72,6 +84,7 @@ int main(int argc, char** argv) {
     benchCmd->add_option("--step", bench.step, "ray step, fraction of the finest voxel spacing")->check(CLI::Range(0.05, 4.0))->capture_default_str();
     benchCmd->add_option("--json", bench.json, "write the figures as JSON");
     benchCmd->add_flag("--overwrite", bench.overwrite, "replace an existing --json file");
+    addMemoryBudget(benchCmd);
     benchCmd->add_flag("--fused", bench.fused, "phantom only: add two ultrasound planes and a 3D ultrasound sequence");
 
     app::ViewArgs view;
@@ -79,6 +92,7 @@ int main(int argc, char** argv) {
     viewCmd->add_option("input", view.input, "volume file or scene (.json); the demo when omitted");
     viewCmd->add_option("--capture", view.capture, "write the view to this PNG after --after-frames frames and quit");
     viewCmd->add_flag("--overwrite", view.overwrite, "replace an existing --capture file");
+    addMemoryBudget(viewCmd);
     viewCmd->add_option("--after-frames", view.afterFrames, "frames to render before the capture")->check(CLI::Range(1, 100000));
     viewCmd->add_option("--size", view.size, "window size WxH")->capture_default_str();
     viewCmd->add_option("--script", view.script, "actions to run, e.g. \"pause; phase 0.25; opacity 1 0.5; save s.json\" (docs/USER_GUIDE.md)");
@@ -90,6 +104,7 @@ int main(int argc, char** argv) {
         return code == 0 ? 0 : 2;
     }
     try {
+        if (memoryBudgetMiB > 0.0) io::setMemoryBudgetBytes(std::uint64_t(memoryBudgetMiB * 1048576.0));
         if (renderCmd->parsed()) return app::runRender(render);
         if (phantomCmd->parsed()) return app::runPhantom(phantom);
         if (infoCmd->parsed()) return app::runInfo(info);

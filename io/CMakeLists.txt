@@ -10,6 +10,9 @@ pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 file(GLOB PHASECAST_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(phasecast_io STATIC ${PHASECAST_IO_SOURCES})
 target_include_directories(phasecast_io PUBLIC ${PROJECT_SOURCE_DIR})
+# shaders/bindings.glsl: the renderer's limits (PC_MAX_VOLUMES, PC_MAX_PLANES), checked when a
+# scene file is parsed, before any source is read.
+target_include_directories(phasecast_io PRIVATE ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(phasecast_io PUBLIC phasecast_fusion phasecast_output nlohmann_json::nlohmann_json
                       PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS} ZLIB::ZLIB PkgConfig::LIBDEFLATE)
 

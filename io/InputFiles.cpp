@@ -31,6 +31,14 @@ std::string notRegularReason(const fs::path& file) {
     return "not a regular file";
 }
 
+// "is a FIFO, ..." or "no such file" as a sentence's end.
+std::string asPredicate(const std::string& reason) {
+    if (reason.rfind("no such", 0) == 0 || reason.rfind("a symbolic", 0) == 0) return reason;
+    std::string text = "is ";
+    text.append(reason);
+    return text;
+}
+
 bool isInside(const fs::path& file, const fs::path& folder) {
     auto f = file.begin();
     for (auto d = folder.begin(); d != folder.end(); ++d, ++f) {
@@ -44,12 +52,13 @@ bool isInside(const fs::path& file, const fs::path& folder) {
 void requireRegularFile(const fs::path& file, const std::string& field) {
     const std::string reason = notRegularReason(file);
     if (reason.empty()) return;
-    throw InputError(file, field, reason.rfind("no such", 0) == 0 || reason.rfind("a symbolic", 0) == 0 ? reason : "is " + reason);
+    throw InputError(file, field, asPredicate(reason));
 }
 
 fs::path resolveDetachedData(const fs::path& header, const fs::path& candidate, const std::string& field) {
     const fs::path relative = candidate.lexically_relative(header.parent_path());
-    const std::string named = "'" + (relative.empty() ? candidate : relative).string().substr(0, 200) + "'";
+    std::string named = "'";
+    named.append((relative.empty() ? candidate : relative).string().substr(0, 200)).append("'");
     std::error_code ec;
     const fs::path folder = fs::canonical(fs::absolute(header).parent_path(), ec);
     if (ec) throw InputError(header, field, "the header's folder cannot be resolved: " + ec.message());
@@ -62,7 +71,7 @@ fs::path resolveDetachedData(const fs::path& header, const fs::path& candidate, 
     const fs::path lexical = (folder / candidate.lexically_relative(header.parent_path())).lexically_normal();
     if (!candidate.is_absolute() && !isInside(lexical, folder)) throw outside(lexical);
     if (const std::string reason = notRegularReason(candidate); !reason.empty())
-        throw InputError(header, field, named + ": " + (reason.rfind("no such", 0) == 0 || reason.rfind("a symbolic", 0) == 0 ? reason : "is " + reason));
+        throw InputError(header, field, named + ": " + asPredicate(reason));
     const fs::path data = fs::canonical(candidate, ec);
     if (ec) throw InputError(header, field, named + ": cannot be resolved: " + ec.message());
     if (!isInside(data, folder)) throw outside(data);

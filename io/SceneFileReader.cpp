@@ -1,8 +1,9 @@
 // Reading scene files: first the whole JSON is checked and turned into a scene without data
 // (so that a typo in the last modality fails before any volume is loaded), then every source
 // is read, in order, with progress.
-#include "io/output/InputRegistry.h"
 #include "io/SceneFile.h"
+
+#include "bindings.glsl"
 
 #include "fusion/DefaultScene.h"
 #include "io/InputError.h"
@@ -10,8 +11,10 @@
 #include "io/ItkTransformFile.h"
 #include "io/JsonFields.h"
 #include "io/MatrixText.h"
+#include "io/SourceSize.h"
 #include "io/TrackedSequenceReader.h"
 #include "io/VolumeReader.h"
+#include "io/output/InputRegistry.h"
 
 #include <algorithm>
 #include <fstream>
@@ -328,6 +331,14 @@ Parsed parseScene(const Json& json, const fs::path& file) {
         if (kind == "volume") readVolume(m, out);
         else readPlane(m, out);
     }
+    // The renderer's limits, before any source is read (forty 3D volumes would otherwise be
+    // loaded, gigabytes and many seconds, only to be refused).
+    if (out.scene.volumes.size() > PC_MAX_VOLUMES)
+        root.fail("modalities", "at most " + std::to_string(PC_MAX_VOLUMES) + " volume modalities, found " +
+                                    std::to_string(out.scene.volumes.size()));
+    if (out.scene.planes.size() > PC_MAX_PLANES)
+        root.fail("modalities", "at most " + std::to_string(PC_MAX_PLANES) + " plane modalities, found " +
+                                    std::to_string(out.scene.planes.size()));
     readView(root, out.scene);
     root.rejectUnknownKeys();
     return out;
@@ -414,6 +425,17 @@ void loadPlane(PlaneLayer& layer, const PendingLoad& pending, const fs::path& sc
     layer.images = std::make_shared<const VolumeSequence>(std::move(images));
 }
 
+// The decoded size of every source, from the headers alone, against the host memory budget.
+void checkSourcesFitMemory(const Parsed& parsed, const fs::path& file) {
+    std::uint64_t total = 0;
+    for (const PendingLoad& pending : parsed.loads) {
+        const std::string& source =
+            pending.isVolume ? parsed.scene.volumes[pending.layer].source : parsed.scene.planes[pending.layer].source;
+        if (const auto size = decodedBytesOf(source)) total += size->bytes;
+    }
+    checkMemoryBudget(total, file, "modalities", "the sources decode to");
+}
+
 }  // namespace
 
 Scene readScene(const fs::path& file, const Progress& progress) {
@@ -427,6 +449,7 @@ Scene readScene(const fs::path& file, const Progress& progress) {
     text << in.rdbuf();
     if (text.str().size() > (64u << 20)) throw InputError(file, "", "too large for a scene file (over 64 MiB)");
     Parsed parsed = parseScene(parseJsonText(text.str(), file), file);
+    checkSourcesFitMemory(parsed, file);
 
     const std::size_t n = parsed.loads.size();
     for (std::size_t i = 0; i < n; ++i) {

@@ -7,6 +7,7 @@
 #include "io/MetaImageReader.h"
 #include "io/NiftiReader.h"
 #include "io/NrrdReader.h"
+#include "io/SourceSize.h"
 #include "io/TextFields.h"
 #include "io/TrackedSequenceReader.h"
 #include "io/VtiReader.h"
@@ -33,6 +34,7 @@ fusion::VolumeSequence readVolumeSequence(const std::filesystem::path& file, con
     // must be a regular file, never a FIFO or a device (reading one would wait or never end).
     if (!std::filesystem::is_directory(file, ec) || format != cineFormatOf(file)) requireRegularFile(file);
     registerInput(file);  // no output of this command may replace it
+    if (const auto size = decodedBytesOf(file)) checkMemoryBudget(size->bytes, file, size->field, "its frames decode to");
     fusion::VolumeSequence seq;
     if (format == "NIfTI") {
         seq = readNifti(file, progress);

@@ -8,6 +8,7 @@
 
 #include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
+#include "io/SourceSize.h"
 #include "io/output/OutputFile.h"
 #include "render/GlContext.h"
 
@@ -23,6 +24,9 @@ int runBench(const BenchArgs& args) {
     o.size = parseSize(args.size);
     o.frames = args.frames;
     ConsoleProgress progress;
+    if (args.input.empty())  // the phantom is built in memory: bounded before it is
+        io::checkMemoryBudget(std::uint64_t(args.volume) * args.volume * args.volume * 2u * std::uint64_t(args.phases),
+                              "phantom", "--volume/--phases", "the phantom's uint16 voxels need");
     // Without a file: the phantom built in memory (as phasecast-gpu does), optionally fused.
     fusion::Scene scene = args.input.empty() ? bench::phantomMrScene(args.volume, args.phases)
                                              : loadScene(args.input, std::ref(progress));

@@ -7,12 +7,24 @@
 
 #include "io/InputError.h"
 #include "io/PhantomScene.h"
+#include "io/SourceSize.h"
+
+#include "Options.h"
 
 #include <cstdio>
 
 namespace phasecast::app {
 
 int runPhantom(const PhantomArgs& args) {
+    // Refused at once, before a voxel is made: the frames, and a second interleaved copy while
+    // the NIfTI writer runs; and never a file larger than phasecast itself reads back.
+    const std::uint64_t voxelBytes = std::uint64_t(args.size) * args.size * args.size * 2u * std::uint64_t(args.phases);
+    if (voxelBytes > io::MaxImageBytes)
+        throw UsageError("phantom: " + std::to_string(args.size) + "^3 voxels x " + std::to_string(args.phases) +
+                         " phases of uint16 would need " + std::to_string(voxelBytes >> 20) + " MiB; phasecast reads images up to " +
+                         std::to_string(io::MaxImageBytes >> 20) + " MiB (choose a smaller --size or fewer --phases)");
+    io::checkMemoryBudget(2 * voxelBytes, args.outDir / "mr.nii.gz", "--size/--phases",
+                          "the phantom (" + std::to_string(voxelBytes >> 20) + " MiB of uint16 voxels, twice while written) needs");
     ConsoleProgress progress;
     io::PhantomSceneOptions o;
     o.overwrite = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
