@@ -62,7 +62,8 @@ fusion::Scene loadScene(const std::filesystem::path& file, const io::Progress& p
 std::filesystem::path demoScenePath(const DemoOptions& options, const io::Progress& progress) {
     const std::filesystem::path dir = demoCacheDir(options);
     const std::filesystem::path scene = dir / "scene.json";
-    if (!std::filesystem::exists(scene)) {
+    std::error_code ec;
+    if (!std::filesystem::exists(scene, ec)) {
         io::PhantomSceneOptions o;
         o.mr.size = options.size;
         o.mr.phases = options.phases;

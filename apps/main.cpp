@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 
 using namespace phasecast;
 
@@ -128,6 +129,10 @@ int main(int argc, char** argv) {
     } catch (const render::ShaderError& e) {
         std::fprintf(stderr, "phasecast: shader: %s\n", e.what());
         return 4;
+    } catch (const std::filesystem::filesystem_error& e) {
+        // Every output goes through io/output (exit 5); what is left is reading: bad input.
+        std::fprintf(stderr, "phasecast: %s: %s\n", e.path1().string().c_str(), e.code().message().c_str());
+        return 3;
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "phasecast: out of memory\n");
         return 3;

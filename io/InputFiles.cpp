@@ -21,7 +21,7 @@ std::string notRegularReason(const fs::path& file) {
         const int e = errno;
         struct stat link {};
         if (e == ENOENT && ::lstat(file.c_str(), &link) == 0) return "a symbolic link to nothing (no such file)";
-        return e == ENOENT ? std::string("no such file") : std::error_code(e, std::generic_category()).message();
+        return e == ENOENT ? std::string("no such file") : "cannot be reached: " + std::error_code(e, std::generic_category()).message();
     }
     if (S_ISREG(st.st_mode)) return "";
     if (S_ISDIR(st.st_mode)) return "a folder, expected a file";
@@ -33,7 +33,7 @@ std::string notRegularReason(const fs::path& file) {
 
 // "is a FIFO, ..." or "no such file" as a sentence's end.
 std::string asPredicate(const std::string& reason) {
-    if (reason.rfind("no such", 0) == 0 || reason.rfind("a symbolic", 0) == 0) return reason;
+    if (reason.rfind("no such", 0) == 0 || reason.rfind("a symbolic", 0) == 0 || reason.rfind("cannot", 0) == 0) return reason;
     std::string text = "is ";
     text.append(reason);
     return text;

@@ -5,12 +5,59 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 namespace phasecast::io {
 
+namespace {
+// Where the parser is, as a JSON pointer, kept up to date from the parser's events: nlohmann
+// refuses a number out of range (1e999) without saying where it was.
+class PointerTracker {
+public:
+    bool onEvent(Json::parse_event_t event, const Json& parsed) {
+        using E = Json::parse_event_t;
+        switch (event) {
+        case E::object_start: levels_.push_back({false, "", 0}); break;
+        case E::array_start: levels_.push_back({true, "", 0}); break;
+        case E::key:
+            if (!levels_.empty() && parsed.is_string()) levels_.back().key = parsed.get<std::string>();
+            break;
+        case E::object_end:
+        case E::array_end:
+            if (!levels_.empty()) levels_.pop_back();
+            [[fallthrough]];
+        case E::value:
+            if (!levels_.empty() && levels_.back().array) ++levels_.back().count;
+            break;
+        }
+        return true;
+    }
+    std::string pointer() const {
+        std::string p;
+        for (const Level& l : levels_) p = l.array ? childPointer(p, l.count) : childPointer(p, l.key);
+        return p.empty() ? "/" : p;
+    }
+
+private:
+    struct Level {
+        bool array;
+        std::string key;
+        std::size_t count;
+    };
+    std::vector<Level> levels_;
+};
+}  // namespace
+
 Json parseJsonText(const std::string& text, const std::filesystem::path& file) {
+    PointerTracker where;
     try {
-        return Json::parse(text);
+        return Json::parse(text, [&](int, Json::parse_event_t event, Json& parsed) { return where.onEvent(event, parsed); });
+    } catch (const Json::out_of_range& e) {
+        // "[json.exception.out_of_range.406] number overflow parsing '1e999'": keep the token.
+        std::string what = e.what();
+        const std::size_t bracket = what.find("] ");
+        if (bracket != std::string::npos) what = what.substr(bracket + 2);
+        throw InputError(file, where.pointer(), what + " (expected a finite number)");
     } catch (const Json::parse_error& e) {
         // e.byte is the 1-based offset of the character where parsing stopped.
         std::size_t line = 1, column = 1;

@@ -1,6 +1,7 @@
 #include "io/PhaseTransformList.h"
 
 #include "io/InputError.h"
+#include "io/JsonFields.h"
 #include "io/InputFiles.h"
 #include "io/ItkTransformFile.h"
 #include "io/MatrixText.h"
@@ -16,12 +17,10 @@ fusion::Registration readPhaseTransformList(const std::filesystem::path& file) {
     requireRegularFile(file);
     std::ifstream in(file);
     if (!in) throw InputError(file, "", "cannot open");
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(file, "JSON", std::string("not valid JSON: ") + e.what());
-    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    // Syntax errors by line and column, numbers out of range by JSON pointer.
+    const nlohmann::json j = parseJsonText(text.str(), file);
     if (!j.is_object() || j.value("format", std::string()) != "phasecast-phase-transforms")
         throw InputError(file, "format", "expected \"phasecast-phase-transforms\"");
     if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != 1)

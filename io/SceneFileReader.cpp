@@ -440,7 +440,6 @@ void checkSourcesFitMemory(const Parsed& parsed, const fs::path& file) {
 
 Scene readScene(const fs::path& file, const Progress& progress) {
     std::error_code ec;
-    if (!fs::exists(file, ec)) throw InputError(file, "", "no such file");
     requireRegularFile(file);
     registerInput(file);
     std::ifstream in(file, std::ios::binary);

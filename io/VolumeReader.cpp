@@ -28,7 +28,8 @@ std::string volumeFormatOf(const std::filesystem::path& file) {
 
 fusion::VolumeSequence readVolumeSequence(const std::filesystem::path& file, const Progress& progress) {
     std::error_code ec;
-    if (!std::filesystem::exists(file, ec)) throw InputError(file, "", "no such file or directory");
+    if (!std::filesystem::exists(file, ec))
+        throw InputError(file, "", ec ? "cannot be reached: " + ec.message() : std::string("no such file or directory"));
     const std::string format = volumeFormatOf(file);
     // Folders only where a format is a folder (DICOM series, numbered pictures); anything else
     // must be a regular file, never a FIFO or a device (reading one would wait or never end).

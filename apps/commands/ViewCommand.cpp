@@ -26,7 +26,9 @@ int runView(const ViewArgs& args) {
     o.title = args.input.empty() ? "phasecast - demo" : "phasecast - " + args.input;
     const std::filesystem::path file = args.input;
     // A missing file is refused at once (exit 3); one that fails to parse is shown in the window.
-    if (!file.empty() && !std::filesystem::exists(file)) throw io::InputError(file, "", "no such file");
+    std::error_code ec;
+    if (!file.empty() && !std::filesystem::exists(file, ec))
+        throw io::InputError(file, "", ec ? "cannot be reached: " + ec.message() : std::string("no such file"));
     Viewer viewer(file.empty() ? SceneSource([](const io::Progress& p) { return demoScene({}, p); })
                                : SceneSource([file](const io::Progress& p) { return loadScene(file, p); }),
                   file, o);

@@ -23,7 +23,8 @@ std::filesystem::path uniqueScreenshotName() {
     char stamp[32];
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
     std::filesystem::path p = std::string("phasecast-") + stamp + ".png";
-    for (int i = 2; std::filesystem::exists(p); ++i) p = std::string("phasecast-") + stamp + "-" + std::to_string(i) + ".png";
+    std::error_code ec;
+    for (int i = 2; std::filesystem::exists(p, ec); ++i) p = std::string("phasecast-") + stamp + "-" + std::to_string(i) + ".png";
     return p;
 }
 
