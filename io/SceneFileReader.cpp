@@ -433,7 +433,7 @@ void checkSourcesFitMemory(const Parsed& parsed, const fs::path& file) {
             pending.isVolume ? parsed.scene.volumes[pending.layer].source : parsed.scene.planes[pending.layer].source;
         if (const auto size = decodedBytesOf(source)) total += size->bytes;
     }
-    checkMemoryBudget(total, file, "modalities", "the sources decode to");
+    checkMemoryBudget(total, file, "/modalities", "the sources decode to");
 }
 
 }  // namespace

@@ -34,23 +34,28 @@ void removeFolderSafely(const char* path) noexcept {
     const int fd = ::open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd >= 0) {
         alignas(8) char buffer[4096];
-        for (;;) {
-            const long n = ::syscall(SYS_getdents64, fd, buffer, sizeof buffer);
-            if (n <= 0) break;
-            for (long at = 0; at < n;) {
-                struct Entry {
-                    std::uint64_t ino;
-                    std::int64_t off;
-                    unsigned short reclen;
-                    unsigned char type;
-                    char name[1];
-                };
-                const auto* e = reinterpret_cast<const Entry*>(buffer + at);
-                if (std::strcmp(e->name, ".") != 0 && std::strcmp(e->name, "..") != 0) ::unlinkat(fd, e->name, 0);
-                at += e->reclen;
-            }
-            // Entries were removed under the cursor: start again from the beginning.
+        // Passes over the folder until one finds nothing left but "." and "..": entries removed
+        // under the cursor may make a pass miss some.
+        for (bool removed = true; removed;) {
+            removed = false;
             ::lseek(fd, 0, SEEK_SET);
+            for (;;) {
+                const long n = ::syscall(SYS_getdents64, fd, buffer, sizeof buffer);
+                if (n <= 0) break;
+                for (long at = 0; at < n;) {
+                    struct Entry {
+                        std::uint64_t ino;
+                        std::int64_t off;
+                        unsigned short reclen;
+                        unsigned char type;
+                        char name[1];
+                    };
+                    const auto* e = reinterpret_cast<const Entry*>(buffer + at);
+                    if (std::strcmp(e->name, ".") != 0 && std::strcmp(e->name, "..") != 0 && ::unlinkat(fd, e->name, 0) == 0)
+                        removed = true;
+                    at += e->reclen;
+                }
+            }
         }
         ::close(fd);
     }

@@ -9,3 +9,14 @@ target_link_libraries(phasecast_e2e_tests PRIVATE phasecast_io phasecast_render 
 target_compile_definitions(phasecast_e2e_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
 add_dependencies(phasecast_e2e_tests phasecast)
 gtest_discover_tests(phasecast_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
+
+# Fault injection (issue 10): a full disk through an LD_PRELOAD shim (containers rarely let a
+# test mount a tmpfs), file size limits, signals, permissions, links; inputs and resource bounds.
+add_library(phasecast_write_failure_shim SHARED WriteFailureShim.c)
+target_link_libraries(phasecast_write_failure_shim PRIVATE ${CMAKE_DL_LIBS})
+add_executable(phasecast_fault_tests SafeOutputTest.cpp InputBoundsTest.cpp)
+target_link_libraries(phasecast_fault_tests PRIVATE phasecast_io phasecast_test_support)
+target_compile_definitions(phasecast_fault_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>"
+                           PHASECAST_WRITE_FAILURE_SHIM="$<TARGET_FILE:phasecast_write_failure_shim>")
+add_dependencies(phasecast_fault_tests phasecast phasecast_write_failure_shim)
+gtest_discover_tests(phasecast_fault_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
