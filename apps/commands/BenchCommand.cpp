@@ -3,6 +3,7 @@
 #include "Commands.h"
 
 #include "ConsoleProgress.h"
+#include "GpuFit.h"
 #include "Options.h"
 #include "SceneLoading.h"
 
@@ -36,6 +37,7 @@ int runBench(const BenchArgs& args) {
     auto context = render::HeadlessContext::create();
     render::requireGl45();
     std::printf("GL_RENDERER %s\n", render::glRendererString().c_str());
+    checkSceneFitsGpu(scene);
     bench::BenchReport report = bench::runBenchmark(scene, o);
     report.context = context->description();
     std::printf("%s", report.table().c_str());

@@ -4,6 +4,7 @@
 #include "Commands.h"
 
 #include "ConsoleProgress.h"
+#include "GpuFit.h"
 #include "MovieExport.h"
 #include "Options.h"
 #include "SceneLoading.h"
@@ -31,8 +32,10 @@ int renderMovie(const fusion::Scene& scene, const RenderArgs& args, ivec2 size, 
     MovieExport movie(scene, request);  // refuses an existing file before the GPU work
     auto context = render::HeadlessContext::create();
     render::requireGl45();
+    checkSceneFitsGpu(scene);  // exit 4 with the sizes, before a texture is made
     render::GpuScene gpu;
     gpu.sync(scene, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
+    checkUploadSucceeded(scene);
     progress.finish();
     render::RayCaster caster;
     while (movie.step(caster, gpu)) progress(movie.progress(), "rendering the movie");
@@ -80,8 +83,10 @@ int runRender(const RenderArgs& args) {
     auto context = render::HeadlessContext::create();
     render::requireGl45();
     const auto uploadStarted = std::chrono::steady_clock::now();
+    checkSceneFitsGpu(scene);  // exit 4 with the sizes, before a texture is made
     render::GpuScene gpu;
     gpu.sync(scene, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
+    checkUploadSucceeded(scene);
     glFinish();
     progress.finish();
     const double uploadSeconds = secondsSince(uploadStarted);

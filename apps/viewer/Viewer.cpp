@@ -3,6 +3,7 @@
 #include "viewer/ViewerState.h"
 
 #include "Options.h"
+#include "GpuFit.h"
 #include "io/InputError.h"
 #include "io/output/OutputError.h"
 #include "io/PngWriter.h"
@@ -42,6 +43,7 @@ void drawInterfaceOnly(ViewerState& s, const std::function<void()>& panels) {
 
 // Uploads what the scene holds to the GPU, drawing progress between frames.
 void upload(ViewerState& s) {
+    checkSceneFitsGpu(s.scene);  // a texture that does not fit: exit 4 with the sizes
     std::size_t shown = 0;
     s.gpu->sync(s.scene, [&](std::size_t done, std::size_t total) {
         if (s.options.capture.empty() && (done == total || done - shown >= std::max<std::size_t>(1, total / 50))) {

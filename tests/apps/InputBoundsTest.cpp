@@ -2,7 +2,8 @@
 // FIFO, a device or a folder where a file is expected; a scene over the renderer's limits and
 // sources over the host memory budget, refused from the scene file and the headers before any
 // voxel is read (bounded by time and peak memory); the oversized phantom refused at once; a
-// JSON number out of range and an input behind a closed folder named with their reason.
+// JSON number out of range and an input behind a closed folder named with their reason; a
+// texture larger than the GPU takes refused with exit 4.
 #include "ChildProcess.h"
 
 #include "support/TestData.h"
@@ -171,6 +172,18 @@ TEST_F(InputBounds, AnInputBehindAClosedFolderSaysPermissionDenied) {
     const ChildResult r = run("info " + quoted(dir / "closed" / "v.mhd"), 20s, prefix);
     EXPECT_EQ(r.exitCode, 3) << r.output;
     EXPECT_NE(r.output.find("Permission denied"), std::string::npos) << r.output;
+}
+
+TEST_F(InputBounds, ATextureThatDoesNotFitGivesExit4WithTheSizes) {
+    // 16400 voxels along x: beyond GL_MAX_3D_TEXTURE_SIZE everywhere (llvmpipe 2048, GPUs 16384),
+    // though only 64 KiB.
+    writeAll(dir / "wide.raw", std::string(16400 * 2 * 2, '\x40'));
+    writeAll(dir / "wide.mhd", "ObjectType = Image\nNDims = 3\nDimSize = 16400 2 2\nElementType = MET_UCHAR\nElementDataFile = wide.raw\n");
+    const ChildResult r = run("render " + quoted(dir / "wide.mhd") + " --out " + quoted(dir / "out") + " --quiet");
+    EXPECT_EQ(r.exitCode, 4) << r.output;
+    EXPECT_NE(r.output.find("16400 x 2 x 2 voxels"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("GL_MAX_3D_TEXTURE_SIZE"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out" / "phase_000.png")) << "never a black picture";
 }
 
 }  // namespace

@@ -1,0 +1,76 @@
+#include "GpuFit.h"
+
+#include "render/GlContext.h"
+
+#include <epoxy/gl.h>
+
+#include <string>
+
+namespace phasecast::app {
+
+namespace {
+
+constexpr GLenum GpuMemoryAvailableNvx = 0x9049;  // GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX, KiB
+constexpr GLenum TextureFreeMemoryAti = 0x87FC;   // GL_TEXTURE_FREE_MEMORY_ATI, KiB (4 values)
+
+std::string mib(std::uint64_t bytes) { return std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB"; }
+
+std::string dimsText(const ivec3& d) { return std::to_string(d.x) + " x " + std::to_string(d.y) + " x " + std::to_string(d.z); }
+
+// What the driver says is free, in bytes; 0 when it does not say.
+std::uint64_t reportedFreeBytes() {
+    GLint kib[4] = {0, 0, 0, 0};
+    if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) glGetIntegerv(GpuMemoryAvailableNvx, kib);
+    else if (epoxy_has_gl_extension("GL_ATI_meminfo")) glGetIntegerv(TextureFreeMemoryAti, kib);
+    return kib[0] > 0 ? std::uint64_t(kib[0]) * 1024u : 0;
+}
+
+}  // namespace
+
+std::uint64_t sceneTextureBytes(const fusion::Scene& scene) {
+    std::uint64_t bytes = 0;
+    for (const auto& v : scene.volumes)
+        if (v.sequence)
+            bytes += std::uint64_t(v.sequence->geometry.voxelCount()) * fusion::bytesPerScalar(v.sequence->scalarType) *
+                     v.sequence->frameCount();
+    for (const auto& p : scene.planes)
+        if (p.images)
+            bytes += std::uint64_t(p.images->geometry.dims.x) * std::uint64_t(p.images->geometry.dims.y) * 4u * p.images->frameCount();
+    return bytes;
+}
+
+void checkSceneFitsGpu(const fusion::Scene& scene) {
+    GLint max3d = 0, max2d = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max2d);
+    for (const auto& v : scene.volumes) {
+        if (!v.sequence) continue;
+        const ivec3 d = v.sequence->geometry.dims;
+        if (max3d > 0 && (d.x > max3d || d.y > max3d || d.z > max3d))
+            throw render::ContextError("the volume \"" + v.name + "\" (" + dimsText(d) + " voxels) does not fit a 3D texture: " +
+                                       render::glRendererString() + " takes at most " + std::to_string(max3d) +
+                                       " per axis (GL_MAX_3D_TEXTURE_SIZE)");
+    }
+    for (const auto& p : scene.planes) {
+        if (!p.images) continue;
+        const ivec3 d = p.images->geometry.dims;
+        if (max2d > 0 && (d.x > max2d || d.y > max2d))
+            throw render::ContextError("the plane \"" + p.name + "\" (" + std::to_string(d.x) + " x " + std::to_string(d.y) +
+                                       " pixels) does not fit a 2D texture: at most " + std::to_string(max2d) +
+                                       " per axis (GL_MAX_TEXTURE_SIZE)");
+    }
+    const std::uint64_t needed = sceneTextureBytes(scene), available = reportedFreeBytes();
+    if (available > 0 && needed > available)
+        throw render::ContextError("the scene's frames need " + mib(needed) + " of GPU memory; " + render::glRendererString() +
+                                   " has " + mib(available) + " free");
+}
+
+void checkUploadSucceeded(const fusion::Scene& scene) {
+    bool outOfMemory = false;
+    for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError()) outOfMemory = outOfMemory || e == GL_OUT_OF_MEMORY;
+    if (outOfMemory)
+        throw render::ContextError("the GPU ran out of memory uploading the scene's frames (" + mib(sceneTextureBytes(scene)) +
+                                   " of textures on " + render::glRendererString() + ")");
+}
+
+}  // namespace phasecast::app
