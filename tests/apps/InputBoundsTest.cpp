@@ -28,7 +28,8 @@ std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 void writeAll(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
 
 ChildResult run(const std::string& arguments, std::chrono::seconds deadline = 60s, const std::string& prefix = "") {
-    const fs::path log = fs::temp_directory_path() / "phasecast-tests" / "input-bounds.log";
+    // One log per process: ctest runs the tests as separate processes, several at once.
+    const fs::path log = fs::temp_directory_path() / "phasecast-tests" / ("input-bounds-" + std::to_string(::getpid()) + ".log");
     return ChildProcess(prefix + quoted(PHASECAST_BINARY) + " " + arguments, log.string()).wait(deadline);
 }
 

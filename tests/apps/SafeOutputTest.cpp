@@ -56,13 +56,19 @@ std::string unprivileged() { return ::geteuid() == 0 ? "setpriv --reuid=65534 --
 class SafeOutput : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        root() = test::scratchDir("safe-output");
+        // One folder per process: ctest runs each test as its own process, several at once.
+        root() = test::scratchDir("safe-output-" + std::to_string(::getpid()));
         fs::permissions(root(), fs::perms::all & ~(fs::perms::group_write | fs::perms::others_write));
         // The phantom at 60 bpm (one beat a second); 16 phases of 24^3 voxels.
         const ChildResult r = ChildProcess(binary() + " phantom --out " + quoted(root() / "ph") + " --size 24 --phases 16",
                                            (root() / "phantom.log").string())
                                   .wait(120s);
         ASSERT_EQ(r.exitCode, 0) << r.output;
+    }
+    static void TearDownTestSuite() {
+        std::error_code ec;
+        for (const auto& e : fs::recursive_directory_iterator(root(), ec)) fs::permissions(e.path(), fs::perms::owner_all, fs::perm_options::add, ec);
+        fs::remove_all(root(), ec);
     }
     static fs::path& root() {
         static fs::path r;
