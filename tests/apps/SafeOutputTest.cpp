@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 
@@ -144,6 +145,13 @@ TEST_F(SafeOutput, FileSizeLimitRefusesWithExit5InsteadOfATruncatedFile) {
     EXPECT_TRUE(fs::is_empty(out));
 }
 
+// The last percentage a progress line "WHAT   N%" shows in a log (ConsoleProgress), or -1.
+int progressOf(const std::string& log, const std::string& what) {
+    const std::size_t at = log.rfind(what);
+    if (at == std::string::npos || log.size() < at + 45) return -1;
+    return std::atoi(log.substr(at + 40, 5).c_str());  // the text fills 40 columns, then " NNN%"
+}
+
 // Interrupts a run once `started` holds, and checks how it ended.
 ChildResult interrupt(ChildProcess& child, int signal, const std::function<bool()>& started) {
     const auto until = std::chrono::steady_clock::now() + 120s;
@@ -159,14 +167,14 @@ TEST_F(SafeOutput, SignalsMidMovieLeaveTheOldMovieAndNoTemporary) {
         const fs::path out = folder("signal-movie");
         const fs::path movie = out / "beat.avi";
         writeAll(movie, "the movie the user had");
-        // 30 beats at 25 fps: 750 frames, long enough to be interrupted while it writes.
+        // 20 beats at 25 fps: 500 frames, long enough to be interrupted while it writes them.
+        const fs::path log = root() / "signal.log";
         ChildProcess child(binary() + " render " + quoted(scene()) + " --movie " + quoted(movie) +
-                               " --size 96x64 --cycles 30 --quiet --overwrite",
-                           (root() / "signal.log").string());
+                               " --size 96x64 --cycles 20 --overwrite",
+                           log.string());
+        // Interrupted once its progress line says frames are being rendered, into a temporary.
         const ChildResult r = interrupt(child, sig, [&] {
-            for (const fs::path& t : temporariesIn(out))
-                if (std::error_code ec; fs::file_size(t, ec) > 4096) return true;  // frames are being written
-            return false;
+            return progressOf(readAll(log), "rendering the movie") >= 3 && !temporariesIn(out).empty();
         });
         EXPECT_EQ(r.signal, sig) << "ends by the signal's default action: " << r.output;
         EXPECT_EQ(readAll(movie), "the movie the user had");
