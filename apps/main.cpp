@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
     infoCmd->add_flag("--json", info.json, "print JSON");
     infoCmd->add_option("--calibration", info.calibration, "PLUS device-set XML or transform file (ImageToProbe)");
     infoCmd->add_option("--bpm", info.bpm, "heart rate for frame phases from timestamps")->check(CLI::Range(1.0, 400.0));
+    infoCmd->add_option("--voxel", info.voxel, "I J K [FRAME]: also print the physical value of that voxel (index as stored)")
+        ->expected(3, 4);
 
     app::SimulateArgs simulate;
     auto* simulateCmd = cli.add_subcommand("simulate-us", "cut simulated ultrasound planes from an MR sequence at known poses");

@@ -42,7 +42,9 @@ Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::
     const VolumeGeometry& g = scene.volumes[0].sequence->geometry;
     const int coarse = sp.z >= sp.x && sp.z >= sp.y ? 2 : (sp.y >= sp.x ? 1 : 0);
     if (sp[coarse] > 1.5 * std::min({sp.x, sp.y, sp.z}) && g.dims[coarse] > 1) {
-        const dvec3 axis = g.direction[coarse];
+        // Along the slice axis of the grid's right-handed twin: a left-handed grid (NIfTI qfac
+        // = -1, ACDC) is the same stack with its k order reversed and must be viewed alike.
+        const dvec3 axis = g.direction[coarse] * (glm::determinant(g.direction) < 0.0 ? -1.0 : 1.0);
         const int rows = coarse == 2 ? 1 : 2;  // the second in-plane axis runs down the image
         const dvec3 rowAxis = g.direction[rows];
         scene.camera.eye = scene.camera.target - axis * scene.camera.distance();

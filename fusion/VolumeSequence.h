@@ -44,6 +44,15 @@ const char* phaseSourceName(PhaseSource source);
 
 using FrameData = std::shared_ptr<const std::vector<std::byte>>;
 
+// How a reader read a file, for `phasecast info`: the path it took through the format
+// ("NIfTI-2, qform (qfac -1)", "DICOM enhanced multi-frame"), the DICOM SOP class UID when the
+// file has one, and notes on what it accepted without using (bytes after the data).
+struct ReadReport {
+    std::string path;
+    std::string sopClassUid;
+    std::vector<std::string> notes;
+};
+
 class VolumeSequence {
 public:
     VolumeGeometry geometry;
@@ -63,6 +72,7 @@ public:
     // End-diastole / end-systole frame indices (0-based) when the data says so, else -1.
     int endDiastoleFrame = -1;
     int endSystoleFrame = -1;
+    ReadReport readReport;
 
     std::size_t frameCount() const { return frames.size(); }
     std::size_t bytesPerFrame() const;

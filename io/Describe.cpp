@@ -1,5 +1,6 @@
 #include "io/Describe.h"
 
+#include "io/InputError.h"
 #include "io/VolumeReader.h"
 
 #include <cstdio>
@@ -35,7 +36,24 @@ nlohmann::json describeSequence(const VolumeSequence& s) {
     j["phaseSource"] = phaseSourceName(s.phaseSource);
     j["endDiastoleFrame"] = s.endDiastoleFrame >= 0 ? nlohmann::json(s.endDiastoleFrame) : nlohmann::json(nullptr);
     j["endSystoleFrame"] = s.endSystoleFrame >= 0 ? nlohmann::json(s.endSystoleFrame) : nlohmann::json(nullptr);
+    j["readingPath"] = s.readReport.path;
+    j["sopClassUid"] = s.readReport.sopClassUid.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.readReport.sopClassUid);
+    j["notes"] = s.readReport.notes;
     return j;
+}
+
+// The physical value of each component of one voxel, as `info --voxel` prints it.
+nlohmann::json describeVoxel(const VolumeSequence& s, const std::vector<long long>& v, const std::filesystem::path& file) {
+    const ivec3 d = s.geometry.dims;
+    const long long frame = v.size() > 3 ? v[3] : 0;
+    if (v.size() < 3 || v.size() > 4 || v[0] < 0 || v[0] >= d.x || v[1] < 0 || v[1] >= d.y || v[2] < 0 || v[2] >= d.z || frame < 0 ||
+        frame >= (long long)s.frameCount())
+        throw InputError(file, "--voxel", "the index lies outside the grid of " + std::to_string(d.x) + " x " + std::to_string(d.y) +
+                                              " x " + std::to_string(d.z) + " voxels x " + std::to_string(s.frameCount()) + " frame(s)");
+    const std::size_t index = (std::size_t(v[2]) * std::size_t(d.y) + std::size_t(v[1])) * std::size_t(d.x) + std::size_t(v[0]);
+    nlohmann::json values = nlohmann::json::array();
+    for (int c = 0; c < s.components; ++c) values.push_back(s.value(std::size_t(frame), index, c));
+    return {{"index", {v[0], v[1], v[2]}}, {"frame", frame}, {"values", values}};
 }
 
 nlohmann::json describeTracking(const TrackedSequence& t) {
@@ -84,7 +102,7 @@ std::string numbers(const nlohmann::json& a, int precision = 4) {
 
 }  // namespace
 
-nlohmann::json describe(const std::filesystem::path& file, const TrackedSequenceOptions& options) {
+nlohmann::json describe(const std::filesystem::path& file, const TrackedSequenceOptions& options, const std::vector<long long>& voxel) {
     nlohmann::json j;
     j["infoVersion"] = 1;
     j["file"] = file.string();
@@ -93,8 +111,11 @@ nlohmann::json describe(const std::filesystem::path& file, const TrackedSequence
         const TrackedSequence t = readTrackedSequence(file, options);
         j.update(describeSequence(t.images));
         j["tracked"] = describeTracking(t);
+        if (!voxel.empty()) j["voxel"] = describeVoxel(t.images, voxel, file);
     } else {
-        j.update(describeSequence(readVolumeSequence(file)));
+        const VolumeSequence s = readVolumeSequence(file);
+        j.update(describeSequence(s));
+        if (!voxel.empty()) j["voxel"] = describeVoxel(s, voxel, file);
     }
     return j;
 }
@@ -115,6 +136,13 @@ std::string describeText(const nlohmann::json& j) {
     out << "  phases       " << numbers(j["framePhases"], 2) << "  (" << j.value("phaseSource", std::string()) << ")\n";
     if (!j["endDiastoleFrame"].is_null())
         out << "  ED / ES      frame " << j["endDiastoleFrame"].get<int>() << " / " << j["endSystoleFrame"].dump() << "\n";
+    if (!j.value("readingPath", std::string()).empty()) out << "  read as      " << j["readingPath"].get<std::string>() << "\n";
+    if (j.contains("sopClassUid") && j["sopClassUid"].is_string()) out << "  SOP class    " << j["sopClassUid"].get<std::string>() << "\n";
+    if (j.contains("notes"))
+        for (const auto& note : j["notes"]) out << "  note         " << note.get<std::string>() << "\n";
+    if (j.contains("voxel"))
+        out << "  voxel        " << numbers(j["voxel"]["index"]) << " frame " << j["voxel"]["frame"].get<long long>() << ": "
+            << numbers(j["voxel"]["values"], 6) << "\n";
     if (j.contains("tracked")) {
         const auto& t = j["tracked"];
         out << "  tracking     " << t.value("imageOkFrames", 0) << " of " << j.value("frames", 0) << " images OK\n";

@@ -8,12 +8,16 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace phasecast::io {
 
 // Reads the file (any format readVolumeSequence reads; PLUS sequences also with their
-// transforms) and describes it. Throws InputError for a bad file.
-nlohmann::json describe(const std::filesystem::path& file, const TrackedSequenceOptions& options = {});
+// transforms) and describes it. With `voxel` = {i, j, k} or {i, j, k, frame} (index as stored),
+// adds that voxel's physical values ("voxel"). Throws InputError for a bad file or a voxel
+// outside the grid.
+nlohmann::json describe(const std::filesystem::path& file, const TrackedSequenceOptions& options = {},
+                        const std::vector<long long>& voxel = {});
 
 // The same facts as lines of text for a terminal.
 std::string describeText(const nlohmann::json& description);

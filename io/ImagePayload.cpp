@@ -1,6 +1,7 @@
 #include "io/ImagePayload.h"
 
 #include "io/InputError.h"
+#include "io/TrailingData.h"
 
 #include <zlib.h>
 
@@ -53,24 +54,21 @@ std::uint64_t checkedImageBytes(const std::vector<std::uint64_t>& sizes, std::si
 
 namespace {
 
-std::vector<std::byte> readPlain(std::ifstream& in, const PayloadSource& src, std::uint64_t available,
-                                 std::uint64_t expected, const std::filesystem::path& header, const std::string& field) {
+std::vector<std::byte> readPlain(std::ifstream& in, const PayloadSource& src, std::uint64_t available, std::uint64_t expected,
+                                 const std::filesystem::path& header, const std::string& field, std::vector<std::string>* notes) {
     if (available < expected)
         throw InputError(header, field, "the header's sizes need " + std::to_string(expected) + " bytes of data but " +
                                             src.file.filename().string() + " holds " + std::to_string(available) +
                                             " (truncated file or wrong sizes)");
-    if (src.exactSize && available > expected)
-        throw InputError(header, field, "the header's sizes need " + std::to_string(expected) + " bytes of data but " +
-                                            src.file.filename().string() + " holds " + std::to_string(available) +
-                                            " (wrong sizes or type)");
+    noteTrailingData(notes, available - expected);
     std::vector<std::byte> out(expected);
     in.read(reinterpret_cast<char*>(out.data()), std::streamsize(expected));
     if (std::uint64_t(in.gcount()) != expected) throw InputError(src.file, "data", "read error");
     return out;
 }
 
-std::vector<std::byte> readDeflated(std::ifstream& in, const PayloadSource& src, std::uint64_t available,
-                                    std::uint64_t expected, const std::filesystem::path& header, const std::string& field) {
+std::vector<std::byte> readDeflated(std::ifstream& in, const PayloadSource& src, std::uint64_t available, std::uint64_t expected,
+                                    const std::filesystem::path& header, const std::string& field, std::vector<std::string>* notes) {
     std::uint64_t compressed = available;
     if (src.compressedBytes > 0) {
         if (src.compressedBytes > available)
@@ -112,9 +110,12 @@ std::vector<std::byte> readDeflated(std::ifstream& in, const PayloadSource& src,
                 if (rc == Z_STREAM_END && zs.avail_out == 1) break;
                 if (rc == Z_DATA_ERROR || rc == Z_NEED_DICT || rc == Z_MEM_ERROR)
                     throw InputError(src.file, "data", "the compressed stream is corrupt");
-                if (zs.avail_out == 0)
-                    throw InputError(header, field, "the compressed data holds more than the header's sizes (" +
-                                                        std::to_string(expected) + " bytes)");
+                if (zs.avail_out == 0) {
+                    // More data than the image needs: kept out of the image, with a note (the
+                    // rest of the stream is not inflated).
+                    noteTrailingData(notes, 1, false);
+                    break;
+                }
                 continue;
             }
             out.resize(std::size_t(std::min<std::uint64_t>(expected, std::uint64_t(out.size()) * 2)));
@@ -138,8 +139,8 @@ std::vector<std::byte> readDeflated(std::ifstream& in, const PayloadSource& src,
 
 }  // namespace
 
-std::vector<std::byte> readPayload(const PayloadSource& src, std::uint64_t expected,
-                                   const std::filesystem::path& header, const std::string& field) {
+std::vector<std::byte> readPayload(const PayloadSource& src, std::uint64_t expected, const std::filesystem::path& header,
+                                   const std::string& field, std::vector<std::string>* notes) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(src.file, ec))
         throw InputError(header, field == "data" ? "data" : "data file", "the data file " + src.file.string() + " does not exist");
@@ -150,8 +151,8 @@ std::vector<std::byte> readPayload(const PayloadSource& src, std::uint64_t expec
     if (!in) throw InputError(src.file, "", "cannot open");
     in.seekg(std::streamoff(src.offset));
     const std::uint64_t available = size - src.offset;
-    return src.compression == Compression::None ? readPlain(in, src, available, expected, header, field)
-                                                : readDeflated(in, src, available, expected, header, field);
+    return src.compression == Compression::None ? readPlain(in, src, available, expected, header, field, notes)
+                                                : readDeflated(in, src, available, expected, header, field, notes);
 }
 
 namespace {

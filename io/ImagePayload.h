@@ -1,5 +1,5 @@
 // The binary part of raw-data image formats (MetaImage, NRRD): reading exactly the number of
-// bytes a header promises, from an offset of the header file or from a separate data file,
+// bytes a header promises (more is noted, less refused), from an offset of the header file or from a separate data file,
 // plain or zlib/gzip-compressed, and converting the stored sample type to one the scene holds.
 // Every size is checked against the file before memory is committed: a compressed stream's
 // output buffer grows with what it actually inflates to, never to what a header claims.
@@ -28,13 +28,14 @@ struct PayloadSource {
     std::uint64_t offset = 0;     // first byte of the data in that file
     Compression compression = Compression::None;
     std::uint64_t compressedBytes = 0;  // 0 = up to the end of the file
-    bool exactSize = true;        // uncompressed: the file must end where the data ends
 };
 
 // Reads `expectedBytes` of image data. `header` and `sizeField` name the file and field an
-// error blames for a size disagreement (the header that promised the size).
-std::vector<std::byte> readPayload(const PayloadSource& source, std::uint64_t expectedBytes,
-                                   const std::filesystem::path& header, const std::string& sizeField);
+// error blames for a size disagreement (the header that promised the size). Less data is
+// refused; more is left unread with a note in `notes` (io/TrailingData.h: one rule for every
+// format).
+std::vector<std::byte> readPayload(const PayloadSource& source, std::uint64_t expectedBytes, const std::filesystem::path& header,
+                                   const std::string& sizeField, std::vector<std::string>* notes = nullptr);
 
 // Converts samples in place or into a new buffer of sceneTypeOf(type), swapping byte order
 // when the data is big-endian.

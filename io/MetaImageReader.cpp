@@ -157,7 +157,7 @@ VolumeSequence readMetaImage(const std::filesystem::path& file, const Progress& 
         throw InputError(file, "BinaryData", "ASCII MetaImage data is not supported");
 
     if (progress) progress(0.0, "reading MetaImage data");
-    std::vector<std::byte> data = toSceneSamples(readPayload(src, bytes, file, "DimSize"), stored, msb);
+    std::vector<std::byte> data = toSceneSamples(readPayload(src, bytes, file, "DimSize", &seq.readReport.notes), stored, msb);
     if (progress) progress(0.9, "splitting frames");
 
     const std::size_t frameBytes = data.size() / frames;

@@ -3,20 +3,9 @@
 #include "io/InputError.h"
 #include "io/NiftiHeaderCheck.h"
 #include "io/NiftiVoxels.h"
-#include "io/VtkErrorGuard.h"
-
-#include <vtkDataArray.h>
-#include <vtkImageData.h>
-#include <vtkMatrix4x4.h>
-#include <vtkNIFTIImageHeader.h>
-#include <vtkNIFTIImageReader.h>
-#include <vtkNew.h>
-#include <vtkPointData.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <thread>
 
 namespace phasecast::io {
 
@@ -33,8 +22,84 @@ ScalarType scalarTypeOfNifti(int datatype) {
     case 256: return ScalarType::Int8;
     case 4: return ScalarType::Int16;
     case 512: return ScalarType::UInt16;
-    default: return ScalarType::Float32;  // int32, uint32, float32, float64
+    default: return ScalarType::Float32;  // int32, uint32, int64, uint64, float32, float64
     }
+}
+
+// The qform of nifti1.h ("method 2"): a rotation from the quaternion (b, c, d), the voxel sizes
+// and qfac = pixdim[0] scaling the k axis, then qoffset. Voxel (i, j, k) stays voxel (i, j, k):
+// for qfac = -1 the reflection is a column of the matrix (det < 0), as nibabel and ITK keep it,
+// not a reversal of the slices (VTK's convention).
+dmat4 rasFromIndexByQform(const NiftiHeaderSummary& h) {
+    double b = h.quatern[0], c = h.quatern[1], d = h.quatern[2];
+    double a = 1.0 - (b * b + c * c + d * d);
+    if (a < 1e-7) {  // nifti1_io's rule: a nearly unit (b, c, d) is a 180-degree rotation
+        const double n = std::sqrt(b * b + c * c + d * d);
+        if (n > 0.0) b /= n, c /= n, d /= n;
+        a = 0.0;
+    } else {
+        a = std::sqrt(a);
+    }
+    const dmat3 r(dvec3(a * a + b * b - c * c - d * d, 2 * (b * c + a * d), 2 * (b * d - a * c)),   // column 0
+                  dvec3(2 * (b * c - a * d), a * a + c * c - b * b - d * d, 2 * (c * d + a * b)),   // column 1
+                  dvec3(2 * (b * d + a * c), 2 * (c * d - a * b), a * a + d * d - c * c - b * b));  // column 2
+    const double qfac = h.pixdim[0] < 0.0 ? -1.0 : 1.0;
+    dmat4 m(1.0);
+    m[0] = dvec4(r[0] * h.pixdim[1], 0.0);
+    m[1] = dvec4(r[1] * h.pixdim[2], 0.0);
+    m[2] = dvec4(r[2] * (qfac * h.pixdim[3]), 0.0);
+    m[3] = dvec4(h.qoffset[0], h.qoffset[1], h.qoffset[2], 1.0);
+    return m;
+}
+
+dmat4 rasFromIndexBySform(const NiftiHeaderSummary& h) {
+    dmat4 m(1.0);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r) m[c][r] = h.srow[r][c];
+    return m;
+}
+
+// The sform when its code is set, else the qform, else nifti1.h's "method 1" (spacing only, at
+// the origin; ANALYZE files). nibabel's get_best_affine takes the same order for coded forms.
+dmat4 rasFromIndex(const NiftiHeaderSummary& h, std::string& field, std::string& how) {
+    if (h.sformCode > 0) {
+        field = "srow_x";
+        how = "sform";
+        return rasFromIndexBySform(h);
+    }
+    if (h.qformCode > 0) {
+        field = "quatern_b";
+        how = h.pixdim[0] < 0.0 ? "qform (qfac -1)" : "qform";
+        return rasFromIndexByQform(h);
+    }
+    field = "pixdim";
+    how = "no qform or sform: spacing only";
+    dmat4 m(1.0);
+    for (int c = 0; c < 3; ++c) m[c][c] = h.dims[0] > c ? h.pixdim[c + 1] : 1.0;
+    return m;
+}
+
+VolumeGeometry niftiGeometry(const NiftiHeaderSummary& h, const ivec3& dims, const std::filesystem::path& file, std::string& how) {
+    std::string field;
+    const dmat4 lpsFromRas = glm::scale(dmat4(1.0), dvec3(-1.0, -1.0, 1.0));
+    const dmat4 worldFromIndex = lpsFromRas * rasFromIndex(h, field, how);
+    VolumeGeometry g;
+    g.dims = dims;
+    for (int c = 0; c < 3; ++c) {
+        dvec3 axis(worldFromIndex[c]);
+        // A 2D image may leave its third axis zero (pixdim[3] or srow column 0): the normal of
+        // its plane, 1 mm, right-handed, as the other readers place a 2D image.
+        if (c == 2 && h.dims[0] < 3 && !(glm::length(axis) > 0.0)) axis = glm::cross(g.direction[0], g.direction[1]);
+        const double len = glm::length(axis);
+        if (!(std::isfinite(len) && len > 0.0)) throw InputError(file, field, "the voxel axes are degenerate");
+        g.spacing[c] = len;
+        g.direction[c] = axis / len;
+    }
+    g.origin = dvec3(worldFromIndex[3]);
+    for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(g.origin[c])) throw InputError(file, field, "the origin is not finite");
+    if (std::abs(glm::determinant(g.direction)) < 1e-3) throw InputError(file, field, "the voxel axes are degenerate");
+    return g;
 }
 
 }  // namespace
@@ -45,66 +110,33 @@ VolumeSequence readNifti(const std::filesystem::path& file, const Progress& prog
         throw InputError(file, "dim[5]", "vector-valued NIfTI (dim[5] > 1) is not a volume sequence");
     if (progress) progress(0.0, "reading the NIfTI header");
 
-    // VTK reads the header and owns the conventions (sform/qform, qfac); the voxels are read
-    // below in one pass, frame by frame as the file stores them.
-    vtkNew<vtkNIFTIImageReader> reader;
-    VtkErrorGuard guard(reader);
-    reader->SetFileName(file.string().c_str());
-    reader->TimeAsVectorOn();
-    reader->UpdateInformation();
-    if (guard.failed()) throw InputError(file, "header", guard.message());
-
-    const ivec3 dims(header.dims[1], header.dims[0] >= 2 ? header.dims[2] : 1, header.dims[0] >= 3 ? header.dims[3] : 1);
-    const int frames = std::max(1, header.dims[0] >= 4 ? header.dims[4] : 1);
+    const ivec3 dims(int(header.dims[1]), header.dims[0] >= 2 ? int(header.dims[2]) : 1, header.dims[0] >= 3 ? int(header.dims[3]) : 1);
+    const int frames = std::max(1, header.dims[0] >= 4 ? int(header.dims[4]) : 1);
     const bool rgb = header.datatype == 128 || header.datatype == 2304;
     const int perFrame = rgb ? (header.datatype == 128 ? 3 : 4) : 1;
 
     VolumeSequence seq;
     seq.scalarType = scalarTypeOfNifti(header.datatype);
     seq.components = perFrame;
-    seq.rescaleSlope = reader->GetRescaleSlope() == 0.0 ? 1.0 : reader->GetRescaleSlope();
-    seq.rescaleIntercept = reader->GetRescaleSlope() == 0.0 ? 0.0 : reader->GetRescaleIntercept();
+    // nifti1.h: scl_slope 0 means no scaling; nibabel reads NaN the same way.
+    const bool scaled = header.sclSlope != 0.0 && !std::isnan(header.sclSlope);
+    seq.rescaleSlope = scaled ? header.sclSlope : 1.0;
+    seq.rescaleIntercept = scaled && !std::isnan(header.sclInter) ? header.sclInter : 0.0;
     if (!std::isfinite(seq.rescaleSlope) || !std::isfinite(seq.rescaleIntercept))
         throw InputError(file, "scl_slope", "rescale slope and intercept must be finite");
 
-    // Geometry: VTK data coordinates (origin + spacing * index) -> RAS through the sform
-    // (spacing factored out, slice order flipped for qfac = -1), then RAS -> LPS.
-    double spacing[3], origin[3];
-    reader->GetDataSpacing(spacing);
-    reader->GetDataOrigin(origin);
-    vtkMatrix4x4* m = reader->GetNIFTIHeader()->GetSFormCode() > 0 ? reader->GetSFormMatrix() : nullptr;
-    if (!m && reader->GetNIFTIHeader()->GetQFormCode() > 0) m = reader->GetQFormMatrix();
-    dmat4 rasFromData(1.0);
-    if (m)
-        for (int r = 0; r < 4; ++r)
-            for (int c = 0; c < 4; ++c) rasFromData[c][r] = m->GetElement(r, c);
-    dmat4 dataFromIndex(1.0);
-    for (int c = 0; c < 3; ++c) {
-        dataFromIndex[c][c] = spacing[c];
-        dataFromIndex[3][c] = origin[c];
-    }
-    const dmat4 lpsFromRas = glm::scale(dmat4(1.0), dvec3(-1.0, -1.0, 1.0));
-    const dmat4 worldFromIndex = lpsFromRas * rasFromData * dataFromIndex;
-    seq.geometry.dims = dims;
-    for (int c = 0; c < 3; ++c) {
-        const dvec3 axis(worldFromIndex[c]);
-        const double len = glm::length(axis);
-        if (!(std::isfinite(len) && len > 0.0))
-            throw InputError(file, m ? "srow/quatern" : "pixdim", "the voxel axes are degenerate");
-        seq.geometry.spacing[c] = len;
-        seq.geometry.direction[c] = axis / len;
-    }
-    seq.geometry.origin = dvec3(worldFromIndex[3]);
-    if (std::abs(glm::determinant(seq.geometry.direction)) < 1e-3)
-        throw InputError(file, "srow", "the sform axes are degenerate");
+    std::string how;
+    seq.geometry = niftiGeometry(header, dims, file, how);
+    seq.readReport.path = "NIfTI-" + std::to_string(header.version) + (header.compressed ? " (gzip)" : "") + ", " + how;
 
     // Frame time: pixdim[4] in the file's time unit (xyzt_units bits 3-5).
     const int timeUnit = header.xyztUnits & 0x38;
     const double unitMs = timeUnit == 8 ? 1000.0 : timeUnit == 16 ? 1.0 : timeUnit == 24 ? 1e-3 : 0.0;
-    if (frames > 1 && unitMs > 0.0 && header.pixdim[4] > 0.0) seq.frameTimeMs = header.pixdim[4] * unitMs;
+    if (frames > 1 && unitMs > 0.0 && header.pixdim[4] > 0.0 && std::isfinite(header.pixdim[4]))
+        seq.frameTimeMs = header.pixdim[4] * unitMs;
 
-    NiftiVoxels voxels{header, dims, frames, perFrame, reader->GetQFac() < 0.0};
-    seq.frames = readNiftiFrames(file, voxels, progress);
+    NiftiVoxels voxels{header, dims, frames, perFrame};
+    seq.frames = readNiftiFrames(file, voxels, progress, &seq.readReport.notes);
     seq.setEvenPhases();
     if (seq.frameTimeMs > 0.0) seq.phaseSource = PhaseSource::FileTiming;
     validateRead(seq, file);

@@ -1,6 +1,7 @@
 #include "io/NiftiVoxels.h"
 
 #include "io/InputError.h"
+#include "io/TrailingData.h"
 
 #include <libdeflate.h>
 #include <zlib.h>
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <thread>
 
 namespace phasecast::io {
@@ -28,43 +30,64 @@ std::vector<unsigned char> slurp(const std::filesystem::path& file) {
     return bytes;
 }
 
-// The uncompressed stream (header + voxels) of a .nii.gz, at least `needed` bytes of it.
-std::vector<unsigned char> inflateAll(const std::filesystem::path& file, std::uint64_t needed) {
-    const std::vector<unsigned char> packed = slurp(file);
-    if (packed.size() >= 18 && needed < (1ull << 32)) {
-        const std::uint32_t isize = std::uint32_t(packed[packed.size() - 4]) | std::uint32_t(packed[packed.size() - 3]) << 8 |
-                                    std::uint32_t(packed[packed.size() - 2]) << 16 | std::uint32_t(packed[packed.size() - 1]) << 24;
-        // The trailer is only a hint (a hostile file can claim 4 GiB): never allocate beyond
-        // what the header needs plus a little; a stream that is longer takes the path below.
-        std::vector<unsigned char> out(std::min<std::uint64_t>(std::max<std::uint64_t>(isize, needed), needed + (1u << 20)));
-        std::unique_ptr<libdeflate_decompressor, void (*)(libdeflate_decompressor*)> d(libdeflate_alloc_decompressor(),
-                                                                                   &libdeflate_free_decompressor);
-        std::size_t inUsed = 0, outUsed = 0;
-        const libdeflate_result r =
-            libdeflate_gzip_decompress_ex(d.get(), packed.data(), packed.size(), out.data(), out.size(), &inUsed, &outUsed);
-        if (r == LIBDEFLATE_SUCCESS && inUsed == packed.size() && outUsed >= needed) {
-            out.resize(outUsed);
-            return out;
-        }
-        if (r == LIBDEFLATE_BAD_DATA)
-            throw InputError(file, "data", "the gzip stream is corrupt or cut short");
-        // Several gzip members (pigz, concatenated files) or a trailer that lies: stream it.
-    }
-    gzFile gz = gzopen(file.string().c_str(), "rb");
+// The uncompressed stream (header + voxels) of a .nii.gz: its first `needed` bytes, and how
+// many more it holds (`extra`; `extraKnown` false when only "some" is known).
+struct Inflated {
+    std::vector<unsigned char> bytes;
+    std::uint64_t extra = 0;
+    bool extraKnown = true;
+};
+
+// One gzip member whose trailer vouches for the size: libdeflate, whole-buffer. Empty when the
+// file is not that (several members, trailing bytes, a trailer that lies): stream it instead.
+std::optional<Inflated> inflateSingleMember(const std::filesystem::path& file, const std::vector<unsigned char>& packed,
+                                            std::uint64_t needed) {
+    if (packed.size() < 18 || needed >= (1ull << 32)) return std::nullopt;
+    const std::uint32_t isize = std::uint32_t(packed[packed.size() - 4]) | std::uint32_t(packed[packed.size() - 3]) << 8 |
+                                std::uint32_t(packed[packed.size() - 2]) << 16 | std::uint32_t(packed[packed.size() - 1]) << 24;
+    // Only the last member's size when there are several; never allocate on a trailer's word
+    // beyond what the header needs plus a little.
+    if (isize < needed) return std::nullopt;
+    Inflated out;
+    out.bytes.resize(std::min<std::uint64_t>(isize, needed + (1u << 20)));
+    std::unique_ptr<libdeflate_decompressor, void (*)(libdeflate_decompressor*)> d(libdeflate_alloc_decompressor(),
+                                                                               &libdeflate_free_decompressor);
+    std::size_t inUsed = 0, outUsed = 0;
+    const libdeflate_result r = libdeflate_gzip_decompress_ex(d.get(), packed.data(), packed.size(), out.bytes.data(),
+                                                              out.bytes.size(), &inUsed, &outUsed);
+    if (r == LIBDEFLATE_BAD_DATA) throw InputError(file, "data", "the gzip stream is corrupt or cut short");
+    if (r != LIBDEFLATE_SUCCESS || inUsed != packed.size() || outUsed < needed) return std::nullopt;
+    out.extra = outUsed - needed;
+    out.bytes.resize(needed);
+    return out;
+}
+
+// Any gzip file, streamed through zlib (which reads concatenated members as one stream). The
+// buffer grows with the data actually inflated, so a header that lies costs no more memory
+// than the stream holds.
+Inflated inflateStreaming(const std::filesystem::path& file, std::uint64_t needed) {
+    std::unique_ptr<gzFile_s, int (*)(gzFile)> gz(gzopen(file.string().c_str(), "rb"), &gzclose);
     if (!gz) throw InputError(file, "", "cannot open");
-    std::vector<unsigned char> out(needed);
+    Inflated out;
     std::uint64_t done = 0;
     while (done < needed) {
-        const unsigned chunk = unsigned(std::min<std::uint64_t>(needed - done, 1u << 30));
-        const int n = gzread(gz, out.data() + done, chunk);
+        const std::uint64_t chunk = std::min<std::uint64_t>(needed - done, 64u << 20);
+        if (out.bytes.capacity() < done + chunk)
+            out.bytes.reserve(std::size_t(std::min<std::uint64_t>(needed, std::max<std::uint64_t>(2 * out.bytes.capacity(), done + chunk))));
+        out.bytes.resize(std::size_t(done + chunk));
+        const int n = gzread(gz.get(), out.bytes.data() + done, unsigned(chunk));
         if (n <= 0) break;
         done += std::uint64_t(n);
     }
     int err = 0;
-    const char* message = gzerror(gz, &err);
-    gzclose(gz);
+    const char* message = gzerror(gz.get(), &err);
     if (done < needed)
-        throw InputError(file, "data", std::string("the gzip stream ends early or is corrupt") + (err < 0 && message ? std::string(" (") + message + ")" : ""));
+        throw InputError(file, "data", std::string("the gzip stream ends early or is corrupt") +
+                                           (err < 0 && message ? std::string(" (") + message + ")" : ""));
+    // Counted, not kept, and only so far: a long tail is "more bytes".
+    unsigned char probe[1 << 16];
+    for (int n; out.extra < (64u << 20) && (n = gzread(gz.get(), probe, sizeof probe)) > 0;) out.extra += std::uint64_t(n);
+    out.extraKnown = out.extra < (64u << 20);
     return out;
 }
 
@@ -84,7 +107,8 @@ template <typename T> float wideToFloat(const unsigned char* p, bool swap) {
 
 }  // namespace
 
-std::vector<fusion::FrameData> readNiftiFrames(const std::filesystem::path& file, const NiftiVoxels& v, const Progress& progress) {
+std::vector<fusion::FrameData> readNiftiFrames(const std::filesystem::path& file, const NiftiVoxels& v, const Progress& progress,
+                                               std::vector<std::string>* notes) {
     const NiftiHeaderSummary& h = v.header;
     const std::size_t voxelsPerFrame = std::size_t(v.dims.x) * v.dims.y * v.dims.z;
     const std::size_t storedBytesPerVoxel = std::size_t(h.bitpix / 8);
@@ -95,16 +119,22 @@ std::vector<fusion::FrameData> readNiftiFrames(const std::filesystem::path& file
     std::vector<unsigned char> stream;
     if (h.compressed) {
         if (progress) progress(0.05, "decompressing");
-        stream = inflateAll(file, needed);
+        std::vector<unsigned char> packed = slurp(file);
+        std::optional<Inflated> inflated = inflateSingleMember(file, packed, needed);
+        packed = {};
+        if (!inflated) inflated = inflateStreaming(file, needed);
+        noteTrailingData(notes, inflated->extra, inflated->extraKnown);
+        stream = std::move(inflated->bytes);
     } else {
         if (progress) progress(0.05, "reading voxels");
         stream = slurp(file);
         if (stream.size() < needed) throw InputError(file, "dim", "the file is shorter than its header's dimensions need");
+        noteTrailingData(notes, stream.size() - needed);
     }
     if (progress) progress(0.6, "splitting frames");
 
     // What each stored sample becomes.
-    const bool wide = h.datatype == 8 || h.datatype == 768 || h.datatype == 16 || h.datatype == 64;
+    const bool wide = h.datatype == 8 || h.datatype == 768 || h.datatype == 1024 || h.datatype == 1280 || h.datatype == 16 || h.datatype == 64;
     const std::size_t keptBytesPerSample = wide ? 4 : storedBytesPerVoxel / std::size_t(v.components);
     const std::size_t keptFrameBytes = voxelsPerFrame * std::size_t(v.components) * keptBytesPerSample;
     const std::size_t sliceVoxels = std::size_t(v.dims.x) * v.dims.y;
@@ -117,8 +147,7 @@ std::vector<fusion::FrameData> readNiftiFrames(const std::filesystem::path& file
         const unsigned char* src = stream.data() + offset + std::size_t(f) * storedFrameBytes;
         auto* dst = reinterpret_cast<unsigned char*>(data->data());
         for (int z = 0; z < v.dims.z; ++z) {
-            const int zs = v.reverseSlices ? v.dims.z - 1 - z : z;
-            const unsigned char* s = src + std::size_t(zs) * sliceVoxels * storedBytesPerVoxel;
+            const unsigned char* s = src + std::size_t(z) * sliceVoxels * storedBytesPerVoxel;
             unsigned char* d = dst + std::size_t(z) * sliceVoxels * v.components * keptBytesPerSample;
             if (!wide && !(h.swapped && keptBytesPerSample > 1)) {
                 std::memcpy(d, s, sliceVoxels * storedBytesPerVoxel);
@@ -135,6 +164,8 @@ std::vector<fusion::FrameData> readNiftiFrames(const std::filesystem::path& file
                 switch (h.datatype) {
                 case 8: value = wideToFloat<std::int32_t>(p, h.swapped); break;
                 case 768: value = wideToFloat<std::uint32_t>(p, h.swapped); break;
+                case 1024: value = wideToFloat<std::int64_t>(p, h.swapped); break;
+                case 1280: value = wideToFloat<std::uint64_t>(p, h.swapped); break;
                 case 16: value = wideToFloat<float>(p, h.swapped); break;
                 case 64: value = wideToFloat<double>(p, h.swapped); break;
                 }

@@ -29,14 +29,14 @@ VolumeSequence readNrrd(const std::filesystem::path& file, const Progress& progr
         const auto size = std::filesystem::file_size(src.file, ec);
         if (!ec && size >= L.dataBytes) src.offset = size - L.dataBytes;
     }
-    // Attached data may be followed by nothing else; a separate file is ours alone.
-    src.exactSize = true;
     if (progress) progress(0.0, "reading NRRD data");
-    const std::vector<std::byte> data = toSceneSamples(readPayload(src, L.dataBytes, file, "sizes"), L.type, L.bigEndian);
+    std::vector<std::string> notes;
+    const std::vector<std::byte> data = toSceneSamples(readPayload(src, L.dataBytes, file, "sizes", &notes), L.type, L.bigEndian);
 
     ivec3 dims(1, 1, 1);
     for (std::size_t i = 0; i < L.spatialAxes.size(); ++i) dims[int(i)] = int(L.sizes[std::size_t(L.spatialAxes[i])]);
     VolumeSequence seq;
+    seq.readReport.notes = std::move(notes);
     seq.geometry = gridGeometry(dims, L.axisSteps, L.origin, file, "space directions");
     seq.scalarType = sceneTypeOf(L.type);
     seq.components = L.componentAxis >= 0 ? int(L.sizes[std::size_t(L.componentAxis)]) : 1;

@@ -37,6 +37,7 @@ struct InfoArgs {
     bool json = false;
     std::filesystem::path calibration;  // PLUS device-set XML or transform file for tracked sequences
     double bpm = 0.0;                   // heart rate for phases from timestamps
+    std::vector<long long> voxel;       // i j k [frame]: also print that voxel's value
 };
 int runInfo(const InfoArgs& args);
 

@@ -1,5 +1,5 @@
-// Fuzzes the NIfTI-1 header check, then VTK's reader on whatever the check lets through: the
-// check exists so that VTK never sees a header that makes it over-allocate or over-read.
+// Fuzzes the NIfTI-1/NIfTI-2 header check, then the reader on whatever the check lets through:
+// the check exists so that no header makes the reader over-allocate or over-read.
 #include "FuzzFile.h"
 
 #include "io/InputError.h"

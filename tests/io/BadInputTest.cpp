@@ -63,7 +63,7 @@ std::vector<Case> corpus(const std::filesystem::path& dir) {
     const auto [mh, md] = split(readBytes(dir / "good.mha"), "ElementDataFile");
     const auto [zh, zd] = split(readBytes(dir / "goodz.mha"), "ElementDataFile");
     add("mha-truncated.mha", mh + md.substr(0, md.size() / 2), readVolume);
-    add("mha-extra-data.mha", mh + md + "trailing", readVolume);
+    // Data longer than the header needs is read, with a note (tests/io/NiftiConventionsTest.cpp).
     add("mha-compressed-cut.mha", replaced(zh, "CompressedDataSize = " + std::to_string(zd.size()), "CompressedDataSize = " + std::to_string(zd.size() / 2)) + zd.substr(0, zd.size() / 2), readVolume);
     add("mha-compressed-cut-nosize.mha", replaced(zh, "CompressedDataSize = " + std::to_string(zd.size()) + "\n", "") + zd.substr(0, zd.size() / 2), readVolume);
     std::string corrupt = zd;
