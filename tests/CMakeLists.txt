@@ -9,7 +9,7 @@ target_compile_definitions(phasecast_test_support INTERFACE PHASECAST_TEST_DATA_
 target_link_libraries(phasecast_test_support INTERFACE GTest::gtest GTest::gtest_main)
 
 # Each tier lives in its own folder with its own CMakeLists.txt.
-foreach(tier fusion render io scene apps viewer)
+foreach(tier fusion render io scene apps viewer crosscheck)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/CMakeLists.txt)
     add_subdirectory(${tier})
   endif()

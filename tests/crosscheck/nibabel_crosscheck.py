@@ -1,0 +1,160 @@
+#!/usr/bin/env python3
+"""NIfTI files written by nibabel, read by `phasecast info --json --voxel`: the grid must be
+nibabel's (its affine converted to LPS, within 1e-4 mm), the dims as stored, and a chosen voxel
+must hold nibabel's (scaled) value. Covers qform-only, sform, qfac -1, big-endian, NIfTI-2
+(.nii, .nii.gz, several gzip members), 4D and scaled data.
+
+Usage: nibabel_crosscheck.py PHASECAST_BINARY. Exits 77 (ctest: skipped) without nibabel."""
+import gzip
+import json
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+try:
+    import numpy as np
+    import nibabel as nib
+except ImportError as e:
+    print(f"SKIP: nibabel cross-check needs python3-nibabel ({e})")
+    sys.exit(77)
+
+LPS_FROM_RAS = np.diag([-1.0, -1.0, 1.0, 1.0])
+failures = []
+
+
+def rotation(ax, ay, az):
+    cx, sx, cy, sy, cz, sz = np.cos(ax), np.sin(ax), np.cos(ay), np.sin(ay), np.cos(az), np.sin(az)
+    rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
+    ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
+    rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
+    return rz @ ry @ rx
+
+
+def affine(r, spacing, origin, flip_k=False):
+    a = np.eye(4)
+    a[:3, :3] = r @ np.diag(spacing)
+    if flip_k:
+        a[:3, 2] *= -1.0
+    a[:3, 3] = origin
+    return a
+
+
+def marked(shape):
+    """int16 voxels i + 10 j + 100 k + 1000 t: any voxel is recognisable."""
+    idx = np.indices(shape)
+    v = idx[0] + 10 * idx[1] + 100 * idx[2]
+    if len(shape) > 3:
+        v = v + 1000 * idx[3]
+    return v.astype(np.int16)
+
+
+def check(name, path, index, frame=0):
+    img = nib.load(str(path))  # nibabel's own reading of the file it wrote
+    out = subprocess.run([PHASECAST, "info", "--json", "--voxel", *map(str, index), str(frame), str(path)],
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        failures.append(f"{name}: phasecast exited {out.returncode}: {out.stderr.strip()}")
+        return
+    info = json.loads(out.stdout)[0]
+    expected = LPS_FROM_RAS @ img.affine
+    direction = np.array(info["direction"])
+    got = np.eye(4)
+    got[:3, :3] = direction @ np.diag(info["spacing"])
+    got[:3, 3] = info["origin"]
+    errors = []
+    if not np.allclose(got, expected, atol=1e-4, rtol=0):
+        errors.append(f"affine (LPS)\n{got}\nnibabel\n{expected}")
+    shape = img.shape
+    if info["dims"] != list(shape[:3]):
+        errors.append(f"dims {info['dims']} != nibabel's {list(shape[:3])}")
+    frames = shape[3] if len(shape) > 3 else 1
+    if info["frames"] != frames:
+        errors.append(f"frames {info['frames']} != {frames}")
+    data = np.asanyarray(img.dataobj)
+    value = float(data[tuple(index) + ((frame,) if len(shape) > 3 else ())])
+    got_value = info["voxel"]["values"][0]
+    if not np.isclose(got_value, value, rtol=1e-5, atol=1e-4):
+        errors.append(f"voxel {index} frame {frame}: {got_value} != nibabel's {value}")
+    if errors:
+        failures.append(f"{name}: " + "; ".join(errors))
+    print(f"{'FAIL' if errors else 'ok  '} {name}: {info.get('readingPath', '')}")
+
+
+def main():
+    with tempfile.TemporaryDirectory(prefix="phasecast-nibabel-") as tmp:
+        d = Path(tmp)
+        shape = (7, 5, 4)
+        oblique = affine(rotation(0.3, -0.2, 0.5), [0.7, 1.3, 2.5], [-12.5, 30.25, 7.0])
+        left = affine(rotation(0.1, 0.25, -0.4), [1.1, 0.9, 3.0], [20.0, -5.0, -40.0], flip_k=True)
+
+        img = nib.Nifti1Image(marked(shape), None)
+        img.set_qform(oblique, code=1)
+        img.set_sform(None, code=0)
+        img.to_filename(d / "qform-only.nii")
+        check("qform only", d / "qform-only.nii", (3, 2, 1))
+
+        img = nib.Nifti1Image(marked(shape), None)
+        img.set_sform(oblique, code=2)
+        img.set_qform(affine(np.eye(3), [1, 1, 1], [0, 0, 0]), code=1)  # the sform wins, as in nibabel
+        img.to_filename(d / "sform.nii.gz")
+        check("sform (with a different qform)", d / "sform.nii.gz", (6, 4, 3))
+
+        img = nib.Nifti1Image(marked(shape), None)
+        img.set_qform(left, code=1)
+        img.set_sform(None, code=0)
+        img.to_filename(d / "qfac-minus-1.nii")
+        assert img.header["pixdim"][0] == -1.0, "nibabel did not write qfac = -1"
+        check("qfac -1 (qform)", d / "qfac-minus-1.nii", (1, 3, 0))
+        img.set_sform(left, code=1)
+        img.to_filename(d / "qfac-minus-1-sform.nii.gz")
+        check("qfac -1 with a left-handed sform", d / "qfac-minus-1-sform.nii.gz", (6, 0, 3))
+
+        big = nib.Nifti1Image(marked(shape), left, header=nib.Nifti1Header(endianness=">"))
+        big.to_filename(d / "big-endian.nii")
+        assert (d / "big-endian.nii").read_bytes()[:4] == (348).to_bytes(4, "big"), "not big-endian"
+        check("big-endian", d / "big-endian.nii", (4, 1, 2))
+
+        for suffix in (".nii", ".nii.gz"):
+            two = nib.Nifti2Image(marked(shape + (3,)), left)
+            two.to_filename(d / ("nifti2" + suffix))
+            check("NIfTI-2 " + suffix, d / ("nifti2" + suffix), (5, 4, 1), frame=2)
+        two = nib.Nifti2Image(marked(shape), oblique, header=nib.Nifti2Header(endianness=">"))
+        two.to_filename(d / "nifti2-big.nii")
+        check("NIfTI-2 big-endian", d / "nifti2-big.nii", (2, 2, 2))
+
+        raw = (d / "nifti2.nii").read_bytes()
+        third = len(raw) // 3 + 1
+        (d / "members.nii.gz").write_bytes(b"".join(gzip.compress(raw[i:i + third]) for i in range(0, len(raw), third)))
+        check("NIfTI-2 in three gzip members", d / "members.nii.gz", (5, 4, 1), frame=1)
+
+        four = nib.Nifti1Image(marked(shape + (6,)), oblique)
+        four.header.set_xyzt_units("mm", "msec")
+        four.header["pixdim"][4] = 40.0
+        four.to_filename(d / "4d.nii.gz")
+        check("4D", d / "4d.nii.gz", (6, 4, 3), frame=5)
+
+        # Float data stored as int16 with the slope and intercept nibabel chooses.
+        values = np.linspace(-3000.5, 90000.25, np.prod(shape)).reshape(shape)
+        header = nib.Nifti1Header()
+        header.set_data_dtype(np.int16)
+        nib.Nifti1Image(values, oblique, header).to_filename(d / "scaled.nii")
+        # nibabel moves scl_slope/scl_inter into the array proxy when it loads a file.
+        assert nib.load(str(d / "scaled.nii")).dataobj.slope != 1.0, "nibabel wrote no scaling"
+        check("scaled int16", d / "scaled.nii", (6, 4, 3))
+        check("scaled int16, another voxel", d / "scaled.nii", (0, 1, 2))
+
+    if failures:
+        print("\n".join(failures))
+        print(f"{len(failures)} nibabel cross-check(s) failed")
+        return 1
+    print("every NIfTI file reads as nibabel reads it")
+    return 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        print(__doc__)
+        sys.exit(2)
+    PHASECAST = sys.argv[1]
+    sys.exit(main())
