@@ -1,5 +1,6 @@
-// NIfTI-1 volumes and sequences (.nii, .nii.gz), 3D or 4D, through VTK's reader: scl_slope /
-// scl_inter applied as rescale, the sform (else the qform) placing the grid in the LPS world.
+// NIfTI-1 and NIfTI-2 volumes and sequences (.nii, .nii.gz), 3D or 4D: scl_slope / scl_inter
+// kept as rescale, the sform (else the qform) placing the grid in the LPS world with the voxels
+// as stored (qfac = -1 is a reflection in the direction matrix, as in nibabel and ITK).
 #pragma once
 
 #include "fusion/VolumeSequence.h"
