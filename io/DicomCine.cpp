@@ -1,9 +1,10 @@
 // One DICOM file as a sequence of one plane: a single image, or a multi-frame cine (ultrasound,
-// MR cine). Geometry from Image Position/Orientation (Patient), timing from Frame Time or the
+// MR cine); a multi-frame object whose frames are slices goes to io/DicomMultiFrame.h. Geometry from Image Position/Orientation (Patient), timing from Frame Time or the
 // Frame Time Vector with the rule of io/CardiacTiming.h.
 #include "io/DicomReader.h"
 
 #include "io/CardiacTiming.h"
+#include "io/DicomMultiFrame.h"
 #include "io/DicomObject.h"
 #include "io/InputError.h"
 #include "io/SliceStack.h"
@@ -54,12 +55,15 @@ void timeFrames(const DicomHeader& h, VolumeSequence& seq) {
 VolumeSequence readDicomFile(const std::filesystem::path& file, const Progress& progress) {
     if (progress) progress(0.0, "reading DICOM");
     DicomObject obj = readDicomObject(file);
+    if (isMultiFrameStack(obj.header)) {
+        VolumeSequence seq = readDicomMultiFrameStack(std::move(obj));
+        if (progress) progress(1.0, "reading DICOM");
+        return seq;
+    }
     const DicomHeader& h = obj.header;
-    if (h.framePositionsVary)
-        throw InputError(file, "(5200,9230) Per-frame Functional Groups Sequence",
-                         "the frames lie at different positions (an enhanced multi-frame volume); only cines of one "
-                         "plane are supported: export the series as single-frame files");
     VolumeSequence seq;
+    seq.readReport.path = h.isMultiFrame() ? "DICOM cine (one plane, " + std::to_string(h.frames) + " frames)" : "DICOM single image";
+    seq.readReport.sopClassUid = h.sopClassUid;
     seq.scalarType = obj.scalarType;
     seq.components = obj.components;
     seq.rescaleSlope = h.rescaleSlope;

@@ -1,7 +1,9 @@
 #include "io/DicomHeader.h"
 
 #include "io/DicomPreflight.h"
+#include "io/DicomFrameInfo.h"
 #include "io/DicomTags.h"
+#include "io/DicomValues.h"
 #include "io/GdcmMessages.h"
 #include "io/InputError.h"
 
@@ -10,7 +12,6 @@
 #include <gdcmReader.h>
 #include <gdcmSequenceOfItems.h>
 
-#include <charconv>
 #include <cmath>
 
 namespace phasecast::io {
@@ -19,53 +20,14 @@ namespace phasecast::io {
 
 namespace {
 
-const gdcm::Tag kSharedGroups(0x5200, 0x9229), kPerFrameGroups(0x5200, 0x9230);
-const gdcm::Tag kPlanePositionSeq(0x0020, 0x9113), kPlaneOrientationSeq(0x0020, 0x9116),
-    kPixelMeasuresSeq(0x0028, 0x9110), kUltrasoundRegions(0x0018, 0x6011);
+const gdcm::Tag kUltrasoundRegions(0x0018, 0x6011);
 
-// The value of a text element (DS, IS, UI, CS, ...) without padding; empty when absent.
-std::optional<std::string> text(const gdcm::DataSet& ds, const gdcm::Tag& tag) {
-    if (!ds.FindDataElement(tag)) return std::nullopt;
-    const gdcm::DataElement& de = ds.GetDataElement(tag);
-    const gdcm::ByteValue* bv = de.GetByteValue();
-    if (!bv || bv->GetLength() == 0) return std::nullopt;
-    std::string s(bv->GetPointer(), bv->GetLength());
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\0')) s.pop_back();
-    std::size_t b = 0;
-    while (b < s.size() && s[b] == ' ') ++b;
-    s.erase(0, b);
-    if (s.empty()) return std::nullopt;
-    return s;
-}
-
-// The numbers of a DS or IS element (backslash-separated); empty when absent. A value that is
-// not a number is an error naming the tag.
+std::optional<std::string> text(const gdcm::DataSet& ds, const gdcm::Tag& tag) { return dicomText(ds, tag); }
 std::vector<double> numbers(const gdcm::DataSet& ds, const gdcm::Tag& tag, const std::filesystem::path& file) {
-    std::vector<double> out;
-    const auto s = text(ds, tag);
-    if (!s) return out;
-    std::size_t start = 0;
-    while (start <= s->size()) {
-        std::size_t end = s->find('\\', start);
-        if (end == std::string::npos) end = s->size();
-        std::string item = s->substr(start, end - start);
-        while (!item.empty() && item.back() == ' ') item.pop_back();
-        std::size_t b = 0;
-        while (b < item.size() && (item[b] == ' ' || item[b] == '+')) ++b;
-        double v = 0.0;
-        const auto [ptr, ec] = std::from_chars(item.data() + b, item.data() + item.size(), v);
-        if (ec != std::errc() || ptr != item.data() + item.size() || !std::isfinite(v) || b == item.size())
-            throw InputError(file, tagName(tag), "\"" + item + "\" is not a number");
-        out.push_back(v);
-        start = end + 1;
-    }
-    return out;
+    return dicomNumbers(ds, tag, file);
 }
-
 std::optional<double> number(const gdcm::DataSet& ds, const gdcm::Tag& tag, const std::filesystem::path& file) {
-    const auto v = numbers(ds, tag, file);
-    if (v.empty()) return std::nullopt;
-    return v.front();
+    return dicomNumber(ds, tag, file);
 }
 
 // A binary unsigned short (US) element, decoded by GDCM with its dictionary VR.
@@ -87,29 +49,13 @@ std::optional<double> doubleValue(const gdcm::DataSet& ds) {
     return double(a.GetValue());
 }
 
-// Item `index` (1-based, as GDCM counts) of a sequence element, or null.
 const gdcm::DataSet* item(const gdcm::DataSet& ds, const gdcm::Tag& seqTag, std::size_t index = 1) {
-    if (!ds.FindDataElement(seqTag)) return nullptr;
-    gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds.GetDataElement(seqTag).GetValueAsSQ();
-    if (!sq || sq->GetNumberOfItems() < index) return nullptr;
-    return &sq->GetItem(index).GetNestedDataSet();
-}
-
-// The data set of a functional-group macro (Plane Position, Pixel Measures, ...) of an enhanced
-// multi-frame object: from the shared groups, else from the first frame's.
-const gdcm::DataSet* functionalGroup(const gdcm::DataSet& ds, const gdcm::Tag& macro, std::size_t frame = 1) {
-    for (const gdcm::Tag& groups : {kSharedGroups, kPerFrameGroups}) {
-        const gdcm::DataSet* g = item(ds, groups, groups == kSharedGroups ? 1 : frame);
-        if (const gdcm::DataSet* m = g ? item(*g, macro) : nullptr) return m;
-    }
-    return nullptr;
+    return dicomItem(ds, seqTag, index);
 }
 
 std::optional<dvec3> vec3(const std::vector<double>& v, const gdcm::Tag& tag, const std::filesystem::path& file,
                           std::size_t offset = 0) {
-    if (v.empty()) return std::nullopt;
-    if (v.size() < offset + 3) throw InputError(file, tagName(tag), "expected " + std::to_string(offset + 3) + " numbers");
-    return dvec3(v[offset], v[offset + 1], v[offset + 2]);
+    return dicomVec3(v, tag, file, offset);
 }
 
 void readGeometry(const gdcm::DataSet& ds, DicomHeader& h, const std::filesystem::path& file) {
@@ -118,11 +64,11 @@ void readGeometry(const gdcm::DataSet& ds, DicomHeader& h, const std::filesystem
     const gdcm::DataSet* orientationSet = &ds;
     const gdcm::DataSet* measuresSet = &ds;
     if (!ds.FindDataElement(ipp))
-        if (const auto* g = functionalGroup(ds, kPlanePositionSeq)) positionSet = g;
+        if (const auto* g = functionalGroup(ds, tags::PlanePositionSequence)) positionSet = g;
     if (!ds.FindDataElement(iop))
-        if (const auto* g = functionalGroup(ds, kPlaneOrientationSeq)) orientationSet = g;
+        if (const auto* g = functionalGroup(ds, tags::PlaneOrientationSequence)) orientationSet = g;
     if (!ds.FindDataElement(ps))
-        if (const auto* g = functionalGroup(ds, kPixelMeasuresSeq)) measuresSet = g;
+        if (const auto* g = functionalGroup(ds, tags::PixelMeasuresSequence)) measuresSet = g;
 
     h.position = vec3(numbers(*positionSet, ipp, file), ipp, file);
     const auto o = numbers(*orientationSet, iop, file);
@@ -162,17 +108,11 @@ void readGeometry(const gdcm::DataSet& ds, DicomHeader& h, const std::filesystem
     h.spacingBetweenSlices = number(*measuresSet, tags::SpacingBetweenSlices, file).value_or(0.0);
     if (h.spacingBetweenSlices <= 0.0) h.spacingBetweenSlices = number(ds, tags::SpacingBetweenSlices, file).value_or(0.0);
 
-    // An enhanced multi-frame object whose frames lie at different positions is a volume (or a
-    // volume over time), not a cine of one plane.
-    if (h.frames > 1 && ds.FindDataElement(kPerFrameGroups)) {
-        const gdcm::DataSet* first = item(ds, kPerFrameGroups, 1);
-        const gdcm::DataSet* last = item(ds, kPerFrameGroups, std::size_t(h.frames));
-        const gdcm::DataSet* p0 = first ? item(*first, kPlanePositionSeq) : nullptr;
-        const gdcm::DataSet* p1 = last ? item(*last, kPlanePositionSeq) : nullptr;
-        if (p0 && p1) {
-            const auto a = vec3(numbers(*p0, ipp, file), ipp, file), b = vec3(numbers(*p1, ipp, file), ipp, file);
-            h.framePositionsVary = a && b && glm::length(*a - *b) > 1e-3;
-        }
+    if (h.frames > 1) {
+        h.frameInfo = readFrameInfo(ds, h.frames, file, h.frameInfoSource);
+        for (const DicomFrameInfo& f : h.frameInfo)
+            if (f.position && h.frameInfo.front().position && glm::length(*f.position - *h.frameInfo.front().position) > 1e-3)
+                h.framePositionsVary = true;
     }
 }
 

@@ -16,6 +16,20 @@ class DataSet;
 
 namespace phasecast::io {
 
+// What the functional groups of an enhanced multi-frame object say about one frame (each macro
+// from the frame's own item, else from the shared one). Absent values stay empty.
+struct DicomFrameInfo {
+    std::optional<dvec3> position;         // (0020,9113) Plane Position > (0020,0032)
+    std::optional<dvec3> rowDirection;     // (0020,9116) Plane Orientation > (0020,0037)
+    std::optional<dvec3> columnDirection;
+    std::optional<dvec2> pixelSpacing;     // (0028,9110) Pixel Measures > (0028,0030): x, y
+    std::optional<double> triggerDelayMs;  // (0018,9118) Cardiac Synchronization > (0020,9153)
+    std::optional<double> rrIntervalMs;    // (0018,9118) > (0020,9251) R-R Interval Time Nominal
+    std::optional<long long> temporalPositionIndex;  // (0020,9111) Frame Content > (0020,9128)
+    std::vector<long long> dimensionIndex;           // (0020,9111) > (0020,9157) Dimension Index Values
+    std::optional<double> rescaleSlope, rescaleIntercept;  // (0028,9145) Pixel Value Transformation
+};
+
 struct DicomHeader {
     std::filesystem::path file;
     std::string sopClassUid;     // (0008,0016)
@@ -41,7 +55,11 @@ struct DicomHeader {
     std::string pixelSpacingSource;                  // the tag it came from
     double sliceThickness = 0.0;                     // (0018,0050)
     double spacingBetweenSlices = 0.0;               // (0018,0088)
-    bool framePositionsVary = false;  // enhanced multi-frame whose frames are at different places
+    bool framePositionsVary = false;  // multi-frame whose frames are at different places
+    // One entry per frame for an enhanced multi-frame object (Per-frame Functional Groups), or
+    // for a classic one with a Grid Frame Offset Vector (positions only); else empty.
+    std::vector<DicomFrameInfo> frameInfo;
+    std::string frameInfoSource;  // "functional groups" or "(3004,000C) Grid Frame Offset Vector"
 
     // Timing (ms, bpm); 0 or empty when absent.
     std::optional<double> triggerTimeMs;   // (0018,1060)

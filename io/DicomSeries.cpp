@@ -266,6 +266,10 @@ VolumeSequence readDicomSeries(const std::filesystem::path& dir, const Progress&
     } else {
         seq.setEvenPhases();
     }
+    seq.readReport.path = "DICOM series folder: " + std::to_string(headers.size()) + " files, " + std::to_string(slices) +
+                          " slice(s) x " + std::to_string(phases) + " phase(s), phases by " +
+                          (key == PhaseKey::TriggerTime ? "trigger time" : key == PhaseKey::TemporalPosition ? "temporal position" : "instance number");
+    seq.readReport.sopClassUid = first.sopClassUid;
     validateRead(seq, dir);
     return seq;
 }

@@ -70,3 +70,114 @@ inline void writeMrSlice(const MrSlice& s, const std::filesystem::path& file) {
 }
 
 }  // namespace phasecast::test
+
+#include <gdcmSequenceOfItems.h>
+
+namespace phasecast::test {
+
+// One frame of an enhanced multi-frame object, as its per-frame functional groups describe it.
+struct EnhancedFrame {
+    dvec3 position{0.0};
+    std::optional<double> triggerDelayMs;   // Cardiac Synchronization > Nominal Cardiac Trigger Delay Time
+    std::optional<unsigned> temporalIndex;  // Frame Content > Temporal Position Index
+    std::vector<unsigned> dimensionIndex;   // Frame Content > Dimension Index Values
+    std::vector<std::int16_t> pixels;       // columns * rows
+};
+
+struct EnhancedMr {
+    int columns = 6, rows = 5;
+    dvec3 rowDirection{1.0, 0.0, 0.0}, columnDirection{0.0, 1.0, 0.0};
+    dvec2 pixelSpacing{1.0, 1.0};  // x, y
+    double rrIntervalMs = 0.0;     // R-R Interval Time Nominal in every frame's Cardiac Synchronization
+    std::vector<EnhancedFrame> frames;
+};
+
+namespace detail {
+inline gdcm::DataElement sequenceOf(const gdcm::Tag& tag, const std::vector<gdcm::DataSet>& items) {
+    gdcm::SmartPointer<gdcm::SequenceOfItems> sq = new gdcm::SequenceOfItems;
+    sq->SetLengthToUndefined();
+    for (const auto& ds : items) {
+        gdcm::Item item;
+        item.SetVLToUndefined();
+        item.SetNestedDataSet(ds);
+        sq->AddItem(item);
+    }
+    gdcm::DataElement de(tag);
+    de.SetVR(gdcm::VR::SQ);
+    de.SetValue(*sq);
+    de.SetVLToUndefined();
+    return de;
+}
+template <typename A> gdcm::DataSet with(gdcm::DataSet ds, A attribute) {
+    ds.Replace(attribute.GetAsDataElement());
+    return ds;
+}
+}  // namespace detail
+
+// Enhanced MR Image Storage with shared (orientation, pixel measures) and per-frame (position,
+// cardiac synchronization, frame content) functional groups, no top-level geometry.
+inline void writeEnhancedMr(const EnhancedMr& m, const std::filesystem::path& file) {
+    using detail::sequenceOf;
+    using detail::with;
+    gdcm::Writer writer;
+    gdcm::File& f = writer.GetFile();
+    f.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+    gdcm::DataSet& ds = f.GetDataSet();
+    const auto put = [&](auto attribute) { ds.Replace(attribute.GetAsDataElement()); };
+    gdcm::UIDGenerator uid;
+    put(gdcm::Attribute<0x0008, 0x0016>{"1.2.840.10008.5.1.4.1.1.4.1"});  // Enhanced MR Image Storage
+    put(gdcm::Attribute<0x0008, 0x0018>{uid.Generate()});
+    put(gdcm::Attribute<0x0008, 0x0060>{"MR"});
+    put(gdcm::Attribute<0x0020, 0x000d>{"1.2.826.0.1.3680043.2.1125.98"});
+    put(gdcm::Attribute<0x0020, 0x000e>{"1.2.826.0.1.3680043.2.1125.98.1"});
+    put(gdcm::Attribute<0x0020, 0x0013>{1});
+    put(gdcm::Attribute<0x0028, 0x0008>{int(m.frames.size())});
+    put(gdcm::Attribute<0x0028, 0x0002>{1});
+    put(gdcm::Attribute<0x0028, 0x0004>{"MONOCHROME2"});
+    put(gdcm::Attribute<0x0028, 0x0010>{static_cast<unsigned short>(m.rows)});
+    put(gdcm::Attribute<0x0028, 0x0011>{static_cast<unsigned short>(m.columns)});
+    put(gdcm::Attribute<0x0028, 0x0100>{16});
+    put(gdcm::Attribute<0x0028, 0x0101>{16});
+    put(gdcm::Attribute<0x0028, 0x0102>{15});
+    put(gdcm::Attribute<0x0028, 0x0103>{1});
+
+    gdcm::DataSet shared;
+    shared.Replace(sequenceOf(gdcm::Tag(0x0020, 0x9116), {with(gdcm::DataSet(), gdcm::Attribute<0x0020, 0x0037>{
+        {m.rowDirection.x, m.rowDirection.y, m.rowDirection.z, m.columnDirection.x, m.columnDirection.y, m.columnDirection.z}})}));
+    gdcm::DataSet measures = with(gdcm::DataSet(), gdcm::Attribute<0x0028, 0x0030>{{m.pixelSpacing.y, m.pixelSpacing.x}});
+    measures = with(measures, gdcm::Attribute<0x0018, 0x0050>{8.0});  // thickness unlike the pitch: not to be used
+    shared.Replace(sequenceOf(gdcm::Tag(0x0028, 0x9110), {measures}));
+    ds.Replace(sequenceOf(gdcm::Tag(0x5200, 0x9229), {shared}));
+
+    std::vector<gdcm::DataSet> perFrame;
+    std::vector<std::int16_t> pixels;
+    for (const EnhancedFrame& e : m.frames) {
+        gdcm::DataSet g;
+        g.Replace(sequenceOf(gdcm::Tag(0x0020, 0x9113), {with(gdcm::DataSet(), gdcm::Attribute<0x0020, 0x0032>{{e.position.x, e.position.y, e.position.z}})}));
+        if (e.triggerDelayMs) {
+            gdcm::DataSet cardiac = with(gdcm::DataSet(), gdcm::Attribute<0x0020, 0x9153>{*e.triggerDelayMs});
+            if (m.rrIntervalMs > 0.0) cardiac = with(cardiac, gdcm::Attribute<0x0020, 0x9251>{m.rrIntervalMs});
+            g.Replace(sequenceOf(gdcm::Tag(0x0018, 0x9118), {cardiac}));
+        }
+        gdcm::DataSet content;
+        if (e.temporalIndex) content = with(content, gdcm::Attribute<0x0020, 0x9128>{*e.temporalIndex});
+        if (!e.dimensionIndex.empty()) {
+            gdcm::Attribute<0x0020, 0x9157> dims;
+            dims.SetValues(e.dimensionIndex.data(), unsigned(e.dimensionIndex.size()), true);
+            content.Replace(dims.GetAsDataElement());
+        }
+        g.Replace(sequenceOf(gdcm::Tag(0x0020, 0x9111), {content}));
+        perFrame.push_back(g);
+        if (e.pixels.size() != std::size_t(m.columns) * m.rows) throw std::logic_error("writeEnhancedMr: pixel count");
+        pixels.insert(pixels.end(), e.pixels.begin(), e.pixels.end());
+    }
+    ds.Replace(sequenceOf(gdcm::Tag(0x5200, 0x9230), perFrame));
+    gdcm::DataElement pixelData(gdcm::Tag(0x7fe0, 0x0010));
+    pixelData.SetVR(gdcm::VR::OW);
+    pixelData.SetByteValue(reinterpret_cast<const char*>(pixels.data()), std::uint32_t(pixels.size() * 2));
+    ds.Replace(pixelData);
+    writer.SetFileName(file.string().c_str());
+    if (!writer.Write()) throw std::runtime_error("could not write " + file.string());
+}
+
+}  // namespace phasecast::test

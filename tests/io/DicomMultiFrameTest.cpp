@@ -1,0 +1,166 @@
+// Multi-frame DICOM objects whose frames are slices: an enhanced MR cine written here with GDCM
+// (shared and per-frame functional groups, two slice positions x 5 phases, frames stored out
+// of order) must read as 4D with its positions and trigger times; an enhanced volume, frames
+// ordered by Temporal Position Index, and a classic multi-frame with a Grid Frame Offset Vector
+// read as volumes; inconsistent ones are refused naming the tag.
+#include "DicomFixtures.h"
+
+#include "io/InputError.h"
+#include "io/VolumeReader.h"
+#include "support/TestData.h"
+
+#include <gdcmReader.h>
+
+#include <gtest/gtest.h>
+
+using namespace phasecast;
+using namespace phasecast::test;
+
+namespace {
+
+// Pixel value of slice s, phase p, pixel i: recognisable after any reordering.
+std::int16_t marker(int slice, int phase, int pixel) { return std::int16_t(1000 * slice + 100 * phase + pixel); }
+
+EnhancedMr cine(int slices, int phases, bool triggers) {
+    EnhancedMr m;
+    m.rowDirection = glm::normalize(dvec3(1.0, 0.2, 0.0));
+    m.columnDirection = glm::normalize(glm::cross(dvec3(0.0, 0.0, 1.0), m.rowDirection));
+    m.pixelSpacing = {1.4, 1.6};
+    m.rrIntervalMs = 800.0;
+    const dvec3 normal = glm::cross(m.rowDirection, m.columnDirection);
+    // Stored phase-major with the slices in reverse order: the reader must sort both.
+    for (int p = 0; p < phases; ++p)
+        for (int s = slices - 1; s >= 0; --s) {
+            EnhancedFrame f;
+            f.position = dvec3(-30.0, 12.0, 5.0) + normal * (7.5 * s);
+            if (triggers) f.triggerDelayMs = 160.0 * p + 3.0 * s;  // each slice its own breath-hold
+            f.temporalIndex = unsigned(p + 1);
+            f.dimensionIndex = {unsigned(s + 1), unsigned(p + 1)};
+            for (int i = 0; i < m.columns * m.rows; ++i) f.pixels.push_back(marker(s, p, i));
+            m.frames.push_back(f);
+        }
+    return m;
+}
+
+void expectVoxels(const fusion::VolumeSequence& seq, int slices, int phases) {
+    const std::size_t plane = std::size_t(seq.geometry.dims.x) * seq.geometry.dims.y;
+    for (int p = 0; p < phases; ++p)
+        for (int s = 0; s < slices; ++s)
+            for (std::size_t i : {std::size_t(0), plane - 1})
+                ASSERT_EQ(seq.value(std::size_t(p), std::size_t(s) * plane + i), marker(s, p, int(i))) << "slice " << s << " phase " << p;
+}
+
+void expectRefused(const std::filesystem::path& file, const std::string& fieldStart) {
+    try {
+        io::readVolumeSequence(file);
+        ADD_FAILURE() << file << " was accepted";
+    } catch (const io::InputError& e) {
+        EXPECT_EQ(e.field().rfind(fieldStart, 0), 0u) << e.what();
+    }
+}
+
+}  // namespace
+
+TEST(DicomMultiFrame, EnhancedMrCineIsFourDWithPositionsAndTriggerTimes) {
+    const auto dir = scratchDir("dicom-enhanced-cine");
+    const EnhancedMr m = cine(2, 5, true);
+    writeEnhancedMr(m, dir / "cine.dcm");
+    const auto seq = io::readVolumeSequence(dir / "cine.dcm");
+    EXPECT_EQ(seq.geometry.dims, ivec3(6, 5, 2));
+    ASSERT_EQ(seq.frameCount(), 5u);
+    const dvec3 normal = glm::cross(m.rowDirection, m.columnDirection);
+    EXPECT_LT(glm::distance(seq.geometry.origin, dvec3(-30.0, 12.0, 5.0)), 1e-6);
+    EXPECT_LT(glm::distance(seq.geometry.direction[0], m.rowDirection), 1e-6);
+    EXPECT_LT(glm::distance(seq.geometry.direction[1], m.columnDirection), 1e-6);
+    EXPECT_LT(glm::distance(seq.geometry.direction[2], normal), 1e-6);
+    EXPECT_NEAR(seq.geometry.spacing.x, 1.4, 1e-9);
+    EXPECT_NEAR(seq.geometry.spacing.y, 1.6, 1e-9);
+    EXPECT_NEAR(seq.geometry.spacing.z, 7.5, 1e-6);  // the pitch of the positions, not Slice Thickness (8)
+    EXPECT_EQ(seq.phaseSource, fusion::PhaseSource::TriggerTime);
+    for (int p = 0; p < 5; ++p) EXPECT_NEAR(seq.framePhases[std::size_t(p)], (160.0 * p + 1.5) / 800.0, 1e-9) << "phase " << p;
+    EXPECT_NEAR(seq.frameTimeMs, 160.0, 1e-9);
+    expectVoxels(seq, 2, 5);
+    EXPECT_EQ(seq.readReport.sopClassUid, "1.2.840.10008.5.1.4.1.1.4.1");
+    EXPECT_NE(seq.readReport.path.find("2 slice(s) x 5 phase(s), phases by trigger delay"), std::string::npos) << seq.readReport.path;
+}
+
+TEST(DicomMultiFrame, EnhancedVolumeAndTemporalIndexOrdering) {
+    const auto dir = scratchDir("dicom-enhanced-volume");
+    writeEnhancedMr(cine(4, 1, false), dir / "volume.dcm");
+    const auto volume = io::readVolumeSequence(dir / "volume.dcm");
+    EXPECT_EQ(volume.geometry.dims, ivec3(6, 5, 4));
+    EXPECT_EQ(volume.frameCount(), 1u);
+    expectVoxels(volume, 4, 1);
+
+    writeEnhancedMr(cine(3, 4, false), dir / "temporal.dcm");
+    const auto timed = io::readVolumeSequence(dir / "temporal.dcm");
+    EXPECT_EQ(timed.geometry.dims.z, 3);
+    ASSERT_EQ(timed.frameCount(), 4u);
+    EXPECT_EQ(timed.phaseSource, fusion::PhaseSource::EvenlySpaced);
+    expectVoxels(timed, 3, 4);
+    EXPECT_NE(timed.readReport.path.find("temporal position index"), std::string::npos) << timed.readReport.path;
+
+    // Dimension Index Values alone (slice, phase) order the phases when nothing else does.
+    EnhancedMr byDimension = cine(2, 3, false);
+    for (auto& f : byDimension.frames) f.temporalIndex.reset();
+    std::swap(byDimension.frames[0], byDimension.frames[4]);
+    writeEnhancedMr(byDimension, dir / "dimension.dcm");
+    const auto dimensioned = io::readVolumeSequence(dir / "dimension.dcm");
+    ASSERT_EQ(dimensioned.frameCount(), 3u);
+    expectVoxels(dimensioned, 2, 3);
+}
+
+TEST(DicomMultiFrame, InconsistentEnhancedObjectsAreRefused) {
+    const auto dir = scratchDir("dicom-enhanced-bad");
+    EnhancedMr missing = cine(2, 3, true);
+    missing.frames.pop_back();  // one position holds 2 frames, the other 3
+    writeEnhancedMr(missing, dir / "missing.dcm");
+    expectRefused(dir / "missing.dcm", "(5200,9230)");
+
+    EnhancedMr duplicate = cine(2, 3, true);
+    duplicate.frames[2].triggerDelayMs = duplicate.frames[0].triggerDelayMs;  // same slice, same trigger
+    writeEnhancedMr(duplicate, dir / "duplicate.dcm");
+    expectRefused(dir / "duplicate.dcm", "(5200,9230)");
+
+    EnhancedMr gap = cine(4, 1, false);
+    gap.frames[1].position += glm::cross(gap.rowDirection, gap.columnDirection) * 3.0;  // uneven pitch
+    writeEnhancedMr(gap, dir / "gap.dcm");
+    expectRefused(dir / "gap.dcm", "(0020,0032)");
+}
+
+TEST(DicomMultiFrame, ClassicMultiFrameWithGridFrameOffsetsIsAVolume) {
+    const auto dir = scratchDir("dicom-grid-offsets");
+    MrSlice s;
+    s.position = dvec3(10.0, -20.0, 30.0);
+    for (int i = 0; i < s.columns * s.rows; ++i) s.pixels.push_back(0);
+    writeMrSlice(s, dir / "single.dcm");
+    gdcm::Reader reader;
+    reader.SetFileName((dir / "single.dcm").string().c_str());
+    ASSERT_TRUE(reader.Read());
+    gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+    // Frames stored top slice first: offsets 0, -4, -8 (relative to Image Position, along the normal).
+    ds.Replace(gdcm::Attribute<0x0028, 0x0008>{3}.GetAsDataElement());
+    gdcm::DataElement offsets(gdcm::Tag(0x3004, 0x000c));
+    offsets.SetVR(gdcm::VR::DS);
+    offsets.SetByteValue("0\\-4\\-8 ", 7);
+    ds.Replace(offsets);
+    std::vector<std::int16_t> pixels;
+    for (int f = 0; f < 3; ++f)
+        for (int i = 0; i < s.columns * s.rows; ++i) pixels.push_back(marker(2 - f, 0, i));  // slice 2 - f
+    gdcm::DataElement pixelData(gdcm::Tag(0x7fe0, 0x0010));
+    pixelData.SetVR(gdcm::VR::OW);
+    pixelData.SetByteValue(reinterpret_cast<const char*>(pixels.data()), std::uint32_t(pixels.size() * 2));
+    ds.Replace(pixelData);
+    gdcm::Writer writer;
+    writer.SetFile(reader.GetFile());
+    writer.SetFileName((dir / "grid.dcm").string().c_str());
+    ASSERT_TRUE(writer.Write());
+
+    const auto seq = io::readVolumeSequence(dir / "grid.dcm");
+    EXPECT_EQ(seq.geometry.dims, ivec3(6, 5, 3));
+    EXPECT_EQ(seq.frameCount(), 1u);
+    EXPECT_LT(glm::distance(seq.geometry.origin, dvec3(10.0, -20.0, 22.0)), 1e-9);  // the lowest slice
+    EXPECT_NEAR(seq.geometry.spacing.z, 4.0, 1e-9);
+    expectVoxels(seq, 3, 1);
+    EXPECT_NE(seq.readReport.path.find("Grid Frame Offset Vector"), std::string::npos) << seq.readReport.path;
+}
