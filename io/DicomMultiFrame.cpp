@@ -8,6 +8,15 @@
 #include <cstring>
 #include <numeric>
 
+// Why not gdcm::ImageHelper for the geometry (Debian's GDCM 3.0.21): on an Enhanced MR cine of
+// two positions x 5 phases whose shared Pixel Measures say 1.6\1.4 mm, GetSpacingValue() prints
+// "This Enhanced Multiframe is not supported for now" (ComputeZSpacingFromIPP) and returns
+// 1 1 1, in-plane spacing included; GetOriginValue() returns the first *stored* frame's
+// position, not the lowest slice's; a classic MR multi-frame with a Grid Frame Offset Vector also
+// gets 1 1 1 (GDCM reads that vector for RT Dose only). The per-frame values are therefore read
+// here from the functional groups with gdcm::Attribute (io/DicomFrameInfo.cpp) and stacked with
+// the series rules. Cases: tests/io/DicomMultiFrameTest.cpp.
+
 namespace phasecast::io {
 
 using namespace fusion;
