@@ -9,8 +9,9 @@ if(NOT PHASECAST_SYSTEM_PYTHON)
   message(STATUS "python3 not found: the nibabel/pydicom cross-checks are not registered")
   return()
 endif()
-foreach(check nibabel)
-  add_test(NAME CrossCheck.${check}
-           COMMAND ${PHASECAST_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${check}_crosscheck.py $<TARGET_FILE:phasecast>)
-  set_tests_properties(CrossCheck.${check} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS crosscheck)
-endforeach()
+add_test(NAME CrossCheck.nibabel
+         COMMAND ${PHASECAST_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/nibabel_crosscheck.py $<TARGET_FILE:phasecast>)
+# The real DICOM files in PHASECAST_DATA_DIR are checked too when they are there.
+add_test(NAME CrossCheck.pydicom
+         COMMAND ${PHASECAST_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pydicom_crosscheck.py $<TARGET_FILE:phasecast> ${PHASECAST_DATA_DIR})
+set_tests_properties(CrossCheck.nibabel CrossCheck.pydicom PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS crosscheck)
