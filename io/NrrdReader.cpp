@@ -2,6 +2,7 @@
 
 #include "io/GridGeometry.h"
 #include "io/InputError.h"
+#include "io/NrrdFrameTimes.h"
 #include "io/TextFields.h"
 
 #include <cstring>
@@ -79,6 +80,15 @@ VolumeSequence readNrrd(const std::filesystem::path& file, const Progress& progr
         if (progress) progress(double(f + 1) / double(frames), "splitting frames");
     }
     seq.setEvenPhases();
+    applyNrrdFrameTimes(h, L, seq, file);
+    seq.readReport.path = std::string("NRRD (") + (L.compression == Compression::None ? "raw" : "gzip") +
+                          (L.dataFile.empty() ? "" : ", detached") + ")" +
+                          (L.frameAxis >= 0 ? ", frames on axis " + std::to_string(L.frameAxis) + " (" +
+                                                  (L.kinds[std::size_t(L.frameAxis)].empty() ? "no kind" : L.kinds[std::size_t(L.frameAxis)]) + ")"
+                                            : "");
+    // The measurement frame orients vector and tensor values; phasecast holds scalars (and
+    // colour), whose values do not turn with it.
+    if (h.field("measurement frame")) seq.readReport.notes.push_back("measurement frame ignored (scalar data)");
     validateRead(seq, file);
     if (headerOut) *headerOut = h;
     return seq;
