@@ -16,6 +16,7 @@ std::string cineFormatOf(const std::filesystem::path& fileOrFolder) {
         return "";
     }
     if (isVideoFile(fileOrFolder)) return "video";
+    if (isDicomDirName(fileOrFolder) && isDicomFile(fileOrFolder)) return "DICOMDIR";
     if (isDicomFile(fileOrFolder)) return "DICOM";
     return "";
 }
@@ -23,6 +24,7 @@ std::string cineFormatOf(const std::filesystem::path& fileOrFolder) {
 fusion::VolumeSequence readCineFormat(const std::filesystem::path& fileOrFolder, const std::string& format,
                                       const Progress& progress) {
     if (format == "DICOM") return readDicomFile(fileOrFolder, progress);
+    if (format == "DICOMDIR") return readDicomDir(fileOrFolder, progress);
     if (format == "DICOM series") return readDicomSeries(fileOrFolder, progress);
     if (format == "video") return readVideo(fileOrFolder, progress);
     if (format == "image folder") return readImageFolder(fileOrFolder, progress);

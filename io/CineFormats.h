@@ -11,7 +11,7 @@
 
 namespace phasecast::io {
 
-// "DICOM", "DICOM series", "video", "image folder", or "" when none of these.
+// "DICOM", "DICOMDIR", "DICOM series", "video", "image folder", or "" when none of these.
 std::string cineFormatOf(const std::filesystem::path& fileOrFolder);
 
 // Reads a file or folder of a format cineFormatOf named.

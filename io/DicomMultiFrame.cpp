@@ -60,11 +60,12 @@ bool phaseBefore(const DicomFrameInfo& a, const DicomFrameInfo& b, PhaseKey key)
     return false;
 }
 
-SlicePlane commonPlane(const DicomHeader& h) {
+SlicePlane commonPlane(const MultiFrameStack& in) {
+    const DicomHeader& h = in.header;
     SlicePlane plane;
     plane.columns = h.columns;
     plane.rows = h.rows;
-    const DicomFrameInfo& first = h.frameInfo.front();
+    const DicomFrameInfo& first = in.frames.front();
     const auto row = first.rowDirection ? first.rowDirection : h.rowDirection;
     const auto column = first.columnDirection ? first.columnDirection : h.columnDirection;
     if (!row || !column) throw InputError(h.file, kOrientationTag, "missing: the frames cannot be stacked");
@@ -72,9 +73,9 @@ SlicePlane commonPlane(const DicomHeader& h) {
     plane.columnDirection = *column;
     const auto spacing = first.pixelSpacing ? first.pixelSpacing : h.pixelSpacing;
     if (spacing) plane.pixelSpacing = *spacing;
-    for (std::size_t f = 0; f < h.frameInfo.size(); ++f) {
-        const DicomFrameInfo& i = h.frameInfo[f];
-        const std::string frame = "frame " + std::to_string(f + 1);
+    for (std::size_t f = 0; f < in.frames.size(); ++f) {
+        const DicomFrameInfo& i = in.frames[f];
+        const std::string& frame = in.frameNames[f];
         if (!i.position) throw InputError(h.file, kPositionTag, frame + " has no position");
         if ((i.rowDirection && glm::length(*i.rowDirection - *row) > 1e-4) ||
             (i.columnDirection && glm::length(*i.columnDirection - *column) > 1e-4))
@@ -86,8 +87,10 @@ SlicePlane commonPlane(const DicomHeader& h) {
 }
 
 // Frame indices grouped by position along the normal (ascending), each group in phase order.
-std::vector<std::vector<std::size_t>> slicesAndPhases(const DicomHeader& h, const dvec3& normal, PhaseKey key) {
-    const auto& info = h.frameInfo;
+std::vector<std::vector<std::size_t>> slicesAndPhases(const MultiFrameStack& in, const dvec3& normal, PhaseKey key) {
+    const DicomHeader& h = in.header;
+    const auto& info = in.frames;
+    const auto& names = in.frameNames;
     std::vector<std::size_t> order(info.size());
     std::iota(order.begin(), order.end(), std::size_t(0));
     const auto along = [&](std::size_t i) { return distanceAlong(*info[i].position, normal); };
@@ -96,22 +99,21 @@ std::vector<std::vector<std::size_t>> slicesAndPhases(const DicomHeader& h, cons
     for (std::size_t i : order) {
         if (groups.empty() || along(i) - along(groups.back().front()) > kSamePositionMm) groups.emplace_back();
         else if (glm::length(*info[i].position - *info[groups.back().front()].position) > kSamePositionMm)
-            throw InputError(h.file, kPositionTag, "frame " + std::to_string(i + 1) + " lies in the plane of frame " +
-                                                       std::to_string(groups.back().front() + 1) + " but shifted within it");
+            throw InputError(h.file, kPositionTag, names[i] + " lies in the plane of " + names[groups.back().front()] +
+                                                       " but shifted within it");
         groups.back().push_back(i);
     }
     for (auto& g : groups) {
         std::sort(g.begin(), g.end());  // frame order first: the tie-break of FrameOrder
         std::stable_sort(g.begin(), g.end(), [&](std::size_t a, std::size_t b) { return phaseBefore(info[a], info[b], key); });
         if (g.size() != groups.front().size())
-            throw InputError(h.file, kPerFrameTag, "the position of frame " + std::to_string(g.front() + 1) + " holds " +
-                                                       std::to_string(g.size()) + " frames, that of frame " +
-                                                       std::to_string(groups.front().front() + 1) + " " +
+            throw InputError(h.file, kPerFrameTag, "the position of " + names[g.front()] + " holds " + std::to_string(g.size()) +
+                                                       " frames, that of " + names[groups.front().front()] + " " +
                                                        std::to_string(groups.front().size()) + ": every slice needs one frame per phase");
         for (std::size_t k = 1; k < g.size() && key != PhaseKey::FrameOrder; ++k)
             if (!phaseBefore(info[g[k - 1]], info[g[k]], key))
-                throw InputError(h.file, kPerFrameTag, "frames " + std::to_string(g[k - 1] + 1) + " and " + std::to_string(g[k] + 1) +
-                                                           " share a position and a " + phaseKeyName(key) + ": the phases cannot be told apart");
+                throw InputError(h.file, kPerFrameTag, names[g[k - 1]] + " and " + names[g[k]] + " share a position and a " +
+                                                           phaseKeyName(key) + ": the phases cannot be told apart");
     }
     return groups;
 }
@@ -122,12 +124,12 @@ struct Rescale {
     double slope = 1.0, intercept = 0.0;
 };
 
-Rescale rescaleOf(const DicomHeader& h) {
-    Rescale r{true, h.rescaleSlope, h.rescaleIntercept};
-    const DicomFrameInfo& first = h.frameInfo.front();
+Rescale rescaleOf(const MultiFrameStack& in) {
+    Rescale r{true, in.header.rescaleSlope, in.header.rescaleIntercept};
+    const DicomFrameInfo& first = in.frames.front();
     if (first.rescaleSlope) r.slope = *first.rescaleSlope;
     if (first.rescaleIntercept) r.intercept = *first.rescaleIntercept;
-    for (const DicomFrameInfo& f : h.frameInfo)
+    for (const DicomFrameInfo& f : in.frames)
         if (f.rescaleSlope.value_or(r.slope) != r.slope || f.rescaleIntercept.value_or(r.intercept) != r.intercept) r.uniform = false;
     return r;
 }
@@ -141,11 +143,12 @@ template <typename T> void toPhysical(const std::byte* src, std::size_t n, doubl
     }
 }
 
-void copyPhysical(const DicomObject& obj, std::size_t frame, const DicomFrameInfo& info, const Rescale& common, std::byte* dst) {
-    const std::size_t n = std::size_t(obj.columns) * obj.rows * obj.components;
-    const std::byte* src = obj.frames[frame]->data();
+void copyPhysical(const MultiFrameStack& in, std::size_t frame, const Rescale& common, std::byte* dst) {
+    const std::size_t n = std::size_t(in.header.columns) * std::size_t(in.header.rows) * std::size_t(in.components);
+    const std::byte* src = in.pixels[frame]->data();
+    const DicomFrameInfo& info = in.frames[frame];
     const double s = info.rescaleSlope.value_or(common.slope), b = info.rescaleIntercept.value_or(common.intercept);
-    switch (obj.scalarType) {
+    switch (in.scalarType) {
     case ScalarType::UInt8: toPhysical<std::uint8_t>(src, n, s, b, dst); break;
     case ScalarType::Int8: toPhysical<std::int8_t>(src, n, s, b, dst); break;
     case ScalarType::UInt16: toPhysical<std::uint16_t>(src, n, s, b, dst); break;
@@ -155,15 +158,16 @@ void copyPhysical(const DicomObject& obj, std::size_t frame, const DicomFrameInf
 }
 
 // Phases from the trigger delays (mean over the slices of each phase), as for a series.
-void phaseFromTriggers(const DicomHeader& h, const std::vector<std::vector<std::size_t>>& groups, VolumeSequence& seq) {
+void phaseFromTriggers(const MultiFrameStack& in, const std::vector<std::vector<std::size_t>>& groups, VolumeSequence& seq) {
+    const DicomHeader& h = in.header;
     const std::size_t phases = groups.front().size();
     std::vector<double> triggers(phases, 0.0);
     for (std::size_t p = 0; p < phases; ++p) {
-        for (const auto& g : groups) triggers[p] += *h.frameInfo[g[p]].triggerDelayMs;
+        for (const auto& g : groups) triggers[p] += *in.frames[g[p]].triggerDelayMs;
         triggers[p] /= double(groups.size());
     }
     double rrNominal = h.nominalIntervalMs;
-    for (const DicomFrameInfo& f : h.frameInfo)
+    for (const DicomFrameInfo& f : in.frames)
         if (rrNominal <= 0.0 && f.rrIntervalMs && *f.rrIntervalMs > 0.0) rrNominal = *f.rrIntervalMs;
     const double rr = rrIntervalMs(triggers, rrNominal, h.heartRateBpm);
     if (!(rr > 0.0)) return;
@@ -180,47 +184,67 @@ bool isMultiFrameStack(const DicomHeader& h) {
            std::all_of(h.frameInfo.begin(), h.frameInfo.end(), [](const DicomFrameInfo& f) { return f.triggerDelayMs.has_value(); });
 }
 
+MultiFrameStack stackOf(DicomObject obj) {
+    MultiFrameStack in;
+    in.header = std::move(obj.header);
+    in.frames = in.header.frameInfo;
+    in.pixels = std::move(obj.frames);
+    in.scalarType = obj.scalarType;
+    in.components = obj.components;
+    in.source = in.header.frameInfoSource;
+    for (std::size_t f = 0; f < in.frames.size(); ++f) in.frameNames.push_back("frame " + std::to_string(f + 1));
+    if (in.pixels.size() != in.frames.size())
+        throw InputError(in.header.file, kPerFrameTag, "describes " + std::to_string(in.frames.size()) + " frames, the pixel data holds " +
+                                                           std::to_string(in.pixels.size()));
+    return in;
+}
+
 VolumeSequence readDicomMultiFrameStack(DicomObject obj) {
-    const DicomHeader& h = obj.header;
-    if (obj.frames.size() != h.frameInfo.size())
-        throw InputError(h.file, kPerFrameTag, "describes " + std::to_string(h.frameInfo.size()) + " frames, the pixel data holds " +
-                                                   std::to_string(obj.frames.size()));
-    const SlicePlane plane = commonPlane(h);
+    MultiFrameStack in = stackOf(std::move(obj));
+    return stackFrames(in, in.header.file);
+}
+
+VolumeSequence stackFrames(MultiFrameStack& in, const std::filesystem::path& where) {
+    const DicomHeader& h = in.header;
+    const SlicePlane plane = commonPlane(in);
     const dvec3 normal = sliceNormal(plane, h.file);
-    const PhaseKey key = phaseKeyOf(h.frameInfo);
-    const auto groups = slicesAndPhases(h, normal, key);
+    const PhaseKey key = phaseKeyOf(in.frames);
+    const auto groups = slicesAndPhases(in, normal, key);
     const std::size_t slices = groups.size(), phases = groups.front().size();
     std::vector<dvec3> positions;
-    for (const auto& g : groups) positions.push_back(*h.frameInfo[g.front()].position);
+    for (const auto& g : groups) positions.push_back(*in.frames[g.front()].position);
     const double single = h.spacingBetweenSlices > 0.0 ? h.spacingBetweenSlices : h.sliceThickness;
-    const SliceStack stack = stackSlices(positions, plane, single, h.file);
+    const SliceStack stack = stackSlices(positions, plane, single, where);
 
-    const Rescale rescale = rescaleOf(h);
+    const Rescale rescale = rescaleOf(in);
     VolumeSequence seq;
     seq.geometry = stack.geometry;
-    seq.spatiallyCalibrated = h.pixelSpacing.has_value() || h.frameInfo.front().pixelSpacing.has_value();
-    seq.components = obj.components;
-    seq.scalarType = rescale.uniform ? obj.scalarType : ScalarType::Float32;
+    seq.spatiallyCalibrated = h.pixelSpacing.has_value() || in.frames.front().pixelSpacing.has_value();
+    seq.components = in.components;
+    seq.scalarType = rescale.uniform ? in.scalarType : ScalarType::Float32;
     seq.rescaleSlope = rescale.uniform ? rescale.slope : 1.0;
     seq.rescaleIntercept = rescale.uniform ? rescale.intercept : 0.0;
+    if (std::uint64_t(seq.bytesPerFrame()) * phases > MaxImageBytes)
+        throw InputError(where, "", "the frames would take " + std::to_string((std::uint64_t(seq.bytesPerFrame()) * phases) >> 20) +
+                                        " MiB, beyond the limit");
     const std::size_t sliceBytes = seq.bytesPerFrame() / slices;
     for (std::size_t p = 0; p < phases; ++p) {
         auto volume = std::make_shared<std::vector<std::byte>>(seq.bytesPerFrame());
         for (std::size_t z = 0; z < slices; ++z) {
             const std::size_t frame = groups[stack.order[z]][p];
             std::byte* dst = volume->data() + z * sliceBytes;
-            if (rescale.uniform) std::memcpy(dst, obj.frames[frame]->data(), sliceBytes);
-            else copyPhysical(obj, frame, h.frameInfo[frame], rescale, dst);
+            if (rescale.uniform) std::memcpy(dst, in.pixels[frame]->data(), sliceBytes);
+            else copyPhysical(in, frame, rescale, dst);
         }
         seq.frames.push_back(std::move(volume));
     }
-    obj.frames.clear();
+    in.pixels.clear();
     seq.setEvenPhases();
-    if (key == PhaseKey::TriggerDelay && phases > 1) phaseFromTriggers(h, groups, seq);
-    seq.readReport.path = "DICOM multi-frame by " + h.frameInfoSource + ": " + std::to_string(slices) + " slice(s) x " +
+    if (key == PhaseKey::TriggerDelay && phases > 1) phaseFromTriggers(in, groups, seq);
+    seq.readReport.path = "DICOM multi-frame by " + in.source + ": " + std::to_string(slices) + " slice(s) x " +
                           std::to_string(phases) + " phase(s), phases by " + phaseKeyName(key);
     seq.readReport.sopClassUid = h.sopClassUid;
-    validateRead(seq, h.file);
+    validateRead(seq, where);
     return seq;
 }
 

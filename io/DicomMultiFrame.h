@@ -8,6 +8,22 @@
 
 namespace phasecast::io {
 
+// The frames of one or several multi-frame objects to stack, each with what its functional
+// groups say and a name for messages ("frame 3", "im2.dcm frame 3"). `header` (the first
+// object's) gives the grid size, orientation and spacing defaults, rescale defaults and timing.
+struct MultiFrameStack {
+    DicomHeader header;
+    std::vector<DicomFrameInfo> frames;
+    std::vector<fusion::FrameData> pixels;  // one per frame, header.columns x header.rows
+    std::vector<std::string> frameNames;
+    fusion::ScalarType scalarType = fusion::ScalarType::UInt8;
+    int components = 1;
+    std::string source;  // for readingPath: "functional groups", "3 enhanced files", ...
+};
+
+// One object's frames as a stack (checks that the pixel data holds one frame per entry).
+MultiFrameStack stackOf(DicomObject object);
+
 // True when the object's frames make a stack (more than one position) or, at one position, are
 // timed by per-frame trigger delays: readDicomMultiFrameStack reads it.
 bool isMultiFrameStack(const DicomHeader& header);
@@ -16,5 +32,9 @@ bool isMultiFrameStack(const DicomHeader& header);
 // Cardiac Trigger Delay Time, else Temporal Position Index, else Dimension Index Values, else
 // frame order (the phases); every position must hold one frame per phase. Throws InputError.
 fusion::VolumeSequence readDicomMultiFrameStack(DicomObject object);
+
+// The same for frames gathered from any number of objects; `where` names the file or folder in
+// messages about the whole stack.
+fusion::VolumeSequence stackFrames(MultiFrameStack& stack, const std::filesystem::path& where);
 
 }  // namespace phasecast::io

@@ -1,4 +1,4 @@
-// Recognizes DICOM files and folders and sends each to its reader (single file or series).
+// Recognizes DICOM files, folders and DICOMDIRs and sends each to its reader.
 #include "io/DicomReader.h"
 
 #include "io/InputError.h"
@@ -20,6 +20,12 @@ bool isDicomFile(const std::filesystem::path& file) {
     return std::equal(head + 128, head + 132, "DICM");
 }
 
+bool isDicomDirName(const std::filesystem::path& file) {
+    std::string name = file.filename().string();
+    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::toupper(c)); });
+    return name == "DICOMDIR";
+}
+
 bool isDicomFolder(const std::filesystem::path& dir) {
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) return false;
@@ -32,6 +38,7 @@ fusion::VolumeSequence readDicom(const std::filesystem::path& fileOrFolder, cons
     std::error_code ec;
     if (std::filesystem::is_directory(fileOrFolder, ec)) return readDicomSeries(fileOrFolder, progress);
     if (!std::filesystem::is_regular_file(fileOrFolder, ec)) throw InputError(fileOrFolder, "", "no such file or folder");
+    if (isDicomDirName(fileOrFolder)) return readDicomDir(fileOrFolder, progress);
     return readDicomFile(fileOrFolder, progress);
 }
 

@@ -1,6 +1,7 @@
-// DICOM through GDCM: a single file (one image, or a multi-frame cine of one plane such as an
-// echo or an MR cine) or a folder holding one series of single-frame images (one volume, or a
-// gated multi-phase series grouped into one volume per phase by Trigger Time). Conventions are
+// DICOM through GDCM: a single file (one image, a multi-frame cine of one plane such as an echo
+// or an MR cine, or a multi-frame stack: enhanced MR/CT/US, grid frame offsets), a folder holding
+// one series (single-frame images grouped into one volume per phase by Trigger Time, or
+// multi-frame stacks), or a DICOMDIR. Conventions are
 // in docs/FILE_FORMATS.md, "DICOM, video and image folders".
 #pragma once
 
@@ -8,6 +9,7 @@
 #include "io/Progress.h"
 
 #include <filesystem>
+#include <vector>
 
 namespace phasecast::io {
 
@@ -22,7 +24,20 @@ fusion::VolumeSequence readDicom(const std::filesystem::path& fileOrFolder, cons
 // One DICOM file: dims.z == 1, one frame per DICOM frame, phases from Frame Time (Vector).
 fusion::VolumeSequence readDicomFile(const std::filesystem::path& file, const Progress& progress = {});
 
-// A folder of single-frame files of one series: one volume per cardiac phase.
+// A folder of files of one series: single-frame files (one volume per cardiac phase), or
+// multi-frame objects whose frames are placed (enhanced files per slice or per phase). A folder
+// without DICOM files but with a DICOMDIR reads the DICOMDIR.
 fusion::VolumeSequence readDicomSeries(const std::filesystem::path& dir, const Progress& progress = {});
+
+// The same for a list of files of one series; `where` names the series in messages.
+fusion::VolumeSequence readDicomSeriesFiles(const std::vector<std::filesystem::path>& files, const std::filesystem::path& where,
+                                            const Progress& progress = {});
+
+// A file named DICOMDIR (case-insensitively).
+bool isDicomDirName(const std::filesystem::path& file);
+
+// A DICOMDIR: the image files its records reference, read as one series (several series are
+// refused, naming them). Referenced File IDs must stay inside the DICOMDIR's folder.
+fusion::VolumeSequence readDicomDir(const std::filesystem::path& dicomdir, const Progress& progress = {});
 
 }  // namespace phasecast::io

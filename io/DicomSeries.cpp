@@ -8,6 +8,7 @@
 
 #include "io/CardiacTiming.h"
 #include "io/DicomHeader.h"
+#include "io/DicomMultiFrame.h"
 #include "io/DicomObject.h"
 #include "io/InputError.h"
 #include "io/NaturalOrder.h"
@@ -69,9 +70,6 @@ SlicePlane commonPlane(const std::vector<DicomHeader>& headers) {
     plane.rows = first.rows;
     if (first.pixelSpacing) plane.pixelSpacing = *first.pixelSpacing;
     for (const DicomHeader& h : headers) {
-        if (h.isMultiFrame())
-            throw InputError(h.file, "(0028,0008) Number of Frames",
-                             "a multi-frame object inside a series folder; open the file on its own");
         if (h.rows != first.rows || h.columns != first.columns)
             throw InputError(h.file, kRowsTag,
                              std::to_string(h.columns) + " x " + std::to_string(h.rows) + " pixels, but " + name(first.file) +
@@ -174,11 +172,54 @@ void copyAsPhysical(const DicomObject& obj, std::byte* dst) {
     }
 }
 
+// Several multi-frame objects of one series (an enhanced cine as one file per slice or per phase):
+// their frames are gathered, in Instance Number order, and stacked as one object's would be.
+VolumeSequence readMultiFrameFiles(std::vector<DicomHeader> headers, const std::filesystem::path& dir, const Progress& progress) {
+    std::stable_sort(headers.begin(), headers.end(), [](const DicomHeader& a, const DicomHeader& b) { return a.instanceNumber < b.instanceNumber; });
+    MultiFrameStack all;
+    for (std::size_t i = 0; i < headers.size(); ++i) {
+        const DicomHeader& h = headers[i];
+        if (h.frameInfo.empty())
+            throw InputError(h.file, "(5200,9230) Per-frame Functional Groups Sequence",
+                             "missing: a folder mixing multi-frame objects with others must hold only multi-frame objects whose "
+                             "frames are placed (enhanced, or with a Grid Frame Offset Vector)");
+        MultiFrameStack one = stackOf(readDicomObject(h.file));
+        if (i == 0) {
+            all.header = one.header;
+            all.scalarType = one.scalarType;
+            all.components = one.components;
+        } else if (one.header.columns != all.header.columns || one.header.rows != all.header.rows ||
+                   one.scalarType != all.scalarType || one.components != all.components) {
+            throw InputError(h.file, kRowsTag, "size or pixel format differs from " + name(all.header.file) + "'s");
+        }
+        for (std::size_t f = 0; f < one.frames.size(); ++f) {
+            // Rescale defaults of this file, where its frames do not carry their own.
+            DicomFrameInfo info = one.frames[f];
+            if (!info.rescaleSlope) info.rescaleSlope = one.header.rescaleSlope;
+            if (!info.rescaleIntercept) info.rescaleIntercept = one.header.rescaleIntercept;
+            all.frames.push_back(info);
+            all.pixels.push_back(one.pixels[f]);
+            all.frameNames.push_back(name(h.file) + " frame " + std::to_string(f + 1));
+        }
+        if (progress) progress(0.2 + 0.7 * double(i + 1) / double(headers.size()), "decoding DICOM files");
+    }
+    all.source = std::to_string(headers.size()) + " multi-frame files (" + all.header.frameInfoSource + ")";
+    return stackFrames(all, dir);
+}
+
 }  // namespace
 
 VolumeSequence readDicomSeries(const std::filesystem::path& dir, const Progress& progress) {
     const std::vector<std::filesystem::path> files = dicomFilesIn(dir);
+    std::error_code ec;
+    // A CD/DVD layout: a DICOMDIR beside the folders that hold the images.
+    if (files.empty() && std::filesystem::is_regular_file(dir / "DICOMDIR", ec)) return readDicomDir(dir / "DICOMDIR", progress);
     if (files.empty()) throw InputError(dir, "", "no DICOM files in this folder (expected *.dcm or files with the DICM marker)");
+    return readDicomSeriesFiles(files, dir, progress);
+}
+
+VolumeSequence readDicomSeriesFiles(const std::vector<std::filesystem::path>& files, const std::filesystem::path& dir,
+                                    const Progress& progress) {
     if (files.size() == 1) return readDicomFile(files.front(), progress);
 
     std::vector<DicomHeader> headers;
@@ -188,6 +229,8 @@ VolumeSequence readDicomSeries(const std::filesystem::path& dir, const Progress&
         if (progress) progress(0.2 * double(i + 1) / double(files.size()), "reading DICOM headers");
     }
     checkOneSeries(headers, dir);
+    if (std::any_of(headers.begin(), headers.end(), [](const DicomHeader& h) { return h.isMultiFrame(); }))
+        return readMultiFrameFiles(std::move(headers), dir, progress);
     const SlicePlane plane = commonPlane(headers);
     const dvec3 normal = sliceNormal(plane, headers.front().file);
     std::vector<std::vector<std::size_t>> positions = groupByPosition(headers, normal);
@@ -266,7 +309,7 @@ VolumeSequence readDicomSeries(const std::filesystem::path& dir, const Progress&
     } else {
         seq.setEvenPhases();
     }
-    seq.readReport.path = "DICOM series folder: " + std::to_string(headers.size()) + " files, " + std::to_string(slices) +
+    seq.readReport.path = "DICOM series: " + std::to_string(headers.size()) + " files, " + std::to_string(slices) +
                           " slice(s) x " + std::to_string(phases) + " phase(s), phases by " +
                           (key == PhaseKey::TriggerTime ? "trigger time" : key == PhaseKey::TemporalPosition ? "temporal position" : "instance number");
     seq.readReport.sopClassUid = first.sopClassUid;

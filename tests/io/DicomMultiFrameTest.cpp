@@ -164,3 +164,102 @@ TEST(DicomMultiFrame, ClassicMultiFrameWithGridFrameOffsetsIsAVolume) {
     expectVoxels(seq, 3, 1);
     EXPECT_NE(seq.readReport.path.find("Grid Frame Offset Vector"), std::string::npos) << seq.readReport.path;
 }
+
+namespace {
+
+// One enhanced file per slice position (each a cine of that slice) or per phase (each a volume).
+void writeSplitCine(const std::filesystem::path& dir, int slices, int phases, bool perSlice) {
+    const EnhancedMr whole = cine(slices, phases, true);
+    const int files = perSlice ? slices : phases;
+    for (int k = 0; k < files; ++k) {
+        EnhancedMr part = whole;
+        part.frames.clear();
+        for (int p = 0; p < phases; ++p)
+            for (int s = slices - 1; s >= 0; --s)
+                if ((perSlice ? s : p) == k) part.frames.push_back(whole.frames[std::size_t(p * slices + (slices - 1 - s))]);
+        writeEnhancedMr(part, dir / ("part" + std::to_string(files - k) + ".dcm"));  // names in no useful order
+    }
+}
+
+}  // namespace
+
+TEST(DicomMultiFrame, SeveralEnhancedFilesOfOneSeriesFolder) {
+    for (const bool perSlice : {true, false}) {
+        SCOPED_TRACE(perSlice ? "one file per slice" : "one file per phase");
+        const auto dir = scratchDir(perSlice ? "dicom-enhanced-per-slice" : "dicom-enhanced-per-phase");
+        writeSplitCine(dir, 3, 4, perSlice);
+        const auto seq = io::readVolumeSequence(dir);
+        EXPECT_EQ(seq.geometry.dims, ivec3(6, 5, 3));
+        ASSERT_EQ(seq.frameCount(), 4u);
+        EXPECT_EQ(seq.phaseSource, fusion::PhaseSource::TriggerTime);
+        EXPECT_NEAR(seq.framePhases[3], (480.0 + 3.0) / 800.0, 1e-9);
+        expectVoxels(seq, 3, 4);
+        EXPECT_NE(seq.readReport.path.find(perSlice ? "3 multi-frame files" : "4 multi-frame files"), std::string::npos) << seq.readReport.path;
+    }
+}
+
+namespace {
+
+// A DICOMDIR whose IMAGE records reference `files` (path components), under one SERIES record
+// per entry of `series`.
+void writeDicomDir(const std::filesystem::path& file, const std::vector<std::pair<std::string, std::vector<std::string>>>& series) {
+    using detail::sequenceOf;
+    using detail::with;
+    gdcm::Writer writer;
+    gdcm::File& f = writer.GetFile();
+    f.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+    gdcm::DataSet& ds = f.GetDataSet();
+    ds.Replace(gdcm::Attribute<0x0008, 0x0016>{"1.2.840.10008.1.3.10"}.GetAsDataElement());  // Media Storage Directory
+    gdcm::UIDGenerator uid;
+    ds.Replace(gdcm::Attribute<0x0008, 0x0018>{uid.Generate()}.GetAsDataElement());  // GDCM builds the file meta from these
+    std::vector<gdcm::DataSet> records;
+    records.push_back(with(gdcm::DataSet(), gdcm::Attribute<0x0004, 0x1430>{"PATIENT"}));
+    records.push_back(with(gdcm::DataSet(), gdcm::Attribute<0x0004, 0x1430>{"STUDY"}));
+    for (const auto& [uid, ids] : series) {
+        records.push_back(with(with(gdcm::DataSet(), gdcm::Attribute<0x0004, 0x1430>{"SERIES"}), gdcm::Attribute<0x0020, 0x000e>{uid.c_str()}));
+        for (const std::string& id : ids) {
+            gdcm::DataSet image = with(gdcm::DataSet(), gdcm::Attribute<0x0004, 0x1430>{"IMAGE"});
+            gdcm::DataElement ref(gdcm::Tag(0x0004, 0x1500));
+            ref.SetVR(gdcm::VR::CS);
+            const std::string padded = id.size() % 2 ? id + " " : id;
+            ref.SetByteValue(padded.data(), std::uint32_t(padded.size()));
+            image.Replace(ref);
+            records.push_back(image);
+        }
+    }
+    ds.Replace(sequenceOf(gdcm::Tag(0x0004, 0x1220), records));
+    writer.SetFileName(file.string().c_str());
+    if (!writer.Write()) throw std::runtime_error("could not write " + file.string());
+}
+
+}  // namespace
+
+TEST(DicomMultiFrame, DicomDirReadsItsSeries) {
+    const auto dir = scratchDir("dicom-dir");
+    std::filesystem::create_directories(dir / "IMAGES" / "S1");
+    std::vector<std::string> ids;
+    for (int z = 0; z < 3; ++z) {
+        MrSlice s;
+        s.position = dvec3(0.0, 0.0, 5.0 * (2 - z));
+        s.instanceNumber = z + 1;
+        for (int i = 0; i < s.columns * s.rows; ++i) s.pixels.push_back(marker(2 - z, 0, i));
+        writeMrSlice(s, dir / "IMAGES" / "S1" / ("IM" + std::to_string(z)));
+        ids.push_back("IMAGES\\S1\\IM" + std::to_string(z));
+    }
+    writeDicomDir(dir / "DICOMDIR", {{"1.2.826.0.1.3680043.2.1125.99.1", ids}});
+    for (const auto& input : {dir / "DICOMDIR", dir}) {  // the file, or the folder that holds it
+        SCOPED_TRACE(input.string());
+        const auto seq = io::readVolumeSequence(input);
+        EXPECT_EQ(seq.geometry.dims, ivec3(6, 5, 3));
+        EXPECT_NEAR(seq.geometry.spacing.z, 5.0, 1e-9);
+        expectVoxels(seq, 3, 1);
+        EXPECT_EQ(seq.readReport.path.rfind("DICOMDIR (3 files)", 0), 0u) << seq.readReport.path;
+    }
+
+    std::filesystem::create_directories(dir / "escape");
+    writeDicomDir(dir / "escape" / "DICOMDIR", {{"1.2.3", {"..\\IMAGES\\S1\\IM0"}}});
+    expectRefused(dir / "escape" / "DICOMDIR", "(0004,1500)");
+    std::filesystem::create_directories(dir / "two");
+    writeDicomDir(dir / "two" / "DICOMDIR", {{"1.2.3", {"A"}}, {"1.2.4", {"B"}}});
+    expectRefused(dir / "two" / "DICOMDIR", "(0020,000E)");
+}
