@@ -47,6 +47,12 @@ int main(int argc, char** argv) {
     infoCmd->add_option("--voxel", info.voxel, "I J K [FRAME]: also print the physical value of that voxel (index as stored)")
         ->expected(3, 4);
 
+    app::ExportArgs exportArgs;
+    auto* exportCmd = cli.add_subcommand("export", "write a scene as Slicer/PLUS files (.seq.nrrd, .igs.mha, .tfm) and a scene that reads them");
+    exportCmd->add_option("scene", exportArgs.scene, "scene file")->required();
+    exportCmd->add_option("--out", exportArgs.outDir, "output folder")->required();
+    exportCmd->add_flag("--overwrite", exportArgs.overwrite, "replace existing files");
+
     app::SimulateArgs simulate;
     auto* simulateCmd = cli.add_subcommand("simulate-us", "cut simulated ultrasound planes from an MR sequence at known poses");
     simulateCmd->add_option("mr", simulate.mr, "MR volume sequence")->required();
@@ -91,6 +97,7 @@ int main(int argc, char** argv) {
         if (renderCmd->parsed()) return app::runRender(render);
         if (phantomCmd->parsed()) return app::runPhantom(phantom);
         if (infoCmd->parsed()) return app::runInfo(info);
+        if (exportCmd->parsed()) return app::runExport(exportArgs);
         if (benchCmd->parsed()) return app::runBench(bench);
         if (viewCmd->parsed()) return app::runView(view);
         if (simulateCmd->parsed()) return app::runSimulateUs(simulate);

@@ -41,6 +41,13 @@ struct InfoArgs {
 };
 int runInfo(const InfoArgs& args);
 
+struct ExportArgs {
+    std::filesystem::path scene;
+    std::filesystem::path outDir;
+    bool overwrite = false;
+};
+int runExport(const ExportArgs& args);
+
 struct BenchArgs {
     std::string input;  // empty = the 256^3 x 20 phantom
     std::string size = "1920x1080";

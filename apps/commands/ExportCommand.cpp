@@ -1,0 +1,20 @@
+// phasecast export SCENE --out DIR [--overwrite]: the scene as Slicer and PLUS files (volume
+// sequences as .seq.nrrd, planes with their poses as .igs.mha, registrations as ITK .tfm) and a
+// scene file that reads them back (io/SceneExport.h; docs/FILE_FORMATS.md, "Export").
+#include "Commands.h"
+
+#include "io/SceneExport.h"
+#include "io/SceneFile.h"
+
+#include <cstdio>
+
+namespace phasecast::app {
+
+int runExport(const ExportArgs& args) {
+    const fusion::Scene scene = io::readScene(args.scene);
+    const io::ExportedScene out = io::exportScene(scene, args.outDir, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
+    for (const auto& f : out.files) std::printf("%s\n", f.string().c_str());
+    return 0;
+}
+
+}  // namespace phasecast::app

@@ -1,0 +1,27 @@
+// `phasecast export SCENE --out DIR`: a scene as files 3D Slicer and PLUS read, plus a scene
+// file that reads them back as the same scene. Each volume layer becomes a Slicer sequence
+// (.seq.nrrd), each plane layer a PLUS sequence metafile (.igs.mha) with its pose per frame as
+// ImageToReference, each registration ITK transform files (.tfm, one per phase; the modality is
+// ITK's moving image, the reference the fixed one, as Slicer saves a transform). DIR/scene.json
+// names them all (registrations by file, frame phases inline, planes "tracked" in Reference).
+// Landmarks are not exported here.
+#pragma once
+
+#include "fusion/Scene.h"
+#include "io/AtomicFile.h"
+
+#include <filesystem>
+#include <vector>
+
+namespace phasecast::io {
+
+struct ExportedScene {
+    std::filesystem::path scene;               // DIR/scene.json
+    std::vector<std::filesystem::path> files;  // every file written, the scene last
+};
+
+// Writes into `outDir` (created if needed). Existing files are replaced only with Overwrite::Yes.
+// Throws InputError when a file cannot be written or already exists.
+ExportedScene exportScene(const fusion::Scene& scene, const std::filesystem::path& outDir, Overwrite overwrite);
+
+}  // namespace phasecast::io

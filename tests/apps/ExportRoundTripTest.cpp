@@ -1,0 +1,123 @@
+// `phasecast export` round trip: the phantom scene (MR, 3D ultrasound with a per-phase
+// registration, two planes) exported as Slicer and PLUS files with ITK transforms, read back
+// through the exported scene file, must hold the same data, place every frame alike and render
+// the same pictures (render::RayCaster::render on both scenes, several phases).
+#include "support/GlFixture.h"
+#include "support/ImageCompare.h"
+#include "support/TestData.h"
+
+#include "fusion/SceneFrame.h"
+#include "io/InputError.h"
+#include "io/PhantomScene.h"
+#include "io/SceneExport.h"
+#include "io/SceneFile.h"
+#include "render/GpuScene.h"
+#include "render/RayCaster.h"
+
+using namespace phasecast;
+
+namespace {
+
+// As tests/render/RayCastReferenceTest.cpp: 40 dB is about 2.5 grey levels RMS; a misplaced
+// plane, a wrong registration or a frame from another phase costs far more.
+constexpr double MinPsnr = 40.0;
+const ivec2 Size{128, 128};
+
+struct RoundTrip {
+    fusion::Scene original, exported;
+    io::ExportedScene files;
+};
+
+RoundTrip exportPhantom() {
+    const auto dir = test::scratchDir("export-round-trip");
+    io::PhantomSceneOptions o;
+    o.mr.size = 32;
+    o.mr.phases = 5;
+    o.apicalFrames = 7;
+    o.shortAxisFrames = 6;
+    o.planeSizePixels = 96;
+    o.planePixelMm = 1.4;
+    o.volume.frames = 4;
+    o.volume.size = 24;
+    o.volume.spacingMm = 5.0;
+    const io::PhantomSceneFiles in = io::writePhantomScene(dir / "in", o);
+    RoundTrip t;
+    t.original = io::readScene(in.scene);
+    t.files = io::exportScene(t.original, dir / "out", io::Overwrite::No);
+    t.exported = io::readScene(t.files.scene);
+    return t;
+}
+
+class ExportRoundTrip : public test::GlTest {};
+
+}  // namespace
+
+TEST(ExportRoundTripIo, WritesSlicerPlusAndItkFiles) {
+    const RoundTrip t = exportPhantom();
+    std::size_t seq = 0, igs = 0, tfm = 0;
+    for (const auto& f : t.files.files) {
+        const std::string name = f.filename().string();
+        seq += name.size() > 9 && name.substr(name.size() - 9) == ".seq.nrrd";
+        igs += name.size() > 8 && name.substr(name.size() - 8) == ".igs.mha";
+        tfm += f.extension() == ".tfm";
+        EXPECT_TRUE(std::filesystem::is_regular_file(f)) << f;
+    }
+    EXPECT_EQ(seq, t.original.volumes.size());
+    EXPECT_EQ(igs, t.original.planes.size());
+    EXPECT_EQ(tfm, t.original.volumes[1].registration.referenceFromModality.size());
+    // A second export into the same folder refuses to replace the files.
+    EXPECT_THROW(io::exportScene(t.original, t.files.scene.parent_path(), io::Overwrite::No), io::InputError);
+}
+
+TEST(ExportRoundTripIo, ReadsBackTheSameScene) {
+    const RoundTrip t = exportPhantom();
+    ASSERT_EQ(t.exported.volumes.size(), t.original.volumes.size());
+    ASSERT_EQ(t.exported.planes.size(), t.original.planes.size());
+    for (std::size_t i = 0; i < t.original.volumes.size(); ++i) {
+        SCOPED_TRACE(t.original.volumes[i].name);
+        const auto& a = *t.original.volumes[i].sequence;
+        const auto& b = *t.exported.volumes[i].sequence;
+        ASSERT_EQ(b.frameCount(), a.frameCount());
+        EXPECT_EQ(b.geometry.dims, a.geometry.dims);
+        EXPECT_LT(glm::distance(b.geometry.origin, a.geometry.origin), 1e-6);
+        EXPECT_EQ(b.framePhases, a.framePhases);
+        for (std::size_t f = 0; f < a.frameCount(); ++f)
+            for (std::size_t v : {std::size_t(0), a.geometry.voxelCount() / 2, a.geometry.voxelCount() - 1})
+                EXPECT_NEAR(b.value(f, v), a.value(f, v), 1e-3 * std::max(1.0, std::abs(a.value(f, v))));
+    }
+    // Every frame of every modality lands where it did, at phases between the keys too.
+    for (double phase : {0.0, 0.13, 0.5, 0.87}) {
+        const fusion::SceneFrame a = fusion::frameAt(t.original, phase), b = fusion::frameAt(t.exported, phase);
+        ASSERT_EQ(a.volumes.size(), b.volumes.size());
+        for (std::size_t i = 0; i < a.volumes.size(); ++i) {
+            EXPECT_EQ(a.volumes[i].frames.a, b.volumes[i].frames.a);
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 4; ++r)
+                    EXPECT_NEAR(a.volumes[i].textureFromWorld[c][r], b.volumes[i].textureFromWorld[c][r], 1e-9) << "volume " << i;
+        }
+        ASSERT_EQ(a.planes.size(), b.planes.size());
+        for (std::size_t i = 0; i < a.planes.size(); ++i) {
+            EXPECT_EQ(a.planes[i].frames.a, b.planes[i].frames.a);
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 4; ++r)
+                    EXPECT_NEAR(a.planes[i].worldFromTexture[c][r], b.planes[i].worldFromTexture[c][r], 1e-6) << "plane " << i;
+        }
+    }
+}
+
+TEST_F(ExportRoundTrip, RendersTheSamePictures) {
+    const RoundTrip t = exportPhantom();
+    render::GpuScene gpuA, gpuB;
+    gpuA.sync(t.original);
+    gpuB.sync(t.exported);
+    render::RayCaster caster;
+    for (double phase : {0.0, 0.37, 0.7}) {
+        const auto a = caster.render(t.original, fusion::frameAt(t.original, phase), gpuA, Size);
+        const auto b = caster.render(t.exported, fusion::frameAt(t.exported, phase), gpuB, Size);
+        const test::ImageDifference d = test::compareImages(b, a);
+        const std::string name = "export-round-trip-" + std::to_string(int(phase * 100));
+        std::printf("[ PSNR     ] %s: %.1f dB (max diff %d)\n", name.c_str(), d.psnr, d.maxDifference);
+        EXPECT_GT(test::coveredFraction(a), 0.05) << "the original picture shows nothing";
+        EXPECT_GE(d.psnr, MinPsnr) << "pictures in " << test::writeFailureImages(name, b, a);
+    }
+}
