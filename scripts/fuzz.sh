@@ -49,6 +49,26 @@ h[344:348] = b'n+1\0'
 data = bytes(h) + bytes(range(8))
 open(sys.argv[1] + '/plain.nii', 'wb').write(data)
 open(sys.argv[1] + '/packed.nii.gz', 'wb').write(gzip.compress(data))
+# qfac -1 through the qform (no sform): the reflected grid kept as stored.
+q = bytearray(h)
+struct.pack_into('<f', q, 76, -1.0)
+struct.pack_into('<hh', q, 252, 1, 0)
+struct.pack_into('<6f', q, 256, 0, 0, 1, 10, 20, 30)
+open(sys.argv[1] + '/qfac.nii', 'wb').write(bytes(q) + bytes(range(8)))
+# NIfTI-2: the 540-byte header (int64 dims, double fields), in two gzip members.
+n2 = bytearray(544)
+struct.pack_into('<i', n2, 0, 540)
+n2[4:12] = b'n+2\0\r\n\032\n'
+struct.pack_into('<hh', n2, 12, 2, 8)
+struct.pack_into('<8q', n2, 16, 3, 2, 2, 2, 1, 1, 1, 1)
+struct.pack_into('<8d', n2, 104, 1, 1.5, 1, 2, 1, 1, 1, 1)
+struct.pack_into('<q', n2, 168, 544)
+struct.pack_into('<d', n2, 176, 1.0)
+struct.pack_into('<ii', n2, 344, 0, 1)
+struct.pack_into('<12d', n2, 400, -1.5, 0, 0, 10, 0, 1, 0, 20, 0, 0, 2, 30)
+two = bytes(n2) + bytes(range(8))
+open(sys.argv[1] + '/nifti2.nii', 'wb').write(two)
+open(sys.argv[1] + '/nifti2-members.nii.gz', 'wb').write(gzip.compress(two[:300]) + gzip.compress(two[300:]))
 PY
 
 # A minimal DICOM seed: preamble, DICM, file meta (explicit VR little endian), a sequence with
