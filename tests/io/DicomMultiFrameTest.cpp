@@ -122,6 +122,20 @@ TEST(DicomMultiFrame, InconsistentEnhancedObjectsAreRefused) {
     writeEnhancedMr(duplicate, dir / "duplicate.dcm");
     expectRefused(dir / "duplicate.dcm", "(5200,9230)");
 
+    // Number of Frames that disagrees with the per-frame items.
+    writeEnhancedMr(cine(2, 2, true), dir / "count.dcm");
+    {
+        gdcm::Reader reader;
+        reader.SetFileName((dir / "count.dcm").string().c_str());
+        ASSERT_TRUE(reader.Read());
+        reader.GetFile().GetDataSet().Replace(gdcm::Attribute<0x0028, 0x0008>{3}.GetAsDataElement());
+        gdcm::Writer writer;
+        writer.SetFile(reader.GetFile());
+        writer.SetFileName((dir / "count.dcm").string().c_str());
+        ASSERT_TRUE(writer.Write());
+    }
+    expectRefused(dir / "count.dcm", "(5200,9230)");
+
     EnhancedMr gap = cine(4, 1, false);
     gap.frames[1].position += glm::cross(gap.rowDirection, gap.columnDirection) * 3.0;  // uneven pitch
     writeEnhancedMr(gap, dir / "gap.dcm");

@@ -110,6 +110,29 @@ TEST(NiftiConventions, NiftiTwoWithTheSameGeometryRules) {
     }
 }
 
+TEST(NiftiConventions, BrokenNiftiTwoHeadersAreRefusedNamingTheField) {
+    const auto dir = scratchDir("nifti-2-bad");
+    const std::string good = niftiBytes(grid(LeftHanded), {.version = 2});
+    const auto refused = [&](const std::string& name, std::string bytes, std::size_t offset, const void* value, std::size_t size,
+                             const std::string& field) {
+        std::memcpy(bytes.data() + offset, value, size);
+        writeBytes(dir / name, bytes);
+        try {
+            io::readVolumeSequence(dir / name);
+            ADD_FAILURE() << name << " was accepted";
+        } catch (const io::InputError& e) {
+            EXPECT_EQ(e.field(), field) << e.what();
+        }
+    };
+    const std::int64_t smallOffset = 348, hugeDim = 1ll << 40, zero = 0;
+    refused("offset.nii", good, 168, &smallOffset, 8, "vox_offset");       // inside the 540-byte header
+    refused("dim.nii", good, 16 + 8, &hugeDim, 8, "dim[1]");                 // beyond an int axis
+    refused("dim-zero.nii", good, 16 + 16, &zero, 8, "dim[2]");
+    refused("eol.nii", good, 8, "\r\n\032\r", 4, "magic");                  // mangled by a text transfer
+    const short complex64 = 32;
+    refused("type.nii", good, 12, &complex64, 2, "datatype");
+}
+
 TEST(NiftiConventions, GzipOfSeveralMembersReadsAsOneStream) {
     const auto dir = scratchDir("nifti-members");
     const auto written = grid(rotation(0.1, 0.2, 0.3), 2);
