@@ -6,6 +6,8 @@
 
 #include <gdcmAttribute.h>
 
+#include <cmath>
+
 namespace phasecast::io {
 
 namespace {
@@ -30,18 +32,41 @@ std::vector<long long> dimensionIndexValues(const gdcm::DataSet* ds) {
     return out;
 }
 
-DicomFrameInfo frameFromGroups(const gdcm::DataSet& ds, std::size_t frame, const std::filesystem::path& file) {
-    DicomFrameInfo f;
+// Image Position/Orientation (Patient) from the plane macros, else Image Position/Orientation
+// (Volume) from the volume macros of an Enhanced US Volume (binary FD values, through GDCM's
+// typed attributes), in its Volume Frame of Reference.
+void readPlacement(const gdcm::DataSet& ds, std::size_t frame, const std::filesystem::path& file, DicomFrameInfo& f) {
     if (const gdcm::DataSet* g = functionalGroup(ds, tags::PlanePositionSequence, frame))
         f.position = dicomVec3(dicomNumbers(*g, tags::ImagePosition, file), tags::ImagePosition, file);
-    if (const gdcm::DataSet* g = functionalGroup(ds, tags::PlaneOrientationSequence, frame)) {
-        const auto o = dicomNumbers(*g, tags::ImageOrientation, file);
-        if (!o.empty() && o.size() != 6) throw InputError(file, tagName(tags::ImageOrientation), "expected 6 direction cosines");
-        if (o.size() == 6) {
-            f.rowDirection = dvec3(o[0], o[1], o[2]);
-            f.columnDirection = dvec3(o[3], o[4], o[5]);
+    std::vector<double> o;
+    if (const gdcm::DataSet* g = functionalGroup(ds, tags::PlaneOrientationSequence, frame)) o = dicomNumbers(*g, tags::ImageOrientation, file);
+    if (!f.position)
+        if (const gdcm::DataSet* g = functionalGroup(ds, tags::PlanePositionVolumeSequence, frame); g && g->FindDataElement(tags::ImagePositionVolume)) {
+            gdcm::Attribute<0x0020, 0x9301> a;
+            a.SetFromDataElement(g->GetDataElement(tags::ImagePositionVolume));
+            f.position = dvec3(a.GetValue(0), a.GetValue(1), a.GetValue(2));
+            f.volumeFrameOfReference = true;
         }
+    if (o.empty())
+        if (const gdcm::DataSet* g = functionalGroup(ds, tags::PlaneOrientationVolumeSequence, frame); g && g->FindDataElement(tags::ImageOrientationVolume)) {
+            gdcm::Attribute<0x0020, 0x9302> a;
+            a.SetFromDataElement(g->GetDataElement(tags::ImageOrientationVolume));
+            for (unsigned i = 0; i < 6; ++i) o.push_back(a.GetValue(i));
+        }
+    if (!o.empty() && o.size() != 6) throw InputError(file, tagName(tags::ImageOrientation), "expected 6 direction cosines");
+    for (double v : o)
+        if (!std::isfinite(v)) throw InputError(file, tagName(tags::ImageOrientation), "the direction cosines must be finite");
+    if (f.position && !(std::isfinite(f.position->x) && std::isfinite(f.position->y) && std::isfinite(f.position->z)))
+        throw InputError(file, tagName(tags::ImagePosition), "the position must be finite");
+    if (o.size() == 6) {
+        f.rowDirection = dvec3(o[0], o[1], o[2]);
+        f.columnDirection = dvec3(o[3], o[4], o[5]);
     }
+}
+
+DicomFrameInfo frameFromGroups(const gdcm::DataSet& ds, std::size_t frame, const std::filesystem::path& file) {
+    DicomFrameInfo f;
+    readPlacement(ds, frame, file, f);
     if (const gdcm::DataSet* g = functionalGroup(ds, tags::PixelMeasuresSequence, frame)) {
         const auto v = dicomNumbers(*g, tags::PixelSpacing, file);
         if (!v.empty() && (v.size() != 2 || !(v[0] > 0.0 && v[1] > 0.0)))

@@ -28,6 +28,9 @@ struct DicomFrameInfo {
     std::optional<long long> temporalPositionIndex;  // (0020,9111) Frame Content > (0020,9128)
     std::vector<long long> dimensionIndex;           // (0020,9111) > (0020,9157) Dimension Index Values
     std::optional<double> rescaleSlope, rescaleIntercept;  // (0028,9145) Pixel Value Transformation
+    // Placed by Image Position/Orientation (Volume) (0020,9301)/(0020,9302) of an Enhanced US
+    // Volume: in its Volume Frame of Reference, not the patient's.
+    bool volumeFrameOfReference = false;
 };
 
 struct DicomHeader {

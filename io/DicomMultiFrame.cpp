@@ -244,6 +244,8 @@ VolumeSequence stackFrames(MultiFrameStack& in, const std::filesystem::path& whe
     seq.readReport.path = "DICOM multi-frame by " + in.source + ": " + std::to_string(slices) + " slice(s) x " +
                           std::to_string(phases) + " phase(s), phases by " + phaseKeyName(key);
     seq.readReport.sopClassUid = h.sopClassUid;
+    if (in.frames.front().volumeFrameOfReference)
+        seq.readReport.notes.push_back("placed by Image Position/Orientation (Volume): the Volume Frame of Reference, taken as the world");
     validateRead(seq, where);
     return seq;
 }

@@ -26,6 +26,11 @@ inline const gdcm::Tag CardiacSynchronizationSequence{0x0018, 0x9118};
 inline const gdcm::Tag FrameContentSequence{0x0020, 0x9111};
 inline const gdcm::Tag PixelValueTransformationSequence{0x0028, 0x9145};
 inline const gdcm::Tag GridFrameOffsetVector{0x3004, 0x000c};
+// Enhanced US Volume: the same macros in the Volume Frame of Reference.
+inline const gdcm::Tag PlanePositionVolumeSequence{0x0020, 0x930e};
+inline const gdcm::Tag PlaneOrientationVolumeSequence{0x0020, 0x930f};
+inline const gdcm::Tag ImagePositionVolume{0x0020, 0x9301};
+inline const gdcm::Tag ImageOrientationVolume{0x0020, 0x9302};
 }  // namespace tags
 
 // The value of a text element (DS, IS, UI, CS, ...) without padding; empty when absent.

@@ -90,6 +90,9 @@ struct EnhancedMr {
     dvec2 pixelSpacing{1.0, 1.0};  // x, y
     double rrIntervalMs = 0.0;     // R-R Interval Time Nominal in every frame's Cardiac Synchronization
     std::vector<EnhancedFrame> frames;
+    // Enhanced US Volume: Plane Position/Orientation (Volume) with Image Position/Orientation
+    // (Volume), binary FD values, instead of the patient-frame macros.
+    bool volumeMacros = false;
 };
 
 namespace detail {
@@ -125,7 +128,8 @@ inline void writeEnhancedMr(const EnhancedMr& m, const std::filesystem::path& fi
     gdcm::DataSet& ds = f.GetDataSet();
     const auto put = [&](auto attribute) { ds.Replace(attribute.GetAsDataElement()); };
     gdcm::UIDGenerator uid;
-    put(gdcm::Attribute<0x0008, 0x0016>{"1.2.840.10008.5.1.4.1.1.4.1"});  // Enhanced MR Image Storage
+    put(gdcm::Attribute<0x0008, 0x0016>{m.volumeMacros ? "1.2.840.10008.5.1.4.1.1.6.2"    // Enhanced US Volume Storage
+                                                       : "1.2.840.10008.5.1.4.1.1.4.1"});  // Enhanced MR Image Storage
     put(gdcm::Attribute<0x0008, 0x0018>{uid.Generate()});
     put(gdcm::Attribute<0x0008, 0x0060>{"MR"});
     put(gdcm::Attribute<0x0020, 0x000d>{"1.2.826.0.1.3680043.2.1125.98"});
@@ -142,8 +146,15 @@ inline void writeEnhancedMr(const EnhancedMr& m, const std::filesystem::path& fi
     put(gdcm::Attribute<0x0028, 0x0103>{1});
 
     gdcm::DataSet shared;
-    shared.Replace(sequenceOf(gdcm::Tag(0x0020, 0x9116), {with(gdcm::DataSet(), gdcm::Attribute<0x0020, 0x0037>{
-        {m.rowDirection.x, m.rowDirection.y, m.rowDirection.z, m.columnDirection.x, m.columnDirection.y, m.columnDirection.z}})}));
+    const double cosines[6] = {m.rowDirection.x, m.rowDirection.y, m.rowDirection.z, m.columnDirection.x, m.columnDirection.y, m.columnDirection.z};
+    if (m.volumeMacros) {
+        gdcm::Attribute<0x0020, 0x9302> o;
+        for (unsigned i = 0; i < 6; ++i) o.SetValue(cosines[i], i);
+        shared.Replace(sequenceOf(gdcm::Tag(0x0020, 0x930f), {with(gdcm::DataSet(), o)}));
+    } else {
+        shared.Replace(sequenceOf(gdcm::Tag(0x0020, 0x9116), {with(gdcm::DataSet(), gdcm::Attribute<0x0020, 0x0037>{
+            {cosines[0], cosines[1], cosines[2], cosines[3], cosines[4], cosines[5]}})}));
+    }
     gdcm::DataSet measures = with(gdcm::DataSet(), gdcm::Attribute<0x0028, 0x0030>{{m.pixelSpacing.y, m.pixelSpacing.x}});
     measures = with(measures, gdcm::Attribute<0x0018, 0x0050>{8.0});  // thickness unlike the pitch: not to be used
     shared.Replace(sequenceOf(gdcm::Tag(0x0028, 0x9110), {measures}));
@@ -153,7 +164,13 @@ inline void writeEnhancedMr(const EnhancedMr& m, const std::filesystem::path& fi
     std::vector<std::int16_t> pixels;
     for (const EnhancedFrame& e : m.frames) {
         gdcm::DataSet g;
-        g.Replace(sequenceOf(gdcm::Tag(0x0020, 0x9113), {with(gdcm::DataSet(), gdcm::Attribute<0x0020, 0x0032>{{e.position.x, e.position.y, e.position.z}})}));
+        if (m.volumeMacros) {
+            gdcm::Attribute<0x0020, 0x9301> p;
+            for (unsigned i = 0; i < 3; ++i) p.SetValue(e.position[int(i)], i);
+            g.Replace(sequenceOf(gdcm::Tag(0x0020, 0x930e), {with(gdcm::DataSet(), p)}));
+        } else {
+            g.Replace(sequenceOf(gdcm::Tag(0x0020, 0x9113), {with(gdcm::DataSet(), gdcm::Attribute<0x0020, 0x0032>{{e.position.x, e.position.y, e.position.z}})}));
+        }
         if (e.triggerDelayMs) {
             gdcm::DataSet cardiac = with(gdcm::DataSet(), gdcm::Attribute<0x0020, 0x9153>{*e.triggerDelayMs});
             if (m.rrIntervalMs > 0.0) cardiac = with(cardiac, gdcm::Attribute<0x0020, 0x9251>{m.rrIntervalMs});

@@ -110,6 +110,23 @@ TEST(DicomMultiFrame, EnhancedVolumeAndTemporalIndexOrdering) {
     expectVoxels(dimensioned, 2, 3);
 }
 
+TEST(DicomMultiFrame, EnhancedUltrasoundVolumeByItsVolumeMacros) {
+    const auto dir = scratchDir("dicom-enhanced-us-volume");
+    EnhancedMr m = cine(3, 2, true);
+    m.volumeMacros = true;
+    writeEnhancedMr(m, dir / "us.dcm");
+    const auto seq = io::readVolumeSequence(dir / "us.dcm");
+    EXPECT_EQ(seq.geometry.dims, ivec3(6, 5, 3));
+    ASSERT_EQ(seq.frameCount(), 2u);
+    EXPECT_LT(glm::distance(seq.geometry.origin, dvec3(-30.0, 12.0, 5.0)), 1e-9);
+    EXPECT_LT(glm::distance(seq.geometry.direction[0], m.rowDirection), 1e-9);
+    EXPECT_NEAR(seq.geometry.spacing.z, 7.5, 1e-9);
+    expectVoxels(seq, 3, 2);
+    EXPECT_EQ(seq.readReport.sopClassUid, "1.2.840.10008.5.1.4.1.1.6.2");
+    ASSERT_EQ(seq.readReport.notes.size(), 1u);
+    EXPECT_NE(seq.readReport.notes[0].find("Volume Frame of Reference"), std::string::npos);
+}
+
 TEST(DicomMultiFrame, InconsistentEnhancedObjectsAreRefused) {
     const auto dir = scratchDir("dicom-enhanced-bad");
     EnhancedMr missing = cine(2, 3, true);
