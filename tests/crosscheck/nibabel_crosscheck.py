@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""NIfTI files written by nibabel, read by `phasecast info --json --voxel`: the grid must be
+"""NIfTI files written by nibabel, read by `phasecast info --json --voxel`, and NIfTI files written
+by phasecast (the phantom scene), read by nibabel: the grid must be
 nibabel's (its affine converted to LPS, within 1e-4 mm), the dims as stored, and a chosen voxel
 must hold nibabel's (scaled) value. Covers qform-only, sform, qfac -1, big-endian, NIfTI-2
 (.nii, .nii.gz, several gzip members), 4D and scaled data.
@@ -143,6 +144,16 @@ def main():
         assert nib.load(str(d / "scaled.nii")).dataobj.slope != 1.0, "nibabel wrote no scaling"
         check("scaled int16", d / "scaled.nii", (6, 4, 3))
         check("scaled int16, another voxel", d / "scaled.nii", (0, 1, 2))
+
+        # The other way round: NIfTI files phasecast writes (the phantom scene), as nibabel reads them.
+        out = subprocess.run([PHASECAST, "phantom", "--out", str(d / "phantom"), "--size", "16", "--phases", "3"],
+                             capture_output=True, text=True)
+        if out.returncode != 0:
+            failures.append(f"phasecast phantom exited {out.returncode}: {out.stderr.strip()}")
+        for written in sorted((d / "phantom").glob("*.nii.gz")):
+            shape = nib.load(str(written)).shape
+            check(f"written by phasecast: {written.name}", written, (shape[0] // 2, shape[1] // 3, shape[2] - 1 if len(shape) > 2 else 0),
+                  frame=(shape[3] - 1 if len(shape) > 3 else 0))
 
     if failures:
         print("\n".join(failures))
