@@ -50,8 +50,9 @@ def marked(shape):
     return v.astype(np.int16)
 
 
-def check(name, path, index, frame=0):
-    img = nib.load(str(path))  # nibabel's own reading of the file it wrote
+def check(name, path, index, frame=0, reference=None):
+    """phasecast's reading of `path` against nibabel's reading of `reference` (default: the same file)."""
+    img = nib.load(str(reference or path))  # nibabel's own reading of the file
     out = subprocess.run([PHASECAST, "info", "--json", "--voxel", *map(str, index), str(frame), str(path)],
                          capture_output=True, text=True)
     if out.returncode != 0:
@@ -123,6 +124,16 @@ def main():
         two = nib.Nifti2Image(marked(shape), oblique, header=nib.Nifti2Header(endianness=">"))
         two.to_filename(d / "nifti2-big.nii")
         check("NIfTI-2 big-endian", d / "nifti2-big.nii", (2, 2, 2))
+
+        # NIfTI-2 round trip: read by phasecast, exported (a Slicer sequence), read again; the
+        # grid and the voxels must still be nibabel's reading of the original.
+        (d / "scene.json").write_text(json.dumps({"format": "phasecast-scene", "version": 1,
+                                                  "modalities": [{"kind": "volume", "source": "nifti2.nii.gz"}]}))
+        out = subprocess.run([PHASECAST, "export", str(d / "scene.json"), "--out", str(d / "export")], capture_output=True, text=True)
+        if out.returncode != 0:
+            failures.append(f"phasecast export exited {out.returncode}: {out.stderr.strip()}")
+        for exported in sorted((d / "export").glob("*.seq.nrrd")):
+            check("NIfTI-2 through phasecast export", exported, (5, 4, 1), frame=2, reference=d / "nifti2.nii.gz")
 
         raw = (d / "nifti2.nii").read_bytes()
         third = len(raw) // 3 + 1
