@@ -12,7 +12,9 @@
 #include <exception>
 #include <memory>
 #include <optional>
+#include <limits>
 #include <thread>
+#include <type_traits>
 
 namespace phasecast::io {
 
@@ -102,7 +104,14 @@ template <typename T> T swapBytes(T v) {
 template <typename T> float wideToFloat(const unsigned char* p, bool swap) {
     T v;
     std::memcpy(&v, p, sizeof(T));
-    return float(swap ? swapBytes(v) : v);
+    if (swap) v = swapBytes(v);
+    if constexpr (std::is_same_v<T, double>) {
+        // Clamped as MetaImage's and NRRD's are: a double beyond float's range would be undefined
+        // behaviour to convert.
+        if (v != v) return std::numeric_limits<float>::quiet_NaN();
+        return float(std::clamp(v, -double(std::numeric_limits<float>::max()), double(std::numeric_limits<float>::max())));
+    }
+    return float(v);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build-asan}
 jobs=${JOBS:-2}
-filter=${FILTER:-'BadInput*:GeometryRoundTrip*:ItkTransform*:MatrixFile*:PhaseTransformList*:FramePhases*:PlusSequence*:Describe*'}
+filter=${FILTER:-'BadInput*:GeometryRoundTrip*:ItkTransform*:MatrixFile*:PhaseTransformList*:FramePhases*:PlusSequence*:Describe*:NiftiConventions*:TrailingData*:NrrdSequence*:DicomMultiFrame*'}
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHASECAST_SANITIZE=ON -DPHASECAST_BUILD_TESTS=ON \
   >"$build.configure.log"
 ninja -C "$build" -j"$jobs" phasecast_io_tests
