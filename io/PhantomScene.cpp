@@ -94,7 +94,9 @@ std::vector<NamedPlanePose> centralPlanePoses(const VolumeSequence& volume) {
     const double extent = glm::length(hi - lo);
     const double pixel = std::max(0.5, std::min(g.spacing.x, g.spacing.y));
     const int size = std::clamp(int(std::ceil(extent / pixel)), 16, 1024);
-    const dvec3 ax = g.direction[0], ay = g.direction[1], az = g.direction[2];
+    // The slice axis of the grid's right-handed twin: a left-handed grid (NIfTI qfac = -1, ACDC)
+    // is the same stack with its k order reversed and gets the same planes.
+    const dvec3 ax = g.direction[0], ay = g.direction[1], az = glm::normalize(glm::cross(ax, ay));
     const auto pose = [&](const std::string& name, const dvec3& u, const dvec3& v) {
         NamedPlanePose p;
         p.name = name;

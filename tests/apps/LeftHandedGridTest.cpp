@@ -12,6 +12,7 @@
 #include "fusion/RayPick.h"
 #include "fusion/SceneFrame.h"
 #include "fusion/SimulatedUltrasound.h"
+#include "io/PhantomScene.h"
 #include "io/VolumeReader.h"
 #include "render/GpuScene.h"
 #include "render/RayCaster.h"
@@ -81,6 +82,19 @@ TEST(LeftHandedGridIo, GetsTheSameDefaultViewAsItsTwin) {
     EXPECT_LT(glm::distance(a.eye, b.eye), 1e-3);
     EXPECT_LT(glm::distance(a.target, b.target), 1e-3);
     EXPECT_LT(glm::distance(a.up, b.up), 1e-6);
+}
+
+TEST(LeftHandedGridIo, GetsTheSameSimulatedPlanesAsItsTwin) {
+    // simulate-us's default poses: the slice plane and two planes across the slices.
+    const Twins t = readTwins();
+    const auto a = io::centralPlanePoses(*t.right), b = io::centralPlanePoses(*t.left);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        SCOPED_TRACE(a[i].name);
+        EXPECT_LT(glm::distance(a[i].pose.origin, b[i].pose.origin), 1e-3);  // float32 header fields, as above
+        EXPECT_LT(glm::distance(a[i].pose.uAxis, b[i].pose.uAxis), 1e-6);
+        EXPECT_LT(glm::distance(a[i].pose.vAxis, b[i].pose.vAxis), 1e-6);
+    }
 }
 
 TEST_F(LeftHandedGrid, RendersTheSamePictureAsItsRightHandedTwin) {
