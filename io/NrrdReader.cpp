@@ -3,6 +3,7 @@
 #include "io/GridGeometry.h"
 #include "io/InputError.h"
 #include "io/InputFiles.h"
+#include "io/NrrdFrameTimes.h"
 #include "io/TextFields.h"
 
 #include <cstring>
@@ -30,14 +31,14 @@ VolumeSequence readNrrd(const std::filesystem::path& file, const Progress& progr
         const auto size = std::filesystem::file_size(src.file, ec);
         if (!ec && size >= L.dataBytes) src.offset = size - L.dataBytes;
     }
-    // Attached data may be followed by nothing else; a separate file is ours alone.
-    src.exactSize = true;
     if (progress) progress(0.0, "reading NRRD data");
-    const std::vector<std::byte> data = toSceneSamples(readPayload(src, L.dataBytes, file, "sizes"), L.type, L.bigEndian);
+    std::vector<std::string> notes;
+    const std::vector<std::byte> data = toSceneSamples(readPayload(src, L.dataBytes, file, "sizes", &notes), L.type, L.bigEndian);
 
     ivec3 dims(1, 1, 1);
     for (std::size_t i = 0; i < L.spatialAxes.size(); ++i) dims[int(i)] = int(L.sizes[std::size_t(L.spatialAxes[i])]);
     VolumeSequence seq;
+    seq.readReport.notes = std::move(notes);
     seq.geometry = gridGeometry(dims, L.axisSteps, L.origin, file, "space directions");
     seq.scalarType = sceneTypeOf(L.type);
     seq.components = L.componentAxis >= 0 ? int(L.sizes[std::size_t(L.componentAxis)]) : 1;
@@ -80,6 +81,15 @@ VolumeSequence readNrrd(const std::filesystem::path& file, const Progress& progr
         if (progress) progress(double(f + 1) / double(frames), "splitting frames");
     }
     seq.setEvenPhases();
+    applyNrrdFrameTimes(h, L, seq, file);
+    seq.readReport.path = std::string("NRRD (") + (L.compression == Compression::None ? "raw" : "gzip") +
+                          (L.dataFile.empty() ? "" : ", detached") + ")" +
+                          (L.frameAxis >= 0 ? ", frames on axis " + std::to_string(L.frameAxis) + " (" +
+                                                  (L.kinds[std::size_t(L.frameAxis)].empty() ? "no kind" : L.kinds[std::size_t(L.frameAxis)]) + ")"
+                                            : "");
+    // The measurement frame orients vector and tensor values; phasecast holds scalars (and
+    // colour), whose values do not turn with it.
+    if (h.field("measurement frame")) seq.readReport.notes.push_back("measurement frame ignored (scalar data)");
     validateRead(seq, file);
     if (headerOut) *headerOut = h;
     return seq;

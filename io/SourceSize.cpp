@@ -54,6 +54,8 @@ std::uint64_t nrrdBytes(const std::filesystem::path& file) {
     return product(L.sizes, file, "sizes") * sceneSampleBytes(storedTypeSize(L.type));
 }
 
+// NIfTI-1 and NIfTI-2 alike: checkNiftiHeader reads only the first 540 (decompressed) bytes and
+// gives dims and datatype in one summary for both layouts; no voxel is read or inflated.
 std::uint64_t niftiBytes(const std::filesystem::path& file) {
     const NiftiHeaderSummary h = checkNiftiHeader(file);
     const std::uint64_t bytesPerVoxel = std::max(1, h.bitpix / 8);

@@ -2,12 +2,14 @@
 
 #include "io/FramePhases.h"
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 #include "io/ItkTransformFile.h"
 #include "io/MatrixText.h"
 #include "io/MetaImageReader.h"
 #include "io/NrrdReader.h"
 #include "io/PlusConfig.h"
 #include "io/TextFields.h"
+#include "io/output/InputRegistry.h"
 
 #include <algorithm>
 #include <charconv>
@@ -86,6 +88,10 @@ void parseTrackedFields(const std::vector<std::pair<std::string, std::string>>& 
 
 TrackedSequence readTrackedSequence(const std::filesystem::path& file, const TrackedSequenceOptions& options,
                                     const Progress& progress) {
+    // The input rules of every reader (io/InputFiles.h): a regular file, never a FIFO; and an
+    // input of the command, so that no output (`phasecast export --overwrite`) replaces it.
+    requireRegularFile(file);
+    registerInput(file);
     TrackedSequence seq;
     std::vector<std::pair<std::string, std::string>> fields;
     const std::string name = lowercase(file.filename().string());
@@ -103,6 +109,7 @@ TrackedSequence readTrackedSequence(const std::filesystem::path& file, const Tra
     parseTrackedFields(fields, seq.images.frameCount(), file, seq);
 
     if (!options.calibration.empty()) {
+        registerInput(options.calibration);
         const std::string c = lowercase(options.calibration.filename().string());
         if (endsWith(c, ".xml")) seq.staticTransforms = readPlusCoordinateDefinitions(options.calibration);
         else if (endsWith(c, ".tfm") || isItkTransformFile(options.calibration))

@@ -38,8 +38,16 @@ struct InfoArgs {
     bool json = false;
     std::filesystem::path calibration;  // PLUS device-set XML or transform file for tracked sequences
     double bpm = 0.0;                   // heart rate for phases from timestamps
+    std::vector<long long> voxel;       // i j k [frame]: also print that voxel's value
 };
 int runInfo(const InfoArgs& args);
+
+struct ExportArgs {
+    std::filesystem::path scene;
+    std::filesystem::path outDir;
+    bool overwrite = false;
+};
+int runExport(const ExportArgs& args);
 
 struct BenchArgs {
     std::string input;  // empty = the 256^3 x 20 phantom

@@ -308,4 +308,60 @@ TEST_F(SafeOutput, CaptureAndBenchJsonRefuseToOverwriteUnlessAsked) {
     EXPECT_EQ(readAll(out / "bench.json"), "mine");
 }
 
+// `phasecast export` (issue 12) writes through the same output module: every target is checked
+// before the first file is written, a refused or failed one ends with exit 5, and the files an
+// export reads (an exported scene's own sequences and transforms) are never replaced.
+TEST_F(SafeOutput, ExportRefusesExistingFilesAndItsOwnInputsWithExit5) {
+    const fs::path out = folder("export");
+    const ChildResult first = run("export " + quoted(scene()) + " --out " + quoted(out));
+    ASSERT_EQ(first.exitCode, 0) << first.output;
+    std::map<fs::path, std::string> written;
+    for (const auto& e : fs::directory_iterator(out)) written[e.path()] = readAll(e.path());
+    std::size_t sequences = 0, planes = 0, transforms = 0;
+    for (const auto& [path, bytes] : written) {
+        const std::string name = path.filename().string();
+        sequences += name.find(".seq.nrrd") != std::string::npos;
+        planes += name.find(".igs.mha") != std::string::npos;
+        transforms += path.extension() == ".tfm";
+    }
+    ASSERT_EQ(sequences, 2u) << "the phantom's MR and 3D ultrasound";
+    ASSERT_EQ(planes, 2u) << "the phantom's two planes";
+    ASSERT_GE(transforms, 1u) << "the 3D ultrasound's registration";
+    ASSERT_TRUE(written.count(out / "scene.json"));
+    const auto unchanged = [&] {
+        std::size_t files = 0;
+        for (const auto& e : fs::directory_iterator(out)) {
+            ++files;
+            const auto before = written.find(e.path());
+            if (before == written.end()) {
+                ADD_FAILURE() << "a file that was not there: " << e.path();
+                continue;
+            }
+            EXPECT_EQ(readAll(e.path()), before->second) << e.path();
+        }
+        EXPECT_EQ(files, written.size());
+    };
+
+    const ChildResult again = run("export " + quoted(scene()) + " --out " + quoted(out));
+    EXPECT_EQ(again.exitCode, 5) << again.output;
+    EXPECT_NE(again.output.find("exists already"), std::string::npos) << again.output;
+    unchanged();
+
+    // The exported scene into its own folder, --overwrite: its sources and the scene file are
+    // inputs of this run, so the first target (a sequence it read) is refused and nothing changes.
+    const ChildResult self = run("export " + quoted(out / "scene.json") + " --out " + quoted(out) + " --overwrite");
+    EXPECT_EQ(self.exitCode, 5) << self.output;
+    EXPECT_NE(self.output.find("is an input"), std::string::npos) << self.output;
+    unchanged();
+    EXPECT_TRUE(temporariesIn(out).empty()) << list(temporariesIn(out));
+
+    // A full disk: exit 5 naming the file, nothing left in the folder.
+    const fs::path full = folder("export-full");
+    const ChildResult disk = run("export " + quoted(scene()) + " --out " + quoted(full), fullDiskUnder(full));
+    EXPECT_EQ(disk.exitCode, 5) << disk.output;
+    EXPECT_NE(disk.output.find("No space left on device"), std::string::npos) << disk.output;
+    EXPECT_NE(disk.output.find(".seq.nrrd"), std::string::npos) << "names the file: " << disk.output;
+    EXPECT_TRUE(fs::is_empty(full)) << list(temporariesIn(full));
+}
+
 }  // namespace
