@@ -1,5 +1,6 @@
 #include "RenderJob.h"
 
+#include "GpuFit.h"
 #include "MovieExport.h"
 
 #include "fusion/SceneFrame.h"
@@ -144,14 +145,11 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
         if (request.views.empty()) folders.push_back(outDir);
         for (const std::string& name : request.views) folders.push_back(outDir / fusion::ViewSpec::parse(name)->fileName());
         for (const fs::path& folder : folders) {
-            std::error_code ec;
-            fs::create_directories(folder, ec);
-            if (!fs::is_directory(folder)) throw io::InputError(folder, "--out", "cannot create the output folder");
+            io::makeOutputFolder(folder);
             targets.emplace_back();
             for (std::size_t k : phases) {
                 targets.back().push_back(folder / phasePictureName(k));
-                if (request.overwrite == io::Overwrite::No && fs::exists(targets.back().back()))
-                    throw io::InputError(targets.back().back(), "", "exists already; not overwriting it (pass --overwrite)");
+                io::checkOutputTarget(targets.back().back(), request.overwrite);  // every picture refused before the first is rendered
             }
         }
     }
@@ -170,8 +168,10 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
     RenderResult result;
     render::requireGl45();
     const auto uploadStarted = std::chrono::steady_clock::now();
+    checkSceneFitsGpu(scene);  // exit 4 with the sizes, before a texture is made
     render::GpuScene gpu(request.gpuBudgetBytes);
     gpu.sync(scene, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
+    checkUploadSucceeded(scene);
     glFinish();
     progress.finish();
     result.uploadSeconds = secondsSince(uploadStarted);

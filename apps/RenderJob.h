@@ -8,7 +8,7 @@
 #include "Options.h"
 
 #include "fusion/Scene.h"
-#include "io/AtomicFile.h"
+#include "io/output/OutputFile.h"
 
 #include <cstdint>
 #include <filesystem>

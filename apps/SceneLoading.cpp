@@ -7,6 +7,7 @@
 #include "io/PhantomScene.h"
 #include "io/SceneFile.h"
 #include "io/VolumeReader.h"
+#include "io/output/InputRegistry.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -61,7 +62,8 @@ fusion::Scene loadScene(const std::filesystem::path& file, const io::Progress& p
 std::filesystem::path demoScenePath(const DemoOptions& options, const io::Progress& progress) {
     const std::filesystem::path dir = demoCacheDir(options);
     const std::filesystem::path scene = dir / "scene.json";
-    if (!std::filesystem::exists(scene)) {
+    std::error_code ec;
+    if (!std::filesystem::exists(scene, ec)) {
         io::PhantomSceneOptions o;
         o.mr.size = options.size;
         o.mr.phases = options.phases;
@@ -74,7 +76,9 @@ fusion::Scene demoScene(const DemoOptions& options, const io::Progress& progress
     try {
         return io::readScene(demoScenePath(options, progress), progress);
     } catch (const io::InputError&) {
-        // A cache left half-made by an older build or a crash: make it again.
+        // A cache left half-made by an older build or a crash: make it again. The files it read
+        // are the cache's own, made again now: no longer inputs to protect.
+        io::forgetInputs();
         std::filesystem::remove_all(demoCacheDir(options));
         return io::readScene(demoScenePath(options, progress), progress);
     }

@@ -1,23 +1,35 @@
 // phasecast: a beating heart from 4D cardiac MR, GPU ray-cast in real time, with registered
-// ultrasound in the same picture. Exit codes: 0 ok, 2 usage, 3 bad input, 4 GPU/context.
+// ultrasound in the same picture. Exit codes: 0 ok, 2 usage, 3 bad input, 4 GPU/context,
+// 5 an output could not be written.
 #include "bench/Benchmark.h"
 // `batch` exits with the failure class of its failed items (docs/BATCH.md).
 #include "commands/Commands.h"
 #include "Options.h"
 
 #include "io/InputError.h"
+#include "io/SourceSize.h"
+#include "io/output/OutputError.h"
 #include "render/GlContext.h"
 #include "render/ShaderPreprocessor.h"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 
 using namespace phasecast;
 
 int main(int argc, char** argv) {
     CLI::App cli{"phasecast: 4D cardiac MR ray-casting with registered ultrasound, in step with the heart"};
     cli.set_version_flag("--version", "phasecast " PHASECAST_VERSION);
+
+    // Host memory for the sources of a scene, checked from their headers before any voxel is
+    // read (io/SourceSize.h); the commands that load scenes take it.
+    double memoryBudgetMiB = 0.0;
+    const auto addMemoryBudget = [&](CLI::App* command) {
+        command->add_option("--memory-budget", memoryBudgetMiB, "host memory for the data, MiB (default 3/4 of the physical memory)")
+            ->check(CLI::Range(1.0, 1.0e9));
+    };
 
     app::RenderArgs render;
     auto* renderCmd = cli.add_subcommand("render", "render phases to PNG files (headless)");
@@ -49,6 +61,7 @@ int main(int argc, char** argv) {
     batchCmd->add_option("--item", batch.item, "render only this item, in this process (what each worker runs)");
     renderCmd->add_flag("!--no-annotations", render.annotations,
                         "no orientation marker, phase/time, ED/ES tag or legend in the pictures");
+    addMemoryBudget(renderCmd);
 
     app::PhantomArgs phantom;
     auto* phantomCmd = cli.add_subcommand("phantom", "write the built-in beating-heart phantom");
@@ -56,6 +69,7 @@ int main(int argc, char** argv) {
     phantomCmd->add_option("--size", phantom.size, "voxels per axis")->check(CLI::Range(8, 512))->capture_default_str();
     phantomCmd->add_option("--phases", phantom.phases, "phases over one cycle")->check(CLI::Range(1, 256))->capture_default_str();
     phantomCmd->add_flag("--overwrite", phantom.overwrite, "replace existing files");
+    addMemoryBudget(phantomCmd);
 
     app::InfoArgs info;
     auto* infoCmd = cli.add_subcommand("info", "describe image files: geometry, frames, phases");
@@ -63,6 +77,15 @@ int main(int argc, char** argv) {
     infoCmd->add_flag("--json", info.json, "print JSON");
     infoCmd->add_option("--calibration", info.calibration, "PLUS device-set XML or transform file (ImageToProbe)");
     infoCmd->add_option("--bpm", info.bpm, "heart rate for frame phases from timestamps")->check(CLI::Range(1.0, 400.0));
+    infoCmd->add_option("--voxel", info.voxel, "I J K [FRAME]: also print the physical value of that voxel (index as stored)")
+        ->expected(3, 4);
+
+    app::ExportArgs exportArgs;
+    auto* exportCmd = cli.add_subcommand("export", "write a scene as Slicer/PLUS files (.seq.nrrd, .igs.mha, .tfm) and a scene that reads them");
+    exportCmd->add_option("scene", exportArgs.scene, "scene file")->required();
+    exportCmd->add_option("--out", exportArgs.outDir, "output folder")->required();
+    exportCmd->add_flag("--overwrite", exportArgs.overwrite, "replace existing files");
+    addMemoryBudget(exportCmd);
 
     app::SimulateArgs simulate;
     auto* simulateCmd = cli.add_subcommand("simulate-us", "cut simulated ultrasound planes from an MR sequence at known poses");
@@ -71,6 +94,7 @@ int main(int argc, char** argv) {
     simulateCmd->add_option("--poses", simulate.poses, "plane poses (JSON, docs/SCENE_FORMAT.md); default: three central planes");
     simulateCmd->add_flag("!--no-speckle", simulate.speckle, "no speckle (for exact comparisons)");
     simulateCmd->add_flag("--overwrite", simulate.overwrite, "replace existing files");
+    addMemoryBudget(simulateCmd);
 
     app::LandmarkArgs landmarks;
     auto* landmarkCmd = cli.add_subcommand("landmarks", "rigid/similarity registration from MR-US landmark pairs");
@@ -124,6 +148,8 @@ int main(int argc, char** argv) {
     benchCmd->add_option("--step", bench.step, "ray step, fraction of the finest voxel spacing")->check(CLI::Range(0.05, 4.0))->capture_default_str();
     benchCmd->add_option("--json", bench.json, "write the figures as JSON");
     benchCmd->add_option("--layout", bench.layout, "instead: the layout's cost (1, 1x2, 2x2, 1+3, plane) against the 3D view alone, and a slice view's");
+    benchCmd->add_flag("--overwrite", bench.overwrite, "replace an existing --json file");
+    addMemoryBudget(benchCmd);
     benchCmd->add_flag("--fused", bench.fused, "phantom only: add two ultrasound planes and a 3D ultrasound sequence");
     benchCmd->add_flag("--ceiling", bench.ceiling, "first measure the trilinear R16 fetch rate of the card");
     benchCmd->add_option("--modes", bench.modes, "modes to time, comma-separated")
@@ -135,6 +161,8 @@ int main(int argc, char** argv) {
     auto* viewCmd = cli.add_subcommand("view", "open the viewer");
     viewCmd->add_option("input", view.input, "volume file or scene (.json); the demo when omitted");
     viewCmd->add_option("--capture", view.capture, "write the view to this PNG after --after-frames frames and quit");
+    viewCmd->add_flag("--overwrite", view.overwrite, "replace an existing --capture file");
+    addMemoryBudget(viewCmd);
     viewCmd->add_option("--after-frames", view.afterFrames, "frames to render before the capture")->check(CLI::Range(1, 100000));
     viewCmd->add_option("--size", view.size, "window size WxH")->capture_default_str();
     viewCmd->add_option("--gpu-budget", view.gpuBudgetMiB, "GPU memory for frames in MiB; sequences over it stream")
@@ -152,10 +180,12 @@ int main(int argc, char** argv) {
     try {
         if (renderCmd->parsed() && viewsOption->count() > 0 && render.views.empty())
             throw app::UsageError("render: --views: no view given");
+        if (memoryBudgetMiB > 0.0) io::setMemoryBudgetBytes(std::uint64_t(memoryBudgetMiB * 1048576.0));
         if (renderCmd->parsed()) return app::runRender(render);
         if (phantomCmd->parsed()) return app::runPhantom(phantom);
         if (batchCmd->parsed()) return app::runBatch(batch);
         if (infoCmd->parsed()) return app::runInfo(info);
+        if (exportCmd->parsed()) return app::runExport(exportArgs);
         if (benchCmd->parsed()) return app::runBench(bench);
         if (viewCmd->parsed()) return app::runView(view);
         if (simulateCmd->parsed()) return app::runSimulateUs(simulate);
@@ -169,12 +199,19 @@ int main(int argc, char** argv) {
     } catch (const io::InputError& e) {
         std::fprintf(stderr, "phasecast: %s\n", e.what());
         return 3;
+    } catch (const io::OutputError& e) {
+        std::fprintf(stderr, "phasecast: output not written: %s\n", e.what());
+        return 5;
     } catch (const render::ContextError& e) {
         std::fprintf(stderr, "phasecast: GPU/context: %s\n", e.what());
         return 4;
     } catch (const render::ShaderError& e) {
         std::fprintf(stderr, "phasecast: shader: %s\n", e.what());
         return 4;
+    } catch (const std::filesystem::filesystem_error& e) {
+        // Every output goes through io/output (exit 5); what is left is reading: bad input.
+        std::fprintf(stderr, "phasecast: %s: %s\n", e.path1().string().c_str(), e.code().message().c_str());
+        return 3;
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "phasecast: out of memory\n");
         return 3;

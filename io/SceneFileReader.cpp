@@ -4,16 +4,21 @@
 #include "io/SceneFile.h"
 #include "io/SceneLandmarks.h"
 
+#include "bindings.glsl"
+
 #include "fusion/DefaultScene.h"
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 #include "io/ItkTransformFile.h"
 #include "io/JsonFields.h"
 #include "io/SceneQualityFields.h"
 #include "io/TransferFunctionFile.h"
 #include "io/MatrixText.h"
 #include "io/SceneWorkspace.h"
+#include "io/SourceSize.h"
 #include "io/TrackedSequenceReader.h"
 #include "io/VolumeReader.h"
+#include "io/output/InputRegistry.h"
 
 #include <algorithm>
 #include <fstream>
@@ -306,6 +311,14 @@ Parsed parseScene(const Json& json, const fs::path& file) {
         else readPlane(m, out);
     }
     out.hasCamera = root.has("camera");
+    // The renderer's limits, before any source is read (forty 3D volumes would otherwise be
+    // loaded, gigabytes and many seconds, only to be refused).
+    if (out.scene.volumes.size() > PC_MAX_VOLUMES)
+        root.fail("modalities", "at most " + std::to_string(PC_MAX_VOLUMES) + " volume modalities, found " +
+                                    std::to_string(out.scene.volumes.size()));
+    if (out.scene.planes.size() > PC_MAX_PLANES)
+        root.fail("modalities", "at most " + std::to_string(PC_MAX_PLANES) + " plane modalities, found " +
+                                    std::to_string(out.scene.planes.size()));
     readView(root, out.scene);
     readWorkspace(root, out.scene);
     readSceneLandmarks(root, out.scene);
@@ -317,6 +330,7 @@ Registration registrationFromFiles(const PendingLoad& pending, const Registratio
     Registration reg;
     reg.phases = parsed.phases;
     for (const auto& [pointer, path] : pending.registrationFiles) {
+        registerInput(path);
         // An ITK file maps fixed (reference) points to moving (modality) points; the scene wants
         // referenceFromModality = fixedFromMoving. A plain matrix file is referenceFromModality.
         if (isItkTransformFile(path))
@@ -393,17 +407,30 @@ void loadPlane(PlaneLayer& layer, const PendingLoad& pending, const fs::path& sc
     layer.images = std::make_shared<const VolumeSequence>(std::move(images));
 }
 
+// The decoded size of every source, from the headers alone, against the host memory budget.
+void checkSourcesFitMemory(const Parsed& parsed, const fs::path& file) {
+    std::uint64_t total = 0;
+    for (const PendingLoad& pending : parsed.loads) {
+        const std::string& source =
+            pending.isVolume ? parsed.scene.volumes[pending.layer].source : parsed.scene.planes[pending.layer].source;
+        if (const auto size = decodedBytesOf(source)) total += size->bytes;
+    }
+    checkMemoryBudget(total, file, "/modalities", "the sources decode to");
+}
+
 }  // namespace
 
 Scene readScene(const fs::path& file, const Progress& progress) {
     std::error_code ec;
-    if (!fs::exists(file, ec)) throw InputError(file, "", "no such file");
+    requireRegularFile(file);
+    registerInput(file);
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file, "", "cannot open the file");
     std::ostringstream text;
     text << in.rdbuf();
     if (text.str().size() > (64u << 20)) throw InputError(file, "", "too large for a scene file (over 64 MiB)");
     Parsed parsed = parseScene(parseJsonText(text.str(), file), file);
+    checkSourcesFitMemory(parsed, file);
 
     const std::size_t n = parsed.loads.size();
     for (std::size_t i = 0; i < n; ++i) {

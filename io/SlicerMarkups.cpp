@@ -84,12 +84,7 @@ void writeSlicerMarkups(const std::vector<MarkupList>& lists, const std::filesys
         doc["markups"].push_back(m);
     }
     const std::string body = prettyJson(doc) + "\n";
-    writeAtomically(file, overwrite, [&](const std::filesystem::path& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out << body;
-        out.close();
-        if (!out) throw InputError(file, "", "writing failed");
-    });
+    writeOutputFile(file, overwrite, body);
 }
 
 fusion::LandmarkPairs pairByLabel(const MarkupList& reference, const MarkupList& moving, const std::filesystem::path& movingFile) {

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "fusion/Landmarks.h"
-#include "io/AtomicFile.h"
+#include "io/output/OutputFile.h"
 
 #include <filesystem>
 #include <string>

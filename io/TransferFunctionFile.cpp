@@ -67,12 +67,7 @@ std::string transferFunctionToJsonText(const TransferFunction& tf) {
 
 void writeTransferFunctionFile(const TransferFunction& tf, const fs::path& file, Overwrite overwrite) {
     const std::string text = transferFunctionToJsonText(tf);
-    writeAtomically(file, overwrite, [&](const fs::path& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.close();
-        if (!out) throw InputError(file, "", "writing failed (disk full or not writable?)");
-    });
+    writeOutputFile(file, overwrite, text);
 }
 
 }  // namespace phasecast::io

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "fusion/TransferFunction.h"
-#include "io/AtomicFile.h"
+#include "io/output/OutputFile.h"
 #include "io/JsonFields.h"
 
 #include <filesystem>

@@ -3,12 +3,15 @@
 #include "io/AcdcInfo.h"
 #include "io/CineFormats.h"
 #include "io/InputError.h"
+#include "io/InputFiles.h"
 #include "io/MetaImageReader.h"
 #include "io/NiftiReader.h"
 #include "io/NrrdReader.h"
+#include "io/SourceSize.h"
 #include "io/TextFields.h"
 #include "io/TrackedSequenceReader.h"
 #include "io/VtiReader.h"
+#include "io/output/InputRegistry.h"
 
 namespace phasecast::io {
 
@@ -25,8 +28,14 @@ std::string volumeFormatOf(const std::filesystem::path& file) {
 
 fusion::VolumeSequence readVolumeSequence(const std::filesystem::path& file, const Progress& progress) {
     std::error_code ec;
-    if (!std::filesystem::exists(file, ec)) throw InputError(file, "", "no such file or directory");
+    if (!std::filesystem::exists(file, ec))
+        throw InputError(file, "", ec ? "cannot be reached: " + ec.message() : std::string("no such file or directory"));
     const std::string format = volumeFormatOf(file);
+    // Folders only where a format is a folder (DICOM series, numbered pictures); anything else
+    // must be a regular file, never a FIFO or a device (reading one would wait or never end).
+    if (!std::filesystem::is_directory(file, ec) || format != cineFormatOf(file)) requireRegularFile(file);
+    registerInput(file);  // no output of this command may replace it
+    if (const auto size = decodedBytesOf(file)) checkMemoryBudget(size->bytes, file, size->field, "its frames decode to");
     fusion::VolumeSequence seq;
     if (format == "NIfTI") {
         seq = readNifti(file, progress);

@@ -1,6 +1,6 @@
 #include "batch/BatchOutput.h"
 
-#include "io/AtomicFile.h"
+#include "io/output/OutputFile.h"
 #include "io/InputError.h"
 
 #include <ctime>
@@ -11,12 +11,8 @@ namespace phasecast::app::batch {
 
 void writeJsonFile(const std::filesystem::path& file, const nlohmann::ordered_json& value) {
     const std::string text = value.dump(2) + "\n";
-    io::writeAtomically(file, io::Overwrite::Yes, [&](const std::filesystem::path& tmp) {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        out.write(text.data(), std::streamsize(text.size()));
-        out.close();
-        if (!out) throw io::InputError(file, "", "cannot write");
-    });
+    // The batch's own records (done.json, shard records, the summary): replaced as a whole.
+    io::writeOutputFile(file, io::Overwrite::Yes, text);
 }
 
 std::optional<nlohmann::json> readJsonFile(const std::filesystem::path& file) {

@@ -8,7 +8,7 @@ add_library(phasecast_bench_cli STATIC BenchCli.cpp)
 target_link_libraries(phasecast_bench_cli PUBLIC phasecast_bench CLI11::CLI11)
 
 add_executable(phasecast-gpu main.cpp)
-target_link_libraries(phasecast-gpu PRIVATE phasecast_bench_cli)
+target_link_libraries(phasecast-gpu PRIVATE phasecast_bench_cli phasecast_output)
 
 # The VTK peer (`phasecast-vtk-peer bench --peer vtk`): VTK's GPU ray caster on the same data,
 # view, step, transfer function and size, in its own binary so that phasecast-gpu stays lean.

@@ -2,13 +2,15 @@
 // and the GL loaders, for GPU machines that have none of phasecast's other libraries.
 //   phasecast-gpu bench [--size WxH] [--volume N] [--phases P] [--frames F] [--step S]
 //                       [--modes static,beating,reupload,streamed] [--ceiling] [--fused] [--shading]
-//                       [--no-skip] [--layout L] [--json FILE]
+//                       [--no-skip] [--layout L] [--json FILE [--overwrite]]
+// Exit codes as phasecast's: 2 usage, 4 GPU/context, 5 the JSON could not be written.
 // The VTK figures come from the separate phasecast-vtk-peer (apps/bench/vtkpeer).
 #include "bench/BenchCli.h"
 #include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
 #include "bench/LayoutBench.h"
 
+#include "io/output/OutputFile.h"
 #include "render/GlContext.h"
 #include "render/ShaderPreprocessor.h"
 
@@ -16,7 +18,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 
 using namespace phasecast;
 
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
     bench->add_flag("--ceiling", ceiling, "first measure the trilinear R16 fetch rate of the card");
     bool shading = false;
     bench->add_flag("--shading", shading, "also time static and beating with gradient shading on (shaded vs unshaded)");
+    bool overwrite = false;
+    bench->add_flag("--overwrite", overwrite, "replace an existing --json file");
     int usVolume = 96;
     bench->add_flag("--fused", fused, "add two ultrasound planes and a 3D ultrasound sequence to the MR");
     bench->add_option("--us-volume", usVolume, "voxels per axis of the 3D ultrasound")->check(CLI::Range(8, 512));
@@ -51,6 +54,7 @@ int main(int argc, char** argv) {
     o.ceiling = ceiling;
     if (!args.modes.empty()) o.modes = args.modes;
     try {
+        if (!args.json.empty()) io::checkOutputTarget(args.json, overwrite ? io::Overwrite::Yes : io::Overwrite::No);
         auto context = render::HeadlessContext::create();
         render::requireGl45();
         std::printf("GL_RENDERER %s\nGL_VERSION  %s\ncontext     %s\n", render::glRendererString().c_str(),
@@ -66,7 +70,8 @@ int main(int argc, char** argv) {
             if (!layout) throw std::invalid_argument("--layout expects 1, 1x2, 2x2, 1+3 or plane");
             const bench::LayoutCost cost = bench::runLayoutBenchmark(scene, *layout, o.size, args.frames);
             std::printf("%s", cost.table().c_str());
-            if (!args.json.empty()) std::ofstream(args.json) << cost.toJson().dump(2) << "\n";
+            if (!args.json.empty())
+                io::writeOutputFile(args.json, overwrite ? io::Overwrite::Yes : io::Overwrite::No, cost.toJson().dump(2) + "\n");
             return 0;
         }
         if (shading) o.addShadedModes();
@@ -75,15 +80,12 @@ int main(int argc, char** argv) {
         std::printf("phantom %d^3 x %d phases uint16%s built in %.2f s\n%s", args.volume, args.phases,
                     fused ? (" + 2 US planes + 3D US " + std::to_string(usVolume) + "^3").c_str() : "",
                     std::chrono::duration<double>(t1 - t0).count(), report.table().c_str());
-        if (!args.json.empty()) {
-            std::ofstream out(args.json);
-            out << report.toJson().dump(2) << "\n";
-            if (!out.flush()) {
-                std::fprintf(stderr, "phasecast-gpu: cannot write %s\n", args.json.c_str());
-                return 5;
-            }
-        }
+        if (!args.json.empty())
+            io::writeOutputFile(args.json, overwrite ? io::Overwrite::Yes : io::Overwrite::No, report.toJson().dump(2) + "\n");
         return 0;
+    } catch (const io::OutputError& e) {
+        std::fprintf(stderr, "phasecast-gpu: output not written: %s\n", e.what());
+        return 5;
     } catch (const render::ContextError& e) {
         std::fprintf(stderr, "phasecast-gpu: %s\n", e.what());
         return 4;

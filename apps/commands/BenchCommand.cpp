@@ -4,13 +4,15 @@
 #include "Commands.h"
 
 #include "ConsoleProgress.h"
+#include "GpuFit.h"
 #include "Options.h"
 #include "SceneLoading.h"
 
 #include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
 #include "bench/LayoutBench.h"
-#include "io/AtomicFile.h"
+#include "io/SourceSize.h"
+#include "io/output/OutputFile.h"
 #include "render/GlContext.h"
 
 #include <cstdio>
@@ -20,6 +22,8 @@
 namespace phasecast::app {
 
 int runBench(const BenchArgs& args) {
+    const io::Overwrite overwrite = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
+    if (!args.json.empty()) io::checkOutputTarget(args.json, overwrite);  // before minutes of timing
     bench::BenchOptions o;
     o.size = parseSize(args.size);
     o.frames = args.frames;
@@ -27,6 +31,9 @@ int runBench(const BenchArgs& args) {
     if (!args.modes.empty()) o.modes = args.modes;
     if (args.shading) o.addShadedModes();
     ConsoleProgress progress;
+    if (args.input.empty())  // the phantom is built in memory: bounded before it is
+        io::checkMemoryBudget(std::uint64_t(args.volume) * args.volume * args.volume * 2u * std::uint64_t(args.phases),
+                              "phantom", "--volume/--phases", "the phantom's uint16 voxels need");
     // Without a file: the phantom built in memory (as phasecast-gpu does), optionally fused.
     fusion::Scene scene = args.input.empty() ? bench::phantomMrScene(args.volume, args.phases)
                                              : loadScene(args.input, std::ref(progress));
@@ -39,22 +46,19 @@ int runBench(const BenchArgs& args) {
     auto context = render::HeadlessContext::create();
     render::requireGl45();
     std::printf("GL_RENDERER %s\n", render::glRendererString().c_str());
+    checkSceneFitsGpu(scene);
     if (layout) {
         const bench::LayoutCost cost = bench::runLayoutBenchmark(scene, *layout, o.size, o.frames);
         std::printf("%s", cost.table().c_str());
         if (!args.json.empty())
-            io::writeAtomically(args.json, io::Overwrite::Yes, [&](const std::filesystem::path& tmp) {
-                std::ofstream(tmp) << cost.toJson().dump(2) << "\n";
-            });
+            io::writeOutputFile(args.json, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No, cost.toJson().dump(2) + "\n");
         return 0;
     }
     bench::BenchReport report = bench::runBenchmark(scene, o);
     report.context = context->description();
     std::printf("%s", report.table().c_str());
     if (!args.json.empty())
-        io::writeAtomically(args.json, io::Overwrite::Yes, [&](const std::filesystem::path& tmp) {
-            std::ofstream(tmp) << report.toJson().dump(2) << "\n";
-        });
+        io::writeOutputFile(args.json, overwrite, report.toJson().dump(2) + "\n");
     return 0;
 }
 

@@ -1,5 +1,6 @@
 // The subcommands of `phasecast`. Each returns the process exit code; errors are thrown as
-// io::InputError (3), app::UsageError (2), render::ContextError / ShaderError (4).
+// io::InputError (3), app::UsageError (2), render::ContextError / ShaderError (4),
+// io::OutputError (5).
 #pragma once
 
 #include <cstdint>
@@ -44,8 +45,16 @@ struct InfoArgs {
     bool json = false;
     std::filesystem::path calibration;  // PLUS device-set XML or transform file for tracked sequences
     double bpm = 0.0;                   // heart rate for phases from timestamps
+    std::vector<long long> voxel;       // i j k [frame]: also print that voxel's value
 };
 int runInfo(const InfoArgs& args);
+
+struct ExportArgs {
+    std::filesystem::path scene;
+    std::filesystem::path outDir;
+    bool overwrite = false;
+};
+int runExport(const ExportArgs& args);
 
 struct BenchArgs {
     std::string input;  // empty = the 256^3 x 20 phantom
@@ -60,12 +69,14 @@ struct BenchArgs {
     std::string layout;  // non-empty: the layout's cost against the 3D view alone (LayoutBench.h)
     bool shading = false;  // also time static and beating shaded
     std::string json;
+    bool overwrite = false;  // replace an existing --json file
 };
 int runBench(const BenchArgs& args);
 
 struct ViewArgs {
     std::string input;  // empty = the built-in demo
     std::filesystem::path capture;
+    bool overwrite = false;  // replace an existing capture file
     int afterFrames = 0;
     std::string size = "1280x800";
     std::string script;  // scripted actions (apps/viewer/Script.h)

@@ -9,6 +9,7 @@
 #include "io/LandmarkFile.h"
 #include "io/SlicerMarkups.h"
 #include "Options.h"
+#include "io/output/InputRegistry.h"
 
 #include <cstdio>
 
@@ -47,6 +48,8 @@ void exportMarkups(const io::LandmarkFile& pairs, const LandmarkArgs& args) {
 }  // namespace
 
 int runLandmarks(const LandmarkArgs& args) {
+    io::registerInput(args.pairs);
+    if (!args.out.empty()) io::checkOutputTarget(args.out, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     const io::LandmarkFile pairs = isMarkups(args.pairs) ? readMarkupPairs(args) : io::readLandmarkPairs(args.pairs);
     fusion::LandmarkFitResult fit;
     try {

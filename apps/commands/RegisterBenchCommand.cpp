@@ -7,7 +7,7 @@
 #include "Options.h"
 
 #include "fusion/registration/SimulatedTrials.h"
-#include "io/AtomicFile.h"
+#include "io/output/OutputFile.h"
 #include "io/InputError.h"
 #include "io/VolumeReader.h"
 
@@ -93,12 +93,7 @@ int runRegisterBench(const RegisterBenchArgs& args) {
         nlohmann::ordered_json out{{"metric", args.metric}, {"maxMm", args.maxMm}, {"maxDegrees", args.maxDegrees},
                                    {"minMm", args.minMm}, {"minDegrees", args.minDegrees}, {"seed", args.seed}, {"patients", table}};
         const std::string text = out.dump(2) + "\n";
-        io::writeAtomically(args.json, io::Overwrite::Yes, [&](const fs::path& tmp) {
-            std::ofstream f(tmp, std::ios::binary);
-            f << text;
-            f.close();
-            if (!f) throw io::InputError(args.json, "", "could not be written");
-        });
+        io::writeOutputFile(args.json, io::Overwrite::Yes, text);
     }
     return 0;
 }

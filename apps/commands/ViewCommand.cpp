@@ -5,6 +5,7 @@
 #include "Options.h"
 #include "SceneLoading.h"
 #include "io/InputError.h"
+#include "io/output/OutputFile.h"
 #include "viewer/SceneLoader.h"
 #include "viewer/Viewer.h"
 
@@ -18,6 +19,9 @@ int runView(const ViewArgs& args) {
     ViewerOptions o;
     o.size = parseSize(args.size);
     o.capture = args.capture;
+    o.overwriteCapture = args.overwrite;
+    // Refused at once (exit 5), before the window opens and the scene loads.
+    if (!args.capture.empty()) io::checkOutputTarget(args.capture, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     o.afterFrames = std::max(1, args.afterFrames);
     o.script = args.script;
     o.gpuBudgetBytes = std::size_t(args.gpuBudgetMiB * 1048576.0);
@@ -25,7 +29,9 @@ int runView(const ViewArgs& args) {
     o.title = args.input.empty() ? "phasecast - demo" : "phasecast - " + args.input;
     const std::filesystem::path file = args.input;
     // A missing file is refused at once (exit 3); one that fails to parse is shown in the window.
-    if (!file.empty() && !std::filesystem::exists(file)) throw io::InputError(file, "", "no such file");
+    std::error_code ec;
+    if (!file.empty() && !std::filesystem::exists(file, ec))
+        throw io::InputError(file, "", ec ? "cannot be reached: " + ec.message() : std::string("no such file"));
     std::optional<fusion::LayoutKind> layout;
     if (!args.layout.empty()) {
         layout = fusion::parseLayout(args.layout);

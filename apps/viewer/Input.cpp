@@ -3,6 +3,7 @@
 #include "viewer/ViewerState.h"
 
 #include "io/InputError.h"
+#include "io/output/OutputError.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -22,7 +23,8 @@ std::filesystem::path uniqueScreenshotName() {
     char stamp[32];
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
     std::filesystem::path p = std::string("phasecast-") + stamp + ".png";
-    for (int i = 2; std::filesystem::exists(p); ++i) p = std::string("phasecast-") + stamp + "-" + std::to_string(i) + ".png";
+    std::error_code ec;
+    for (int i = 2; std::filesystem::exists(p, ec); ++i) p = std::string("phasecast-") + stamp + "-" + std::to_string(i) + ".png";
     return p;
 }
 
@@ -158,6 +160,8 @@ void onKey(ViewerState& s, int key, int action, int mods) {
         default: break;
         }
     } catch (const io::InputError& e) {
+        s.report(e.what(), true);
+    } catch (const io::OutputError& e) {
         s.report(e.what(), true);
     } catch (const std::invalid_argument& e) {
         s.report(e.what(), true);

@@ -3,7 +3,9 @@
 #include "viewer/ViewerState.h"
 
 #include "Options.h"
+#include "GpuFit.h"
 #include "io/InputError.h"
+#include "io/output/OutputError.h"
 #include "io/PngWriter.h"
 #include "render/GlContext.h"
 
@@ -41,6 +43,7 @@ void drawInterfaceOnly(ViewerState& s, const std::function<void()>& panels) {
 
 // Uploads what the scene holds to the GPU, drawing progress between frames.
 void upload(ViewerState& s) {
+    checkSceneFitsGpu(s.scene);  // a texture that does not fit: exit 4 with the sizes
     std::size_t shown = 0;
     s.gpu->sync(s.scene, [&](std::size_t done, std::size_t total) {
         if (s.options.capture.empty() && (done == total || done - shown >= std::max<std::size_t>(1, total / 50))) {
@@ -99,7 +102,7 @@ void drawMovieStep(ViewerState& s) {
     } catch (const std::exception& e) {
         s.movie.reset();
         s.report(std::string("movie export failed: ") + e.what(), true);
-        if (scripted(s)) s.exitCode = 3, s.quit = true;
+        if (scripted(s)) s.exitCode = dynamic_cast<const io::OutputError*>(&e) ? 5 : 3, s.quit = true;
     }
 }
 
@@ -139,14 +142,15 @@ void grabWindow(ViewerState& s) {
         std::copy_n(rows.data() + std::size_t(fb.y - 1 - y) * fb.x * 4, std::size_t(fb.x) * 4, image.at(0, y));
     for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
     try {
-        io::writePng(image, s.pendingGrab, io::Overwrite::Yes);
+        io::writePng(image, s.pendingGrab, s.pendingGrabOverwrite);
         reportCutOffText(s);
         const render::ViewRect r = s.viewRect;
         char view[96];  // where the view is in the grab, rows top-down (tests crop it)
         std::snprintf(view, sizeof view, " (view at %d,%d size %dx%d)", r.origin.x, fb.y - r.origin.y - r.size.y, r.size.x, r.size.y);
         s.report("grab: " + s.pendingGrab.string() + view);
-    } catch (const io::InputError& e) {
+    } catch (const io::OutputError& e) {
         s.report(e.what(), true);
+        if (scripted(s)) s.exitCode = 5, s.quit = true;
     }
     s.pendingGrab.clear();
 }
@@ -246,6 +250,9 @@ int Viewer::run() {
             } catch (const io::InputError& e) {
                 s.report(e.what(), true);
                 return 3;
+            } catch (const io::OutputError& e) {
+                s.report(e.what(), true);
+                return 5;
             }
             if (s.quit) break;
             if (s.loader) continue;
@@ -270,7 +277,8 @@ int Viewer::run() {
             // Offscreen at the window's size, without the interface: what `render` writes.
             const ivec2 fb = s.framebufferSize();
             reportCutOffText(s);
-            io::writePng(s.renderView(fb), s.options.capture, io::Overwrite::Yes);
+            io::writePng(s.renderView(fb), s.options.capture,
+                         s.options.overwriteCapture ? io::Overwrite::Yes : io::Overwrite::No);
             std::printf("capture: %s (%dx%d, phase %.4f)\n", s.options.capture.string().c_str(), fb.x, fb.y, s.clock.phase());
             break;
         }

@@ -59,6 +59,9 @@ TEST_F(PlaneViewAcdc, MrSectionMatchesTheSimulatedPlaneAtItsPoseAndNot5mmOff) {
     sim.pose = poses[1].pose;
     sim.sector = poses[1].sector;
     sim.speckle.enabled = false;
+    // The plane view shows the MR section in gray: the plane is simulated with the MR's own
+    // contrast (no echo remapping of blood and tissue), so that at its pose it is that section.
+    sim.echo = fusion::EchoModel::sourceContrast();
     auto us = std::make_shared<fusion::VolumeSequence>(fusion::simulatePlane(*mr, sim));
 
     fusion::Scene scene;
