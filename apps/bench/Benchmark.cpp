@@ -77,6 +77,8 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
         for (const auto& v : sceneIn.volumes) sources.push_back(v.sequence);
         if (mode == "reupload") {
             // One texture per volume layer; its contents replaced from host memory every frame.
+            // Such a renderer has no per-frame brick occupancy either: it marches every sample.
+            scene.render.skipEmptySpace = false;
             for (auto& v : scene.volumes) {
                 auto single = std::make_shared<VolumeSequence>(*v.sequence);
                 single->frames = {v.sequence->frames[0]};

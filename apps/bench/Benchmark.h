@@ -2,7 +2,8 @@
 //   static    one phase, the same textures every frame;
 //   beating   the phase changes every frame, by rebinding resident textures only;
 //   reupload  one texture per volume layer, its contents replaced from host memory every
-//             frame (what a renderer without resident phases does);
+//             frame, every sample marched (what a renderer without resident phases does: no per-frame
+//             bricks to skip with);
 //   streamed  beating with a GPU budget of a quarter of the MR sequence: frames stream through
 //             a ring of textures ahead of playback (render/FrameRing).
 //   static-shaded, beating-shaded   as static and beating with gradient shading on for every

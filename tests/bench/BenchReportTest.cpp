@@ -26,6 +26,9 @@ TEST_F(BenchReportTest, CeilingIsAPositiveRate) {
 
 TEST_F(BenchReportTest, ModesCarryCountedSamplesAndTheCeilingFraction) {
     fusion::Scene scene = phantomMrScene(32, 4);
+    // Reupload marches without empty-space skipping (it has no per-frame bricks): compare the
+    // counts of beating and reupload on the same full march.
+    scene.render.skipEmptySpace = false;
     BenchOptions o;
     o.size = {64, 48};
     o.frames = 10;

@@ -83,7 +83,7 @@ TEST(SlicerMarkups, WrittenFilesReadBackExactlyAndCarryTheSchema) {
     const std::string body((std::istreambuf_iterator<char>(in)), {});
     EXPECT_NE(body.find("markups-schema-v1.0.3.json"), std::string::npos);
     EXPECT_NE(body.find("\"coordinateSystem\": \"LPS\""), std::string::npos) << body;
-    EXPECT_THROW(io::writeSlicerMarkups(lists, dir / "out.mrk.json", io::Overwrite::No), io::InputError);
+    EXPECT_THROW(io::writeSlicerMarkups(lists, dir / "out.mrk.json", io::Overwrite::No), io::OutputError);
 }
 
 TEST(SlicerMarkups, BadFieldsAndMissingPartnersAreNamed) {

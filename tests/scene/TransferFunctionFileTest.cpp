@@ -42,7 +42,7 @@ TEST(TransferFunctionFile, RoundTripIsExact) {
         EXPECT_EQ(back.points[i].rgba, tf.points[i].rgba);
     }
     EXPECT_EQ(back.unitDistanceMm, 1.37);
-    EXPECT_THROW(io::writeTransferFunctionFile(tf, dir / "mine.tf.json", io::Overwrite::No), io::InputError);
+    EXPECT_THROW(io::writeTransferFunctionFile(tf, dir / "mine.tf.json", io::Overwrite::No), io::OutputError);
 }
 
 TEST(TransferFunctionFile, ErrorsPointAtTheField) {
