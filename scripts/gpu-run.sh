@@ -3,8 +3,9 @@
 # carried (scripts/make-gpu-bundle.sh makes both). In one go, on one card:
 #   1. the GL test binaries (render, bench);
 #   2. phasecast-gpu bench --ceiling: the fetch ceiling, then static, beating, reupload;
-#   3. phasecast-gpu bench --no-skip (static, beating), --fused (static, beating) and
-#      --fused --no-skip (static): what empty-space skipping and the ultrasound layers cost;
+#   3. phasecast-gpu bench --no-skip (static, beating), --fused (static, beating),
+#      --fused --no-skip (static), --shading and --layout 2x2: what empty-space skipping, the
+#      ultrasound layers, gradient shading and the review layout cost;
 #   4. phasecast-vtk-peer bench --peer vtk: vtk-static, vtk-swapped, and the PSNR of VTK's
 #      picture against ours, both written as PNG.
 # Defaults: 1920x1080, the 20 x 256^3 uint16 phantom, a half-voxel step, 200 frames a mode;
@@ -16,8 +17,8 @@
 # Usage: bash scripts/gpu-run.sh [bench arguments...]
 set -u
 OUT=${OUT:-/tmp/out}
-TEST_LIMIT_S=${TEST_LIMIT_S:-90}
-BENCH_LIMIT_S=${BENCH_LIMIT_S:-130}
+TEST_LIMIT_S=${TEST_LIMIT_S:-60}
+BENCH_LIMIT_S=${BENCH_LIMIT_S:-65}
 mkdir -p "$OUT"
 
 main() {
@@ -72,6 +73,8 @@ bench phasecast phasecast-gpu --ceiling "$@"
 bench noskip phasecast-gpu --no-skip --modes static,beating "$@"
 bench fused phasecast-gpu --fused --modes static,beating "$@"
 bench fusednoskip phasecast-gpu --fused --no-skip --modes static "$@"
+bench shading phasecast-gpu --shading --modes static,beating "$@"
+bench layout phasecast-gpu --layout 2x2 "$@"
 if [ -x .bundle/phasecast-vtk-peer ]; then
   bench vtk phasecast-vtk-peer --peer vtk --pictures "$OUT" "$@"
 else
@@ -82,9 +85,9 @@ fi
 {
   printf '{\n"machine": {"date": "%s", "gpu": "%s", "arguments": "%s"},\n' "$(date -u +%Y-%m-%dT%H:%MZ)" \
     "$(echo "$gpu" | tr -d '"')" "$(echo "$*" | tr -d '"')"
-  printf '"phasecast": %s,\n"noskip": %s,\n"fused": %s,\n"fusedNoskip": %s,\n"vtk": %s\n}\n' \
+  printf '"phasecast": %s,\n"noskip": %s,\n"fused": %s,\n"fusedNoskip": %s,\n"shading": %s,\n"layout2x2": %s,\n"vtk": %s\n}\n' \
     "$(cat /tmp/pc-phasecast.json)" "$(cat /tmp/pc-noskip.json)" "$(cat /tmp/pc-fused.json)" \
-    "$(cat /tmp/pc-fusednoskip.json)" "$(cat /tmp/pc-vtk.json)"
+    "$(cat /tmp/pc-fusednoskip.json)" "$(cat /tmp/pc-shading.json)" "$(cat /tmp/pc-layout.json)" "$(cat /tmp/pc-vtk.json)"
 } >"$OUT/gpu-run.json"
 echo "== wrote $(ls "$OUT" | tr '\n' ' ')"
 }
