@@ -10,7 +10,10 @@ UltrasoundSimulation obliqueTrialPlane(const VolumeSequence& mr, double sizeMm, 
     const VolumeGeometry& g = mr.geometry;
     const auto [lo, hi] = g.worldBounds();
     const dvec3 centre = 0.5 * (lo + hi);
-    const dvec3 ax = g.direction[0], ay = g.direction[1], az = g.direction[2];
+    // The slice axis of the grid's right-handed twin (as io::centralPlanePoses takes it): a
+    // left-handed grid (NIfTI qfac = -1, kept as stored) is the same stack with its k order
+    // reversed and must get the same plane, not one with its beam and fan apex mirrored.
+    const dvec3 ax = g.direction[0], ay = g.direction[1], az = glm::normalize(glm::cross(ax, ay));
     UltrasoundSimulation sim;
     PlanePose& p = sim.pose;
     // Columns run 30 degrees off the first image axis; depth goes down the slice axis at 50
