@@ -12,6 +12,7 @@
 #include "fusion/RayPick.h"
 #include "fusion/SceneFrame.h"
 #include "fusion/SimulatedUltrasound.h"
+#include "fusion/registration/SimulatedTrials.h"
 #include "io/PhantomScene.h"
 #include "io/VolumeReader.h"
 #include "render/GpuScene.h"
@@ -95,6 +96,17 @@ TEST(LeftHandedGridIo, GetsTheSameSimulatedPlanesAsItsTwin) {
         EXPECT_LT(glm::distance(a[i].pose.uAxis, b[i].pose.uAxis), 1e-6);
         EXPECT_LT(glm::distance(a[i].pose.vAxis, b[i].pose.vAxis), 1e-6);
     }
+}
+
+TEST(LeftHandedGridIo, GetsTheSameRegistrationTrialPlaneAsItsTwin) {
+    // The simulated registration trials' oblique plane: a mirrored one (beam and fan apex on
+    // the other side) is another, harder trial, and broke the exactness tests on ACDC.
+    const Twins t = readTwins();
+    const fusion::PlanePose a = fusion::obliqueTrialPlane(*t.right).pose, b = fusion::obliqueTrialPlane(*t.left).pose;
+    ASSERT_EQ(a.size, b.size);
+    EXPECT_LT(glm::distance(a.origin, b.origin), 1e-3);  // float32 header fields, as above
+    EXPECT_LT(glm::distance(a.uAxis, b.uAxis), 1e-6);
+    EXPECT_LT(glm::distance(a.vAxis, b.vAxis), 1e-6);
 }
 
 TEST_F(LeftHandedGrid, RendersTheSamePictureAsItsRightHandedTwin) {
