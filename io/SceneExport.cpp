@@ -1,10 +1,14 @@
 #include "io/SceneExport.h"
 
+#include "io/SlicerMarkups.h"
+
 #include "io/ItkTransformFile.h"
 #include "io/JsonFields.h"
 #include "io/SceneFile.h"
 #include "io/SequenceExport.h"
 
+#include <cstdio>
+#include <map>
 #include <cctype>
 
 namespace phasecast::io {
@@ -59,6 +63,29 @@ OrderedJson writeRegistration(const Registration& reg, const fs::path& outDir, c
 // Every file exportScene will write, so that each is checked before the first is written: an
 // existing file (without --overwrite), a link, a folder or one of the scene's own sources is
 // refused (OutputError, exit 5) with nothing written.
+// The scene's landmark pairs as 3D Slicer markups, one file per moving modality: two point
+// lists, the reference's ("MR") and the modality's, paired by label ("L1 @0.250": pair 1, picked
+// at phase 0.25; a "T" marks a held-out target), as `phasecast landmarks --moving-markups` reads.
+std::map<std::string, std::vector<MarkupList>> landmarkMarkups(const Scene& scene) {
+    std::map<std::string, std::vector<MarkupList>> byModality;
+    std::map<std::string, int> counts;
+    for (const fusion::SceneLandmark& l : scene.landmarks) {
+        auto& lists = byModality[l.modality];
+        if (lists.empty()) lists = {MarkupList{"MR", {}}, MarkupList{l.modality, {}}};
+        char label[64];
+        std::snprintf(label, sizeof label, "%s%d @%.3f", l.target ? "T" : "L", ++counts[l.modality], l.phase);
+        lists[0].points.push_back({label, l.reference});
+        lists[1].points.push_back({label, l.moving});
+    }
+    return byModality;
+}
+
+std::string markupsFileName(const std::string& modality) {
+    std::string safe;
+    for (char c : modality) safe += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
+    return "landmarks-" + safe + ".mrk.json";
+}
+
 void checkExportTargets(const Scene& scene, const fs::path& outDir, Overwrite overwrite) {
     std::vector<fs::path> targets;
     const auto addRegistration = [&](const Registration& reg, const std::string& base) {
@@ -75,6 +102,7 @@ void checkExportTargets(const Scene& scene, const fs::path& outDir, Overwrite ov
         targets.push_back(outDir / (base + ".igs.mha"));
         addRegistration(scene.planes[i].registration, base);
     }
+    for (const auto& [modality, lists] : landmarkMarkups(scene)) targets.push_back(outDir / markupsFileName(modality));
     targets.push_back(outDir / "scene.json");
     for (const fs::path& target : targets) checkOutputTarget(target, overwrite);
 }
@@ -113,6 +141,12 @@ ExportedScene exportScene(const Scene& scene, const fs::path& outDir, Overwrite 
         p.tracking = PoseTracking{true, "", "Reference"};
         if (!p.registration.isIdentity())
             registrations.push_back({exported.volumes.size() + i, writeRegistration(p.registration, outDir, base, overwrite, out.files)});
+    }
+
+    for (const auto& [modality, lists] : landmarkMarkups(scene)) {
+        const fs::path file = outDir / markupsFileName(modality);
+        writeSlicerMarkups(lists, file, overwrite);
+        out.files.push_back(file);
     }
 
     // The scene as writeScene would write it, with the registrations named by their files.

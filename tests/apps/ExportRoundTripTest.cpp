@@ -9,6 +9,7 @@
 #include "fusion/SceneFrame.h"
 #include "io/PhantomScene.h"
 #include "io/SceneExport.h"
+#include "io/SlicerMarkups.h"
 #include "io/SceneFile.h"
 #include "io/output/InputRegistry.h"
 #include "io/output/OutputError.h"
@@ -55,6 +56,38 @@ RoundTrip exportPhantom() {
 class ExportRoundTrip : public test::GlTest {};
 
 }  // namespace
+
+TEST(ExportRoundTripIo, LandmarkPairsBecomeSlicerMarkupsPairedByLabel) {
+    io::forgetInputs();
+    const auto dir = test::scratchDir("export-landmarks");
+    io::PhantomSceneOptions o;
+    o.mr.size = 24;
+    o.mr.phases = 3;
+    o.apicalFrames = 3;
+    o.shortAxisFrames = 3;
+    o.planeSizePixels = 48;
+    o.volume.frames = 2;
+    o.volume.size = 12;
+    fusion::Scene scene = io::readScene(io::writePhantomScene(dir / "in", o).scene);
+    const std::string plane = scene.planes.at(0).name;
+    scene.landmarks = {{plane, 0.25, {1.0, 2.0, 3.0}, {4.0, 5.0, 6.0}, false},
+                       {plane, 0.25, {-7.5, 8.0, 9.25}, {10.0, -11.0, 12.0}, false},
+                       {plane, 0.5, {0.5, 0.25, 0.125}, {3.0, 2.0, 1.0}, true}};
+    const io::ExportedScene files = io::exportScene(scene, dir / "out", io::Overwrite::No);
+    std::vector<std::filesystem::path> markups;
+    for (const auto& f : files.files)
+        if (f.string().ends_with(".mrk.json")) markups.push_back(f);
+    ASSERT_EQ(markups.size(), 1u);
+    const std::vector<io::MarkupList> lists = io::readSlicerMarkups(markups[0]);
+    ASSERT_EQ(lists.size(), 2u);
+    const fusion::LandmarkPairs pairs = io::pairByLabel(lists[0], lists[1], markups[0]);
+    ASSERT_EQ(pairs.a.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_LT(glm::length(pairs.a[i] - scene.landmarks[i].reference), 1e-9) << i;
+        EXPECT_LT(glm::length(pairs.b[i] - scene.landmarks[i].moving), 1e-9) << i;
+    }
+    EXPECT_EQ(lists[0].points[2].label.front(), 'T') << "the held-out target is marked";
+}
 
 TEST(ExportRoundTripIo, WritesSlicerPlusAndItkFiles) {
     const RoundTrip t = exportPhantom();
