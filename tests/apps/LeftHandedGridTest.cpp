@@ -16,6 +16,7 @@
 #include "io/PhantomScene.h"
 #include "io/VolumeReader.h"
 #include "render/GpuScene.h"
+#include "render/LayoutRenderer.h"
 #include "render/RayCaster.h"
 #include "render/reference/CpuRayCaster.h"
 
@@ -127,6 +128,34 @@ TEST_F(LeftHandedGrid, RendersTheSamePictureAsItsRightHandedTwin) {
         std::printf("[ PSNR     ] %s: twins %.1f dB, against the CPU reference %.1f dB\n", name.c_str(), twins.psnr, reference.psnr);
         EXPECT_GE(twins.psnr, MinPsnr) << "pictures in " << test::writeFailureImages(name, leftImage, rightImage);
         EXPECT_GE(reference.psnr, MinPsnr) << "pictures in " << test::writeFailureImages(name + "-reference", leftImage, leftReference);
+    }
+}
+
+TEST_F(LeftHandedGrid, ReslicesTheSameSlicesAsItsRightHandedTwin) {
+    const Twins t = readTwins();
+    fusion::Scene right = twinScene(t);
+    // The cursor on a voxel centre of one slice (not half-way between two, where each grid
+    // would round to its own neighbour).
+    const fusion::VolumeGeometry& g = right.volumes[0].sequence->geometry;
+    right.workspace.cursor = fusion::WorldCursor{transformPoint(g.worldFromIndex(), dvec3((g.dims.x - 1) * 0.5, (g.dims.y - 1) * 0.5, double(g.dims.z / 2)))};
+    const fusion::Scene left = withVolume(right, t.left);
+    render::GpuScene gpuRight, gpuLeft;
+    gpuRight.sync(right);
+    gpuLeft.sync(left);
+    render::LayoutRenderer renderer;
+    for (fusion::ViewKind kind : {fusion::ViewKind::Axial, fusion::ViewKind::Coronal, fusion::ViewKind::Sagittal,
+                                  fusion::ViewKind::Acquired}) {
+        fusion::ViewState view;
+        view.spec.kind = kind;
+        const auto rightImage = renderer.renderSingle(right, fusion::frameAt(right, 0.0), gpuRight, view, Size);
+        const auto leftImage = renderer.renderSingle(left, fusion::frameAt(left, 0.0), gpuLeft, view, Size);
+        const std::string name = "left-handed-" + view.spec.name();
+        EXPECT_GT(test::coveredFraction(rightImage), 0.05) << name << ": the slice shows nothing";
+        const test::ImageDifference twins = test::compareImages(leftImage, rightImage);
+        std::printf("[ PSNR     ] %s: twins %.1f dB (max diff %d)\n", name.c_str(), twins.psnr, twins.maxDifference);
+        // The same world points sampled from mirrored grids: the same slice (the acquired view
+        // follows the stack's own axes, which the twins share up to the sign of k).
+        EXPECT_GE(twins.psnr, MinPsnr) << "pictures in " << test::writeFailureImages(name, leftImage, rightImage);
     }
 }
 
