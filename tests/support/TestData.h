@@ -6,6 +6,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 namespace phasecast::test {
 
@@ -14,9 +17,10 @@ inline std::filesystem::path dataDir() {
     return PHASECAST_TEST_DATA_DIR;
 }
 
-// A scratch folder for one test, emptied first.
+// A scratch folder for one test, emptied first. Per process: ctest runs the tests of one suite
+// in parallel processes (gtest_discover_tests), which would otherwise empty each other's folders.
 inline std::filesystem::path scratchDir(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / "phasecast-tests" / name;
+    const auto dir = std::filesystem::temp_directory_path() / "phasecast-tests" / std::to_string(::getpid()) / name;
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
