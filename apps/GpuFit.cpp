@@ -1,5 +1,7 @@
 #include "GpuFit.h"
 
+#include "render/GpuScene.h"
+
 #include "render/GlContext.h"
 
 #include <epoxy/gl.h>
@@ -10,20 +12,10 @@ namespace phasecast::app {
 
 namespace {
 
-constexpr GLenum GpuMemoryAvailableNvx = 0x9049;  // GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX, KiB
-constexpr GLenum TextureFreeMemoryAti = 0x87FC;   // GL_TEXTURE_FREE_MEMORY_ATI, KiB (4 values)
-
 std::string mib(std::uint64_t bytes) { return std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB"; }
 
 std::string dimsText(const ivec3& d) { return std::to_string(d.x) + " x " + std::to_string(d.y) + " x " + std::to_string(d.z); }
 
-// What the driver says is free, in bytes; 0 when it does not say.
-std::uint64_t reportedFreeBytes() {
-    GLint kib[4] = {0, 0, 0, 0};
-    if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) glGetIntegerv(GpuMemoryAvailableNvx, kib);
-    else if (epoxy_has_gl_extension("GL_ATI_meminfo")) glGetIntegerv(TextureFreeMemoryAti, kib);
-    return kib[0] > 0 ? std::uint64_t(kib[0]) * 1024u : 0;
-}
 
 }  // namespace
 
@@ -73,7 +65,7 @@ void checkSceneFitsGpu(const fusion::Scene& scene) {
     }
     // Sequences over the GPU budget stream through a ring of two frames at least (render/
     // FrameRing): what must fit is that ring for every volume, and the planes.
-    const std::uint64_t needed = minimumTextureBytes(scene), available = reportedFreeBytes();
+    const std::uint64_t needed = minimumTextureBytes(scene), available = render::GpuScene::reportedFreeBytes();
     if (available > 0 && needed > available)
         throw render::ContextError("the scene needs at least " + mib(needed) + " of GPU memory (two frames of each volume, "
                                    "streamed, and every plane frame); " + render::glRendererString() + " has " +

@@ -61,13 +61,17 @@ std::size_t ResidentSequence::bytes() const {
     return b;
 }
 
-std::size_t GpuScene::defaultBudget() {
+std::size_t GpuScene::reportedFreeBytes() {
     constexpr GLenum AvailableNvx = 0x9049;  // GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX, KiB
     constexpr GLenum FreeTextureAti = 0x87FC; // GL_TEXTURE_FREE_MEMORY_ATI, KiB (4 values)
     GLint kib[4] = {0, 0, 0, 0};
     if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) glGetIntegerv(AvailableNvx, kib);
     else if (epoxy_has_gl_extension("GL_ATI_meminfo")) glGetIntegerv(FreeTextureAti, kib);
-    if (kib[0] > 0) return std::size_t(double(kib[0]) * 1024.0 * 0.9);
+    return kib[0] > 0 ? std::size_t(kib[0]) * 1024u : 0;
+}
+
+std::size_t GpuScene::defaultBudget() {
+    if (const std::size_t free = reportedFreeBytes()) return std::size_t(double(free) * 0.9);
     const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
     return pages > 0 && pageSize > 0 ? std::size_t(pages) * std::size_t(pageSize) / 2 : std::size_t(4) << 30;
 }

@@ -60,6 +60,8 @@ public:
     // 90 % of the memory GL_NVX_gpu_memory_info or GL_ATI_meminfo report free now; without
     // either (Mesa), half of physical RAM, where a software renderer keeps its textures.
     static std::size_t defaultBudget();
+    // What GL_NVX_gpu_memory_info or GL_ATI_meminfo report free now, in bytes; 0 when neither.
+    static std::size_t reportedFreeBytes();
     std::size_t budget() const { return budget_; }
     // Uploads what the scene holds that is not resident yet, drops what it no longer holds and
     // refreshes the transfer functions (cheap: 256 texels per volume).

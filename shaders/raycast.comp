@@ -52,10 +52,8 @@ void main() {
     float t0 = 1.0e30, t1 = -1.0e30;
 #if NUM_VOLUMES > 0
     VolumeRay rays[NUM_VOLUMES];
-    vec2 spans[NUM_VOLUMES];
     for (int i = 0; i < NUM_VOLUMES; ++i) {
         vec2 span = volumeInterval(i, eye, dir, rays[i]);
-        spans[i] = span;
         if (span.x < span.y) {
             t0 = min(t0, span.x);
             t1 = max(t1, span.y);
@@ -108,7 +106,7 @@ void main() {
 #if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
             if (t >= occupiedUntil) {
                 float known;
-                if (!occupiedAt(rays, spans, t, known)) {
+                if (!occupiedAt(rays, t, known)) {
                     if (known > t1) break;
                     // Leap to the last lattice sample before `known`; the loop's ++k then
                     // takes the first one past it.

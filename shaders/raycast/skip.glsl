@@ -24,16 +24,16 @@ float boxExit(vec3 o, vec3 d, vec3 lo, vec3 hi) {
 
 // Whether any volume's brick at parameter t is occupied, and where that stops being known:
 // the nearest exit of a current brick, or the entry of a volume the ray has not reached yet.
-bool occupiedAt(VolumeRay rays[NUM_VOLUMES], vec2 spans[NUM_VOLUMES], float t, out float known) {
+bool occupiedAt(VolumeRay rays[NUM_VOLUMES], float t, out float known) {
     bool occupied = false;
     known = 1.0e30;
     for (int i = 0; i < NUM_VOLUMES; ++i) {
-        if (spans[i].x >= spans[i].y) continue;  // the ray misses volume i
-        if (t < spans[i].x) {
-            known = min(known, spans[i].x);
+        if (rays[i].span.x >= rays[i].span.y) continue;  // the ray misses volume i
+        if (t < rays[i].span.x) {
+            known = min(known, rays[i].span.x);
             continue;
         }
-        if (t > spans[i].y) continue;
+        if (t > rays[i].span.y) continue;
         vec3 tc = rays[i].origin + t * rays[i].dir;
         ivec3 b = clamp(ivec3(floor(tc * uBrickScale[i])), ivec3(0), uBricks[i] - 1);
         known = min(known, boxExit(rays[i].origin + t * rays[i].dir, rays[i].dir, vec3(b) / uBrickScale[i],
