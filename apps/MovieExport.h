@@ -5,7 +5,7 @@
 
 #include "annotations/AnnotatedView.h"
 #include "fusion/Scene.h"
-#include "io/MovieWriter.h"
+#include "io/video/MovieWriter.h"
 #include "render/GpuScene.h"
 #include "render/LayoutRenderer.h"
 

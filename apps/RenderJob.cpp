@@ -5,7 +5,7 @@
 
 #include "fusion/SceneFrame.h"
 #include "io/InputError.h"
-#include "io/PngWriter.h"
+#include "io/video/PngWriter.h"
 #include "render/GlContext.h"
 #include "annotations/AnnotatedView.h"
 #include "render/GpuScene.h"

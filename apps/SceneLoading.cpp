@@ -4,8 +4,8 @@
 
 #include "fusion/DefaultScene.h"
 #include "io/InputError.h"
-#include "io/PhantomScene.h"
-#include "io/SceneFile.h"
+#include "io/scene/PhantomScene.h"
+#include "io/scene/SceneFile.h"
 #include "io/VolumeReader.h"
 #include "io/output/InputRegistry.h"
 

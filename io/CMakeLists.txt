@@ -1,13 +1,22 @@
 # io: files <-> fusion objects. VTK readers, GDCM for DICOM, OpenCV for pictures and video,
 # zlib and libdeflate.
-# Every .cpp in this folder belongs to the library (fuzz targets live in tests/fuzz).
+# One folder per format family: nifti, dicom, meta (MetaImage, NRRD), vtk, video, tracked (PLUS),
+# scene (scene files and what they refer to: transforms, landmarks, TFs, poses); the helpers every
+# reader shares (errors, input rules, text and JSON fields, geometry, cardiac timing, the format
+# dispatch) stay here, and output/ is the output module. Every .cpp in these folders belongs to the
+# library (fuzz targets live in tests/fuzz).
 find_package(VTK 9.1 REQUIRED COMPONENTS IOImage IOXML CommonCore CommonDataModel)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
-file(GLOB PHASECAST_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(PHASECAST_IO_FAMILIES . nifti dicom meta vtk video tracked scene)
+set(PHASECAST_IO_SOURCES)
+foreach(family IN LISTS PHASECAST_IO_FAMILIES)
+  file(GLOB family_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/*.cpp)
+  list(APPEND PHASECAST_IO_SOURCES ${family_sources})
+endforeach()
 add_library(phasecast_io STATIC ${PHASECAST_IO_SOURCES})
 target_include_directories(phasecast_io PUBLIC ${PROJECT_SOURCE_DIR})
 # shaders/bindings.glsl: the renderer's limits (PC_MAX_VOLUMES, PC_MAX_PLANES), checked when a

@@ -2,7 +2,7 @@
 // (documented in docs/FILE_FORMATS.md, "info JSON"), and a human-readable rendering of it.
 #pragma once
 
-#include "io/TrackedSequenceReader.h"
+#include "io/tracked/TrackedSequenceReader.h"
 
 #include <nlohmann/json.hpp>
 

@@ -2,9 +2,9 @@
 
 #include "io/InputError.h"
 #include "io/InputFiles.h"
-#include "io/MetaHeader.h"
-#include "io/NiftiHeaderCheck.h"
-#include "io/NrrdHeader.h"
+#include "io/meta/MetaHeader.h"
+#include "io/nifti/NiftiHeaderCheck.h"
+#include "io/meta/NrrdHeader.h"
 #include "io/TextFields.h"
 #include "io/VolumeReader.h"
 

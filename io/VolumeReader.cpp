@@ -1,16 +1,16 @@
 #include "io/VolumeReader.h"
 
 #include "io/AcdcInfo.h"
-#include "io/CineFormats.h"
+#include "io/video/CineFormats.h"
 #include "io/InputError.h"
 #include "io/InputFiles.h"
-#include "io/MetaImageReader.h"
-#include "io/NiftiReader.h"
-#include "io/NrrdReader.h"
+#include "io/meta/MetaImageReader.h"
+#include "io/nifti/NiftiReader.h"
+#include "io/meta/NrrdReader.h"
 #include "io/SourceSize.h"
 #include "io/TextFields.h"
-#include "io/TrackedSequenceReader.h"
-#include "io/VtiReader.h"
+#include "io/tracked/TrackedSequenceReader.h"
+#include "io/vtk/VtiReader.h"
 #include "io/output/InputRegistry.h"
 
 namespace phasecast::io {

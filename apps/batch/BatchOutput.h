@@ -1,5 +1,5 @@
 // The files `phasecast batch` writes besides the pictures and movies (which renderScene writes
-// through io/PngWriter and io/MovieWriter): done.json, shard records and summary.json, all
+// through io/video/PngWriter and io/video/MovieWriter): done.json, shard records and summary.json, all
 // through the one atomic write here, so that a kill never leaves half a JSON file.
 #pragma once
 

@@ -1,11 +1,11 @@
 // phasecast export SCENE --out DIR [--overwrite]: the scene as Slicer and PLUS files (volume
 // sequences as .seq.nrrd, planes with their poses as .igs.mha, registrations as ITK .tfm) and a
-// scene file that reads them back (io/SceneExport.h; docs/FILE_FORMATS.md, "Export"). Every file
+// scene file that reads them back (io/scene/SceneExport.h; docs/FILE_FORMATS.md, "Export"). Every file
 // goes through the output module: a refused target or a failed write is io::OutputError, exit 5.
 #include "Commands.h"
 
-#include "io/SceneExport.h"
-#include "io/SceneFile.h"
+#include "io/scene/SceneExport.h"
+#include "io/scene/SceneFile.h"
 
 #include <cstdio>
 

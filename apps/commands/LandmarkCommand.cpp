@@ -5,9 +5,9 @@
 
 #include "fusion/Landmarks.h"
 #include "io/InputError.h"
-#include "io/ItkTransformFile.h"
-#include "io/LandmarkFile.h"
-#include "io/SlicerMarkups.h"
+#include "io/scene/ItkTransformFile.h"
+#include "io/scene/LandmarkFile.h"
+#include "io/scene/SlicerMarkups.h"
 #include "Options.h"
 #include "io/output/InputRegistry.h"
 

@@ -6,7 +6,7 @@
 #include "ConsoleProgress.h"
 
 #include "io/InputError.h"
-#include "io/PhantomScene.h"
+#include "io/scene/PhantomScene.h"
 #include "io/SourceSize.h"
 
 #include "Options.h"

@@ -12,9 +12,9 @@
 #include "fusion/Landmarks.h"
 #include "fusion/registration/PhaseRegistration.h"
 #include "io/InputError.h"
-#include "io/ItkTransformFile.h"
-#include "io/PhaseTransformList.h"
-#include "io/SceneFile.h"
+#include "io/scene/ItkTransformFile.h"
+#include "io/scene/PhaseTransformList.h"
+#include "io/scene/SceneFile.h"
 
 #include <nlohmann/json.hpp>
 

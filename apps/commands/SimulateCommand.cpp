@@ -5,8 +5,8 @@
 #include "ConsoleProgress.h"
 
 #include "io/InputError.h"
-#include "io/PhantomScene.h"
-#include "io/PlanePosesFile.h"
+#include "io/scene/PhantomScene.h"
+#include "io/scene/PlanePosesFile.h"
 #include "io/output/InputRegistry.h"
 
 #include <cstdio>

@@ -8,7 +8,7 @@
 
 #include "Options.h"
 #include "SceneLoading.h"
-#include "io/PngWriter.h"
+#include "io/video/PngWriter.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include "GpuFit.h"
 #include "io/InputError.h"
 #include "io/output/OutputError.h"
-#include "io/PngWriter.h"
+#include "io/video/PngWriter.h"
 #include "render/GlContext.h"
 
 #include <epoxy/gl.h>

@@ -6,9 +6,9 @@
 #include "fusion/RayPick.h"
 #include "io/InputError.h"
 #include "io/output/InputRegistry.h"
-#include "io/ItkTransformFile.h"
-#include "io/PngWriter.h"
-#include "io/SceneFile.h"
+#include "io/scene/ItkTransformFile.h"
+#include "io/video/PngWriter.h"
+#include "io/scene/SceneFile.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>

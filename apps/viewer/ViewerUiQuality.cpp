@@ -2,7 +2,7 @@
 
 #include "fusion/Clipping.h"
 #include "fusion/DefaultScene.h"
-#include "io/TransferFunctionFile.h"
+#include "io/scene/TransferFunctionFile.h"
 
 #include <imgui.h>
 

@@ -10,8 +10,8 @@
 #include "annotations/AnnotationLayout.h"
 #include "fusion/SceneFrame.h"
 #include "io/AcdcInfo.h"
-#include "io/PngWriter.h"
-#include "io/SceneFile.h"
+#include "io/video/PngWriter.h"
+#include "io/scene/SceneFile.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -6,7 +6,7 @@
 #include "support/TestData.h"
 
 #include "io/AcdcInfo.h"
-#include "io/PngWriter.h"
+#include "io/video/PngWriter.h"
 
 #include <cmath>
 

@@ -9,7 +9,7 @@
 #include "fusion/Clipping.h"
 #include "fusion/DefaultScene.h"
 #include "fusion/SimulatedUltrasound.h"
-#include "io/PhantomScene.h"
+#include "io/scene/PhantomScene.h"
 #include "io/VolumeReader.h"
 
 using namespace phasecast;

@@ -9,7 +9,7 @@
 #include "fusion/PlaneTexels.h"
 #include "fusion/SceneFrame.h"
 #include "fusion/SimulatedUltrasound.h"
-#include "io/PhantomScene.h"
+#include "io/scene/PhantomScene.h"
 #include "io/VolumeReader.h"
 #include "render/GpuScene.h"
 #include "render/RayCaster.h"

@@ -5,7 +5,7 @@
 #include "support/TestData.h"
 
 #include "fusion/Phantom.h"
-#include "io/NiftiWriter.h"
+#include "io/nifti/NiftiWriter.h"
 
 #include <cstring>
 #include <fstream>

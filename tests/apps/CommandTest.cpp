@@ -2,7 +2,7 @@
 #include "support/RunCommand.h"
 #include "support/TestData.h"
 
-#include "io/PngWriter.h"
+#include "io/video/PngWriter.h"
 #include "io/VolumeReader.h"
 
 #include <nlohmann/json.hpp>

@@ -13,7 +13,7 @@
 #include "fusion/SceneFrame.h"
 #include "fusion/SimulatedUltrasound.h"
 #include "fusion/registration/SimulatedTrials.h"
-#include "io/PhantomScene.h"
+#include "io/scene/PhantomScene.h"
 #include "io/VolumeReader.h"
 #include "render/GpuScene.h"
 #include "render/LayoutRenderer.h"

@@ -8,7 +8,7 @@
 
 #include "fusion/SceneFrame.h"
 #include "fusion/SimulatedUltrasound.h"
-#include "io/PhantomScene.h"
+#include "io/scene/PhantomScene.h"
 #include "io/VolumeReader.h"
 #include "render/GpuScene.h"
 #include "render/LayoutRenderer.h"

@@ -7,11 +7,11 @@
 
 #include "fusion/registration/PhaseRegistration.h"
 #include "fusion/registration/SimulatedTrials.h"
-#include "io/ItkTransformFile.h"
-#include "io/PhaseTransformList.h"
-#include "io/PlanePosesFile.h"
-#include "io/SceneFile.h"
-#include "io/SlicerMarkups.h"
+#include "io/scene/ItkTransformFile.h"
+#include "io/scene/PhaseTransformList.h"
+#include "io/scene/PlanePosesFile.h"
+#include "io/scene/SceneFile.h"
+#include "io/scene/SlicerMarkups.h"
 #include "io/VolumeReader.h"
 
 #include <nlohmann/json.hpp>

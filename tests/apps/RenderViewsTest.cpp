@@ -7,7 +7,7 @@
 #include "support/TestData.h"
 
 #include "fusion/Layout.h"
-#include "io/PngWriter.h"
+#include "io/video/PngWriter.h"
 
 using namespace phasecast;
 using test::quoted;

@@ -7,7 +7,7 @@
 
 #include "support/TestData.h"
 
-#include "io/PngWriter.h"
+#include "io/video/PngWriter.h"
 
 #include <gtest/gtest.h>
 

@@ -7,8 +7,8 @@
 #include "support/RunCommand.h"
 
 #include "io/AcdcInfo.h"
-#include "io/PngWriter.h"
-#include "io/VideoReader.h"
+#include "io/video/PngWriter.h"
+#include "io/video/VideoReader.h"
 
 #include <gtest/gtest.h>
 

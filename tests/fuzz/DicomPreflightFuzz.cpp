@@ -1,8 +1,8 @@
-// Fuzzes the DICOM structure walk that runs before GDCM (io/DicomPreflight.cpp): GDCM's
+// Fuzzes the DICOM structure walk that runs before GDCM (io/dicom/DicomPreflight.cpp): GDCM's
 // asserts abort on truncated headers, so this walker must refuse every malformed file itself.
 #include "FuzzFile.h"
 
-#include "io/DicomPreflight.h"
+#include "io/dicom/DicomPreflight.h"
 #include "io/InputError.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -2,7 +2,7 @@
 #include "FuzzFile.h"
 
 #include "io/InputError.h"
-#include "io/ItkTransformFile.h"
+#include "io/scene/ItkTransformFile.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace phasecast;

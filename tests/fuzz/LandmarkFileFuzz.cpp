@@ -2,7 +2,7 @@
 #include "FuzzFile.h"
 
 #include "io/InputError.h"
-#include "io/LandmarkFile.h"
+#include "io/scene/LandmarkFile.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace phasecast;

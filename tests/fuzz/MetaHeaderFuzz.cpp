@@ -4,9 +4,9 @@
 
 #include "fusion/TrackedSequence.h"
 #include "io/InputError.h"
-#include "io/MetaHeader.h"
-#include "io/MetaImageReader.h"
-#include "io/TrackedSequenceReader.h"
+#include "io/meta/MetaHeader.h"
+#include "io/meta/MetaImageReader.h"
+#include "io/tracked/TrackedSequenceReader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace phasecast;

@@ -3,8 +3,8 @@
 #include "FuzzFile.h"
 
 #include "io/InputError.h"
-#include "io/NiftiHeaderCheck.h"
-#include "io/NiftiReader.h"
+#include "io/nifti/NiftiHeaderCheck.h"
+#include "io/nifti/NiftiReader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace phasecast;

@@ -2,8 +2,8 @@
 #include "FuzzFile.h"
 
 #include "io/InputError.h"
-#include "io/NrrdHeader.h"
-#include "io/NrrdReader.h"
+#include "io/meta/NrrdHeader.h"
+#include "io/meta/NrrdReader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace phasecast;

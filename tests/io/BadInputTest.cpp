@@ -10,10 +10,10 @@
 
 #include "io/AcdcInfo.h"
 #include "io/InputError.h"
-#include "io/NiftiWriter.h"
-#include "io/PhaseTransformList.h"
-#include "io/PlusConfig.h"
-#include "io/TrackedSequenceReader.h"
+#include "io/nifti/NiftiWriter.h"
+#include "io/scene/PhaseTransformList.h"
+#include "io/tracked/PlusConfig.h"
+#include "io/tracked/TrackedSequenceReader.h"
 #include "io/VolumeReader.h"
 #include "support/TestData.h"
 

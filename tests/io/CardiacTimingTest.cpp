@@ -1,9 +1,9 @@
 // Cardiac phases from frame times and trigger times (io/CardiacTiming.h), natural file order
-// (io/NaturalOrder.h) and slice stacking (io/SliceStack.h): pure functions, no files.
+// (io/NaturalOrder.h) and slice stacking (io/dicom/SliceStack.h): pure functions, no files.
 #include "io/CardiacTiming.h"
 #include "io/InputError.h"
 #include "io/NaturalOrder.h"
-#include "io/SliceStack.h"
+#include "io/dicom/SliceStack.h"
 
 #include <gtest/gtest.h>
 

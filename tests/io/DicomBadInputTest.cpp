@@ -3,10 +3,10 @@
 #include "DicomFixtures.h"
 #include "support/TestData.h"
 
-#include "io/DicomReader.h"
-#include "io/ImageFolderReader.h"
+#include "io/dicom/DicomReader.h"
+#include "io/video/ImageFolderReader.h"
 #include "io/InputError.h"
-#include "io/VideoReader.h"
+#include "io/video/VideoReader.h"
 #include "io/VolumeReader.h"
 
 #include <gdcmReader.h>

@@ -2,7 +2,7 @@
 // with colour Doppler, and a monochrome MR cine.
 #include "support/TestData.h"
 
-#include "io/DicomReader.h"
+#include "io/dicom/DicomReader.h"
 #include "io/VolumeReader.h"
 
 #include <gtest/gtest.h>

@@ -4,7 +4,7 @@
 #include "DicomFixtures.h"
 #include "support/TestData.h"
 
-#include "io/DicomReader.h"
+#include "io/dicom/DicomReader.h"
 #include "io/InputError.h"
 #include "io/VolumeReader.h"
 

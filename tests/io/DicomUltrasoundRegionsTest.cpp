@@ -3,7 +3,7 @@
 // the reader takes the pixel size from the 2D tissue region in cm (and says so), keeps every
 // region's bounds, and puts the frames at their phase from the R waves (frames of a second
 // beat get that beat's phase).
-#include "io/DicomUltrasoundRegions.h"
+#include "io/dicom/DicomUltrasoundRegions.h"
 #include "io/VolumeReader.h"
 #include "support/TestData.h"
 

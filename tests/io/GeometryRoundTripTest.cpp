@@ -6,7 +6,7 @@
 // GCC 12 warns when designated initializers leave members to their defaults, which is the point here.
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 
-#include "io/NiftiWriter.h"
+#include "io/nifti/NiftiWriter.h"
 #include "io/VolumeReader.h"
 #include "support/TestData.h"
 

@@ -2,8 +2,8 @@
 // count, size, RGB order (not BGR), gray collapsed to one component, natural file order.
 #include "support/TestData.h"
 
-#include "io/ImageFolderReader.h"
-#include "io/VideoReader.h"
+#include "io/video/ImageFolderReader.h"
+#include "io/video/VideoReader.h"
 #include "io/VolumeReader.h"
 
 #include <gtest/gtest.h>

@@ -7,8 +7,8 @@
 #include "TestImages.h"
 
 #include "io/InputError.h"
-#include "io/MetaHeader.h"
-#include "io/TrackedSequenceReader.h"
+#include "io/meta/MetaHeader.h"
+#include "io/tracked/TrackedSequenceReader.h"
 #include "support/TestData.h"
 
 #include <cstdio>

@@ -6,7 +6,7 @@
 #include "fusion/PlaneTexels.h"
 #include "fusion/registration/IntensityRegistration.h"
 #include "fusion/registration/SimulatedTrials.h"
-#include "io/TrackedSequenceReader.h"
+#include "io/tracked/TrackedSequenceReader.h"
 #include "io/VolumeReader.h"
 #include "support/TestData.h"
 

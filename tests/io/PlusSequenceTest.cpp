@@ -5,7 +5,7 @@
 
 #include "io/Describe.h"
 #include "io/InputError.h"
-#include "io/TrackedSequenceReader.h"
+#include "io/tracked/TrackedSequenceReader.h"
 #include "io/VolumeReader.h"
 #include "support/TestData.h"
 

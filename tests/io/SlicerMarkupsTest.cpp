@@ -2,7 +2,7 @@
 // display block, an unplaced point and a RAS list) reads into LPS mm; our files read back the
 // same; pairs form by label; bad fields are named.
 #include "io/InputError.h"
-#include "io/SlicerMarkups.h"
+#include "io/scene/SlicerMarkups.h"
 #include "support/TestData.h"
 
 #include <fstream>

@@ -4,9 +4,9 @@
 
 #include "io/FramePhases.h"
 #include "io/InputError.h"
-#include "io/ItkTransformFile.h"
+#include "io/scene/ItkTransformFile.h"
 #include "io/MatrixText.h"
-#include "io/PhaseTransformList.h"
+#include "io/scene/PhaseTransformList.h"
 #include "support/TestData.h"
 
 #include <cmath>

@@ -4,8 +4,8 @@
 #include "support/TestData.h"
 
 #include "fusion/SceneFrame.h"
-#include "io/PhantomScene.h"
-#include "io/SceneFile.h"
+#include "io/scene/PhantomScene.h"
+#include "io/scene/SceneFile.h"
 #include "io/VolumeReader.h"
 
 #include <gtest/gtest.h>

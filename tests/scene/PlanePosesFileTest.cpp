@@ -5,7 +5,7 @@
 #include "support/TestData.h"
 
 #include "io/InputError.h"
-#include "io/PlanePosesFile.h"
+#include "io/scene/PlanePosesFile.h"
 
 #include <gtest/gtest.h>
 

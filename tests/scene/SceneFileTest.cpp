@@ -5,10 +5,10 @@
 #include "support/TestData.h"
 
 #include "io/InputError.h"
-#include "io/ItkTransformFile.h"
+#include "io/scene/ItkTransformFile.h"
 #include "io/JsonFields.h"
 #include "io/MatrixText.h"
-#include "io/SceneFile.h"
+#include "io/scene/SceneFile.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "fusion/VolumeSequence.h"
-#include "io/NiftiWriter.h"
+#include "io/nifti/NiftiWriter.h"
 
 #include <filesystem>
 #include <fstream>

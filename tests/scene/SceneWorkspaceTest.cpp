@@ -5,7 +5,7 @@
 #include "support/TestData.h"
 
 #include "io/InputError.h"
-#include "io/SceneFile.h"
+#include "io/scene/SceneFile.h"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 
 #include "fusion/Phantom.h"
 #include "io/InputError.h"
-#include "io/NiftiWriter.h"
-#include "io/SceneFile.h"
+#include "io/nifti/NiftiWriter.h"
+#include "io/scene/SceneFile.h"
 
 #include <fstream>
 

@@ -5,7 +5,7 @@
 
 #include "fusion/DefaultScene.h"
 #include "io/InputError.h"
-#include "io/TransferFunctionFile.h"
+#include "io/scene/TransferFunctionFile.h"
 
 #include <gtest/gtest.h>
 

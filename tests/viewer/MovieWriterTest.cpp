@@ -1,8 +1,8 @@
-// io/MovieWriter: movies read back with OpenCV have the frames and size written; the PNG
+// io/video/MovieWriter: movies read back with OpenCV have the frames and size written; the PNG
 // fallback numbers its frames; existing files are refused; an unfinished movie leaves nothing.
 #include "io/InputError.h"
-#include "io/MovieWriter.h"
-#include "io/PngWriter.h"
+#include "io/video/MovieWriter.h"
+#include "io/video/PngWriter.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>

@@ -7,8 +7,8 @@
 
 #include "fusion/registration/IntensityRegistration.h"
 #include "fusion/registration/SimulatedTrials.h"
-#include "io/PlanePosesFile.h"
-#include "io/SceneFile.h"
+#include "io/scene/PlanePosesFile.h"
+#include "io/scene/SceneFile.h"
 #include "io/VolumeReader.h"
 
 #include <gtest/gtest.h>

@@ -12,8 +12,8 @@
 #include "fusion/SceneFrame.h"
 #include "fusion/SliceDrawing.h"
 #include "fusion/Views.h"
-#include "io/PngWriter.h"
-#include "io/SceneFile.h"
+#include "io/video/PngWriter.h"
+#include "io/scene/SceneFile.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

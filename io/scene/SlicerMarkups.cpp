@@ -1,0 +1,106 @@
+#include "io/scene/SlicerMarkups.h"
+
+#include "io/InputError.h"
+#include "io/JsonFields.h"
+
+#include <fstream>
+#include <iterator>
+
+namespace phasecast::io {
+
+namespace {
+
+constexpr const char* Schema = "https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/Markups/Resources/Schema/markups-schema-v1.0.3.json#";
+
+std::string text(const Json& v, const std::string& key) {
+    const auto it = v.find(key);
+    return it != v.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+MarkupList readList(const Json& m, const std::filesystem::path& file, const std::string& pointer) {
+    MarkupList out;
+    out.name = text(m, "name");
+    const std::string system = m.contains("coordinateSystem") ? text(m, "coordinateSystem") : "LPS";
+    if (system != "LPS" && system != "RAS") failAt(file, childPointer(pointer, "coordinateSystem"), "\"LPS\" or \"RAS\"");
+    double scale = 1.0;
+    if (m.contains("coordinateUnits")) {
+        const Json& u = m["coordinateUnits"];
+        const std::string unit = u.is_string() ? u.get<std::string>() : u.is_array() && !u.empty() && u[0].is_string() ? u[0].get<std::string>() : "";
+        if (unit == "um") scale = 0.001;
+        else if (unit != "mm") failAt(file, childPointer(pointer, "coordinateUnits"), "\"mm\" or \"um\"");
+    }
+    if (!m.contains("controlPoints")) return out;
+    const std::string pointsPointer = childPointer(pointer, "controlPoints");
+    const Json& points = jsonArray(m["controlPoints"], file, pointsPointer);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const std::string p = childPointer(pointsPointer, i);
+        const Json& cp = points[i];
+        if (!cp.is_object()) failAt(file, p, "an object");
+        // Slicer keeps placeholders for points not placed yet: they have no position to use.
+        const std::string status = text(cp, "positionStatus");
+        if (status == "undefined" || !cp.contains("position")) continue;
+        dvec3 x = jsonVec3(cp["position"], file, childPointer(p, "position")) * scale;
+        if (system == "RAS") x = dvec3(-x.x, -x.y, x.z);
+        out.points.push_back({text(cp, "label"), x});
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<MarkupList> readSlicerMarkups(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError(file, "", "cannot open");
+    const std::string body((std::istreambuf_iterator<char>(in)), {});
+    const Json doc = parseJsonText(body, file);
+    if (!doc.is_object() || !doc.contains("markups")) failAt(file, "/markups", "a Slicer markups file with a \"markups\" array");
+    const Json& markups = jsonArray(doc["markups"], file, "/markups");
+    std::vector<MarkupList> out;
+    for (std::size_t i = 0; i < markups.size(); ++i) {
+        const std::string p = childPointer("/markups", i);
+        if (!markups[i].is_object()) failAt(file, p, "an object");
+        if (text(markups[i], "type") != "Fiducial") continue;
+        out.push_back(readList(markups[i], file, p));
+    }
+    return out;
+}
+
+void writeSlicerMarkups(const std::vector<MarkupList>& lists, const std::filesystem::path& file, Overwrite overwrite) {
+    OrderedJson doc;
+    doc["@schema"] = Schema;
+    doc["markups"] = OrderedJson::array();
+    for (const MarkupList& l : lists) {
+        OrderedJson m;
+        m["type"] = "Fiducial";
+        m["name"] = l.name;
+        m["coordinateSystem"] = "LPS";
+        m["coordinateUnits"] = "mm";
+        m["controlPoints"] = OrderedJson::array();
+        for (std::size_t i = 0; i < l.points.size(); ++i)
+            m["controlPoints"].push_back({{"id", std::to_string(i + 1)},
+                                          {"label", l.points[i].label},
+                                          {"position", toJson(l.points[i].lps)},
+                                          {"positionStatus", "defined"}});
+        doc["markups"].push_back(m);
+    }
+    const std::string body = prettyJson(doc) + "\n";
+    writeOutputFile(file, overwrite, body);
+}
+
+fusion::LandmarkPairs pairByLabel(const MarkupList& reference, const MarkupList& moving, const std::filesystem::path& movingFile) {
+    fusion::LandmarkPairs pairs;
+    for (const MarkupPoint& r : reference.points) {
+        const MarkupPoint* match = nullptr;
+        for (const MarkupPoint& m : moving.points)
+            if (m.label == r.label) {
+                if (match) throw InputError(movingFile, "label " + r.label, "appears twice");
+                match = &m;
+            }
+        if (!match) throw InputError(movingFile, "label " + r.label, "no point with this label (points pair by label)");
+        pairs.a.push_back(r.lps);
+        pairs.b.push_back(match->lps);
+    }
+    return pairs;
+}
+
+}  // namespace phasecast::io

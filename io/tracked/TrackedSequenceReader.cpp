@@ -1,0 +1,132 @@
+#include "io/tracked/TrackedSequenceReader.h"
+
+#include "io/FramePhases.h"
+#include "io/InputError.h"
+#include "io/InputFiles.h"
+#include "io/scene/ItkTransformFile.h"
+#include "io/MatrixText.h"
+#include "io/meta/MetaImageReader.h"
+#include "io/meta/NrrdReader.h"
+#include "io/tracked/PlusConfig.h"
+#include "io/TextFields.h"
+#include "io/output/InputRegistry.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+
+namespace phasecast::io {
+
+using namespace fusion;
+
+bool isTrackedSequenceName(const std::filesystem::path& file) {
+    const std::string n = lowercase(file.filename().string());
+    return endsWith(n, ".igs.mha") || endsWith(n, ".seq.mha") || endsWith(n, ".igs.mhd") || endsWith(n, ".igs.nrrd") ||
+           endsWith(n, ".igs.nhdr");
+}
+
+void parseTrackedFields(const std::vector<std::pair<std::string, std::string>>& fields, std::size_t frameCount,
+                        const std::filesystem::path& file, TrackedSequence& out) {
+    out.frames.assign(frameCount, TrackedFrame{});
+    std::vector<bool> hasTimestamp(frameCount, false);
+    // Statuses may come before or after their matrix; collect both, then combine.
+    std::vector<std::map<std::string, std::string>> statuses(frameCount);
+    for (const auto& [key, value] : fields) {
+        if (!startsWith(key, "Seq_Frame")) continue;
+        const std::size_t digits = 9, underscore = key.find('_', digits);
+        if (underscore == std::string::npos || underscore == digits) throw InputError(file, key.substr(0, 60), "expected Seq_FrameNNNN_Name");
+        std::size_t frame = 0;
+        const auto [p, ec] = std::from_chars(key.data() + digits, key.data() + underscore, frame);
+        if (ec != std::errc() || p != key.data() + underscore) throw InputError(file, key.substr(0, 60), "the frame number is not a number");
+        if (frame >= frameCount)
+            throw InputError(file, key.substr(0, 60), "frame " + std::to_string(frame) + " is beyond the " + std::to_string(frameCount) + " frames of the image");
+        const std::string name = key.substr(underscore + 1);
+        TrackedFrame& f = out.frames[frame];
+        if (name == "Timestamp") {
+            f.timestampSeconds = parseNumber(value, file, key);
+            hasTimestamp[frame] = true;
+        } else if (name == "ImageStatus" || name == "Status") {
+            // MetaImage sequences say ImageStatus; PLUS's NRRD writer (vtkPlusNrrdSequenceIO,
+            // vtkIGSIONrrdSequenceIO) writes the same field as Seq_FrameNNNN_Status.
+            f.imageOk = value == "OK";
+        } else if (endsWith(name, "TransformStatus")) {
+            statuses[frame][name.substr(0, name.size() - 15)] = value;
+        } else if (endsWith(name, "Transform")) {
+            const std::string transform = name.substr(0, name.size() - 9);
+            if (!splitTransformName(transform)) throw InputError(file, key.substr(0, 60), "the name is not of the form AToB");
+            // A matrix is required to be a valid affine only when its status is OK; others are
+            // kept flagged (PLUS writes identity or zeros for missing tracking).
+            TrackedTransform& t = f.transforms[transform];
+            t.toFromFrom = parseMatrix4(value, file, key, false);
+        }
+        // UnfilteredTimestamp, FrameNumber and other fields are not needed.
+    }
+    // Field names in errors as PLUS writes them (4-digit frame numbers).
+    const auto frameField = [](std::size_t frame, const std::string& name) {
+        char prefix[40];
+        std::snprintf(prefix, sizeof prefix, "Seq_Frame%04zu_", frame);
+        return prefix + name;
+    };
+    // Timestamps are all or nothing: a frame without one, where others have one, means the
+    // image holds more frames than the header describes (it would read as time 0, untracked).
+    const bool anyTimestamp = std::find(hasTimestamp.begin(), hasTimestamp.end(), true) != hasTimestamp.end();
+    for (std::size_t frame = 0; frame < frameCount; ++frame) {
+        if (anyTimestamp && !hasTimestamp[frame])
+            throw InputError(file, frameField(frame, "Timestamp"),
+                             "missing: the image holds " + std::to_string(frameCount) + " frames but this one has no timestamp");
+        for (auto& [name, t] : out.frames[frame].transforms) {
+            const auto s = statuses[frame].find(name);
+            t.ok = s == statuses[frame].end() || s->second == "OK";
+            if (t.ok) checkAffine(t.toFromFrom, file, frameField(frame, name + "Transform"));
+            else t.toFromFrom = dmat4(1.0);
+        }
+        for (const auto& [name, s] : statuses[frame])
+            if (!out.frames[frame].transforms.count(name))
+                throw InputError(file, frameField(frame, name + "TransformStatus"), "has no matching transform");
+    }
+}
+
+TrackedSequence readTrackedSequence(const std::filesystem::path& file, const TrackedSequenceOptions& options,
+                                    const Progress& progress) {
+    // The input rules of every reader (io/InputFiles.h): a regular file, never a FIFO; and an
+    // input of the command, so that no output (`phasecast export --overwrite`) replaces it.
+    requireRegularFile(file);
+    registerInput(file);
+    TrackedSequence seq;
+    std::vector<std::pair<std::string, std::string>> fields;
+    const std::string name = lowercase(file.filename().string());
+    if (endsWith(name, ".nrrd") || endsWith(name, ".nhdr")) {
+        NrrdHeader h;
+        seq.images = readNrrd(file, progress, &h);
+        fields = h.keyValues;
+    } else {
+        MetaHeader h;
+        seq.images = readMetaImage(file, progress, &h);
+        fields = h.fields;
+    }
+    if (!seq.images.isPlanar())
+        throw InputError(file, "DimSize", "a tracked sequence holds 2D frames (expected a list of 2D images)");
+    parseTrackedFields(fields, seq.images.frameCount(), file, seq);
+
+    if (!options.calibration.empty()) {
+        registerInput(options.calibration);
+        const std::string c = lowercase(options.calibration.filename().string());
+        if (endsWith(c, ".xml")) seq.staticTransforms = readPlusCoordinateDefinitions(options.calibration);
+        else if (endsWith(c, ".tfm") || isItkTransformFile(options.calibration))
+            seq.staticTransforms["ImageToProbe"] = readItkTransform(options.calibration).movingFromFixed;
+        else seq.staticTransforms["ImageToProbe"] = readMatrixFile(options.calibration);
+    }
+
+    std::vector<double> times;
+    for (const auto& f : seq.frames) times.push_back(f.timestampSeconds);
+    if (times.size() >= 2) seq.images.frameTimeMs = 1000.0 * (times.back() - times.front()) / double(times.size() - 1);
+    if (seq.images.frameTimeMs < 0.0) seq.images.frameTimeMs = 0.0;
+    try {
+        assignFramePhases(seq.images, times, options.heartRateBpm, options.rPeakSeconds);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(file, "Timestamp", e.what());
+    }
+    return seq;
+}
+
+}  // namespace phasecast::io
