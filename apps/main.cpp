@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
             ->check(CLI::Range(1.0, 1.0e9));
     };
 
+    // The commands that write NIfTI files (phantom, simulate-us) take the version.
+    const std::string niftiVersionHelp = "NIfTI-1 or NIfTI-2 files (default: 1, or 2 where a dimension exceeds 32767)";
+
     app::RenderArgs render;
     auto* renderCmd = cli.add_subcommand("render", "render phases to PNG files (headless)");
     renderCmd->add_option("input", render.input, "volume file or scene (.json); the demo when omitted");
@@ -69,6 +72,7 @@ int main(int argc, char** argv) {
     phantomCmd->add_option("--size", phantom.size, "voxels per axis")->check(CLI::Range(8, 512))->capture_default_str();
     phantomCmd->add_option("--phases", phantom.phases, "phases over one cycle")->check(CLI::Range(1, 256))->capture_default_str();
     phantomCmd->add_flag("--overwrite", phantom.overwrite, "replace existing files");
+    phantomCmd->add_option("--nifti-version", phantom.niftiVersion, niftiVersionHelp)->check(CLI::IsMember({1, 2}));
     addMemoryBudget(phantomCmd);
 
     app::InfoArgs info;
@@ -94,6 +98,7 @@ int main(int argc, char** argv) {
     simulateCmd->add_option("--poses", simulate.poses, "plane poses (JSON, docs/SCENE_FORMAT.md); default: three central planes");
     simulateCmd->add_flag("!--no-speckle", simulate.speckle, "no speckle (for exact comparisons)");
     simulateCmd->add_flag("--overwrite", simulate.overwrite, "replace existing files");
+    simulateCmd->add_option("--nifti-version", simulate.niftiVersion, niftiVersionHelp)->check(CLI::IsMember({1, 2}));
     addMemoryBudget(simulateCmd);
 
     app::LandmarkArgs landmarks;

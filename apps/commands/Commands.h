@@ -37,6 +37,7 @@ struct PhantomArgs {
     int size = 128;
     int phases = 20;
     bool overwrite = false;
+    int niftiVersion = 0;  // --nifti-version 1 or 2; 0: NIfTI-1 unless a dimension exceeds 32767
 };
 int runPhantom(const PhantomArgs& args);
 
@@ -92,6 +93,7 @@ struct SimulateArgs {
     std::filesystem::path poses;  // empty: three planes through the volume centre
     bool speckle = true;
     bool overwrite = false;
+    int niftiVersion = 0;  // as PhantomArgs::niftiVersion
 };
 int runSimulateUs(const SimulateArgs& args);
 

@@ -1,4 +1,4 @@
-// phasecast phantom --out DIR [--size N] [--phases P]: the built-in beating-heart phantom as a
+// phasecast phantom --out DIR [--size N] [--phases P] [--nifti-version 1|2]: the built-in beating-heart phantom as a
 // 4D NIfTI (DIR/mr.nii.gz) with simulated ultrasound of it (two plane sequences, a 3D sequence
 // with its per-phase registration), their ground-truth poses and DIR/scene.json tying them.
 #include "Commands.h"
@@ -6,6 +6,7 @@
 #include "ConsoleProgress.h"
 
 #include "io/InputError.h"
+#include "io/nifti/NiftiWriter.h"
 #include "io/scene/PhantomScene.h"
 #include "io/SourceSize.h"
 
@@ -30,6 +31,7 @@ int runPhantom(const PhantomArgs& args) {
     o.overwrite = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
     o.mr.size = args.size;
     o.mr.phases = args.phases;
+    o.niftiVersion = io::niftiVersionFromNumber(args.niftiVersion);
     const io::PhantomSceneFiles files = io::writePhantomScene(args.outDir, o, std::ref(progress));
     progress.finish();
     std::printf("wrote the phantom (%d^3 voxels, %d phases, uint16) and simulated ultrasound:\n  %s\n  %s\n  %s\n  %s\n  %s\n  %s\n",

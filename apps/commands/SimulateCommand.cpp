@@ -1,10 +1,11 @@
-// phasecast simulate-us MR --out DIR [--poses FILE] [--no-speckle]: ultrasound planes cut from
+// phasecast simulate-us MR --out DIR [--poses FILE] [--no-speckle] [--nifti-version 1|2]: ultrasound planes cut from
 // a real MR sequence at known poses (ground truth for alignment), with a scene tying them.
 #include "Commands.h"
 
 #include "ConsoleProgress.h"
 
 #include "io/InputError.h"
+#include "io/nifti/NiftiWriter.h"
 #include "io/scene/PhantomScene.h"
 #include "io/scene/PlanePosesFile.h"
 #include "io/output/InputRegistry.h"
@@ -26,7 +27,8 @@ int runSimulateUs(const SimulateArgs& args) {
     speckle.enabled = args.speckle;
     ConsoleProgress progress;
     const io::SimulatedUltrasoundFiles files =
-        io::simulateUltrasoundFromFile(args.mr, poses, args.outDir, speckle, std::ref(progress), overwrite);
+        io::simulateUltrasoundFromFile(args.mr, poses, args.outDir, speckle, std::ref(progress), overwrite,
+                                       io::niftiVersionFromNumber(args.niftiVersion));
     progress.finish();
     std::printf("wrote %zu simulated plane sequence(s), their poses (%s) and %s\n", files.planes.size(),
                 files.poses.string().c_str(), files.scene.string().c_str());

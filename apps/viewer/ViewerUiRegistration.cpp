@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <utility>
 
 namespace phasecast::app {
 
@@ -107,7 +108,11 @@ void drawRegistrationPanel(ViewerState& s) {
     ImGui::SameLine();
     if (l.fitted && ImGui::Button("Apply to the modality")) *fieldsOf(s.scene, l.modality).registration = *l.fitted;
     ImGui::SameLine();
-    if (ImGui::Button("Clear pairs")) l = Landmarking{Landmarking::Mode::Off, l.modality};
+    if (ImGui::Button("Clear pairs")) {
+        Landmarking cleared;  // every field at its default but the modality being registered
+        cleared.modality = l.modality;
+        l = std::move(cleared);
+    }
     if (l.fitted) {
         ImGui::Text("FRE %.2f mm", l.freMm);
         ImGui::SameLine();

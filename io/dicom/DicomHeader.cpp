@@ -3,6 +3,7 @@
 #include "io/dicom/DicomFrameInfo.h"
 #include "io/dicom/DicomPreflight.h"
 #include "io/dicom/DicomTags.h"
+#include "io/dicom/DicomUltrasoundRegions.h"
 #include "io/dicom/DicomValues.h"
 #include "io/dicom/GdcmMessages.h"
 #include "io/InputError.h"
@@ -10,7 +11,6 @@
 #include <gdcmAttribute.h>
 #include <gdcmDataSet.h>
 #include <gdcmReader.h>
-#include <gdcmSequenceOfItems.h>
 
 #include <cmath>
 
@@ -28,15 +28,6 @@ std::optional<int> ushortValue(const gdcm::DataSet& ds) {
     gdcm::Attribute<Group, Element> a;
     a.SetFromDataElement(ds.GetDataElement(tag));
     return int(a.GetValue());
-}
-
-template <std::uint16_t Group, std::uint16_t Element>
-std::optional<double> doubleValue(const gdcm::DataSet& ds) {
-    const gdcm::Tag tag(Group, Element);
-    if (!ds.FindDataElement(tag) || ds.GetDataElement(tag).IsEmpty()) return std::nullopt;
-    gdcm::Attribute<Group, Element> a;
-    a.SetFromDataElement(ds.GetDataElement(tag));
-    return double(a.GetValue());
 }
 
 void readGeometry(const gdcm::DataSet& ds, DicomHeader& h, const std::filesystem::path& file) {
@@ -70,19 +61,10 @@ void readGeometry(const gdcm::DataSet& ds, DicomHeader& h, const std::filesystem
         setSpacing(v, ps);
     } else if (auto w = dicomNumbers(ds, tags::ImagerPixelSpacing, file); !w.empty()) {
         setSpacing(w, tags::ImagerPixelSpacing);
-    } else if (const gdcm::DataSet* region = dicomItem(ds, kUltrasoundRegions)) {
-        // Ultrasound calibration: the first region whose both axes are in cm (units code 3).
-        const auto sq = ds.GetDataElement(kUltrasoundRegions).GetValueAsSQ();
-        for (std::size_t i = 1; sq && i <= sq->GetNumberOfItems(); ++i) {
-            region = &sq->GetItem(i).GetNestedDataSet();
-            const auto ux = ushortValue<0x0018, 0x6024>(*region), uy = ushortValue<0x0018, 0x6026>(*region);
-            const auto dx = doubleValue<0x0018, 0x602c>(*region), dy = doubleValue<0x0018, 0x602e>(*region);
-            if (ux == 3 && uy == 3 && dx && dy && *dx > 0.0 && *dy > 0.0 && std::isfinite(*dx) && std::isfinite(*dy)) {
-                h.pixelSpacing = dvec2(*dx * 10.0, *dy * 10.0);
-                h.pixelSpacingSource = tagName(kUltrasoundRegions);
-                break;
-            }
-        }
+    } else if (const auto region = calibratingRegion(h.ultrasoundRegions)) {
+        // Ultrasound calibration: the 2D region whose both axes are in cm.
+        h.pixelSpacing = regionPixelMm(*region);
+        h.pixelSpacingSource = tagName(kUltrasoundRegions);
     }
     h.sliceThickness = dicomNumber(*measuresSet, tags::SliceThickness, file).value_or(0.0);
     if (h.sliceThickness <= 0.0) h.sliceThickness = dicomNumber(ds, tags::SliceThickness, file).value_or(0.0);
@@ -123,6 +105,7 @@ DicomHeader parseDicomHeader(const gdcm::DataSet& ds, const std::filesystem::pat
     h.photometric = dicomText(ds, tags::PhotometricInterpretation).value_or("");
     h.hasPixelData = ds.FindDataElement(tags::PixelData) && !ds.GetDataElement(tags::PixelData).IsEmpty();
 
+    h.ultrasoundRegions = parseUltrasoundRegions(ds, file);
     readGeometry(ds, h, file);
 
     h.triggerTimeMs = dicomNumber(ds, tags::TriggerTime, file);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "fusion/Math.h"
+#include "io/dicom/DicomUltrasoundRegions.h"
 
 #include <filesystem>
 #include <optional>
@@ -56,6 +57,9 @@ struct DicomHeader {
     std::optional<dvec3> columnDirection;    // (0020,0037) second triplet
     std::optional<dvec2> pixelSpacing;       // x (between columns), y (between rows), mm
     std::string pixelSpacingSource;                  // the tag it came from
+    // (0018,6011) Sequence of Ultrasound Regions, every region (bounds, format, units, deltas);
+    // without Pixel Spacing, calibratingRegion() of these gives pixelSpacing.
+    std::vector<UltrasoundRegion> ultrasoundRegions;
     double sliceThickness = 0.0;                     // (0018,0050)
     double spacingBetweenSlices = 0.0;               // (0018,0088)
     bool framePositionsVary = false;  // multi-frame whose frames are at different places

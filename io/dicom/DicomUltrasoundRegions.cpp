@@ -61,18 +61,22 @@ UltrasoundRegion region(const gdcm::DataSet& item, std::size_t index, const std:
 
 }  // namespace
 
+std::vector<UltrasoundRegion> parseUltrasoundRegions(const gdcm::DataSet& ds, const std::filesystem::path& file) {
+    std::vector<UltrasoundRegion> regions;
+    const gdcm::Tag regionsTag(0x0018, 0x6011);
+    if (!ds.FindDataElement(regionsTag)) return regions;
+    const auto sq = ds.GetDataElement(regionsTag).GetValueAsSQ();
+    for (std::size_t i = 1; sq && i <= sq->GetNumberOfItems(); ++i) regions.push_back(region(sq->GetItem(i).GetNestedDataSet(), i, file));
+    return regions;
+}
+
 UltrasoundCineFields readUltrasoundCineFields(const std::filesystem::path& file) {
     gdcm::Reader reader;
     reader.SetFileName(file.string().c_str());
     if (!reader.ReadUpToTag(gdcm::Tag(0x7fe0, 0x0010))) throw InputError(file, "", "not a readable DICOM file");
     const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
     UltrasoundCineFields f;
-    const gdcm::Tag regionsTag(0x0018, 0x6011);
-    if (ds.FindDataElement(regionsTag)) {
-        const auto sq = ds.GetDataElement(regionsTag).GetValueAsSQ();
-        for (std::size_t i = 1; sq && i <= sq->GetNumberOfItems(); ++i)
-            f.regions.push_back(region(sq->GetItem(i).GetNestedDataSet(), i, file));
-    }
+    f.regions = parseUltrasoundRegions(ds, file);
     f.rWaveTimesMs = values<0x0018, 0x6060>(ds);
     f.heartRateBpm = scalar<0x0018, 0x1088>(ds).value_or(0.0);
     f.frameTimeMs = scalar<0x0018, 0x1063>(ds).value_or(0.0);
@@ -85,7 +89,8 @@ UltrasoundCineFields readUltrasoundCineFields(const std::filesystem::path& file)
 
 std::optional<UltrasoundRegion> calibratingRegion(const std::vector<UltrasoundRegion>& regions) {
     for (const UltrasoundRegion& r : regions)
-        if ((r.spatialFormat == 1 || r.spatialFormat == 0) && r.unitsX == 3 && r.unitsY == 3 && r.deltaX > 0.0 && r.deltaY > 0.0)
+        if ((r.spatialFormat == us_region::SpatialFormat2D || r.spatialFormat == 0) && r.unitsX == us_region::UnitsCm &&
+            r.unitsY == us_region::UnitsCm && r.deltaX > 0.0 && r.deltaY > 0.0)
             return r;
     return std::nullopt;
 }
@@ -113,10 +118,10 @@ std::string applyUltrasoundCineFields(const UltrasoundCineFields& fields, fusion
     char note[256];
     const auto r = calibratingRegion(fields.regions);
     // Pixel Spacing wins over the regions in the header reader: name the one that was used.
-    if (r && seq.spatiallyCalibrated && std::abs(seq.geometry.spacing.x - 10.0 * r->deltaX) < 1e-9 &&
-        std::abs(seq.geometry.spacing.y - 10.0 * r->deltaY) < 1e-9)
+    if (r && seq.spatiallyCalibrated && std::abs(seq.geometry.spacing.x - regionPixelMm(*r).x) < 1e-9 &&
+        std::abs(seq.geometry.spacing.y - regionPixelMm(*r).y) < 1e-9)
         std::snprintf(note, sizeof note, "scale from the Sequence of Ultrasound Regions (0018,6011): %.4f x %.4f mm per pixel",
-                      10.0 * r->deltaX, 10.0 * r->deltaY);
+                      regionPixelMm(*r).x, regionPixelMm(*r).y);
     else if (seq.spatiallyCalibrated)
         std::snprintf(note, sizeof note, "scale from the Pixel Spacing: %.4f x %.4f mm per pixel", seq.geometry.spacing.x,
                       seq.geometry.spacing.y);

@@ -58,7 +58,8 @@ PhantomSceneFiles writePhantomScene(const fs::path& dir, const PhantomSceneOptio
     auto mr = std::make_shared<const VolumeSequence>(makeHeartPhantom(o.mr, [&](int done, int total) {
         mrProgress(0.5 * done / total, "phantom MR");
     }));
-    writeNifti(*mr, files.mr, [&](double f, std::string_view) { mrProgress(0.5 + 0.5 * f, "writing mr.nii.gz"); }, o.overwrite);
+    writeNifti(*mr, files.mr, [&](double f, std::string_view) { mrProgress(0.5 + 0.5 * f, "writing mr.nii.gz"); }, o.overwrite,
+               o.niftiVersion);
 
     const CardiacView apical = phantomApicalFourChamber(o.planePixelMm, o.planeSizePixels);
     const CardiacView shortAxis = phantomShortAxis(o.planePixelMm, o.planeSizePixels);
@@ -66,16 +67,16 @@ PhantomSceneFiles writePhantomScene(const fs::path& dir, const PhantomSceneOptio
     const SpeckleOptions speckle{true, o.speckleSeed, 1.5};
     if (progress) progress(1.0 / Steps, "simulating the apical four-chamber view");
     const VolumeSequence apicalImages = simulatePhantomView(apical, o.apicalFrames, speckle);
-    writeNifti(apicalImages, files.apical, {}, o.overwrite);
+    writeNifti(apicalImages, files.apical, {}, o.overwrite, o.niftiVersion);
     if (progress) progress(2.0 / Steps, "simulating the short-axis view");
     const VolumeSequence shortImages = simulatePhantomView(shortAxis, o.shortAxisFrames, {true, o.speckleSeed + 1, 1.5});
-    writeNifti(shortImages, files.shortAxis, {}, o.overwrite);
+    writeNifti(shortImages, files.shortAxis, {}, o.overwrite, o.niftiVersion);
     writePlanePoses({{apical.name, apical.pose, apical.sector}, {shortAxis.name, shortAxis.pose, shortAxis.sector}},
                     files.poses, o.overwrite);
 
     if (progress) progress(3.0 / Steps, "simulating the 3D ultrasound");
     SimulatedUltrasoundVolume us = simulatePhantomVolume(o.volume);
-    writeNifti(us.sequence, files.volume, {}, o.overwrite);
+    writeNifti(us.sequence, files.volume, {}, o.overwrite, o.niftiVersion);
 
     if (progress) progress(4.0 / Steps, "writing scene.json");
     Scene scene = sceneForVolume(mr, "MR phantom", fs::absolute(files.mr).lexically_normal().string());
@@ -121,7 +122,7 @@ std::vector<NamedPlanePose> centralPlanePoses(const VolumeSequence& volume) {
 
 SimulatedUltrasoundFiles simulateUltrasoundFromFile(const fs::path& mrFile, const std::vector<NamedPlanePose>& poses,
                                                     const fs::path& outDir, const SpeckleOptions& speckle,
-                                                    const Progress& progress, Overwrite overwrite) {
+                                                    const Progress& progress, Overwrite overwrite, NiftiVersion niftiVersion) {
     auto mr = std::make_shared<const VolumeSequence>(readVolumeSequence(mrFile, stepProgress(progress, 0, 2)));
     if (mr->components != 1) throw InputError(mrFile, "", "expected a scalar (one component) MR sequence");
     makeOutputFolder(outDir);
@@ -143,7 +144,7 @@ SimulatedUltrasoundFiles simulateUltrasoundFromFile(const fs::path& mrFile, cons
         sim.speckle.seed = speckle.seed + std::uint32_t(i);
         const VolumeSequence images = simulatePlane(*mr, sim);
         const fs::path file = planeFile(i);
-        writeNifti(images, file, {}, overwrite);
+        writeNifti(images, file, {}, overwrite, niftiVersion);
         files.planes.push_back(file);
         scene.planes.push_back(planeLayer(planes[i].name, file, images));
     }

@@ -6,6 +6,7 @@
 
 #include "fusion/Phantom.h"
 #include "fusion/PhantomUltrasound.h"
+#include "io/nifti/NiftiWriter.h"
 #include "io/scene/PlanePosesFile.h"
 #include "io/Progress.h"
 
@@ -23,6 +24,7 @@ struct PhantomSceneOptions {
     fusion::PhantomVolumeOptions volume;    // 13 frames, 40^3 at 3 mm
     std::uint32_t speckleSeed = 1;
     Overwrite overwrite = Overwrite::Yes;   // replace files of these names (the demo cache does)
+    NiftiVersion niftiVersion = NiftiVersion::Auto;  // of every .nii.gz written
 };
 
 struct PhantomSceneFiles {
@@ -57,6 +59,7 @@ SimulatedUltrasoundFiles simulateUltrasoundFromFile(const std::filesystem::path&
                                                     const std::filesystem::path& outDir,
                                                     const fusion::SpeckleOptions& speckle = {},
                                                     const Progress& progress = {},
-                                                    Overwrite overwrite = Overwrite::Yes);
+                                                    Overwrite overwrite = Overwrite::Yes,
+                                                    NiftiVersion niftiVersion = NiftiVersion::Auto);
 
 }  // namespace phasecast::io

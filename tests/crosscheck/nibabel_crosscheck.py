@@ -3,7 +3,8 @@
 by phasecast (the phantom scene), read by nibabel: the grid must be
 nibabel's (its affine converted to LPS, within 1e-4 mm), the dims as stored, and a chosen voxel
 must hold nibabel's (scaled) value. Covers qform-only, sform, qfac -1, big-endian, NIfTI-2
-(.nii, .nii.gz, several gzip members), 4D and scaled data.
+(.nii, .nii.gz, several gzip members), 4D and scaled data; and NIfTI-2 written by phasecast
+(`phantom` and `simulate-us` with --nifti-version 2) as nibabel reads it.
 
 Usage: nibabel_crosscheck.py PHASECAST_BINARY. Exits 77 (ctest: skipped) without nibabel."""
 import gzip
@@ -81,6 +82,76 @@ def check(name, path, index, frame=0, reference=None):
     if errors:
         failures.append(f"{name}: " + "; ".join(errors))
     print(f"{'FAIL' if errors else 'ok  '} {name}: {info.get('readingPath', '')}")
+
+
+def check_nifti2_header(name, img):
+    """The header nibabel found: NIfTI-2's 540 bytes, its magic and the four bytes after it (\\r\\n\\032\\n)."""
+    header = img.header
+    if not isinstance(img, nib.Nifti2Image):
+        failures.append(f"{name}: nibabel reads a {type(img).__name__}, not a Nifti2Image")
+        return False
+    magic, eol = header["magic"].item(), list(header["eol_check"])
+    if int(header["sizeof_hdr"]) != 540 or magic != b"n+2" or eol != [13, 10, 26, 10]:
+        failures.append(f"{name}: sizeof_hdr {int(header['sizeof_hdr'])}, magic {magic!r}, eol_check {eol}; "
+                        "expected 540, b'n+2', [13, 10, 26, 10]")
+        return False
+    # nibabel's own quaternion reading of the qform (the sform gives img.affine) must agree too.
+    qform, code = img.get_qform(coded=True)
+    if code != 1 or not np.allclose(qform, img.affine, atol=1e-4, rtol=0):
+        failures.append(f"{name}: qform (code {code})\n{qform}\nis not the sform\n{img.affine}")
+        return False
+    return True
+
+
+def check_nifti2_written_by_phasecast(d):
+    """NIfTI-2 files phasecast writes (--nifti-version 2), as nibabel reads them: the header is
+    NIfTI-2's, and the affine, shape, frame time and voxels are those of the same files written
+    as NIfTI-1 (the phantom is seeded); phasecast reads them back as nibabel does."""
+    for version in ("1", "2"):
+        out = subprocess.run([PHASECAST, "phantom", "--out", str(d / f"phantom-v{version}"), "--size", "16", "--phases", "3",
+                              "--nifti-version", version], capture_output=True, text=True)
+        if out.returncode != 0:
+            failures.append(f"phasecast phantom --nifti-version {version} exited {out.returncode}: {out.stderr.strip()}")
+            return
+    written = sorted((d / "phantom-v2").glob("*.nii.gz"))
+    if len(written) != 4:
+        failures.append(f"phantom --nifti-version 2 wrote {len(written)} .nii.gz files, expected 4")
+    for two_path in written:
+        name = f"NIfTI-2 written by phasecast: {two_path.name}"
+        two, one = nib.load(str(two_path)), nib.load(str(d / "phantom-v1" / two_path.name))
+        if not check_nifti2_header(name, two) or not isinstance(one, nib.Nifti1Image):
+            continue
+        errors = []
+        if not np.allclose(two.affine, one.affine, atol=1e-4, rtol=0):
+            errors.append(f"affine\n{two.affine}\nNIfTI-1's\n{one.affine}")
+        if two.shape != one.shape:
+            errors.append(f"shape {two.shape} != NIfTI-1's {one.shape}")
+        elif not np.array_equal(np.asanyarray(two.dataobj), np.asanyarray(one.dataobj)):
+            errors.append("voxels differ from the NIfTI-1 file's")
+        if len(two.shape) > 3 and not np.isclose(two.header["pixdim"][4], one.header["pixdim"][4]):
+            errors.append(f"pixdim[4] {two.header['pixdim'][4]} != NIfTI-1's {one.header['pixdim'][4]}")
+        if two.header.get_xyzt_units() != one.header.get_xyzt_units():
+            errors.append(f"units {two.header.get_xyzt_units()} != NIfTI-1's {one.header.get_xyzt_units()}")
+        if errors:
+            failures.append(f"{name}: " + "; ".join(errors))
+        shape = two.shape
+        check(name, two_path, (shape[0] // 2, shape[1] // 3, shape[2] - 1 if len(shape) > 2 else 0),
+              frame=(shape[3] - 1 if len(shape) > 3 else 0))
+
+    # simulate-us from nibabel's left-handed 4D NIfTI-2, its planes written as NIfTI-2.
+    out = subprocess.run([PHASECAST, "simulate-us", str(d / "nifti2.nii.gz"), "--out", str(d / "simulated-v2"),
+                          "--no-speckle", "--nifti-version", "2"], capture_output=True, text=True)
+    if out.returncode != 0:
+        failures.append(f"phasecast simulate-us --nifti-version 2 exited {out.returncode}: {out.stderr.strip()}")
+        return
+    planes = sorted((d / "simulated-v2").glob("us-*.nii.gz"))
+    if not planes:
+        failures.append("simulate-us --nifti-version 2 wrote no planes")
+    for plane in planes:
+        img = nib.load(str(plane))
+        name = f"NIfTI-2 plane written by simulate-us: {plane.name}"
+        if check_nifti2_header(name, img):
+            check(name, plane, (img.shape[0] // 2, img.shape[1] // 2, 0), frame=img.shape[3] - 1 if len(img.shape) > 3 else 0)
 
 
 def main():
@@ -165,6 +236,8 @@ def main():
             shape = nib.load(str(written)).shape
             check(f"written by phasecast: {written.name}", written, (shape[0] // 2, shape[1] // 3, shape[2] - 1 if len(shape) > 2 else 0),
                   frame=(shape[3] - 1 if len(shape) > 3 else 0))
+
+        check_nifti2_written_by_phasecast(d)
 
     if failures:
         print("\n".join(failures))

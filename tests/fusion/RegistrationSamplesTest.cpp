@@ -77,7 +77,9 @@ TEST(RegistrationSamples, ResliceOfALinearFieldIsExactAtThePosedPoints) {
             EXPECT_EQ(s.us[i], double(i % 7));
         }
         const bool beyond = !glm::all(glm::greaterThanEqual(index, dvec3(-0.5))) || !glm::all(glm::lessThanEqual(index, dvec3(mr.geometry.dims) - 0.5));
-        if (beyond) EXPECT_TRUE(std::isnan(s.mr[i])) << "outside the MR must not count, sample " << i;
+        if (beyond) {
+            EXPECT_TRUE(std::isnan(s.mr[i])) << "outside the MR must not count, sample " << i;
+        }
     }
     EXPECT_GT(inside, 40);
     (void)lo, (void)hi;

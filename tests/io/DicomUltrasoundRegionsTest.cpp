@@ -2,8 +2,11 @@
 // a Frame Time Vector (0018,1065), R Wave Time Vector (0018,6060) and Heart Rate (0018,1088):
 // the reader takes the pixel size from the 2D tissue region in cm (and says so), keeps every
 // region's bounds, and puts the frames at their phase from the R waves (frames of a second
-// beat get that beat's phase).
+// beat get that beat's phase). The header reader sees the same regions (one parser), bounds,
+// format, data type and units included, for the fan search to start from.
+#include "io/dicom/DicomHeader.h"
 #include "io/dicom/DicomUltrasoundRegions.h"
+#include "io/InputError.h"
 #include "io/VolumeReader.h"
 #include "support/TestData.h"
 
@@ -113,6 +116,56 @@ TEST(DicomUltrasoundRegions, PixelSizeAndBoundsComeFromTheTissueRegionInCm) {
     const std::string note = io::applyUltrasoundCineFields(f, copy, dir / "echo.dcm");
     EXPECT_NE(note.find("(0018,6011)"), std::string::npos) << note;
     EXPECT_NE(note.find("0.3000 x 0.3000"), std::string::npos) << note;
+}
+
+TEST(DicomUltrasoundRegions, TheHeaderReaderKeepsEveryRegionWithItsBoundsFormatAndUnits) {
+    const auto dir = test::scratchDir("us-regions-header");
+    // A 2D tissue region in cm, then a colour-flow region in cm, then a spectral one (cm/s over s).
+    writeEcho(dir / "echo.dcm", {{3, 2, 36, 17, 1, 1, 3, 0.025}, {10, 4, 30, 15, 1, 2, 3, 0.05}, {0, 20, 39, 29, 3, 3, 4, 0.01}},
+              {}, 0);
+    const io::DicomHeader h = io::readDicomHeader(dir / "echo.dcm");
+    ASSERT_EQ(h.ultrasoundRegions.size(), 3u);
+    const io::UltrasoundRegion& tissue = h.ultrasoundRegions[0];
+    EXPECT_EQ(tissue.bounds.x0, 3);
+    EXPECT_EQ(tissue.bounds.y0, 2);
+    EXPECT_EQ(tissue.bounds.x1, 36);
+    EXPECT_EQ(tissue.bounds.y1, 17);
+    EXPECT_EQ(tissue.spatialFormat, io::us_region::SpatialFormat2D);
+    EXPECT_EQ(tissue.dataType, io::us_region::DataTypeTissue);
+    EXPECT_EQ(tissue.unitsX, io::us_region::UnitsCm);
+    EXPECT_EQ(tissue.unitsY, io::us_region::UnitsCm);
+    EXPECT_DOUBLE_EQ(tissue.deltaX, 0.025);
+    EXPECT_DOUBLE_EQ(tissue.deltaY, 0.025);
+    const io::UltrasoundRegion& flow = h.ultrasoundRegions[1];
+    EXPECT_EQ(flow.bounds.x0, 10);
+    EXPECT_EQ(flow.bounds.y1, 15);
+    EXPECT_EQ(flow.dataType, 2);
+    const io::UltrasoundRegion& spectral = h.ultrasoundRegions[2];
+    EXPECT_EQ(spectral.bounds.y0, 20);
+    EXPECT_EQ(spectral.bounds.x1, 39);
+    EXPECT_EQ(spectral.spatialFormat, 3);
+    EXPECT_EQ(spectral.unitsX, io::us_region::UnitsSeconds);
+    // The pixel size is the first 2D region's in cm (0.025 cm = 0.25 mm), and says where it came from.
+    ASSERT_TRUE(h.pixelSpacing);
+    EXPECT_NEAR(h.pixelSpacing->x, 0.25, 1e-12);
+    EXPECT_NEAR(h.pixelSpacing->y, 0.25, 1e-12);
+    EXPECT_NE(h.pixelSpacingSource.find("0018,6011"), std::string::npos) << h.pixelSpacingSource;
+    // The cine reader's fields are the same regions.
+    const io::UltrasoundCineFields f = io::readUltrasoundCineFields(dir / "echo.dcm");
+    ASSERT_EQ(f.regions.size(), 3u);
+    EXPECT_EQ(f.regions[2].bounds.x1, spectral.bounds.x1);
+    EXPECT_EQ(f.regions[0].bounds.y1, tissue.bounds.y1);
+}
+
+TEST(DicomUltrasoundRegions, ARegionWithReversedBoundsIsRefusedNamingTheSequence) {
+    const auto dir = test::scratchDir("us-regions-reversed");
+    writeEcho(dir / "echo.dcm", {{30, 2, 10, 17, 1, 1, 3, 0.03}}, {}, 0);
+    try {
+        io::readDicomHeader(dir / "echo.dcm");
+        FAIL() << "a region whose max X lies before its min X was accepted";
+    } catch (const io::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("(0018,6011)"), std::string::npos) << e.what();
+    }
 }
 
 TEST(DicomUltrasoundRegions, WithoutAScaleTheNoteIsAWarning) {

@@ -41,6 +41,8 @@ std::vector<Format> formats() {
     return {
         {"nifti.nii.gz", [](auto& s, auto& f) { io::writeNifti(s, f); }},
         {"nifti.nii", [](auto& s, auto& f) { io::writeNifti(s, f); }},
+        {"nifti2.nii.gz", [](auto& s, auto& f) { io::writeNifti(s, f, {}, io::Overwrite::Yes, io::NiftiVersion::Nifti2); }},
+        {"nifti2.nii", [](auto& s, auto& f) { io::writeNifti(s, f, {}, io::Overwrite::Yes, io::NiftiVersion::Nifti2); }},
         {"raw.mha", [](auto& s, auto& f) { writeTestMetaImage(s, f); }},
         {"compressed.mha", [](auto& s, auto& f) { writeTestMetaImage(s, f, {.compressed = true}); }},
         {"separate.mhd", [](auto& s, auto& f) { writeTestMetaImage(s, f, {.separateRaw = true}); }},
