@@ -95,6 +95,16 @@ std::optional<UltrasoundRegion> calibratingRegion(const std::vector<UltrasoundRe
     return std::nullopt;
 }
 
+std::optional<UltrasoundRegion> imageRegion(const std::vector<UltrasoundRegion>& regions) {
+    std::optional<UltrasoundRegion> firstImage;
+    for (const UltrasoundRegion& r : regions) {
+        if (r.spatialFormat != us_region::SpatialFormat2D) continue;
+        if (r.dataType == us_region::DataTypeTissue) return r;
+        if (!firstImage) firstImage = r;
+    }
+    return firstImage;
+}
+
 std::vector<double> rWavePhases(const UltrasoundCineFields& f, int frameCount) {
     std::vector<double> starts;
     if (frameCount > 1 && int(f.frameTimeVectorMs.size()) == frameCount) starts = frameStartsFromVector(f.frameTimeVectorMs);

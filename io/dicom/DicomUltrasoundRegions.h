@@ -57,7 +57,12 @@ UltrasoundCineFields readUltrasoundCineFields(const std::filesystem::path& file)
 // one that gives the pixel size (mm = 10 * delta). The first such, as the regions are listed.
 std::optional<UltrasoundRegion> calibratingRegion(const std::vector<UltrasoundRegion>& regions);
 
-// Its pixel size in mm (x between columns, y between rows).
+// The region that holds the 2D image (the fan): the first of spatial format 2D and data type
+// tissue, else the first of format 2D, whatever its units. Its bounds are where a fan search
+// starts (fusion::FanDetectionOptions::searchBox); nothing when no region is 2D.
+std::optional<UltrasoundRegion> imageRegion(const std::vector<UltrasoundRegion>& regions);
+
+// The pixel size in mm of a region in cm (a calibratingRegion): x between columns, y between rows.
 inline dvec2 regionPixelMm(const UltrasoundRegion& region) { return dvec2(10.0 * region.deltaX, 10.0 * region.deltaY); }
 
 // Frame phases by R peak: with two or more R-wave times, phase 0 at each and linear to the next

@@ -150,6 +150,13 @@ TEST(DicomUltrasoundRegions, TheHeaderReaderKeepsEveryRegionWithItsBoundsFormatA
     EXPECT_NEAR(h.pixelSpacing->x, 0.25, 1e-12);
     EXPECT_NEAR(h.pixelSpacing->y, 0.25, 1e-12);
     EXPECT_NE(h.pixelSpacingSource.find("0018,6011"), std::string::npos) << h.pixelSpacingSource;
+    // The fan's region: the 2D tissue one, not the colour-flow box inside it nor the spectrum.
+    const auto image = io::imageRegion(h.ultrasoundRegions);
+    ASSERT_TRUE(image);
+    EXPECT_EQ(image->bounds.x0, 3);
+    EXPECT_EQ(image->bounds.x1, 36);
+    EXPECT_FALSE(io::imageRegion({spectral}));
+    EXPECT_EQ(io::imageRegion({flow, spectral})->dataType, 2);  // a 2D region of another data type, failing tissue
     // The cine reader's fields are the same regions.
     const io::UltrasoundCineFields f = io::readUltrasoundCineFields(dir / "echo.dcm");
     ASSERT_EQ(f.regions.size(), 3u);
