@@ -31,7 +31,7 @@ void expectSameSequence(const fusion::VolumeSequence& a, const fusion::VolumeSeq
 TEST(NiftiVersionOption, PhantomAndSimulateUsWriteNifti2WhenAsked) {
     const auto dir = test::scratchDir("nifti-version-option");
     for (const char* v : {"1", "2"}) {
-        const auto r = test::runPhasecast("phantom --out " + quoted((dir / ("v" + std::string(v))).string()) +
+        const auto r = test::runPhasecast("phantom --out " + quoted((dir / (std::string("v") + v)).string()) +
                                           " --size 16 --phases 3 --nifti-version " + v);
         ASSERT_EQ(r.exitCode, 0) << r.output;
     }
