@@ -1,20 +1,36 @@
 # io: files <-> fusion objects. VTK readers, GDCM for DICOM, OpenCV for pictures and video,
-# zlib and libdeflate.
+# zlib and libdeflate; two libraries (phasecast_io_volumes, lean, and phasecast_io, all).
 # One folder per format family: nifti, dicom, meta (MetaImage, NRRD), vtk, video, tracked (PLUS),
 # scene (scene files and what they refer to: transforms, landmarks, TFs, poses); the helpers every
 # reader shares (errors, input rules, text and JSON fields, geometry, cardiac timing, the format
-# dispatch) stay here, and output/ is the output module. Every .cpp in these folders belongs to the
-# library (fuzz targets live in tests/fuzz).
+# dispatch) stay here, and output/ is the output module. Every .cpp in these folders belongs to one
+# of the two libraries below (fuzz targets live in tests/fuzz).
 find_package(VTK 9.1 REQUIRED COMPONENTS IOImage IOXML CommonCore CommonDataModel)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
-set(PHASECAST_IO_FAMILIES . nifti dicom meta vtk video tracked scene)
-set(PHASECAST_IO_SOURCES)
-foreach(family IN LISTS PHASECAST_IO_FAMILIES)
-  file(GLOB family_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/*.cpp)
+# phasecast_io_volumes: the volume files phasecast reads without VTK, OpenCV or GDCM (NIfTI,
+# MetaImage, NRRD, PLUS and Slicer sequences as volumes) with the helpers they share and their
+# dispatch (io/VolumeFileReader.h), so that the lean GPU binary phasecast-gpu can read a cine
+# and still carry only zlib and libdeflate. The nifti and meta folders belong to it whole, less
+# the NIfTI writer (VTK's); io/ itself less the full dispatch and what reads through it.
+set(PHASECAST_IO_VOLUME_HEAVY VolumeReader.cpp Describe.cpp nifti/NiftiWriter.cpp)
+file(GLOB PHASECAST_IO_VOLUME_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/nifti/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/meta/*.cpp)
+list(REMOVE_ITEM PHASECAST_IO_VOLUME_SOURCES ${PHASECAST_IO_VOLUME_HEAVY})
+add_library(phasecast_io_volumes STATIC ${PHASECAST_IO_VOLUME_SOURCES})
+target_include_directories(phasecast_io_volumes PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(phasecast_io_volumes PUBLIC phasecast_fusion phasecast_output nlohmann_json::nlohmann_json
+                      PRIVATE ZLIB::ZLIB PkgConfig::LIBDEFLATE)
+
+# phasecast_io: everything (DICOM, VTK images, video and picture folders, PLUS tracked sequences,
+# scene files, the NIfTI writer) over phasecast_io_volumes; readVolumeSequence (io/VolumeReader.h)
+# adds those formats to the lean dispatch.
+set(PHASECAST_IO_SOURCES ${PHASECAST_IO_VOLUME_HEAVY})
+foreach(family IN ITEMS dicom vtk video tracked scene)
+  file(GLOB family_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${family}/*.cpp)
   list(APPEND PHASECAST_IO_SOURCES ${family_sources})
 endforeach()
 add_library(phasecast_io STATIC ${PHASECAST_IO_SOURCES})
@@ -22,7 +38,7 @@ target_include_directories(phasecast_io PUBLIC ${PROJECT_SOURCE_DIR})
 # shaders/bindings.glsl: the renderer's limits (PC_MAX_VOLUMES, PC_MAX_PLANES), checked when a
 # scene file is parsed, before any source is read.
 target_include_directories(phasecast_io PRIVATE ${PROJECT_SOURCE_DIR}/shaders)
-target_link_libraries(phasecast_io PUBLIC phasecast_fusion phasecast_output nlohmann_json::nlohmann_json
+target_link_libraries(phasecast_io PUBLIC phasecast_io_volumes phasecast_fusion phasecast_output nlohmann_json::nlohmann_json
                       PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS} ZLIB::ZLIB PkgConfig::LIBDEFLATE)
 
 # DICOM through GDCM (Debian libgdcm-dev). Its config also declares the gdcm command-line tools,

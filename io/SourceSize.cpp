@@ -6,7 +6,7 @@
 #include "io/nifti/NiftiHeaderCheck.h"
 #include "io/meta/NrrdHeader.h"
 #include "io/TextFields.h"
-#include "io/VolumeReader.h"
+#include "io/VolumeFileReader.h"
 
 #include <algorithm>
 #include <atomic>
@@ -73,7 +73,7 @@ std::string mib(std::uint64_t bytes) {
 }  // namespace
 
 std::optional<DecodedSize> decodedBytesOf(const std::filesystem::path& file) {
-    const std::string format = volumeFormatOf(file);
+    const std::string format = volumeFileFormatOf(file);  // the formats with a size in the header
     if (format == "NIfTI" || format.rfind("MetaImage", 0) == 0 || format.rfind("NRRD", 0) == 0 || format.rfind("PLUS", 0) == 0)
         requireRegularFile(file);  // a header is never read from a FIFO
     if (format == "NIfTI") return DecodedSize{niftiBytes(file), "dim"};

@@ -1,57 +1,29 @@
 #include "io/VolumeReader.h"
 
-#include "io/AcdcInfo.h"
-#include "io/video/CineFormats.h"
 #include "io/InputError.h"
-#include "io/InputFiles.h"
-#include "io/meta/MetaImageReader.h"
-#include "io/nifti/NiftiReader.h"
-#include "io/meta/NrrdReader.h"
-#include "io/SourceSize.h"
 #include "io/TextFields.h"
-#include "io/tracked/TrackedSequenceReader.h"
+#include "io/VolumeFileReader.h"
+#include "io/video/CineFormats.h"
 #include "io/vtk/VtiReader.h"
-#include "io/output/InputRegistry.h"
 
 namespace phasecast::io {
 
 std::string volumeFormatOf(const std::filesystem::path& file) {
-    const std::string n = lowercase(file.filename().string());
-    if (endsWith(n, ".nii") || endsWith(n, ".nii.gz")) return "NIfTI";
-    if (isTrackedSequenceName(file)) return endsWith(n, ".mha") || endsWith(n, ".mhd") ? "PLUS sequence (MetaImage)" : "PLUS sequence (NRRD)";
-    if (endsWith(n, ".mha") || endsWith(n, ".mhd")) return "MetaImage";
-    if (endsWith(n, ".nrrd") || endsWith(n, ".nhdr")) return "NRRD";
-    if (endsWith(n, ".vti")) return "VTK image";
-    if (std::string cine = cineFormatOf(file); !cine.empty()) return cine;  // DICOM, video, folders
-    return "";
+    if (std::string format = volumeFileFormatOf(file); !format.empty()) return format;
+    if (endsWith(lowercase(file.filename().string()), ".vti")) return "VTK image";
+    return cineFormatOf(file);  // DICOM, video, folders
 }
 
 fusion::VolumeSequence readVolumeSequence(const std::filesystem::path& file, const Progress& progress) {
-    std::error_code ec;
-    if (!std::filesystem::exists(file, ec))
-        throw InputError(file, "", ec ? "cannot be reached: " + ec.message() : std::string("no such file or directory"));
+    requireExistingInput(file);
+    if (!volumeFileFormatOf(file).empty()) return readVolumeFile(file, progress);  // the lean formats
     const std::string format = volumeFormatOf(file);
-    // Folders only where a format is a folder (DICOM series, numbered pictures); anything else
-    // must be a regular file, never a FIFO or a device (reading one would wait or never end).
-    if (!std::filesystem::is_directory(file, ec) || format != cineFormatOf(file)) requireRegularFile(file);
-    registerInput(file);  // no output of this command may replace it
-    if (const auto size = decodedBytesOf(file)) checkMemoryBudget(size->bytes, file, size->field, "its frames decode to");
-    fusion::VolumeSequence seq;
-    if (format == "NIfTI") {
-        seq = readNifti(file, progress);
-        applyAcdcInfoBeside(file, seq);
-    } else if (format == "MetaImage" || format == "PLUS sequence (MetaImage)") {
-        seq = readMetaImage(file, progress);
-    } else if (format == "NRRD" || format == "PLUS sequence (NRRD)") {
-        seq = readNrrd(file, progress);
-    } else if (format == "VTK image") {
-        seq = readVti(file, progress);
-    } else if (!cineFormatOf(file).empty()) {
-        seq = readCineFormat(file, format, progress);
-    } else {
-        throw InputError(file, "", "unknown file type (expected .nii, .nii.gz, .mha, .mhd, .nrrd, .nhdr or .vti)");
-    }
-    return seq;
+    // Folders only where a format is a folder (DICOM series, numbered pictures).
+    std::error_code ec;
+    admitVolumeInput(file, std::filesystem::is_directory(file, ec) && format == cineFormatOf(file));
+    if (format == "VTK image") return readVti(file, progress);
+    if (!format.empty()) return readCineFormat(file, format, progress);
+    throw InputError(file, "", "unknown file type (expected .nii, .nii.gz, .mha, .mhd, .nrrd, .nhdr or .vti)");
 }
 
 }  // namespace phasecast::io

@@ -167,6 +167,7 @@ nlohmann::json BenchReport::toJson() const {
     j["glVersion"] = version;
     j["context"] = context;
     j["drawnBy"] = peer.empty() ? "phasecast" : peer;
+    if (!input.empty()) j["input"] = input;
     j["size"] = {size.x, size.y};
     j["gpuTextureBytes"] = gpuBytes;
     j["stepMm"] = stepMm;

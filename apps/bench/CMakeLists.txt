@@ -1,5 +1,6 @@
 # The benchmark (shared by `phasecast bench`) and the lean GPU binary `phasecast-gpu`: render +
-# fusion only (no VTK, no OpenCV), small enough to carry to a GPU machine with its libraries.
+# fusion + the lean volume readers (phasecast_io_volumes: no VTK, no OpenCV, no GDCM), small
+# enough to carry to a GPU machine with its libraries.
 add_library(phasecast_bench STATIC Benchmark.cpp BenchScenes.cpp FetchCeiling.cpp LayoutBench.cpp)
 target_include_directories(phasecast_bench PUBLIC ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(phasecast_bench PUBLIC phasecast_render nlohmann_json::nlohmann_json)
@@ -8,7 +9,7 @@ add_library(phasecast_bench_cli STATIC BenchCli.cpp)
 target_link_libraries(phasecast_bench_cli PUBLIC phasecast_bench CLI11::CLI11)
 
 add_executable(phasecast-gpu main.cpp)
-target_link_libraries(phasecast-gpu PRIVATE phasecast_bench_cli phasecast_output)
+target_link_libraries(phasecast-gpu PRIVATE phasecast_bench_cli phasecast_io_volumes phasecast_output)
 
 # The VTK peer (`phasecast-vtk-peer bench --peer vtk`): VTK's GPU ray caster on the same data,
 # view, step, transfer function and size, in its own binary so that phasecast-gpu stays lean.

@@ -1,15 +1,21 @@
-// phasecast-gpu: the benchmark on the built-in phantom, in a binary that needs only libepoxy
-// and the GL loaders, for GPU machines that have none of phasecast's other libraries.
-//   phasecast-gpu bench [--size WxH] [--volume N] [--phases P] [--frames F] [--step S]
+// phasecast-gpu: the benchmark on the built-in phantom or on a volume file, in a binary that
+// needs only libepoxy, the GL loaders, zlib and libdeflate, for GPU machines that have none of
+// phasecast's other libraries.
+//   phasecast-gpu bench [FILE] [--size WxH] [--volume N] [--phases P] [--frames F] [--step S]
 //                       [--modes static,beating,reupload,streamed] [--ceiling] [--fused] [--shading]
 //                       [--no-skip] [--layout L] [--json FILE [--overwrite]]
-// Exit codes as phasecast's: 2 usage, 4 GPU/context, 5 the JSON could not be written.
+// FILE: a NIfTI, MetaImage or NRRD cine (io/VolumeFileReader.h), in the scene `phasecast render
+// FILE` draws (fusion/DefaultScene: its camera and transfer function); without it the phantom.
+// Exit codes as phasecast's: 2 usage, 3 bad input, 4 GPU/context, 5 the JSON could not be written.
 // The VTK figures come from the separate phasecast-vtk-peer (apps/bench/vtkpeer).
 #include "bench/BenchCli.h"
 #include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
 #include "bench/LayoutBench.h"
 
+#include "fusion/DefaultScene.h"
+#include "io/InputError.h"
+#include "io/VolumeFileReader.h"
 #include "io/output/OutputFile.h"
 #include "render/GlContext.h"
 #include "render/ShaderPreprocessor.h"
@@ -18,8 +24,23 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 using namespace phasecast;
+
+namespace {
+// The scene `phasecast render FILE` draws for a volume file (apps/SceneLoading's loadScene), and
+// a line saying what it holds.
+fusion::Scene fileScene(const std::filesystem::path& file, std::string& description) {
+    auto seq = std::make_shared<fusion::VolumeSequence>(io::readVolumeFile(file));
+    if (seq->components != 1)
+        throw io::InputError(file, "components", "a volume modality needs one scalar per voxel; colour volumes are not supported");
+    const ivec3 d = seq->geometry.dims;
+    description = file.filename().string() + ": " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z) +
+                  " x " + std::to_string(seq->frameCount()) + " phases " + fusion::scalarTypeName(seq->scalarType);
+    return fusion::sceneForVolume(seq, file.stem().string(), file.string());
+}
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"phasecast-gpu: ray-caster benchmark on the procedural beating-heart phantom"};
@@ -27,6 +48,9 @@ int main(int argc, char** argv) {
     auto* bench = app.add_subcommand("bench", "time static, beating and reupload playback");
     bench::PhantomBenchArgs args;
     bench::addPhantomBenchOptions(*bench, args);
+    std::string input;
+    auto* inputOption = bench->add_option("file", input, "a NIfTI, MetaImage or NRRD cine to bench instead of the phantom");
+    inputOption->excludes(bench->get_option("--volume"))->excludes(bench->get_option("--phases"));
     bench->add_option("--modes", args.modes, "modes to time, comma-separated")
         ->delimiter(',')
         ->check(CLI::IsMember(bench::benchModes()));
@@ -38,7 +62,9 @@ int main(int argc, char** argv) {
     bench->add_flag("--overwrite", overwrite, "replace an existing --json file");
     int usVolume = 96;
     bench->add_flag("--fused", fused, "add two ultrasound planes and a 3D ultrasound sequence to the MR");
-    bench->add_option("--us-volume", usVolume, "voxels per axis of the 3D ultrasound")->check(CLI::Range(8, 512));
+    auto* usOption = bench->add_option("--us-volume", usVolume, "voxels per axis of the 3D ultrasound")->check(CLI::Range(8, 512));
+    // The simulated ultrasound is placed on the phantom's heart: a file's heart is elsewhere.
+    inputOption->excludes("--fused")->excludes(usOption);
     bool noSkip = false;
     bench->add_flag("--no-skip", noSkip, "march every sample: no empty-space skipping");
     bench::BenchOptions o;
@@ -55,14 +81,19 @@ int main(int argc, char** argv) {
     if (!args.modes.empty()) o.modes = args.modes;
     try {
         if (!args.json.empty()) io::checkOutputTarget(args.json, overwrite ? io::Overwrite::Yes : io::Overwrite::No);
+        const auto t0 = std::chrono::steady_clock::now();
+        std::string description;
+        fusion::Scene scene = input.empty() ? bench::phantomMrScene(args.volume, args.phases) : fileScene(input, description);
+        if (fused) scene = bench::withPhantomUltrasound(std::move(scene), usVolume);
+        const auto t1 = std::chrono::steady_clock::now();
+        if (input.empty())
+            description = "phantom " + std::to_string(args.volume) + "^3 x " + std::to_string(args.phases) + " phases uint16" +
+                          (fused ? " + 2 US planes + 3D US " + std::to_string(usVolume) + "^3" : "");
+        // The input is read before the GL context is made: a bad file is exit 3 on any machine.
         auto context = render::HeadlessContext::create();
         render::requireGl45();
         std::printf("GL_RENDERER %s\nGL_VERSION  %s\ncontext     %s\n", render::glRendererString().c_str(),
                     render::glVersionString().c_str(), context->description().c_str());
-        const auto t0 = std::chrono::steady_clock::now();
-        fusion::Scene scene = bench::phantomMrScene(args.volume, args.phases);
-        if (fused) scene = bench::withPhantomUltrasound(std::move(scene), usVolume);
-        const auto t1 = std::chrono::steady_clock::now();
         scene.render.stepScale = args.stepScale;
         scene.render.skipEmptySpace = !noSkip;
         if (!layoutName.empty()) {
@@ -77,12 +108,15 @@ int main(int argc, char** argv) {
         if (shading) o.addShadedModes();
         bench::BenchReport report = bench::runBenchmark(scene, o);
         report.context = context->description();
-        std::printf("phantom %d^3 x %d phases uint16%s built in %.2f s\n%s", args.volume, args.phases,
-                    fused ? (" + 2 US planes + 3D US " + std::to_string(usVolume) + "^3").c_str() : "",
+        report.input = description;
+        std::printf("%s, %s in %.2f s\n%s", description.c_str(), input.empty() ? "built" : "read",
                     std::chrono::duration<double>(t1 - t0).count(), report.table().c_str());
         if (!args.json.empty())
             io::writeOutputFile(args.json, overwrite ? io::Overwrite::Yes : io::Overwrite::No, report.toJson().dump(2) + "\n");
         return 0;
+    } catch (const io::InputError& e) {
+        std::fprintf(stderr, "phasecast-gpu: %s\n", e.what());
+        return 3;
     } catch (const io::OutputError& e) {
         std::fprintf(stderr, "phasecast-gpu: output not written: %s\n", e.what());
         return 5;

@@ -19,12 +19,6 @@ namespace phasecast::io {
 
 using namespace fusion;
 
-bool isTrackedSequenceName(const std::filesystem::path& file) {
-    const std::string n = lowercase(file.filename().string());
-    return endsWith(n, ".igs.mha") || endsWith(n, ".seq.mha") || endsWith(n, ".igs.mhd") || endsWith(n, ".igs.nrrd") ||
-           endsWith(n, ".igs.nhdr");
-}
-
 void parseTrackedFields(const std::vector<std::pair<std::string, std::string>>& fields, std::size_t frameCount,
                         const std::filesystem::path& file, TrackedSequence& out) {
     out.frames.assign(frameCount, TrackedFrame{});

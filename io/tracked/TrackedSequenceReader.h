@@ -7,6 +7,7 @@
 
 #include "fusion/TrackedSequence.h"
 #include "io/Progress.h"
+#include "io/VolumeFileReader.h"  // isTrackedSequenceName
 
 #include <filesystem>
 #include <string>
@@ -22,9 +23,6 @@ struct TrackedSequenceOptions {
     double heartRateBpm = 0.0;         // > 0: frame phases from timestamps and heart rate
     std::vector<double> rPeakSeconds;  // >= 2 peaks: frame phases from timestamps and R peaks
 };
-
-// True for names PLUS gives its sequence files.
-bool isTrackedSequenceName(const std::filesystem::path& file);
 
 fusion::TrackedSequence readTrackedSequence(const std::filesystem::path& file, const TrackedSequenceOptions& options = {},
                                             const Progress& progress = {});
