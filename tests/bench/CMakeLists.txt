@@ -17,3 +17,15 @@ else()
            COMMAND sh -c "echo 'skipped: PHASECAST_VTK_PEER is off (VTK RenderingVolumeOpenGL2 not found or disabled)'; exit 77")
   set_tests_properties(VtkPeer.Off PROPERTIES SKIP_RETURN_CODE 77 LABELS gl)
 endif()
+
+# phasecast-gpu bench FILE against the CPU reference in the scene `phasecast render FILE` draws
+# (loadScene, from phasecast_app), and the lean binary's closure: no OpenCV.
+add_executable(phasecast_gpu_bench_tests GpuBenchFileTest.cpp)
+target_link_libraries(phasecast_gpu_bench_tests PRIVATE phasecast_app phasecast_reference phasecast_test_support)
+target_compile_definitions(phasecast_gpu_bench_tests PRIVATE PHASECAST_GPU_BINARY="$<TARGET_FILE:phasecast-gpu>")
+add_dependencies(phasecast_gpu_bench_tests phasecast-gpu)
+gtest_discover_tests(phasecast_gpu_bench_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
+add_test(NAME PhasecastGpu.ClosureHasNoOpenCv
+         COMMAND sh -c "closure=$(ldd \"$0\") || exit 1; echo \"$closure\"; echo \"$closure\" | grep -q libepoxy || exit 1; ! echo \"$closure\" | grep libopencv"
+                 $<TARGET_FILE:phasecast-gpu>)
+set_tests_properties(PhasecastGpu.ClosureHasNoOpenCv PROPERTIES LABELS unit)
