@@ -53,7 +53,14 @@ Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::
     const auto [blo, bhi] = scene.worldBounds();
     scene.camera = Camera::standardView(AnatomicalView::Anterior, blo, bhi);
     // A stack of thick slices (a cine's short-axis stack) reads best along its slice axis, as the
-    // images were acquired: image rows down, columns right.
+    // images were acquired: image rows down, columns right. For ACDC's short-axis stacks this is
+    // the standard cardiac short-axis view, judged from the pixels: anterior wall and lung up, RV
+    // and septum on the left, lateral wall (the patient's left) on the right, diaphragm down,
+    // seen from the apex (from the base for patient005, whose header alone is right-handed).
+    // ACDC's sforms are not the scanner's geometry (axis-aligned, centred on z = 0, patient005's
+    // turned 90 degrees in-plane against the others although their pixels lie alike), so the
+    // orientation marker's "P" at the top of these pictures is the header's label, not the
+    // anatomy: turning the camera to the header's anterior would show the heart upside down.
     const VolumeGeometry& g = scene.volumes[0].sequence->geometry;
     const int coarse = sp.z >= sp.x && sp.z >= sp.y ? 2 : (sp.y >= sp.x ? 1 : 0);
     if (sp[coarse] > 1.5 * std::min({sp.x, sp.y, sp.z}) && g.dims[coarse] > 1) {

@@ -6,19 +6,25 @@
 #   3. phasecast-gpu bench --no-skip (static, beating), --fused (static, beating),
 #      --fused --no-skip (static), --shading and --layout 2x2: what empty-space skipping, the
 #      ultrasound layers, gradient shading and the review layout cost;
-#   4. phasecast-vtk-peer bench --peer vtk: vtk-static, vtk-swapped, and the PSNR of VTK's
+#   4. phasecast-gpu bench .bundle/acdc/<largest patient>_4d.nii.gz --modes static,beating: a
+#      real ACDC cine in the scene `phasecast render` draws of it (skipped without .bundle/acdc);
+#   5. phasecast-vtk-peer bench --peer vtk: vtk-static, vtk-swapped, and the PSNR of VTK's
 #      picture against ours, both written as PNG.
 # Defaults: 1920x1080, the 20 x 256^3 uint16 phantom, a half-voxel step, 200 frames a mode;
-# the arguments go to every bench command (e.g. --frames 100, --size 1280x720).
+# the arguments go to every bench command (e.g. --frames 100, --size 1280x720), less the
+# phantom's --volume and --phases for the ACDC step.
 # Under $OUT (5 files): gpu-run.json (machine + every report), gpu-run.log (the tables),
 # gpu-tests.log, phasecast-frame0.png, vtk-frame0.png.
-# Each step has its own time limit (TEST_LIMIT_S, BENCH_LIMIT_S seconds), together under the
-# device tool's 10 minutes, so that a hung step still leaves the others' files.
+# Each step has its own time limit (TEST_LIMIT_S, BENCH_LIMIT_S, ACDC_LIMIT_S seconds), together
+# 2 x 50 + 7 x 65 + 30 = 585 s, under the device tool's 10 minutes, so that a hung step still
+# leaves the others' files. (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
+# 1920x1080 take seconds.)
 # Usage: bash scripts/gpu-run.sh [bench arguments...]
 set -u
 OUT=${OUT:-/tmp/out}
-TEST_LIMIT_S=${TEST_LIMIT_S:-60}
+TEST_LIMIT_S=${TEST_LIMIT_S:-50}
 BENCH_LIMIT_S=${BENCH_LIMIT_S:-65}
+ACDC_LIMIT_S=${ACDC_LIMIT_S:-30}
 mkdir -p "$OUT"
 
 main() {
@@ -59,13 +65,14 @@ for t in phasecast_render_tests phasecast_bench_tests; do
 done
 tail -4 "$OUT/gpu-tests.log"
 
-# bench NAME BINARY ARGS...: the report goes to /tmp/pc-NAME.json ("null" if the run failed).
+# bench NAME BINARY ARGS...: the report goes to /tmp/pc-NAME.json ("null" if the run failed),
+# within LIMIT_S seconds (BENCH_LIMIT_S unless the caller sets it).
 bench() {
   local name=$1 binary=$2
   shift 2
   echo "== $binary bench $*"
   rm -f "/tmp/pc-$name.json"
-  timeout "$BENCH_LIMIT_S" ".bundle/$binary" bench "$@" --json "/tmp/pc-$name.json"
+  timeout "${LIMIT_S:-$BENCH_LIMIT_S}" ".bundle/$binary" bench "$@" --json "/tmp/pc-$name.json"
   echo "$name: exit $?"
   [ -s "/tmp/pc-$name.json" ] || echo null >"/tmp/pc-$name.json"
 }
@@ -75,6 +82,23 @@ bench fused phasecast-gpu --fused --modes static,beating "$@"
 bench fusednoskip phasecast-gpu --fused --no-skip --modes static "$@"
 bench shading phasecast-gpu --shading --modes static,beating "$@"
 bench layout phasecast-gpu --layout 2x2 "$@"
+acdc=$(ls .bundle/acdc/*_4d.nii.gz 2>/dev/null | head -1)
+if [ -n "$acdc" ]; then
+  # The phantom's own arguments (--volume N, --phases P) do not apply to a file.
+  fileArgs=() skip=0
+  for a in "$@"; do
+    if [ $skip = 1 ]; then skip=0; continue; fi
+    case $a in
+      --volume|--phases) skip=1 ;;
+      --volume=*|--phases=*) ;;
+      *) fileArgs+=("$a") ;;
+    esac
+  done
+  LIMIT_S=$ACDC_LIMIT_S bench acdc phasecast-gpu "$acdc" --modes static,beating "${fileArgs[@]}"
+else
+  echo "no ACDC cine in the bundle (../shared/data/mr-4d-acdc was absent when it was made)"
+  echo null >/tmp/pc-acdc.json
+fi
 if [ -x .bundle/phasecast-vtk-peer ]; then
   bench vtk phasecast-vtk-peer --peer vtk --pictures "$OUT" "$@"
 else
@@ -85,9 +109,10 @@ fi
 {
   printf '{\n"machine": {"date": "%s", "gpu": "%s", "arguments": "%s"},\n' "$(date -u +%Y-%m-%dT%H:%MZ)" \
     "$(echo "$gpu" | tr -d '"')" "$(echo "$*" | tr -d '"')"
-  printf '"phasecast": %s,\n"noskip": %s,\n"fused": %s,\n"fusedNoskip": %s,\n"shading": %s,\n"layout2x2": %s,\n"vtk": %s\n}\n' \
+  printf '"phasecast": %s,\n"noskip": %s,\n"fused": %s,\n"fusedNoskip": %s,\n"shading": %s,\n"layout2x2": %s,\n"acdc": %s,\n"vtk": %s\n}\n' \
     "$(cat /tmp/pc-phasecast.json)" "$(cat /tmp/pc-noskip.json)" "$(cat /tmp/pc-fused.json)" \
-    "$(cat /tmp/pc-fusednoskip.json)" "$(cat /tmp/pc-shading.json)" "$(cat /tmp/pc-layout.json)" "$(cat /tmp/pc-vtk.json)"
+    "$(cat /tmp/pc-fusednoskip.json)" "$(cat /tmp/pc-shading.json)" "$(cat /tmp/pc-layout.json)" \
+    "$(cat /tmp/pc-acdc.json)" "$(cat /tmp/pc-vtk.json)"
 } >"$OUT/gpu-run.json"
 echo "== wrote $(ls "$OUT" | tr '\n' ' ')"
 }
