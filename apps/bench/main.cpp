@@ -43,7 +43,7 @@ fusion::Scene fileScene(const std::filesystem::path& file, std::string& descript
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"phasecast-gpu: ray-caster benchmark on the procedural beating-heart phantom"};
+    CLI::App app{"phasecast-gpu: ray-caster benchmark on the procedural beating-heart phantom or a volume file"};
     app.require_subcommand(1);
     auto* bench = app.add_subcommand("bench", "time static, beating and reupload playback");
     bench::PhantomBenchArgs args;
