@@ -9,6 +9,7 @@ add_library(phasecast_fusion STATIC
   EchoModel.cpp
   FanDetection.cpp
   Landmarks.cpp
+  LandmarkMarkers.cpp
   Layout.cpp
   PhaseClock.cpp
   PhaseMapping.cpp

@@ -1,5 +1,7 @@
 #include "fusion/SliceDrawing.h"
 
+#include "fusion/LandmarkMarkers.h"
+
 #include <algorithm>
 #include <map>
 #include <mutex>
@@ -115,24 +117,12 @@ SliceDrawing describeSlice(const Scene& scene, const SceneFrame& frame, const Vi
 }
 
 std::vector<ColouredSegment> cursorMarker(const Camera& camera, ivec2 size, const WorldCursor& cursor, double halfLengthMm) {
-    const RayBasis b = camera.rayBasis(double(size.x) / double(size.y));
-    // The inverse of dir ~ forward + ndc.x * rightStep + ndc.y * upStep (rightStep and upStep are
-    // orthogonal to forward).
-    const auto project = [&](const dvec3& p, dvec2& pixel) {
-        const dvec3 d = p - b.eye;
-        const double depth = glm::dot(d, b.forward);
-        if (depth <= 1e-6) return false;
-        const double x = glm::dot(d, b.rightStep) / (glm::dot(b.rightStep, b.rightStep) * depth);
-        const double y = glm::dot(d, b.upStep) / (glm::dot(b.upStep, b.upStep) * depth);
-        pixel = {(x + 1.0) * 0.5 * size.x, (1.0 - y) * 0.5 * size.y};
-        return true;
-    };
     std::vector<ColouredSegment> lines;
     for (int axis = 0; axis < 3; ++axis) {
         dvec3 offset(0.0);
         offset[axis] = halfLengthMm;
-        dvec2 a, c;
-        if (project(cursor.world - offset, a) && project(cursor.world + offset, c)) lines.push_back({{a, c}, CrosshairColour});
+        const auto a = projectToPicture(camera, size, cursor.world - offset), c = projectToPicture(camera, size, cursor.world + offset);
+        if (a && c) lines.push_back({{*a, *c}, CrosshairColour});
     }
     return lines;
 }

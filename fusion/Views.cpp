@@ -216,16 +216,21 @@ WorldCursor scrollCursor(const Scene& scene, const SceneFrame& frame, const View
         index.z = std::clamp(double(acquiredSlice(scene, frame, cursor)) + towardsViewer * steps, 0.0, double(slices - 1));
         return {transformPoint(*worldFromIndex, index)};
     }
-    double step = 1.0;  // mm when there is no volume
-    if (worldFromIndex) {
-        step = std::numeric_limits<double>::max();
-        for (int c = 0; c < 3; ++c) {
-            const dvec3 axis((*worldFromIndex)[c]);
-            const double along = std::abs(glm::dot(glm::normalize(axis), n));
-            if (along > 1e-6) step = std::min(step, glm::length(axis) / along);
-        }
+    return {cursor.world + n * (sliceSpacingMm(scene, frame, n) * steps)};
+}
+
+double sliceSpacingMm(const Scene& scene, const SceneFrame& frame, const dvec3& normal) {
+    const auto worldFromIndex = referenceWorldFromIndex(scene, frame);
+    if (!worldFromIndex) return 1.0;
+    const dvec3 n = glm::normalize(normal);
+    // Along the normal, the nearest grid step: an axis at angle a to it advances |axis| / cos a.
+    double step = std::numeric_limits<double>::max();
+    for (int c = 0; c < 3; ++c) {
+        const dvec3 axis((*worldFromIndex)[c]);
+        const double along = std::abs(glm::dot(glm::normalize(axis), n));
+        if (along > 1e-6) step = std::min(step, glm::length(axis) / along);
     }
-    return {cursor.world + n * (step * steps)};
+    return step;
 }
 
 std::optional<PixelSegment> planeIntersection(const SceneFrame& frame, std::size_t planeInFrame,

@@ -70,6 +70,11 @@ WorldCursor clickCursor(const SliceGeometry& geometry, dvec2 pixel);
 WorldCursor scrollCursor(const Scene& scene, const SceneFrame& frame, const ViewState& view,
                          const SliceGeometry& geometry, const WorldCursor& cursor, int steps);
 
+// The thickness of one slice of a slice view with this normal: the reference grid's voxel
+// spacing along it (for the acquired view, the slice spacing); 1 mm without a visible volume.
+// Scrolling steps by it; a landmark within half of it of the plane is shown on the slice.
+double sliceSpacingMm(const Scene& scene, const SceneFrame& frame, const dvec3& normal);
+
 // A line segment in a view's pixel coordinates.
 struct PixelSegment {
     dvec2 a{0.0}, b{0.0};

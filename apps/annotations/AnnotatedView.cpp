@@ -26,11 +26,11 @@ std::vector<render::PlacedView> AnnotatedView::draw(render::LayoutRenderer& rend
     std::vector<render::PlacedView> placed = renderer.render(scene, frame, gpu, target, rect, seconds);
     if (!annotations_) return placed;
     for (const render::PlacedView& v : placed) {
-        if (v.geometry)
-            annotator_->draw(target, v.rect,
-                             annotationsForSlice(scene, frame, v.geometry->right, v.geometry->up, v.geometry->mmPerPixel));
-        else
-            annotator_->draw(target, v.rect, annotations3d(scene, frame, scene.camera));
+        ViewAnnotations a = v.geometry ? annotationsForSlice(scene, frame, v.geometry->right, v.geometry->up, v.geometry->mmPerPixel)
+                                       : annotations3d(scene, frame, scene.camera);
+        // A plane view of a hidden plane shows nothing, no landmarks either.
+        if (v.geometry || !v.view.spec.isSlice()) a.landmarks = fusion::landmarkMarkers(scene, frame, scene.camera, v.geometry, v.rect.size);
+        annotator_->draw(target, v.rect, a);
     }
     return placed;
 }

@@ -1,7 +1,7 @@
 // The views as exported and shown: the scene's workspace layout drawn by the layout renderer
 // (3D views marched, slice and plane views resliced) into a rectangle of a render target, then
 // each view's annotations over it (orientation, phase/time, ED/ES, legend; a scale bar in slice
-// views), unless turned off with --no-annotations. `render`, movie export, viewer screenshots
+// views; the scene's landmarks as numbered markers), unless turned off with --no-annotations. `render`, movie export, viewer screenshots
 // and the viewer's window all draw through it, so that what is exported is what is shown.
 #pragma once
 

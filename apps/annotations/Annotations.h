@@ -1,10 +1,11 @@
 // What a view's annotations say, as plain data: orientation (the view's screen axes in the
 // LPS world), cardiac phase and time with each modality's current frame, the ED/ES tag, the
-// scale of a slice view and a legend of the layers. AnnotationContent.h fills it from a scene;
+// scale of a slice view, a legend of the layers and the landmark markers. AnnotationContent.h fills it from a scene;
 // a slice view fills its own (screen axes of the slice, mm per pixel).
 #pragma once
 
 #include "fusion/CardiacEvents.h"
+#include "fusion/LandmarkMarkers.h"
 #include "fusion/Math.h"
 
 #include <array>
@@ -37,7 +38,18 @@ struct ViewAnnotations {
     fusion::CardiacEvent event = fusion::CardiacEvent::None;
     std::optional<double> mmPerPixel;  // slice views: draws a scale bar
     std::vector<LegendEntry> legend;
+    // The scene's landmark points seen in this view (fusion/LandmarkMarkers.h), at their pixels
+    // in the view (rows top-down from the view's top-left corner).
+    std::vector<fusion::LandmarkMarker> landmarks;
 };
+
+// Landmark marker colours: the reference (MR) point of a pair and the moving modality's. A
+// marker is a filled disc (a filled diamond for a target held out of the fit, a ring only for a
+// pair placed at another phase) with a dark rim and its pair number beside it.
+inline constexpr std::array<std::uint8_t, 3> ReferenceLandmarkColour{255, 120, 40};
+inline constexpr std::array<std::uint8_t, 3> MovingLandmarkColour{70, 190, 255};
+// The marker's radius in pixels for a view's annotation text size.
+float landmarkMarkerRadius(float fontPixels);
 
 // The orientation marker's axes: for each LPS axis, where its positive end points on screen
 // (unit radius, y down as in pictures) and its letters. An axis seen end-on gets no letters.

@@ -1,5 +1,6 @@
 #include "annotations/Annotator.h"
 
+#include "annotations/LandmarkDrawing.h"
 #include "render/GlContext.h"
 
 #include <epoxy/gl.h>
@@ -158,6 +159,8 @@ Annotator::~Annotator() {
 void Annotator::build(ImDrawList& dl, const AnnotationLayout& l, const ViewAnnotations& a) const {
     ImFont* font = fonts_.font(l.fontPixels);
     dl.PushClipRect(topLeft(l.view), bottomRight(l.view), true);
+    // Under the boxes, so that the text stays readable over a marker.
+    drawLandmarkMarkers(dl, l.view, font, a.landmarks);
     drawTiming(dl, l, font);
     drawTag(dl, l, fonts_.font(l.fontPixels * 1.5f), a.event);
     drawMarker(dl, l, font, a);

@@ -1,5 +1,5 @@
 # Annotations burnt into pictures (orientation marker, phase and time, ED/ES tag, scale bar,
-# legend): Dear ImGui's font atlas and draw lists, rendered offscreen into a picture's
+# legend, landmark markers): Dear ImGui's font atlas and draw lists, rendered offscreen into a picture's
 # framebuffer by the ImGui OpenGL3 backend. A library of its own beside render/, so that render
 # and the lean phasecast-gpu binary stay free of ImGui; it needs no window (headless EGL works).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -19,6 +19,7 @@ add_library(phasecast_annotations STATIC
   AnnotationFont.cpp
   AnnotationLayout.cpp
   Annotator.cpp
+  LandmarkDrawing.cpp
 )
 target_include_directories(phasecast_annotations PUBLIC ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(phasecast_annotations PUBLIC phasecast_render PkgConfig::IMGUI ${CMAKE_DL_LIBS})

@@ -117,6 +117,12 @@ void onKey(ViewerState& s, int key, int action, int mods) {
             s.landmarks.mode = s.landmarks.mode == Landmarking::Mode::Off ? Landmarking::Mode::Reference : Landmarking::Mode::Off;
             s.report(s.landmarks.mode == Landmarking::Mode::Off ? "landmarks: off" : "landmarks: click a point on the reference volume");
             break;
+        case GLFW_KEY_Z:  // landmark edits: Ctrl+Z undoes, Ctrl+Shift+Z redoes
+            if (ctrl) undoLandmarkEdit(s, shift);
+            break;
+        case GLFW_KEY_Y:
+            if (ctrl) undoLandmarkEdit(s, true);
+            break;
         case GLFW_KEY_S:
             if (ctrl) saveSession(s, s.form.sessionFile, s.form.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
             else saveScreenshot(s, uniqueScreenshotName(), {0, 0}, io::Overwrite::No);
@@ -257,7 +263,8 @@ const std::vector<Shortcut>& shortcuts() {
         {"C", "clip plane on/off (a new one faces the view)"},
         {"Page Up / Page Down", "move the clip plane 2 mm (Shift: 10 mm)"},
         {"B", "crop box on/off"},
-        {"L", "landmark mode: click the reference volume, then the modality"},
+        {"L", "landmark mode: click the reference (slice view or 3D), then the modality"},
+        {"Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y", "undo / redo the last landmark edit"},
         {"Alt + arrows, Page Up/Down", "move the selected modality 0.1 mm along L, P, S (Shift: rotate 0.1 degree)"},
         {"S", "screenshot of the view at its size on screen (new file name, with JSON sidecar)"},
         {"Ctrl+S", "save the session (scene file)"},

@@ -47,6 +47,49 @@ bool Landmarking::fit() {
     }
 }
 
+void Landmarking::addPair(const LandmarkPair& pair) {
+    std::vector<LandmarkPair> before = pairs;
+    pairs.push_back(pair);
+    history.record(std::move(before), "add pair " + std::to_string(pairs.size()));
+}
+
+void Landmarking::erasePair(std::size_t i) {
+    if (i >= pairs.size()) throw std::out_of_range("no landmark pair " + std::to_string(i + 1));
+    std::vector<LandmarkPair> before = pairs;
+    pairs.erase(pairs.begin() + std::ptrdiff_t(i));
+    history.record(std::move(before), "delete pair " + std::to_string(i + 1));
+}
+
+void Landmarking::movePoint(std::size_t i, bool reference, const dvec3& to) {
+    if (i >= pairs.size()) throw std::out_of_range("no landmark pair " + std::to_string(i + 1));
+    std::vector<LandmarkPair> before = pairs;
+    LandmarkPair& p = pairs[i];
+    (reference ? p.reference : p.modality) = to;
+    if (before[i] != p) history.record(std::move(before), "move pair " + std::to_string(i + 1));
+}
+
+void Landmarking::setTarget(std::size_t i, bool target) {
+    if (i >= pairs.size()) throw std::out_of_range("no landmark pair " + std::to_string(i + 1));
+    std::vector<LandmarkPair> before = pairs;
+    pairs[i].target = target;
+    if (before[i] != pairs[i]) history.record(std::move(before), (target ? "target pair " : "untarget pair ") + std::to_string(i + 1));
+}
+
+void Landmarking::clearPairs() {
+    if (pairs.empty()) return;
+    std::vector<LandmarkPair> before;
+    std::swap(before, pairs);
+    pendingReference.reset();
+    history.record(std::move(before), "clear the pairs");
+}
+
+void Landmarking::beginEdit(std::vector<LandmarkPair> before) { editStart_ = std::move(before); }
+
+void Landmarking::endEdit(std::string what) {
+    if (editStart_ && *editStart_ != pairs) history.record(std::move(*editStart_), std::move(what));
+    editStart_.reset();
+}
+
 namespace {
 
 std::string modalityName(const fusion::Scene& scene, std::size_t i) {
@@ -56,15 +99,33 @@ std::string modalityName(const fusion::Scene& scene, std::size_t i) {
 
 }  // namespace
 
+namespace {
+
+void loadPairsOf(Landmarking& landmarks, const fusion::Scene& scene, const std::string& name) {
+    landmarks.pairs.clear();
+    for (const fusion::SceneLandmark& l : scene.landmarks)
+        if (l.modality == name) landmarks.pairs.push_back({l.phase, l.reference, l.moving, l.target});
+}
+
+}  // namespace
+
 void loadLandmarks(Landmarking& landmarks, const fusion::Scene& scene) {
     if (scene.landmarks.empty()) return;
     const std::optional<std::size_t> m = findModality(scene, scene.landmarks.front().modality);
     if (!m) return;
     landmarks.modality = *m;
+    loadPairsOf(landmarks, scene, scene.landmarks.front().modality);
+}
+
+void selectLandmarkModality(Landmarking& landmarks, fusion::Scene& scene, std::size_t m) {
+    if (m == landmarks.modality) return;
+    storeLandmarks(landmarks, scene);
+    landmarks.modality = m;
     landmarks.pairs.clear();
-    for (const fusion::SceneLandmark& l : scene.landmarks)
-        if (l.modality == scene.landmarks.front().modality)
-            landmarks.pairs.push_back({l.phase, l.reference, l.moving, l.target});
+    if (m > 0 && m < modalityCount(scene)) loadPairsOf(landmarks, scene, modalityName(scene, m));
+    landmarks.history.clear();
+    landmarks.pendingReference.reset();
+    landmarks.fitted.reset();
 }
 
 void storeLandmarks(const Landmarking& landmarks, fusion::Scene& scene) {

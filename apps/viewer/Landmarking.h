@@ -1,10 +1,15 @@
-// Landmark pairs placed by clicking: a point on the reference volume (the first opaque hit of
-// the MR along the ray) and the same anatomy on the selected modality (its plane, or the first
-// opaque hit of its volume), each pair at the reference frame nearest the current phase. The
+// Landmark pairs placed by clicking: a point on the reference volume (in a 3D view the first
+// opaque hit of the MR along the ray; in a slice or plane view the exact point under the mouse
+// on that view's plane) and the same anatomy on the selected modality (its plane, or its
+// volume), each pair at the reference frame nearest the current phase. Every edit of the pairs
+// (add, delete, move, target, clear) goes through the methods below, which keep the undo
+// history (LandmarkHistory). The
 // modality's point is kept in the modality's own world (through the inverse of its current
 // registration), so that the fit gives referenceFromModality directly. Pairs marked as
 // targets are held out of the fit and give the TRE.
 #pragma once
+
+#include "viewer/LandmarkHistory.h"
 
 #include "fusion/Landmarks.h"
 #include "fusion/Scene.h"
@@ -14,13 +19,6 @@
 #include <vector>
 
 namespace phasecast::app {
-
-struct LandmarkPair {
-    double phase = 0.0;
-    dvec3 reference{0.0};  // reference world, mm
-    dvec3 modality{0.0};   // the modality's own world, mm
-    bool target = false;   // held out: counts for the TRE, not in the fit
-};
 
 struct Landmarking {
     enum class Mode { Off, Reference, Modality };
@@ -34,8 +32,27 @@ struct Landmarking {
     double freMm = 0.0, treMm = 0.0;
     std::string message;
 
+    LandmarkHistory history;
+
     // Fits from the pairs; sets `fitted`, FRE, TRE, or `message` when there are too few.
     bool fit();
+
+    // Edits, each one step of the history. Indices are 0-based; out of range throws
+    // std::out_of_range.
+    void addPair(const LandmarkPair& pair);
+    void erasePair(std::size_t i);
+    void movePoint(std::size_t i, bool reference, const dvec3& to);
+    void setTarget(std::size_t i, bool target);
+    void clearPairs();
+    // A change made in place over several frames (a drag in the table): beginEdit() keeps the
+    // pairs as they are, endEdit() records the change as one step (nothing when none).
+    void beginEdit(std::vector<LandmarkPair> before);
+    void endEdit(std::string what);
+    bool undo() { return history.undo(pairs); }
+    bool redo() { return history.redo(pairs); }
+
+private:
+    std::optional<std::vector<LandmarkPair>> editStart_;
 };
 
 // Sessions keep the pairs in scene.landmarks (by modality name): the pairs of the first
@@ -43,5 +60,9 @@ struct Landmarking {
 // replaces that modality's entries and keeps the others'.
 void loadLandmarks(Landmarking& landmarks, const fusion::Scene& scene);
 void storeLandmarks(const Landmarking& landmarks, fusion::Scene& scene);
+// Makes modality m the one whose pairs are edited: the pairs edited so far go into the scene
+// (storeLandmarks), m's pairs come out of it; the history, a pending point and the fit start
+// afresh.
+void selectLandmarkModality(Landmarking& landmarks, fusion::Scene& scene, std::size_t m);
 
 }  // namespace phasecast::app

@@ -24,6 +24,11 @@ const std::vector<std::string>& scriptCommandHelp();
 
 struct ViewerState;
 
+// Argument i of a command as a finite number; throws UsageError naming the command.
+double scriptNumber(const ScriptCommand& c, std::size_t i);
+// The landmark commands (landmarks, pick, target, landmark, undo, redo, fit); false for others.
+bool runLandmarkCommand(ViewerState& state, const ScriptCommand& c);
+
 class ScriptRunner {
 public:
     explicit ScriptRunner(std::vector<ScriptCommand> commands) : commands_(std::move(commands)) {}

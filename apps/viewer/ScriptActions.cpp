@@ -50,6 +50,8 @@ io::Overwrite overwriteFlag(const ScriptCommand& c, std::size_t i) {
 }
 }  // namespace
 
+double scriptNumber(const ScriptCommand& c, std::size_t i) { return number(c, i); }
+
 void ScriptRunner::step(ViewerState& s) {
     if (s.movie || s.loader) return;  // a `movie` or `open` runs to its end first
     if (wait_ > 0) {
@@ -60,6 +62,7 @@ void ScriptRunner::step(ViewerState& s) {
     const ScriptCommand& c = commands_[next_++];
     const std::string& n = c.name;
     fusion::Scene& scene = s.scene;
+    if (runLandmarkCommand(s, c)) return;  // ScriptLandmarks.cpp
     if (n == "play") s.clock.play();
     else if (n == "pause") s.clock.pause();
     else if (n == "toggle") s.clock.toggle();
@@ -160,23 +163,6 @@ void ScriptRunner::step(ViewerState& s) {
             all = c.args[7] == "all";
         }
         nudgeRegistration(s, modality(s, c), {number(c, 1), number(c, 2), number(c, 3)}, {number(c, 4), number(c, 5), number(c, 6)}, all);
-    } else if (n == "landmarks") {
-        s.landmarks.modality = modality(s, c);
-    } else if (n == "pick") {
-        if (c.args[0] != "ref" && c.args[0] != "mod") throw UsageError("--script: '" + c.text + "': expected ref or mod");
-        // Pixels of the capture (the views at window size), so that scripts can pick what they see there.
-        placeViewsAsCaptured(s);
-        if (!pickLandmark(s, c.args[0] == "ref", {number(c, 1), number(c, 2)}, s.framebufferSize()))
-            throw UsageError("--script: '" + c.text + "': " + s.status.text);
-    } else if (n == "target") {
-        if (s.landmarks.pairs.empty()) throw UsageError("--script: 'target': no landmark pair yet");
-        s.landmarks.pairs.back().target = true;
-    } else if (n == "fit") {
-        if (!s.landmarks.fit()) throw UsageError("--script: 'fit': " + s.landmarks.message);
-        *fieldsOf(scene, s.landmarks.modality).registration = *s.landmarks.fitted;
-        char text[96];
-        std::snprintf(text, sizeof text, "landmark fit: FRE %.3f mm, TRE %.3f mm", s.landmarks.freMm, s.landmarks.treMm);
-        s.report(text);
     } else if (n == "register") {
         if (c.args.size() > 1 && c.args[1] != "nmi" && c.args[1] != "lc2") throw UsageError("--script: '" + c.text + "': expected nmi or lc2");
         registerModality(s, modality(s, c), c.args.size() > 1 && c.args[1] == "lc2" ? fusion::RegistrationMetric::Lc2

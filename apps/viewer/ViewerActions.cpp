@@ -40,6 +40,7 @@ render::ViewRect ViewerState::dockedViewRect(ivec2 fb) const {
 }
 
 fusion::RgbaImage ViewerState::renderView(ivec2 size) {
+    storeLandmarks(landmarks, scene);  // the markers draw the pairs as edited now
     return view->render(*caster, scene, currentFrame(), *gpu, size);
 }
 
@@ -226,54 +227,6 @@ void moveClipPlane(ViewerState& s, double mm) {
     fusion::ClipPlane& c = s.scene.clipPlanes[0];
     c.enabled = true;
     c.point += mm * glm::normalize(c.normal);
-}
-
-bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel, ivec2 pictureSize) {
-    const fusion::SceneFrame frame = s.currentFrame();
-    // `pixel` is in a picture of `pictureSize` (the window, rows top-down) where s.views says
-    // how the layout was placed; the ray goes through the 3D view under it, in that view's
-    // rectangle.
-    ivec2 viewSize = pictureSize;
-    dvec2 local = pixel;
-    if (!s.views.empty() && !threeDViewAt(s, pixel, viewSize, local)) {
-        s.report("landmarks: click in a 3D view", true);
-        return false;
-    }
-    const fusion::PickRay ray = fusion::rayThroughPixel(s.scene.camera, viewSize, local);
-    if (reference) {
-        if (s.scene.volumes.empty()) {
-            s.report("landmarks: the scene has no reference volume", true);
-            return false;
-        }
-        const auto hit = fusion::pickVolume(s.scene, frame, 0, ray);
-        if (!hit) {
-            s.report("landmarks: nothing opaque of " + s.scene.volumes[0].name + " under the cursor", true);
-            return false;
-        }
-        s.landmarks.pendingReference = hit->world;
-        s.landmarks.mode = Landmarking::Mode::Modality;
-        s.report("landmark on " + s.scene.volumes[0].name + "; now click the same point on " + *fieldsOf(s.scene, s.landmarks.modality).name);
-        return true;
-    }
-    if (!s.landmarks.pendingReference) {
-        s.report("landmarks: place the reference point first", true);
-        return false;
-    }
-    const std::size_t m = s.landmarks.modality;
-    const ModalityRef ref = modalityAt(s.scene, m);
-    const auto hit = ref.plane ? fusion::pickPlane(s.scene, frame, ref.index, ray) : fusion::pickVolume(s.scene, frame, ref.index, ray);
-    if (!hit) {
-        s.report("landmarks: the ray misses " + *fieldsOf(s.scene, m).name, true);
-        return false;
-    }
-    const auto& phases = s.scene.referenceSequence()->framePhases;
-    const double phase = phases[fusion::nearestFrame(phases, s.clock.phase())];
-    const dmat4 modalityFromReference = glm::inverse(fieldsOf(s.scene, m).registration->at(s.clock.phase()));
-    s.landmarks.pairs.push_back({phase, *s.landmarks.pendingReference, transformPoint(modalityFromReference, hit->world), false});
-    s.landmarks.pendingReference.reset();
-    s.landmarks.mode = Landmarking::Mode::Reference;
-    s.report("landmark pair " + std::to_string(s.landmarks.pairs.size()) + " placed");
-    return true;
 }
 
 }  // namespace phasecast::app

@@ -158,12 +158,16 @@ void setLayout(ViewerState& s, fusion::LayoutKind layout);
 // The 3D view under framebuffer pixel `pixel`: its size and the pixel in it. Before the first
 // frame placed any view, the whole framebuffer counts as one 3D view.
 bool threeDViewAt(const ViewerState& s, dvec2 pixel, ivec2& size, dvec2& local);
-// Places half a landmark pair at framebuffer pixel (x, y), rows top-down: on the reference
-// volume (its first opaque hit), or on the landmark modality (its plane or its first opaque hit)
-// completing the pending pair. False, with the reason in s.status, when the ray hits nothing.
-// `pixel` is in a picture of `pictureSize` through the scene's camera (the view on screen, or a
-// capture at window size for scripts).
+// Places half a landmark pair at framebuffer pixel (x, y), rows top-down (LandmarkPlacing.cpp):
+// on the reference volume, or on the landmark modality completing the pending pair. In a 3D view
+// the first opaque hit of the volume (or where the ray meets the plane); in a slice or plane
+// view the exact point under the pixel on the view's plane (a plane modality's point in its own
+// plane view). False, with the reason in s.status, when nothing is hit or the point is outside
+// the modality. `pixel` is in a picture of `pictureSize` where s.views placed the views (the
+// window, or a capture at window size for scripts).
 bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel, ivec2 pictureSize);
+// Undoes (or redoes) the last landmark edit, saying what in the status line.
+void undoLandmarkEdit(ViewerState& s, bool redo);
 // End-diastole / end-systole at the reference frame shown now (the user's, over the data's).
 void markCardiacEvent(ViewerState& s, fusion::CardiacEvent event);
 void clearCardiacEvents(ViewerState& s);

@@ -1,5 +1,6 @@
 // The registration panel: nudges of the selected modality (this phase or all phases), landmark
-// pairs with FRE/TRE and the fitted registration, saving it as an ITK transform file.
+// pairs (LPS mm, editable, with undo and redo) with FRE/TRE and the fitted registration, saving
+// it as an ITK transform file.
 #include "viewer/Modality.h"
 #include "viewer/ViewerState.h"
 
@@ -10,6 +11,91 @@
 #include <cmath>
 
 namespace phasecast::app {
+
+namespace {
+
+// An LPS point of pair i, typed or dragged (0.1 mm per pixel); the whole drag or the typing is
+// one undo step.
+void editPoint(Landmarking& l, std::size_t i, bool reference) {
+    LandmarkPair& p = l.pairs[i];
+    const LandmarkPair before = p;
+    ImGui::SetNextItemWidth(170);
+    ImGui::DragScalarN(reference ? "##ref" : "##mod", ImGuiDataType_Double, reference ? &p.reference.x : &p.modality.x, 3, 0.1f,
+                       nullptr, nullptr, "%.2f");
+    if (ImGui::IsItemActivated()) {
+        std::vector<LandmarkPair> start = l.pairs;
+        start[i] = before;  // as it was before this frame's change, if any
+        l.beginEdit(std::move(start));
+    }
+    if (ImGui::IsItemDeactivatedAfterEdit()) l.endEdit("move pair " + std::to_string(i + 1));
+}
+
+void drawUndoRedo(ViewerState& s) {
+    const LandmarkHistory& h = s.landmarks.history;
+    ImGui::BeginDisabled(!h.canUndo());
+    if (ImGui::Button("Undo")) undoLandmarkEdit(s, false);
+    ImGui::EndDisabled();
+    if (h.canUndo() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s (Ctrl+Z)", h.undoName().c_str());
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!h.canRedo());
+    if (ImGui::Button("Redo")) undoLandmarkEdit(s, true);
+    ImGui::EndDisabled();
+    if (h.canRedo() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("%s (Ctrl+Shift+Z, Ctrl+Y)", h.redoName().c_str());
+}
+
+// The pairs: phase, both points in LPS mm (editable), target, residual of the last fit.
+void drawLandmarkTable(ViewerState& s) {
+    Landmarking& l = s.landmarks;
+    if (l.modality == 0 || l.modality >= modalityCount(s.scene)) selectLandmarkModality(l, s.scene, 1);
+    ImGui::Text("landmarks on %s", fieldsOf(s.scene, l.modality).name->c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("use the selected")) selectLandmarkModality(l, s.scene, s.selected);
+    bool on = l.mode != Landmarking::Mode::Off;
+    if (ImGui::Checkbox("place by clicking (L)", &on)) l.mode = on ? Landmarking::Mode::Reference : Landmarking::Mode::Off;
+    if (on)
+        ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "click the %s",
+                           l.mode == Landmarking::Mode::Reference ? "reference: a slice view, or its surface in 3D"
+                                                                  : "same point on the modality (its plane view, or 3D)");
+    ImGui::Checkbox("one transform for all phases (pooled)", &l.pooled);
+    ImGui::SameLine();
+    drawUndoRedo(s);
+    if (ImGui::BeginTable("pairs", 6, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+        ImGui::TableSetupColumn("#");
+        ImGui::TableSetupColumn("phase");
+        ImGui::TableSetupColumn("reference L P S (mm)");
+        ImGui::TableSetupColumn("modality L P S (mm)");
+        ImGui::TableSetupColumn("target");
+        ImGui::TableSetupColumn("residual");
+        ImGui::TableHeadersRow();
+        int erase = -1;
+        for (std::size_t i = 0; i < l.pairs.size(); ++i) {
+            ImGui::PushID(int(i));
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            if (ImGui::SmallButton("x")) erase = int(i);
+            ImGui::SameLine();
+            ImGui::Text("%zu", i + 1);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f", l.pairs[i].phase);
+            ImGui::TableNextColumn();
+            editPoint(l, i, true);
+            ImGui::TableNextColumn();
+            editPoint(l, i, false);
+            ImGui::TableNextColumn();
+            bool target = l.pairs[i].target;
+            if (ImGui::Checkbox("##t", &target)) l.setTarget(i, target);
+            ImGui::TableNextColumn();
+            const LandmarkPair& p = l.pairs[i];
+            if (l.fitted) ImGui::Text("%.2f mm", glm::length(p.reference - transformPoint(l.fitted->at(p.phase), p.modality)));
+            ImGui::PopID();
+        }
+        ImGui::EndTable();
+        if (erase >= 0) l.erasePair(std::size_t(erase));
+    }
+}
+
+}  // namespace
 
 void drawRegistrationPanel(ViewerState& s) {
     if (modalityCount(s.scene) < 2) {
@@ -57,57 +143,13 @@ void drawRegistrationPanel(ViewerState& s) {
     ImGui::TextDisabled("fine steps: Alt + arrows / Page Up/Down, 0.1 mm; with Shift 0.1 deg");
 
     ImGui::Separator();
+    drawLandmarkTable(s);
     Landmarking& l = s.landmarks;
-    if (l.modality == 0 || l.modality >= modalityCount(s.scene)) l.modality = 1;
-    ImGui::Text("landmarks on %s", fieldsOf(s.scene, l.modality).name->c_str());
-    ImGui::SameLine();
-    if (ImGui::SmallButton("use the selected")) l.modality = s.selected;
-    bool on = l.mode != Landmarking::Mode::Off;
-    if (ImGui::Checkbox("place by clicking (L)", &on)) l.mode = on ? Landmarking::Mode::Reference : Landmarking::Mode::Off;
-    if (on)
-        ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "click the %s",
-                           l.mode == Landmarking::Mode::Reference ? "reference volume (first opaque hit)" : "same point on the modality");
-    ImGui::Checkbox("one transform for all phases (pooled)", &l.pooled);
-    if (ImGui::BeginTable("pairs", 6, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
-        ImGui::TableSetupColumn("#");
-        ImGui::TableSetupColumn("phase");
-        ImGui::TableSetupColumn("reference L P S (mm)");
-        ImGui::TableSetupColumn("modality L P S (mm)");
-        ImGui::TableSetupColumn("target");
-        ImGui::TableSetupColumn("residual");
-        ImGui::TableHeadersRow();
-        int erase = -1;
-        for (std::size_t i = 0; i < l.pairs.size(); ++i) {
-            ImGui::PushID(int(i));
-            LandmarkPair& p = l.pairs[i];
-            ImGui::TableNextRow();
-            ImGui::TableNextColumn();
-            if (ImGui::SmallButton("x")) erase = int(i);
-            ImGui::SameLine();
-            ImGui::Text("%zu", i + 1);
-            ImGui::TableNextColumn();
-            ImGui::Text("%.3f", p.phase);
-            // LPS coordinates, editable (a drag of 0.1 mm per pixel, or typed).
-            ImGui::TableNextColumn();
-            ImGui::SetNextItemWidth(200);
-            ImGui::DragScalarN("##ref", ImGuiDataType_Double, &p.reference.x, 3, 0.1f, nullptr, nullptr, "%.1f");
-            ImGui::TableNextColumn();
-            ImGui::SetNextItemWidth(200);
-            ImGui::DragScalarN("##mod", ImGuiDataType_Double, &p.modality.x, 3, 0.1f, nullptr, nullptr, "%.1f");
-            ImGui::TableNextColumn();
-            ImGui::Checkbox("##t", &p.target);
-            ImGui::TableNextColumn();
-            if (l.fitted) ImGui::Text("%.2f mm", glm::length(p.reference - transformPoint(l.fitted->at(p.phase), p.modality)));
-            ImGui::PopID();
-        }
-        ImGui::EndTable();
-        if (erase >= 0) l.pairs.erase(l.pairs.begin() + erase);
-    }
     if (ImGui::Button("Fit")) l.fit();
     ImGui::SameLine();
     if (l.fitted && ImGui::Button("Apply to the modality")) *fieldsOf(s.scene, l.modality).registration = *l.fitted;
     ImGui::SameLine();
-    if (ImGui::Button("Clear pairs")) l = Landmarking{Landmarking::Mode::Off, l.modality};
+    if (ImGui::Button("Clear pairs")) l.clearPairs();
     if (l.fitted) {
         ImGui::Text("FRE %.2f mm", l.freMm);
         ImGui::SameLine();
