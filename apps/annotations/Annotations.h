@@ -43,11 +43,12 @@ struct ViewAnnotations {
     std::vector<fusion::LandmarkMarker> landmarks;
 };
 
-// Landmark marker colours: the reference (MR) point of a pair and the moving modality's. A
+// Landmark marker colours: the reference (MR) point of a pair and the moving modality's (red and
+// blue, apart from the slice views' crosshair and the first planes' intersection lines). A
 // marker is a filled disc (a filled diamond for a target held out of the fit, a ring only for a
 // pair placed at another phase) with a dark rim and its pair number beside it.
-inline constexpr std::array<std::uint8_t, 3> ReferenceLandmarkColour{255, 120, 40};
-inline constexpr std::array<std::uint8_t, 3> MovingLandmarkColour{70, 190, 255};
+inline constexpr std::array<std::uint8_t, 3> ReferenceLandmarkColour{255, 70, 70};
+inline constexpr std::array<std::uint8_t, 3> MovingLandmarkColour{70, 140, 255};
 // The marker's radius in pixels for a view's annotation text size.
 float landmarkMarkerRadius(float fontPixels);
 
