@@ -96,7 +96,7 @@ bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel, ivec2 pictureSize
         s.report("landmarks: the scene has no reference volume", true);
         return false;
     }
-    if (!reference && (l.modality == 0 || l.modality >= modalityCount(s.scene))) {
+    if (l.modality == 0 || l.modality >= modalityCount(s.scene)) {
         if (modalityCount(s.scene) < 2) {
             s.report("landmarks: add a modality to register first", true);
             return false;
@@ -112,8 +112,7 @@ bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel, ivec2 pictureSize
     if (reference) {
         l.pendingReference = *world;
         l.mode = Landmarking::Mode::Modality;
-        const std::string next = modalityCount(s.scene) > 1 ? *fieldsOf(s.scene, std::max<std::size_t>(l.modality, 1)).name : "the modality";
-        s.report("landmark on " + s.scene.volumes[0].name + "; now click the same point on " + next);
+        s.report("landmark on " + s.scene.volumes[0].name + "; now click the same point on " + *fieldsOf(s.scene, l.modality).name);
         return true;
     }
     const auto& phases = s.scene.referenceSequence()->framePhases;

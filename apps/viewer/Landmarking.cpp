@@ -124,7 +124,6 @@ void selectLandmarkModality(Landmarking& landmarks, fusion::Scene& scene, std::s
     landmarks.pairs.clear();
     if (m > 0 && m < modalityCount(scene)) loadPairsOf(landmarks, scene, modalityName(scene, m));
     landmarks.history.clear();
-    landmarks.pendingReference.reset();
     landmarks.fitted.reset();
 }
 

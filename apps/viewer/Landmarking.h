@@ -61,8 +61,8 @@ private:
 void loadLandmarks(Landmarking& landmarks, const fusion::Scene& scene);
 void storeLandmarks(const Landmarking& landmarks, fusion::Scene& scene);
 // Makes modality m the one whose pairs are edited: the pairs edited so far go into the scene
-// (storeLandmarks), m's pairs come out of it; the history, a pending point and the fit start
-// afresh.
+// (storeLandmarks), m's pairs come out of it; the history and the fit start afresh (a pending
+// reference point stays: it is on the MR, whatever the modality).
 void selectLandmarkModality(Landmarking& landmarks, fusion::Scene& scene, std::size_t m);
 
 }  // namespace phasecast::app
