@@ -38,19 +38,24 @@ double shownReferencePhase(const Scene& scene, const SceneFrame& frame) {
 
 }  // namespace
 
+std::optional<LandmarkMarker> markerInView(const Scene& scene, const SceneFrame& frame, const Camera& camera,
+                                           const std::optional<SliceGeometry>& geometry, ivec2 size, LandmarkMarker marker) {
+    std::optional<dvec2> pixel;
+    if (!geometry) pixel = projectToPicture(camera, size, marker.world);
+    else if (std::abs(geometry->distance(marker.world)) <= 0.5 * sliceSpacingMm(scene, frame, geometry->normal()))
+        pixel = geometry->pixelAt(marker.world);
+    if (!pixel || pixel->x < 0.0 || pixel->y < 0.0 || pixel->x >= size.x || pixel->y >= size.y) return std::nullopt;
+    marker.pixel = *pixel;
+    return marker;
+}
+
 std::vector<LandmarkMarker> landmarkMarkers(const Scene& scene, const SceneFrame& frame, const Camera& camera,
                                             const std::optional<SliceGeometry>& geometry, ivec2 size) {
     std::vector<LandmarkMarker> markers;
     if (scene.landmarks.empty() || size.x < 1 || size.y < 1) return markers;
     const double shown = shownReferencePhase(scene, frame);
-    const double halfSlice = geometry ? 0.5 * sliceSpacingMm(scene, frame, geometry->normal()) : 0.0;
-    const auto place = [&](LandmarkMarker m) {
-        std::optional<dvec2> pixel;
-        if (!geometry) pixel = projectToPicture(camera, size, m.world);
-        else if (std::abs(geometry->distance(m.world)) <= halfSlice) pixel = geometry->pixelAt(m.world);
-        if (!pixel || pixel->x < 0.0 || pixel->y < 0.0 || pixel->x >= size.x || pixel->y >= size.y) return;
-        m.pixel = *pixel;
-        markers.push_back(m);
+    const auto place = [&](const LandmarkMarker& m) {
+        if (auto placed = markerInView(scene, frame, camera, geometry, size, m)) markers.push_back(*placed);
     };
     std::map<std::string, int> counted;  // pairs so far, per moving modality
     for (const SceneLandmark& l : scene.landmarks) {

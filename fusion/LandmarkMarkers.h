@@ -38,6 +38,12 @@ struct LandmarkMarker {
     dvec2 pixel{0.0};         // in the view's picture (continuous, rows top-down)
 };
 
+// Where `marker` (its world point set) goes in one view: `pixel` set, or nothing where
+// landmarkMarkers would leave it out (below). For points not in the scene's landmarks, such as
+// the reference point of a pair being placed.
+std::optional<LandmarkMarker> markerInView(const Scene& scene, const SceneFrame& frame, const Camera& camera,
+                                           const std::optional<SliceGeometry>& geometry, ivec2 size, LandmarkMarker marker);
+
 // The markers of every landmark of the scene in one view of `size` pixels at this frame:
 // a 3D view (`geometry` empty) projects through `camera` and leaves out points behind the eye;
 // a slice or plane view (its geometry) shows the points within half a slice (Views.h: sliceSpacingMm) of

@@ -29,7 +29,12 @@ std::vector<render::PlacedView> AnnotatedView::draw(render::LayoutRenderer& rend
         ViewAnnotations a = v.geometry ? annotationsForSlice(scene, frame, v.geometry->right, v.geometry->up, v.geometry->mmPerPixel)
                                        : annotations3d(scene, frame, scene.camera);
         // A plane view of a hidden plane shows nothing, no landmarks either.
-        if (v.geometry || !v.view.spec.isSlice()) a.landmarks = fusion::landmarkMarkers(scene, frame, scene.camera, v.geometry, v.rect.size);
+        if (v.geometry || !v.view.spec.isSlice()) {
+            a.landmarks = fusion::landmarkMarkers(scene, frame, scene.camera, v.geometry, v.rect.size);
+            if (extraLandmark_)
+                if (auto m = fusion::markerInView(scene, frame, scene.camera, v.geometry, v.rect.size, *extraLandmark_))
+                    a.landmarks.push_back(*m);
+        }
         annotator_->draw(target, v.rect, a);
     }
     return placed;

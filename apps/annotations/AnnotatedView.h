@@ -8,6 +8,7 @@
 #include "annotations/Annotator.h"
 
 #include "fusion/Image.h"
+#include "fusion/LandmarkMarkers.h"
 #include "fusion/Scene.h"
 #include "fusion/SceneFrame.h"
 #include "render/GpuScene.h"
@@ -15,6 +16,7 @@
 #include "render/gl/Framebuffer.h"
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace phasecast::annotations {
@@ -36,6 +38,9 @@ public:
     // Offscreen at `size`, read back (rows top-down): what `render` writes.
     fusion::RgbaImage render(render::LayoutRenderer& renderer, const fusion::Scene& scene, const fusion::SceneFrame& frame,
                              const render::GpuScene& gpu, ivec2 size, double seconds = 0.0);
+    // A point drawn as a landmark marker beside the scene's landmarks (the viewer's reference
+    // point of a pair being placed), until set to nothing.
+    void setExtraLandmark(std::optional<fusion::LandmarkMarker> marker) { extraLandmark_ = std::move(marker); }
     // A render target of this size, reused while the size stays.
     const render::gl::Framebuffer& target(ivec2 size);
 
@@ -43,6 +48,7 @@ private:
     bool annotations_;
     std::unique_ptr<Annotator> annotator_;
     std::unique_ptr<render::gl::Framebuffer> target_;
+    std::optional<fusion::LandmarkMarker> extraLandmark_;
 };
 
 }  // namespace phasecast::annotations

@@ -2,7 +2,7 @@
 // opaque hit of the volume along the ray (or where it meets a plane), in a slice or plane view
 // the exact world point under the mouse on that view's plane (SliceGeometry::worldAt, the
 // inverse of the pixelAt that draws the markers: no snapping to voxel centres). Undo and redo
-// of landmark edits.
+// of landmark edits; what the markers show.
 #include "viewer/Modality.h"
 #include "viewer/ViewerState.h"
 
@@ -124,6 +124,17 @@ bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel, ivec2 pictureSize
     l.mode = Landmarking::Mode::Reference;
     s.report("landmark pair " + std::to_string(l.pairs.size()) + " placed");
     return true;
+}
+
+void showLandmarks(ViewerState& s) {
+    storeLandmarks(s.landmarks, s.scene);
+    std::optional<fusion::LandmarkMarker> pending;
+    if (s.landmarks.pendingReference) {
+        pending.emplace();
+        pending->number = int(s.landmarks.pairs.size()) + 1;
+        pending->world = *s.landmarks.pendingReference;
+    }
+    if (s.view) s.view->setExtraLandmark(pending);
 }
 
 void undoLandmarkEdit(ViewerState& s, bool redo) {

@@ -116,7 +116,7 @@ void drawViewDocked(ViewerState& s) {
     const float background[4] = {0.08f, 0.08f, 0.1f, 1.0f};
     glClearNamedFramebufferfv(s.windowTarget->id(), GL_COLOR, 0, background);
     const fusion::SceneFrame frame = s.currentFrame();
-    storeLandmarks(s.landmarks, s.scene);  // the markers draw the pairs as edited now
+    showLandmarks(s);  // the markers draw the pairs as edited now
     // Streamed sequences fill their ring ahead of the clock; never waits.
     s.gpu->prefetch(s.scene, frame, s.scene.playback.speed < 0 ? -1 : 1);
     s.views = s.view->draw(*s.caster, s.scene, frame, *s.gpu, *s.windowTarget, s.viewRect, glfwGetTime());

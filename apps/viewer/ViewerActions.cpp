@@ -40,7 +40,7 @@ render::ViewRect ViewerState::dockedViewRect(ivec2 fb) const {
 }
 
 fusion::RgbaImage ViewerState::renderView(ivec2 size) {
-    storeLandmarks(landmarks, scene);  // the markers draw the pairs as edited now
+    showLandmarks(*this);  // the markers draw the pairs as edited now
     return view->render(*caster, scene, currentFrame(), *gpu, size);
 }
 

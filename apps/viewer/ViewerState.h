@@ -168,6 +168,9 @@ bool threeDViewAt(const ViewerState& s, dvec2 pixel, ivec2& size, dvec2& local);
 bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel, ivec2 pictureSize);
 // Undoes (or redoes) the last landmark edit, saying what in the status line.
 void undoLandmarkEdit(ViewerState& s, bool redo);
+// Before a picture is drawn: the pairs as edited now into scene.landmarks (the annotation layer
+// draws those), and the pending reference point as the next pair's marker.
+void showLandmarks(ViewerState& s);
 // End-diastole / end-systole at the reference frame shown now (the user's, over the data's).
 void markCardiacEvent(ViewerState& s, fusion::CardiacEvent event);
 void clearCardiacEvents(ViewerState& s);

@@ -5,7 +5,9 @@
 // one held out as a target (with undo and redo of that), the fit, a capture and a session.
 // The pairs come back at the exact points (no snapping to voxels), the fit brings the plane
 // back to its true pose with FRE and TRE near zero, the capture shows the markers at their
-// pixels, and the session reopened in the viewer saves the same pairs with their phase.
+// pixels (and the reference point of a pair being placed), the session reopened in the viewer
+// saves the same pairs with their phase, and the script's table edits (move, delete, target,
+// undo) land in the next save.
 #include "support/RunCommand.h"
 #include "support/TestData.h"
 
@@ -135,8 +137,10 @@ TEST(LandmarkViewer, AddAPlanePlacePairsInSliceViewsFitAndCapture) {
     EXPECT_LE(maxChannelDifference(colourAt(windowPixel(fitted, axial, 0, truth[4], truth[4])), annotations::MovingLandmarkColour), 8)
         << "axial view, pair 5";
 
-    // The session reopened and saved again keeps the pairs as they were.
-    const auto again = view(session, "pause; save " + (dir / "again.json").string() + "; quit");
+    // The session reopened and saved again keeps the pairs as they were; then the script's edits.
+    const auto again = view(session, "pause; save " + (dir / "again.json").string() +
+                                         "; landmark move 1 ref 1.5 -2.25 3; landmark delete 2; landmark target 1 on; undo; save " +
+                                         (dir / "edited.json").string() + "; quit");
     ASSERT_EQ(again.exitCode, 0) << again.output;
     const fusion::Scene reopened = io::readScene(dir / "again.json");
     ASSERT_EQ(reopened.landmarks.size(), 5u);
@@ -146,14 +150,23 @@ TEST(LandmarkViewer, AddAPlanePlacePairsInSliceViewsFitAndCapture) {
         EXPECT_EQ(reopened.landmarks[k].phase, fitted.landmarks[k].phase);
         EXPECT_EQ(reopened.landmarks[k].target, fitted.landmarks[k].target);
     }
+    const fusion::Scene edited = io::readScene(dir / "edited.json");
+    ASSERT_EQ(edited.landmarks.size(), 4u) << "pair 2 deleted";
+    EXPECT_EQ(edited.landmarks[0].reference, dvec3(1.5, -2.25, 3));
+    EXPECT_FALSE(edited.landmarks[0].target) << "its target mark undone";
+    EXPECT_EQ(edited.landmarks[1].reference, fitted.landmarks[2].reference);
 
     // Refused: a plane's point in another slice view, a point outside the MR.
     const auto outside = view(mr, setUp + "pick ref 2 180; quit");  // the axial view's margin
     EXPECT_EQ(outside.exitCode, 2) << outside.output;
     EXPECT_NE(outside.output.find("outside"), std::string::npos) << outside.output;
     const dvec2 ref0 = windowPixel(offPose, axial, 0, truth[0], truth[0]);
-    const auto wrongView = view(mr, setUp + "pick ref " + number(ref0.x) + " " + number(ref0.y) + "; pick mod " + number(ref0.x) + " " +
-                                        number(ref0.y) + "; quit");
+    const fs::path pending = dir / "pending.png";
+    const auto wrongView = view(mr, setUp + "cursor " + number(truth[0].x) + " " + number(truth[0].y) + " " + number(truth[0].z) +
+                                        "; pick ref " + number(ref0.x) + " " + number(ref0.y) + "; capture " + pending.string() +
+                                        "; pick mod " + number(ref0.x) + " " + number(ref0.y) + "; quit");
     EXPECT_EQ(wrongView.exitCode, 2) << wrongView.output;
     EXPECT_NE(wrongView.output.find("in its plane view (plane:0)"), std::string::npos) << wrongView.output;
+    // While its pair is being placed, the reference point is shown as pair 1's marker.
+    EXPECT_LE(maxChannelDifference(io::readPng(pending).at(int(ref0.x), int(ref0.y)), annotations::ReferenceLandmarkColour), 8);
 }
