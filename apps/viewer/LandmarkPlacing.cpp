@@ -9,6 +9,7 @@
 #include "fusion/PhaseMapping.h"
 #include "fusion/RayPick.h"
 
+#include <cmath>
 #include <optional>
 
 namespace phasecast::app {

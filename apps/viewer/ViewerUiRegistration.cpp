@@ -19,7 +19,7 @@ namespace {
 void editPoint(Landmarking& l, std::size_t i, bool reference) {
     LandmarkPair& p = l.pairs[i];
     const LandmarkPair before = p;
-    ImGui::SetNextItemWidth(170);
+    ImGui::SetNextItemWidth(165);
     ImGui::DragScalarN(reference ? "##ref" : "##mod", ImGuiDataType_Double, reference ? &p.reference.x : &p.modality.x, 3, 0.1f,
                        nullptr, nullptr, "%.2f");
     if (ImGui::IsItemActivated()) {
@@ -60,11 +60,11 @@ void drawLandmarkTable(ViewerState& s) {
     ImGui::Checkbox("one transform for all phases (pooled)", &l.pooled);
     ImGui::SameLine();
     drawUndoRedo(s);
-    if (ImGui::BeginTable("pairs", 6, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+    // Two lines a pair (the MR's point over the modality's), so that the table fits the panel.
+    if (ImGui::BeginTable("pairs", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
         ImGui::TableSetupColumn("#");
         ImGui::TableSetupColumn("phase");
-        ImGui::TableSetupColumn("reference L P S (mm)");
-        ImGui::TableSetupColumn("modality L P S (mm)");
+        ImGui::TableSetupColumn("L P S (mm): MR / modality");
         ImGui::TableSetupColumn("target");
         ImGui::TableSetupColumn("residual");
         ImGui::TableHeadersRow();
@@ -73,14 +73,12 @@ void drawLandmarkTable(ViewerState& s) {
             ImGui::PushID(int(i));
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
-            if (ImGui::SmallButton("x")) erase = int(i);
-            ImGui::SameLine();
             ImGui::Text("%zu", i + 1);
+            if (ImGui::SmallButton("x")) erase = int(i);
             ImGui::TableNextColumn();
             ImGui::Text("%.3f", l.pairs[i].phase);
             ImGui::TableNextColumn();
             editPoint(l, i, true);
-            ImGui::TableNextColumn();
             editPoint(l, i, false);
             ImGui::TableNextColumn();
             bool target = l.pairs[i].target;
