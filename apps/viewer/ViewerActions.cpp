@@ -3,7 +3,6 @@
 #include "viewer/ViewerState.h"
 
 #include "fusion/CardiacEvents.h"
-#include "fusion/RayPick.h"
 #include "io/InputError.h"
 #include "io/output/InputRegistry.h"
 #include "io/scene/ItkTransformFile.h"
