@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <utility>
 
 namespace phasecast::app {
 
