@@ -1,17 +1,10 @@
 #include "io/nifti/NiftiWriter.h"
 
-#include "io/nifti/Nifti2Header.h"
+#include "io/nifti/NiftiHeaderWriter.h"
 #include "io/TextFields.h"
 
 #include "io/output/OutputFile.h"
 #include "io/InputError.h"
-#include "io/vtk/VtkErrorGuard.h"
-
-#include <vtkImageData.h>
-#include <vtkMatrix4x4.h>
-#include <vtkNIFTIImageWriter.h>
-#include <vtkNew.h>
-#include <vtkPointData.h>
 
 #include <zlib.h>
 
@@ -28,24 +21,15 @@ namespace phasecast::io {
 using namespace fusion;
 
 namespace {
-int vtkTypeOf(ScalarType t) {
-    switch (t) {
-    case ScalarType::UInt8: return VTK_UNSIGNED_CHAR;
-    case ScalarType::Int8: return VTK_SIGNED_CHAR;
-    case ScalarType::UInt16: return VTK_UNSIGNED_SHORT;
-    case ScalarType::Int16: return VTK_SHORT;
-    case ScalarType::Float32: return VTK_FLOAT;
-    }
-    return VTK_UNSIGNED_CHAR;
-}
-// VTK's writer does not report every failed write (a full disk, a file size limit): the file it
-// left is checked instead. Its length must be the header's vox_offset plus the voxel bytes; for
+
+// After the writes zlib reported as done, the file left is measured as well (a full disk or a
+// file size limit must not leave a short file that is renamed into place). Its length must be the header's vox_offset plus the voxel bytes; for
 // .nii.gz, the gzip trailer's ISIZE holds that length modulo 2^32 and is present only when the
 // stream was written to its end. vox_offset is a float at byte 108 of a NIfTI-1 header, an
 // int64 at byte 168 of a NIfTI-2 one (nifti1.h, nifti2.h).
 void verifyNiftiLength(const std::filesystem::path& written, std::uint64_t dataBytes, int version, const std::filesystem::path& target) {
     std::unique_ptr<std::remove_pointer_t<gzFile>, int (*)(gzFile)> gz(gzopen(written.c_str(), "rb"), &gzclose);
-    const int headerBytes = version == 2 ? 540 : 348;
+    const int headerBytes = int(niftiHeaderBytes(version));
     unsigned char header[540];
     if (!gz || gzread(gz.get(), header, unsigned(headerBytes)) != headerBytes)
         throw OutputError(target, "the written NIfTI file is cut short (no complete header)");
@@ -83,12 +67,11 @@ void verifyNiftiLength(const std::filesystem::path& written, std::uint64_t dataB
         throw OutputError(target, "the written NIfTI file is incomplete (its gzip stream does not end with the expected length)");
 }
 
-// NIfTI-1's dim[] are int16. VTK 9.1 also carries frames x components in one short (its time
-// and vector dims start as the image's component count), so their product is bounded too.
+// NIfTI-1's dim[] are int16: the axes and the frame count (dim[4]; RGB/RGBA components are in
+// the datatype, not a dim).
 bool exceedsNifti1(const VolumeSequence& seq) {
     const ivec3 d = seq.geometry.dims;
-    const std::int64_t frameComponents = std::int64_t(seq.frameCount()) * seq.components;
-    return std::max({d.x, d.y, d.z}) > MaxNifti1Dimension || frameComponents > MaxNifti1Dimension;
+    return std::max({d.x, d.y, d.z}) > MaxNifti1Dimension || seq.frameCount() > std::size_t(MaxNifti1Dimension);
 }
 
 }  // namespace
@@ -104,62 +87,14 @@ int niftiVersionFor(const VolumeSequence& seq, NiftiVersion requested) {
 
 namespace {
 
-// NIfTI-1 through VTK: the frames interleaved as VTK's components, sform and qform from the
-// RAS matrix of VTK's data coordinates (spacing * index).
-void writeNifti1WithVtk(const VolumeSequence& seq, const std::filesystem::path& file, const Progress& progress,
-                        Overwrite overwrite) {
-    const ivec3 d = seq.geometry.dims;
-    const int frames = int(seq.frameCount());
-    const int comps = frames * seq.components;
-    vtkNew<vtkImageData> image;
-    image->SetDimensions(d.x, d.y, d.z);
-    image->SetSpacing(seq.geometry.spacing.x, seq.geometry.spacing.y, seq.geometry.spacing.z);
-    image->SetOrigin(0, 0, 0);
-    image->AllocateScalars(vtkTypeOf(seq.scalarType), comps);
-    auto* dst = static_cast<std::byte*>(image->GetScalarPointer());
-    const std::size_t voxels = seq.geometry.voxelCount();
-    const std::size_t bps = bytesPerScalar(seq.scalarType) * seq.components;
-    for (int f = 0; f < frames; ++f) {
-        const std::byte* src = seq.frames[f]->data();
-        for (std::size_t v = 0; v < voxels; ++v)
-            std::memcpy(dst + (v * frames + f) * bps, src + v * bps, bps);
-        if (progress) progress(0.5 * (f + 1) / frames, "interleaving frames");
-    }
-
-    // LPS world -> NIfTI RAS; VTK wants the matrix from its data coordinates (spacing * index).
-    const dmat4 rasFromLps = glm::scale(dmat4(1.0), dvec3(-1.0, -1.0, 1.0));
-    dmat4 worldFromData(seq.geometry.direction);
-    worldFromData[3] = dvec4(seq.geometry.origin, 1.0);
-    const dmat4 rasFromData = rasFromLps * worldFromData;
-    vtkNew<vtkMatrix4x4> m;
-    for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) m->SetElement(r, c, rasFromData[c][r]);
-
-    const std::uint64_t dataBytes = std::uint64_t(voxels) * bps * std::uint64_t(frames);
-    writeOutputWithLibrary(file, overwrite, [&](const std::filesystem::path& tmp) {
-        vtkNew<vtkNIFTIImageWriter> writer;
-        VtkErrorGuard guard(writer);
-        writer->SetInputData(image);
-        writer->SetFileName(tmp.string().c_str());
-        writer->SetNIFTIVersion(1);
-        writer->SetTimeDimension(frames);
-        writer->SetTimeSpacing(seq.frameTimeMs > 0 ? seq.frameTimeMs / 1000.0 : 1.0);
-        writer->SetRescaleSlope(seq.rescaleSlope);
-        writer->SetRescaleIntercept(seq.rescaleIntercept);
-        writer->SetQFormMatrix(m);
-        writer->SetSFormMatrix(m);
-        writer->Write();
-        if (guard.failed()) throw OutputError(file, "writing failed: " + guard.message());
-    }, [&](const std::filesystem::path& tmp) { verifyNiftiLength(tmp, dataBytes, 1, file); });
-}
-
-// NIfTI-2: our header (Nifti2Header.h, where it says why not VTK's), then the frames as stored,
-// one after another; through zlib for .nii.gz and zlib's transparent mode ("T") for .nii, so
-// that both go through one checked path.
-void writeNifti2(const VolumeSequence& seq, const std::filesystem::path& file, const Progress& progress, Overwrite overwrite) {
+// Either version: our header (NiftiHeaderWriter.h, where it says why not VTK's), then the frames
+// as stored, one after another; through zlib for .nii.gz and zlib's transparent mode ("T") for
+// .nii, so that both go through one checked path.
+void writeNiftiFile(const VolumeSequence& seq, const std::filesystem::path& file, const Progress& progress, Overwrite overwrite,
+                    int version) {
     std::string header;
     try {
-        header = nifti2Header(seq);
+        header = niftiHeader(seq, version);
     } catch (const std::invalid_argument& e) {
         throw OutputError(file, e.what());
     }
@@ -187,7 +122,7 @@ void writeNifti2(const VolumeSequence& seq, const std::filesystem::path& file, c
             if (progress) progress(double(f + 1) / double(seq.frameCount()), "writing frames");
         }
         if (gzclose(gz.release()) != Z_OK) throw OutputError(file, "writing failed: the compressed stream could not be finished");
-    }, [&](const std::filesystem::path& tmp) { verifyNiftiLength(tmp, dataBytes, 2, file); });
+    }, [&](const std::filesystem::path& tmp) { verifyNiftiLength(tmp, dataBytes, version, file); });
 }
 
 }  // namespace
@@ -199,8 +134,7 @@ void writeNifti(const VolumeSequence& seq, const std::filesystem::path& file, co
     if (version == 1 && exceedsNifti1(seq))
         throw OutputError(file, "NIfTI-1 holds at most " + std::to_string(MaxNifti1Dimension) +
                                     " voxels along an axis (and as many frames); write NIfTI-2 for this grid");
-    if (version == 2) writeNifti2(seq, file, progress, overwrite);
-    else writeNifti1WithVtk(seq, file, progress, overwrite);
+    writeNiftiFile(seq, file, progress, overwrite, version);
     if (progress) progress(1.0, "written");
 }
 

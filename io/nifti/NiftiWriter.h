@@ -1,6 +1,7 @@
 // Writes a VolumeSequence as NIfTI-1 (348-byte header) or NIfTI-2 (540-byte header), .nii or
-// .nii.gz, 4D when it has several frames (pixdim[4] the frame time in seconds), with sform and
-// qform holding its LPS geometry (converted to NIfTI's RAS). NIfTI-1 stores dims as int16, so a
+// .nii.gz, 4D when it has several frames (pixdim[4] the frame time in seconds, xyzt_units mm and
+// s, so that phasecast, nibabel, ITK and Slicer read it back), with sform and qform holding its LPS
+// geometry (converted to NIfTI's RAS); both versions through one header (NiftiHeaderWriter.h). NIfTI-1 stores dims as int16, so a
 // grid or a frame count beyond 32767 needs NIfTI-2: chosen automatically unless asked for.
 // Written through the output module (io/output/OutputFile.h), its length checked before the
 // rename, so a failed write leaves nothing half-written and throws OutputError.

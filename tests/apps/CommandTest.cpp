@@ -70,7 +70,11 @@ TEST(Command, InfoJsonDescribesGeometryAndPhases) {
     ASSERT_EQ(j.size(), 1u);
     EXPECT_EQ(j[0]["frames"], 4);
     EXPECT_EQ(j[0]["dims"], nlohmann::json({16, 16, 16}));
-    EXPECT_EQ(j[0]["framePhases"].size(), 4u);
+    EXPECT_EQ(j[0]["framePhases"], nlohmann::json({0.0, 0.25, 0.5, 0.75}));
+    // The phantom's 250 ms frames (one beat a second), read back from the NIfTI's pixdim[4].
+    ASSERT_TRUE(j[0]["frameTimeMs"].is_number()) << r.output;
+    EXPECT_NEAR(j[0]["frameTimeMs"].get<double>(), 250.0, 1e-6);
+    EXPECT_EQ(j[0]["phaseSource"], "frame time in the file");
 }
 
 TEST(Command, HeadlessDemoWritesOnePicturePerPhase) {

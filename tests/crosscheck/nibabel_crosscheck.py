@@ -3,8 +3,9 @@
 by phasecast (the phantom scene), read by nibabel: the grid must be
 nibabel's (its affine converted to LPS, within 1e-4 mm), the dims as stored, and a chosen voxel
 must hold nibabel's (scaled) value. Covers qform-only, sform, qfac -1, big-endian, NIfTI-2
-(.nii, .nii.gz, several gzip members), 4D and scaled data; and NIfTI-2 written by phasecast
-(`phantom` and `simulate-us` with --nifti-version 2) as nibabel reads it.
+(.nii, .nii.gz, several gzip members), 4D and scaled data; and NIfTI-1 and NIfTI-2 written by
+phasecast (`phantom`, and `simulate-us` with --nifti-version 2) as nibabel reads them, their frame
+time included (xyzt units mm and sec, pixdim[4] in seconds).
 
 Usage: nibabel_crosscheck.py PHASECAST_BINARY. Exits 77 (ctest: skipped) without nibabel."""
 import gzip
@@ -84,6 +85,26 @@ def check(name, path, index, frame=0, reference=None):
     print(f"{'FAIL' if errors else 'ok  '} {name}: {info.get('readingPath', '')}")
 
 
+def check_frame_time(name, img, frame_ms):
+    """A 4D file phasecast wrote: nibabel's units ('mm', 'sec') and pixdim[4] the frame time in
+    seconds (float32 in NIfTI-1), which `info --json` reports back, with its phase source."""
+    errors = []
+    units = img.header.get_xyzt_units()
+    if units != ("mm", "sec"):
+        errors.append(f"xyzt units {units}, expected ('mm', 'sec')")
+    seconds = float(img.header["pixdim"][4])
+    if len(img.shape) < 4 or not np.isclose(seconds, frame_ms / 1000.0, rtol=1e-6, atol=0):
+        errors.append(f"shape {img.shape}, pixdim[4] {seconds} s, expected 4D with {frame_ms / 1000.0} s")
+    if errors:
+        failures.append(f"{name}: " + "; ".join(errors))
+        return
+    info = json.loads(subprocess.run([PHASECAST, "info", "--json", img.get_filename()], capture_output=True, text=True).stdout)[0]
+    if info.get("frameTimeMs") is None or not np.isclose(info["frameTimeMs"], seconds * 1000.0, rtol=1e-9, atol=0) \
+            or info.get("phaseSource") != "frame time in the file":
+        failures.append(f"{name}: info reports frameTimeMs {info.get('frameTimeMs')} ({info.get('phaseSource')}), "
+                        f"nibabel's pixdim[4] {seconds} s")
+
+
 def check_nifti2_header(name, img):
     """The header nibabel found: NIfTI-2's 540 bytes, its magic and the four bytes after it (\\r\\n\\032\\n)."""
     header = img.header
@@ -134,6 +155,8 @@ def check_nifti2_written_by_phasecast(d):
             errors.append(f"units {two.header.get_xyzt_units()} != NIfTI-1's {one.header.get_xyzt_units()}")
         if errors:
             failures.append(f"{name}: " + "; ".join(errors))
+        # The phantom beats once a second: each of its frames lasts 1000 / frames ms.
+        check_frame_time(name, two, 1000.0 / two.shape[3])
         shape = two.shape
         check(name, two_path, (shape[0] // 2, shape[1] // 3, shape[2] - 1 if len(shape) > 2 else 0),
               frame=(shape[3] - 1 if len(shape) > 3 else 0))
@@ -152,6 +175,9 @@ def check_nifti2_written_by_phasecast(d):
         name = f"NIfTI-2 plane written by simulate-us: {plane.name}"
         if check_nifti2_header(name, img):
             check(name, plane, (img.shape[0] // 2, img.shape[1] // 2, 0), frame=img.shape[3] - 1 if len(img.shape) > 3 else 0)
+            # nibabel's 4D source has no time unit: no frame time to carry over, none invented.
+            if img.header.get_xyzt_units()[1] != "unknown":
+                failures.append(f"{name}: time unit {img.header.get_xyzt_units()[1]} for a source without a frame time")
 
 
 def main():
@@ -233,9 +259,11 @@ def main():
         if out.returncode != 0:
             failures.append(f"phasecast phantom exited {out.returncode}: {out.stderr.strip()}")
         for written in sorted((d / "phantom").glob("*.nii.gz")):
-            shape = nib.load(str(written)).shape
+            img = nib.load(str(written))
+            shape = img.shape
             check(f"written by phasecast: {written.name}", written, (shape[0] // 2, shape[1] // 3, shape[2] - 1 if len(shape) > 2 else 0),
                   frame=(shape[3] - 1 if len(shape) > 3 else 0))
+            check_frame_time(f"written by phasecast: {written.name}", img, 1000.0 / shape[3])
 
         check_nifti2_written_by_phasecast(d)
 

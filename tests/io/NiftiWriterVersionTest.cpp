@@ -1,7 +1,9 @@
 // The NIfTI writer's two versions: NIfTI-2 (540-byte header, "n+2" magic, int64 dims) as asked
 // for, or by itself where a dimension is beyond NIfTI-1's int16 dim[] (32767); a 4D sequence keeps
-// its frame time (pixdim[4] in seconds, read back as its NIfTI-1 twin reads back) and rescale; an explicit NIfTI-1 of a grid too long for it
-// is refused with nothing left behind. Read back through our reader and checked in the header's
+// its frame time (pixdim[4] in seconds, xyzt_units mm and s, read back as frameTimeMs by either
+// version, .nii and .nii.gz; no frame time: no time unit, none read back) and rescale; a
+// left-handed grid's qform (qfac -1) places it alone in either version; an explicit NIfTI-1 of a
+// grid too long for it is refused with nothing left behind. Read back through our reader and checked in the header's
 // bytes, laid out as nifti2.h says (the grid itself through every orientation is in
 // GeometryRoundTripTest; nibabel's reading in tests/crosscheck/nibabel_crosscheck.py).
 #include "TestImages.h"
@@ -70,6 +72,7 @@ TEST(NiftiWriterVersion, Nifti2KeepsGridFramesTimingAndRescale) {
         EXPECT_EQ(at<std::int64_t>(h, 16 + 8 * 4), 3);                  // dim[4]: frames
         EXPECT_EQ(at<double>(h, 104), -1.0);                            // pixdim[0]: qfac
         EXPECT_NEAR(at<double>(h, 104 + 8 * 4), 0.040, 1e-12);          // pixdim[4]: seconds
+        EXPECT_EQ(at<std::int32_t>(h, 500), 2 | 8);                     // xyzt_units: mm, s
         EXPECT_EQ(at<std::int64_t>(h, 168), 544);                       // vox_offset
         // srow_x[3], srow_y[3]: the LPS origin in RAS.
         EXPECT_NEAR(at<double>(h, 400 + 24), 12.5, 1e-12);
@@ -86,8 +89,12 @@ TEST(NiftiWriterVersion, Nifti2KeepsGridFramesTimingAndRescale) {
         EXPECT_EQ(back.geometry.dims, grid.geometry.dims);
         EXPECT_NEAR(back.rescaleSlope, 0.5, 1e-12);
         EXPECT_NEAR(back.rescaleIntercept, -3.0, 1e-12);
-        // Read back as the NIfTI-1 file of the same sequence reads back (timing included).
-        EXPECT_EQ(back.frameTimeMs, one.frameTimeMs);
+        // Timing read back, as the NIfTI-1 file of the same sequence reads back (to float32's
+        // precision there).
+        EXPECT_NEAR(back.frameTimeMs, 40.0, 1e-9);
+        EXPECT_NEAR(one.frameTimeMs, 40.0, 1e-5);
+        EXPECT_EQ(back.phaseSource, fusion::PhaseSource::FileTiming);
+        EXPECT_EQ(one.phaseSource, fusion::PhaseSource::FileTiming);
         EXPECT_EQ(back.framePhases, one.framePhases);
         for (int c = 0; c < 3; ++c) {
             EXPECT_NEAR(back.geometry.origin[c], grid.geometry.origin[c], 1e-4);
@@ -101,18 +108,24 @@ TEST(NiftiWriterVersion, Nifti2KeepsGridFramesTimingAndRescale) {
     }
 }
 
-TEST(NiftiWriterVersion, Nifti2QformAloneGivesTheSameGrid) {
+TEST(NiftiWriterVersion, QformAloneGivesTheSameGrid) {
     // The reader takes the sform; a reader that takes the qform (sform_code 0) must land the same
-    // voxel at the same place: the header with its sform code cleared, read again.
-    const auto dir = scratchDir("nifti2-qform");
+    // voxel at the same place: the header with its sform code cleared (int32 at 348 in NIfTI-2,
+    // int16 at 254 in NIfTI-1), read again. Left-handed grids too: qfac -1 in both versions.
+    const auto dir = scratchDir("nifti-qform");
     dmat3 leftHanded = rotation(-0.4, 0.1, 1.2);
     leftHanded[2] = -leftHanded[2];
+    for (const io::NiftiVersion version : {io::NiftiVersion::Nifti1, io::NiftiVersion::Nifti2})
     for (const dmat3& direction : {rotation(-0.4, 0.1, 1.2), leftHanded}) {
+        const bool two = version == io::NiftiVersion::Nifti2;
+        SCOPED_TRACE(two ? "NIfTI-2" : "NIfTI-1");
         const fusion::VolumeSequence grid = markedGrid({4, 3, 5}, {1.5, 0.5, 2.0}, {3.0, -7.0, 11.0}, direction);
-        io::writeNifti(grid, dir / "q.nii", {}, io::Overwrite::Yes, io::NiftiVersion::Nifti2);
+        io::writeNifti(grid, dir / "q.nii", {}, io::Overwrite::Yes, version);
         std::string bytes = readBytes(dir / "q.nii");
-        const std::int32_t noSform = 0;
-        std::memcpy(bytes.data() + 348, &noSform, 4);
+        const double qfac = two ? at<double>(bytes, 104) : double(at<float>(bytes, 76));
+        EXPECT_EQ(qfac, glm::determinant(direction) < 0.0 ? -1.0 : 1.0);
+        if (two) std::memset(bytes.data() + 348, 0, 4);
+        else std::memset(bytes.data() + 254, 0, 2);
         writeBytes(dir / "qform-only.nii", bytes);
         const fusion::VolumeSequence back = io::readVolumeSequence(dir / "qform-only.nii");
         EXPECT_NE(back.readReport.path.find("qform"), std::string::npos) << back.readReport.path;
@@ -120,6 +133,43 @@ TEST(NiftiWriterVersion, Nifti2QformAloneGivesTheSameGrid) {
         EXPECT_LT(glm::distance(transformPoint(back.geometry.worldFromIndex(), dvec3(3, 2, 4)), corner), 1e-4);
         EXPECT_LT(glm::distance(back.geometry.origin, grid.geometry.origin), 1e-4);
     }
+}
+
+TEST(NiftiWriterVersion, FrameTimeRoundTripsThroughBothVersions) {
+    const auto dir = scratchDir("nifti-frame-time");
+    fusion::VolumeSequence timed = markedGrid({3, 4, 2}, {1, 1, 1}, {0, 0, 0}, dmat3(1.0), 4);
+    timed.frameTimeMs = 33.3;  // not exact in float32 seconds: NIfTI-1 keeps it to ~1e-6 ms
+    fusion::VolumeSequence untimed = timed;
+    untimed.frameTimeMs = 0.0;
+    for (const io::NiftiVersion version : {io::NiftiVersion::Nifti1, io::NiftiVersion::Nifti2})
+        for (const char* name : {"t.nii", "t.nii.gz"}) {
+            const bool two = version == io::NiftiVersion::Nifti2;
+            SCOPED_TRACE(std::string(two ? "NIfTI-2 " : "NIfTI-1 ") + name);
+            const std::string stem = two ? "v2-" : "v1-";
+            const auto file = dir / (stem + "timed-" + name);
+            io::writeNifti(timed, file, {}, io::Overwrite::Yes, version);
+            std::string h = headerBytes(file);
+            // xyzt_units (a char at 123 in NIfTI-1, an int32 at 500 in NIfTI-2): NIFTI_UNITS_MM |
+            // NIFTI_UNITS_SEC; pixdim[4] (float at 92, double at 136) in seconds.
+            EXPECT_EQ(two ? at<std::int32_t>(h, 500) : int(std::uint8_t(h.at(123))), 2 | 8);
+            EXPECT_NEAR(two ? at<double>(h, 136) : double(at<float>(h, 92)), 0.0333, 1e-8);
+            EXPECT_EQ(io::checkNiftiHeader(file).xyztUnits, 2 | 8);
+            fusion::VolumeSequence back = io::readVolumeSequence(file);
+            EXPECT_EQ(back.readReport.path.rfind(two ? "NIfTI-2" : "NIfTI-1", 0), 0u) << back.readReport.path;
+            EXPECT_NEAR(back.frameTimeMs, 33.3, two ? 1e-9 : 1e-5);
+            EXPECT_EQ(back.phaseSource, fusion::PhaseSource::FileTiming);
+            ASSERT_EQ(back.framePhases.size(), 4u);
+            for (std::size_t k = 0; k < 4; ++k) EXPECT_DOUBLE_EQ(back.framePhases[k], 0.25 * double(k));
+
+            // No frame time: mm alone, the time unit unknown, so none is read back.
+            const auto plain = dir / (stem + "untimed-" + name);
+            io::writeNifti(untimed, plain, {}, io::Overwrite::Yes, version);
+            h = headerBytes(plain);
+            EXPECT_EQ(two ? at<std::int32_t>(h, 500) : int(std::uint8_t(h.at(123))), 2);
+            back = io::readVolumeSequence(plain);
+            EXPECT_EQ(back.frameTimeMs, 0.0);
+            EXPECT_EQ(back.phaseSource, fusion::PhaseSource::EvenlySpaced);
+        }
 }
 
 TEST(NiftiWriterVersion, AutoTakesNifti1UntilADimensionExceedsItsInt16Limit) {
