@@ -122,7 +122,7 @@ TEST_F(SafeOutput, FullDiskRefusesMovieAndNiftiWithExit5AndLeavesNothing) {
         EXPECT_EQ(movie.exitCode, 5) << movie.output;
         EXPECT_NE(movie.output.find("beat.avi"), std::string::npos) << movie.output;
         EXPECT_TRUE(fs::is_empty(out)) << list(temporariesIn(out));
-        // NIfTI-1 through VTK, NIfTI-2 through phasecast's own header and zlib.
+        // Both NIfTI versions (one header writer, zlib for the voxels).
         for (const char* version : {"1", "2"}) {
             const ChildResult phantom = run("phantom --out " + quoted(out) + " --size 16 --phases 2 --nifti-version " + version, env);
             EXPECT_EQ(phantom.exitCode, 5) << "NIfTI-" << version << ": " << phantom.output;
