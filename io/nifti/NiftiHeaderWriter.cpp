@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace phasecast::io {
 
@@ -25,7 +26,7 @@ constexpr Layout Nifti2Layout{true, 4, 12, 14, 16, 104, 168, 176, 184, 500, 240,
 
 class HeaderBytes {
 public:
-    HeaderBytes(int version) : l_(version == 2 ? Nifti2Layout : Nifti1Layout), h_(niftiVoxOffset(version), '\0') {}
+    explicit HeaderBytes(int version) : l_(version == 2 ? Nifti2Layout : Nifti1Layout), h_(niftiVoxOffset(version), '\0') {}
     const Layout& layout() const { return l_; }
     // A float field (float32 in NIfTI-1, double in NIfTI-2), element i of an array at `offset`.
     void real(std::size_t offset, double value, int i = 0) {
