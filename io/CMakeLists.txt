@@ -14,9 +14,10 @@ pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 # phasecast_io_volumes: the volume files phasecast reads without VTK, OpenCV or GDCM (NIfTI,
 # MetaImage, NRRD, PLUS and Slicer sequences as volumes) with the helpers they share and their
 # dispatch (io/VolumeFileReader.h), so that the lean GPU binary phasecast-gpu can read a cine
-# and still carry only zlib and libdeflate. The nifti and meta folders belong to it whole, less
-# the NIfTI writer (VTK's); io/ itself less the full dispatch and what reads through it.
-set(PHASECAST_IO_VOLUME_HEAVY VolumeReader.cpp Describe.cpp nifti/NiftiWriter.cpp)
+# and still carry only zlib and libdeflate. The nifti and meta folders belong to it whole (the
+# NIfTI writer included: its header is our own); io/ itself less the full dispatch and what reads
+# through it.
+set(PHASECAST_IO_VOLUME_HEAVY VolumeReader.cpp Describe.cpp)
 file(GLOB PHASECAST_IO_VOLUME_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/nifti/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/meta/*.cpp)
 list(REMOVE_ITEM PHASECAST_IO_VOLUME_SOURCES ${PHASECAST_IO_VOLUME_HEAVY})
@@ -26,7 +27,7 @@ target_link_libraries(phasecast_io_volumes PUBLIC phasecast_fusion phasecast_out
                       PRIVATE ZLIB::ZLIB PkgConfig::LIBDEFLATE)
 
 # phasecast_io: everything (DICOM, VTK images, video and picture folders, PLUS tracked sequences,
-# scene files, the NIfTI writer) over phasecast_io_volumes; readVolumeSequence (io/VolumeReader.h)
+# scene files) over phasecast_io_volumes; readVolumeSequence (io/VolumeReader.h)
 # adds those formats to the lean dispatch.
 set(PHASECAST_IO_SOURCES ${PHASECAST_IO_VOLUME_HEAVY})
 foreach(family IN ITEMS dicom vtk video tracked scene)
