@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -12,41 +14,73 @@ namespace phasecast::fusion {
 
 namespace {
 
-// Min/max of one frame per brick, apron included: a sample at texture coordinate x reads
-// voxels floor(x*n - 0.5) and the next, so brick b (voxels [bB, bB+B)) can touch b*B-1 .. b*B+B.
-void frameBounds(const VolumeSequence& s, std::size_t frame, ivec3 bricks, ivec3 shape, std::vector<float>& lo,
+// Running min/max that ignores NaN (a float frame's NaN never widens a range).
+template <class T> struct Range {
+    T lo = std::numeric_limits<T>::has_infinity ? std::numeric_limits<T>::infinity() : std::numeric_limits<T>::max();
+    T hi = std::numeric_limits<T>::has_infinity ? -std::numeric_limits<T>::infinity() : std::numeric_limits<T>::lowest();
+    void add(T v) {
+        if (v < lo) lo = v;
+        if (v > hi) hi = v;
+    }
+    void add(const Range& r) {
+        if (r.lo < lo) lo = r.lo;
+        if (r.hi > hi) hi = r.hi;
+    }
+};
+
+// Voxels [bB, bB + B] of brick b along an axis of n voxels, clamped to the grid.
+inline int lastVoxel(int b, int B, int n) { return std::min(n - 1, b * B + B); }
+
+// Per-brick min/max of one frame in three separable passes: along x within each voxel row,
+// then along y over those, then along z, so every voxel is read once (plus the shared boundary
+// voxel), straight from the frame's typed buffer.
+template <class T>
+void frameBounds(const T* v, ivec3 d, ivec3 bricks, ivec3 B, ScalarType type, std::vector<float>& lo,
                  std::vector<float>& hi) {
-    const ivec3 d = s.geometry.dims;
-    lo.assign(std::size_t(bricks.x) * bricks.y * bricks.z, 1e30f);
-    hi.assign(lo.size(), -1e30f);
-    // First per voxel row: texel value, then spread into every brick whose apron covers it.
-    std::vector<float> row(std::size_t(d.x));
+    const std::size_t bx = std::size_t(bricks.x), by = std::size_t(bricks.y);
+    std::vector<Range<T>> rows(std::size_t(d.z) * d.y * bx);  // [z][y][bx]
+    for (std::size_t zy = 0; zy < std::size_t(d.z) * d.y; ++zy) {
+        const T* row = v + zy * std::size_t(d.x);
+        for (int b = 0; b < bricks.x; ++b) {
+            Range<T> r;
+            for (int x = b * B.x, e = lastVoxel(b, B.x, d.x); x <= e; ++x) r.add(row[x]);
+            rows[zy * bx + std::size_t(b)] = r;
+        }
+    }
+    std::vector<Range<T>> slabs(std::size_t(d.z) * by * bx);  // [z][by][bx]
     for (int z = 0; z < d.z; ++z)
-        for (int y = 0; y < d.y; ++y) {
-            const std::size_t base = (std::size_t(z) * d.y + y) * d.x;
-            for (int x = 0; x < d.x; ++x) {
-                const double raw = (s.value(frame, base + x) - s.rescaleIntercept) / s.rescaleSlope;
-                row[std::size_t(x)] = float(texelFromRaw(s.scalarType, raw));
-            }
-            // Bricks along an axis whose range [b*B - 1, b*B + B] holds coordinate c.
-            const auto span = [&](int c, int n, int B) {
-                const int a = c - B;
-                return std::pair{a <= 0 ? 0 : (a + B - 1) / B, std::min(n - 1, (c + 1) / B)};
-            };
-            const auto [bz0, bz1] = span(z, bricks.z, shape.z);
-            const auto [by0, by1] = span(y, bricks.y, shape.y);
-            for (int x = 0; x < d.x; ++x) {
-                const auto [bx0, bx1] = span(x, bricks.x, shape.x);
-                const float v = row[std::size_t(x)];
-                for (int bz = bz0; bz <= bz1; ++bz)
-                    for (int by = by0; by <= by1; ++by)
-                        for (int bx = bx0; bx <= bx1; ++bx) {
-                            const std::size_t i = (std::size_t(bz) * bricks.y + by) * bricks.x + bx;
-                            lo[i] = std::min(lo[i], v);
-                            hi[i] = std::max(hi[i], v);
-                        }
+        for (int b = 0; b < bricks.y; ++b) {
+            Range<T>* out = &slabs[(std::size_t(z) * by + std::size_t(b)) * bx];
+            for (int y = b * B.y, e = lastVoxel(b, B.y, d.y); y <= e; ++y) {
+                const Range<T>* in = &rows[(std::size_t(z) * d.y + std::size_t(y)) * bx];
+                for (std::size_t i = 0; i < bx; ++i) out[i].add(in[i]);
             }
         }
+    lo.assign(std::size_t(bricks.z) * by * bx, 0.0f);
+    hi.assign(lo.size(), 0.0f);
+    for (int b = 0; b < bricks.z; ++b)
+        for (std::size_t i = 0; i < by * bx; ++i) {
+            Range<T> r;
+            for (int z = b * B.z, e = lastVoxel(b, B.z, d.z); z <= e; ++z) r.add(slabs[std::size_t(z) * by * bx + i]);
+            const std::size_t k = std::size_t(b) * by * bx + i;
+            // Texels are a monotone function of the raw value: the raw range's ends bound them.
+            lo[k] = r.lo > r.hi ? 1.0f : float(texelFromRaw(type, double(r.lo)));
+            hi[k] = r.lo > r.hi ? -1.0f : float(texelFromRaw(type, double(r.hi)));
+        }
+}
+
+void frameBounds(const VolumeSequence& s, std::size_t frame, ivec3 bricks, ivec3 shape, std::vector<float>& lo,
+                 std::vector<float>& hi) {
+    const std::byte* p = s.frames[frame]->data();
+    const ivec3 d = s.geometry.dims;
+    // Frame buffers come from std::vector<std::byte> (operator new alignment): typed reads are aligned.
+    switch (s.scalarType) {
+    case ScalarType::UInt8: return frameBounds(reinterpret_cast<const std::uint8_t*>(p), d, bricks, shape, s.scalarType, lo, hi);
+    case ScalarType::Int8: return frameBounds(reinterpret_cast<const std::int8_t*>(p), d, bricks, shape, s.scalarType, lo, hi);
+    case ScalarType::UInt16: return frameBounds(reinterpret_cast<const std::uint16_t*>(p), d, bricks, shape, s.scalarType, lo, hi);
+    case ScalarType::Int16: return frameBounds(reinterpret_cast<const std::int16_t*>(p), d, bricks, shape, s.scalarType, lo, hi);
+    case ScalarType::Float32: return frameBounds(reinterpret_cast<const float*>(p), d, bricks, shape, s.scalarType, lo, hi);
+    }
 }
 
 }  // namespace
@@ -57,12 +91,18 @@ ivec3 BrickGrid::brickShape(const VolumeGeometry& g) {
     return shape;
 }
 
+ivec3 BrickGrid::brickCount(const VolumeGeometry& g) {
+    const ivec3 shape = brickShape(g);
+    ivec3 n;
+    for (int a = 0; a < 3; ++a) n[a] = std::max(1, (g.dims[a] - 1 + shape[a] - 1) / shape[a]);
+    return n;
+}
+
 BrickGrid BrickGrid::build(const VolumeSequence& s) {
     if (s.components != 1) throw std::invalid_argument("BrickGrid: scalar volumes only");
     BrickGrid g;
-    const ivec3 d = s.geometry.dims;
     g.shape_ = brickShape(s.geometry);
-    g.bricks_ = (d + g.shape_ - ivec3(1)) / g.shape_;
+    g.bricks_ = brickCount(s.geometry);
     g.lo_.resize(s.frameCount());
     g.hi_.resize(s.frameCount());
     std::atomic<std::size_t> next{0};
@@ -87,7 +127,7 @@ std::vector<std::uint8_t> BrickGrid::occupancy(dvec2 tfFromTexel, const std::vec
     std::vector<std::uint8_t> occ(bricksPerFrame() * frameCount(), 0);
     for (std::size_t f = 0; f < frameCount(); ++f)
         for (std::size_t b = 0; b < bricksPerFrame(); ++b) {
-            if (lo_[f][b] > hi_[f][b]) continue;  // no voxel (cannot happen for a full grid)
+            if (lo_[f][b] > hi_[f][b]) continue;  // only NaN voxels
             double u0 = entry(lo_[f][b]), u1 = entry(hi_[f][b]);
             if (u0 > u1) std::swap(u0, u1);
             const int i0 = std::max(0, int(std::floor(u0))), i1 = std::min(n - 1, int(std::ceil(u1)));

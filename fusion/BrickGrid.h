@@ -1,7 +1,10 @@
 // Empty-space skipping, the scene side: per frame of a volume sequence, the minimum and maximum
-// texel value (what the GPU's normalized texture reads) of each brick of voxels, taken over the
-// brick and a one-voxel apron so that every trilinear sample whose texture
-// coordinate lies in the brick is bounded by them. Built once per sequence (at upload), on
+// texel value (what the GPU's normalized texture reads) of each brick, so that every trilinear
+// sample whose texture coordinate lies in the brick is bounded by them. Bricks lie on the grid
+// of voxel centres: brick b along an axis of B voxels a brick spans voxel indices [bB, bB + B],
+// which are exactly the voxels a trilinear sample between those centres reads (no apron; the
+// first and last bricks also own the half voxel to the texture's edge, where clamping reads
+// the edge voxel). Built once per sequence (at upload) from the frames' typed buffers, on
 // worker threads. A brick's occupancy under a transfer function (does any texel value in its
 // range classify with non-zero opacity?) is recomputed only when the transfer function, the
 // layer opacity or the step changes, never per frame. Plain data: the GPU scene uploads the
@@ -18,10 +21,12 @@ namespace phasecast::fusion {
 class BrickGrid {
 public:
     // Bricks about this many mm on a side, at most MaxVoxels and at least one voxel along each
-    // axis: a stack of 10 mm slices (cine MR) gets one slice per brick, not eight.
+    // axis: a stack of 10 mm slices (cine MR) gets one slice interval per brick, not eight.
     static constexpr double TargetMm = 8.0;
     static constexpr int MaxVoxels = 8;
     static ivec3 brickShape(const VolumeGeometry& geometry);
+    // Bricks along each axis: ceil((dims - 1) / shape), at least one.
+    static ivec3 brickCount(const VolumeGeometry& geometry);
 
     BrickGrid() = default;
     // Scalar sequences only (colour volumes are not marched).

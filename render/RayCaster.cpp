@@ -155,7 +155,9 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
         if (const gl::Texture& occupancy = gpu.occupancy(v.layer)) {
             const ivec3 bricks = gpu.bricks(v.layer);
             occupancy.bind(GLuint(PC_UNIT_OCCUPANCY + i));
-            p.set(at("uBrickScale", i), glm::vec3(layer.sequence->geometry.dims) / glm::vec3(gpu.brickVoxels(v.layer)));
+            const glm::vec3 brickVoxels(gpu.brickVoxels(v.layer));
+            p.set(at("uBrickScale", i), glm::vec3(layer.sequence->geometry.dims) / brickVoxels);
+            p.set(at("uBrickOffset", i), 0.5f / brickVoxels);
             glProgramUniform3i(p.id(), p.location(at("uBricks", i)), bricks.x, bricks.y, bricks.z);
             glProgramUniform2i(p.id(), p.location(at("uOccupancyZ", i)), int(a.frame) * bricks.z, int(b.frame) * bricks.z);
         }

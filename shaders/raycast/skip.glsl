@@ -1,16 +1,18 @@
 // Empty-space skipping: each volume's bricks of voxels (fusion::BrickGrid::brickShape, about 8 mm
-// a side) carry an occupancy under the
-// current transfer function (fusion::BrickGrid, every frame stacked along z of one R8 texture).
-// Where no volume has an occupied brick at the ray's position, the march leaps to the first
-// sample past the nearest brick exit, keeping the samples of the full march's lattice, so the
-// picture changes only where a transparent brick is skipped. Brick bounds include a one-voxel
-// apron: a trilinear sample in an empty brick is transparent.
+// a side) carry an occupancy under the current transfer function (fusion::BrickGrid, every frame
+// stacked along z of one R8 texture). Where no volume has an occupied brick at the ray's
+// position, the march leaps to the first sample past the nearest brick exit, keeping the samples
+// of the full march's lattice, so the picture changes only where a transparent brick is skipped.
+// Bricks lie between voxel centres (brick coordinate = (tc * dims - 0.5) / brick voxels), so
+// a trilinear sample in a brick reads only the voxels its min/max range covers; the first and
+// last bricks along an axis reach to the texture's edge.
 #pragma once
 #include "bindings.glsl"
 
 #if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
 layout(binding = PC_UNIT_OCCUPANCY) uniform sampler3D uOccupancy[NUM_VOLUMES];
-uniform vec3 uBrickScale[NUM_VOLUMES];  // bricks per texture unit: dims / brick voxels
+uniform vec3 uBrickScale[NUM_VOLUMES];   // bricks per texture unit: dims / brick voxels
+uniform vec3 uBrickOffset[NUM_VOLUMES];  // 0.5 / brick voxels: brick = tc * scale - offset
 uniform ivec3 uBricks[NUM_VOLUMES];
 uniform ivec2 uOccupancyZ[NUM_VOLUMES];  // z offsets of frame a and frame b in the stack
 
@@ -34,10 +36,11 @@ bool occupiedAt(VolumeRay rays[NUM_VOLUMES], float t, out float known) {
             continue;
         }
         if (t > rays[i].span.y) continue;
-        vec3 tc = rays[i].origin + t * rays[i].dir;
-        ivec3 b = clamp(ivec3(floor(tc * uBrickScale[i])), ivec3(0), uBricks[i] - 1);
-        known = min(known, boxExit(rays[i].origin + t * rays[i].dir, rays[i].dir, vec3(b) / uBrickScale[i],
-                                   vec3(b + 1) / uBrickScale[i]) + t);
+        vec3 c = (rays[i].origin + t * rays[i].dir) * uBrickScale[i] - uBrickOffset[i];
+        ivec3 b = clamp(ivec3(floor(c)), ivec3(0), uBricks[i] - 1);
+        vec3 lo = mix(vec3(b), vec3(-1.0e30), equal(b, ivec3(0)));
+        vec3 hi = mix(vec3(b + 1), vec3(1.0e30), equal(b, uBricks[i] - 1));
+        known = min(known, t + boxExit(c, rays[i].dir * uBrickScale[i], lo, hi));
         occupied = occupied || texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].x), 0).r > 0.0;
 #ifdef TEMPORAL_BLEND
         if (((VOLUME_BLEND_MASK >> uint(i)) & 1u) != 0u) occupied = occupied || texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].y), 0).r > 0.0;

@@ -23,9 +23,11 @@ dvec3 markerAt(double phi) { return dvec3(-40.0 + 80.0 * phi, 0.0, 20.0 * std::s
 
 class PhaseBinding : public test::GlTest {};
 
-// Bytes of a sequence's brick-occupancy texture: one byte per brick per frame.
+// Bytes of a sequence's brick-occupancy texture: one byte per brick per frame, bricks between
+// voxel centres (dims - 1 intervals along an axis, brickShape of them a brick).
 std::size_t occupancyBytes(const fusion::VolumeGeometry& g, std::size_t frames) {
-    const ivec3 b = (g.dims + fusion::BrickGrid::brickShape(g) - 1) / fusion::BrickGrid::brickShape(g);
+    const ivec3 shape = fusion::BrickGrid::brickShape(g);
+    const ivec3 b = glm::max((g.dims - 1 + shape - 1) / shape, ivec3(1));
     return std::size_t(b.x) * b.y * b.z * frames;
 }
 
