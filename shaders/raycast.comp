@@ -61,23 +61,18 @@ void main() {
     }
 #endif
 #if NUM_PLANES > 0
-    PlaneHit hits[NUM_PLANES];
-    int hitCount = 0;
+    PlaneHits planeHits;
     for (int i = 0; i < NUM_PLANES; ++i) {
         PlaneHit h = intersectPlane(i, eye, dir);
-        if (h.t > 0.0 && survivesPlaneClipping(i, eye + h.t * dir)) {
-            // Insertion into the sorted list of hits (front to back).
-            int j = hitCount++;
-            while (j > 0 && hits[j - 1].t > h.t) {
-                hits[j] = hits[j - 1];
-                --j;
-            }
-            hits[j] = h;
+        bool hit = h.t > 0.0 && survivesPlaneClipping(i, eye + h.t * dir);
+        planeHits.t[i] = hit ? h.t : NO_PLANE_HIT;
+        planeHits.uv[i] = h.uv;
+        if (hit) {
             t0 = min(t0, h.t);
             t1 = max(t1, h.t);
         }
     }
-    int nextHit = 0;
+    float nextHit = nearestPlaneHit(planeHits);  // depth of the nearest plane not composited yet
 #endif
     t0 = max(t0, 0.0);
     clipInterval(eye, dir, t0, t1);
@@ -117,9 +112,9 @@ void main() {
             }
 #endif
 #if NUM_PLANES > 0
-            while (nextHit < hitCount && hits[nextHit].t <= t) {
-                compositeUnder(acc, shadePlane(hits[nextHit].index, hits[nextHit].uv));
-                ++nextHit;
+            while (nextHit <= t) {
+                compositeUnder(acc, takePlaneHit(planeHits, nextHit));
+                nextHit = nearestPlaneHit(planeHits);
             }
 #endif
 #if NUM_VOLUMES > 0
@@ -137,9 +132,9 @@ void main() {
     }
 #if NUM_PLANES > 0
     // Planes behind the last sample, or with no volume along the ray at all.
-    while (acc.a < uTermination && nextHit < hitCount) {
-        compositeUnder(acc, shadePlane(hits[nextHit].index, hits[nextHit].uv));
-        ++nextHit;
+    while (acc.a < uTermination && nextHit < NO_PLANE_HIT) {
+        compositeUnder(acc, takePlaneHit(planeHits, nextHit));
+        nextHit = nearestPlaneHit(planeHits);
     }
 #endif
 #ifdef PROJECTION

@@ -19,14 +19,13 @@ uniform vec2 uPlaneWindow[NUM_PLANES];   // gray' = gray * x + y
 uniform float uPlaneOpacity[NUM_PLANES];
 uniform int uPlaneColourMap[NUM_PLANES]; // -1 colour frame, 0 gray, 1 hot, 2 cool
 
-struct PlaneHit { float t; vec2 uv; int index; };
+struct PlaneHit { float t; vec2 uv; };
 
 // Parameter and frame coordinates where the ray meets plane i; t < 0 when it misses.
 PlaneHit intersectPlane(int i, vec3 o, vec3 d) {
     vec3 po = (uPlaneFromWorld[i] * vec4(o, 1.0)).xyz;
     vec3 pd = (uPlaneFromWorld[i] * vec4(d, 0.0)).xyz;
     PlaneHit h;
-    h.index = i;
     h.t = -1.0;
     h.uv = vec2(0.0);
     if (abs(pd.z) < 1e-12) return h;
@@ -45,9 +44,9 @@ vec3 colourMap(int map, float g) {
     return vec3(g);
 }
 
-// Colour and opacity of plane i at frame coordinates uv. The plane index comes from a per-ray
-// depth sort, so it is not dynamically uniform: GLSL 4.50 allows sampler arrays to be indexed
-// only with such expressions, hence the loop with a constant index per iteration.
+// Colour and opacity of plane i at frame coordinates uv. Sampler arrays are indexed through a
+// loop with a constant index per iteration, so that the fetch never depends on a per-ray value
+// (GLSL 4.50 allows only dynamically uniform sampler indices).
 vec4 shadePlane(int i, vec2 uv) {
     vec4 texel = vec4(0.0);
     for (int j = 0; j < NUM_PLANES; ++j) {
@@ -61,5 +60,34 @@ vec4 shadePlane(int i, vec2 uv) {
     if (uPlaneColourMap[i] < 0) return vec4(texel.rgb, texel.a * uPlaneOpacity[i]);
     vec3 rgb = colourMap(uPlaneColourMap[i], clamp(texel.r * uPlaneWindow[i].x + uPlaneWindow[i].y, 0.0, 1.0));
     return vec4(rgb, texel.g * uPlaneOpacity[i]);
+}
+
+// The ray's plane hits, kept per plane rather than as a list sorted per ray: a list indexed by
+// the per-ray order is dynamically indexed and lives in local memory (spills on NVIDIA). Here
+// every index is a loop counter over the constant NUM_PLANES, and the march takes the hits in
+// depth order by a running minimum. t is NO_PLANE_HIT where the ray misses the plane or the
+// hit has been composited.
+const float NO_PLANE_HIT = 1.0e30;
+struct PlaneHits { float t[NUM_PLANES]; vec2 uv[NUM_PLANES]; };
+
+float nearestPlaneHit(PlaneHits hits) {
+    float nearest = NO_PLANE_HIT;
+    for (int i = 0; i < NUM_PLANES; ++i) nearest = min(nearest, hits.t[i]);
+    return nearest;
+}
+
+// Colour of the nearest remaining hit (at `nearest`; the lowest plane index among equal depths,
+// as a stable sort orders them), which is then removed.
+vec4 takePlaneHit(inout PlaneHits hits, float nearest) {
+    vec4 c = vec4(0.0);
+    bool taken = false;
+    for (int i = 0; i < NUM_PLANES; ++i) {
+        if (!taken && hits.t[i] == nearest) {
+            c = shadePlane(i, hits.uv[i]);
+            hits.t[i] = NO_PLANE_HIT;
+            taken = true;
+        }
+    }
+    return c;
 }
 #endif
