@@ -246,9 +246,14 @@ RgbaImage RayCaster::render(const Scene& scene, const SceneFrame& frame, const G
 }
 
 std::uint64_t RayCaster::countSamples(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, ivec2 size) {
-    if (!counters_) counters_ = gl::Buffer::create(sizeof(std::uint32_t));
-    const std::uint32_t zero = 0;
-    counters_.write(&zero, sizeof zero);
+    return countMarch(scene, frame, gpu, size).samples;
+}
+
+RayCaster::MarchCounts RayCaster::countMarch(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
+                                             ivec2 size) {
+    std::uint32_t counts[3] = {0, 0, 0};  // the shader's Counters block (std430: three uints)
+    if (!counters_) counters_ = gl::Buffer::create(sizeof counts);
+    counters_.write(counts, sizeof counts);
     counters_.bindStorage(PC_BUFFER_COUNTERS);
     std::vector<std::string> defines = variantDefines(scene, frame, gpu);
     defines.push_back("COUNT_SAMPLES");
@@ -257,9 +262,8 @@ std::uint64_t RayCaster::countSamples(const Scene& scene, const SceneFrame& fram
     setUniforms(p, scene, frame, gpu, {{0, 0}, size});
     target.bindAsImage(PC_IMAGE_OUTPUT);
     p.dispatchCovering(size);
-    std::uint32_t samples = 0;
-    counters_.read(&samples, sizeof samples);
-    return samples;
+    counters_.read(counts, sizeof counts);
+    return {counts[0], counts[1], counts[2]};
 }
 
 }  // namespace phasecast::render

@@ -37,6 +37,13 @@ public:
     // frame as a deterministic number, the same on llvmpipe and on a GPU.
     std::uint64_t countSamples(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
                                ivec2 size);
+    // The same count with its parts: samples with non-zero opacity (composited; skipping that
+    // changes no pixel takes all of them) and brick look-ups (empty-space skipping's overhead).
+    // Projections (MIP/MinIP) count no visible samples.
+    struct MarchCounts {
+        std::uint64_t samples = 0, visibleSamples = 0, brickVisits = 0;
+    };
+    MarchCounts countMarch(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu, ivec2 size);
 
     // The #defines of the variant a scene frame needs.
     static std::vector<std::string> variantDefines(const fusion::Scene& scene, const fusion::SceneFrame& frame,

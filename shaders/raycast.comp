@@ -13,8 +13,10 @@
 layout(local_size_x = PC_TILE_X, local_size_y = PC_TILE_Y) in;
 layout(binding = PC_IMAGE_OUTPUT, rgba8) uniform writeonly image2D uOutput;
 #ifdef COUNT_SAMPLES
-// Volume samples taken, summed over the picture: a deterministic measure of work per frame.
-layout(std430, binding = PC_BUFFER_COUNTERS) buffer Counters { uint samplesTaken; };
+// Summed over the picture, deterministic measures of work per frame: volume samples taken, those
+// of them with non-zero opacity (what no lossless skipping can avoid), and brick look-ups of
+// empty-space skipping.
+layout(std430, binding = PC_BUFFER_COUNTERS) buffer Counters { uint samplesTaken; uint samplesVisible; uint brickVisits; };
 #endif
 #include "raycast/jitter.glsl"
 #include "raycast/clip.glsl"
@@ -83,7 +85,7 @@ void main() {
     startProjection(extremes);
 #endif
 #ifdef COUNT_SAMPLES
-    uint samples = 0u;
+    uint samples = 0u, visible = 0u, visits = 0u;
 #endif
     if (t0 < t1) {
 #ifdef JITTER
@@ -100,6 +102,9 @@ void main() {
             if (t > t1) break;
 #if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
             if (t >= occupiedUntil) {
+#ifdef COUNT_SAMPLES
+                ++visits;
+#endif
                 float known;
                 if (!occupiedAt(rays, t, known)) {
                     if (known > t1) break;
@@ -121,7 +126,11 @@ void main() {
 #ifdef PROJECTION
             projectVolumes(rays, t, extremes);
 #else
-            compositeUnder(acc, sampleVolumes(rays, t));
+            vec4 sampled = sampleVolumes(rays, t);
+            compositeUnder(acc, sampled);
+#ifdef COUNT_SAMPLES
+            if (sampled.a > 0.0) ++visible;
+#endif
 #endif
 #ifdef COUNT_SAMPLES
             ++samples;
@@ -142,6 +151,8 @@ void main() {
 #endif
 #ifdef COUNT_SAMPLES
     if (samples > 0u) atomicAdd(samplesTaken, samples);
+    if (visible > 0u) atomicAdd(samplesVisible, visible);
+    if (visits > 0u) atomicAdd(brickVisits, visits);
 #endif
     imageStore(uOutput, uViewportOrigin + pixel, vec4(acc.rgb + (1.0 - acc.a) * uBackground, 1.0));
 }

@@ -1,9 +1,11 @@
 // Empty-space skipping on real cardiac MR: every ACDC patient at the default transfer function
 // (fusion::sceneForVolume, as `phasecast render` sets it up) keeps its picture within 50 dB of
-// the unskipped march and never takes more samples. What it saves is printed: 1.02-1.23x on
-// these stacks, not the 3x issue 9 asks for. The samples are where the picture is: rays along
-// the 7-slice stack cross semi-opaque tissue in every 8 mm brick (also with bricks of 4 mm, or
-// with everything below 45 % of the window transparent: at most 1.33x).
+// the unskipped march, never takes more samples, and keeps every sample with non-zero opacity
+// (the skipped bricks were transparent). On the largest patient the unskipped march takes the
+// CPU reference's samples. What skipping saves is printed with its ceiling: at this transfer
+// function about half of the unskipped march's samples are visible (body tissue fills the
+// cropped field of view), so no lossless skipping can save more than 1.5-2.0x on these stacks;
+// the 8 mm bricks save 1.05-1.30x (docs/PERFORMANCE.md).
 #include "support/GlFixture.h"
 #include "support/ImageCompare.h"
 #include "support/TestData.h"
@@ -13,39 +15,95 @@
 #include "io/VolumeReader.h"
 #include "render/GpuScene.h"
 #include "render/RayCaster.h"
+#include "render/reference/CpuRayCaster.h"
+
+#include <algorithm>
 
 using namespace phasecast;
 
 namespace {
-class AcdcSkipping : public test::GlTest {};
-}  // namespace
 
-TEST_F(AcdcSkipping, EveryPatientKeepsItsPictureAndNeverTakesMoreSamples) {
-    PHASECAST_REQUIRE_DATA("mr-4d-acdc");
-    const ivec2 size{160, 160};
-    int patients = 0;
+class AcdcSkipping : public test::GlTest {};
+
+const ivec2 Size{160, 160};
+
+std::vector<std::filesystem::path> acdcFiles() {
+    std::vector<std::filesystem::path> files;
     for (const auto& entry : std::filesystem::directory_iterator(test::dataDir() / "mr-4d-acdc")) {
         const std::string id = entry.path().filename().string();
         const auto nii = entry.path() / (id + "_4d.nii.gz");
-        if (!std::filesystem::exists(nii)) continue;
+        if (std::filesystem::exists(nii)) files.push_back(nii);
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+fusion::Scene acdcScene(const std::filesystem::path& nii) {
+    return fusion::sceneForVolume(std::make_shared<fusion::VolumeSequence>(io::readVolumeSequence(nii)));
+}
+
+}  // namespace
+
+TEST_F(AcdcSkipping, EveryPatientKeepsItsPictureAndEveryVisibleSample) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc");
+    int patients = 0;
+    for (const auto& nii : acdcFiles()) {
+        const std::string id = nii.parent_path().filename().string();
         ++patients;
-        fusion::Scene scene = fusion::sceneForVolume(std::make_shared<fusion::VolumeSequence>(io::readVolumeSequence(nii)));
+        fusion::Scene scene = acdcScene(nii);
         render::GpuScene gpu;
         gpu.sync(scene);
         render::RayCaster caster;
         const fusion::SceneFrame frame = fusion::frameAt(scene, 0.0);
         scene.render.skipEmptySpace = false;
-        const std::uint64_t full = caster.countSamples(scene, frame, gpu, size);
-        const fusion::RgbaImage unskipped = caster.render(scene, frame, gpu, size);
+        const render::RayCaster::MarchCounts full = caster.countMarch(scene, frame, gpu, Size);
+        const fusion::RgbaImage unskipped = caster.render(scene, frame, gpu, Size);
         scene.render.skipEmptySpace = true;
-        const std::uint64_t skipped = caster.countSamples(scene, frame, gpu, size);
-        const fusion::RgbaImage picture = caster.render(scene, frame, gpu, size);
+        const render::RayCaster::MarchCounts skipped = caster.countMarch(scene, frame, gpu, Size);
+        const fusion::RgbaImage picture = caster.render(scene, frame, gpu, Size);
         const test::ImageDifference d = test::compareImages(picture, unskipped);
-        std::printf("[ SAMPLES  ] %s: %llu unskipped, %llu skipped (%.2fx fewer), %.1f dB\n", id.c_str(),
-                    (unsigned long long)full, (unsigned long long)skipped, double(full) / double(skipped), d.psnr);
-        EXPECT_LE(skipped, full) << id;
+        std::printf("[ SAMPLES  ] %s: %llu unskipped, %llu skipped (%.2fx fewer; %llu visible: at most %.2fx), "
+                    "%llu brick visits, %.1f dB\n",
+                    id.c_str(), (unsigned long long)full.samples, (unsigned long long)skipped.samples,
+                    double(full.samples) / double(skipped.samples), (unsigned long long)full.visibleSamples,
+                    double(full.samples) / double(full.visibleSamples), (unsigned long long)skipped.brickVisits, d.psnr);
+        EXPECT_LE(skipped.samples, full.samples) << id;
+        // Only transparent samples may be skipped: the visible ones, and hence the termination
+        // of every ray, stay the same.
+        EXPECT_EQ(skipped.visibleSamples, full.visibleSamples) << id;
         EXPECT_GE(d.psnr, 50.0) << id << " " << test::writeFailureImages("acdc-skip-" + id, picture, unskipped);
         EXPECT_GT(test::coveredFraction(picture), 0.05) << id << ": the heart must show";
     }
     EXPECT_GE(patients, 1);
+}
+
+TEST_F(AcdcSkipping, UnskippedMarchTakesTheReferenceSamplesOnTheLargestPatient) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc");
+    const auto files = acdcFiles();
+    if (files.empty()) GTEST_SKIP() << "no ACDC patient in " << test::dataDir() / "mr-4d-acdc";
+    // The largest: most voxels over all frames.
+    std::filesystem::path largest;
+    std::size_t most = 0;
+    for (const auto& nii : files) {
+        const fusion::VolumeSequence s = io::readVolumeSequence(nii);
+        if (s.geometry.voxelCount() * s.frameCount() > most) {
+            most = s.geometry.voxelCount() * s.frameCount();
+            largest = nii;
+        }
+    }
+    fusion::Scene scene = acdcScene(largest);
+    scene.render.skipEmptySpace = false;
+    const fusion::SceneFrame frame = fusion::frameAt(scene, 0.0);
+    std::uint64_t referenceSamples = 0;
+    render::reference::renderReference(scene, frame, Size, &referenceSamples);
+    render::GpuScene gpu;
+    gpu.sync(scene);
+    render::RayCaster caster;
+    const std::uint64_t gpuSamples = caster.countSamples(scene, frame, gpu, Size);
+    std::printf("[ SAMPLES  ] %s: march %llu, reference %llu\n", largest.filename().c_str(),
+                (unsigned long long)gpuSamples, (unsigned long long)referenceSamples);
+    EXPECT_GT(referenceSamples, 100000u);
+    // As on the phantom (EmptySpaceSkippingTest): float-vs-double termination may end a few
+    // rays one sample apart.
+    EXPECT_NEAR(double(gpuSamples), double(referenceSamples), 1e-4 * double(referenceSamples));
 }

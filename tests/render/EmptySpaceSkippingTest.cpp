@@ -55,11 +55,17 @@ TEST_F(EmptySpaceSkipping, SkippingCutsSamplesAndKeepsThePicture) {
     for (double phase : {0.0, fusion::PhantomEndSystole}) {
         const fusion::SceneFrame frame = fusion::frameAt(scene, phase);
         scene.render.skipEmptySpace = false;
-        const std::uint64_t full = caster.countSamples(scene, frame, gpu, Size);
+        const render::RayCaster::MarchCounts fullCounts = caster.countMarch(scene, frame, gpu, Size);
         const fusion::RgbaImage unskipped = caster.render(scene, frame, gpu, Size);
         scene.render.skipEmptySpace = true;
-        const std::uint64_t skipped = caster.countSamples(scene, frame, gpu, Size);
+        const render::RayCaster::MarchCounts skippedCounts = caster.countMarch(scene, frame, gpu, Size);
         const fusion::RgbaImage picture = caster.render(scene, frame, gpu, Size);
+        const std::uint64_t full = fullCounts.samples, skipped = skippedCounts.samples;
+        // Only transparent samples may be skipped: the visible ones stay, ray for ray.
+        EXPECT_EQ(skippedCounts.visibleSamples, fullCounts.visibleSamples);
+        EXPECT_GT(fullCounts.visibleSamples, 0u);
+        EXPECT_GT(skippedCounts.brickVisits, 0u);
+        EXPECT_EQ(fullCounts.brickVisits, 0u) << "the unskipped march looks up no brick";
         const fusion::RgbaImage reference = render::reference::renderReference(scene, frame, Size);
         std::printf("[ SAMPLES  ] phase %.2f: %llu unskipped, %llu skipped (%.2fx fewer)\n", phase,
                     (unsigned long long)full, (unsigned long long)skipped, double(full) / double(skipped));
