@@ -18,13 +18,14 @@ namespace {
 template <class T> struct Range {
     T lo = std::numeric_limits<T>::has_infinity ? std::numeric_limits<T>::infinity() : std::numeric_limits<T>::max();
     T hi = std::numeric_limits<T>::has_infinity ? -std::numeric_limits<T>::infinity() : std::numeric_limits<T>::lowest();
+    // std::min/max keep their first argument when the second is NaN.
     void add(T v) {
-        if (v < lo) lo = v;
-        if (v > hi) hi = v;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
     }
     void add(const Range& r) {
-        if (r.lo < lo) lo = r.lo;
-        if (r.hi > hi) hi = r.hi;
+        lo = std::min(lo, r.lo);
+        hi = std::max(hi, r.hi);
     }
 };
 
@@ -101,6 +102,7 @@ ivec3 BrickGrid::brickCount(const VolumeGeometry& g) {
 BrickGrid BrickGrid::build(const VolumeSequence& s) {
     if (s.components != 1) throw std::invalid_argument("BrickGrid: scalar volumes only");
     BrickGrid g;
+    g.dims_ = s.geometry.dims;
     g.shape_ = brickShape(s.geometry);
     g.bricks_ = brickCount(s.geometry);
     g.lo_.resize(s.frameCount());
@@ -134,6 +136,34 @@ std::vector<std::uint8_t> BrickGrid::occupancy(dvec2 tfFromTexel, const std::vec
             occ[f * bricksPerFrame() + b] = prefix[std::size_t(i1) + 1] - prefix[std::size_t(i0)] > 0 ? 255 : 0;
         }
     return occ;
+}
+
+std::vector<BrickGrid::BrickBox> BrickGrid::occupiedBoxes(const std::vector<std::uint8_t>& occupancy) const {
+    std::vector<BrickBox> boxes(frameCount());
+    for (std::size_t f = 0; f < frameCount(); ++f)
+        for (int z = 0; z < bricks_.z; ++z)
+            for (int y = 0; y < bricks_.y; ++y)
+                for (int x = 0; x < bricks_.x; ++x) {
+                    const std::size_t i = f * bricksPerFrame() + (std::size_t(z) * bricks_.y + y) * bricks_.x + x;
+                    if (!occupancy.at(i)) continue;
+                    BrickBox& b = boxes[f];
+                    const ivec3 at{x, y, z};
+                    const bool first = b.empty();
+                    b.lo = first ? at : glm::min(b.lo, at);
+                    b.hi = first ? at : glm::max(b.hi, at);
+                }
+    return boxes;
+}
+
+std::pair<dvec3, dvec3> BrickGrid::textureBox(const BrickBox& box) const {
+    dvec3 lo, hi;
+    for (int a = 0; a < 3; ++a) {
+        // Brick b starts at voxel centre bB: texture coordinate (bB + 0.5) / dims.
+        const double n = dims_[a], B = shape_[a];
+        lo[a] = box.lo[a] == 0 ? 0.0 : (box.lo[a] * B + 0.5) / n;
+        hi[a] = box.hi[a] == bricks_[a] - 1 ? 1.0 : ((box.hi[a] + 1) * B + 0.5) / n;
+    }
+    return {lo, hi};
 }
 
 }  // namespace phasecast::fusion

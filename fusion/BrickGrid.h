@@ -45,7 +45,19 @@ public:
     // `marchTable` (TransferFunction::marchTable, linearly interpolated as the march reads it).
     std::vector<std::uint8_t> occupancy(dvec2 tfFromTexel, const std::vector<glm::vec4>& marchTable) const;
 
+    // The occupied bricks of each frame (of an `occupancy()` result) as one box of brick indices,
+    // inclusive; empty where no brick of the frame is occupied.
+    struct BrickBox {
+        ivec3 lo{1, 1, 1}, hi{0, 0, 0};
+        bool empty() const { return lo.x > hi.x; }
+    };
+    std::vector<BrickBox> occupiedBoxes(const std::vector<std::uint8_t>& occupancy) const;
+    // The texture coordinates a non-empty box covers: the first and last bricks along an axis
+    // reach the texture's edges.
+    std::pair<dvec3, dvec3> textureBox(const BrickBox& box) const;
+
 private:
+    ivec3 dims_{0, 0, 0};
     ivec3 bricks_{0, 0, 0};
     ivec3 shape_{MaxVoxels, MaxVoxels, MaxVoxels};
     std::vector<std::vector<float>> lo_, hi_;  // [frame][brick]

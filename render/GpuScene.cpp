@@ -154,10 +154,23 @@ void GpuScene::syncOccupancy(const Scene& scene) {
         o.bricks = b;
         o.brickVoxels = grid.brickVoxels();
         o.texture = gl::Texture{};
+        o.boxes.clear();
         if (depth <= maxSide && b.x <= maxSide && b.y <= maxSide) {
+            const std::vector<std::uint8_t> occupied = grid.occupancy(tf, table);
             o.texture = gl::Texture::create3D(GL_R8, b.x, b.y, depth);
-            o.texture.upload3D(GL_RED, GL_UNSIGNED_BYTE, grid.occupancy(tf, table).data());
+            o.texture.upload3D(GL_RED, GL_UNSIGNED_BYTE, occupied.data());
             o.texture.setNearestClamp();
+            // Widened by a thousandth of a voxel so that rounding in the ray's box test never
+            // drops a sample at its face.
+            const glm::vec3 margin = 1e-3f / glm::vec3(layer.sequence->geometry.dims);
+            for (const BrickGrid::BrickBox& box : grid.occupiedBoxes(occupied)) {
+                if (box.empty()) {
+                    o.boxes.emplace_back(glm::vec3(1.0f), glm::vec3(0.0f));
+                    continue;
+                }
+                const auto [lo, hi] = grid.textureBox(box);
+                o.boxes.emplace_back(glm::vec3(lo) - margin, glm::vec3(hi) + margin);
+            }
         }
         o.table = std::move(table);
     }

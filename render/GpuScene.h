@@ -81,6 +81,11 @@ public:
     const gl::Texture& occupancy(std::size_t index) const { return occupancy_.at(index).texture; }
     ivec3 bricks(std::size_t index) const { return occupancy_.at(index).bricks; }
     ivec3 brickVoxels(std::size_t index) const { return occupancy_.at(index).brickVoxels; }
+    // Texture-coordinate box around the occupied bricks of one frame of layer `index`, a little
+    // widened (lossless to clip rays to); lo > hi where none is occupied.
+    std::pair<glm::vec3, glm::vec3> occupiedBox(std::size_t index, std::size_t frame) const {
+        return occupancy_.at(index).boxes.at(frame);
+    }
     // Bytes of texture memory held: frames plus transfer functions.
     std::size_t gpuBytes() const;
     // Frames uploaded since creation (a test checks that playback uploads nothing).
@@ -107,6 +112,7 @@ private:
         glm::dvec2 tfFromTexel{0.0};
         std::vector<glm::vec4> table;
         ivec3 bricks{0}, brickVoxels{1};
+        std::vector<std::pair<glm::vec3, glm::vec3>> boxes;  // per frame: occupiedBox
         gl::Texture texture;
     };
     void syncOccupancy(const fusion::Scene& scene);

@@ -10,6 +10,7 @@
 #include <epoxy/gl.h>
 
 #include <cmath>
+#include <tuple>
 
 namespace phasecast::render {
 
@@ -158,6 +159,15 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
             const glm::vec3 brickVoxels(gpu.brickVoxels(v.layer));
             p.set(at("uBrickScale", i), glm::vec3(layer.sequence->geometry.dims) / brickVoxels);
             p.set(at("uBrickOffset", i), 0.5f / brickVoxels);
+            // Rays are clipped to the box around both frames' occupied bricks; a far-away point
+            // where neither frame has one (the ray's span never reaches it).
+            auto [lo, hi] = gpu.occupiedBox(v.layer, a.frame);
+            const auto [loB, hiB] = gpu.occupiedBox(v.layer, b.frame);
+            if (lo.x > hi.x) std::tie(lo, hi) = std::pair{loB, hiB};
+            else if (loB.x <= hiB.x) std::tie(lo, hi) = std::pair{glm::min(lo, loB), glm::max(hi, hiB)};
+            if (lo.x > hi.x) lo = hi = glm::vec3(-10.0f);
+            p.set(at("uOccupiedLo", i), lo);
+            p.set(at("uOccupiedHi", i), hi);
             glProgramUniform3i(p.id(), p.location(at("uBricks", i)), bricks.x, bricks.y, bricks.z);
             glProgramUniform2i(p.id(), p.location(at("uOccupancyZ", i)), int(a.frame) * bricks.z, int(b.frame) * bricks.z);
         }

@@ -56,6 +56,9 @@ void main() {
     VolumeRay rays[NUM_VOLUMES];
     for (int i = 0; i < NUM_VOLUMES; ++i) {
         vec2 span = volumeInterval(i, eye, dir, rays[i]);
+#ifdef SKIP_EMPTY
+        rays[i].occupied = occupiedSpan(i, rays[i]);
+#endif
         if (span.x < span.y) {
             t0 = min(t0, span.x);
             t1 = max(t1, span.y);

@@ -15,6 +15,18 @@ uniform vec3 uBrickScale[NUM_VOLUMES];   // bricks per texture unit: dims / bric
 uniform vec3 uBrickOffset[NUM_VOLUMES];  // 0.5 / brick voxels: brick = tc * scale - offset
 uniform ivec3 uBricks[NUM_VOLUMES];
 uniform ivec2 uOccupancyZ[NUM_VOLUMES];  // z offsets of frame a and frame b in the stack
+// Texture-coordinate box around the occupied bricks of frames a and b (GpuScene::occupiedBox).
+uniform vec3 uOccupiedLo[NUM_VOLUMES];
+uniform vec3 uOccupiedHi[NUM_VOLUMES];
+
+// The part of volume i's span inside the box around its occupied bricks: the march leaps from
+// outside straight to it, with one brick look-up per ray instead of one per empty brick.
+vec2 occupiedSpan(int i, VolumeRay ray) {
+    vec3 inv = 1.0 / ray.dir;
+    vec3 a = (uOccupiedLo[i] - ray.origin) * inv, b = (uOccupiedHi[i] - ray.origin) * inv;
+    vec3 lo = min(a, b), hi = max(a, b);
+    return vec2(max(ray.span.x, max(lo.x, max(lo.y, lo.z))), min(ray.span.y, min(hi.x, min(hi.y, hi.z))));
+}
 
 // Parameter where the ray leaves the axis-aligned box [lo, hi] it is inside of.
 float boxExit(vec3 o, vec3 d, vec3 lo, vec3 hi) {
@@ -25,17 +37,19 @@ float boxExit(vec3 o, vec3 d, vec3 lo, vec3 hi) {
 }
 
 // Whether any volume's brick at parameter t is occupied, and where that stops being known:
-// the nearest exit of a current brick, or the entry of a volume the ray has not reached yet.
+// the nearest exit of a current brick, or the entry into a volume's occupied box the ray has
+// not reached yet.
 bool occupiedAt(VolumeRay rays[NUM_VOLUMES], float t, out float known) {
     bool occupied = false;
     known = 1.0e30;
     for (int i = 0; i < NUM_VOLUMES; ++i) {
-        if (rays[i].span.x >= rays[i].span.y) continue;  // the ray misses volume i
-        if (t < rays[i].span.x) {
-            known = min(known, rays[i].span.x);
+        vec2 span = rays[i].occupied;
+        if (span.x >= span.y) continue;  // the ray misses volume i's occupied bricks
+        if (t < span.x) {
+            known = min(known, span.x);
             continue;
         }
-        if (t > rays[i].span.y) continue;
+        if (t > span.y) continue;
         vec3 c = (rays[i].origin + t * rays[i].dir) * uBrickScale[i] - uBrickOffset[i];
         ivec3 b = clamp(ivec3(floor(c)), ivec3(0), uBricks[i] - 1);
         vec3 lo = mix(vec3(b), vec3(-1.0e30), equal(b, ivec3(0)));

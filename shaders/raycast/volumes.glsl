@@ -23,8 +23,18 @@ uniform vec2 uTfFromTexel[NUM_VOLUMES];  // transfer coordinate = texel * x + y
 uniform float uTransferRow[NUM_VOLUMES];  // texture row of the layer's transfer function
 
 // Per-ray: each volume's texture coordinate at t = 0 and its change per mm, the parameter
-// interval inside its texture box and its own clipping, and the headlight's half vector.
-struct VolumeRay { vec3 origin; vec3 dir; vec2 span; vec3 halfway; };
+// interval inside its texture box and its own clipping, and the headlight's half vector; with
+// SKIP_EMPTY also the part of the span inside the box around the occupied bricks
+// (raycast/skip.glsl).
+struct VolumeRay {
+    vec3 origin;
+    vec3 dir;
+    vec2 span;
+    vec3 halfway;
+#ifdef SKIP_EMPTY
+    vec2 occupied;
+#endif
+};
 
 #include "raycast/shading.glsl"
 

@@ -67,8 +67,9 @@ TEST_F(EmptySpaceSkipping, SkippingCutsSamplesAndKeepsThePicture) {
         EXPECT_GT(skippedCounts.brickVisits, 0u);
         EXPECT_EQ(fullCounts.brickVisits, 0u) << "the unskipped march looks up no brick";
         const fusion::RgbaImage reference = render::reference::renderReference(scene, frame, Size);
-        std::printf("[ SAMPLES  ] phase %.2f: %llu unskipped, %llu skipped (%.2fx fewer)\n", phase,
-                    (unsigned long long)full, (unsigned long long)skipped, double(full) / double(skipped));
+        std::printf("[ SAMPLES  ] phase %.2f: %llu unskipped, %llu skipped (%.2fx fewer; %llu visible), %llu brick visits\n",
+                    phase, (unsigned long long)full, (unsigned long long)skipped, double(full) / double(skipped),
+                    (unsigned long long)fullCounts.visibleSamples, (unsigned long long)skippedCounts.brickVisits);
         EXPECT_GE(double(full), 2.0 * double(skipped)) << "skipping should at least halve the samples";
         const test::ImageDifference vsFull = test::compareImages(picture, unskipped);
         const test::ImageDifference vsReference = test::compareImages(picture, reference);
