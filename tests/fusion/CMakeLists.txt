@@ -4,6 +4,7 @@ add_executable(phasecast_fusion_tests
   PhaseMappingTest.cpp
   GeometryTest.cpp
   TransferFunctionTest.cpp
+  BrickGridTest.cpp
   ViewsTest.cpp
   SimilarityMetricsTest.cpp
   RegistrationSamplesTest.cpp
