@@ -133,9 +133,12 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
         r.substitutedFrames = substituted;
         // Counted after the timing (the counting variant is slower): the mean over the phases
         // the mode cycles through, since the work per picture changes with the phase.
-        double counted = 0.0;
-        for (std::size_t k = 0; k < phases; ++k) counted += double(caster.countSamples(scene, showPhase(k), gpu, o.size));
-        r.countedSamples = counted / double(phases);
+        for (std::size_t k = 0; k < phases; ++k) {
+            const render::RayCaster::MarchCounts c = caster.countMarch(scene, showPhase(k), gpu, o.size);
+            r.countedSamples += double(c.samples) / double(phases);
+            r.visibleSamples += double(c.visibleSamples) / double(phases);
+            r.brickVisits += double(c.brickVisits) / double(phases);
+        }
         report.modes.push_back(r);
         std::fprintf(stderr, "  %-14s median GPU %.3f ms, wall %.3f ms (%.1f FPS), %.1f M samples%s\n", name.c_str(),
                      r.medianGpuMs, r.medianWallMs, r.fps, r.countedSamples * 1e-6,
@@ -190,6 +193,8 @@ nlohmann::json BenchReport::toJson() const {
              {"p90WallMs", m.p90WallMs}, {"fps", m.fps}, {"frames", m.frames}};
         if (m.countedSamples > 0) {
             e["countedSamples"] = m.countedSamples;
+            e["visibleSamples"] = m.visibleSamples;
+            e["brickVisits"] = m.brickVisits;
             e["gSamplesPerSecond"] = m.samplesPerSecond() * 1e-9;
             if (ceiling && ceiling->samplesPerSecond() > 0)
                 e["fractionOfCeiling"] = m.samplesPerSecond() / ceiling->samplesPerSecond();

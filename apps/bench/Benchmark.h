@@ -49,6 +49,10 @@ struct ModeResult {
     // Volume samples per picture, counted by the shader (mean over the phases the mode cycles
     // through); 0 where not counted (the VTK peer).
     double countedSamples = 0;
+    // Of those, the ones with non-zero opacity (what lossless skipping must keep), and the brick
+    // look-ups of empty-space skipping (its overhead): same means, RayCaster::countMarch.
+    double visibleSamples = 0;
+    double brickVisits = 0;
     double samplesPerSecond() const { return medianGpuMs > 0 ? countedSamples / (medianGpuMs * 1e-3) : 0.0; }
 };
 

@@ -45,6 +45,11 @@ TEST_F(BenchReportTest, ModesCarryCountedSamplesAndTheCeilingFraction) {
         EXPECT_LE(m.countedSamples, 1.01 * report.samplesPerFrame + 64 * 48) << m.mode;
         const nlohmann::json& e = j["modes"][m.mode];
         EXPECT_DOUBLE_EQ(e["countedSamples"].get<double>(), m.countedSamples);
+        EXPECT_DOUBLE_EQ(e["visibleSamples"].get<double>(), m.visibleSamples);
+        EXPECT_DOUBLE_EQ(e["brickVisits"].get<double>(), m.brickVisits);
+        EXPECT_GT(m.visibleSamples, 0.0) << m.mode;
+        EXPECT_LE(m.visibleSamples, m.countedSamples) << m.mode;
+        EXPECT_EQ(m.brickVisits, 0.0) << m.mode << ": this scene marches without skipping";
         EXPECT_NEAR(e["gSamplesPerSecond"].get<double>(), m.countedSamples / (m.medianGpuMs * 1e-3) * 1e-9, 1e-12);
         const double fraction = m.samplesPerSecond() / report.ceiling->samplesPerSecond();
         EXPECT_NEAR(e["fractionOfCeiling"].get<double>(), fraction, 1e-12);
