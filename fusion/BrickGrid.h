@@ -1,7 +1,10 @@
 // Empty-space skipping, the scene side: per frame of a volume sequence, the minimum and maximum
-// texel value (what the GPU's normalized texture reads) of each brick of voxels, taken over the
-// brick and a one-voxel apron so that every trilinear sample whose texture
-// coordinate lies in the brick is bounded by them. Built once per sequence (at upload), on
+// texel value (what the GPU's normalized texture reads) of each brick, so that every trilinear
+// sample whose texture coordinate lies in the brick is bounded by them. Bricks lie on the grid
+// of voxel centres: brick b along an axis of B voxels a brick spans voxel indices [bB, bB + B],
+// which are exactly the voxels a trilinear sample between those centres reads (no apron; the
+// first and last bricks also own the half voxel to the texture's edge, where clamping reads
+// the edge voxel). Built once per sequence (at upload) from the frames' typed buffers, on
 // worker threads. A brick's occupancy under a transfer function (does any texel value in its
 // range classify with non-zero opacity?) is recomputed only when the transfer function, the
 // layer opacity or the step changes, never per frame. Plain data: the GPU scene uploads the
@@ -18,10 +21,12 @@ namespace phasecast::fusion {
 class BrickGrid {
 public:
     // Bricks about this many mm on a side, at most MaxVoxels and at least one voxel along each
-    // axis: a stack of 10 mm slices (cine MR) gets one slice per brick, not eight.
+    // axis: a stack of 10 mm slices (cine MR) gets one slice interval per brick, not eight.
     static constexpr double TargetMm = 8.0;
     static constexpr int MaxVoxels = 8;
     static ivec3 brickShape(const VolumeGeometry& geometry);
+    // Bricks along each axis: ceil((dims - 1) / shape), at least one.
+    static ivec3 brickCount(const VolumeGeometry& geometry);
 
     BrickGrid() = default;
     // Scalar sequences only (colour volumes are not marched).
@@ -40,7 +45,19 @@ public:
     // `marchTable` (TransferFunction::marchTable, linearly interpolated as the march reads it).
     std::vector<std::uint8_t> occupancy(dvec2 tfFromTexel, const std::vector<glm::vec4>& marchTable) const;
 
+    // The occupied bricks of each frame (of an `occupancy()` result) as one box of brick indices,
+    // inclusive; empty where no brick of the frame is occupied.
+    struct BrickBox {
+        ivec3 lo{1, 1, 1}, hi{0, 0, 0};
+        bool empty() const { return lo.x > hi.x; }
+    };
+    std::vector<BrickBox> occupiedBoxes(const std::vector<std::uint8_t>& occupancy) const;
+    // The texture coordinates a non-empty box covers: the first and last bricks along an axis
+    // reach the texture's edges.
+    std::pair<dvec3, dvec3> textureBox(const BrickBox& box) const;
+
 private:
+    ivec3 dims_{0, 0, 0};
     ivec3 bricks_{0, 0, 0};
     ivec3 shape_{MaxVoxels, MaxVoxels, MaxVoxels};
     std::vector<std::vector<float>> lo_, hi_;  // [frame][brick]

@@ -10,6 +10,7 @@
 #include <epoxy/gl.h>
 
 #include <cmath>
+#include <tuple>
 
 namespace phasecast::render {
 
@@ -155,7 +156,18 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
         if (const gl::Texture& occupancy = gpu.occupancy(v.layer)) {
             const ivec3 bricks = gpu.bricks(v.layer);
             occupancy.bind(GLuint(PC_UNIT_OCCUPANCY + i));
-            p.set(at("uBrickScale", i), glm::vec3(layer.sequence->geometry.dims) / glm::vec3(gpu.brickVoxels(v.layer)));
+            const glm::vec3 brickVoxels(gpu.brickVoxels(v.layer));
+            p.set(at("uBrickScale", i), glm::vec3(layer.sequence->geometry.dims) / brickVoxels);
+            p.set(at("uBrickOffset", i), 0.5f / brickVoxels);
+            // Rays are clipped to the box around both frames' occupied bricks; a far-away point
+            // where neither frame has one (the ray's span never reaches it).
+            auto [lo, hi] = gpu.occupiedBox(v.layer, a.frame);
+            const auto [loB, hiB] = gpu.occupiedBox(v.layer, b.frame);
+            if (lo.x > hi.x) std::tie(lo, hi) = std::pair{loB, hiB};
+            else if (loB.x <= hiB.x) std::tie(lo, hi) = std::pair{glm::min(lo, loB), glm::max(hi, hiB)};
+            if (lo.x > hi.x) lo = hi = glm::vec3(-10.0f);
+            p.set(at("uOccupiedLo", i), lo);
+            p.set(at("uOccupiedHi", i), hi);
             glProgramUniform3i(p.id(), p.location(at("uBricks", i)), bricks.x, bricks.y, bricks.z);
             glProgramUniform2i(p.id(), p.location(at("uOccupancyZ", i)), int(a.frame) * bricks.z, int(b.frame) * bricks.z);
         }
@@ -244,9 +256,14 @@ RgbaImage RayCaster::render(const Scene& scene, const SceneFrame& frame, const G
 }
 
 std::uint64_t RayCaster::countSamples(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, ivec2 size) {
-    if (!counters_) counters_ = gl::Buffer::create(sizeof(std::uint32_t));
-    const std::uint32_t zero = 0;
-    counters_.write(&zero, sizeof zero);
+    return countMarch(scene, frame, gpu, size).samples;
+}
+
+RayCaster::MarchCounts RayCaster::countMarch(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
+                                             ivec2 size) {
+    std::uint32_t counts[3] = {0, 0, 0};  // the shader's Counters block (std430: three uints)
+    if (!counters_) counters_ = gl::Buffer::create(sizeof counts);
+    counters_.write(counts, sizeof counts);
     counters_.bindStorage(PC_BUFFER_COUNTERS);
     std::vector<std::string> defines = variantDefines(scene, frame, gpu);
     defines.push_back("COUNT_SAMPLES");
@@ -255,9 +272,8 @@ std::uint64_t RayCaster::countSamples(const Scene& scene, const SceneFrame& fram
     setUniforms(p, scene, frame, gpu, {{0, 0}, size});
     target.bindAsImage(PC_IMAGE_OUTPUT);
     p.dispatchCovering(size);
-    std::uint32_t samples = 0;
-    counters_.read(&samples, sizeof samples);
-    return samples;
+    counters_.read(counts, sizeof counts);
+    return {counts[0], counts[1], counts[2]};
 }
 
 }  // namespace phasecast::render

@@ -13,8 +13,10 @@
 layout(local_size_x = PC_TILE_X, local_size_y = PC_TILE_Y) in;
 layout(binding = PC_IMAGE_OUTPUT, rgba8) uniform writeonly image2D uOutput;
 #ifdef COUNT_SAMPLES
-// Volume samples taken, summed over the picture: a deterministic measure of work per frame.
-layout(std430, binding = PC_BUFFER_COUNTERS) buffer Counters { uint samplesTaken; };
+// Summed over the picture, deterministic measures of work per frame: volume samples taken, those
+// of them with non-zero opacity (what no lossless skipping can avoid), and brick look-ups of
+// empty-space skipping.
+layout(std430, binding = PC_BUFFER_COUNTERS) buffer Counters { uint samplesTaken; uint samplesVisible; uint brickVisits; };
 #endif
 #include "raycast/jitter.glsl"
 #include "raycast/clip.glsl"
@@ -54,6 +56,9 @@ void main() {
     VolumeRay rays[NUM_VOLUMES];
     for (int i = 0; i < NUM_VOLUMES; ++i) {
         vec2 span = volumeInterval(i, eye, dir, rays[i]);
+#ifdef SKIP_EMPTY
+        rays[i].occupied = occupiedSpan(i, rays[i]);
+#endif
         if (span.x < span.y) {
             t0 = min(t0, span.x);
             t1 = max(t1, span.y);
@@ -61,23 +66,18 @@ void main() {
     }
 #endif
 #if NUM_PLANES > 0
-    PlaneHit hits[NUM_PLANES];
-    int hitCount = 0;
+    PlaneHits planeHits;
     for (int i = 0; i < NUM_PLANES; ++i) {
         PlaneHit h = intersectPlane(i, eye, dir);
-        if (h.t > 0.0 && survivesPlaneClipping(i, eye + h.t * dir)) {
-            // Insertion into the sorted list of hits (front to back).
-            int j = hitCount++;
-            while (j > 0 && hits[j - 1].t > h.t) {
-                hits[j] = hits[j - 1];
-                --j;
-            }
-            hits[j] = h;
+        bool hit = h.t > 0.0 && survivesPlaneClipping(i, eye + h.t * dir);
+        planeHits.t[i] = hit ? h.t : NO_PLANE_HIT;
+        planeHits.uv[i] = h.uv;
+        if (hit) {
             t0 = min(t0, h.t);
             t1 = max(t1, h.t);
         }
     }
-    int nextHit = 0;
+    float nextHit = nearestPlaneHit(planeHits);  // depth of the nearest plane not composited yet
 #endif
     t0 = max(t0, 0.0);
     clipInterval(eye, dir, t0, t1);
@@ -88,7 +88,7 @@ void main() {
     startProjection(extremes);
 #endif
 #ifdef COUNT_SAMPLES
-    uint samples = 0u;
+    uint samples = 0u, visible = 0u, visits = 0u;
 #endif
     if (t0 < t1) {
 #ifdef JITTER
@@ -105,6 +105,9 @@ void main() {
             if (t > t1) break;
 #if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
             if (t >= occupiedUntil) {
+#ifdef COUNT_SAMPLES
+                ++visits;
+#endif
                 float known;
                 if (!occupiedAt(rays, t, known)) {
                     if (known > t1) break;
@@ -117,16 +120,20 @@ void main() {
             }
 #endif
 #if NUM_PLANES > 0
-            while (nextHit < hitCount && hits[nextHit].t <= t) {
-                compositeUnder(acc, shadePlane(hits[nextHit].index, hits[nextHit].uv));
-                ++nextHit;
+            while (nextHit <= t) {
+                compositeUnder(acc, takePlaneHit(planeHits, nextHit));
+                nextHit = nearestPlaneHit(planeHits);
             }
 #endif
 #if NUM_VOLUMES > 0
 #ifdef PROJECTION
             projectVolumes(rays, t, extremes);
 #else
-            compositeUnder(acc, sampleVolumes(rays, t));
+            vec4 sampled = sampleVolumes(rays, t);
+            compositeUnder(acc, sampled);
+#ifdef COUNT_SAMPLES
+            if (sampled.a > 0.0) ++visible;
+#endif
 #endif
 #ifdef COUNT_SAMPLES
             ++samples;
@@ -137,9 +144,9 @@ void main() {
     }
 #if NUM_PLANES > 0
     // Planes behind the last sample, or with no volume along the ray at all.
-    while (acc.a < uTermination && nextHit < hitCount) {
-        compositeUnder(acc, shadePlane(hits[nextHit].index, hits[nextHit].uv));
-        ++nextHit;
+    while (acc.a < uTermination && nextHit < NO_PLANE_HIT) {
+        compositeUnder(acc, takePlaneHit(planeHits, nextHit));
+        nextHit = nearestPlaneHit(planeHits);
     }
 #endif
 #ifdef PROJECTION
@@ -147,6 +154,8 @@ void main() {
 #endif
 #ifdef COUNT_SAMPLES
     if (samples > 0u) atomicAdd(samplesTaken, samples);
+    if (visible > 0u) atomicAdd(samplesVisible, visible);
+    if (visits > 0u) atomicAdd(brickVisits, visits);
 #endif
     imageStore(uOutput, uViewportOrigin + pixel, vec4(acc.rgb + (1.0 - acc.a) * uBackground, 1.0));
 }

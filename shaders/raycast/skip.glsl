@@ -1,18 +1,32 @@
 // Empty-space skipping: each volume's bricks of voxels (fusion::BrickGrid::brickShape, about 8 mm
-// a side) carry an occupancy under the
-// current transfer function (fusion::BrickGrid, every frame stacked along z of one R8 texture).
-// Where no volume has an occupied brick at the ray's position, the march leaps to the first
-// sample past the nearest brick exit, keeping the samples of the full march's lattice, so the
-// picture changes only where a transparent brick is skipped. Brick bounds include a one-voxel
-// apron: a trilinear sample in an empty brick is transparent.
+// a side) carry an occupancy under the current transfer function (fusion::BrickGrid, every frame
+// stacked along z of one R8 texture). Where no volume has an occupied brick at the ray's
+// position, the march leaps to the first sample past the nearest brick exit, keeping the samples
+// of the full march's lattice, so the picture changes only where a transparent brick is skipped.
+// Bricks lie between voxel centres (brick coordinate = (tc * dims - 0.5) / brick voxels), so
+// a trilinear sample in a brick reads only the voxels its min/max range covers; the first and
+// last bricks along an axis reach to the texture's edge.
 #pragma once
 #include "bindings.glsl"
 
 #if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
 layout(binding = PC_UNIT_OCCUPANCY) uniform sampler3D uOccupancy[NUM_VOLUMES];
-uniform vec3 uBrickScale[NUM_VOLUMES];  // bricks per texture unit: dims / brick voxels
+uniform vec3 uBrickScale[NUM_VOLUMES];   // bricks per texture unit: dims / brick voxels
+uniform vec3 uBrickOffset[NUM_VOLUMES];  // 0.5 / brick voxels: brick = tc * scale - offset
 uniform ivec3 uBricks[NUM_VOLUMES];
 uniform ivec2 uOccupancyZ[NUM_VOLUMES];  // z offsets of frame a and frame b in the stack
+// Texture-coordinate box around the occupied bricks of frames a and b (GpuScene::occupiedBox).
+uniform vec3 uOccupiedLo[NUM_VOLUMES];
+uniform vec3 uOccupiedHi[NUM_VOLUMES];
+
+// The part of volume i's span inside the box around its occupied bricks: the march leaps from
+// outside straight to it, with one brick look-up per ray instead of one per empty brick.
+vec2 occupiedSpan(int i, VolumeRay ray) {
+    vec3 inv = 1.0 / ray.dir;
+    vec3 a = (uOccupiedLo[i] - ray.origin) * inv, b = (uOccupiedHi[i] - ray.origin) * inv;
+    vec3 lo = min(a, b), hi = max(a, b);
+    return vec2(max(ray.span.x, max(lo.x, max(lo.y, lo.z))), min(ray.span.y, min(hi.x, min(hi.y, hi.z))));
+}
 
 // Parameter where the ray leaves the axis-aligned box [lo, hi] it is inside of.
 float boxExit(vec3 o, vec3 d, vec3 lo, vec3 hi) {
@@ -23,21 +37,24 @@ float boxExit(vec3 o, vec3 d, vec3 lo, vec3 hi) {
 }
 
 // Whether any volume's brick at parameter t is occupied, and where that stops being known:
-// the nearest exit of a current brick, or the entry of a volume the ray has not reached yet.
+// the nearest exit of a current brick, or the entry into a volume's occupied box the ray has
+// not reached yet.
 bool occupiedAt(VolumeRay rays[NUM_VOLUMES], float t, out float known) {
     bool occupied = false;
     known = 1.0e30;
     for (int i = 0; i < NUM_VOLUMES; ++i) {
-        if (rays[i].span.x >= rays[i].span.y) continue;  // the ray misses volume i
-        if (t < rays[i].span.x) {
-            known = min(known, rays[i].span.x);
+        vec2 span = rays[i].occupied;
+        if (span.x >= span.y) continue;  // the ray misses volume i's occupied bricks
+        if (t < span.x) {
+            known = min(known, span.x);
             continue;
         }
-        if (t > rays[i].span.y) continue;
-        vec3 tc = rays[i].origin + t * rays[i].dir;
-        ivec3 b = clamp(ivec3(floor(tc * uBrickScale[i])), ivec3(0), uBricks[i] - 1);
-        known = min(known, boxExit(rays[i].origin + t * rays[i].dir, rays[i].dir, vec3(b) / uBrickScale[i],
-                                   vec3(b + 1) / uBrickScale[i]) + t);
+        if (t > span.y) continue;
+        vec3 c = (rays[i].origin + t * rays[i].dir) * uBrickScale[i] - uBrickOffset[i];
+        ivec3 b = clamp(ivec3(floor(c)), ivec3(0), uBricks[i] - 1);
+        vec3 lo = mix(vec3(b), vec3(-1.0e30), equal(b, ivec3(0)));
+        vec3 hi = mix(vec3(b + 1), vec3(1.0e30), equal(b, uBricks[i] - 1));
+        known = min(known, t + boxExit(c, rays[i].dir * uBrickScale[i], lo, hi));
         occupied = occupied || texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].x), 0).r > 0.0;
 #ifdef TEMPORAL_BLEND
         if (((VOLUME_BLEND_MASK >> uint(i)) & 1u) != 0u) occupied = occupied || texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].y), 0).r > 0.0;
