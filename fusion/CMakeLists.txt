@@ -8,10 +8,12 @@ add_library(phasecast_fusion STATIC
   DefaultScene.cpp
   EchoModel.cpp
   FanDetection.cpp
+  FanHandles.cpp
   Landmarks.cpp
   Layout.cpp
   PhaseClock.cpp
   PhaseMapping.cpp
+  PoseDrag.cpp
   PlaneTexels.cpp
   Phantom.cpp
   RayPick.cpp

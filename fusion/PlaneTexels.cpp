@@ -83,7 +83,7 @@ std::string planeTexelKey(const PlaneLayer& layer) {
     std::string key = std::to_string(reinterpret_cast<std::uintptr_t>(layer.images.get())) + "/" + std::to_string(int(layer.sector));
     if (layer.sector == SectorMode::Fan) {
         const Sector& f = layer.fan;
-        for (double v : {f.apexPixel.x, f.apexPixel.y, f.halfAngleDegrees, f.nearMm, f.farMm}) key += "/" + std::to_string(v);
+        for (double v : {f.apexPixel.x, f.apexPixel.y, f.halfAngleDegrees, f.nearMm, f.farMm, f.tiltDegrees}) key += "/" + std::to_string(v);
     }
     return key;
 }

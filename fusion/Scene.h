@@ -112,6 +112,15 @@ struct PoseTracking {
     std::string world = "Reference";  // the coordinate frame the poses map into
 };
 
+// What the user gave a plane whose images carry no pixel scale or no cardiac timing of their
+// own (issue 11); io/UserCalibration.h applies it to the images as read.
+struct PlaneCalibration {
+    double mmPerPixel = 0.0;       // square pixels of this size; 0: the images' own scale
+    std::vector<int> rPeakFrames;  // frames of the images as read with an R peak, ascending
+    int beat = 0;                  // the marked beat that plays: 0 is from the first R peak to the second
+    bool any() const { return mmPerPixel > 0.0 || !rPeakFrames.empty(); }
+};
+
 struct PlaneLayer {
     std::string name;
     std::string source;
@@ -128,6 +137,10 @@ struct PlaneLayer {
     bool interpolateTime = false;
     Registration registration;
     LayerClipping clipping;
+    PlaneCalibration calibration;
+    // The images as read, when `calibration` made `images` from them (scaled, one beat); null
+    // otherwise.
+    std::shared_ptr<const VolumeSequence> sourceImages;
 };
 
 struct Scene {

@@ -48,9 +48,10 @@ bool Sector::contains(const PlanePose& pose, double i, double j) const {
     const double r = glm::length(mm);
     if (r < nearMm || r > farMm) return false;
     if (r == 0.0) return true;
-    // Angle from the beam's central direction (+v, down the image).
-    const double angle = std::atan2(std::abs(mm.x), mm.y) * 180.0 / 3.14159265358979323846;
-    return angle <= halfAngleDegrees;
+    // Angle from the beam's central direction (+v, down the image, turned by the tilt towards +u).
+    double angle = std::atan2(mm.x, mm.y) * 180.0 / 3.14159265358979323846 - tiltDegrees;
+    angle -= 360.0 * std::floor((angle + 180.0) / 360.0);  // into [-180, 180)
+    return std::abs(angle) <= halfAngleDegrees;
 }
 
 TrilinearSampler::TrilinearSampler(const VolumeSequence& sequence)

@@ -41,6 +41,9 @@ struct Sector {
     double halfAngleDegrees = 40.0;
     double nearMm = 0.0;
     double farMm = 1e9;  // clipped by the image anyway
+    // The fan's axis from the image's downward direction, towards +u (the fan's two edges are at
+    // tilt - halfAngle and tilt + halfAngle): a probe image need not be symmetric.
+    double tiltDegrees = 0.0;
     // Apex in pixel coordinates; x < 0 means the middle of the top edge.
     dvec2 apexPixel{-1.0, 0.0};
 

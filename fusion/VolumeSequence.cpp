@@ -49,6 +49,7 @@ const char* phaseSourceName(PhaseSource source) {
     case PhaseSource::Timestamps: return "timestamps with heart rate";
     case PhaseSource::AcdcInfo: return "ACDC Info.cfg (NbFrame, ED/ES)";
     case PhaseSource::Scene: return "scene file";
+    case PhaseSource::MarkedRPeaks: return "R peaks marked by the user";
     }
     return "?";
 }

@@ -39,7 +39,7 @@ struct VolumeGeometry {
 };
 
 // Where the frame phases came from, for `phasecast info`.
-enum class PhaseSource { EvenlySpaced, FileTiming, TriggerTime, Timestamps, AcdcInfo, Scene };
+enum class PhaseSource { EvenlySpaced, FileTiming, TriggerTime, Timestamps, AcdcInfo, Scene, MarkedRPeaks };
 const char* phaseSourceName(PhaseSource source);
 
 using FrameData = std::shared_ptr<const std::vector<std::byte>>;

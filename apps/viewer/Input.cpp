@@ -178,6 +178,10 @@ void onMouseButton(ViewerState& s, int button, int action, int mods) {
                          s.framebufferSize());
             return;
         }
+        // A handle, or Ctrl(+Shift)+drag in a slice view: the selected modality (or the fan) moves.
+        if (button == GLFW_MOUSE_BUTTON_LEFT && s.sceneReady &&
+            beginAdjustmentDrag(s, framebufferPixel(s, s.lastX, s.lastY), mods & GLFW_MOD_CONTROL, mods & GLFW_MOD_SHIFT))
+            return;
         // In a slice view the left button moves the world cursor (and drags it); the camera
         // belongs to the 3D view.
         if (button == GLFW_MOUSE_BUTTON_LEFT && s.sceneReady && clickSliceView(s, framebufferPixel(s, s.lastX, s.lastY))) {
@@ -196,6 +200,7 @@ void onMouseButton(ViewerState& s, int button, int action, int mods) {
             clickThreeDView(s, framebufferPixel(s, s.lastX, s.lastY));
         s.dragButton = -1;
         s.cursorDragSlot = -1;
+        endAdjustmentDrag(s);
     }
 }
 
@@ -203,6 +208,7 @@ void onCursor(ViewerState& s, double x, double y) {
     const double dx = x - s.lastX, dy = y - s.lastY;
     s.lastX = x;
     s.lastY = y;
+    if (s.sceneReady && moveAdjustmentDrag(s, framebufferPixel(s, x, y))) return;
     if (s.cursorDragSlot >= 0 && s.sceneReady) {
         clickSliceView(s, framebufferPixel(s, x, y));
         return;
@@ -245,7 +251,9 @@ const std::vector<Shortcut>& shortcuts() {
         {"V", "next layout: 1, 1x2, 2x2, 1+3, plane"},
         {"Right drag / wheel", "zoom"},
         {"Middle drag / Shift+left drag", "pan"},
-        {"Ctrl+left drag", "move the clip plane along its normal"},
+        {"Ctrl+left drag", "move the clip plane along its normal (3D view)"},
+        {"Ctrl+left drag in a slice view", "move the selected modality in the view's plane (or drag the square handle)"},
+        {"Ctrl+Shift+left drag in a slice view", "rotate the selected modality about the cursor (or drag the ring)"},
         {"Space", "play / pause"},
         {"Left / Right", "step one phase back / forward (pauses)"},
         {"Up / Down", "heart rate +5 / -5 bpm"},

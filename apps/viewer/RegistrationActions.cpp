@@ -9,6 +9,9 @@
 #include "fusion/FanDetection.h"
 #include "fusion/registration/PhaseRegistration.h"
 #include "io/InputError.h"
+#include "io/UserCalibration.h"
+#include "io/dicom/DicomReader.h"
+#include "io/dicom/DicomUltrasoundRegions.h"
 #include "io/VolumeReader.h"
 
 #include <cstdio>
@@ -16,6 +19,24 @@
 namespace phasecast::app {
 
 namespace fs = std::filesystem;
+
+namespace {
+// The 2D tissue region of a DICOM cine's Sequence of Ultrasound Regions (0018,6011): the one that
+// gives the pixel size, else the first 2D one; empty (the whole image) for other files.
+fusion::PixelBox ultrasoundRegionBox(const fs::path& file) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec) || !io::isDicomFile(file)) return {};
+    try {
+        const io::UltrasoundCineFields fields = io::readUltrasoundCineFields(file);
+        if (const auto r = io::calibratingRegion(fields.regions)) return r->bounds;
+        for (const io::UltrasoundRegion& r : fields.regions)
+            if (r.spatialFormat == 1) return r.bounds;
+    } catch (const io::InputError&) {
+        // A malformed region field: detect the fan over the whole image (the reader said why).
+    }
+    return {};
+}
+}  // namespace
 
 void addModality(ViewerState& s, const fs::path& file) {
     if (s.scene.volumes.empty()) throw io::InputError(file, "", "open a reference volume (the MR) before adding modalities");
@@ -27,18 +48,26 @@ void addModality(ViewerState& s, const fs::path& file) {
         fusion::PlaneLayer p;
         p.name = name;
         p.source = source;
-        // The fan from the pixels (the burnt-in text and ECG stay out); the non-zero rule otherwise.
-        if (const auto fan = fusion::detectFan(*seq)) {
+        // The fan from the pixels (the burnt-in text and ECG stay out), inside the DICOM
+        // ultrasound region where the file has one; the non-zero rule otherwise.
+        fusion::FanDetectionOptions options;
+        options.searchBox = ultrasoundRegionBox(file);
+        if (const auto fan = fusion::detectFan(*seq, options)) {
             p.sector = fusion::SectorMode::Fan;
             p.fan = fan->sector;
+            p.fan.tiltDegrees = fan->tiltDegrees;
         }
         p.images = std::move(seq);
         s.scene.planes.push_back(std::move(p));
+        // Where the scale came from (a warning when there is none: the calibration panel asks for it).
+        const fusion::PlaneLayer& added = s.scene.planes.back();
+        s.report("added " + name + "; " + io::pixelScaleNote(added), io::lacksPixelScale(added));
+        return;
     } else {
         fusion::Scene one = fusion::sceneForVolume(seq, name, source);
         s.scene.volumes.push_back(std::move(one.volumes[0]));
     }
-    s.report("added " + name + (calibrated ? "" : " (warning: no pixel size in the file, shown at 1 mm per pixel)"));
+    s.report("added " + name + (calibrated ? "" : " (warning: no voxel size in the file, shown at 1 mm per voxel)"));
 }
 
 void registerModality(ViewerState& s, std::size_t m, fusion::RegistrationMetric metric) {

@@ -1,6 +1,7 @@
 // What each scripted command does (the list and its syntax are in Script.cpp).
 #include "viewer/Modality.h"
 #include "viewer/Script.h"
+#include "viewer/Adjustment.h"
 
 #include "fusion/Clipping.h"
 #include "fusion/DefaultScene.h"
@@ -60,6 +61,7 @@ void ScriptRunner::step(ViewerState& s) {
     const ScriptCommand& c = commands_[next_++];
     const std::string& n = c.name;
     fusion::Scene& scene = s.scene;
+    if (runAdjustmentCommand(s, c)) return;  // drag, fan, scale, rpeak, beat (AdjustmentScript.cpp)
     if (n == "play") s.clock.play();
     else if (n == "pause") s.clock.pause();
     else if (n == "toggle") s.clock.toggle();
@@ -213,9 +215,9 @@ void ScriptRunner::step(ViewerState& s) {
         s.pendingGrab = c.args[0];
         s.pendingGrabOverwrite = overwriteFlag(c, 1);
     } else if (n == "panel") {
-        static const char* names[] = {"modalities", "playback", "camera", "views", "registration", "export", "help"};
+        static const char* names[] = {"modalities", "playback", "camera", "views", "registration", "calibration", "export", "help"};
         if (std::find(std::begin(names), std::end(names), c.args[0]) == std::end(names))
-            throw UsageError("--script: '" + c.text + "': expected modalities, playback, camera, views, registration, export or help");
+            throw UsageError("--script: '" + c.text + "': expected modalities, playback, camera, views, registration, calibration, export or help");
         if (c.args[0] == "help") s.showHelp = s.scrollToHelp = true;
         else s.openPanel = c.args[0];
     } else if (n == "layout") {

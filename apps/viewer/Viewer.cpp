@@ -268,6 +268,7 @@ int Viewer::run() {
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         if (s.showUi) drawPanels(s);
+        drawAdjustmentHandles(s);
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (!s.pendingGrab.empty()) grabWindow(s);

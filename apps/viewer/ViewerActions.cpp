@@ -2,6 +2,8 @@
 #include "viewer/Modality.h"
 #include "viewer/ViewerState.h"
 
+#include "fusion/PoseDrag.h"
+
 #include "fusion/CardiacEvents.h"
 #include "fusion/RayPick.h"
 #include "io/InputError.h"
@@ -180,34 +182,9 @@ void nudgeRegistration(ViewerState& s, std::size_t m, const dvec3& translationMm
     rotation = glm::rotate(rotation, glm::radians(rotationDegrees.x), dvec3(1, 0, 0));
     const dmat4 delta = glm::translate(dmat4(1.0), centre + translationMm) * rotation * glm::translate(dmat4(1.0), -centre);
 
-    if (allPhases) {
-        if (reg.isIdentity()) {
-            reg.phases = {0.0};
-            reg.referenceFromModality = {dmat4(1.0)};
-        }
-        for (dmat4& key : reg.referenceFromModality) key = delta * key;
-        return;
-    }
-    // One phase: make the registration per reference frame (keys at every reference frame's
-    // phase, keeping what it was), then change the key of the frame nearest the current phase.
-    const auto& phases = s.scene.referenceSequence()->framePhases;
-    fusion::Registration perFrame;
-    for (double phi : phases) {
-        perFrame.phases.push_back(phi);
-        perFrame.referenceFromModality.push_back(reg.at(phi));
-    }
-    // Keys are ascending (Registration::validate); frame phases normally are, sort to be sure.
-    std::vector<std::size_t> order(phases.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return phases[a] < phases[b]; });
-    fusion::Registration sorted;
-    for (std::size_t i : order) {
-        sorted.phases.push_back(perFrame.phases[i]);
-        sorted.referenceFromModality.push_back(perFrame.referenceFromModality[i]);
-    }
-    const std::size_t k = fusion::nearestFrame(sorted.phases, phase);
-    sorted.referenceFromModality[k] = delta * sorted.referenceFromModality[k];
-    reg = std::move(sorted);
+    // One phase: the key of the reference frame nearest the current phase (fusion/PoseDrag).
+    reg = fusion::movedRegistration(reg, delta, allPhases ? std::nullopt : std::optional<double>(phase),
+                                    s.scene.referenceSequence()->framePhases);
 }
 
 void saveRegistrationItk(ViewerState& s, std::size_t m, const fs::path& file, io::Overwrite overwrite) {

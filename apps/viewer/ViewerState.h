@@ -8,6 +8,7 @@
 #include "MovieExport.h"
 #include "annotations/AnnotatedView.h"
 #include "viewer/Landmarking.h"
+#include "viewer/Adjustment.h"
 #include "fusion/registration/IntensityRegistration.h"
 #include "viewer/SceneLoader.h"
 #include "viewer/Script.h"
@@ -102,6 +103,7 @@ struct ViewerState {
     std::unique_ptr<MovieExport> movie;
     std::unique_ptr<SceneLoader> loader;
     Landmarking landmarks;
+    Adjustment adjust;  // drags of the modality and the fan, the user's calibration (Adjustment.h)
     std::unique_ptr<ScriptRunner> script;
     std::filesystem::path pendingGrab;  // the window with its panels, after this frame
     io::Overwrite pendingGrabOverwrite = io::Overwrite::No;

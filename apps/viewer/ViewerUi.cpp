@@ -80,6 +80,7 @@ void drawPanels(ViewerState& s) {
         if (header("Camera, clip plane, crop box", "camera", false)) drawCameraPanel(s);
         if (header("Views and overlays", "views", false)) drawViewsPanel(s);
         if (header("Registration", "registration", false)) drawRegistrationPanel(s);
+        if (header("Calibration: scale, fan", "calibration", false)) drawCalibrationPanel(s);
         if (s.movie) ImGui::EndDisabled();
         if (header("Export and session", "export", bool(s.movie))) drawExportPanel(s);
         s.openPanel.clear();

@@ -51,6 +51,7 @@ void drawPlaybackPanel(ViewerState& s) {
     if (ImGui::SliderFloat("phase", &phase, 0.0f, 0.9999f, "%.3f")) scrubPhase(s, phase);
 
     drawCardiacEvents(s);
+    drawRPeakControls(s);  // cines without timing: R peaks marked here (Adjustment.h)
 
     // Timeline: a row of ED/ES marks, then one row per modality.
     const fusion::CardiacEventPhases events = fusion::cardiacEventPhases(s.scene);

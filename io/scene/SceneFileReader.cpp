@@ -3,6 +3,7 @@
 // is read, in order, with progress.
 #include "io/scene/SceneFile.h"
 #include "io/scene/SceneLandmarks.h"
+#include "io/scene/ScenePlaneCalibration.h"
 
 #include "bindings.glsl"
 
@@ -18,6 +19,7 @@
 #include "io/SourceSize.h"
 #include "io/tracked/TrackedSequenceReader.h"
 #include "io/VolumeReader.h"
+#include "io/UserCalibration.h"
 #include "io/output/InputRegistry.h"
 
 #include <algorithm>
@@ -219,6 +221,7 @@ void readPlane(JsonObject& o, Parsed& out) {
         layer.fan.halfAngleDegrees = fan->numberIn("halfAngleDegrees", layer.fan.halfAngleDegrees, 0.0, 90.0, true);
         layer.fan.nearMm = fan->numberIn("nearMm", layer.fan.nearMm, 0.0, 1e6);
         layer.fan.farMm = fan->numberIn("farMm", layer.fan.farMm, 0.0, 1e9, true);
+        layer.fan.tiltDegrees = fan->numberIn("tiltDegrees", layer.fan.tiltDegrees, -180.0, 180.0);
         if (!(layer.fan.farMm > layer.fan.nearMm)) fan->fail("farMm", "expected farMm > nearMm");
         fan->rejectUnknownKeys();
         if (o.has("sector") && o.choice("sector", "fan", {"fan"}) != "fan") o.fail("sector", "expected \"fan\" with a fan");
@@ -233,6 +236,7 @@ void readPlane(JsonObject& o, Parsed& out) {
     pending.framePhases = framePhasesOf(o);
     readRegistration(o, layer.registration, pending);
     readLayerClipping(o, layer.clipping);
+    readPlaneCalibration(o, layer.calibration);
     o.rejectUnknownKeys();
     out.scene.planes.push_back(std::move(layer));
     out.loads.push_back(std::move(pending));
@@ -450,6 +454,18 @@ Scene readScene(const fs::path& file, const Progress& progress) {
             loadPlane(layer, pending, file, sub);
             if (!pending.registrationFiles.empty())
                 layer.registration = registrationFromFiles(pending, layer.registration, file);
+        }
+    }
+    // The user's scale and R peaks, once the reference (whose end-diastole R lands on) is read.
+    const double rPhase = rPeakTargetPhase(parsed.scene);
+    for (const PendingLoad& pending : parsed.loads) {
+        PlaneLayer& layer = parsed.scene.planes[pending.layer];
+        if (pending.isVolume || !layer.calibration.any()) continue;
+        try {
+            applyPlaneCalibration(layer, rPhase);
+        } catch (const std::invalid_argument& e) {
+            const bool timing = !layer.calibration.rPeakFrames.empty();
+            throw InputError(file, pending.pointer + (timing ? "/rPeakFrames" : "/mmPerPixel"), e.what());
         }
     }
     if (!parsed.hasCamera) parsed.scene.camera = fittedCamera(parsed.scene);

@@ -2,6 +2,7 @@
 // sources relative to the scene file's folder, numbers with enough digits to read back exactly.
 #include "io/scene/SceneFile.h"
 #include "io/scene/SceneLandmarks.h"
+#include "io/scene/ScenePlaneCalibration.h"
 
 #include "io/InputError.h"
 #include "io/JsonFields.h"
@@ -105,8 +106,9 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
         o["sector"] = p.sector == SectorMode::All ? "all" : p.sector == SectorMode::Fan ? "fan" : "nonzero";
         if (p.sector == SectorMode::Fan)
             o["fan"] = {{"apexPixel", {p.fan.apexPixel.x, p.fan.apexPixel.y}}, {"halfAngleDegrees", p.fan.halfAngleDegrees},
-                        {"nearMm", p.fan.nearMm}, {"farMm", p.fan.farMm}};
+                        {"nearMm", p.fan.nearMm}, {"farMm", p.fan.farMm}, {"tiltDegrees", p.fan.tiltDegrees}};
         writeLayerClipping(o, p.clipping);
+        writePlaneCalibration(o, p.calibration);
         modalities.push_back(o);
     }
     root["modalities"] = modalities;

@@ -5,6 +5,8 @@ add_executable(phasecast_fusion_tests
   GeometryTest.cpp
   TransferFunctionTest.cpp
   ViewsTest.cpp
+  PoseDragTest.cpp
+  FanHandlesTest.cpp
   SimilarityMetricsTest.cpp
   RegistrationSamplesTest.cpp
 )

@@ -1,0 +1,176 @@
+// The user's calibration of ultrasound planes in the viewer (Adjustment.h): the pixel size or
+// image depth of a plane without a scale, R peaks marked on the cine's frames and the beat that
+// plays; the panel that shows where each plane's scale and timing come from.
+#include "viewer/Adjustment.h"
+
+#include "viewer/Modality.h"
+#include "viewer/ViewerState.h"
+
+#include "Options.h"
+#include "fusion/PhaseMapping.h"
+#include "io/InputError.h"
+#include "io/UserCalibration.h"
+#include "io/scene/ScenePlaneCalibration.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace phasecast::app {
+
+namespace {
+
+fusion::PlaneLayer& planeOf(ViewerState& s, std::size_t m) {
+    const ModalityRef ref = modalityAt(s.scene, m);
+    if (m >= modalityCount(s.scene) || !ref.plane) throw UsageError("modality " + std::to_string(m) + " is not an ultrasound plane");
+    return s.scene.planes[ref.index];
+}
+
+// Applies the plane's calibration; a value that does not fit is refused and the old one kept.
+void apply(ViewerState& s, fusion::PlaneLayer& p, const fusion::PlaneCalibration& before) {
+    try {
+        io::applyPlaneCalibration(p, io::rPeakTargetPhase(s.scene));
+    } catch (const std::invalid_argument& e) {
+        p.calibration = before;
+        io::applyPlaneCalibration(p, io::rPeakTargetPhase(s.scene));
+        throw io::InputError(p.name, "", e.what());
+    }
+}
+
+// The frame of the images as read that the plane shows now.
+int sourceFrameShown(const ViewerState& s, const fusion::PlaneLayer& p, std::size_t plane) {
+    std::size_t shown = 0;
+    for (const fusion::PlaneAtPhase& a : s.currentFrame().planes)
+        if (a.layer == plane) shown = a.frames.weight < 0.5 ? a.frames.a : a.frames.b;
+    const fusion::VolumeSequence* read = io::imagesAsRead(p);
+    const auto& peaks = p.calibration.rPeakFrames;
+    if (peaks.empty()) return int(shown);
+    const std::vector<std::size_t> beat = io::markedBeatFrames(int(read->frameCount()), peaks, p.calibration.beat);
+    return int(beat.at(std::min(shown, beat.size() - 1)));
+}
+
+bool timingFromUser(const fusion::PlaneLayer& p) {
+    const fusion::VolumeSequence* read = io::imagesAsRead(p);
+    return read && read->frameCount() > 1 && p.worldFromImage.size() <= 1 && !p.tracking.enabled &&
+           (read->phaseSource == fusion::PhaseSource::EvenlySpaced || !p.calibration.rPeakFrames.empty());
+}
+
+}  // namespace
+
+void setPixelSize(ViewerState& s, std::size_t m, double mmPerPixel) {
+    fusion::PlaneLayer& p = planeOf(s, m);
+    if (!(mmPerPixel >= 0.0 && mmPerPixel < 1000.0)) throw io::InputError(p.name, "mm per pixel", "expected a pixel size in (0, 1000) mm, or 0 for the file's");
+    const fusion::PlaneCalibration before = p.calibration;
+    p.calibration.mmPerPixel = mmPerPixel;
+    apply(s, p, before);
+    s.report(io::pixelScaleNote(p), io::lacksPixelScale(p));
+}
+
+void markRPeak(ViewerState& s, std::size_t m, std::optional<int> frame) {
+    fusion::PlaneLayer& p = planeOf(s, m);
+    const int k = frame ? *frame : sourceFrameShown(s, p, modalityAt(s.scene, m).index);
+    const fusion::PlaneCalibration before = p.calibration;
+    auto& peaks = p.calibration.rPeakFrames;
+    if (std::find(peaks.begin(), peaks.end(), k) == peaks.end()) {
+        peaks.push_back(k);
+        std::sort(peaks.begin(), peaks.end());
+    }
+    // The beat that played stays the one played where it still exists.
+    p.calibration.beat = std::clamp(p.calibration.beat, 0, std::max(0, int(peaks.size()) - 2));
+    apply(s, p, before);
+    s.report(p.name + ": R peak at frame " + std::to_string(k) + " (" + std::to_string(peaks.size()) + " marked, beat " +
+             std::to_string(p.calibration.beat) + " plays)");
+}
+
+void clearRPeaks(ViewerState& s, std::size_t m) {
+    fusion::PlaneLayer& p = planeOf(s, m);
+    const fusion::PlaneCalibration before = p.calibration;
+    p.calibration.rPeakFrames.clear();
+    p.calibration.beat = 0;
+    apply(s, p, before);
+    s.report(p.name + ": R peaks cleared, frames evenly spaced over one cycle again");
+}
+
+void chooseBeat(ViewerState& s, std::size_t m, int beat) {
+    fusion::PlaneLayer& p = planeOf(s, m);
+    const fusion::PlaneCalibration before = p.calibration;
+    p.calibration.beat = beat;
+    apply(s, p, before);
+    s.report(p.name + ": beat " + std::to_string(beat) + " plays");
+}
+
+void drawCalibrationPanel(ViewerState& s) {
+    if (s.scene.planes.empty()) {
+        ImGui::TextDisabled("no ultrasound plane");
+        return;
+    }
+    for (std::size_t i = 0; i < s.scene.planes.size(); ++i) {
+        fusion::PlaneLayer& p = s.scene.planes[i];
+        if (!p.images) continue;
+        const std::size_t m = s.scene.volumes.size() + i;
+        ImGui::PushID(int(i));
+        ImGui::Separator();
+        ImGui::TextUnformatted(p.name.c_str());
+        ImGui::PushTextWrapPos(0.0f);
+        if (io::lacksPixelScale(p)) ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%s", io::pixelScaleNote(p).c_str());
+        else ImGui::TextDisabled("%s", io::pixelScaleNote(p).c_str());
+        ImGui::PopTextWrapPos();
+        const int rows = p.images->geometry.dims.y;
+        ImGui::SetNextItemWidth(90);
+        ImGui::InputFloat("mm per pixel", &s.adjust.mmPerPixel, 0.0f, 0.0f, "%.4f");
+        ImGui::SameLine();
+        if (ImGui::Button("set##mm")) guarded(s, [&] { setPixelSize(s, m, s.adjust.mmPerPixel); });
+        ImGui::SetNextItemWidth(90);
+        ImGui::InputFloat("image depth (mm)", &s.adjust.depthMm, 0.0f, 0.0f, "%.1f");
+        ImGui::SameLine();
+        // Depth = rows x mm per pixel: the depth the scanner shows on its ruler.
+        if (ImGui::Button("set##depth")) guarded(s, [&] { setPixelSize(s, m, double(s.adjust.depthMm) / std::max(rows, 1)); });
+        if (p.calibration.mmPerPixel > 0.0) {
+            ImGui::SameLine();
+            if (ImGui::Button("file's scale")) guarded(s, [&] { setPixelSize(s, m, 0.0); });
+        }
+        if (p.sector == fusion::SectorMode::Fan) {
+            ImGui::Text("fan: apex (%.0f, %.0f) px, edges %.1f / %.1f deg, %.1f - %s mm", fusion::fanApex(p.fan, {p.images->geometry.dims.x, rows}).x,
+                        fusion::fanApex(p.fan, {p.images->geometry.dims.x, rows}).y, fusion::leftEdgeDegrees(p.fan),
+                        fusion::rightEdgeDegrees(p.fan), p.fan.nearMm, p.fan.farMm > 1e8 ? "edge" : std::to_string(int(p.fan.farMm)).c_str());
+        }
+        ImGui::PopID();
+    }
+    ImGui::Checkbox("edit the fan with handles in plane views", &s.adjust.editFan);
+    ImGui::Checkbox("move / rotate handles in slice views", &s.adjust.handles);
+    ImGui::TextDisabled("drag the square to move the selected modality, the ring to rotate it about the cursor;\n"
+                        "or Ctrl+drag (move), Ctrl+Shift+drag (rotate) anywhere in a slice view");
+}
+
+// The R-peak row of the playback panel: for each cine without timing of its own.
+void drawRPeakControls(ViewerState& s) {
+    for (std::size_t i = 0; i < s.scene.planes.size(); ++i) {
+        fusion::PlaneLayer& p = s.scene.planes[i];
+        if (!timingFromUser(p)) continue;
+        const std::size_t m = s.scene.volumes.size() + i;
+        const int n = int(io::imagesAsRead(p)->frameCount());
+        ImGui::PushID(int(1000 + i));
+        const auto& peaks = p.calibration.rPeakFrames;
+        if (peaks.empty()) {
+            ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%s: no frame times or R waves: mark the R peak(s)", p.name.c_str());
+        } else {
+            std::string list;
+            for (int k : peaks) list += (list.empty() ? "" : ", ") + std::to_string(k);
+            ImGui::Text("%s: R at frame %s of %d", p.name.c_str(), list.c_str(), n);
+        }
+        if (ImGui::Button("mark R here")) guarded(s, [&] { markRPeak(s, m, std::nullopt); });
+        ImGui::SameLine();
+        if (!peaks.empty() && ImGui::Button("clear R")) guarded(s, [&] { clearRPeaks(s, m); });
+        const int beats = io::markedBeatCount(n, peaks);
+        if (beats > 1) {
+            ImGui::SameLine();
+            int beat = p.calibration.beat;
+            ImGui::SetNextItemWidth(80);
+            if (ImGui::SliderInt("beat", &beat, 0, beats - 1)) guarded(s, [&] { chooseBeat(s, m, beat); });
+        }
+        ImGui::PopID();
+    }
+}
+
+}  // namespace phasecast::app
