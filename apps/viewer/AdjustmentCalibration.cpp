@@ -7,6 +7,7 @@
 #include "viewer/ViewerState.h"
 
 #include "Options.h"
+#include "fusion/FanDetection.h"
 #include "fusion/PhaseMapping.h"
 #include "io/InputError.h"
 #include "io/UserCalibration.h"
@@ -53,7 +54,8 @@ int sourceFrameShown(const ViewerState& s, const fusion::PlaneLayer& p, std::siz
 bool timingFromUser(const fusion::PlaneLayer& p) {
     const fusion::VolumeSequence* read = io::imagesAsRead(p);
     return read && read->frameCount() > 1 && p.worldFromImage.size() <= 1 && !p.tracking.enabled &&
-           (read->phaseSource == fusion::PhaseSource::EvenlySpaced || !p.calibration.rPeakFrames.empty());
+           (read->phaseSource == fusion::PhaseSource::EvenlySpaced || read->phaseSource == fusion::PhaseSource::FileTiming ||
+            !p.calibration.rPeakFrames.empty());
 }
 
 }  // namespace
@@ -130,6 +132,14 @@ void drawCalibrationPanel(ViewerState& s) {
             ImGui::SameLine();
             if (ImGui::Button("file's scale")) guarded(s, [&] { setPixelSize(s, m, 0.0); });
         }
+        if (ImGui::Button(p.sector == fusion::SectorMode::Fan ? "detect the fan again" : "detect the fan")) {
+            // From the frames as read (fusion/FanDetection); the whole image when nothing varies.
+            const auto fan = fusion::detectFan(*io::imagesAsRead(p));
+            p.sector = fusion::SectorMode::Fan;
+            p.fan = fan ? fan->sector : fusion::Sector{};
+            if (fan) p.fan.tiltDegrees = fan->tiltDegrees;
+            s.report(p.name + (fan ? ": fan detected" : ": no fan found in the frames; the fan covers the image"));
+        }
         if (p.sector == fusion::SectorMode::Fan) {
             ImGui::Text("fan: apex (%.0f, %.0f) px, edges %.1f / %.1f deg, %.1f - %s mm", fusion::fanApex(p.fan, {p.images->geometry.dims.x, rows}).x,
                         fusion::fanApex(p.fan, {p.images->geometry.dims.x, rows}).y, fusion::leftEdgeDegrees(p.fan),
@@ -143,7 +153,8 @@ void drawCalibrationPanel(ViewerState& s) {
                         "or Ctrl+drag (move), Ctrl+Shift+drag (rotate) anywhere in a slice view");
 }
 
-// The R-peak row of the playback panel: for each cine without timing of its own.
+// The R-peak row of the playback panel: for each cine without R-wave timing of its own (evenly
+// spaced frames, or frame times without R waves: the reader's FileTiming covers both).
 void drawRPeakControls(ViewerState& s) {
     for (std::size_t i = 0; i < s.scene.planes.size(); ++i) {
         fusion::PlaneLayer& p = s.scene.planes[i];
@@ -152,8 +163,10 @@ void drawRPeakControls(ViewerState& s) {
         const int n = int(io::imagesAsRead(p)->frameCount());
         ImGui::PushID(int(1000 + i));
         const auto& peaks = p.calibration.rPeakFrames;
-        if (peaks.empty()) {
+        if (peaks.empty() && io::imagesAsRead(p)->phaseSource == fusion::PhaseSource::EvenlySpaced) {
             ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%s: no frame times or R waves: mark the R peak(s)", p.name.c_str());
+        } else if (peaks.empty()) {
+            ImGui::TextDisabled("%s: timing from the file; R peaks marked here place its beats instead", p.name.c_str());
         } else {
             std::string list;
             for (int k : peaks) list += (list.empty() ? "" : ", ") + std::to_string(k);

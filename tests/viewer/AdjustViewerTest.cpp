@@ -188,3 +188,24 @@ TEST_F(AdjustViewerTest, AFanHandleDraggedInThePlaneViewEditsTheSavedFan) {
     EXPECT_NEAR(p.fan.farMm, glm::length((pixel - apex) * dvec2(image.spacing)), 1e-6);
     EXPECT_EQ(p.fan.halfAngleDegrees, start.halfAngleDegrees);  // only the far radius changed
 }
+
+TEST_F(AdjustViewerTest, TheRealEchoGetsADepthAndAnRPeakInTheViewer) {
+    PHASECAST_REQUIRE_DATA("us-2d-echo/US-PAL-8-10x-echo.dcm");
+    // The echo has a Frame Time but no pixel size and no R waves (tests/io/DicomRealDataTest.cpp).
+    const fs::path echo = test::dataDir() / "us-2d-echo/US-PAL-8-10x-echo.dcm";
+    const fs::path saved = dir / "echo.json";
+    const auto r = view("pause; add " + echo.string() + "; scale US-PAL-8-10x-echo depth 129; rpeak US-PAL-8-10x-echo 3; save " +
+                        saved.string() + "; quit");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("warning: US-PAL-8-10x-echo has no pixel size"), std::string::npos) << r.output;
+    const fusion::Scene s = io::readScene(saved);
+    const fusion::PlaneLayer& p = s.planes.back();
+    EXPECT_NEAR(p.images->geometry.spacing.y, 129.0 / 430.0, 1e-12);  // 430 rows
+    ASSERT_EQ(p.images->frameCount(), 10u);  // one R peak: the cine is one cycle, every frame plays
+    const double ed = io::rPeakTargetPhase(s);
+    for (std::size_t k = 0; k < 10; ++k) {
+        double want = ed + double((int(k) - 3 + 10) % 10) / 10.0;
+        want -= std::floor(want);
+        EXPECT_NEAR(p.images->framePhases[k], want, 1e-9) << k;
+    }
+}
