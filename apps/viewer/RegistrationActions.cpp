@@ -10,8 +10,7 @@
 #include "fusion/registration/PhaseRegistration.h"
 #include "io/InputError.h"
 #include "io/UserCalibration.h"
-#include "io/dicom/DicomReader.h"
-#include "io/dicom/DicomUltrasoundRegions.h"
+#include "io/FanSearchBox.h"
 #include "io/VolumeReader.h"
 
 #include <cstdio>
@@ -20,23 +19,6 @@ namespace phasecast::app {
 
 namespace fs = std::filesystem;
 
-namespace {
-// The 2D tissue region of a DICOM cine's Sequence of Ultrasound Regions (0018,6011): the one that
-// gives the pixel size, else the first 2D one; empty (the whole image) for other files.
-fusion::PixelBox ultrasoundRegionBox(const fs::path& file) {
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec) || !io::isDicomFile(file)) return {};
-    try {
-        const io::UltrasoundCineFields fields = io::readUltrasoundCineFields(file);
-        if (const auto r = io::calibratingRegion(fields.regions)) return r->bounds;
-        for (const io::UltrasoundRegion& r : fields.regions)
-            if (r.spatialFormat == 1) return r.bounds;
-    } catch (const io::InputError&) {
-        // A malformed region field: detect the fan over the whole image (the reader said why).
-    }
-    return {};
-}
-}  // namespace
 
 void addModality(ViewerState& s, const fs::path& file) {
     if (s.scene.volumes.empty()) throw io::InputError(file, "", "open a reference volume (the MR) before adding modalities");
@@ -51,7 +33,7 @@ void addModality(ViewerState& s, const fs::path& file) {
         // The fan from the pixels (the burnt-in text and ECG stay out), inside the DICOM
         // ultrasound region where the file has one; the non-zero rule otherwise.
         fusion::FanDetectionOptions options;
-        options.searchBox = ultrasoundRegionBox(file);
+        options.searchBox = io::fanSearchBox(file);
         if (const auto fan = fusion::detectFan(*seq, options)) {
             p.sector = fusion::SectorMode::Fan;
             p.fan = fan->sector;

@@ -1,0 +1,118 @@
+// Fan detection starts from the DICOM ultrasound region (io/FanSearchBox): an echo cine written
+// with GDCM whose tissue region (0018,6011) has a scan beside a varying block touching it (a colour
+// bar, an ECG strip): the search box is the region's bounds, and the fan detected inside it stays
+// in the region, while over the whole image it takes the block in.
+#include "io/FanSearchBox.h"
+#include "io/VolumeReader.h"
+#include "support/TestData.h"
+
+#include <gdcmAttribute.h>
+#include <gdcmSequenceOfItems.h>
+#include <gdcmUIDGenerator.h>
+#include <gdcmWriter.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+using namespace phasecast;
+
+namespace {
+constexpr int Columns = 60, Rows = 40, Frames = 10;
+
+// A fan (apex at column 20 of the top row, +-35 degrees, 38 px deep) cut to the region's columns
+// 4-35, and a block (columns 36-50, rows 22-32) touching its right edge, change from frame to
+// frame; the rest is 0.
+std::vector<char> echoPixels() {
+    std::vector<char> pixels(std::size_t(Columns) * Rows * Frames, 0);
+    for (int f = 0; f < Frames; ++f)
+        for (int y = 0; y < Rows; ++y)
+            for (int x = 0; x < Columns; ++x) {
+                const double angle = std::abs(std::atan2(double(x - 20), double(y))) * 180.0 / 3.14159265358979323846;
+                const bool scan = x >= 4 && x <= 35 && angle <= 35.0 && std::hypot(x - 20.0, double(y)) <= 38.0;
+                const bool block = x >= 36 && x <= 50 && y >= 22 && y <= 32;
+                if (scan || block) pixels[(std::size_t(f) * Rows + y) * Columns + x] = char(30 + (x * 13 + y * 7 + f * 37) % 200);
+            }
+    return pixels;
+}
+
+void writeEcho(const std::filesystem::path& file) {
+    gdcm::Writer writer;
+    gdcm::File& f = writer.GetFile();
+    f.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+    gdcm::DataSet& ds = f.GetDataSet();
+    const auto put = [&](auto attribute) { ds.Replace(attribute.GetAsDataElement()); };
+    gdcm::UIDGenerator uid;
+    put(gdcm::Attribute<0x0008, 0x0016>{"1.2.840.10008.5.1.4.1.1.3.1"});  // Ultrasound Multi-frame Image Storage
+    put(gdcm::Attribute<0x0008, 0x0018>{uid.Generate()});
+    put(gdcm::Attribute<0x0008, 0x0060>{"US"});
+    put(gdcm::Attribute<0x0020, 0x000d>{"1.2.826.0.1.3680043.2.1125.97"});
+    put(gdcm::Attribute<0x0020, 0x000e>{"1.2.826.0.1.3680043.2.1125.97.1"});
+    put(gdcm::Attribute<0x0028, 0x0008>{Frames});
+    put(gdcm::Attribute<0x0018, 0x1063>{40.0});
+    gdcm::SmartPointer<gdcm::SequenceOfItems> sq = new gdcm::SequenceOfItems;
+    sq->SetLengthToUndefined();
+    gdcm::Item item;
+    item.SetVLToUndefined();
+    gdcm::DataSet& n = item.GetNestedDataSet();
+    const auto add = [&](auto attribute) { n.Replace(attribute.GetAsDataElement()); };
+    add(gdcm::Attribute<0x0018, 0x6012>{1});   // 2D
+    add(gdcm::Attribute<0x0018, 0x6014>{1});   // tissue
+    add(gdcm::Attribute<0x0018, 0x6018>{4u});  // Region Location Min X0
+    add(gdcm::Attribute<0x0018, 0x601a>{0u});  // Min Y0
+    add(gdcm::Attribute<0x0018, 0x601c>{35u}); // Max X1
+    add(gdcm::Attribute<0x0018, 0x601e>{39u}); // Max Y1
+    add(gdcm::Attribute<0x0018, 0x6024>{3});   // cm
+    add(gdcm::Attribute<0x0018, 0x6026>{3});
+    add(gdcm::Attribute<0x0018, 0x602c>{0.03});
+    add(gdcm::Attribute<0x0018, 0x602e>{0.03});
+    sq->AddItem(item);
+    gdcm::DataElement de(gdcm::Tag(0x0018, 0x6011));
+    de.SetVR(gdcm::VR::SQ);
+    de.SetValue(*sq);
+    de.SetVLToUndefined();
+    ds.Replace(de);
+    put(gdcm::Attribute<0x0028, 0x0002>{1});
+    put(gdcm::Attribute<0x0028, 0x0004>{"MONOCHROME2"});
+    put(gdcm::Attribute<0x0028, 0x0010>{static_cast<unsigned short>(Rows)});
+    put(gdcm::Attribute<0x0028, 0x0011>{static_cast<unsigned short>(Columns)});
+    put(gdcm::Attribute<0x0028, 0x0100>{8});
+    put(gdcm::Attribute<0x0028, 0x0101>{8});
+    put(gdcm::Attribute<0x0028, 0x0102>{7});
+    put(gdcm::Attribute<0x0028, 0x0103>{0});
+    std::vector<char> pixels = echoPixels();
+    gdcm::DataElement pixelData(gdcm::Tag(0x7fe0, 0x0010));
+    pixelData.SetVR(gdcm::VR::OB);
+    pixelData.SetByteValue(pixels.data(), std::uint32_t(pixels.size()));
+    ds.Replace(pixelData);
+    writer.SetFileName(file.string().c_str());
+    if (!writer.Write()) throw std::runtime_error("could not write " + file.string());
+}
+}  // namespace
+
+TEST(FanSearchBox, TheDicomTissueRegionBoundsTheFanDetection) {
+    const auto dir = test::scratchDir("fan-search-box");
+    writeEcho(dir / "echo.dcm");
+    const fusion::PixelBox box = io::fanSearchBox(dir / "echo.dcm");
+    EXPECT_EQ(box.x0, 4);
+    EXPECT_EQ(box.y0, 0);
+    EXPECT_EQ(box.x1, 35);
+    EXPECT_EQ(box.y1, 39);
+
+    const fusion::VolumeSequence seq = io::readVolumeSequence(dir / "echo.dcm");
+    ASSERT_EQ(seq.geometry.dims.x, Columns);
+    fusion::FanDetectionOptions inRegion;
+    inRegion.searchBox = box;
+    const auto cropped = fusion::detectFan(seq, inRegion);
+    ASSERT_TRUE(cropped);
+    EXPECT_GE(cropped->bounds.x0, 4);
+    EXPECT_LE(cropped->bounds.x1, 35);  // the block beside the scan stays out
+    const auto whole = fusion::detectFan(seq);
+    ASSERT_TRUE(whole);
+    EXPECT_GT(whole->bounds.x1, 40) << "without the region the touching block joins the fan (the crop is what keeps it out)";
+
+    // Files without regions search the whole image.
+    std::ofstream(dir / "notes.txt") << "not a DICOM file";
+    const fusion::PixelBox none = io::fanSearchBox(dir / "notes.txt");
+    EXPECT_LT(none.x1, none.x0);
+}
