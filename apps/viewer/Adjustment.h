@@ -69,6 +69,9 @@ void chooseBeat(ViewerState& s, std::size_t m, int beat);
 void drawAdjustmentHandles(ViewerState& s);
 void drawCalibrationPanel(ViewerState& s);
 void drawRPeakControls(ViewerState& s);  // in the playback panel: "mark R here", the beat
+// Where modality m's marked R peaks fall on the timeline (the reference's end-diastole); nothing
+// when it has none.
+std::optional<double> markedRPeakPhase(const ViewerState& s, std::size_t m);
 // Runs `drag`, `fan`, `scale`, `rpeak` and `beat`; false for any other command.
 bool runAdjustmentCommand(ViewerState& s, const ScriptCommand& c);
 

@@ -102,6 +102,12 @@ void chooseBeat(ViewerState& s, std::size_t m, int beat) {
     s.report(p.name + ": beat " + std::to_string(beat) + " plays");
 }
 
+std::optional<double> markedRPeakPhase(const ViewerState& s, std::size_t m) {
+    const ModalityRef ref = modalityAt(s.scene, m);
+    if (m >= modalityCount(s.scene) || !ref.plane || s.scene.planes[ref.index].calibration.rPeakFrames.empty()) return std::nullopt;
+    return io::rPeakTargetPhase(s.scene);
+}
+
 void drawCalibrationPanel(ViewerState& s) {
     if (s.scene.planes.empty()) {
         ImGui::TextDisabled("no ultrasound plane");
@@ -119,6 +125,9 @@ void drawCalibrationPanel(ViewerState& s) {
         else ImGui::TextDisabled("%s", io::pixelScaleNote(p).c_str());
         ImGui::PopTextWrapPos();
         const int rows = p.images->geometry.dims.y;
+        // A scale from the file can be overridden, tucked away; a missing one is asked for.
+        const bool ask = io::lacksPixelScale(p) || p.calibration.mmPerPixel > 0.0;
+        if (ask || ImGui::TreeNode("enter another scale")) {
         ImGui::SetNextItemWidth(90);
         ImGui::InputFloat("mm per pixel", &s.adjust.mmPerPixel, 0.0f, 0.0f, "%.4f");
         ImGui::SameLine();
@@ -132,6 +141,8 @@ void drawCalibrationPanel(ViewerState& s) {
             ImGui::SameLine();
             if (ImGui::Button("file's scale")) guarded(s, [&] { setPixelSize(s, m, 0.0); });
         }
+        if (!ask) ImGui::TreePop();
+        }
         if (ImGui::Button(p.sector == fusion::SectorMode::Fan ? "detect the fan again" : "detect the fan")) {
             // From the frames as read (fusion/FanDetection); the whole image when nothing varies.
             const auto fan = fusion::detectFan(*io::imagesAsRead(p));
@@ -141,16 +152,19 @@ void drawCalibrationPanel(ViewerState& s) {
             s.report(p.name + (fan ? ": fan detected" : ": no fan found in the frames; the fan covers the image"));
         }
         if (p.sector == fusion::SectorMode::Fan) {
-            ImGui::Text("fan: apex (%.0f, %.0f) px, edges %.1f / %.1f deg, %.1f - %s mm", fusion::fanApex(p.fan, {p.images->geometry.dims.x, rows}).x,
-                        fusion::fanApex(p.fan, {p.images->geometry.dims.x, rows}).y, fusion::leftEdgeDegrees(p.fan),
-                        fusion::rightEdgeDegrees(p.fan), p.fan.nearMm, p.fan.farMm > 1e8 ? "edge" : std::to_string(int(p.fan.farMm)).c_str());
+            const dvec2 apex = fusion::fanApex(p.fan, {p.images->geometry.dims.x, rows});
+            const std::string far = p.fan.farMm > 1e8 ? std::string("the image's edge") : std::to_string(int(p.fan.farMm)) + " mm";
+            ImGui::TextWrapped("fan: apex (%.0f, %.0f) px, edges at %.1f and %.1f deg, from %.1f mm to %s", apex.x, apex.y,
+                               fusion::leftEdgeDegrees(p.fan), fusion::rightEdgeDegrees(p.fan), p.fan.nearMm, far.c_str());
         }
         ImGui::PopID();
     }
     ImGui::Checkbox("edit the fan with handles in plane views", &s.adjust.editFan);
     ImGui::Checkbox("move / rotate handles in slice views", &s.adjust.handles);
-    ImGui::TextDisabled("drag the square to move the selected modality, the ring to rotate it about the cursor;\n"
-                        "or Ctrl+drag (move), Ctrl+Shift+drag (rotate) anywhere in a slice view");
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("drag the square to move the selected modality, the ring to rotate it about the cursor; or "
+                        "Ctrl+drag (move), Ctrl+Shift+drag (rotate) anywhere in a slice view");
+    ImGui::PopTextWrapPos();
 }
 
 // The R-peak row of the playback panel: for each cine without R-wave timing of its own (evenly
@@ -163,18 +177,22 @@ void drawRPeakControls(ViewerState& s) {
         const int n = int(io::imagesAsRead(p)->frameCount());
         ImGui::PushID(int(1000 + i));
         const auto& peaks = p.calibration.rPeakFrames;
+        ImGui::PushTextWrapPos(0.0f);
         if (peaks.empty() && io::imagesAsRead(p)->phaseSource == fusion::PhaseSource::EvenlySpaced) {
             ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%s: no frame times or R waves: mark the R peak(s)", p.name.c_str());
         } else if (peaks.empty()) {
-            ImGui::TextDisabled("%s: timing from the file; R peaks marked here place its beats instead", p.name.c_str());
+            ImGui::TextDisabled("%s: frame times, no R waves: R peaks marked here place its beats", p.name.c_str());
         } else {
             std::string list;
             for (int k : peaks) list += (list.empty() ? "" : ", ") + std::to_string(k);
             ImGui::Text("%s: R at frame %s of %d", p.name.c_str(), list.c_str(), n);
         }
+        ImGui::PopTextWrapPos();
         if (ImGui::Button("mark R here")) guarded(s, [&] { markRPeak(s, m, std::nullopt); });
-        ImGui::SameLine();
-        if (!peaks.empty() && ImGui::Button("clear R")) guarded(s, [&] { clearRPeaks(s, m); });
+        if (!peaks.empty()) {
+            ImGui::SameLine();
+            if (ImGui::Button("clear R")) guarded(s, [&] { clearRPeaks(s, m); });
+        }
         const int beats = io::markedBeatCount(n, peaks);
         if (beats > 1) {
             ImGui::SameLine();

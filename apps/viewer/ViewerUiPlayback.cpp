@@ -89,6 +89,8 @@ void drawPlaybackPanel(ViewerState& s) {
             dl->AddLine(ImVec2(x, y0), ImVec2(x, y1), k == current ? IM_COL32(255, 210, 60, 255) : IM_COL32(120, 160, 220, 255),
                         k == current ? 3.0f : 1.0f);
         }
+        if (const auto r = markedRPeakPhase(s, i))  // the R peaks the user marked (Adjustment.h)
+            dl->AddText(ImVec2(origin.x + labelWidth + float(*r) * trackWidth + 2, y0 - 2), IM_COL32(255, 90, 90, 255), "R");
     }
     const float cursor = origin.x + labelWidth + float(phi) * trackWidth;
     dl->AddLine(ImVec2(cursor, origin.y), ImVec2(cursor, origin.y + size.y), IM_COL32(255, 80, 80, 255), 2.0f);
