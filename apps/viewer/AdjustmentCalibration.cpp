@@ -131,12 +131,14 @@ void drawCalibrationPanel(ViewerState& s) {
         ImGui::SetNextItemWidth(90);
         ImGui::InputFloat("mm per pixel", &s.adjust.mmPerPixel, 0.0f, 0.0f, "%.4f");
         ImGui::SameLine();
-        if (ImGui::Button("set##mm")) guarded(s, [&] { setPixelSize(s, m, s.adjust.mmPerPixel); });
+        // Sizes from the form must be positive (0 would mean "the file's scale").
+        if (ImGui::Button("set##mm")) guarded(s, [&] { setPixelSize(s, m, s.adjust.mmPerPixel > 0.0f ? s.adjust.mmPerPixel : -1.0); });
         ImGui::SetNextItemWidth(90);
         ImGui::InputFloat("image depth (mm)", &s.adjust.depthMm, 0.0f, 0.0f, "%.1f");
         ImGui::SameLine();
         // Depth = rows x mm per pixel: the depth the scanner shows on its ruler.
-        if (ImGui::Button("set##depth")) guarded(s, [&] { setPixelSize(s, m, double(s.adjust.depthMm) / std::max(rows, 1)); });
+        if (ImGui::Button("set##depth"))
+            guarded(s, [&] { setPixelSize(s, m, s.adjust.depthMm > 0.0f ? double(s.adjust.depthMm) / std::max(rows, 1) : -1.0); });
         if (p.calibration.mmPerPixel > 0.0) {
             ImGui::SameLine();
             if (ImGui::Button("file's scale")) guarded(s, [&] { setPixelSize(s, m, 0.0); });

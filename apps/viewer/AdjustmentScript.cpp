@@ -73,13 +73,16 @@ bool runAdjustmentCommand(ViewerState& s, const ScriptCommand& c) {
         const std::size_t m = modality(s, c);
         if (c.args[1] == "clear") named(c, [&] { setPixelSize(s, m, 0.0); });
         else if (c.args.size() != 3) throw UsageError("--script: '" + c.text + "': expected mm-per-px X, depth X or clear");
+        else if (c.args[1] != "mm-per-px" && c.args[1] != "depth")
+            throw UsageError("--script: '" + c.text + "': expected mm-per-px X, depth X or clear");
+        else if (!(number(c, 2) > 0.0)) throw UsageError("--script: '" + c.text + "': expected a size above 0 mm");
         else if (c.args[1] == "mm-per-px") named(c, [&] { setPixelSize(s, m, number(c, 2)); });
-        else if (c.args[1] == "depth") {
+        else {
             const ModalityRef ref = modalityAt(s.scene, m);
             if (!ref.plane) throw UsageError("--script: '" + c.text + "': not an ultrasound plane");
             const int rows = s.scene.planes[ref.index].images->geometry.dims.y;
             named(c, [&] { setPixelSize(s, m, number(c, 2) / rows); });
-        } else throw UsageError("--script: '" + c.text + "': expected mm-per-px X, depth X or clear");
+        }
     } else if (n == "rpeak") {
         const std::size_t m = modality(s, c);
         if (c.args.size() == 1) named(c, [&] { markRPeak(s, m, std::nullopt); });

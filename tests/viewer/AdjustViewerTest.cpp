@@ -159,6 +159,7 @@ TEST_F(AdjustViewerTest, ACineWithoutScaleOrTimingGetsBothFromTheUserAndKeepsThe
     const auto bad = view("pause; add " + cine.string() + "; rpeak echo 12; quit");
     EXPECT_EQ(bad.exitCode, 3) << bad.output;
     EXPECT_NE(bad.output.find("echo"), std::string::npos) << bad.output;
+    EXPECT_EQ(view("pause; add " + cine.string() + "; scale echo depth 0; quit").exitCode, 2);  // never a 0 mm pixel
 }
 
 TEST_F(AdjustViewerTest, AFanHandleDraggedInThePlaneViewEditsTheSavedFan) {
