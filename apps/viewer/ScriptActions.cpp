@@ -59,9 +59,9 @@ void ScriptRunner::step(ViewerState& s) {
     }
     if (next_ >= commands_.size()) return;
     const ScriptCommand& c = commands_[next_++];
+    if (runAdjustmentCommand(s, c)) return;  // drag, fan, scale, rpeak, beat (AdjustmentScript.cpp)
     const std::string& n = c.name;
     fusion::Scene& scene = s.scene;
-    if (runAdjustmentCommand(s, c)) return;  // drag, fan, scale, rpeak, beat (AdjustmentScript.cpp)
     if (n == "play") s.clock.play();
     else if (n == "pause") s.clock.pause();
     else if (n == "toggle") s.clock.toggle();
