@@ -8,11 +8,13 @@ add_library(phasecast_fusion STATIC
   DefaultScene.cpp
   EchoModel.cpp
   FanDetection.cpp
+  FanHandles.cpp
   Landmarks.cpp
   LandmarkMarkers.cpp
   Layout.cpp
   PhaseClock.cpp
   PhaseMapping.cpp
+  PoseDrag.cpp
   PlaneTexels.cpp
   Phantom.cpp
   RayPick.cpp

@@ -6,6 +6,8 @@ add_executable(phasecast_fusion_tests
   TransferFunctionTest.cpp
   BrickGridTest.cpp
   ViewsTest.cpp
+  PoseDragTest.cpp
+  FanHandlesTest.cpp
   SimilarityMetricsTest.cpp
   RegistrationSamplesTest.cpp
 )

@@ -16,3 +16,5 @@ target_link_libraries(phasecast_viewer_tests PRIVATE phasecast_io phasecast_anno
 target_compile_definitions(phasecast_viewer_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
 add_dependencies(phasecast_viewer_tests phasecast)
 gtest_discover_tests(phasecast_viewer_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "e2e;viewer")
+# Interactive adjustment (issue 11): drags, fan handles, the user's scale and R peaks.
+target_sources(phasecast_viewer_tests PRIVATE AdjustViewerTest.cpp)
