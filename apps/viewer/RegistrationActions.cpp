@@ -10,7 +10,7 @@
 #include "fusion/registration/PhaseRegistration.h"
 #include "io/InputError.h"
 #include "io/UserCalibration.h"
-#include "io/FanSearchBox.h"
+#include "io/dicom/FanSearchBox.h"
 #include "io/VolumeReader.h"
 
 #include <cstdio>

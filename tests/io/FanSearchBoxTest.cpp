@@ -1,8 +1,8 @@
-// Fan detection starts from the DICOM ultrasound region (io/FanSearchBox): an echo cine written
+// Fan detection starts from the DICOM ultrasound region (io/dicom/FanSearchBox): an echo cine written
 // with GDCM whose tissue region (0018,6011) has a scan beside a varying block touching it (a colour
 // bar, an ECG strip): the search box is the region's bounds, and the fan detected inside it stays
 // in the region, while over the whole image it takes the block in.
-#include "io/FanSearchBox.h"
+#include "io/dicom/FanSearchBox.h"
 #include "io/VolumeReader.h"
 #include "support/TestData.h"
 

@@ -1,4 +1,4 @@
-#include "io/FanSearchBox.h"
+#include "io/dicom/FanSearchBox.h"
 
 #include "io/InputError.h"
 #include "io/dicom/DicomReader.h"
@@ -11,9 +11,7 @@ fusion::PixelBox fanSearchBox(const std::filesystem::path& file) {
     if (!std::filesystem::is_regular_file(file, ec) || !isDicomFile(file)) return {};
     try {
         const UltrasoundCineFields fields = readUltrasoundCineFields(file);
-        if (const auto r = calibratingRegion(fields.regions)) return r->bounds;
-        for (const UltrasoundRegion& r : fields.regions)
-            if (r.spatialFormat == 1) return r.bounds;
+        if (const auto r = imageRegion(fields.regions)) return r->bounds;
     } catch (const InputError&) {
         // Malformed region fields: the whole image (the cine reader says what is wrong).
     }

@@ -10,8 +10,7 @@
 
 namespace phasecast::io {
 
-// The region that gives the pixel size (io::calibratingRegion), else the first 2D region (Region
-// Spatial Format 1); empty (x1 < x0: the whole image) for a file without regions, a file that is
+// The bounds of io::imageRegion (the first 2D tissue region, else the first 2D region); empty (x1 < x0: the whole image) for a file without regions, a file that is
 // not DICOM, or malformed region fields (the reader reports those).
 fusion::PixelBox fanSearchBox(const std::filesystem::path& file);
 
