@@ -2,6 +2,7 @@
 
 #include "GpuFit.h"
 #include "MovieExport.h"
+#include "ProgressiveLoad.h"
 
 #include "fusion/SceneFrame.h"
 #include "io/InputError.h"
@@ -114,7 +115,7 @@ std::filesystem::path phasePictureName(std::size_t frame) {
 }
 
 RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& request, const std::filesystem::path& outDir,
-                         ConsoleProgress& progress) {
+                         ConsoleProgress& progress, ProgressiveLoad* arriving) {
     namespace fs = std::filesystem;
     checkDrawable(request);
     fusion::Scene scene = sceneIn;
@@ -170,13 +171,26 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
     const auto uploadStarted = std::chrono::steady_clock::now();
     checkSceneFitsGpu(scene);  // exit 4 with the sizes, before a texture is made
     render::GpuScene gpu(request.gpuBudgetBytes);
+    if (arriving) {
+        // Streaming re-reads host frames: such a sequence is read whole and kept.
+        const fusion::VolumeSequence& seq = referenceSequence(scene);
+        if (!gpu.fitsResident(seq)) arriving->waitForAll();
+        else gpu.onFrameUploaded([arriving](const fusion::VolumeSequence&, std::size_t k) { arriving->releaseHostFrame(k); });
+    }
+    const auto uploadArrived = [&] {
+        if (!arriving || gpu.volumesComplete(scene)) return;
+        arriving->deliver();
+        gpu.sync(scene);
+        if (gpu.volumesComplete(scene)) {
+            glFinish();
+            result.allResidentSeconds = secondsSince(uploadStarted);
+        }
+    };
     gpu.sync(scene, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
     checkUploadSucceeded(scene);
     glFinish();
     progress.finish();
     result.uploadSeconds = secondsSince(uploadStarted);
-    result.uploadedFrames = gpu.uploadCount();
-    result.gpuMiB = gpu.gpuBytes() / 1048576.0;
 
     const auto renderStarted = std::chrono::steady_clock::now();
     render::LayoutRenderer renderer;
@@ -186,6 +200,18 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
         if (request.jitterSeed) scene.render.jitterSeed = mixSeed(*request.jitterSeed, std::uint32_t(phases[i]));
         const double phi = reference.framePhases[phases[i]];
         const fusion::SceneFrame frame = fusion::frameAt(scene, phi);
+        if (arriving && !arriving->complete()) {
+            // This phase's frames (and their neighbours for interpolation) must be in: exports
+            // are exact, never a substitute.
+            std::size_t needed = 0;
+            for (const auto& v : frame.volumes) needed = std::max({needed, v.frames.a, v.frames.b});
+            arriving->waitForFrame(needed);
+        }
+        uploadArrived();
+        if (i == 0) {
+            glFinish();
+            result.firstFrameResidentSeconds = secondsSince(uploadStarted);
+        }
         gpu.prefetch(scene, frame, 1);  // a streamed sequence's frame is waited for: exports are exact
         gpu.finishStreaming();
         for (std::size_t v = 0; v < targets.size(); ++v) {
@@ -194,9 +220,25 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
             io::writePng(view.render(renderer, shown, frame, gpu, request.size), targets[v][i], request.overwrite);
             result.written.push_back(targets[v][i]);
         }
+        if (i == 0) result.firstPictureSeconds = secondsSince(uploadStarted);
         progress(double(i + 1) / phases.size(), "rendering phases");
     }
     progress.finish();
+    // What is still arriving joins before the movie (it plays every phase) and before the
+    // figures are reported.
+    if (arriving && !gpu.volumesComplete(scene)) {
+        progress(double(arriving->joined()) / arriving->total(), "reading and uploading frames");
+        while (!arriving->complete()) {
+            arriving->waitForFrame(arriving->joined());
+            uploadArrived();
+            progress(double(arriving->joined()) / arriving->total(), "reading and uploading frames");
+        }
+        uploadArrived();
+        progress.finish();
+    }
+    glFinish();
+    result.uploadedFrames = gpu.uploadCount();
+    result.gpuMiB = gpu.gpuBytes() / 1048576.0;
     if (movie) {
         while (movie->step(renderer, gpu)) progress(movie->progress(), "rendering the movie");
         progress.finish();

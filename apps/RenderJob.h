@@ -58,6 +58,8 @@ std::vector<std::size_t> selectPhases(const fusion::Scene& scene, const std::str
 // The picture of phase (frame) k of the reference modality.
 std::filesystem::path phasePictureName(std::size_t frame);
 
+class ProgressiveLoad;
+
 struct RenderResult {
     std::vector<std::filesystem::path> written;  // pictures, then the movie (or its PNG folder)
     std::size_t uploadedFrames = 0;
@@ -66,12 +68,22 @@ struct RenderResult {
     double renderSeconds = 0.0;
     bool moviePngSequence = false;
     std::size_t movieFrames = 0;
+    // A progressive load: seconds from the start of renderScene to the first phase's frames
+    // on the GPU, to its picture written, and to every frame resident.
+    double firstFrameResidentSeconds = 0.0;
+    double firstPictureSeconds = 0.0;
+    double allResidentSeconds = 0.0;
 };
 
 // Renders what the request asks into outDir (pictures) and request.movie. A headless GL 4.5
 // context must be current. Existing targets are refused before any GPU work unless the request
 // overwrites. Throws UsageError, io::InputError, render::ContextError / ShaderError.
+// `arriving` (a scene from ProgressiveLoad::firstScene()): the frames still being read are
+// uploaded as they come, each phase is rendered as soon as its frames are in (phase 0 first,
+// while the others inflate), and the host copy of each uploaded frame but frame 0 is dropped
+// (nothing in a render reads it again), so that host memory holds about one copy of the data.
+// A sequence that would stream (over the GPU budget) is read whole first and kept.
 RenderResult renderScene(const fusion::Scene& scene, const RenderRequest& request, const std::filesystem::path& outDir,
-                         ConsoleProgress& progress);
+                         ConsoleProgress& progress, ProgressiveLoad* arriving = nullptr);
 
 }  // namespace phasecast::app

@@ -50,11 +50,16 @@ fusion::Scene loadScene(const std::filesystem::path& file, const io::Progress& p
     if (isSceneFile(file)) {
         scene = io::readScene(file, progress);
     } else {
-        auto seq = std::make_shared<fusion::VolumeSequence>(io::readVolumeSequence(file, progress));
-        if (seq->isPlanar() && seq->components != 1)
-            throw io::InputError(file, "", "a 2D colour sequence is a plane modality: open it from a scene file (docs/SCENE_FORMAT.md)");
-        scene = fusion::sceneForVolume(seq, file.stem().string(), file.string());
+        return sceneOfSequence(std::make_shared<fusion::VolumeSequence>(io::readVolumeSequence(file, progress)), file);
     }
+    checkRenderable(scene, file);
+    return scene;
+}
+
+fusion::Scene sceneOfSequence(std::shared_ptr<const fusion::VolumeSequence> seq, const std::filesystem::path& file) {
+    if (seq->isPlanar() && seq->components != 1)
+        throw io::InputError(file, "", "a 2D colour sequence is a plane modality: open it from a scene file (docs/SCENE_FORMAT.md)");
+    fusion::Scene scene = fusion::sceneForVolume(std::move(seq), file.stem().string(), file.string());
     checkRenderable(scene, file);
     return scene;
 }

@@ -6,11 +6,15 @@
 #include "io/Progress.h"
 
 #include <filesystem>
+#include <memory>
 
 namespace phasecast::app {
 
 // Throws io::InputError for a bad file (exit 3).
 fusion::Scene loadScene(const std::filesystem::path& fileOrScene, const io::Progress& progress = {});
+// The scene of one volume file's sequence (what loadScene makes of a file that is not a scene):
+// the sequence needs only frame 0 (the transfer function is fitted to it).
+fusion::Scene sceneOfSequence(std::shared_ptr<const fusion::VolumeSequence> sequence, const std::filesystem::path& file);
 
 // The built-in demo: the beating-heart phantom MR with simulated 2D ultrasound planes and a 3D
 // ultrasound sequence registered per phase (io::writePhantomScene), made once into the user's

@@ -57,7 +57,7 @@ ivec3 BrickGrid::brickShape(const VolumeGeometry& g) {
     return shape;
 }
 
-BrickGrid BrickGrid::build(const VolumeSequence& s) {
+BrickGrid BrickGrid::shaped(const VolumeSequence& s) {
     if (s.components != 1) throw std::invalid_argument("BrickGrid: scalar volumes only");
     BrickGrid g;
     const ivec3 d = s.geometry.dims;
@@ -65,6 +65,19 @@ BrickGrid BrickGrid::build(const VolumeSequence& s) {
     g.bricks_ = (d + g.shape_ - ivec3(1)) / g.shape_;
     g.lo_.resize(s.frameCount());
     g.hi_.resize(s.frameCount());
+    return g;
+}
+
+void BrickGrid::addFrame(const VolumeSequence& s, std::size_t f) { frameBounds(s, f, bricks_, shape_, lo_.at(f), hi_.at(f)); }
+
+std::size_t BrickGrid::framesWithBounds() const {
+    std::size_t n = 0;
+    for (std::size_t f = 0; f < lo_.size(); ++f) n += hasFrame(f) ? 1 : 0;
+    return n;
+}
+
+BrickGrid BrickGrid::build(const VolumeSequence& s) {
+    BrickGrid g = shaped(s);
     std::atomic<std::size_t> next{0};
     const unsigned workers = std::max(1u, std::min(std::thread::hardware_concurrency(), unsigned(s.frameCount())));
     std::vector<std::thread> pool;
@@ -85,7 +98,11 @@ std::vector<std::uint8_t> BrickGrid::occupancy(dvec2 tfFromTexel, const std::vec
     for (int i = 0; i < n; ++i) prefix[std::size_t(i) + 1] = prefix[std::size_t(i)] + (table[std::size_t(i)].a > 0.0f ? 1 : 0);
     const auto entry = [&](double texel) { return std::clamp(texel * tfFromTexel.x + tfFromTexel.y, 0.0, 1.0) * (n - 1); };
     std::vector<std::uint8_t> occ(bricksPerFrame() * frameCount(), 0);
-    for (std::size_t f = 0; f < frameCount(); ++f)
+    for (std::size_t f = 0; f < frameCount(); ++f) {
+        if (!hasFrame(f)) {  // not arrived yet: never drawn from, and never wrongly skipped
+            std::fill_n(occ.begin() + std::ptrdiff_t(f * bricksPerFrame()), bricksPerFrame(), std::uint8_t(255));
+            continue;
+        }
         for (std::size_t b = 0; b < bricksPerFrame(); ++b) {
             if (lo_[f][b] > hi_[f][b]) continue;  // no voxel (cannot happen for a full grid)
             double u0 = entry(lo_[f][b]), u1 = entry(hi_[f][b]);
@@ -93,6 +110,7 @@ std::vector<std::uint8_t> BrickGrid::occupancy(dvec2 tfFromTexel, const std::vec
             const int i0 = std::max(0, int(std::floor(u0))), i1 = std::min(n - 1, int(std::ceil(u1)));
             occ[f * bricksPerFrame() + b] = prefix[std::size_t(i1) + 1] - prefix[std::size_t(i0)] > 0 ? 255 : 0;
         }
+    }
     return occ;
 }
 

@@ -26,6 +26,12 @@ public:
     BrickGrid() = default;
     // Scalar sequences only (colour volumes are not marched).
     static BrickGrid build(const VolumeSequence& sequence);
+    // The grid of a sequence still arriving: no frame's bounds yet; addFrame(k) as frame k comes.
+    // occupancy() counts every brick of a frame without bounds as occupied.
+    static BrickGrid shaped(const VolumeSequence& sequence);
+    void addFrame(const VolumeSequence& sequence, std::size_t frame);
+    bool hasFrame(std::size_t frame) const { return frame < lo_.size() && !lo_[frame].empty(); }
+    std::size_t framesWithBounds() const;
 
     ivec3 bricks() const { return bricks_; }
     ivec3 brickVoxels() const { return shape_; }

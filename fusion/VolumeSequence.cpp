@@ -106,7 +106,14 @@ std::pair<double, double> VolumeSequence::valueRange() const {
     if (rangeValid_) return range_;
     double lo = std::numeric_limits<double>::max(), hi = -lo;
     const std::size_t n = geometry.voxelCount() * std::size_t(components);
+    // Frames not on the host (still arriving, or dropped after upload: apps/ProgressiveLoad) are
+    // left out, and such a range is not kept: it is over the frames there are.
+    bool all = true;
     for (std::size_t f = 0; f < frames.size(); ++f) {
+        if (!frames[f]) {
+            all = false;
+            continue;
+        }
         for (std::size_t i = 0; i < n; ++i) {
             const double v = value(f, i / components, int(i % components));
             if (std::isfinite(v)) {
@@ -116,6 +123,7 @@ std::pair<double, double> VolumeSequence::valueRange() const {
         }
     }
     if (lo > hi) lo = hi = 0.0;
+    if (!all) return {lo, hi};
     range_ = {lo, hi};
     rangeValid_ = true;
     return range_;
@@ -128,6 +136,12 @@ void VolumeSequence::setEvenPhases() {
 }
 
 void VolumeSequence::validate() const {
+    validateHeader();
+    for (const auto& f : frames)
+        if (!f || f->size() != bytesPerFrame()) throw std::invalid_argument("frames: frame size does not match dims and type");
+}
+
+void VolumeSequence::validateHeader() const {
     const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
     for (int c = 0; c < 3; ++c) {
         if (geometry.dims[c] < 1) fail("dims: every dimension must be at least 1");
@@ -142,8 +156,6 @@ void VolumeSequence::validate() const {
     if (std::abs(glm::determinant(geometry.direction)) < 1e-3) fail("direction: axes are degenerate");
     if (components < 1 || components > 4) fail("components: expected 1 to 4");
     if (frames.empty()) fail("frames: no frame");
-    for (const auto& f : frames)
-        if (!f || f->size() != bytesPerFrame()) fail("frames: frame size does not match dims and type");
     if (framePhases.size() != frames.size()) fail("framePhases: one phase per frame expected");
     for (double p : framePhases)
         if (!(p >= 0.0 && p < 1.0)) fail("framePhases: phases must lie in [0,1)");

@@ -80,7 +80,8 @@ public:
 
     // Physical value (after rescale) of component c of voxel i of frame f.
     double value(std::size_t frame, std::size_t voxel, int component = 0) const;
-    // Minimum and maximum physical value over all frames (computed on first call).
+    // Minimum and maximum physical value over all frames (computed on first call; over the
+    // frames on the host while some are not).
     std::pair<double, double> valueRange() const;
 
     // Gives every frame evenly spaced phases k / n over one cycle.
@@ -88,6 +89,9 @@ public:
     // Checks the invariants (frame sizes, phases, positive finite spacing, orthonormal
     // direction); throws std::invalid_argument naming the field.
     void validate() const;
+    // The same but for the frames' data: what a sequence read frame by frame is checked for
+    // before its first frame is in (frames sized, their entries still empty).
+    void validateHeader() const;
 
 private:
     mutable bool rangeValid_ = false;

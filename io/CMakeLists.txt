@@ -1,5 +1,5 @@
 # io: files <-> fusion objects. VTK readers, GDCM for DICOM, OpenCV for pictures and video,
-# zlib and libdeflate.
+# zlib, libdeflate (scene exports) and ISA-L (NIfTI inflate, streaming).
 # One folder per format family: nifti, dicom, meta (MetaImage, NRRD), vtk, video, tracked (PLUS),
 # scene (scene files and what they refer to: transforms, landmarks, TFs, poses); the helpers every
 # reader shares (errors, input rules, text and JSON fields, geometry, cardiac timing, the format
@@ -10,6 +10,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(LIBISAL REQUIRED IMPORTED_TARGET libisal)
 
 set(PHASECAST_IO_FAMILIES . nifti dicom meta vtk video tracked scene)
 set(PHASECAST_IO_SOURCES)
@@ -23,7 +24,7 @@ target_include_directories(phasecast_io PUBLIC ${PROJECT_SOURCE_DIR})
 # scene file is parsed, before any source is read.
 target_include_directories(phasecast_io PRIVATE ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(phasecast_io PUBLIC phasecast_fusion phasecast_output nlohmann_json::nlohmann_json
-                      PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS} ZLIB::ZLIB PkgConfig::LIBDEFLATE)
+                      PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS} ZLIB::ZLIB PkgConfig::LIBDEFLATE PkgConfig::LIBISAL)
 
 # DICOM through GDCM (Debian libgdcm-dev). Its config also declares the gdcm command-line tools,
 # which need not be installed: we link only the libraries. GDCM and OpenCV headers are visible

@@ -26,7 +26,10 @@ std::string volumeFormatOf(const std::filesystem::path& file) {
     return "";
 }
 
-fusion::VolumeSequence readVolumeSequence(const std::filesystem::path& file, const Progress& progress) {
+namespace {
+// The checks every read makes before a voxel is read: it exists, is a regular file (or a folder
+// where the format is one), is registered as an input, and fits the host memory budget.
+std::string checkBeforeReading(const std::filesystem::path& file) {
     std::error_code ec;
     if (!std::filesystem::exists(file, ec))
         throw InputError(file, "", ec ? "cannot be reached: " + ec.message() : std::string("no such file or directory"));
@@ -36,6 +39,12 @@ fusion::VolumeSequence readVolumeSequence(const std::filesystem::path& file, con
     if (!std::filesystem::is_directory(file, ec) || format != cineFormatOf(file)) requireRegularFile(file);
     registerInput(file);  // no output of this command may replace it
     if (const auto size = decodedBytesOf(file)) checkMemoryBudget(size->bytes, file, size->field, "its frames decode to");
+    return format;
+}
+}  // namespace
+
+fusion::VolumeSequence readVolumeSequence(const std::filesystem::path& file, const Progress& progress) {
+    const std::string format = checkBeforeReading(file);
     fusion::VolumeSequence seq;
     if (format == "NIfTI") {
         seq = readNifti(file, progress);
@@ -52,6 +61,28 @@ fusion::VolumeSequence readVolumeSequence(const std::filesystem::path& file, con
         throw InputError(file, "", "unknown file type (expected .nii, .nii.gz, .mha, .mhd, .nrrd, .nhdr or .vti)");
     }
     return seq;
+}
+
+}  // namespace phasecast::io
+
+namespace phasecast::io {
+
+void readVolumeFrameByFrame(const std::filesystem::path& file, const FrameByFrame& to, const Progress& progress) {
+    if (volumeFormatOf(file) == "NIfTI") {
+        checkBeforeReading(file);
+        NiftiFrameByFrame nifti;
+        nifti.prepare = [&](fusion::VolumeSequence& header) { applyAcdcInfoBeside(file, header); };
+        nifti.onHeader = to.onHeader;
+        nifti.onFrame = to.onFrame;
+        readNiftiFrameByFrame(file, nifti, progress);
+        return;
+    }
+    fusion::VolumeSequence whole = readVolumeSequence(file, progress);
+    std::vector<fusion::FrameData> frames(whole.frames.size());
+    std::swap(frames, whole.frames);
+    whole.frames.resize(frames.size());
+    if (to.onHeader) to.onHeader(whole);
+    for (std::size_t k = 0; k < frames.size(); ++k) to.onFrame(k, std::move(frames[k]));
 }
 
 }  // namespace phasecast::io

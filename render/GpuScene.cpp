@@ -5,6 +5,7 @@
 #include "render/Bindings.h"
 #include "render/GlContext.h"
 
+#include <algorithm>
 #include <set>
 
 #include <unistd.h>
@@ -27,17 +28,34 @@ ResidentSequence::Format ResidentSequence::volumeFormat(ScalarType type) {
 
 ResidentSequence ResidentSequence::volume(const VolumeSequence& s) {
     if (s.components != 1) throw std::invalid_argument("volume layers need one scalar component per voxel");
+    ResidentSequence r = emptyVolume(s);
+    r.uploadArrived(s);
+    return r;
+}
+
+ResidentSequence ResidentSequence::emptyVolume(const VolumeSequence& s) {
+    ResidentSequence r;
+    r.frames_.resize(s.frameCount());
+    return r;
+}
+
+std::vector<std::size_t> ResidentSequence::uploadArrived(const VolumeSequence& s) {
     const Format f = volumeFormat(s.scalarType);
     const ivec3 d = s.geometry.dims;
-    ResidentSequence r;
-    r.frames_.reserve(s.frameCount());
-    for (std::size_t k = 0; k < s.frameCount(); ++k) {
+    std::vector<std::size_t> uploaded;
+    for (std::size_t k = 0; k < frames_.size(); ++k) {
+        if (frames_[k] || !s.frames[k]) continue;
         gl::Texture t = gl::Texture::create3D(f.internal, d.x, d.y, d.z);
         t.upload3D(f.format, f.type, s.frames[k]->data());
         t.setLinearClamp();
-        r.frames_.push_back(std::move(t));
+        frames_[k] = std::move(t);
+        uploaded.push_back(k);
     }
-    return r;
+    return uploaded;
+}
+
+bool ResidentSequence::complete() const {
+    return std::all_of(frames_.begin(), frames_.end(), [](const gl::Texture& t) { return bool(t); });
 }
 
 ResidentSequence ResidentSequence::plane(const PlaneLayer& layer) {
@@ -92,6 +110,8 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
     for (const auto& p : scene.planes)
         if (p.images && !planes_.count(planeTexelKey(p))) total += p.images->frameCount();
 
+    for (auto& [key, r] : volumes_)
+        if (!r.complete) uploadArrivedFrames(r);
     std::size_t budgetLeft = budget_ > gpuBytes() ? budget_ - gpuBytes() : 0;
     std::set<const VolumeSequence*> keepVolumes;
     std::set<std::string> keepPlanes;
@@ -100,7 +120,7 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
         keepVolumes.insert(v.sequence.get());
         if (volumes_.count(v.sequence.get())) continue;
         const auto& r = volumes_.emplace(v.sequence.get(), makeResidentVolume(v.sequence, budgetLeft)).first->second;
-        uploads_ += r.ring ? r.ring->uploads() : v.sequence->frameCount();
+        if (r.ring) uploads_ += r.ring->uploads();
         done += v.sequence->frameCount();
         if (progress) progress(done, total);
     }
@@ -109,7 +129,7 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
         const std::string key = planeTexelKey(p);
         keepPlanes.insert(key);
         if (planes_.count(key)) continue;
-        planes_.emplace(key, Resident{p.images, ResidentSequence::plane(p)});
+        planes_.emplace(key, Resident{p.images, ResidentSequence::plane(p), {}, nullptr, true});
         uploads_ += p.images->frameCount();
         done += p.images->frameCount();
         if (progress) progress(done, total);
@@ -145,8 +165,12 @@ void GpuScene::syncOccupancy(const Scene& scene) {
         }
         const dvec2 tf = transferFromTexel(layer);
         std::vector<glm::vec4> table = layer.transferFunction.marchTable(layer.opacity, scene.stepMm());
-        if (o.sequence == layer.sequence && o.tfFromTexel == tf && o.table == table) continue;
         const BrickGrid& grid = volumes_.at(layer.sequence.get()).bricks;
+        // A sequence still arriving: rebuilt as its frames' bounds come (frames without bounds
+        // are all occupied, BrickGrid::occupancy).
+        const std::size_t bounded = grid.framesWithBounds();
+        if (o.sequence == layer.sequence && o.tfFromTexel == tf && o.table == table && o.framesBounded == bounded) continue;
+        o.framesBounded = bounded;
         const ivec3 b = grid.bricks();
         const int depth = b.z * int(grid.frameCount());
         o.sequence = layer.sequence;
@@ -163,15 +187,46 @@ void GpuScene::syncOccupancy(const Scene& scene) {
     }
 }
 
+void GpuScene::uploadArrivedFrames(Resident& r) {
+    for (std::size_t k : r.textures.uploadArrived(*r.source)) {
+        if (!r.bricks.hasFrame(k)) r.bricks.addFrame(*r.source, k);  // now, while its host copy is surely there
+        ++uploads_;
+        if (frameUploaded_) frameUploaded_(*r.source, k);
+    }
+    r.complete = r.textures.complete();
+}
+
+bool GpuScene::fitsResident(const VolumeSequence& sequence) const {
+    const std::size_t all = sequence.bytesPerFrame() * sequence.frameCount();
+    return all <= (budget_ > gpuBytes() ? budget_ - gpuBytes() : 0) || sequence.frameCount() <= 2;
+}
+
+bool GpuScene::volumesComplete(const Scene& scene) const {
+    for (const auto& v : scene.volumes) {
+        if (!v.sequence) continue;
+        const auto it = volumes_.find(v.sequence.get());
+        if (it == volumes_.end() || !it->second.complete) return false;
+    }
+    return true;
+}
+
 GpuScene::Resident GpuScene::makeResidentVolume(const std::shared_ptr<const VolumeSequence>& sequence,
                                                 std::size_t& budgetLeft) {
-    Resident r{sequence, {}, BrickGrid::build(*sequence), nullptr};
     const std::size_t frameBytes = sequence->bytesPerFrame(), all = frameBytes * sequence->frameCount();
+    const bool arriving = std::any_of(sequence->frames.begin(), sequence->frames.end(), [](const FrameData& f) { return !f; });
     if (all <= budgetLeft || sequence->frameCount() <= 2) {
-        r.textures = ResidentSequence::volume(*sequence);
+        if (sequence->components != 1) throw std::invalid_argument("volume layers need one scalar component per voxel");
+        // Bounds of a whole sequence on worker threads now; of an arriving one frame by frame.
+        Resident r{sequence, {}, arriving ? BrickGrid::shaped(*sequence) : BrickGrid::build(*sequence), nullptr, true};
+        r.textures = ResidentSequence::emptyVolume(*sequence);
+        uploadArrivedFrames(r);
         budgetLeft -= std::min(budgetLeft, all);
         return r;
     }
+    // Streaming re-reads frames from the host: it needs them all (GpuScene's callers read such a
+    // sequence whole first; fitsResident says which).
+    if (arriving) throw std::invalid_argument("a sequence over the GPU budget streams and must be read whole first");
+    Resident r{sequence, {}, BrickGrid::build(*sequence), nullptr, true};
     // Over the budget: as many frame slots as fit (two at least), the first frames filled now so
     // that the first picture has its phase.
     const std::size_t slots = std::max<std::size_t>(2, budgetLeft / frameBytes);
@@ -190,7 +245,16 @@ bool GpuScene::streamed(const VolumeLayer& layer) const { return volumes_.at(lay
 
 FrameView GpuScene::volumeFrame(const VolumeLayer& layer, std::size_t k) const {
     const Resident& r = volumes_.at(layer.sequence.get());
-    if (!r.ring) return {&r.textures.frame(k), k, k};
+    if (!r.ring && r.textures.resident(k)) return {&r.textures.frame(k), k, k};
+    if (!r.ring) {  // still arriving: the nearest frame in the cycle that is in
+        const long n = long(r.textures.frameCount());
+        for (long d = 1; d <= n / 2; ++d)
+            for (long j : {long(k) - d, long(k) + d}) {
+                const std::size_t at = std::size_t(((j % n) + n) % n);
+                if (r.textures.resident(at)) return {&r.textures.frame(at), at, k};
+            }
+        throw ContextError("no frame of an arriving sequence is uploaded yet");
+    }
     const auto shown = r.ring->nearest(k);
     if (!shown) throw ContextError("no frame of a streamed sequence is resident");
     return {shown->texture, shown->frame, k};

@@ -2,6 +2,11 @@
 // frame (3D for volumes, 16-bit where the data is 16-bit; 2D for planes: RG16 value + sector
 // mask for gray frames, RGBA8 for colour ones), uploaded once.
 // Playback binds the textures of the current phase; nothing is re-uploaded while playing.
+// A volume sequence still being read (io::readVolumeFrameByFrame: some `frames` entries still
+// empty) is uploaded as its frames come: each sync() uploads the frames that have arrived since,
+// and a frame not yet there is drawn from the nearest one that is (FrameView::substituted), so
+// the first picture needs only phase 0. Once a frame is uploaded its host copy is not read again
+// (the owner may free it: on llvmpipe textures are host memory too).
 // Also the transfer-function texture (one row per volume layer). GPU memory is counted.
 #pragma once
 
@@ -24,8 +29,15 @@ namespace phasecast::render {
 class ResidentSequence {
 public:
     ResidentSequence() = default;
-    // Volumes: one 3D texture per frame. Planes: 2D texels with the sector mask (PlaneTexels).
+    // Volumes: one 3D texture per frame; frames whose data has not arrived yet get theirs from
+    // uploadArrived(). Planes: 2D texels with the sector mask (PlaneTexels).
     static ResidentSequence volume(const fusion::VolumeSequence& sequence);
+    static ResidentSequence emptyVolume(const fusion::VolumeSequence& sequence);  // no texture yet
+    // Uploads every frame whose data is present and whose texture is not made yet; returns the
+    // frames uploaded, in order.
+    std::vector<std::size_t> uploadArrived(const fusion::VolumeSequence& sequence);
+    bool resident(std::size_t k) const { return k < frames_.size() && bool(frames_[k]); }
+    bool complete() const;
     static ResidentSequence plane(const fusion::PlaneLayer& layer);
 
     const gl::Texture& frame(std::size_t k) const { return frames_.at(k); }
@@ -70,6 +82,15 @@ public:
     const ResidentSequence& volume(const fusion::VolumeLayer& layer) const;
     FrameView volumeFrame(const fusion::VolumeLayer& layer, std::size_t frame) const;
     bool streamed(const fusion::VolumeLayer& layer) const;
+    // Whether all of `sequence` would be resident under what is left of the budget (else it
+    // streams, which needs every frame on the host: read it whole first).
+    bool fitsResident(const fusion::VolumeSequence& sequence) const;
+    // Whether every frame of every volume layer is uploaded (a sequence still arriving is not).
+    bool volumesComplete(const fusion::Scene& scene) const;
+    // Called with (sequence, frame) for each volume frame as it is uploaded: the moment its host
+    // copy is no longer needed by the GPU scene.
+    using FrameUploaded = std::function<void(const fusion::VolumeSequence& sequence, std::size_t frame)>;
+    void onFrameUploaded(FrameUploaded callback) { frameUploaded_ = std::move(callback); }
     // Streamed sequences: start uploading what playback at `frame` needs next, in `direction`
     // (+1 forward, -1 backward); never waits. finishStreaming() waits for started uploads.
     void prefetch(const fusion::Scene& scene, const fusion::SceneFrame& frame, int direction = 1);
@@ -98,7 +119,10 @@ private:
         ResidentSequence textures;
         fusion::BrickGrid bricks;  // volumes only: per-frame min/max, built once at upload
         std::unique_ptr<FrameRing> ring;  // volumes over the budget: streamed, `textures` empty
+        bool complete = true;             // false while frames are still arriving
     };
+    void uploadArrivedFrames(Resident& r);
+    FrameUploaded frameUploaded_;
     Resident makeResidentVolume(const std::shared_ptr<const fusion::VolumeSequence>& sequence, std::size_t& budgetLeft);
     std::size_t budget_ = 0;
     // What a layer's occupancy texture was built from: rebuilt only when that changes.
@@ -107,6 +131,7 @@ private:
         glm::dvec2 tfFromTexel{0.0};
         std::vector<glm::vec4> table;
         ivec3 bricks{0}, brickVoxels{1};
+        std::size_t framesBounded = 0;  // of a sequence still arriving: rebuilt as this grows
         gl::Texture texture;
     };
     void syncOccupancy(const fusion::Scene& scene);

@@ -9,6 +9,7 @@
 
 #include "ConsoleProgress.h"
 #include "Options.h"
+#include "ProgressiveLoad.h"
 #include "RenderJob.h"
 #include "SceneLoading.h"
 
@@ -18,6 +19,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <optional>
 
 namespace phasecast::app {
@@ -53,15 +55,34 @@ int runRender(const RenderArgs& args) {
 
     ConsoleProgress progress(!args.quiet);
     const auto started = std::chrono::steady_clock::now();
-    fusion::Scene scene = args.input.empty() ? demoScene({}, std::ref(progress)) : loadScene(args.input, std::ref(progress));
+    const auto since = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+    // A lone NIfTI file is read frame by frame on a worker while the GL context starts and
+    // phase 0 is drawn (ProgressiveLoad); the progress is reported from this thread.
+    std::unique_ptr<ProgressiveLoad> arriving;
+    if (!args.input.empty() && opensProgressively(args.input)) arriving = std::make_unique<ProgressiveLoad>(args.input);
+    std::unique_ptr<render::HeadlessContext> early;
+    fusion::Scene scene;
+    if (arriving) {
+        early = render::HeadlessContext::create();
+        scene = arriving->firstScene();
+    } else {
+        scene = args.input.empty() ? demoScene({}, std::ref(progress)) : loadScene(args.input, std::ref(progress));
+    }
     progress.finish();
-    const double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double loadSeconds = since();
     if (!scene.referenceSequence()) throw io::InputError(args.input, "modalities", "expected a volume or plane modality to render");
     applyStandardView(scene, request.view);
 
-    auto context = render::HeadlessContext::create();
-    const RenderResult r = renderScene(scene, request, args.outDir, progress);
+    if (!early) early = render::HeadlessContext::create();
+    const RenderResult r = renderScene(scene, request, args.outDir, progress, arriving.get());
     if (args.quiet) return 0;
+    if (arriving && request.pictures) {
+        std::printf("progressive read: frame 0 read after %.2f s and on the GPU after %.2f s, first picture written after %.2f s"
+                    " (its render %.2f s), all %zu frames resident after %.2f s (%zu host copies dropped after upload)\n",
+                    loadSeconds, loadSeconds + r.firstFrameResidentSeconds, loadSeconds + r.firstPictureSeconds,
+                    r.firstPictureSeconds - r.firstFrameResidentSeconds, arriving->total(),
+                    loadSeconds + std::max(r.allResidentSeconds, r.uploadSeconds), arriving->hostFramesReleased());
+    }
     if (request.pictures) {
         std::printf("read in %.2f s, uploaded %zu frames (%.1f MiB) in %.2f s\n", loadSeconds, r.uploadedFrames, r.gpuMiB,
                     r.uploadSeconds);

@@ -104,7 +104,15 @@ VolumeGeometry niftiGeometry(const NiftiHeaderSummary& h, const ivec3& dims, con
 
 }  // namespace
 
-VolumeSequence readNifti(const std::filesystem::path& file, const Progress& progress) {
+namespace {
+
+// Everything but the voxels, and how to read them.
+struct NiftiHeaderRead {
+    VolumeSequence sequence;  // frames sized, entries empty
+    NiftiVoxels voxels;
+};
+
+NiftiHeaderRead readNiftiHeader(const std::filesystem::path& file, const Progress& progress) {
     const NiftiHeaderSummary header = checkNiftiHeader(file);
     if (header.dims[0] > 4 && header.dims[5] > 1)
         throw InputError(file, "dim[5]", "vector-valued NIfTI (dim[5] > 1) is not a volume sequence");
@@ -135,12 +143,33 @@ VolumeSequence readNifti(const std::filesystem::path& file, const Progress& prog
     if (frames > 1 && unitMs > 0.0 && header.pixdim[4] > 0.0 && std::isfinite(header.pixdim[4]))
         seq.frameTimeMs = header.pixdim[4] * unitMs;
 
-    NiftiVoxels voxels{header, dims, frames, perFrame};
-    seq.frames = readNiftiFrames(file, voxels, progress, &seq.readReport.notes);
+    seq.frames.resize(std::size_t(frames));
     seq.setEvenPhases();
     if (seq.frameTimeMs > 0.0) seq.phaseSource = PhaseSource::FileTiming;
+    return {std::move(seq), NiftiVoxels{header, dims, frames, perFrame}};
+}
+
+}  // namespace
+
+VolumeSequence readNifti(const std::filesystem::path& file, const Progress& progress) {
+    NiftiHeaderRead read = readNiftiHeader(file, progress);
+    VolumeSequence& seq = read.sequence;
+    seq.frames = readNiftiFrames(file, read.voxels, progress, &seq.readReport.notes);
     validateRead(seq, file);
     return seq;
+}
+
+void readNiftiFrameByFrame(const std::filesystem::path& file, const NiftiFrameByFrame& to, const Progress& progress) {
+    NiftiHeaderRead read = readNiftiHeader(file, progress);
+    if (to.prepare) to.prepare(read.sequence);
+    try {
+        read.sequence.validateHeader();
+    } catch (const std::invalid_argument& e) {
+        throw InputError(file, "geometry", e.what());
+    }
+    if (to.onHeader) to.onHeader(read.sequence);
+    readNiftiFrames(file, read.voxels, [&](std::size_t k, FrameData d) { to.onFrame(k, std::move(d)); }, progress,
+                    &read.sequence.readReport.notes);
 }
 
 }  // namespace phasecast::io

@@ -1,9 +1,11 @@
-// The voxels of a NIfTI-1 or NIfTI-2 file, read in one pass into one buffer per frame (the file
-// stores frame after frame), in the order stored (qfac = -1 reverses nothing: the reflection is
-// in the geometry): plain files straight from disk, .nii.gz through libdeflate (whole-buffer,
-// several times faster than streaming zlib) when the gzip trailer vouches for the size, else
-// streaming zlib (files of several gzip members). Byte order and wide types (int32, uint32,
-// int64, uint64, float64 -> float32, as MetaImage's) are handled here.
+// The voxels of a NIfTI-1 or NIfTI-2 file, read front to back straight into one buffer per frame
+// (the file stores frame after frame), in the order stored (qfac = -1 reverses nothing: the
+// reflection is in the geometry): plain files by fread, .nii.gz through GzipStream (ISA-L,
+// streaming). Each frame is handed over the moment its bytes are in, so that a caller can upload
+// and show phase 0 while the others are still inflating; nothing whole-file is ever held (no
+// packed copy, no inflated copy): the frames are all the memory a read takes, plus 4 MiB.
+// Byte order and wide types (int32, uint32, int64, uint64, float64 -> float32, as MetaImage's)
+// are handled here, one frame at a time.
 #pragma once
 
 #include "fusion/Math.h"
@@ -12,6 +14,7 @@
 #include "io/Progress.h"
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,8 +27,15 @@ struct NiftiVoxels {
     int components = 1;  // 3 for RGB24, 4 for RGBA32
 };
 
-// Throws InputError for a truncated or corrupt data block. Bytes after the data the header
-// needs are not read into the image; `notes` (when given) gets a line saying how many there were.
+// Frame `k` complete, on the reading thread, in file order (0, 1, ...).
+using NiftiFrameSink = std::function<void(std::size_t k, fusion::FrameData frame)>;
+
+// Throws InputError for a truncated or corrupt data block (possibly after some frames were
+// handed over: the caller drops them). Bytes after the data the header needs are not read into
+// the image; `notes` (when given) gets a line saying how many there were.
+void readNiftiFrames(const std::filesystem::path& file, const NiftiVoxels& voxels, const NiftiFrameSink& sink,
+                     const Progress& progress = {}, std::vector<std::string>* notes = nullptr);
+// The same, every frame kept.
 std::vector<fusion::FrameData> readNiftiFrames(const std::filesystem::path& file, const NiftiVoxels& voxels,
                                                const Progress& progress = {}, std::vector<std::string>* notes = nullptr);
 

@@ -27,3 +27,12 @@ target_compile_definitions(phasecast_fault_tests PRIVATE PHASECAST_BINARY="$<TAR
                            PHASECAST_WRITE_FAILURE_SHIM="$<TARGET_FILE:phasecast_write_failure_shim>")
 add_dependencies(phasecast_fault_tests phasecast phasecast_write_failure_shim)
 gtest_discover_tests(phasecast_fault_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
+
+# Progressive loading (issue 10): event order, pictures equal to the resident ones, peak RSS of
+# `phasecast render` against a tiny file's.
+find_package(ZLIB REQUIRED)
+add_executable(phasecast_progressive_tests ProgressiveLoadTest.cpp)
+target_link_libraries(phasecast_progressive_tests PRIVATE phasecast_app phasecast_test_support ZLIB::ZLIB)
+target_compile_definitions(phasecast_progressive_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
+add_dependencies(phasecast_progressive_tests phasecast)
+gtest_discover_tests(phasecast_progressive_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)

@@ -1,0 +1,124 @@
+#include "ProgressiveLoad.h"
+
+#include "SceneLoading.h"
+
+#include "io/VolumeReader.h"
+
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+namespace phasecast::app {
+
+bool opensProgressively(const std::filesystem::path& file) { return io::volumeFormatOf(file) == "NIfTI"; }
+
+namespace {
+struct Stopped {};  // thrown inside the worker's frame callback when the load is abandoned
+}  // namespace
+
+struct ProgressiveLoad::Shared {
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::optional<fusion::VolumeSequence> header;
+    std::deque<std::pair<std::size_t, fusion::FrameData>> arrived;
+    std::exception_ptr failure;
+    bool finished = false;
+    bool stop = false;
+};
+
+ProgressiveLoad::ProgressiveLoad(std::filesystem::path file, io::Progress progress)
+    : shared_(std::make_shared<Shared>()), file_(std::move(file)) {
+    worker_ = std::thread([shared = shared_, file = file_, progress = std::move(progress)] {
+        io::FrameByFrame to;
+        to.onHeader = [&](const fusion::VolumeSequence& header) {
+            const std::lock_guard lock(shared->mutex);
+            shared->header = header;
+            shared->changed.notify_all();
+        };
+        to.onFrame = [&](std::size_t k, fusion::FrameData data) {
+            const std::lock_guard lock(shared->mutex);
+            if (shared->stop) throw Stopped{};
+            shared->arrived.emplace_back(k, std::move(data));
+            shared->changed.notify_all();
+        };
+        std::exception_ptr failure;
+        try {
+            io::readVolumeFrameByFrame(file, to, progress);
+        } catch (const Stopped&) {
+        } catch (...) {
+            failure = std::current_exception();
+        }
+        const std::lock_guard lock(shared->mutex);
+        shared->failure = failure;
+        shared->finished = true;
+        shared->changed.notify_all();
+    });
+}
+
+ProgressiveLoad::~ProgressiveLoad() {
+    {
+        const std::lock_guard lock(shared_->mutex);
+        shared_->stop = true;
+    }
+    if (worker_.joinable()) worker_.join();
+}
+
+fusion::Scene ProgressiveLoad::firstScene() {
+    {
+        std::unique_lock lock(shared_->mutex);
+        shared_->changed.wait(lock, [&] { return shared_->finished || (shared_->header && !shared_->arrived.empty()); });
+        if (!shared_->header || shared_->arrived.empty()) {
+            if (shared_->failure) std::rethrow_exception(shared_->failure);
+            throw std::runtime_error("the read of " + file_.string() + " ended without a frame");
+        }
+        sequence_ = std::make_shared<fusion::VolumeSequence>(*shared_->header);
+    }
+    deliver();
+    return sceneOfSequence(sequence_, file_);
+}
+
+std::size_t ProgressiveLoad::deliver() {
+    std::deque<std::pair<std::size_t, fusion::FrameData>> arrived;
+    std::exception_ptr failure;
+    {
+        const std::lock_guard lock(shared_->mutex);
+        std::swap(arrived, shared_->arrived);
+        failure = shared_->failure;
+    }
+    for (auto& [k, data] : arrived) sequence_->frames.at(k) = std::move(data);
+    joined_ += arrived.size();
+    if (failure && arrived.empty()) std::rethrow_exception(failure);
+    return arrived.size();
+}
+
+void ProgressiveLoad::waitForFrame(std::size_t k) {
+    while (joined_ <= k && joined_ < total()) {
+        {
+            std::unique_lock lock(shared_->mutex);
+            shared_->changed.wait(lock, [&] { return shared_->finished || !shared_->arrived.empty(); });
+        }
+        if (deliver() == 0 && joined_ < total()) {
+            const std::lock_guard lock(shared_->mutex);
+            if (shared_->finished && shared_->arrived.empty())
+                throw std::runtime_error("the read of " + file_.string() + " ended after " + std::to_string(joined_) + " frames");
+        }
+    }
+}
+
+void ProgressiveLoad::waitForAll() { waitForFrame(total() - 1); }
+
+bool ProgressiveLoad::complete() const { return sequence_ && joined_ == sequence_->frameCount(); }
+
+std::size_t ProgressiveLoad::total() const { return sequence_ ? sequence_->frameCount() : 0; }
+
+void ProgressiveLoad::releaseHostFrame(std::size_t k) {
+    if (k == 0 || !sequence_ || k >= sequence_->frames.size() || !sequence_->frames[k]) return;
+    sequence_->frames[k].reset();
+    ++released_;
+}
+
+}  // namespace phasecast::app

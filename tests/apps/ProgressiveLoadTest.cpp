@@ -1,0 +1,187 @@
+// Progressive loading (issue 10): a 4D NIfTI stores frame after frame, so phase 0 is uploaded
+// and drawn as soon as its bytes are inflated while the others still come. Checked by the order
+// of events, never by a timing: frame 0 is uploaded (and its picture drawn) before the last frame
+// is inflated; the pictures of a progressively loaded sequence equal the resident ones phase for
+// phase; and `phasecast render` holds one copy of the data (host frames dropped after upload:
+// on llvmpipe the textures are host memory too) plus a fixed overhead measured on a tiny file.
+#include "ChildProcess.h"
+
+#include "ConsoleProgress.h"
+#include "ProgressiveLoad.h"
+#include "RenderJob.h"
+#include "SceneLoading.h"
+
+#include "support/GlFixture.h"
+#include "support/ImageCompare.h"
+#include "support/SyntheticVolumes.h"
+#include "support/TestData.h"
+#include "support/TestNifti.h"
+
+#include "fusion/SceneFrame.h"
+#include "io/VolumeReader.h"
+#include "render/GpuScene.h"
+#include "render/RayCaster.h"
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
+using namespace phasecast;
+namespace fs = std::filesystem;
+
+namespace {
+
+// One gzip member, as phasecast phantom and nibabel write them.
+std::string gzip(const std::string& bytes) {
+    z_stream z{};
+    deflateInit2(&z, 1, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
+    std::string out(deflateBound(&z, uLong(bytes.size())), '\0');
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+    z.avail_in = uInt(bytes.size());
+    z.next_out = reinterpret_cast<Bytef*>(out.data());
+    z.avail_out = uInt(out.size());
+    deflate(&z, Z_FINISH);
+    out.resize(z.total_out);
+    deflateEnd(&z);
+    return out;
+}
+
+// A ball beating about the centre of a `side`^3 grid at 2 mm, `phases` frames, as a .nii.gz.
+fs::path beatingNifti(const fs::path& dir, const std::string& name, int side, int phases) {
+    fusion::VolumeGeometry g;
+    g.dims = ivec3(side);
+    g.spacing = dvec3(2.0);
+    g.origin = -dvec3(g.dims - 1) * g.spacing * 0.5;
+    const double r0 = side * 0.5;
+    const auto seq = test::sampleOnGrid(g, phases, [&](const dvec3& p, double phi) {
+        const double r = r0 * (0.55 + 0.25 * std::cos(6.2832 * phi));
+        return 0.1 + 0.8 * std::clamp((r - glm::length(p)) / 4.0 + 0.5, 0.0, 1.0);
+    });
+    const fs::path file = dir / name;
+    std::ofstream(file, std::ios::binary) << gzip(test::niftiBytes(*seq));
+    return file;
+}
+
+std::string contents(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+class ProgressiveLoading : public test::GlTest {
+protected:
+    void SetUp() override { dir = test::scratchDir(::testing::UnitTest::GetInstance()->current_test_info()->name()); }
+    fs::path dir;
+};
+
+TEST_F(ProgressiveLoading, FrameZeroIsUploadedAndDrawnBeforeTheLastFrameIsInflated) {
+    constexpr int Phases = 6;
+    const fs::path file = beatingNifti(dir, "beating.nii.gz", 24, Phases);
+    const ivec2 size(48, 48);
+
+    // The reader's callbacks on this thread, the GPU scene fed from them: the order of what
+    // happens is the order of the events.
+    std::vector<std::string> events;
+    std::shared_ptr<fusion::VolumeSequence> sequence;
+    std::optional<fusion::Scene> scene;
+    render::GpuScene gpu;
+    gpu.onFrameUploaded([&](const fusion::VolumeSequence&, std::size_t k) { events.push_back("uploaded " + std::to_string(k)); });
+    render::RayCaster caster;
+    fusion::RgbaImage whileArriving;
+    io::FrameByFrame to;
+    to.onHeader = [&](const fusion::VolumeSequence& header) {
+        EXPECT_EQ(header.frameCount(), std::size_t(Phases));
+        EXPECT_TRUE(std::none_of(header.frames.begin(), header.frames.end(), [](const auto& f) { return bool(f); }))
+            << "the header comes before any voxel";
+        sequence = std::make_shared<fusion::VolumeSequence>(header);
+        events.push_back("header");
+    };
+    to.onFrame = [&](std::size_t k, fusion::FrameData data) {
+        events.push_back("inflated " + std::to_string(k));
+        sequence->frames.at(k) = std::move(data);
+        if (!scene) scene = app::sceneOfSequence(sequence, file);
+        gpu.sync(*scene);
+        if (k == 0) {
+            whileArriving = caster.render(*scene, fusion::frameAt(*scene, 0.0), gpu, size);
+            events.push_back("drew phase 0");
+        }
+    };
+    io::readVolumeFrameByFrame(file, to);
+
+    std::vector<std::string> expected{"header"};
+    for (int k = 0; k < Phases; ++k) {
+        expected.push_back("inflated " + std::to_string(k));
+        expected.push_back("uploaded " + std::to_string(k));
+        if (k == 0) expected.push_back("drew phase 0");
+    }
+    EXPECT_EQ(events, expected);
+    EXPECT_TRUE(gpu.volumesComplete(*scene));
+
+    // Phase 0 drawn while five frames were still to come equals phase 0 of the resident scene.
+    const fusion::Scene resident = app::loadScene(file);
+    render::GpuScene residentGpu;
+    residentGpu.sync(resident);
+    const fusion::RgbaImage expectedPicture = caster.render(resident, fusion::frameAt(resident, 0.0), residentGpu, size);
+    const test::ImageDifference d = test::compareImages(whileArriving, expectedPicture);
+    EXPECT_EQ(d.maxDifference, 0);
+    EXPECT_GT(test::compareImages(whileArriving, caster.render(resident, fusion::frameAt(resident, 0.5), residentGpu, size)).maxDifference, 0)
+        << "the phases differ, so equality above means something";
+}
+
+TEST_F(ProgressiveLoading, RenderedPhasesEqualTheResidentOnesAndHostCopiesAreDropped) {
+    constexpr int Phases = 8;
+    const fs::path file = beatingNifti(dir, "beating.nii.gz", 24, Phases);
+    app::RenderRequest request;
+    request.size = {48, 48};
+    app::ConsoleProgress quiet(false);
+
+    app::ProgressiveLoad load(file);
+    const fusion::Scene arriving = load.firstScene();
+    EXPECT_GE(load.joined(), 1u);
+    const app::RenderResult progressive = app::renderScene(arriving, request, dir / "progressive", quiet, &load);
+    const app::RenderResult resident = app::renderScene(app::loadScene(file), request, dir / "resident", quiet);
+
+    ASSERT_EQ(progressive.written.size(), std::size_t(Phases));
+    ASSERT_EQ(resident.written.size(), std::size_t(Phases));
+    for (int k = 0; k < Phases; ++k) {
+        const std::string a = contents(progressive.written[std::size_t(k)]), b = contents(resident.written[std::size_t(k)]);
+        ASSERT_FALSE(a.empty());
+        EXPECT_EQ(a, b) << "phase " << k << ": the same PNG bytes (same pixels through the same encoder)";
+    }
+    EXPECT_NE(contents(resident.written[0]), contents(resident.written[Phases / 2])) << "the phases differ";
+    EXPECT_TRUE(load.complete());
+    EXPECT_EQ(progressive.uploadedFrames, std::size_t(Phases));
+    // Every host copy but frame 0's went once its texture was made.
+    EXPECT_EQ(load.hostFramesReleased(), std::size_t(Phases - 1));
+    const fusion::VolumeSequence& seq = *arriving.volumes[0].sequence;
+    EXPECT_TRUE(bool(seq.frames[0]));
+    for (int k = 1; k < Phases; ++k) EXPECT_FALSE(bool(seq.frames[std::size_t(k)])) << "frame " << k;
+}
+
+// Peak RSS of `phasecast render FILE --phases 0` in a fresh process (wait4's ru_maxrss).
+long peakRenderKiB(const fs::path& file, const fs::path& out) {
+    const std::string command = "'" + std::string(PHASECAST_BINARY) + "' render '" + file.string() + "' --phases 0 --size 64x64 --quiet --out '" +
+                                out.string() + "'";
+    const test::ChildResult r = test::ChildProcess(command, (out.string() + ".log")).wait(std::chrono::seconds(120));
+    EXPECT_TRUE(r.finished && r.exitCode == 0) << r.output;
+    return r.maxRssKiB;
+}
+
+TEST_F(ProgressiveLoading, RenderHoldsOneCopyOfTheDataPlusAFixedOverhead) {
+    // 20 x 96^3 int16-sized samples: 35.4 MB decoded. The fixed overhead (VTK, GL, Mesa, the
+    // command itself) is what the same render of a 2 x 8^3 file peaks at.
+    const fs::path big = beatingNifti(dir, "big.nii.gz", 96, 20);
+    const fs::path tiny = beatingNifti(dir, "tiny.nii.gz", 8, 2);
+    const double decodedKiB = 20.0 * 96 * 96 * 96 * 2 / 1024.0;
+    const long overhead = peakRenderKiB(tiny, dir / "tiny");
+    const long peak = peakRenderKiB(big, dir / "big");
+    std::printf("[ RSS      ] fixed overhead %.1f MiB, 20 x 96^3 peak %.1f MiB: %.3f x the %.1f MiB decoded above it\n",
+                overhead / 1024.0, peak / 1024.0, (peak - overhead) / decodedKiB, decodedKiB / 1024.0);
+    // Textures (host memory on llvmpipe) + frame 0 kept + one frame in flight is 1.1 x; before
+    // this work it was over 2 x (the inflated stream, the frames, the textures).
+    EXPECT_LE(double(peak - overhead), 1.15 * decodedKiB);
+}
+
+}  // namespace
