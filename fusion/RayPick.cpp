@@ -63,6 +63,8 @@ std::optional<PickHit> pickVolume(const Scene& scene, const SceneFrame& frame, s
     const VolumeLayer& v = scene.volumes[layer];
     const VolumeSequence& s = *v.sequence;
     if (s.components != 1) return std::nullopt;
+    // A frame not on the host (still being read: apps/ProgressiveLoad) cannot be picked yet.
+    if (!s.frames.at(at->frames.a) || (at->frames.weight != 0.0 && !s.frames.at(at->frames.b))) return std::nullopt;
     const dvec3 o = transformPoint(at->textureFromWorld, ray.origin), d = transformVector(at->textureFromWorld, ray.direction);
     const dvec3 inv = 1.0 / d;
     const dvec3 a = -o * inv, b = (dvec3(1.0) - o) * inv;

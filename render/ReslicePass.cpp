@@ -79,9 +79,9 @@ void ReslicePass::draw(const Scene& scene, const SceneFrame& frame, const GpuSce
         const SliceVolume& v = d.volumes[i];
         const VolumeAtPhase& at_ = frame.volumes[v.inFrame];
         const VolumeLayer& layer = scene.volumes[at_.layer];
-        const ResidentSequence& resident = gpu.volume(layer);
-        resident.frame(at_.frames.a).bind(GLuint(PC_UNIT_VOLUME_A + i));
-        resident.frame(at_.frames.b).bind(GLuint(PC_UNIT_VOLUME_B + i));
+        // Through volumeFrame: a frame still arriving (or streaming) is drawn from the nearest in.
+        gpu.volumeFrame(layer, at_.frames.a).texture->bind(GLuint(PC_UNIT_VOLUME_A + i));
+        gpu.volumeFrame(layer, at_.frames.b).texture->bind(GLuint(PC_UNIT_VOLUME_B + i));
         p.set(at("uTextureFromWorld", i), glm::mat4(at_.textureFromWorld));
         p.set(at("uVolumeWindow", i), windowFromTexel(*layer.sequence, v.windowLo, v.windowHi));
         p.set(at("uVolumeColourMap", i), int(v.style.colorMap));

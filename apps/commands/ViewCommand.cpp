@@ -41,9 +41,8 @@ int runView(const ViewArgs& args) {
         if (layout) scene.workspace.layout = *layout;
         return scene;
     };
-    Viewer viewer(file.empty() ? SceneSource([withLayout](const io::Progress& p) { return withLayout(demoScene({}, p)); })
-                               : SceneSource([file, withLayout](const io::Progress& p) { return withLayout(loadScene(file, p)); }),
-                  file, o);
+    if (!file.empty()) return Viewer(file, withLayout, o).run();
+    Viewer viewer(SceneSource([withLayout](const io::Progress& p) { return withLayout(demoScene({}, p)); }), file, o);
     return viewer.run();
 }
 

@@ -42,6 +42,10 @@ void addModality(ViewerState& s, const fs::path& file) {
 }
 
 void registerModality(ViewerState& s, std::size_t m, fusion::RegistrationMetric metric) {
+    if (s.arriving) {  // the MR's frames are still being read: the metric would see some of them
+        s.report("registration waits until every frame of the MR is read", true);
+        return;
+    }
     if (m == 0 || m >= modalityCount(s.scene)) throw UsageError("register: pick a modality other than the reference");
     const ModalityRef ref = modalityAt(s.scene, m);
     const fusion::MovingLayer layer{ref.plane, ref.index};

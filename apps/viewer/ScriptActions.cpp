@@ -187,7 +187,7 @@ void ScriptRunner::step(ViewerState& s) {
     else if (n == "save") saveSession(s, c.args[0], overwriteFlag(c, 1));
     else if (n == "open") {
         const std::filesystem::path file = c.args[0];
-        s.loader = std::make_unique<SceneLoader>([file](const io::Progress& p) { return loadScene(file, p); }, file);
+        s.loader = SceneLoader::open(file);
     } else if (n == "screenshot") {
         ivec2 size{0, 0};
         std::size_t next = 1;

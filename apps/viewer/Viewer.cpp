@@ -59,6 +59,23 @@ void upload(ViewerState& s) {
     });
 }
 
+// The frames of a progressive open that have come since the last picture join the scene (the
+// sync after this uploads them); the first pictures show the nearest frame that is in.
+void deliverArrivingFrames(ViewerState& s) {
+    if (!s.arriving) return;
+    try {
+        s.arriving->deliver();
+    } catch (const std::exception& e) {
+        s.report(std::string("reading the other frames failed: ") + e.what(), true);
+        s.arriving.reset();
+        return;
+    }
+    if (s.arriving->complete()) {
+        s.report("all " + std::to_string(s.arriving->total()) + " frames read");
+        s.arriving.reset();
+    }
+}
+
 bool scripted(const ViewerState& s) { return !s.options.capture.empty() || !s.options.script.empty(); }
 
 // Polls the worker reading a scene; true once a scene is ready to draw.
@@ -71,8 +88,8 @@ bool pollLoader(ViewerState& s) {
     std::optional<fusion::Scene> scene = s.loader->takeScene();
     const std::filesystem::path path = s.loader->path();
     const std::string error = s.loader->error();
-    s.loader.reset();
     if (!scene) {
+        s.loader.reset();
         s.report(error, true);
         if (scripted(s) || !s.sceneReady) {
             if (scripted(s)) {
@@ -82,9 +99,18 @@ bool pollLoader(ViewerState& s) {
         }
         return s.sceneReady;
     }
+    std::unique_ptr<ProgressiveLoad> arriving = s.loader->takeArriving();
+    s.loader.reset();
+    s.arriving.reset();  // a load of the scene before this one stops here
     adoptScene(s, std::move(*scene), path);
+    // A sequence too large for the GPU streams from host frames: read it whole first. So does a
+    // scripted or capture run, whose pictures must be of the phases asked for, never a substitute.
+    if (arriving && (scripted(s) || !s.gpu->fitsResident(*s.scene.volumes[0].sequence))) arriving->waitForAll();
     upload(s);
-    s.report("opened " + (path.empty() ? std::string("the demo") : path.string()));
+    s.report("opened " + (path.empty() ? std::string("the demo") : path.string()) +
+             (arriving && !arriving->complete() ? ": phase 0 shown, reading the other " + std::to_string(arriving->total() - arriving->joined()) + " frames"
+                                                : std::string()));
+    if (arriving && !arriving->complete()) s.arriving = std::move(arriving);
     return true;
 }
 
@@ -166,6 +192,16 @@ Viewer::Viewer(std::function<fusion::Scene(const io::Progress&)> load, std::file
     pendingLoad_ = {std::move(load), std::move(path)};
 }
 
+Viewer::Viewer(std::filesystem::path file, std::function<fusion::Scene(fusion::Scene)> adjust, ViewerOptions options)
+    : state_(std::make_unique<ViewerState>()) {
+    state_->options = std::move(options);
+    if (!state_->options.script.empty()) state_->script = std::make_unique<ScriptRunner>(parseScript(state_->options.script));
+    state_->scenePath = file;
+    pendingLoad_.path = std::move(file);
+    pendingLoad_.openFile = true;
+    pendingLoad_.adjust = std::move(adjust);
+}
+
 Viewer::Viewer(fusion::Scene scene, ViewerOptions options) : state_(std::make_unique<ViewerState>()) {
     state_->options = std::move(options);
     if (!state_->options.script.empty()) state_->script = std::make_unique<ScriptRunner>(parseScript(state_->options.script));
@@ -224,7 +260,8 @@ int Viewer::run() {
     s.gpu = std::make_unique<render::GpuScene>(s.options.gpuBudgetBytes);
     s.caster = std::make_unique<render::LayoutRenderer>();
     s.view = std::make_unique<annotations::AnnotatedView>(s.options.annotations);
-    if (pendingLoad_.load) s.loader = std::make_unique<SceneLoader>(std::move(pendingLoad_.load), pendingLoad_.path);
+    if (pendingLoad_.openFile) s.loader = SceneLoader::open(pendingLoad_.path, std::move(pendingLoad_.adjust));
+    else if (pendingLoad_.load) s.loader = std::make_unique<SceneLoader>(std::move(pendingLoad_.load), pendingLoad_.path);
     else upload(s);
 
     auto last = std::chrono::steady_clock::now();
@@ -258,6 +295,7 @@ int Viewer::run() {
             if (s.loader) continue;
         }
         if (!s.movie) s.clock.advance(dt);
+        deliverArrivingFrames(s);
         s.gpu->sync(s.scene);
 
         drawViewDocked(s);

@@ -39,6 +39,10 @@ public:
     // Reads the scene on a worker thread once the window is open, showing progress.
     Viewer(std::function<fusion::Scene(const io::Progress&)> load, std::filesystem::path path, ViewerOptions options);
     Viewer(fusion::Scene scene, ViewerOptions options);
+    // Opens `file` as `load` would with loadScene(), progressively where it can (a lone NIfTI:
+    // phase 0 is shown while the other frames are read); `adjust` (may be empty) applies to the
+    // scene first.
+    Viewer(std::filesystem::path file, std::function<fusion::Scene(fusion::Scene)> adjust, ViewerOptions options);
     ~Viewer();
     Viewer(const Viewer&) = delete;
     Viewer& operator=(const Viewer&) = delete;
@@ -53,6 +57,8 @@ private:
     struct PendingLoad {
         std::function<fusion::Scene(const io::Progress&)> load;
         std::filesystem::path path;
+        bool openFile = false;  // through SceneLoader::open(path, adjust)
+        std::function<fusion::Scene(fusion::Scene)> adjust;
     } pendingLoad_;
 };
 

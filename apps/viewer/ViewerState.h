@@ -101,6 +101,8 @@ struct ViewerState {
     // Jobs spanning frames
     std::unique_ptr<MovieExport> movie;
     std::unique_ptr<SceneLoader> loader;
+    // A progressive open still reading frames (phase 0 is shown meanwhile); empty once all are in.
+    std::unique_ptr<ProgressiveLoad> arriving;
     Landmarking landmarks;
     std::unique_ptr<ScriptRunner> script;
     std::filesystem::path pendingGrab;  // the window with its panels, after this frame

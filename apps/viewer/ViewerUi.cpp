@@ -108,7 +108,7 @@ void drawLoadingPanel(ViewerState& s) {
         ImGui::InputText("file", s.form.openFile, sizeof s.form.openFile);
         if (ImGui::Button("Open")) {
             const std::filesystem::path file = s.form.openFile;
-            s.loader = std::make_unique<SceneLoader>([file](const io::Progress& p) { return loadScene(file, p); }, file);
+            s.loader = SceneLoader::open(file);
         }
         ImGui::SameLine();
         if (ImGui::Button("Open the demo"))

@@ -59,7 +59,7 @@ void drawExportPanel(ViewerState& s) {
     ImGui::InputText("open", f.openFile, sizeof f.openFile);
     if (ImGui::Button("Open scene or volume") && !s.loader) {
         const std::filesystem::path file = f.openFile;
-        s.loader = std::make_unique<SceneLoader>([file](const io::Progress& p) { return loadScene(file, p); }, file);
+        s.loader = SceneLoader::open(file);
     }
     ImGui::SameLine();
     if (ImGui::Button("Add to the scene") && !s.loader) guarded(s, [&] { addModality(s, f.openFile); });
