@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <thread>
 
@@ -12,40 +13,62 @@ namespace phasecast::fusion {
 
 namespace {
 
+// The texel values (what the GPU's normalized texture reads) of one voxel row, read as stored.
+template <typename T> void texelRow(const std::byte* p, std::size_t n, ScalarType type, float* out) {
+    for (std::size_t x = 0; x < n; ++x) {
+        T raw;
+        std::memcpy(&raw, p + x * sizeof(T), sizeof(T));
+        out[x] = float(texelFromRaw(type, double(raw)));
+    }
+}
+
+void texelRow(const VolumeSequence& s, std::size_t frame, std::size_t first, std::size_t n, float* out) {
+    const std::byte* p = s.frames[frame]->data() + first * bytesPerScalar(s.scalarType);
+    switch (s.scalarType) {
+    case ScalarType::UInt8: texelRow<std::uint8_t>(p, n, s.scalarType, out); break;
+    case ScalarType::Int8: texelRow<std::int8_t>(p, n, s.scalarType, out); break;
+    case ScalarType::UInt16: texelRow<std::uint16_t>(p, n, s.scalarType, out); break;
+    case ScalarType::Int16: texelRow<std::int16_t>(p, n, s.scalarType, out); break;
+    case ScalarType::Float32: texelRow<float>(p, n, s.scalarType, out); break;
+    }
+}
+
 // Min/max of one frame per brick, apron included: a sample at texture coordinate x reads
 // voxels floor(x*n - 0.5) and the next, so brick b (voxels [bB, bB+B)) can touch b*B-1 .. b*B+B.
+// Each voxel row is first reduced to its bricks along x (apron included), then those few
+// values go into every (y, z) brick whose apron covers the row: the same minima and maxima as
+// spreading every voxel, with about a tenth of the updates (a 256^3 frame is uploaded while
+// the next one inflates).
 void frameBounds(const VolumeSequence& s, std::size_t frame, ivec3 bricks, ivec3 shape, std::vector<float>& lo,
                  std::vector<float>& hi) {
     const ivec3 d = s.geometry.dims;
     lo.assign(std::size_t(bricks.x) * bricks.y * bricks.z, 1e30f);
     hi.assign(lo.size(), -1e30f);
-    // First per voxel row: texel value, then spread into every brick whose apron covers it.
-    std::vector<float> row(std::size_t(d.x));
+    std::vector<float> row(std::size_t(d.x)), rowLo(std::size_t(bricks.x)), rowHi(std::size_t(bricks.x));
+    // Bricks along an axis whose range [b*B - 1, b*B + B] holds coordinate c.
+    const auto span = [](int c, int n, int B) {
+        const int a = c - B;
+        return std::pair{a <= 0 ? 0 : (a + B - 1) / B, std::min(n - 1, (c + 1) / B)};
+    };
     for (int z = 0; z < d.z; ++z)
         for (int y = 0; y < d.y; ++y) {
-            const std::size_t base = (std::size_t(z) * d.y + y) * d.x;
-            for (int x = 0; x < d.x; ++x) {
-                const double raw = (s.value(frame, base + x) - s.rescaleIntercept) / s.rescaleSlope;
-                row[std::size_t(x)] = float(texelFromRaw(s.scalarType, raw));
+            texelRow(s, frame, (std::size_t(z) * d.y + y) * d.x, std::size_t(d.x), row.data());
+            for (int bx = 0; bx < bricks.x; ++bx) {
+                const int x0 = std::max(0, bx * shape.x - 1), x1 = std::min(d.x - 1, bx * shape.x + shape.x);
+                const auto [mn, mx] = std::minmax_element(row.begin() + x0, row.begin() + x1 + 1);
+                rowLo[std::size_t(bx)] = *mn;
+                rowHi[std::size_t(bx)] = *mx;
             }
-            // Bricks along an axis whose range [b*B - 1, b*B + B] holds coordinate c.
-            const auto span = [&](int c, int n, int B) {
-                const int a = c - B;
-                return std::pair{a <= 0 ? 0 : (a + B - 1) / B, std::min(n - 1, (c + 1) / B)};
-            };
             const auto [bz0, bz1] = span(z, bricks.z, shape.z);
             const auto [by0, by1] = span(y, bricks.y, shape.y);
-            for (int x = 0; x < d.x; ++x) {
-                const auto [bx0, bx1] = span(x, bricks.x, shape.x);
-                const float v = row[std::size_t(x)];
-                for (int bz = bz0; bz <= bz1; ++bz)
-                    for (int by = by0; by <= by1; ++by)
-                        for (int bx = bx0; bx <= bx1; ++bx) {
-                            const std::size_t i = (std::size_t(bz) * bricks.y + by) * bricks.x + bx;
-                            lo[i] = std::min(lo[i], v);
-                            hi[i] = std::max(hi[i], v);
-                        }
-            }
+            for (int bz = bz0; bz <= bz1; ++bz)
+                for (int by = by0; by <= by1; ++by) {
+                    const std::size_t base = (std::size_t(bz) * bricks.y + by) * bricks.x;
+                    for (int bx = 0; bx < bricks.x; ++bx) {
+                        lo[base + bx] = std::min(lo[base + bx], rowLo[std::size_t(bx)]);
+                        hi[base + bx] = std::max(hi[base + bx], rowHi[std::size_t(bx)]);
+                    }
+                }
         }
 }
 
