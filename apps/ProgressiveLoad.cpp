@@ -12,6 +12,10 @@
 #include <stdexcept>
 #include <utility>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 namespace phasecast::app {
 
 bool opensProgressively(const std::filesystem::path& file) { return io::volumeFormatOf(file) == "NIfTI"; }
@@ -119,6 +123,13 @@ void ProgressiveLoad::releaseHostFrame(std::size_t k) {
     if (k == 0 || !sequence_ || k >= sequence_->frames.size() || !sequence_->frames[k]) return;
     sequence_->frames[k].reset();
     ++released_;
+#if defined(__GLIBC__)
+    // The frames were allocated on the reading thread, in its malloc arena, where glibc keeps
+    // freed memory for reuse (its mmap threshold rises after the first large free); the textures
+    // are allocated elsewhere and cannot reuse it. Giving the free pages back keeps host memory
+    // at one copy of the data (measured: 1.6 x instead of 1.1 x at 20 x 96^3 without this).
+    malloc_trim(0);
+#endif
 }
 
 }  // namespace phasecast::app

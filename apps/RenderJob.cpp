@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 
 namespace phasecast::app {
 
@@ -196,6 +197,17 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
     render::LayoutRenderer renderer;
     annotations::AnnotatedView view(request.annotations);
     const fusion::VolumeSequence& reference = referenceSequence(scene);
+    // A file found bad after its first frames (a progressive read): the pictures this run made
+    // go again, so that a failed command leaves none of its own behind.
+    struct RemoveOnFailure {
+        std::vector<fs::path>* written;
+        bool armed;
+        ~RemoveOnFailure() {
+            if (!armed || std::uncaught_exceptions() == 0) return;
+            std::error_code ec;
+            for (const fs::path& p : *written) fs::remove(p, ec);
+        }
+    } removeOnFailure{&result.written, arriving != nullptr && request.overwrite == io::Overwrite::No};
     for (std::size_t i = 0; i < phases.size(); ++i) {
         if (request.jitterSeed) scene.render.jitterSeed = mixSeed(*request.jitterSeed, std::uint32_t(phases[i]));
         const double phi = reference.framePhases[phases[i]];

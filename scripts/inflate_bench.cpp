@@ -1,5 +1,5 @@
 // Gzip inflate of one .nii.gz, three ways, for docs/PERFORMANCE.md: libdeflate whole-buffer (the
-// file read into memory, inflated into one output buffer), ISA-L streaming (4 MiB reads,
+// file read into memory, inflated into one output buffer), ISA-L streaming (1 MiB reads,
 // inflated into one output buffer chunk by chunk, as io/nifti/NiftiVoxels does into frames) and
 // zlib streaming (gzread). Prints seconds and MB/s of output for each, best of `repeats`.
 // Build: g++ -O2 -std=c++20 scripts/inflate_bench.cpp -o /tmp/inflate_bench -ldeflate -lisal -lz
@@ -58,7 +58,7 @@ double isalStreaming(const char* path, std::size_t& out) {
     std::fseek(f, 0, SEEK_END);
     const long packedSize = std::ftell(f);
     std::fseek(f, 0, SEEK_SET);
-    std::vector<unsigned char> in(4u << 20);
+    std::vector<unsigned char> in(1u << 20);
     std::vector<unsigned char> tail(8);
     std::fseek(f, packedSize - 4, SEEK_SET);
     if (std::fread(tail.data(), 1, 4, f) != 4) std::abort();

@@ -76,6 +76,17 @@ void deliverArrivingFrames(ViewerState& s) {
     }
 }
 
+// While a progressive open still reads: how many frames are in, over the view.
+void drawArrivingProgress(const ViewerState& s) {
+    const std::size_t in = s.arriving->joined(), total = s.arriving->total();
+    ImGui::SetNextWindowPos(ImVec2(20, 20), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.6f);
+    ImGui::Begin("##reading", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs);
+    ImGui::Text("reading frames: %zu of %zu (frames not in yet are drawn from the nearest)", in, total);
+    ImGui::ProgressBar(float(in) / float(std::max<std::size_t>(total, 1)), ImVec2(360, 0));
+    ImGui::End();
+}
+
 bool scripted(const ViewerState& s) { return !s.options.capture.empty() || !s.options.script.empty(); }
 
 // Polls the worker reading a scene; true once a scene is ready to draw.
@@ -306,6 +317,7 @@ int Viewer::run() {
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         if (s.showUi) drawPanels(s);
+        if (s.arriving) drawArrivingProgress(s);
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (!s.pendingGrab.empty()) grabWindow(s);

@@ -9,7 +9,7 @@
 namespace phasecast::io {
 
 namespace {
-constexpr std::size_t ReadBytes = 4u << 20;
+constexpr std::size_t ReadBytes = 1u << 20;  // a fixed cost: 1 MiB reads are as fast as larger ones
 
 const char* reasonOf(int code) {
     switch (code) {

@@ -1,4 +1,4 @@
-// A gzip file read front to back in bounded memory: ISA-L's igzip inflates 4 MiB reads of the
+// A gzip file read front to back in bounded memory: ISA-L's igzip inflates 1 MiB reads of the
 // file straight into the caller's buffer, so a .nii.gz never exists whole in memory, neither
 // packed nor inflated. Concatenated members (gzip -c a >> b, pigz's independent blocks) read as
 // one stream, as gzip(1) and zlib's gzread do; every member's CRC-32 and length are checked

@@ -3,7 +3,7 @@
 // reflection is in the geometry): plain files by fread, .nii.gz through GzipStream (ISA-L,
 // streaming). Each frame is handed over the moment its bytes are in, so that a caller can upload
 // and show phase 0 while the others are still inflating; nothing whole-file is ever held (no
-// packed copy, no inflated copy): the frames are all the memory a read takes, plus 4 MiB.
+// packed copy, no inflated copy): the frames are all the memory a read takes, plus 1 MiB.
 // Byte order and wide types (int32, uint32, int64, uint64, float64 -> float32, as MetaImage's)
 // are handled here, one frame at a time.
 #pragma once

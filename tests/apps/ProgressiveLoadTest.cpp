@@ -18,6 +18,7 @@
 #include "support/TestNifti.h"
 
 #include "fusion/SceneFrame.h"
+#include "io/InputError.h"
 #include "io/VolumeReader.h"
 #include "render/GpuScene.h"
 #include "render/RayCaster.h"
@@ -160,18 +161,42 @@ TEST_F(ProgressiveLoading, RenderedPhasesEqualTheResidentOnesAndHostCopiesAreDro
     for (int k = 1; k < Phases; ++k) EXPECT_FALSE(bool(seq.frames[std::size_t(k)])) << "frame " << k;
 }
 
-// Peak RSS of `phasecast render FILE --phases 0` in a fresh process (wait4's ru_maxrss).
+TEST_F(ProgressiveLoading, AFileCutAfterItsFirstFramesLeavesNoPictureOfTheFailedRun) {
+    constexpr int Phases = 6;
+    const fs::path good = beatingNifti(dir, "good.nii.gz", 24, Phases);
+    std::string packed = contents(good);
+    const fs::path cut = dir / "cut.nii.gz";
+    std::ofstream(cut, std::ios::binary) << packed.substr(0, packed.size() * 2 / 3);  // frames 0-2 or so, then nothing
+    app::RenderRequest request;
+    request.size = {32, 32};
+    app::ConsoleProgress quiet(false);
+    app::ProgressiveLoad load(cut);
+    const fusion::Scene arriving = load.firstScene();  // frame 0 is whole
+    EXPECT_THROW(app::renderScene(arriving, request, dir / "out", quiet, &load), io::InputError);
+    std::size_t pictures = 0;
+    for (const auto& e : fs::directory_iterator(dir / "out")) pictures += e.path().extension() == ".png" ? 1 : 0;
+    EXPECT_EQ(pictures, 0u) << "the phases rendered before the cut went with the failed run";
+}
+
+// Peak RSS of `phasecast render FILE --phases 0`, in KiB, as GNU time reports it. Not wait4's
+// own figure: a child forked from this test process (a GL context, ~180 MiB) starts its
+// high-water mark there, exec or not; time(1) is small, so the phasecast it forks is measured
+// alone. Mesa's shader cache is off so that both runs compile their shaders alike (a cache hit
+// skips LLVM's compile, a transient of tens of MiB).
 long peakRenderKiB(const fs::path& file, const fs::path& out) {
-    const std::string command = "'" + std::string(PHASECAST_BINARY) + "' render '" + file.string() + "' --phases 0 --size 64x64 --quiet --out '" +
-                                out.string() + "'";
-    const test::ChildResult r = test::ChildProcess(command, (out.string() + ".log")).wait(std::chrono::seconds(120));
+    const std::string command = "/usr/bin/time -f 'peak-kib %M' '" + std::string(PHASECAST_BINARY) + "' render '" + file.string() +
+                                "' --phases 0 --size 64x64 --quiet --out '" + out.string() + "'";
+    const test::ChildResult r =
+        test::ChildProcess(command, (out.string() + ".log"), {{"MESA_SHADER_CACHE_DISABLE", "true"}}).wait(std::chrono::seconds(120));
     EXPECT_TRUE(r.finished && r.exitCode == 0) << r.output;
-    return r.maxRssKiB;
+    const auto at = r.output.rfind("peak-kib ");
+    return at == std::string::npos ? 0 : std::stol(r.output.substr(at + 9));
 }
 
 TEST_F(ProgressiveLoading, RenderHoldsOneCopyOfTheDataPlusAFixedOverhead) {
     // 20 x 96^3 int16-sized samples: 35.4 MB decoded. The fixed overhead (VTK, GL, Mesa, the
     // command itself) is what the same render of a 2 x 8^3 file peaks at.
+    if (!fs::exists("/usr/bin/time")) GTEST_SKIP() << "needs GNU time (Debian package time) to measure a child's peak alone";
     const fs::path big = beatingNifti(dir, "big.nii.gz", 96, 20);
     const fs::path tiny = beatingNifti(dir, "tiny.nii.gz", 8, 2);
     const double decodedKiB = 20.0 * 96 * 96 * 96 * 2 / 1024.0;
@@ -180,7 +205,10 @@ TEST_F(ProgressiveLoading, RenderHoldsOneCopyOfTheDataPlusAFixedOverhead) {
     std::printf("[ RSS      ] fixed overhead %.1f MiB, 20 x 96^3 peak %.1f MiB: %.3f x the %.1f MiB decoded above it\n",
                 overhead / 1024.0, peak / 1024.0, (peak - overhead) / decodedKiB, decodedKiB / 1024.0);
     // Textures (host memory on llvmpipe) + frame 0 kept + one frame in flight is 1.1 x; before
-    // this work it was over 2 x (the inflated stream, the frames, the textures).
+    // this work it was 2.05 x here (the frames and the textures; at 256^3 also the inflated
+    // stream), and 1.6 x without giving the freed frames' pages back (ProgressiveLoad).
+    ASSERT_GT(overhead, 0);
+    ASSERT_GT(peak, 0);
     EXPECT_LE(double(peak - overhead), 1.15 * decodedKiB);
 }
 
