@@ -196,6 +196,13 @@ long peakRenderKiB(const fs::path& file, const fs::path& out) {
 TEST_F(ProgressiveLoading, RenderHoldsOneCopyOfTheDataPlusAFixedOverhead) {
     // 20 x 96^3 int16-sized samples: 35.4 MB decoded. The fixed overhead (VTK, GL, Mesa, the
     // command itself) is what the same render of a 2 x 8^3 file peaks at.
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "under AddressSanitizer the quarantine keeps freed frames: the peak is not the program's";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    GTEST_SKIP() << "under AddressSanitizer the quarantine keeps freed frames: the peak is not the program's";
+#endif
+#endif
     if (!fs::exists("/usr/bin/time")) GTEST_SKIP() << "needs GNU time (Debian package time) to measure a child's peak alone";
     const fs::path big = beatingNifti(dir, "big.nii.gz", 96, 20);
     const fs::path tiny = beatingNifti(dir, "tiny.nii.gz", 8, 2);
