@@ -1,5 +1,6 @@
 # io: files <-> fusion objects. VTK readers, GDCM for DICOM, OpenCV for pictures and video,
-# zlib and libdeflate; two libraries (phasecast_io_volumes, lean, and phasecast_io, all).
+# zlib, libdeflate (scene exports) and ISA-L (NIfTI inflate, streaming); two libraries
+# (phasecast_io_volumes, lean, and phasecast_io, all).
 # One folder per format family: nifti, dicom, meta (MetaImage, NRRD), vtk, video, tracked (PLUS),
 # scene (scene files and what they refer to: transforms, landmarks, TFs, poses); the helpers every
 # reader shares (errors, input rules, text and JSON fields, geometry, cardiac timing, the format
@@ -10,6 +11,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(LIBISAL REQUIRED IMPORTED_TARGET libisal)
 
 # phasecast_io_volumes: the volume files phasecast reads without VTK, OpenCV or GDCM (NIfTI,
 # MetaImage, NRRD, PLUS and Slicer sequences as volumes) with the helpers they share and their
@@ -24,7 +26,7 @@ list(REMOVE_ITEM PHASECAST_IO_VOLUME_SOURCES ${PHASECAST_IO_VOLUME_HEAVY})
 add_library(phasecast_io_volumes STATIC ${PHASECAST_IO_VOLUME_SOURCES})
 target_include_directories(phasecast_io_volumes PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phasecast_io_volumes PUBLIC phasecast_fusion phasecast_output nlohmann_json::nlohmann_json
-                      PRIVATE ZLIB::ZLIB PkgConfig::LIBDEFLATE)
+                      PRIVATE ZLIB::ZLIB PkgConfig::LIBDEFLATE PkgConfig::LIBISAL)
 
 # phasecast_io: everything (DICOM, VTK images, video and picture folders, PLUS tracked sequences,
 # scene files) over phasecast_io_volumes; readVolumeSequence (io/VolumeReader.h)

@@ -102,6 +102,8 @@ struct ViewerState {
     // Jobs spanning frames
     std::unique_ptr<MovieExport> movie;
     std::unique_ptr<SceneLoader> loader;
+    // A progressive open still reading frames (phase 0 is shown meanwhile); empty once all are in.
+    std::unique_ptr<ProgressiveLoad> arriving;
     Landmarking landmarks;
     Adjustment adjust;  // drags of the modality and the fan, the user's calibration (Adjustment.h)
     std::unique_ptr<ScriptRunner> script;
