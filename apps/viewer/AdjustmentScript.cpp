@@ -13,18 +13,7 @@
 namespace phasecast::app {
 
 namespace {
-double number(const ScriptCommand& c, std::size_t i) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-        v = std::stod(c.args.at(i), &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != c.args[i].size() || !std::isfinite(v))
-        throw UsageError("--script: '" + c.text + "': expected a number, got '" + c.args[i] + "'");
-    return v;
-}
+double number(const ScriptCommand& c, std::size_t i) { return scriptNumber(c, i); }
 
 int whole(const ScriptCommand& c, std::size_t i) {
     const double v = number(c, i);

@@ -7,6 +7,7 @@
 #include "SceneLoading.h"
 #include "fusion/SceneFrame.h"
 #include "render/reference/CpuRayCaster.h"
+#include "support/RunCommand.h"
 #include "support/SyntheticVolumes.h"
 #include "support/TestData.h"
 #include "support/TestNifti.h"
@@ -41,22 +42,11 @@ std::filesystem::path writeBeatingCine(const std::filesystem::path& dir) {
     return file;
 }
 
-struct BenchRun {
-    int exitCode = -1;
-    std::string output;
-};
+using test::CommandResult;
+using test::runCommand;
+using BenchRun = CommandResult;
 
-BenchRun runGpuBench(const std::string& arguments) {
-    const std::string cmd = std::string(PHASECAST_GPU_BINARY) + " bench " + arguments + " 2>&1";
-    BenchRun r;
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), int(buf.size()), pipe)) r.output += buf.data();
-    const int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    return r;
-}
+BenchRun runGpuBench(const std::string& arguments) { return runCommand(PHASECAST_GPU_BINARY, "bench " + arguments); }
 
 // The reference's samples at a phase of the scene phasecast render would draw, marched as the
 // bench marches it (half-voxel step, no empty-space skipping).

@@ -1,4 +1,5 @@
-// Runs the phasecast binary from a test and captures its exit code and output.
+// Runs a binary of the build (phasecast by default: PHASECAST_BINARY) from a test and captures
+// its exit code and output.
 #pragma once
 
 #include <array>
@@ -13,8 +14,9 @@ struct CommandResult {
     std::string output;  // stdout and stderr together
 };
 
-inline CommandResult runPhasecast(const std::string& arguments) {
-    const std::string cmd = std::string(PHASECAST_BINARY) + " " + arguments + " 2>&1";
+// `binary arguments`, through the shell (arguments are quoted by the caller).
+inline CommandResult runCommand(const std::string& binary, const std::string& arguments) {
+    const std::string cmd = binary + " " + arguments + " 2>&1";
     CommandResult r;
     FILE* pipe = popen(cmd.c_str(), "r");
     if (!pipe) return r;
@@ -24,6 +26,10 @@ inline CommandResult runPhasecast(const std::string& arguments) {
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     return r;
 }
+
+#ifdef PHASECAST_BINARY
+inline CommandResult runPhasecast(const std::string& arguments) { return runCommand(PHASECAST_BINARY, arguments); }
+#endif
 
 inline std::string quoted(const std::string& path) { return "'" + path + "'"; }
 
