@@ -20,6 +20,8 @@ if(PHASECAST_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The sanitizer options compiled into every executable, and test time limits for this build.
+include(${CMAKE_SOURCE_DIR}/cmake/Sanitizers.cmake)
 
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
@@ -44,4 +46,8 @@ add_subdirectory(apps/bench)
 if(PHASECAST_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(PHASECAST_SANITIZE)
+  phasecast_add_sanitizer_options(${CMAKE_SOURCE_DIR})
 endif()

@@ -1,16 +1,34 @@
 #!/usr/bin/env bash
-# Builds phasecast_io_tests with AddressSanitizer + UBSan (-DPHASECAST_SANITIZE=ON) in
-# build-asan/ and runs the readers on the generated broken-file corpus and the format round
-# trips. Any memory error, leak or undefined behaviour fails the run.
-#   FILTER  gtest filter (default: the corpus, round trips, transforms, PLUS)   JOBS (default 2)
+# Builds everything with AddressSanitizer + UBSan (-DPHASECAST_SANITIZE=ON) in build-asan/ and
+# runs the whole ctest suite in it: unit, GL (headless EGL; Mesa llvmpipe without a GPU),
+# end-to-end tests of the sanitized phasecast binary and the viewer tests (under Xvfb). Any
+# memory error, leak or undefined behaviour in our code fails the run. The sanitizer options are
+# compiled into every executable (cmake/sanitizers/DefaultOptions.cpp, with the reason for each;
+# leak suppressions of system libraries in cmake/sanitizers/lsan.supp), so that a test run by
+# hand in build-asan/ behaves as here. Time limits given as TIMEOUT properties are scaled for
+# this build (cmake/Sanitizers.cmake); the others get 4 x the plain suite's 600 s.
+#   JOBS       parallel compile jobs and tests (default: the number of cores)
+#   CTEST_ARGS extra ctest arguments, e.g. CTEST_ARGS="-R Reader|Nifti" or "-L gl"
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build-asan}
-jobs=${JOBS:-2}
-filter=${FILTER:-'BadInput*:GeometryRoundTrip*:ItkTransform*:MatrixFile*:PhaseTransformList*:FramePhases*:PlusSequence*:Describe*:NiftiConventions*:TrailingData*:NrrdSequence*:DicomMultiFrame*'}
+jobs=${JOBS:-$(nproc)}
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+
+start=$(date +%s)
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHASECAST_SANITIZE=ON -DPHASECAST_BUILD_TESTS=ON \
-  >"$build.configure.log"
-ninja -C "$build" -j"$jobs" phasecast_io_tests
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0:max_allocation_size_mb=4096}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-"$build/tests/io/phasecast_io_tests" --gtest_filter="$filter"
+  "${launcher[@]}" >"$build.configure.log"
+ninja -C "$build" -j"$jobs"
+built=$(date +%s)
+echo "sanitize.sh: ASan+UBSan build in $((built - start)) s"
+
+# A virtual display for the viewer tests; GL tests use EGL and need none.
+status=0
+# shellcheck disable=SC2086
+xvfb-run -a -s "-screen 0 1600x1200x24" ctest --test-dir "$build" --output-on-failure --timeout 2400 -j"$jobs" \
+  ${CTEST_ARGS:-} || status=1
+echo "sanitize.sh: sanitized suite in $(($(date +%s) - built)) s"
+exit $status

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Set up, build and run the whole test suite: unit, GL (headless EGL; Mesa llvmpipe without a
-# GPU), end-to-end and viewer tests (under Xvfb), then the bounded fuzz runs and the readers
-# under AddressSanitizer/UBSan. Tests that need ../shared/data skip with a message without it.
+# GPU), end-to-end and viewer tests (under Xvfb), then the bounded fuzz runs, then the whole
+# suite again in an AddressSanitizer + UBSan build (scripts/sanitize.sh, build-asan/). Tests
+# that need ../shared/data skip with a message without it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh

@@ -62,6 +62,7 @@ const std::map<std::string, Signature>& signatures() {
         {"click", {2, 2, "click X Y                 a left click at window pixel (X, Y): moves the cursor there (slice view) or to the volume there (3D view of a layout)"}},
         {"scroll", {3, 3, "scroll X Y N              N wheel notches at window pixel (X, Y): in a slice view, steps the slice"}},
         {"overlay", {2, 3, "overlay M MODE [X]        how modality M goes over the layers below in slice views: blend|checkerboard|fusion|edges|swipe|flicker, X = opacity, square mm, swipe fraction or Hz"}},
+        {"stats", {0, 0, "stats                     print frames, clock, frame shown, GL errors, memory (soak tests)"}},
         {"wait", {1, 1, "wait N                    draw N frames"}},
         {"quit", {0, 0, "quit                      close the viewer"}},
     };

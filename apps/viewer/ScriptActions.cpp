@@ -5,6 +5,7 @@
 #include "fusion/Clipping.h"
 #include "fusion/DefaultScene.h"
 #include "viewer/ViewerState.h"
+#include "viewer/ViewerStats.h"
 
 #include "Options.h"
 #include "SceneLoading.h"
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace phasecast::app {
 
@@ -266,6 +268,9 @@ void ScriptRunner::step(ViewerState& s) {
         else if (c.args[0] == "es") markCardiacEvent(s, fusion::CardiacEvent::EndSystole);
         else if (c.args[0] == "clear") clearCardiacEvents(s);
         else throw UsageError("--script: '" + c.text + "': expected ed, es or clear");
+    } else if (n == "stats") {
+        std::printf("%s\n", viewerStatsLine(s).c_str());
+        std::fflush(stdout);
     } else if (n == "wait") wait_ = std::max(0, int(number(c, 0)));
     else if (n == "quit") s.quit = true;
 }

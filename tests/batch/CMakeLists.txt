@@ -14,4 +14,5 @@ gtest_discover_tests(phasecast_batch_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES L
 # Exit 77 = skipped (no SLURM packages or no ACDC data); the script stops its daemons by PID.
 add_test(NAME BatchSlurm.ArrayJobOverAcdcCohort
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array_test.sh $<TARGET_FILE:phasecast> ${PHASECAST_DATA_DIR})
-set_tests_properties(BatchSlurm.ArrayJobOverAcdcCohort PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 150 LABELS "e2e;slurm")
+phasecast_timeout(slurm_timeout 150)
+set_tests_properties(BatchSlurm.ArrayJobOverAcdcCohort PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${slurm_timeout} LABELS "e2e;slurm")

@@ -14,4 +14,5 @@ add_test(NAME CrossCheck.nibabel
 # The real DICOM files in PHASECAST_DATA_DIR are checked too when they are there.
 add_test(NAME CrossCheck.pydicom
          COMMAND ${PHASECAST_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pydicom_crosscheck.py $<TARGET_FILE:phasecast> ${PHASECAST_DATA_DIR})
-set_tests_properties(CrossCheck.nibabel CrossCheck.pydicom PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS crosscheck)
+phasecast_timeout(crosscheck_timeout 120)
+set_tests_properties(CrossCheck.nibabel CrossCheck.pydicom PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${crosscheck_timeout} LABELS crosscheck)

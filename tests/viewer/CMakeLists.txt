@@ -15,3 +15,12 @@ target_link_libraries(phasecast_viewer_tests PRIVATE phasecast_io phasecast_anno
 target_compile_definitions(phasecast_viewer_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
 add_dependencies(phasecast_viewer_tests phasecast)
 gtest_discover_tests(phasecast_viewer_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "e2e;viewer")
+
+# A soak of the viewer (issue 10): 2,000 frames of play, pause, step and layout switches under
+# Xvfb, its own counters read through the script's `stats` (a minute at most on llvmpipe).
+add_executable(phasecast_viewer_soak_tests ViewerSoakTest.cpp)
+target_link_libraries(phasecast_viewer_soak_tests PRIVATE phasecast_io phasecast_test_support)
+target_compile_definitions(phasecast_viewer_soak_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
+add_dependencies(phasecast_viewer_soak_tests phasecast)
+phasecast_timeout(soak_timeout 120)
+gtest_discover_tests(phasecast_viewer_soak_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "e2e;viewer;soak" TIMEOUT ${soak_timeout})

@@ -1,0 +1,38 @@
+// The sanitizer options of the ASan + UBSan build (-DPHASECAST_SANITIZE=ON; scripts/sanitize.sh
+// builds it in build-asan/ and runs the whole suite in it), in one place. cmake/Sanitizers.cmake
+// compiles this file into every executable of that build, so that the tests, the phasecast
+// binary they start and a run by hand all behave alike. ASAN_OPTIONS, LSAN_OPTIONS and
+// UBSAN_OPTIONS in the environment still override any of these, option by option.
+//
+// PHASECAST_LSAN_SUPPRESSIONS is the absolute path of cmake/sanitizers/lsan.supp (set by CMake).
+
+#define PHASECAST_SANITIZER_HOOK extern "C" __attribute__((visibility("default"), used))
+
+// detect_leaks=1                 LeakSanitizer at exit in every process (the default on x86-64
+//                                Linux; said here because the suite relies on it).
+// check_initialization_order=1   a global initialised from another file's not yet initialised
+//                                global is an error (cheap; our code has such globals).
+// max_allocation_size_mb=4096    with allocator_may_return_null=0 (the default), one request
+//                                over 4 GiB is reported as an error: the tests' inputs are small,
+//                                and a giant allocation from a bad header must be refused first.
+// verify_asan_link_order=0       the fault tests start phasecast with LD_PRELOAD of their
+//                                write-failure shim (tests/apps/WriteFailureShim.c), which puts
+//                                the shim before the ASan runtime in the library list; the shim
+//                                only wraps the write and sync calls, passing on to the next definition,
+//                                so the order does not matter for what ASan checks.
+PHASECAST_SANITIZER_HOOK const char* __asan_default_options() {
+    return "detect_leaks=1:check_initialization_order=1:max_allocation_size_mb=4096:verify_asan_link_order=0";
+}
+
+// suppressions=...               leaks of system libraries (Mesa, LLVM, X11, fontconfig, ...)
+//                                that we cannot fix, each named there by library, never our own
+//                                code; print_suppressions=0 keeps the matched list out of the
+//                                tests' output.
+PHASECAST_SANITIZER_HOOK const char* __lsan_default_options() {
+    return "suppressions=" PHASECAST_LSAN_SUPPRESSIONS ":print_suppressions=0";
+}
+
+// print_stacktrace=1             where the undefined behaviour happened, not only the line.
+// halt_on_error=1                stop at the first report (the build also passes
+//                                -fno-sanitize-recover=undefined): UB in our code fails the test.
+PHASECAST_SANITIZER_HOOK const char* __ubsan_default_options() { return "print_stacktrace=1:halt_on_error=1"; }
