@@ -17,7 +17,9 @@ set(PHASECAST_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Real imaging data for tests (../shared/data); tests skip when absent")
 
 if(PHASECAST_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 -g1 after the build type's flags: under the sanitizers they take half the compile time of
+  # -O2 -g (CI builds everything twice), and line tables are all the reports' stack traces need.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # The sanitizer options compiled into every executable, and test time limits for this build.

@@ -13,14 +13,19 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build-asan}
 jobs=${JOBS:-$(nproc)}
-launcher=()
+config=()
 if command -v ccache >/dev/null; then
-  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  config+=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+# clang compiles the sanitized code about three times faster than gcc (it is in
+# scripts/packages.txt for the fuzzers anyway); gcc's ASan and UBSan work too, where it is absent.
+if command -v clang++ >/dev/null; then
+  config+=(-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++)
 fi
 
 start=$(date +%s)
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHASECAST_SANITIZE=ON -DPHASECAST_BUILD_TESTS=ON \
-  "${launcher[@]}" >"$build.configure.log"
+  "${config[@]}" >"$build.configure.log"
 ninja -C "$build" -j"$jobs"
 built=$(date +%s)
 echo "sanitize.sh: ASan+UBSan build in $((built - start)) s"

@@ -1,9 +1,12 @@
 // A long run of the beating playback path (issue 10): 10,000 frames of the phase clock driving
 // GpuScene::sync and RayCaster::render at a small size. After a warm-up (shader variants built,
 // driver pools filled) it must show no GL error, no upload, flat GPU memory accounting, host
-// memory growth of at most 5 MB, and the same picture for the same phase at the end as at the
-// start (a leak or a stale binding that blacked the picture out would not pass).
+// memory growth of at most 5 MB (resident and live heap; the live heap alone under ASan, whose
+// quarantine of freed blocks fills the resident size by design), and the same picture for the
+// same phase at the end as at the start (a leak or a stale binding that blacked the picture out
+// would not pass).
 #include "support/GlFixture.h"
+#include "support/HostMemory.h"
 #include "support/ImageCompare.h"
 #include "support/SyntheticVolumes.h"
 
@@ -13,10 +16,7 @@
 #include "render/GpuScene.h"
 #include "render/RayCaster.h"
 
-#include <fstream>
 #include <string>
-
-#include <unistd.h>
 
 using namespace phasecast;
 
@@ -25,14 +25,6 @@ namespace {
 constexpr int Phases = 8;
 constexpr int Frames = 10000;
 constexpr int WarmUp = 200;
-
-// Resident host memory, from /proc/self/statm (pages).
-std::size_t residentBytes() {
-    std::ifstream statm("/proc/self/statm");
-    std::size_t size = 0, resident = 0;
-    statm >> size >> resident;
-    return resident * std::size_t(::sysconf(_SC_PAGESIZE));
-}
 
 std::size_t coveredPixels(const fusion::RgbaImage& image) {
     std::size_t n = 0;
@@ -66,7 +58,7 @@ TEST_F(PlaybackSoak, TenThousandBeatingFramesLeakNothing) {
     clock.play();
     const ivec2 size{32, 32};
     std::vector<fusion::RgbaImage> firstBeat;
-    std::size_t rssAfterWarmUp = 0, gpuBytesAfterWarmUp = 0, uploadsAfterWarmUp = 0;
+    std::size_t rssAfterWarmUp = 0, heapAfterWarmUp = 0, gpuBytesAfterWarmUp = 0, uploadsAfterWarmUp = 0;
     int glErrors = 0;
     GLenum firstError = GL_NO_ERROR;
     for (int n = 0; n < Frames; ++n) {
@@ -78,7 +70,8 @@ TEST_F(PlaybackSoak, TenThousandBeatingFramesLeakNothing) {
             if (n >= WarmUp && glErrors++ == 0) firstError = e;
         if (n < Phases) firstBeat.push_back(image);
         if (n == WarmUp) {
-            rssAfterWarmUp = residentBytes();
+            rssAfterWarmUp = test::residentBytes();
+            heapAfterWarmUp = test::liveHeapBytes();
             gpuBytesAfterWarmUp = gpu.gpuBytes();
             uploadsAfterWarmUp = gpu.uploadCount();
         }
@@ -92,6 +85,10 @@ TEST_F(PlaybackSoak, TenThousandBeatingFramesLeakNothing) {
     EXPECT_EQ(glErrors, 0) << "first GL error after warm-up: 0x" << std::hex << firstError;
     EXPECT_EQ(gpu.uploadCount(), uploadsAfterWarmUp) << "playback uploads nothing";
     EXPECT_EQ(gpu.gpuBytes(), gpuBytesAfterWarmUp) << "GPU memory accounting stays flat";
-    const double growthMb = (double(residentBytes()) - double(rssAfterWarmUp)) / 1e6;
-    EXPECT_LE(growthMb, 5.0) << "resident memory grew by " << growthMb << " MB over " << Frames - WarmUp << " frames";
+    const double heapGrowthMb = (double(test::liveHeapBytes()) - double(heapAfterWarmUp)) / 1e6;
+    EXPECT_LE(heapGrowthMb, 5.0) << "the live heap grew by " << heapGrowthMb << " MB over " << Frames - WarmUp << " frames";
+    if (!test::AddressSanitized) {
+        const double growthMb = (double(test::residentBytes()) - double(rssAfterWarmUp)) / 1e6;
+        EXPECT_LE(growthMb, 5.0) << "resident memory grew by " << growthMb << " MB over " << Frames - WarmUp << " frames";
+    }
 }

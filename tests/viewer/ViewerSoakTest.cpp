@@ -5,6 +5,7 @@
 // growth; at every `stats` the frame shown is the one nearest the clock's phase, a pause holds
 // the phase, a step moves exactly one frame and playback advances the heart time no faster than
 // the wall clock. Two paused captures equal `phasecast render` of the same layout and frame.
+#include "support/HostMemory.h"
 #include "support/ImageCompare.h"
 #include "support/RunCommand.h"
 
@@ -17,14 +18,6 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
-
-#if defined(__SANITIZE_ADDRESS__)
-#define PHASECAST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define PHASECAST_ASAN 1
-#endif
-#endif
 
 using namespace phasecast;
 using namespace phasecast::test;
@@ -110,8 +103,12 @@ SoakScript soakScript(const fs::path& dir) {
             s.add("toggle");
             s.stats(Since::Paused);
         }
+        // A capture in the warm-up too: its offscreen target and read-back stay for the next.
+        if (cycle == 0 || cycle == Cycles / 2) {
+            s.add("layout 1+3; frame 5; wait 2; capture " + (dir / (cycle == 0 ? "warm-up.png" : "mid-1+3-frame5.png")).string());
+            s.stats(Since::Layout);
+        }
         if (cycle == 0) s.warmUpStats = s.events.size() - 1;
-        if (cycle == Cycles / 2) s.add("layout 1+3; frame 5; wait 2; capture " + (dir / "mid-1+3-frame5.png").string());
     }
     s.add("layout plane; frame 2; wait 2; capture " + (dir / "end-plane-frame2.png").string());
     s.stats(Since::Layout);
@@ -164,6 +161,10 @@ TEST_F(ViewerSoak, TwoThousandFramesOfPlayPauseStepAndLayoutsLeakNothing) {
     ASSERT_GE(stats.back().integer("frames"), 2000) << "the soak draws at least 2,000 frames";
 
     const Stats& warm = stats[script.warmUpStats];
+    std::printf("viewer soak: %ld frames in %.1f s; after the warm-up (frame %ld) resident %+.2f MB, live heap %+.2f MB\n",
+                stats.back().integer("frames"), stats.back().number("wall_s") - stats.front().number("wall_s"),
+                warm.integer("frames"), (stats.back().number("rss_kb") - warm.number("rss_kb")) / 1024.0,
+                (stats.back().number("heap_kb") - warm.number("heap_kb")) / 1024.0);
     double heartPlayed = 0, wallPlayed = 0;
     for (std::size_t i = 1; i < stats.size(); ++i) {
         const Stats &a = stats[i - 1], &b = stats[i];
@@ -209,12 +210,13 @@ TEST_F(ViewerSoak, TwoThousandFramesOfPlayPauseStepAndLayoutsLeakNothing) {
         EXPECT_EQ(b.integer("uploads"), warm.integer("uploads")) << at << ": playback and layouts upload nothing";
         const double heapGrowthMb = (b.number("heap_kb") - warm.number("heap_kb")) / 1024.0;
         EXPECT_LE(heapGrowthMb, 5.0) << at << ": the live heap grew by " << heapGrowthMb << " MB";
-#ifndef PHASECAST_ASAN
-        // Under ASan the resident size holds the quarantine of freed blocks (and LSan checks for
-        // leaks at exit instead); the live heap above is what it tracks.
-        const double rssGrowthMb = (b.number("rss_kb") - warm.number("rss_kb")) / 1024.0;
-        EXPECT_LE(rssGrowthMb, 5.0) << at << ": resident memory grew by " << rssGrowthMb << " MB";
-#endif
+        if (!AddressSanitized) {
+            // Under ASan (the viewer is built as this test is) the resident size holds the
+            // quarantine of freed blocks, and LSan checks for leaks at exit; the live heap above
+            // is what stays flat there.
+            const double rssGrowthMb = (b.number("rss_kb") - warm.number("rss_kb")) / 1024.0;
+            EXPECT_LE(rssGrowthMb, 5.0) << at << ": resident memory grew by " << rssGrowthMb << " MB";
+        }
     }
     EXPECT_EQ(warm.integer("gl_errors"), 0) << "no GL error in the warm-up either";
     EXPECT_GT(heartPlayed, 0.75 * wallPlayed) << "playback follows the wall clock (" << heartPlayed << " s of heart time in "
