@@ -1,5 +1,6 @@
 # The ASan + UBSan build (-DPHASECAST_SANITIZE=ON): every executable gets the sanitizer
-# options of cmake/sanitizers/DefaultOptions.cpp compiled in (one place for them), and test
+# options of cmake/sanitizers/DefaultOptions.cpp compiled in (one place for them, with a
+# dlclose that keeps libraries loaded for the leak check at exit), and test
 # time limits given as TIMEOUT properties scale by PHASECAST_TIMEOUT_SCALE (sanitized code
 # and the GL tests on llvmpipe under it run a few times slower).
 if(PHASECAST_SANITIZE)
@@ -22,6 +23,8 @@ function(phasecast_add_sanitizer_options dir)
     get_target_property(type ${t} TYPE)
     if(type STREQUAL "EXECUTABLE")
       target_sources(${t} PRIVATE $<TARGET_OBJECTS:phasecast_sanitizer_options>)
+      # The no-op dlclose must be in the dynamic symbol table to take libc's place.
+      target_link_options(${t} PRIVATE "LINKER:--export-dynamic-symbol=dlclose")
     endif()
   endforeach()
   get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)

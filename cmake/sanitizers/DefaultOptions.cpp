@@ -36,3 +36,11 @@ PHASECAST_SANITIZER_HOOK const char* __lsan_default_options() {
 // halt_on_error=1                stop at the first report (the build also passes
 //                                -fno-sanitize-recover=undefined): UB in our code fails the test.
 PHASECAST_SANITIZER_HOOK const char* __ubsan_default_options() { return "print_stacktrace=1:halt_on_error=1"; }
+
+// Libraries stay loaded until exit in this build (cmake/Sanitizers.cmake exports this symbol, so
+// that it takes the place of libc's for every library). LeakSanitizer looks for leaks at exit:
+// memory that a library unloaded before then (Mesa's EGL unloads its GL driver) still pointed
+// to from its globals is reported as leaked, from frames in an "<unknown module>" that no
+// suppression by library can name. With the library still mapped, its globals are scanned as
+// the roots they are, and a real leak in it is reported with its library's name.
+PHASECAST_SANITIZER_HOOK int dlclose(void*) { return 0; }
