@@ -107,7 +107,7 @@ TEST(PhantomScene, SimulatedPlanesFromAcdcMatchTheMrAtTheirPose) {
     // model (blood dark, myocardium bright), before speckle.
     const UltrasoundSimulation sim;
     const auto [lo, hi] = simulationWindow(mr, sim);
-    const auto tissue = [&](std::size_t f, const dvec3& w) {
+    const auto tissue = [&, lo = lo, hi = hi](std::size_t f, const dvec3& w) {  // clang < 16: no binding captures
         const double m = sampleMr(f, w, std::nan(""));
         return std::isnan(m) ? m : echoTruth(sim, lo, hi, m);
     };
