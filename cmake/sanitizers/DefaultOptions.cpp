@@ -17,7 +17,8 @@
 //                                and a giant allocation from a bad header must be refused first.
 // verify_asan_link_order=0       the fault tests start phasecast with LD_PRELOAD of their
 //                                write-failure shim (tests/apps/WriteFailureShim.c), which puts
-//                                the shim before the ASan runtime in the library list; the shim
+//                                the shim before gcc's shared ASan runtime in the library list
+//                                (clang links the runtime statically: no effect there); the shim
 //                                only wraps the write and sync calls, passing on to the next definition,
 //                                so the order does not matter for what ASan checks.
 PHASECAST_SANITIZER_HOOK const char* __asan_default_options() {

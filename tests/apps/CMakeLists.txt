@@ -21,6 +21,10 @@ gtest_discover_tests(phasecast_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 # test mount a tmpfs), file size limits, signals, permissions, links; inputs and resource bounds.
 add_library(phasecast_write_failure_shim SHARED WriteFailureShim.c)
 target_link_libraries(phasecast_write_failure_shim PRIVATE ${CMAKE_DL_LIBS})
+# Never sanitized: it is preloaded into every process the test starts (sh included), most of
+# which have no sanitizer runtime to resolve its instrumentation against.
+target_compile_options(phasecast_write_failure_shim PRIVATE -fno-sanitize=all)
+target_link_options(phasecast_write_failure_shim PRIVATE -fno-sanitize=all)
 add_executable(phasecast_fault_tests SafeOutputTest.cpp InputBoundsTest.cpp)
 target_link_libraries(phasecast_fault_tests PRIVATE phasecast_io phasecast_test_support)
 target_compile_definitions(phasecast_fault_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>"
