@@ -21,8 +21,16 @@
 //                                (clang links the runtime statically: no effect there); the shim
 //                                only wraps the write and sync calls, passing on to the next definition,
 //                                so the order does not matter for what ASan checks.
+// intercept_tls_get_addr=0       do not track the dynamic TLS blocks of dlopen()ed libraries:
+//                                with this glibc (2.36) and LLVM 14's runtime, LeakSanitizer's
+//                                thread scan at exit reads a stale block range (of Mesa's driver
+//                                threads) and dies ("Tracer caught signal 11 ... DTLS"), a
+//                                fatal error of the tool in about one run in two of a batch
+//                                worker rendering a 2x2 layout. Those blocks are still reached
+//                                through glibc's own heap-allocated thread vectors.
 PHASECAST_SANITIZER_HOOK const char* __asan_default_options() {
-    return "detect_leaks=1:check_initialization_order=1:max_allocation_size_mb=4096:verify_asan_link_order=0";
+    return "detect_leaks=1:check_initialization_order=1:max_allocation_size_mb=4096:verify_asan_link_order=0:"
+           "intercept_tls_get_addr=0";
 }
 
 // suppressions=...               leaks of system libraries (Mesa, LLVM, X11, fontconfig, ...)
