@@ -46,18 +46,19 @@ ScaleBar chooseScaleBar(double mmPerPixel, int viewWidthPixels) {
 float annotationFontPixels(int viewHeight) { return std::clamp(std::round(float(viewHeight) / 36.0f), 12.0f, 32.0f); }
 
 namespace {
-std::string percent(double phase) {
-    char text[96];
-    std::snprintf(text, sizeof text, "phase %.0f %%", 100.0 * phase);
-    return text;
-}
+// A whole number for the label, halves rounded up with a tolerance of a few ulps: a phase of
+// 5/8 reached through a frame time (0.625000001) or exactly (0.625) must read "63 %" alike,
+// where printf's round-half-even would give 63 and 62.
+long shown(double value) { return long(std::floor(value + 0.5 + 1e-9 * std::max(1.0, std::abs(value)))); }
+
+std::string percent(double phase) { return "phase " + std::to_string(shown(100.0 * phase)) + " %"; }
 
 std::vector<std::string> timingLines(const ViewAnnotations& a, bool compact) {
     char line[160];
     std::vector<std::string> lines;
     // Small views: the phase and time only, so that the line fits beside the tag.
-    if (compact) std::snprintf(line, sizeof line, "%.0f %%  \xC2\xB7  %.0f ms", 100.0 * a.phase, a.phase * a.cycleMs);
-    else std::snprintf(line, sizeof line, "%s  \xC2\xB7  %.0f ms of %.0f ms", percent(a.phase).c_str(), a.phase * a.cycleMs, a.cycleMs);
+    if (compact) std::snprintf(line, sizeof line, "%ld %%  \xC2\xB7  %ld ms", shown(100.0 * a.phase), shown(a.phase * a.cycleMs));
+    else std::snprintf(line, sizeof line, "%s  \xC2\xB7  %ld ms of %ld ms", percent(a.phase).c_str(), shown(a.phase * a.cycleMs), shown(a.cycleMs));
     lines.push_back(line);
     if (compact) return lines;
     const std::size_t shown = std::min<std::size_t>(a.frames.size(), 5);

@@ -459,8 +459,9 @@ Scene readScene(const fs::path& file, const Progress& progress) {
     // The user's scale and R peaks, once the reference (whose end-diastole R lands on) is read.
     const double rPhase = rPeakTargetPhase(parsed.scene);
     for (const PendingLoad& pending : parsed.loads) {
+        if (pending.isVolume) continue;  // pending.layer indexes the volumes then
         PlaneLayer& layer = parsed.scene.planes[pending.layer];
-        if (pending.isVolume || !layer.calibration.any()) continue;
+        if (!layer.calibration.any()) continue;
         try {
             applyPlaneCalibration(layer, rPhase);
         } catch (const std::invalid_argument& e) {
