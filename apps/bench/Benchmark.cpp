@@ -10,8 +10,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <thread>
 
 namespace phasecast::bench {
 
@@ -87,9 +89,15 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
             }
         }
         // `streamed`: the GPU budget is a quarter of the MR sequence, which then streams through
-        // a ring of frame textures filled ahead of playback.
+        // a ring of frame textures filled ahead of playback. `streamed` asks for the next phase
+        // every frame, as fast as the card draws; `streamed-paced` plays as the viewer does, a
+        // 60 Hz display showing a heart at 72 beats a minute (the phase from the frame's time), so
+        // that its count of frames drawn from a neighbouring phase is the one a user would see.
+        const bool paced = mode == "streamed-paced";
+        const bool streamed = mode == "streamed" || paced;
+        constexpr double DisplayHz = 60.0, HeartBpm = 72.0;
         const std::size_t quarter = source ? source->bytesPerFrame() * source->frameCount() / 4 : 0;
-        render::GpuScene gpu(mode == "streamed" ? quarter : 0);
+        render::GpuScene gpu(streamed ? quarter : 0);
         gpu.sync(scene);
         std::size_t substituted = 0;
         report.gpuBytes = std::max(report.gpuBytes, gpu.gpuBytes());
@@ -108,11 +116,13 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
         target.bindForDrawing();
         std::vector<double> gpuMs, wallMs;
         for (int i = -o.warmup; i < o.frames; ++i) {
-            const std::size_t k = std::size_t(i + o.warmup) % phases;
+            std::size_t k = std::size_t(i + o.warmup) % phases;
+            if (paced && source)
+                k = nearestFrame(source->framePhases, std::fmod(double(i + o.warmup) / DisplayHz * HeartBpm / 60.0, 1.0));
             const auto start = std::chrono::steady_clock::now();
             if (i >= 0) queries[std::size_t(i)].begin();
             const SceneFrame frame = showPhase(k);
-            if (mode == "streamed" && !frame.volumes.empty()) {
+            if (streamed && !frame.volumes.empty()) {
                 gpu.prefetch(scene, frame, 1);
                 if (i >= 0 && gpu.volumeFrame(scene.volumes[0], frame.volumes[0].frames.a).substituted()) ++substituted;
             }
@@ -121,6 +131,7 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
             glFinish();
             const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             if (i >= 0) wallMs.push_back(wall);
+            if (paced) std::this_thread::sleep_until(start + std::chrono::duration<double>(1.0 / DisplayHz));
         }
         for (int i = 0; i < o.frames; ++i) gpuMs.push_back(queries[std::size_t(i)].milliseconds());
         ModeResult r;
@@ -142,15 +153,15 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
         report.modes.push_back(r);
         std::fprintf(stderr, "  %-14s median GPU %.3f ms, wall %.3f ms (%.1f FPS), %.1f M samples%s\n", name.c_str(),
                      r.medianGpuMs, r.medianWallMs, r.fps, r.countedSamples * 1e-6,
-                     mode == "streamed" ? (", " + std::to_string(substituted) + " frames drawn from a neighbouring phase").c_str() : "");
+                     streamed ? (", " + std::to_string(substituted) + " frames drawn from a neighbouring phase").c_str() : "");
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return report;
 }
 
 const std::vector<std::string>& benchModes() {
-    static const std::vector<std::string> modes = {"static", "beating", "reupload", "streamed", "static-shaded",
-                                                   "beating-shaded"};
+    static const std::vector<std::string> modes = {"static", "beating", "reupload", "streamed", "streamed-paced",
+                                                   "static-shaded", "beating-shaded"};
     return modes;
 }
 
@@ -200,7 +211,7 @@ nlohmann::json BenchReport::toJson() const {
             if (ceiling && ceiling->samplesPerSecond() > 0)
                 e["fractionOfCeiling"] = m.samplesPerSecond() / ceiling->samplesPerSecond();
         }
-        if (m.mode == "streamed") e["substitutedFrames"] = m.substitutedFrames;
+        if (m.mode.starts_with("streamed")) e["substitutedFrames"] = m.substitutedFrames;
     }
     for (const char* m : {"static", "beating"})
         if (const double r = gpuRatio(std::string(m) + "-shaded", m); r > 0) j["shadedOverUnshadedGpu"][m] = r;

@@ -6,6 +6,9 @@
 //             bricks to skip with);
 //   streamed  beating with a GPU budget of a quarter of the MR sequence: frames stream through
 //             a ring of textures ahead of playback (render/FrameRing).
+//   streamed-paced  streamed played as the viewer plays: a 60 Hz display, a heart at 72 beats
+//             a minute (the phase from the frame's time, every frame held to 1/60 s): its count
+//             of frames drawn from a neighbouring phase is what a user would see.
 //   static-shaded, beating-shaded   as static and beating with gradient shading on for every
 //             volume (`bench --shading`): the report gives shaded / unshaded.
 // GPU time from timer queries around upload + draw, wall time around each frame up to its
@@ -33,7 +36,7 @@ struct BenchOptions {
     ivec2 size{1920, 1080};
     int frames = 200;  // measured frames per mode
     int warmup = 20;
-    std::vector<std::string> modes = {"static", "beating", "reupload", "streamed"};
+    std::vector<std::string> modes = {"static", "beating", "reupload", "streamed", "streamed-paced"};
     bool ceiling = false;  // measure the trilinear fetch ceiling first
     void addShadedModes() { modes.insert(modes.end(), {"static-shaded", "beating-shaded"}); }
 };
