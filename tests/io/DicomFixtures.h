@@ -1,11 +1,13 @@
 // Writes small DICOM files with GDCM for the reader tests: an MR slice with chosen geometry,
-// trigger time and pixel values, every tag set explicitly (gdcm::Writer, not ImageWriter, so
+// trigger time and pixel values, enhanced MR, and an 8-bit ultrasound cine with its timing and
+// Sequence of Ultrasound Regions (0018,6011); every tag set explicitly (gdcm::Writer, not ImageWriter, so
 // that a test can leave a tag out).
 #pragma once
 
 #include "fusion/Math.h"
 
 #include <gdcmAttribute.h>
+#include <gdcmSequenceOfItems.h>
 #include <gdcmUIDGenerator.h>
 #include <gdcmWriter.h>
 
@@ -192,6 +194,97 @@ inline void writeEnhancedMr(const EnhancedMr& m, const std::filesystem::path& fi
     gdcm::DataElement pixelData(gdcm::Tag(0x7fe0, 0x0010));
     pixelData.SetVR(gdcm::VR::OW);
     pixelData.SetByteValue(reinterpret_cast<const char*>(pixels.data()), std::uint32_t(pixels.size() * 2));
+    ds.Replace(pixelData);
+    writer.SetFileName(file.string().c_str());
+    if (!writer.Write()) throw std::runtime_error("could not write " + file.string());
+}
+
+// One region of a Sequence of Ultrasound Regions: bounds (inclusive), Region Spatial Format,
+// Region Data Type, Physical Units (both axes) and Physical Delta (both axes).
+struct UltrasoundRegionSpec {
+    int x0, y0, x1, y1, format, type, units;
+    double delta;
+};
+
+// An Ultrasound Multi-frame Image (8-bit MONOCHROME2); each timing tag written only when given.
+struct UltrasoundCine {
+    int columns = 40, rows = 30, frames = 10;
+    std::vector<UltrasoundRegionSpec> regions;  // (0018,6011) left out when empty
+    std::optional<double> frameTimeMs;          // (0018,1063)
+    std::vector<double> frameTimeVectorMs;      // (0018,1065)
+    std::vector<float> rWavesMs;                // (0018,6060)
+    int heartRate = 0;                          // (0018,1088) when > 0
+    std::string studyUid = "1.2.826.0.1.3680043.2.1125.98";
+    std::vector<char> pixels;                   // columns * rows * frames; default i % 200
+};
+
+inline void writeUltrasoundCine(const UltrasoundCine& c, const std::filesystem::path& file) {
+    gdcm::Writer writer;
+    gdcm::File& f = writer.GetFile();
+    f.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+    gdcm::DataSet& ds = f.GetDataSet();
+    const auto put = [&](auto attribute) { ds.Replace(attribute.GetAsDataElement()); };
+    gdcm::UIDGenerator uid;
+    put(gdcm::Attribute<0x0008, 0x0016>{"1.2.840.10008.5.1.4.1.1.3.1"});  // Ultrasound Multi-frame Image Storage
+    put(gdcm::Attribute<0x0008, 0x0018>{uid.Generate()});
+    put(gdcm::Attribute<0x0008, 0x0060>{"US"});
+    put(gdcm::Attribute<0x0020, 0x000d>{c.studyUid.c_str()});
+    put(gdcm::Attribute<0x0020, 0x000e>{(c.studyUid + ".1").c_str()});
+    put(gdcm::Attribute<0x0028, 0x0008>{c.frames});
+    if (c.frameTimeMs) put(gdcm::Attribute<0x0018, 0x1063>{*c.frameTimeMs});
+    if (!c.frameTimeVectorMs.empty()) {
+        gdcm::Attribute<0x0018, 0x1065> frameTimes;
+        frameTimes.SetValues(c.frameTimeVectorMs.data(), unsigned(c.frameTimeVectorMs.size()));
+        put(frameTimes);
+    }
+    if (!c.rWavesMs.empty()) {
+        gdcm::Attribute<0x0018, 0x6060> rWaves;
+        rWaves.SetValues(c.rWavesMs.data(), unsigned(c.rWavesMs.size()));
+        put(rWaves);
+    }
+    if (c.heartRate > 0) put(gdcm::Attribute<0x0018, 0x1088>{c.heartRate});
+    if (!c.regions.empty()) {
+        gdcm::SmartPointer<gdcm::SequenceOfItems> sq = new gdcm::SequenceOfItems;
+        sq->SetLengthToUndefined();
+        for (const UltrasoundRegionSpec& r : c.regions) {
+            gdcm::Item item;
+            item.SetVLToUndefined();
+            gdcm::DataSet& n = item.GetNestedDataSet();
+            const auto add = [&](auto attribute) { n.Replace(attribute.GetAsDataElement()); };
+            add(gdcm::Attribute<0x0018, 0x6012>{static_cast<unsigned short>(r.format)});
+            add(gdcm::Attribute<0x0018, 0x6014>{static_cast<unsigned short>(r.type)});
+            add(gdcm::Attribute<0x0018, 0x6018>{static_cast<unsigned int>(r.x0)});
+            add(gdcm::Attribute<0x0018, 0x601a>{static_cast<unsigned int>(r.y0)});
+            add(gdcm::Attribute<0x0018, 0x601c>{static_cast<unsigned int>(r.x1)});
+            add(gdcm::Attribute<0x0018, 0x601e>{static_cast<unsigned int>(r.y1)});
+            add(gdcm::Attribute<0x0018, 0x6024>{static_cast<unsigned short>(r.units)});
+            add(gdcm::Attribute<0x0018, 0x6026>{static_cast<unsigned short>(r.units)});
+            add(gdcm::Attribute<0x0018, 0x602c>{r.delta});
+            add(gdcm::Attribute<0x0018, 0x602e>{r.delta});
+            sq->AddItem(item);
+        }
+        gdcm::DataElement de(gdcm::Tag(0x0018, 0x6011));
+        de.SetVR(gdcm::VR::SQ);
+        de.SetValue(*sq);
+        de.SetVLToUndefined();
+        ds.Replace(de);
+    }
+    put(gdcm::Attribute<0x0028, 0x0002>{1});
+    put(gdcm::Attribute<0x0028, 0x0004>{"MONOCHROME2"});
+    put(gdcm::Attribute<0x0028, 0x0010>{static_cast<unsigned short>(c.rows)});
+    put(gdcm::Attribute<0x0028, 0x0011>{static_cast<unsigned short>(c.columns)});
+    put(gdcm::Attribute<0x0028, 0x0100>{8});
+    put(gdcm::Attribute<0x0028, 0x0101>{8});
+    put(gdcm::Attribute<0x0028, 0x0102>{7});
+    put(gdcm::Attribute<0x0028, 0x0103>{0});
+    std::vector<char> pixels = c.pixels;
+    if (pixels.empty()) {
+        pixels.resize(std::size_t(c.columns) * c.rows * c.frames);
+        for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = char(i % 200);
+    }
+    gdcm::DataElement pixelData(gdcm::Tag(0x7fe0, 0x0010));
+    pixelData.SetVR(gdcm::VR::OB);
+    pixelData.SetByteValue(pixels.data(), std::uint32_t(pixels.size()));
     ds.Replace(pixelData);
     writer.SetFileName(file.string().c_str());
     if (!writer.Write()) throw std::runtime_error("could not write " + file.string());

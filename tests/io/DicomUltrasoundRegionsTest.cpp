@@ -8,89 +8,25 @@
 #include "io/dicom/DicomUltrasoundRegions.h"
 #include "io/InputError.h"
 #include "io/VolumeReader.h"
+#include "DicomFixtures.h"
 #include "support/TestData.h"
-
-#include <gdcmAttribute.h>
-#include <gdcmSequenceOfItems.h>
-#include <gdcmUIDGenerator.h>
-#include <gdcmWriter.h>
 
 using namespace phasecast;
 
 namespace {
 
-struct Region {
-    int x0, y0, x1, y1, format, type, units;
-    double delta;
-};
+using Region = test::UltrasoundRegionSpec;
 
+// 40 x 30 px, 10 frames at 0, 50, ..., 450 ms (Frame Time Vector).
 void writeEcho(const std::filesystem::path& file, const std::vector<Region>& regions, const std::vector<float>& rWavesMs,
                int heartRate) {
-    const int columns = 40, rows = 30, frames = 10;
-    gdcm::Writer writer;
-    gdcm::File& f = writer.GetFile();
-    f.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
-    gdcm::DataSet& ds = f.GetDataSet();
-    const auto put = [&](auto attribute) { ds.Replace(attribute.GetAsDataElement()); };
-    gdcm::UIDGenerator uid;
-    put(gdcm::Attribute<0x0008, 0x0016>{"1.2.840.10008.5.1.4.1.1.3.1"});  // Ultrasound Multi-frame Image Storage
-    put(gdcm::Attribute<0x0008, 0x0018>{uid.Generate()});
-    put(gdcm::Attribute<0x0008, 0x0060>{"US"});
-    put(gdcm::Attribute<0x0020, 0x000d>{"1.2.826.0.1.3680043.2.1125.98"});
-    put(gdcm::Attribute<0x0020, 0x000e>{"1.2.826.0.1.3680043.2.1125.98.1"});
-    put(gdcm::Attribute<0x0028, 0x0008>{frames});
-    // 0, 50, ..., 450 ms.
-    gdcm::Attribute<0x0018, 0x1065> frameTimes;
-    std::vector<double> vector(frames, 50.0);
-    vector[0] = 0.0;
-    frameTimes.SetValues(vector.data(), unsigned(vector.size()));
-    put(frameTimes);
-    gdcm::Attribute<0x0018, 0x6060> rWaves;
-    rWaves.SetValues(rWavesMs.data(), unsigned(rWavesMs.size()));
-    if (!rWavesMs.empty()) put(rWaves);
-    if (heartRate > 0) put(gdcm::Attribute<0x0018, 0x1088>{heartRate});
-    gdcm::SmartPointer<gdcm::SequenceOfItems> sq = new gdcm::SequenceOfItems;
-    sq->SetLengthToUndefined();
-    for (const Region& r : regions) {
-        gdcm::Item item;
-        item.SetVLToUndefined();
-        gdcm::DataSet& n = item.GetNestedDataSet();
-        const auto add = [&](auto attribute) { n.Replace(attribute.GetAsDataElement()); };
-        add(gdcm::Attribute<0x0018, 0x6012>{static_cast<unsigned short>(r.format)});
-        add(gdcm::Attribute<0x0018, 0x6014>{static_cast<unsigned short>(r.type)});
-        add(gdcm::Attribute<0x0018, 0x6018>{static_cast<unsigned int>(r.x0)});
-        add(gdcm::Attribute<0x0018, 0x601a>{static_cast<unsigned int>(r.y0)});
-        add(gdcm::Attribute<0x0018, 0x601c>{static_cast<unsigned int>(r.x1)});
-        add(gdcm::Attribute<0x0018, 0x601e>{static_cast<unsigned int>(r.y1)});
-        add(gdcm::Attribute<0x0018, 0x6024>{static_cast<unsigned short>(r.units)});
-        add(gdcm::Attribute<0x0018, 0x6026>{static_cast<unsigned short>(r.units)});
-        add(gdcm::Attribute<0x0018, 0x602c>{r.delta});
-        add(gdcm::Attribute<0x0018, 0x602e>{r.delta});
-        sq->AddItem(item);
-    }
-    if (!regions.empty()) {
-        gdcm::DataElement de(gdcm::Tag(0x0018, 0x6011));
-        de.SetVR(gdcm::VR::SQ);
-        de.SetValue(*sq);
-        de.SetVLToUndefined();
-        ds.Replace(de);
-    }
-    put(gdcm::Attribute<0x0028, 0x0002>{1});
-    put(gdcm::Attribute<0x0028, 0x0004>{"MONOCHROME2"});
-    put(gdcm::Attribute<0x0028, 0x0010>{static_cast<unsigned short>(rows)});
-    put(gdcm::Attribute<0x0028, 0x0011>{static_cast<unsigned short>(columns)});
-    put(gdcm::Attribute<0x0028, 0x0100>{8});
-    put(gdcm::Attribute<0x0028, 0x0101>{8});
-    put(gdcm::Attribute<0x0028, 0x0102>{7});
-    put(gdcm::Attribute<0x0028, 0x0103>{0});
-    std::vector<char> pixels(std::size_t(columns) * rows * frames);
-    for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = char(i % 200);
-    gdcm::DataElement pixelData(gdcm::Tag(0x7fe0, 0x0010));
-    pixelData.SetVR(gdcm::VR::OB);
-    pixelData.SetByteValue(pixels.data(), std::uint32_t(pixels.size()));
-    ds.Replace(pixelData);
-    writer.SetFileName(file.string().c_str());
-    if (!writer.Write()) throw std::runtime_error("could not write " + file.string());
+    test::UltrasoundCine c;
+    c.regions = regions;
+    c.frameTimeVectorMs.assign(std::size_t(c.frames), 50.0);
+    c.frameTimeVectorMs[0] = 0.0;
+    c.rWavesMs = rWavesMs;
+    c.heartRate = heartRate;
+    test::writeUltrasoundCine(c, file);
 }
 
 }  // namespace

@@ -4,12 +4,9 @@
 // in the region, while over the whole image it takes the block in.
 #include "io/dicom/FanSearchBox.h"
 #include "io/VolumeReader.h"
+#include "DicomFixtures.h"
 #include "support/TestData.h"
 
-#include <gdcmAttribute.h>
-#include <gdcmSequenceOfItems.h>
-#include <gdcmUIDGenerator.h>
-#include <gdcmWriter.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,57 +33,17 @@ std::vector<char> echoPixels() {
     return pixels;
 }
 
+// One 2D tissue region in cm (columns 4-35, all rows), frames 40 ms apart.
 void writeEcho(const std::filesystem::path& file) {
-    gdcm::Writer writer;
-    gdcm::File& f = writer.GetFile();
-    f.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
-    gdcm::DataSet& ds = f.GetDataSet();
-    const auto put = [&](auto attribute) { ds.Replace(attribute.GetAsDataElement()); };
-    gdcm::UIDGenerator uid;
-    put(gdcm::Attribute<0x0008, 0x0016>{"1.2.840.10008.5.1.4.1.1.3.1"});  // Ultrasound Multi-frame Image Storage
-    put(gdcm::Attribute<0x0008, 0x0018>{uid.Generate()});
-    put(gdcm::Attribute<0x0008, 0x0060>{"US"});
-    put(gdcm::Attribute<0x0020, 0x000d>{"1.2.826.0.1.3680043.2.1125.97"});
-    put(gdcm::Attribute<0x0020, 0x000e>{"1.2.826.0.1.3680043.2.1125.97.1"});
-    put(gdcm::Attribute<0x0028, 0x0008>{Frames});
-    put(gdcm::Attribute<0x0018, 0x1063>{40.0});
-    gdcm::SmartPointer<gdcm::SequenceOfItems> sq = new gdcm::SequenceOfItems;
-    sq->SetLengthToUndefined();
-    gdcm::Item item;
-    item.SetVLToUndefined();
-    gdcm::DataSet& n = item.GetNestedDataSet();
-    const auto add = [&](auto attribute) { n.Replace(attribute.GetAsDataElement()); };
-    add(gdcm::Attribute<0x0018, 0x6012>{1});   // 2D
-    add(gdcm::Attribute<0x0018, 0x6014>{1});   // tissue
-    add(gdcm::Attribute<0x0018, 0x6018>{4u});  // Region Location Min X0
-    add(gdcm::Attribute<0x0018, 0x601a>{0u});  // Min Y0
-    add(gdcm::Attribute<0x0018, 0x601c>{35u}); // Max X1
-    add(gdcm::Attribute<0x0018, 0x601e>{39u}); // Max Y1
-    add(gdcm::Attribute<0x0018, 0x6024>{3});   // cm
-    add(gdcm::Attribute<0x0018, 0x6026>{3});
-    add(gdcm::Attribute<0x0018, 0x602c>{0.03});
-    add(gdcm::Attribute<0x0018, 0x602e>{0.03});
-    sq->AddItem(item);
-    gdcm::DataElement de(gdcm::Tag(0x0018, 0x6011));
-    de.SetVR(gdcm::VR::SQ);
-    de.SetValue(*sq);
-    de.SetVLToUndefined();
-    ds.Replace(de);
-    put(gdcm::Attribute<0x0028, 0x0002>{1});
-    put(gdcm::Attribute<0x0028, 0x0004>{"MONOCHROME2"});
-    put(gdcm::Attribute<0x0028, 0x0010>{static_cast<unsigned short>(Rows)});
-    put(gdcm::Attribute<0x0028, 0x0011>{static_cast<unsigned short>(Columns)});
-    put(gdcm::Attribute<0x0028, 0x0100>{8});
-    put(gdcm::Attribute<0x0028, 0x0101>{8});
-    put(gdcm::Attribute<0x0028, 0x0102>{7});
-    put(gdcm::Attribute<0x0028, 0x0103>{0});
-    std::vector<char> pixels = echoPixels();
-    gdcm::DataElement pixelData(gdcm::Tag(0x7fe0, 0x0010));
-    pixelData.SetVR(gdcm::VR::OB);
-    pixelData.SetByteValue(pixels.data(), std::uint32_t(pixels.size()));
-    ds.Replace(pixelData);
-    writer.SetFileName(file.string().c_str());
-    if (!writer.Write()) throw std::runtime_error("could not write " + file.string());
+    test::UltrasoundCine c;
+    c.columns = Columns;
+    c.rows = Rows;
+    c.frames = Frames;
+    c.studyUid = "1.2.826.0.1.3680043.2.1125.97";
+    c.frameTimeMs = 40.0;
+    c.regions = {{4, 0, 35, 39, 1, 1, 3, 0.03}};
+    c.pixels = echoPixels();
+    test::writeUltrasoundCine(c, file);
 }
 }  // namespace
 
