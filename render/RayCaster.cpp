@@ -261,7 +261,7 @@ std::uint64_t RayCaster::countSamples(const Scene& scene, const SceneFrame& fram
 
 RayCaster::MarchCounts RayCaster::countMarch(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
                                              ivec2 size) {
-    std::uint32_t counts[3] = {0, 0, 0};  // the shader's Counters block (std430: three uints)
+    std::uint32_t counts[5] = {0, 0, 0, 0, 0};  // the shader's Counters block (std430: five uints)
     if (!counters_) counters_ = gl::Buffer::create(sizeof counts);
     counters_.write(counts, sizeof counts);
     counters_.bindStorage(PC_BUFFER_COUNTERS);
@@ -273,7 +273,7 @@ RayCaster::MarchCounts RayCaster::countMarch(const Scene& scene, const SceneFram
     target.bindAsImage(PC_IMAGE_OUTPUT);
     p.dispatchCovering(size);
     counters_.read(counts, sizeof counts);
-    return {counts[0], counts[1], counts[2]};
+    return {counts[0], counts[1], counts[2], counts[3], counts[4]};
 }
 
 }  // namespace phasecast::render

@@ -38,10 +38,12 @@ public:
     std::uint64_t countSamples(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
                                ivec2 size);
     // The same count with its parts: samples with non-zero opacity (composited; skipping that
-    // changes no pixel takes all of them) and brick look-ups (empty-space skipping's overhead).
-    // Projections (MIP/MinIP) count no visible samples.
+    // changes no pixel takes all of them), brick look-ups (empty-space skipping's overhead) and
+    // volume fetches (each volume sampled at a step: with skipping only those whose brick there
+    // is occupied) out of the volumes the steps were inside of. Projections (MIP/MinIP) count
+    // no visible samples and no fetches.
     struct MarchCounts {
-        std::uint64_t samples = 0, visibleSamples = 0, brickVisits = 0;
+        std::uint64_t samples = 0, visibleSamples = 0, brickVisits = 0, volumeFetches = 0, volumesInside = 0;
     };
     MarchCounts countMarch(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu, ivec2 size);
 

@@ -13,10 +13,14 @@
 layout(local_size_x = PC_TILE_X, local_size_y = PC_TILE_Y) in;
 layout(binding = PC_IMAGE_OUTPUT, rgba8) uniform writeonly image2D uOutput;
 #ifdef COUNT_SAMPLES
-// Summed over the picture, deterministic measures of work per frame: volume samples taken, those
-// of them with non-zero opacity (what no lossless skipping can avoid), and brick look-ups of
-// empty-space skipping.
-layout(std430, binding = PC_BUFFER_COUNTERS) buffer Counters { uint samplesTaken; uint samplesVisible; uint brickVisits; };
+// Summed over the picture, deterministic measures of work per frame: volume samples taken (ray
+// steps that sample the volumes), those of them with non-zero opacity (what no lossless skipping
+// can avoid), brick look-ups of empty-space skipping, volume fetches (one per volume sampled at
+// a step: skipping samples only the volumes whose brick there is occupied) and the volumes the
+// steps were inside of (the fetches a march without that choice would take).
+layout(std430, binding = PC_BUFFER_COUNTERS) buffer Counters {
+    uint samplesTaken; uint samplesVisible; uint brickVisits; uint volumeFetches; uint volumesInside;
+};
 #endif
 #include "raycast/jitter.glsl"
 #include "raycast/clip.glsl"
@@ -90,6 +94,9 @@ void main() {
 #ifdef COUNT_SAMPLES
     uint samples = 0u, visible = 0u, visits = 0u;
 #endif
+#if NUM_VOLUMES > 0
+    uvec2 volumeWork = uvec2(0u);  // volumes inside, volumes fetched (sampleVolumes)
+#endif
     if (t0 < t1) {
 #ifdef JITTER
         float offset = jitterOffset(uvec2(pixel), uJitterSeed);
@@ -99,6 +106,9 @@ void main() {
         int steps = min(int(ceil((t1 - t0) / uStep)), uMaxSteps);
 #if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
         float occupiedUntil = -1.0;  // samples before this parameter lie in occupied bricks
+        uint occupiedVolumes = ALL_VOLUMES;  // the volumes occupied there
+#elif NUM_VOLUMES > 0
+        const uint occupiedVolumes = ALL_VOLUMES;
 #endif
         for (int k = 0; k < steps; ++k) {
             float t = t0 + (float(k) + offset) * uStep;
@@ -109,7 +119,7 @@ void main() {
                 ++visits;
 #endif
                 float known;
-                if (!occupiedAt(rays, t, known)) {
+                if (!occupiedAt(rays, t, known, occupiedVolumes)) {
                     if (known > t1) break;
                     // Leap to the last lattice sample before `known`; the loop's ++k then
                     // takes the first one past it.
@@ -129,7 +139,7 @@ void main() {
 #ifdef PROJECTION
             projectVolumes(rays, t, extremes);
 #else
-            vec4 sampled = sampleVolumes(rays, t);
+            vec4 sampled = sampleVolumes(rays, t, occupiedVolumes, volumeWork);
             compositeUnder(acc, sampled);
 #ifdef COUNT_SAMPLES
             if (sampled.a > 0.0) ++visible;
@@ -156,6 +166,10 @@ void main() {
     if (samples > 0u) atomicAdd(samplesTaken, samples);
     if (visible > 0u) atomicAdd(samplesVisible, visible);
     if (visits > 0u) atomicAdd(brickVisits, visits);
+#if NUM_VOLUMES > 0
+    if (volumeWork.y > 0u) atomicAdd(volumeFetches, volumeWork.y);
+    if (volumeWork.x > 0u) atomicAdd(volumesInside, volumeWork.x);
+#endif
 #endif
     imageStore(uOutput, uViewportOrigin + pixel, vec4(acc.rgb + (1.0 - acc.a) * uBackground, 1.0));
 }

@@ -93,8 +93,11 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
         // every frame, as fast as the card draws; `streamed-paced` plays as the viewer does, a
         // 60 Hz display showing a heart at 72 beats a minute (the phase from the frame's time), so
         // that its count of frames drawn from a neighbouring phase is the one a user would see.
-        const bool paced = mode == "streamed-paced";
-        const bool streamed = mode == "streamed" || paced;
+        // `beating-paced` is the resident sequence played at that pace: the baseline of
+        // `streamed-paced`, since a card that idles most of each 16.7 ms display frame may lower
+        // its clocks, which the per-frame times of both then show alike.
+        const bool paced = mode.ends_with("-paced");
+        const bool streamed = mode == "streamed" || mode == "streamed-paced";
         constexpr double DisplayHz = 60.0, HeartBpm = 72.0;
         const std::size_t quarter = source ? source->bytesPerFrame() * source->frameCount() / 4 : 0;
         render::GpuScene gpu(streamed ? quarter : 0);
@@ -149,10 +152,11 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
             r.countedSamples += double(c.samples) / double(phases);
             r.visibleSamples += double(c.visibleSamples) / double(phases);
             r.brickVisits += double(c.brickVisits) / double(phases);
+            r.volumeFetches += double(c.volumeFetches) / double(phases);
         }
         report.modes.push_back(r);
-        std::fprintf(stderr, "  %-14s median GPU %.3f ms, wall %.3f ms (%.1f FPS), %.1f M samples%s\n", name.c_str(),
-                     r.medianGpuMs, r.medianWallMs, r.fps, r.countedSamples * 1e-6,
+        std::fprintf(stderr, "  %-14s median GPU %.3f ms, wall %.3f ms (%.1f FPS), %.1f M samples, %.1f M volume fetches%s\n",
+                     name.c_str(), r.medianGpuMs, r.medianWallMs, r.fps, r.countedSamples * 1e-6, r.volumeFetches * 1e-6,
                      streamed ? (", " + std::to_string(substituted) + " frames drawn from a neighbouring phase").c_str() : "");
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -160,7 +164,7 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
 }
 
 const std::vector<std::string>& benchModes() {
-    static const std::vector<std::string> modes = {"static", "beating", "reupload", "streamed", "streamed-paced",
+    static const std::vector<std::string> modes = {"static", "beating", "reupload", "streamed", "beating-paced", "streamed-paced",
                                                    "static-shaded", "beating-shaded"};
     return modes;
 }
@@ -206,6 +210,7 @@ nlohmann::json BenchReport::toJson() const {
         if (m.countedSamples > 0) {
             e["countedSamples"] = m.countedSamples;
             e["visibleSamples"] = m.visibleSamples;
+            e["volumeFetches"] = m.volumeFetches;
             e["brickVisits"] = m.brickVisits;
             e["gSamplesPerSecond"] = m.samplesPerSecond() * 1e-9;
             if (ceiling && ceiling->samplesPerSecond() > 0)
@@ -239,9 +244,9 @@ std::string BenchReport::table() const {
                       *psnrAgainstPhasecastDb, foregroundPsnrAgainstPhasecastDb.value_or(0.0), 100.0 * foregroundFraction);
         s << line;
     }
-    s << "mode          GPU ms   wall ms   p90 ms    FPS  M samples  G samples/s  of ceiling\n";
+    s << "mode              GPU ms   wall ms   p90 ms    FPS  M samples  G samples/s  of ceiling\n";
     for (const auto& m : modes) {
-        std::snprintf(line, sizeof line, "%-12s %7.3f  %8.3f  %7.3f  %6.1f", m.mode.c_str(), m.medianGpuMs,
+        std::snprintf(line, sizeof line, "%-16s %7.3f  %8.3f  %7.3f  %6.1f", m.mode.c_str(), m.medianGpuMs,
                       m.medianWallMs, m.p90WallMs, m.fps);
         s << line;
         if (m.countedSamples > 0) {

@@ -9,6 +9,8 @@
 //   streamed-paced  streamed played as the viewer plays: a 60 Hz display, a heart at 72 beats
 //             a minute (the phase from the frame's time, every frame held to 1/60 s): its count
 //             of frames drawn from a neighbouring phase is what a user would see.
+//   beating-paced   beating at that pace: streamed-paced's baseline (a card idle most of each
+//             display frame may run at lower clocks, which both then show alike).
 //   static-shaded, beating-shaded   as static and beating with gradient shading on for every
 //             volume (`bench --shading`): the report gives shaded / unshaded.
 // GPU time from timer queries around upload + draw, wall time around each frame up to its
@@ -36,7 +38,7 @@ struct BenchOptions {
     ivec2 size{1920, 1080};
     int frames = 200;  // measured frames per mode
     int warmup = 20;
-    std::vector<std::string> modes = {"static", "beating", "reupload", "streamed", "streamed-paced"};
+    std::vector<std::string> modes = {"static", "beating", "reupload", "streamed", "beating-paced", "streamed-paced"};
     bool ceiling = false;  // measure the trilinear fetch ceiling first
     void addShadedModes() { modes.insert(modes.end(), {"static-shaded", "beating-shaded"}); }
 };
@@ -56,6 +58,7 @@ struct ModeResult {
     // look-ups of empty-space skipping (its overhead): same means, RayCaster::countMarch.
     double visibleSamples = 0;
     double brickVisits = 0;
+    double volumeFetches = 0;  // volumes sampled, summed over the steps (one step may fetch several)
     double samplesPerSecond() const { return medianGpuMs > 0 ? countedSamples / (medianGpuMs * 1e-3) : 0.0; }
 };
 

@@ -2,7 +2,7 @@
 // needs only libepoxy, the GL loaders, zlib and libdeflate, for GPU machines that have none of
 // phasecast's other libraries.
 //   phasecast-gpu bench [FILE] [--size WxH] [--volume N] [--phases P] [--frames F] [--step S]
-//                       [--modes static,beating,reupload,streamed,streamed-paced] [--ceiling] [--fused] [--shading]
+//                       [--modes static,beating,reupload,streamed,beating-paced,streamed-paced] [--ceiling] [--fused] [--shading]
 //                       [--no-skip] [--layout L] [--json FILE [--overwrite]]
 // FILE: a NIfTI, MetaImage or NRRD cine (io/VolumeFileReader.h), in the scene `phasecast render
 // FILE` draws (fusion/DefaultScene: its camera and transfer function); without it the phantom.

@@ -36,11 +36,14 @@ float boxExit(vec3 o, vec3 d, vec3 lo, vec3 hi) {
     return min(t.x, min(t.y, t.z));
 }
 
-// Whether any volume's brick at parameter t is occupied, and where that stops being known:
-// the nearest exit of a current brick, or the entry into a volume's occupied box the ray has
-// not reached yet.
-bool occupiedAt(VolumeRay rays[NUM_VOLUMES], float t, out float known) {
-    bool occupied = false;
+// Whether any volume's brick at parameter t is occupied, which ones (bit i: volume i), and
+// where that stops being known: the nearest exit of a current brick, or the entry into a
+// volume's occupied box the ray has not reached yet. Until then a volume whose bit is clear
+// classifies as transparent wherever the ray is, so the march need not sample it: in a fused
+// scene the MR is not fetched inside the ultrasound's cone where its own bricks are empty, nor
+// the ultrasound where only the MR is occupied.
+bool occupiedAt(VolumeRay rays[NUM_VOLUMES], float t, out float known, out uint occupiedVolumes) {
+    occupiedVolumes = 0u;
     known = 1.0e30;
     for (int i = 0; i < NUM_VOLUMES; ++i) {
         vec2 span = rays[i].occupied;
@@ -55,11 +58,12 @@ bool occupiedAt(VolumeRay rays[NUM_VOLUMES], float t, out float known) {
         vec3 lo = mix(vec3(b), vec3(-1.0e30), equal(b, ivec3(0)));
         vec3 hi = mix(vec3(b + 1), vec3(1.0e30), equal(b, uBricks[i] - 1));
         known = min(known, t + boxExit(c, rays[i].dir * uBrickScale[i], lo, hi));
-        occupied = occupied || texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].x), 0).r > 0.0;
+        bool occupied = texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].x), 0).r > 0.0;
 #ifdef TEMPORAL_BLEND
         if (((VOLUME_BLEND_MASK >> uint(i)) & 1u) != 0u) occupied = occupied || texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].y), 0).r > 0.0;
 #endif
+        if (occupied) occupiedVolumes |= 1u << uint(i);
     }
-    return occupied;
+    return occupiedVolumes != 0u;
 }
 #endif

@@ -80,12 +80,26 @@ vec4 classifyVolume(int i, vec3 tc, VolumeRay ray) {
 
 bool insideVolume(VolumeRay ray, float t) { return t >= ray.span.x && t <= ray.span.y; }
 
-// The combined sample of every volume at parameter t (premultiplied colour not applied yet).
-vec4 sampleVolumes(VolumeRay rays[NUM_VOLUMES], float t) {
+const uint ALL_VOLUMES = 0xffffffffu;
+
+// Whether volume i is sampled at t: inside its span, and among `candidates` (bit i: volume i;
+// empty-space skipping clears the bits of volumes whose brick there is transparent). `work`
+// counts the volumes the ray is inside of (x) and those of them sampled (y).
+bool sampledVolume(VolumeRay rays[NUM_VOLUMES], int i, float t, uint candidates, inout uvec2 work) {
+    if (!insideVolume(rays[i], t)) return false;
+    ++work.x;
+    if (((candidates >> uint(i)) & 1u) == 0u) return false;
+    ++work.y;
+    return true;
+}
+
+// The combined sample at parameter t of the volumes among `candidates` (premultiplied colour
+// not applied yet).
+vec4 sampleVolumes(VolumeRay rays[NUM_VOLUMES], float t, uint candidates, inout uvec2 work) {
 #ifdef OVERLAP_MAX
     vec4 best = vec4(0.0);
     for (int i = 0; i < NUM_VOLUMES; ++i) {
-        if (insideVolume(rays[i], t)) {
+        if (sampledVolume(rays, i, t, candidates, work)) {
             vec4 c = classifyVolume(i, rays[i].origin + t * rays[i].dir, rays[i]);
             if (c.a > best.a) best = c;
         }
@@ -96,7 +110,7 @@ vec4 sampleVolumes(VolumeRay rays[NUM_VOLUMES], float t) {
     vec3 colour = vec3(0.0);
     float alphaSum = 0.0;
     for (int i = 0; i < NUM_VOLUMES; ++i) {
-        if (insideVolume(rays[i], t)) {
+        if (sampledVolume(rays, i, t, candidates, work)) {
             vec4 c = classifyVolume(i, rays[i].origin + t * rays[i].dir, rays[i]);
             transparency *= 1.0 - c.a;
             colour += c.a * c.rgb;

@@ -49,6 +49,8 @@ TEST_F(BenchReportTest, ModesCarryCountedSamplesAndTheCeilingFraction) {
         EXPECT_DOUBLE_EQ(e["brickVisits"].get<double>(), m.brickVisits);
         EXPECT_GT(m.visibleSamples, 0.0) << m.mode;
         EXPECT_LE(m.visibleSamples, m.countedSamples) << m.mode;
+        EXPECT_DOUBLE_EQ(e["volumeFetches"].get<double>(), m.volumeFetches);
+        EXPECT_GT(m.volumeFetches, 0.0) << m.mode;
         EXPECT_EQ(m.brickVisits, 0.0) << m.mode << ": this scene marches without skipping";
         EXPECT_NEAR(e["gSamplesPerSecond"].get<double>(), m.countedSamples / (m.medianGpuMs * 1e-3) * 1e-9, 1e-12);
         const double fraction = m.samplesPerSecond() / report.ceiling->samplesPerSecond();

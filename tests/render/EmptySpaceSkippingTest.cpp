@@ -9,6 +9,7 @@
 #include "fusion/BrickGrid.h"
 #include "fusion/DefaultScene.h"
 #include "fusion/Phantom.h"
+#include "fusion/PhantomUltrasound.h"
 #include "fusion/SceneFrame.h"
 #include "render/GpuScene.h"
 #include "render/RayCaster.h"
@@ -99,6 +100,42 @@ TEST_F(EmptySpaceSkipping, OccupancyFollowsTheTransferFunction) {
     EXPECT_EQ(after, full) << "an everywhere-opaque transfer function leaves no brick to skip";
     EXPECT_GT(after, before);
     EXPECT_EQ(gpu.uploadCount(), uploads) << "a transfer-function change re-uploads no frame";
+}
+
+// A fused scene (MR and a 3D ultrasound over it): each step samples only the volumes whose
+// brick there is occupied. A volume whose brick is transparent would add nothing, so the picture
+// is the unskipped one, and the fetches per step fall below what sampling every volume inside
+// its box takes.
+TEST_F(EmptySpaceSkipping, FusedStepsFetchOnlyOccupiedVolumes) {
+    fusion::Scene scene = phantomScene();
+    fusion::PhantomVolumeOptions us;
+    us.size = 32;
+    us.spacingMm = 3.0;
+    scene.volumes.push_back(fusion::phantomUltrasoundLayer(fusion::simulatePhantomVolume(us), us.spacingMm));
+    render::GpuScene gpu;
+    gpu.sync(scene);
+    render::RayCaster caster;
+    const fusion::SceneFrame frame = fusion::frameAt(scene, 0.0);
+    scene.render.skipEmptySpace = false;
+    const render::RayCaster::MarchCounts full = caster.countMarch(scene, frame, gpu, Size);
+    const fusion::RgbaImage unskipped = caster.render(scene, frame, gpu, Size);
+    scene.render.skipEmptySpace = true;
+    const render::RayCaster::MarchCounts skipped = caster.countMarch(scene, frame, gpu, Size);
+    const fusion::RgbaImage picture = caster.render(scene, frame, gpu, Size);
+    std::printf("[ FETCHES  ] unskipped %llu steps, %llu fetches; skipped %llu steps inside %llu volumes, %llu fetched\n",
+                (unsigned long long)full.samples, (unsigned long long)full.volumeFetches,
+                (unsigned long long)skipped.samples, (unsigned long long)skipped.volumesInside,
+                (unsigned long long)skipped.volumeFetches);
+    EXPECT_EQ(skipped.visibleSamples, full.visibleSamples);
+    EXPECT_EQ(full.volumeFetches, full.volumesInside) << "without skipping every volume a step is inside is sampled";
+    EXPECT_GT(full.volumeFetches, full.samples + full.samples / 10) << "the two volumes overlap along many steps";
+    EXPECT_GE(skipped.volumeFetches, skipped.visibleSamples);
+    EXPECT_LT(double(skipped.volumeFetches), 0.8 * double(skipped.volumesInside))
+        << "where one volume's brick is transparent only the other is fetched";
+    const test::ImageDifference vsFull = test::compareImages(picture, unskipped);
+    std::printf("[ PSNR     ] skipped vs unskipped %.1f dB\n", vsFull.psnr);
+    EXPECT_GE(vsFull.psnr, 50.0) << test::writeFailureImages("fused-skip-vs-full", picture, unskipped);
+    EXPECT_GT(test::coveredFraction(picture), 0.05);
 }
 
 }  // namespace
