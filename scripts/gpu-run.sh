@@ -13,8 +13,9 @@
 # Defaults: 1920x1080, the 20 x 256^3 uint16 phantom, a half-voxel step, 200 frames a mode;
 # the arguments go to every bench command (e.g. --frames 100, --size 1280x720), less the
 # phantom's --volume and --phases for the ACDC step.
-# Under $OUT (5 files): gpu-run.json (machine + every report), gpu-run.log (the tables),
-# gpu-tests.log, phasecast-frame0.png, vtk-frame0.png.
+# Under $OUT (6 files): gpu-run.json (machine + every report), gpu-run.log (the tables, each
+# step's start and end time), gpu-tests.log, gpu-clocks.csv (SM/memory clocks, power and
+# utilisation every 200 ms, where nvidia-smi is), phasecast-frame0.png, vtk-frame0.png.
 # Each step has its own time limit (TEST_LIMIT_S, BENCH_LIMIT_S, ACDC_LIMIT_S seconds), together
 # 2 x 50 + 7 x 65 + 30 = 585 s, under the device tool's 10 minutes, so that a hung step still
 # leaves the others' files. (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
@@ -58,6 +59,15 @@ for b in "${bins[@]}"; do
     sed "s|^|$(basename "$b"): outside the bundle: |"
 done
 
+# The card's clocks and power, every 200 ms while the benches run: a card idle most of each
+# 16.7 ms display frame (the paced modes) may lower its clocks, which its frame times then show.
+clocks=""
+if command -v nvidia-smi >/dev/null; then
+  nvidia-smi --query-gpu=timestamp,clocks.sm,clocks.mem,power.draw,utilization.gpu --format=csv -lms 200 \
+    >"$OUT/gpu-clocks.csv" 2>/dev/null &
+  clocks=$!
+fi
+
 echo "== GL tests on the GPU"
 for t in phasecast_render_tests phasecast_bench_tests; do
   timeout "$TEST_LIMIT_S" ".bundle/$t" --gtest_brief=1 >>"$OUT/gpu-tests.log" 2>&1
@@ -70,10 +80,10 @@ tail -4 "$OUT/gpu-tests.log"
 bench() {
   local name=$1 binary=$2
   shift 2
-  echo "== $binary bench $*"
+  echo "== $binary bench $*   ($(date -u +%T))"
   rm -f "/tmp/pc-$name.json"
   timeout "${LIMIT_S:-$BENCH_LIMIT_S}" ".bundle/$binary" bench "$@" --json "/tmp/pc-$name.json"
-  echo "$name: exit $?"
+  echo "$name: exit $? ($(date -u +%T))"
   [ -s "/tmp/pc-$name.json" ] || echo null >"/tmp/pc-$name.json"
 }
 bench phasecast phasecast-gpu --ceiling "$@"
@@ -106,6 +116,7 @@ else
   echo null >/tmp/pc-vtk.json
 fi
 
+[ -n "$clocks" ] && kill "$clocks" 2>/dev/null
 {
   printf '{\n"machine": {"date": "%s", "gpu": "%s", "arguments": "%s"},\n' "$(date -u +%Y-%m-%dT%H:%MZ)" \
     "$(echo "$gpu" | tr -d '"')" "$(echo "$*" | tr -d '"')"
