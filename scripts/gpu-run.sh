@@ -9,7 +9,10 @@
 #   4. phasecast-gpu bench .bundle/acdc/<largest patient>_4d.nii.gz --modes static,beating: a
 #      real ACDC cine in the scene `phasecast render` draws of it (skipped without .bundle/acdc);
 #   5. phasecast-vtk-peer bench --peer vtk: vtk-static, vtk-swapped, and the PSNR of VTK's
-#      picture against ours, both written as PNG.
+#      picture against ours, both written as PNG;
+#   6. the same at --zoom 2.5, the phantom heart filling the picture as a user zoomed in sees
+#      it: phasecast static and beating, fused static, and the VTK peer (pictures as
+#      *-zoomed-frame0.png).
 # Defaults: 1920x1080, the 20 x 256^3 uint16 phantom, a half-voxel step, 200 frames a mode;
 # the arguments go to every bench command (e.g. --frames 100, --size 1280x720), less the
 # phantom's --volume and --phases for the ACDC step.
@@ -17,14 +20,14 @@
 # step's start and end time), gpu-tests.log, gpu-clocks.csv (SM/memory clocks, power and
 # utilisation every 200 ms, where nvidia-smi is), phasecast-frame0.png, vtk-frame0.png.
 # Each step has its own time limit (TEST_LIMIT_S, BENCH_LIMIT_S, ACDC_LIMIT_S seconds), together
-# 2 x 50 + 7 x 65 + 30 = 585 s, under the device tool's 10 minutes, so that a hung step still
-# leaves the others' files. (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
+# 2 x 50 + 10 x 45 + 30 = 580 s, under the device tool's 10 minutes, so that a hung step still
+# leaves the others' files (a whole run takes about 2.5 minutes). (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
 # 1920x1080 take seconds.)
 # Usage: bash scripts/gpu-run.sh [bench arguments...]
 set -u
 OUT=${OUT:-/tmp/out}
 TEST_LIMIT_S=${TEST_LIMIT_S:-50}
-BENCH_LIMIT_S=${BENCH_LIMIT_S:-65}
+BENCH_LIMIT_S=${BENCH_LIMIT_S:-45}
 ACDC_LIMIT_S=${ACDC_LIMIT_S:-30}
 mkdir -p "$OUT"
 
@@ -115,15 +118,27 @@ else
   echo "no phasecast-vtk-peer in the bundle (PHASECAST_VTK_PEER was off)"
   echo null >/tmp/pc-vtk.json
 fi
+bench zoomed phasecast-gpu --zoom 2.5 --modes static,beating "$@"
+bench zoomedfused phasecast-gpu --zoom 2.5 --fused --modes static "$@"
+if [ -x .bundle/phasecast-vtk-peer ]; then
+  mkdir -p /tmp/pc-zoomed
+  bench zoomedvtk phasecast-vtk-peer --peer vtk --zoom 2.5 --modes vtk-static --pictures /tmp/pc-zoomed "$@"
+  for f in /tmp/pc-zoomed/*-frame0.png; do [ -f "$f" ] && cp "$f" "$OUT/$(basename "$f" -frame0.png)-zoomed-frame0.png"; done
+else
+  echo null >/tmp/pc-zoomedvtk.json
+fi
 
 [ -n "$clocks" ] && kill "$clocks" 2>/dev/null
 {
   printf '{\n"machine": {"date": "%s", "gpu": "%s", "arguments": "%s"},\n' "$(date -u +%Y-%m-%dT%H:%MZ)" \
     "$(echo "$gpu" | tr -d '"')" "$(echo "$*" | tr -d '"')"
-  printf '"phasecast": %s,\n"noskip": %s,\n"fused": %s,\n"fusedNoskip": %s,\n"shading": %s,\n"layout2x2": %s,\n"acdc": %s,\n"vtk": %s\n}\n' \
-    "$(cat /tmp/pc-phasecast.json)" "$(cat /tmp/pc-noskip.json)" "$(cat /tmp/pc-fused.json)" \
-    "$(cat /tmp/pc-fusednoskip.json)" "$(cat /tmp/pc-shading.json)" "$(cat /tmp/pc-layout.json)" \
-    "$(cat /tmp/pc-acdc.json)" "$(cat /tmp/pc-vtk.json)"
+  sep=""
+  for pair in phasecast:phasecast noskip:noskip fused:fused fusedNoskip:fusednoskip shading:shading \
+              layout2x2:layout acdc:acdc vtk:vtk zoomed:zoomed zoomedFused:zoomedfused zoomedVtk:zoomedvtk; do
+    printf '%s"%s": %s' "$sep" "${pair%%:*}" "$(cat "/tmp/pc-${pair#*:}.json" 2>/dev/null || echo null)"
+    sep=$',\n'
+  done
+  printf '\n}\n'
 } >"$OUT/gpu-run.json"
 echo "== wrote $(ls "$OUT" | tr '\n' ' ')"
 }

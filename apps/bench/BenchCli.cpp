@@ -14,7 +14,15 @@ void addPhantomBenchOptions(CLI::App& c, PhantomBenchArgs& a) {
     c.add_option("--step", a.stepScale, "ray step as a fraction of the voxel spacing")
         ->check(CLI::Range(0.05, 4.0))
         ->capture_default_str();
+    c.add_option("--zoom", a.zoom, "camera this many times closer than the whole-volume view (3: the phantom heart fills the picture)")
+        ->check(CLI::Range(0.1, 20.0))
+        ->capture_default_str();
     c.add_option("--json", a.json, "write the figures as JSON");
+}
+
+void applyViewArgs(const PhantomBenchArgs& a, fusion::Scene& scene) {
+    scene.render.stepScale = a.stepScale;
+    if (a.zoom != 1.0) scene.camera.zoom(a.zoom);
 }
 
 ivec2 parseSize(const std::string& s) {

@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
         render::requireGl45();
         std::printf("GL_RENDERER %s\nGL_VERSION  %s\ncontext     %s\n", render::glRendererString().c_str(),
                     render::glVersionString().c_str(), context->description().c_str());
-        scene.render.stepScale = args.stepScale;
+        bench::applyViewArgs(args, scene);
         scene.render.skipEmptySpace = !noSkip;
         if (!layoutName.empty()) {
             const auto layout = fusion::parseLayout(layoutName);

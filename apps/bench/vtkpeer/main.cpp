@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         fusion::Scene scene = bench::phantomMrScene(args.volume, args.phases);
         const auto t1 = std::chrono::steady_clock::now();
-        scene.render.stepScale = args.stepScale;
+        bench::applyViewArgs(args, scene);
         bench::PeerPictures frame0;
         bench::BenchReport report = bench::runVtkPeer(scene, o, [&] { context->makeCurrent(); }, frame0);
         report.context = context->description();
