@@ -1,5 +1,7 @@
 #include "bench/LayoutBench.h"
 
+#include "fusion/Workspace.h"
+
 #include "fusion/SceneFrame.h"
 #include "render/GpuScene.h"
 #include "render/LayoutRenderer.h"
@@ -72,6 +74,14 @@ LayoutCost runLayoutBenchmark(const Scene& sceneIn, LayoutKind layout, ivec2 siz
     const Timing all = medianMs(laidOut, frames, warmup, [&](const SceneFrame& f) { renderer.render(laidOut, f, gpu, target); });
     const Timing slice = medianMs(alone, frames, warmup,
                                   [&](const SceneFrame& f) { renderer.renderView(alone, f, gpu, axial, target, {{0, 0}, size}); });
+    const std::vector<ViewState> views = slotViews(laidOut.workspace, laidOut.planes.size());
+    const std::vector<render::ViewRect> rects = render::layoutViewRects(layout, size);
+    for (std::size_t i = 0; i < rects.size() && i < views.size(); ++i) {
+        const Timing part = medianMs(laidOut, frames, warmup, [&](const SceneFrame& f) {
+            renderer.renderView(laidOut, f, gpu, views[i], target, rects[i]);
+        });
+        cost.parts.push_back({views[i].spec.name(), rects[i].size, part.gpuMs, part.wallMs});
+    }
     cost.threeDGpuMs = threeD.gpuMs, cost.layoutGpuMs = all.gpuMs, cost.sliceGpuMs = slice.gpuMs;
     cost.threeDWallMs = threeD.wallMs, cost.layoutWallMs = all.wallMs, cost.sliceWallMs = slice.wallMs;
     return cost;
@@ -90,7 +100,13 @@ nlohmann::json LayoutCost::toJson() const {
             {"sliceWallMs", sliceWallMs},
             {"layoutOverThreeD", layoutRatio()},
             {"sliceOverThreeD", sliceRatio()},
-            {"ratiosFrom", gpuTimed() ? "gpu" : "wall"}};
+            {"ratiosFrom", gpuTimed() ? "gpu" : "wall"},
+            {"views", [&] {
+                 nlohmann::json views = nlohmann::json::array();
+                 for (const ViewPart& v : parts)
+                     views.push_back({{"view", v.view}, {"size", {v.size.x, v.size.y}}, {"gpuMs", v.gpuMs}, {"wallMs", v.wallMs}});
+                 return views;
+             }()}};
 }
 
 std::string LayoutCost::table() const {
@@ -103,7 +119,20 @@ std::string LayoutCost::table() const {
                   layout.c_str(), size.x, size.y, frames, gpuTimed() ? "GPU time" : "wall time (no GPU timer)",
                   threeDGpuMs, threeDWallMs, layout.c_str(), layoutGpuMs, layoutWallMs, layoutRatio(), sliceGpuMs, sliceWallMs,
                   100.0 * sliceRatio());
-    return text;
+    std::string table = text;
+    double sumGpu = 0, sumWall = 0;
+    for (const ViewPart& v : parts) {
+        std::snprintf(text, sizeof text, "  view %-12s %8.3f  %8.3f  (alone in its %dx%d rectangle)\n", v.view.c_str(), v.gpuMs,
+                      v.wallMs, v.size.x, v.size.y);
+        table += text;
+        sumGpu += v.gpuMs, sumWall += v.wallMs;
+    }
+    if (!parts.empty()) {
+        std::snprintf(text, sizeof text, "  sum of the views  %8.3f  %8.3f  (the layout less this: gaps' clear, cursor marker)\n",
+                      sumGpu, sumWall);
+        table += text;
+    }
+    return table;
 }
 
 }  // namespace phasecast::bench
