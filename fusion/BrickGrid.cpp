@@ -32,42 +32,48 @@ template <class T> struct Range {
 // Voxels [bB, bB + B] of brick b along an axis of n voxels, clamped to the grid.
 inline int lastVoxel(int b, int B, int n) { return std::min(n - 1, b * B + B); }
 
-// Per-brick min/max of one frame in three separable passes: along x within each voxel row,
-// then along y over those, then along z, so every voxel is read once (plus the shared boundary
-// voxel), straight from the frame's typed buffer.
+// Per-brick min/max of one frame, one brick slab (along z) at a time: first the element-wise
+// min/max over the rows [bB, bB + B] of each brick row of the slab's slices, a running range per
+// voxel column kept in a small buffer (contiguous rows: the loop vectorizes, and every voxel is
+// read straight from the frame's typed buffer about once), then along x over those columns per
+// brick. Min and max are exact and order-free, so this equals any other order of reduction.
+// The upload runs this per arriving frame on the thread beside the inflate (issue 10): it is
+// most of that thread's work and must stay a small fraction of the inflate's.
 template <class T>
 void frameBounds(const T* v, ivec3 d, ivec3 bricks, ivec3 B, ScalarType type, std::vector<float>& lo,
                  std::vector<float>& hi) {
-    const std::size_t bx = std::size_t(bricks.x), by = std::size_t(bricks.y);
-    std::vector<Range<T>> rows(std::size_t(d.z) * d.y * bx);  // [z][y][bx]
-    for (std::size_t zy = 0; zy < std::size_t(d.z) * d.y; ++zy) {
-        const T* row = v + zy * std::size_t(d.x);
-        for (int b = 0; b < bricks.x; ++b) {
-            Range<T> r;
-            for (int x = b * B.x, e = lastVoxel(b, B.x, d.x); x <= e; ++x) r.add(row[x]);
-            rows[zy * bx + std::size_t(b)] = r;
-        }
-    }
-    std::vector<Range<T>> slabs(std::size_t(d.z) * by * bx);  // [z][by][bx]
-    for (int z = 0; z < d.z; ++z)
-        for (int b = 0; b < bricks.y; ++b) {
-            Range<T>* out = &slabs[(std::size_t(z) * by + std::size_t(b)) * bx];
-            for (int y = b * B.y, e = lastVoxel(b, B.y, d.y); y <= e; ++y) {
-                const Range<T>* in = &rows[(std::size_t(z) * d.y + std::size_t(y)) * bx];
-                for (std::size_t i = 0; i < bx; ++i) out[i].add(in[i]);
-            }
-        }
+    const std::size_t nx = std::size_t(d.x), bx = std::size_t(bricks.x), by = std::size_t(bricks.y);
+    const Range<T> none;
+    std::vector<T> columnLo(by * nx), columnHi(by * nx);  // [by][x] over the current slab
     lo.assign(std::size_t(bricks.z) * by * bx, 0.0f);
     hi.assign(lo.size(), 0.0f);
-    for (int b = 0; b < bricks.z; ++b)
-        for (std::size_t i = 0; i < by * bx; ++i) {
-            Range<T> r;
-            for (int z = b * B.z, e = lastVoxel(b, B.z, d.z); z <= e; ++z) r.add(slabs[std::size_t(z) * by * bx + i]);
-            const std::size_t k = std::size_t(b) * by * bx + i;
-            // Texels are a monotone function of the raw value: the raw range's ends bound them.
-            lo[k] = r.lo > r.hi ? 1.0f : float(texelFromRaw(type, double(r.lo)));
-            hi[k] = r.lo > r.hi ? -1.0f : float(texelFromRaw(type, double(r.hi)));
-        }
+    for (int bz = 0; bz < bricks.z; ++bz) {
+        std::fill(columnLo.begin(), columnLo.end(), none.lo);
+        std::fill(columnHi.begin(), columnHi.end(), none.hi);
+        for (int z = bz * B.z, ez = lastVoxel(bz, B.z, d.z); z <= ez; ++z)
+            for (int b = 0; b < bricks.y; ++b) {
+                T* __restrict l = &columnLo[std::size_t(b) * nx];
+                T* __restrict h = &columnHi[std::size_t(b) * nx];
+                for (int y = b * B.y, ey = lastVoxel(b, B.y, d.y); y <= ey; ++y) {
+                    const T* __restrict row = v + (std::size_t(z) * std::size_t(d.y) + std::size_t(y)) * nx;
+                    // std::min/max keep their first argument when the second is NaN.
+                    for (std::size_t x = 0; x < nx; ++x) {
+                        l[x] = std::min(l[x], row[x]);
+                        h[x] = std::max(h[x], row[x]);
+                    }
+                }
+            }
+        for (std::size_t b = 0; b < by; ++b)
+            for (int c = 0; c < bricks.x; ++c) {
+                Range<T> r;
+                for (int x = c * B.x, ex = lastVoxel(c, B.x, d.x); x <= ex; ++x)
+                    r.add(Range<T>{columnLo[b * nx + std::size_t(x)], columnHi[b * nx + std::size_t(x)]});
+                const std::size_t k = (std::size_t(bz) * by + b) * bx + std::size_t(c);
+                // Texels are a monotone function of the raw value: the raw range's ends bound them.
+                lo[k] = r.lo > r.hi ? 1.0f : float(texelFromRaw(type, double(r.lo)));
+                hi[k] = r.lo > r.hi ? -1.0f : float(texelFromRaw(type, double(r.hi)));
+            }
+    }
 }
 
 void frameBounds(const VolumeSequence& s, std::size_t frame, ivec3 bricks, ivec3 shape, std::vector<float>& lo,
@@ -131,46 +137,63 @@ BrickGrid BrickGrid::build(const VolumeSequence& s) {
     return g;
 }
 
+namespace {
+// Prefix counts of non-zero opacity entries: a brick is occupied when any entry between the ones
+// bracketing its transfer-coordinate range is non-zero (linear interpolation between two zero
+// entries is zero).
+std::vector<int> opaquePrefix(const std::vector<glm::vec4>& table) {
+    std::vector<int> prefix(table.size() + 1, 0);
+    for (std::size_t i = 0; i < table.size(); ++i) prefix[i + 1] = prefix[i] + (table[i].a > 0.0f ? 1 : 0);
+    return prefix;
+}
+}  // namespace
+
 std::vector<std::uint8_t> BrickGrid::occupancy(dvec2 tfFromTexel, const std::vector<glm::vec4>& table) const {
-    // Prefix counts of non-zero opacity entries: a brick is occupied when any entry between the
-    // ones bracketing its transfer-coordinate range is non-zero (linear interpolation between
-    // two zero entries is zero).
-    const int n = int(table.size());
-    std::vector<int> prefix(std::size_t(n) + 1, 0);
-    for (int i = 0; i < n; ++i) prefix[std::size_t(i) + 1] = prefix[std::size_t(i)] + (table[std::size_t(i)].a > 0.0f ? 1 : 0);
-    const auto entry = [&](double texel) { return std::clamp(texel * tfFromTexel.x + tfFromTexel.y, 0.0, 1.0) * (n - 1); };
-    std::vector<std::uint8_t> occ(bricksPerFrame() * frameCount(), 0);
+    std::vector<std::uint8_t> occ;
+    occ.reserve(bricksPerFrame() * frameCount());
     for (std::size_t f = 0; f < frameCount(); ++f) {
-        if (!hasFrame(f)) {  // not arrived yet: never drawn from, and never wrongly skipped
-            std::fill_n(occ.begin() + std::ptrdiff_t(f * bricksPerFrame()), bricksPerFrame(), std::uint8_t(255));
-            continue;
-        }
-        for (std::size_t b = 0; b < bricksPerFrame(); ++b) {
-            if (lo_[f][b] > hi_[f][b]) continue;  // only NaN voxels
-            double u0 = entry(lo_[f][b]), u1 = entry(hi_[f][b]);
-            if (u0 > u1) std::swap(u0, u1);
-            const int i0 = std::max(0, int(std::floor(u0))), i1 = std::min(n - 1, int(std::ceil(u1)));
-            occ[f * bricksPerFrame() + b] = prefix[std::size_t(i1) + 1] - prefix[std::size_t(i0)] > 0 ? 255 : 0;
-        }
+        const std::vector<std::uint8_t> one = frameOccupancy(tfFromTexel, table, f);
+        occ.insert(occ.end(), one.begin(), one.end());
+    }
+    return occ;
+}
+
+std::vector<std::uint8_t> BrickGrid::frameOccupancy(dvec2 tfFromTexel, const std::vector<glm::vec4>& table, std::size_t f) const {
+    // Not arrived yet: never drawn from, and never wrongly skipped.
+    if (!hasFrame(f)) return std::vector<std::uint8_t>(bricksPerFrame(), 255);
+    const std::vector<int> prefix = opaquePrefix(table);
+    const int n = int(table.size());
+    const auto entry = [&](double texel) { return std::clamp(texel * tfFromTexel.x + tfFromTexel.y, 0.0, 1.0) * (n - 1); };
+    std::vector<std::uint8_t> occ(bricksPerFrame(), 0);
+    for (std::size_t b = 0; b < bricksPerFrame(); ++b) {
+        if (lo_[f][b] > hi_[f][b]) continue;  // only NaN voxels
+        double u0 = entry(lo_[f][b]), u1 = entry(hi_[f][b]);
+        if (u0 > u1) std::swap(u0, u1);
+        const int i0 = std::max(0, int(std::floor(u0))), i1 = std::min(n - 1, int(std::ceil(u1)));
+        occ[b] = prefix[std::size_t(i1) + 1] - prefix[std::size_t(i0)] > 0 ? 255 : 0;
     }
     return occ;
 }
 
 std::vector<BrickGrid::BrickBox> BrickGrid::occupiedBoxes(const std::vector<std::uint8_t>& occupancy) const {
+    if (occupancy.size() != bricksPerFrame() * frameCount()) throw std::invalid_argument("BrickGrid: occupancy of another grid");
     std::vector<BrickBox> boxes(frameCount());
-    for (std::size_t f = 0; f < frameCount(); ++f)
-        for (int z = 0; z < bricks_.z; ++z)
-            for (int y = 0; y < bricks_.y; ++y)
-                for (int x = 0; x < bricks_.x; ++x) {
-                    const std::size_t i = f * bricksPerFrame() + (std::size_t(z) * bricks_.y + y) * bricks_.x + x;
-                    if (!occupancy.at(i)) continue;
-                    BrickBox& b = boxes[f];
-                    const ivec3 at{x, y, z};
-                    const bool first = b.empty();
-                    b.lo = first ? at : glm::min(b.lo, at);
-                    b.hi = first ? at : glm::max(b.hi, at);
-                }
+    for (std::size_t f = 0; f < frameCount(); ++f) boxes[f] = occupiedBox(occupancy.data() + f * bricksPerFrame());
     return boxes;
+}
+
+BrickGrid::BrickBox BrickGrid::occupiedBox(const std::uint8_t* occupancy) const {
+    BrickBox box;
+    for (int z = 0; z < bricks_.z; ++z)
+        for (int y = 0; y < bricks_.y; ++y)
+            for (int x = 0; x < bricks_.x; ++x) {
+                if (!occupancy[(std::size_t(z) * bricks_.y + y) * bricks_.x + x]) continue;
+                const ivec3 at{x, y, z};
+                const bool first = box.empty();
+                box.lo = first ? at : glm::min(box.lo, at);
+                box.hi = first ? at : glm::max(box.hi, at);
+            }
+    return box;
 }
 
 std::pair<dvec3, dvec3> BrickGrid::textureBox(const BrickBox& box) const {

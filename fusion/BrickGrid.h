@@ -50,6 +50,9 @@ public:
     // transfer coordinate u = texel * tfFromTexel.x + tfFromTexel.y, to a non-zero opacity of
     // `marchTable` (TransferFunction::marchTable, linearly interpolated as the march reads it).
     std::vector<std::uint8_t> occupancy(dvec2 tfFromTexel, const std::vector<glm::vec4>& marchTable) const;
+    // The same for one frame alone (bricksPerFrame() entries): a frame that has just arrived,
+    // added to the others' without recomputing them.
+    std::vector<std::uint8_t> frameOccupancy(dvec2 tfFromTexel, const std::vector<glm::vec4>& marchTable, std::size_t frame) const;
 
     // The occupied bricks of each frame (of an `occupancy()` result) as one box of brick indices,
     // inclusive; empty where no brick of the frame is occupied.
@@ -58,6 +61,8 @@ public:
         bool empty() const { return lo.x > hi.x; }
     };
     std::vector<BrickBox> occupiedBoxes(const std::vector<std::uint8_t>& occupancy) const;
+    // The box of one frame's occupancy (bricksPerFrame() entries from `frameOccupancy`).
+    BrickBox occupiedBox(const std::uint8_t* frameOccupancy) const;
     // The texture coordinates a non-empty box covers: the first and last bricks along an axis
     // reach the texture's edges.
     std::pair<dvec3, dvec3> textureBox(const BrickBox& box) const;

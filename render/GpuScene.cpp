@@ -152,6 +152,17 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
     syncOccupancy(scene);
 }
 
+namespace {
+// The texture-coordinate box of a frame's occupied bricks (lo > hi where none is), widened by a
+// thousandth of a voxel so that rounding in the ray's box test never drops a sample at its face.
+std::pair<glm::vec3, glm::vec3> textureBoxOf(const BrickGrid& grid, const BrickGrid::BrickBox& box, const VolumeSequence& s) {
+    if (box.empty()) return {glm::vec3(1.0f), glm::vec3(0.0f)};
+    const glm::vec3 margin = 1e-3f / glm::vec3(s.geometry.dims);
+    const auto [lo, hi] = grid.textureBox(box);
+    return {glm::vec3(lo) - margin, glm::vec3(hi) + margin};
+}
+}  // namespace
+
 void GpuScene::syncOccupancy(const Scene& scene) {
     occupancy_.resize(scene.volumes.size());
     GLint maxSide = 0;
@@ -166,11 +177,14 @@ void GpuScene::syncOccupancy(const Scene& scene) {
         const dvec2 tf = transferFromTexel(layer);
         std::vector<glm::vec4> table = layer.transferFunction.marchTable(layer.opacity, scene.stepMm());
         const BrickGrid& grid = volumes_.at(layer.sequence.get()).bricks;
-        // A sequence still arriving: rebuilt as its frames' bounds come (frames without bounds
-        // are all occupied, BrickGrid::occupancy).
-        const std::size_t bounded = grid.framesWithBounds();
-        if (o.sequence == layer.sequence && o.tfFromTexel == tf && o.table == table && o.framesBounded == bounded) continue;
-        o.framesBounded = bounded;
+        if (o.sequence == layer.sequence && o.tfFromTexel == tf && o.table == table) {
+            // A sequence still arriving: only the frames whose bounds came since are classified
+            // and uploaded (frames without bounds stay all occupied, BrickGrid::frameOccupancy).
+            addArrivedOccupancy(o, grid);
+            continue;
+        }
+        o.frameBounded.assign(grid.frameCount(), false);
+        for (std::size_t f = 0; f < grid.frameCount(); ++f) o.frameBounded[f] = grid.hasFrame(f);
         const ivec3 b = grid.bricks();
         const int depth = b.z * int(grid.frameCount());
         o.sequence = layer.sequence;
@@ -184,19 +198,20 @@ void GpuScene::syncOccupancy(const Scene& scene) {
             o.texture = gl::Texture::create3D(GL_R8, b.x, b.y, depth);
             o.texture.upload3D(GL_RED, GL_UNSIGNED_BYTE, occupied.data());
             o.texture.setNearestClamp();
-            // Widened by a thousandth of a voxel so that rounding in the ray's box test never
-            // drops a sample at its face.
-            const glm::vec3 margin = 1e-3f / glm::vec3(layer.sequence->geometry.dims);
-            for (const BrickGrid::BrickBox& box : grid.occupiedBoxes(occupied)) {
-                if (box.empty()) {
-                    o.boxes.emplace_back(glm::vec3(1.0f), glm::vec3(0.0f));
-                    continue;
-                }
-                const auto [lo, hi] = grid.textureBox(box);
-                o.boxes.emplace_back(glm::vec3(lo) - margin, glm::vec3(hi) + margin);
-            }
+            for (const BrickGrid::BrickBox& box : grid.occupiedBoxes(occupied)) o.boxes.push_back(textureBoxOf(grid, box, *o.sequence));
         }
         o.table = std::move(table);
+    }
+}
+
+void GpuScene::addArrivedOccupancy(LayerOccupancy& o, const BrickGrid& grid) {
+    for (std::size_t f = 0; f < grid.frameCount(); ++f) {
+        if (o.frameBounded[f] || !grid.hasFrame(f)) continue;
+        o.frameBounded[f] = true;
+        if (!o.texture) continue;  // the layer cannot skip
+        const std::vector<std::uint8_t> occupied = grid.frameOccupancy(o.tfFromTexel, o.table, f);
+        o.texture.upload3DSlices(int(f) * o.bricks.z, o.bricks.z, GL_RED, GL_UNSIGNED_BYTE, occupied.data());
+        o.boxes.at(f) = textureBoxOf(grid, grid.occupiedBox(occupied.data()), *o.sequence);
     }
 }
 

@@ -137,10 +137,12 @@ private:
         std::vector<glm::vec4> table;
         ivec3 bricks{0}, brickVoxels{1};
         std::vector<std::pair<glm::vec3, glm::vec3>> boxes;  // per frame: occupiedBox
-        std::size_t framesBounded = 0;  // of a sequence still arriving: rebuilt as this grows
+        std::vector<bool> frameBounded;  // of a sequence still arriving: each frame's part is
+                                         // filled in as its bounds come
         gl::Texture texture;
     };
     void syncOccupancy(const fusion::Scene& scene);
+    void addArrivedOccupancy(LayerOccupancy& o, const fusion::BrickGrid& grid);
     std::vector<LayerOccupancy> occupancy_;
     std::map<const fusion::VolumeSequence*, Resident> volumes_;
     std::map<std::string, Resident> planes_;  // by fusion::planeTexelKey

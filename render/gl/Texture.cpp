@@ -62,6 +62,10 @@ void Texture::upload3D(GLenum format, GLenum type, const void* data) {
     glTextureSubImage3D(id(), 0, 0, 0, 0, w_, h_, d_, format, type, data);
 }
 
+void Texture::upload3DSlices(int z, int depth, GLenum format, GLenum type, const void* data) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage3D(id(), 0, 0, 0, z, w_, h_, depth, format, type, data);
+}
 void Texture::upload3DFrom(const Buffer& buffer, std::size_t offset, GLenum format, GLenum type) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glBindBuffer(GL_PIXEL_UNPACK_BUFFER, buffer.id());

@@ -20,6 +20,8 @@ public:
     void upload1D(GLenum format, GLenum type, const void* data);
     void upload2D(GLenum format, GLenum type, const void* data);
     void upload3D(GLenum format, GLenum type, const void* data);
+    // Slices [z, z + depth) of a 3D texture: one frame's part of a stack of frames.
+    void upload3DSlices(int z, int depth, GLenum format, GLenum type, const void* data);
     // The whole 3D texture from `offset` bytes into a pixel-unpack buffer: the copy runs on the
     // GPU's DMA engine, and the call returns at once.
     void upload3DFrom(const Buffer& buffer, std::size_t offset, GLenum format, GLenum type);

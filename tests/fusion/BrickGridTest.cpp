@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 
 using namespace phasecast;
@@ -61,12 +63,9 @@ double trilinear(const VolumeSequence& s, std::size_t f, dvec3 tc) {
     return sum;
 }
 
-template <class T> void checkBounds(ScalarType type) {
-    // 4 x 3 x 1 voxels a brick (8 mm at 2, 2.7 and 10 mm), odd sizes so the last bricks are partial.
-    const VolumeSequence s = randomSequence<T>(type, {13, 11, 5}, {2.0, 2.7, 10.0}, 11);
-    const BrickGrid g = BrickGrid::build(s);
-    ASSERT_EQ(g.brickVoxels(), ivec3(4, 3, 1));
-    ASSERT_EQ(g.bricks(), ivec3(3, 4, 4));  // ceil((n - 1) / B)
+// Every brick's range against the brute-force min/max over its voxels [bB, bB + B], NaN voxels
+// left out (a brick of NaN only has lo > hi).
+void expectExactRanges(const VolumeSequence& s, const BrickGrid& g) {
     const ivec3 B = g.brickVoxels(), d = s.geometry.dims;
     for (std::size_t f = 0; f < s.frameCount(); ++f)
         for (int bz = 0; bz < g.bricks().z; ++bz)
@@ -78,13 +77,29 @@ template <class T> void checkBounds(ScalarType type) {
                     for (int z = first.z; z <= last.z; ++z)
                         for (int y = first.y; y <= last.y; ++y)
                             for (int x = first.x; x <= last.x; ++x) {
-                                lo = std::min(lo, texel(s, f, {x, y, z}));
-                                hi = std::max(hi, texel(s, f, {x, y, z}));
+                                const double t = texel(s, f, {x, y, z});
+                                if (std::isnan(t)) continue;
+                                lo = std::min(lo, t);
+                                hi = std::max(hi, t);
                             }
                     const std::size_t k = (std::size_t(bz) * g.bricks().y + by) * g.bricks().x + bx;
-                    EXPECT_FLOAT_EQ(g.lo(f, k), float(lo));
-                    EXPECT_FLOAT_EQ(g.hi(f, k), float(hi));
+                    if (lo > hi) {
+                        EXPECT_GT(g.lo(f, k), g.hi(f, k)) << "frame " << f << " brick " << k << " holds only NaN";
+                        continue;
+                    }
+                    EXPECT_FLOAT_EQ(g.lo(f, k), float(lo)) << "frame " << f << " brick " << k;
+                    EXPECT_FLOAT_EQ(g.hi(f, k), float(hi)) << "frame " << f << " brick " << k;
                 }
+}
+
+template <class T> void checkBounds(ScalarType type) {
+    // 4 x 3 x 1 voxels a brick (8 mm at 2, 2.7 and 10 mm), odd sizes so the last bricks are partial.
+    const VolumeSequence s = randomSequence<T>(type, {13, 11, 5}, {2.0, 2.7, 10.0}, 11);
+    const BrickGrid g = BrickGrid::build(s);
+    ASSERT_EQ(g.brickVoxels(), ivec3(4, 3, 1));
+    ASSERT_EQ(g.bricks(), ivec3(3, 4, 4));  // ceil((n - 1) / B)
+    const ivec3 B = g.brickVoxels(), d = s.geometry.dims;
+    expectExactRanges(s, g);
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     for (int n = 0; n < 4000; ++n) {
@@ -104,6 +119,43 @@ TEST(BrickGrid, RangesAreExactAndBoundEveryTrilinearSampleUInt8) { checkBounds<s
 TEST(BrickGrid, RangesAreExactAndBoundEveryTrilinearSampleInt16) { checkBounds<std::int16_t>(ScalarType::Int16); }
 TEST(BrickGrid, RangesAreExactAndBoundEveryTrilinearSampleUInt16) { checkBounds<std::uint16_t>(ScalarType::UInt16); }
 TEST(BrickGrid, RangesAreExactAndBoundEveryTrilinearSampleFloat) { checkBounds<float>(ScalarType::Float32); }
+
+// Full 8-voxel bricks over several brick rows and slabs, partial at every far edge; frame by
+// frame (the progressive upload's addFrame) equals the whole sequence's build.
+TEST(BrickGrid, FullBricksAreExactAndFrameByFrameEqualsTheWholeBuild) {
+    const VolumeSequence s = randomSequence<std::uint16_t>(ScalarType::UInt16, {37, 26, 19}, {1.0, 1.0, 1.0}, 5);
+    const BrickGrid whole = BrickGrid::build(s);
+    ASSERT_EQ(whole.brickVoxels(), ivec3(8, 8, 8));
+    ASSERT_EQ(whole.bricks(), ivec3(5, 4, 3));
+    expectExactRanges(s, whole);
+    BrickGrid arriving = BrickGrid::shaped(s);
+    EXPECT_EQ(arriving.framesWithBounds(), 0u);
+    for (std::size_t f : {std::size_t(1), std::size_t(0)}) arriving.addFrame(s, f);
+    EXPECT_EQ(arriving.framesWithBounds(), 2u);
+    for (std::size_t f = 0; f < s.frameCount(); ++f)
+        for (std::size_t b = 0; b < whole.bricksPerFrame(); ++b) {
+            EXPECT_EQ(arriving.lo(f, b), whole.lo(f, b));
+            EXPECT_EQ(arriving.hi(f, b), whole.hi(f, b));
+        }
+}
+
+// NaN voxels never widen a range, wherever they lie in a brick; a brick of NaN only is empty.
+TEST(BrickGrid, NaNVoxelsAreLeftOutOfTheRanges) {
+    VolumeSequence s = randomSequence<float>(ScalarType::Float32, {20, 12, 11}, {1.0, 1.0, 1.0}, 9);
+    auto bytes = std::make_shared<std::vector<std::byte>>(*s.frames[0]);
+    auto* v = reinterpret_cast<float*>(bytes->data());
+    const ivec3 d = s.geometry.dims;
+    for (std::size_t i = 0; i < s.geometry.voxelCount(); i += 7) v[i] = std::numeric_limits<float>::quiet_NaN();
+    // Brick (0, 0, 0) spans voxels [0, 8] along each axis: all NaN.
+    for (int z = 0; z <= 8; ++z)
+        for (int y = 0; y <= 8; ++y)
+            for (int x = 0; x <= 8; ++x) v[(std::size_t(z) * d.y + y) * d.x + x] = std::numeric_limits<float>::quiet_NaN();
+    s.frames[0] = bytes;
+    const BrickGrid g = BrickGrid::build(s);
+    ASSERT_EQ(g.brickVoxels(), ivec3(8, 8, 8));
+    EXPECT_GT(g.lo(0, 0), g.hi(0, 0));
+    expectExactRanges(s, g);
+}
 
 TEST(BrickGrid, OccupiedBoxHoldsTheOnlyBrightVoxel) {
     VolumeSequence s;

@@ -14,6 +14,8 @@
 #include "render/RayCaster.h"
 #include "render/reference/CpuRayCaster.h"
 
+#include <algorithm>
+
 using namespace phasecast;
 
 namespace {
@@ -99,6 +101,56 @@ TEST_F(EmptySpaceSkipping, OccupancyFollowsTheTransferFunction) {
     EXPECT_EQ(after, full) << "an everywhere-opaque transfer function leaves no brick to skip";
     EXPECT_GT(after, before);
     EXPECT_EQ(gpu.uploadCount(), uploads) << "a transfer-function change re-uploads no frame";
+}
+
+std::vector<std::uint8_t> textureBytes(const render::gl::Texture& t) {
+    std::vector<std::uint8_t> bytes(std::size_t(t.width()) * t.height() * t.depth());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTextureImage(t.id(), 0, GL_RED, GL_UNSIGNED_BYTE, GLsizei(bytes.size()), bytes.data());
+    return bytes;
+}
+
+// A sequence whose frames arrive one by one (out of order, a transfer-function change between
+// two of them) ends with the occupancy and the occupied boxes of the same sequence made resident
+// at once: each arriving frame's part is classified and uploaded alone.
+TEST_F(EmptySpaceSkipping, AnArrivingSequenceEndsWithTheResidentOccupancy) {
+    const fusion::Scene whole = phantomScene();
+    const fusion::VolumeSequence& all = *whole.volumes[0].sequence;
+    auto arriving = std::make_shared<fusion::VolumeSequence>(all);
+    for (auto& f : arriving->frames) f.reset();
+    fusion::Scene scene = whole;
+    scene.volumes[0].sequence = arriving;
+    render::GpuScene gpu;
+    const std::size_t order[] = {2, 0, 1};
+    for (std::size_t i = 0; i < 3; ++i) {
+        const std::size_t k = order[i];
+        arriving->frames[k] = all.frames[k];
+        if (i == 1) {  // a transfer-function change while frames still arrive: rebuilt whole
+            for (auto& p : scene.volumes[0].transferFunction.points) p.rgba.a *= 0.5;
+        }
+        gpu.sync(scene);
+        // A frame not in yet counts as all occupied.
+        for (std::size_t f = 0; f < 3; ++f) {
+            const bool in = std::find(order, order + i + 1, f) != order + i + 1;
+            if (in) continue;
+            const auto [lo, hi] = gpu.occupiedBox(0, f);
+            EXPECT_EQ(lo, glm::vec3(0.0f) - 1e-3f / glm::vec3(all.geometry.dims)) << "frame " << f;
+            EXPECT_EQ(hi, glm::vec3(1.0f) + 1e-3f / glm::vec3(all.geometry.dims)) << "frame " << f;
+        }
+    }
+    fusion::Scene resident = whole;
+    resident.volumes[0].transferFunction = scene.volumes[0].transferFunction;
+    render::GpuScene residentGpu;
+    residentGpu.sync(resident);
+    ASSERT_TRUE(gpu.volumesComplete(scene));
+    EXPECT_EQ(gpu.bricks(0), residentGpu.bricks(0));
+    const std::vector<std::uint8_t> got = textureBytes(gpu.occupancy(0)), expected = textureBytes(residentGpu.occupancy(0));
+    EXPECT_EQ(got, expected);
+    EXPECT_GT(std::count(expected.begin(), expected.end(), 0), 0) << "some bricks are empty, so equality means something";
+    for (std::size_t f = 0; f < 3; ++f) {
+        EXPECT_EQ(gpu.occupiedBox(0, f).first, residentGpu.occupiedBox(0, f).first) << "frame " << f;
+        EXPECT_EQ(gpu.occupiedBox(0, f).second, residentGpu.occupiedBox(0, f).second) << "frame " << f;
+    }
 }
 
 }  // namespace
