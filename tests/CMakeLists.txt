@@ -8,6 +8,21 @@ target_include_directories(phasecast_test_support INTERFACE ${CMAKE_CURRENT_SOUR
 target_compile_definitions(phasecast_test_support INTERFACE PHASECAST_TEST_DATA_DIR="${PHASECAST_DATA_DIR}")
 target_link_libraries(phasecast_test_support INTERFACE GTest::gtest GTest::gtest_main)
 
+# Labels of the tests gtest_discover_tests finds in `target`, several allowed. Its PROPERTIES
+# option cannot carry a list: "LABELS a;b" is flattened on the way into the generated script,
+# and only `a` is kept (CMake 3.25), so `ctest -L b` finds nothing. The GoogleTest module's
+# documented way for anything finer: a CTest script in TEST_INCLUDE_FILES, read after the
+# discovered tests are added, sets the property on the list it is given in <target>_TESTS
+# (empty before the target is built, hence the guard).
+function(phasecast_test_labels target)
+  set(script "${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake")
+  file(WRITE "${script}"
+    "if(${target}_TESTS)\n"
+    "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${ARGN}\")\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
+endfunction()
+
 # Each tier lives in its own folder with its own CMakeLists.txt.
 foreach(tier fusion render bench io scene apps batch viewer annotations crosscheck)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/CMakeLists.txt)

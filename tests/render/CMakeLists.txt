@@ -19,4 +19,5 @@ gtest_discover_tests(phasecast_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABE
 # A long run of the beating playback path (issue 10): 10,000 frames, no GL error, no leak.
 add_executable(phasecast_soak_tests PlaybackSoakTest.cpp)
 target_link_libraries(phasecast_soak_tests PRIVATE phasecast_render phasecast_test_support)
-gtest_discover_tests(phasecast_soak_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gl;soak")
+gtest_discover_tests(phasecast_soak_tests DISCOVERY_TIMEOUT 60)
+phasecast_test_labels(phasecast_soak_tests gl soak)

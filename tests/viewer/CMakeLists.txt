@@ -15,7 +15,8 @@ add_executable(phasecast_viewer_tests ViewerCommandTest.cpp ViewerLayoutTest.cpp
 target_link_libraries(phasecast_viewer_tests PRIVATE phasecast_io phasecast_annotations phasecast_test_support)
 target_compile_definitions(phasecast_viewer_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
 add_dependencies(phasecast_viewer_tests phasecast)
-gtest_discover_tests(phasecast_viewer_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "e2e;viewer")
+gtest_discover_tests(phasecast_viewer_tests DISCOVERY_TIMEOUT 60)
+phasecast_test_labels(phasecast_viewer_tests e2e viewer)
 # Interactive adjustment (issue 11): drags, fan handles, the user's scale and R peaks.
 target_sources(phasecast_viewer_tests PRIVATE AdjustViewerTest.cpp)
 
@@ -26,4 +27,5 @@ target_link_libraries(phasecast_viewer_soak_tests PRIVATE phasecast_io phasecast
 target_compile_definitions(phasecast_viewer_soak_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
 add_dependencies(phasecast_viewer_soak_tests phasecast)
 phasecast_timeout(soak_timeout 120)
-gtest_discover_tests(phasecast_viewer_soak_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "e2e;viewer;soak" TIMEOUT ${soak_timeout})
+gtest_discover_tests(phasecast_viewer_soak_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${soak_timeout})
+phasecast_test_labels(phasecast_viewer_soak_tests e2e viewer soak)
