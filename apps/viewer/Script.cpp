@@ -70,7 +70,7 @@ const std::map<std::string, Signature>& signatures() {
         {"scale", {2, 3, "scale M mm-per-px X | depth X | clear   the pixel size of plane M (square pixels), from mm per pixel or the image depth in mm"}},
         {"rpeak", {1, 2, "rpeak M [K|clear]        mark an R peak on plane M's cine at the frame shown (or frame K of the file), or clear them"}},
         {"beat", {2, 2, "beat M B                  the marked beat of plane M that plays (0: from the first R peak to the second)"}},
-        {"stats", {0, 0, "stats                     print frames, clock, frame shown, GL errors, memory (soak tests)"}},
+        {"stats", {0, 0, "stats                     print frames, clock, frame shown, GL errors, memory, frames resident and still reading (soak tests)"}},
         {"wait", {1, 1, "wait N                    draw N frames"}},
         {"quit", {0, 0, "quit                      close the viewer"}},
     };

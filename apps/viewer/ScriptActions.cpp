@@ -63,6 +63,9 @@ void ScriptRunner::step(ViewerState& s) {
     }
     if (next_ >= commands_.size()) return;
     const ScriptCommand& c = commands_[next_++];
+    // Frames of a progressive open still arriving: `stats` and `wait` run beside them (a test
+    // sees the first pictures drawn while they come); every other command waits for them all.
+    if (c.name != "stats" && c.name != "wait") s.finishArrivingFrames();
     if (runAdjustmentCommand(s, c)) return;  // drag, fan, scale, rpeak, beat (AdjustmentScript.cpp)
     const std::string& n = c.name;
     fusion::Scene& scene = s.scene;

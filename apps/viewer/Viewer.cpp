@@ -59,23 +59,6 @@ void upload(ViewerState& s) {
     });
 }
 
-// The frames of a progressive open that have come since the last picture join the scene (the
-// sync after this uploads them); the first pictures show the nearest frame that is in.
-void deliverArrivingFrames(ViewerState& s) {
-    if (!s.arriving) return;
-    try {
-        s.arriving->deliver();
-    } catch (const std::exception& e) {
-        s.report(std::string("reading the other frames failed: ") + e.what(), true);
-        s.arriving.reset();
-        return;
-    }
-    if (s.arriving->complete()) {
-        s.report("all " + std::to_string(s.arriving->total()) + " frames read");
-        s.arriving.reset();
-    }
-}
-
 // While a progressive open still reads: how many frames are in, over the view.
 void drawArrivingProgress(const ViewerState& s) {
     const std::size_t in = s.arriving->joined(), total = s.arriving->total();
@@ -114,9 +97,10 @@ bool pollLoader(ViewerState& s) {
     s.loader.reset();
     s.arriving.reset();  // a load of the scene before this one stops here
     adoptScene(s, std::move(*scene), path);
-    // A sequence too large for the GPU streams from host frames: read it whole first. So does a
-    // scripted or capture run, whose pictures must be of the phases asked for, never a substitute.
-    if (arriving && (scripted(s) || !s.gpu->fitsResident(*s.scene.volumes[0].sequence))) arriving->waitForAll();
+    // A sequence too large for the GPU streams from host frames: read it whole first. A scripted
+    // or capture run draws while the frames arrive too; its commands and its capture wait for
+    // them (ViewerState::finishArrivingFrames), so that their pictures are never a substitute.
+    if (arriving && !s.gpu->fitsResident(*s.scene.volumes[0].sequence)) arriving->waitForAll();
     upload(s);
     s.report("opened " + (path.empty() ? std::string("the demo") : path.string()) +
              (arriving && !arriving->complete() ? ": phase 0 shown, reading the other " + std::to_string(arriving->total() - arriving->joined()) + " frames"
@@ -307,7 +291,7 @@ int Viewer::run() {
             if (s.loader) continue;
         }
         if (!s.movie) s.clock.advance(dt);
-        deliverArrivingFrames(s);
+        s.deliverArrivingFrames();
         s.gpu->sync(s.scene);
 
         drawViewDocked(s);
@@ -319,7 +303,10 @@ int Viewer::run() {
         ImGui::NewFrame();
         if (s.showUi) drawPanels(s);
         drawAdjustmentHandles(s);
-        if (s.arriving) drawArrivingProgress(s);
+        if (s.arriving) {
+            drawArrivingProgress(s);
+            ++s.arrivingProgressDrawn;
+        }
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (!s.pendingGrab.empty()) grabWindow(s);
@@ -327,6 +314,7 @@ int Viewer::run() {
         if (!s.options.capture.empty() && (!s.script || s.script->done()) && !s.movie &&
             s.framesDrawn >= s.options.afterFrames) {
             // Offscreen at the window's size, without the interface: what `render` writes.
+            s.finishArrivingFrames();
             const ivec2 fb = s.framebufferSize();
             reportCutOffText(s);
             io::writePng(s.renderView(fb), s.options.capture,

@@ -51,6 +51,28 @@ void ViewerState::report(std::string text, bool error) {
     status = {std::move(text), error};
 }
 
+void ViewerState::deliverArrivingFrames() {
+    if (!arriving) return;
+    try {
+        arriving->deliver();
+    } catch (const std::exception& e) {
+        report(std::string("reading the other frames failed: ") + e.what(), true);
+        arriving.reset();
+        return;
+    }
+    if (arriving->complete()) {
+        report("all " + std::to_string(arriving->total()) + " frames read");
+        arriving.reset();
+    }
+}
+
+void ViewerState::finishArrivingFrames() {
+    if (!arriving) return;
+    arriving->waitForAll();
+    deliverArrivingFrames();
+    gpu->sync(scene);
+}
+
 void guarded(ViewerState& s, const std::function<void()>& action) {
     try {
         action();
@@ -136,6 +158,7 @@ void saveScreenshot(ViewerState& s, const fs::path& file, ivec2 size, io::Overwr
     sidecar.replace_extension(".json");
     // Both refused before either is written.
     for (const fs::path& p : {file, sidecar}) io::checkOutputTarget(p, overwrite);
+    s.finishArrivingFrames();  // the phase shown, never a substitute for a frame still arriving
     // Rendered offscreen at the chosen size by the same ray caster: not a stretched grab.
     const double phase = s.clock.phase();
     const fusion::RgbaImage image = s.renderView(size);
@@ -155,6 +178,7 @@ void saveScreenshot(ViewerState& s, const fs::path& file, ivec2 size, io::Overwr
 }
 
 void startMovie(ViewerState& s, const MovieRequest& request) {
+    s.finishArrivingFrames();  // every phase the movie plays is exact
     setPlaybackFromClock(s);
     MovieRequest r = request;
     r.annotations = s.view->annotations();  // what the view shows is what the movie gets

@@ -104,6 +104,7 @@ struct ViewerState {
     std::unique_ptr<SceneLoader> loader;
     // A progressive open still reading frames (phase 0 is shown meanwhile); empty once all are in.
     std::unique_ptr<ProgressiveLoad> arriving;
+    int arrivingProgressDrawn = 0;  // frames drawn with its progress shown (the script's `stats`)
     Landmarking landmarks;
     Adjustment adjust;  // drags of the modality and the fan, the user's calibration (Adjustment.h)
     std::unique_ptr<ScriptRunner> script;
@@ -122,6 +123,14 @@ struct ViewerState {
     // The 3D view offscreen at `size` with annotations (when on): captures, screenshots.
     fusion::RgbaImage renderView(ivec2 size);
     void report(std::string text, bool error = false);
+    // The frames of a progressive open that have come since join the scene (the next sync
+    // uploads them); once all are in, says so and drops the load. A read that failed is
+    // reported and ends the load.
+    void deliverArrivingFrames();
+    // Waits for every frame still arriving and uploads them: what a capture, an export or a
+    // script command needs (their pictures are of the phase asked for, never a substitute).
+    // Rethrows a failed read (io::InputError: exit 3 for a script).
+    void finishArrivingFrames();
 };
 
 // Runs a panel's action; a refusal or failure (io::InputError, ...) is reported in the window

@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
+#include <utility>
 
 #include <malloc.h>
 #include <unistd.h>
@@ -74,17 +76,35 @@ long shownFrame(const ViewerState& s) {
     return -1;
 }
 
+// Frames of the reference volume that have a texture, of all its frames (a streamed sequence:
+// those in the ring).
+std::pair<std::size_t, std::size_t> residentFrames(const ViewerState& s) {
+    if (s.scene.volumes.empty() || !s.scene.volumes[0].sequence) return {0, 0};
+    const fusion::VolumeLayer& layer = s.scene.volumes[0];
+    const std::size_t total = layer.sequence->frameCount();
+    try {
+        if (s.gpu->streamed(layer)) return {0, total};
+        const render::ResidentSequence& textures = s.gpu->volume(layer);
+        std::size_t n = 0;
+        for (std::size_t k = 0; k < textures.frameCount(); ++k) n += textures.resident(k) ? 1 : 0;
+        return {n, total};
+    } catch (const std::out_of_range&) {  // not synced yet
+        return {0, total};
+    }
+}
+
 }  // namespace
 
 std::string viewerStatsLine(ViewerState& s) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-    char line[512];
+    const auto [resident, total] = residentFrames(s);
+    char line[640];
     std::snprintf(line, sizeof line,
                   "stats: frames=%d wall_s=%.4f heart_s=%.6f phase=%.6f playing=%d shown=%ld layout=%s gl_errors=%lu "
-                  "rss_kb=%zu heap_kb=%zu gpu_bytes=%zu uploads=%zu",
+                  "rss_kb=%zu heap_kb=%zu gpu_bytes=%zu uploads=%zu resident=%zu of=%zu reading=%d progress_drawn=%d",
                   s.framesDrawn, wall, s.clock.cycleTime(), s.clock.phase(), s.clock.playing() ? 1 : 0, shownFrame(s),
                   fusion::layoutName(s.scene.workspace.layout), glErrorsSoFar(), residentKb(), liveHeapKb(),
-                  s.gpu->gpuBytes(), s.gpu->uploadCount());
+                  s.gpu->gpuBytes(), s.gpu->uploadCount(), resident, total, s.arriving ? 1 : 0, s.arrivingProgressDrawn);
     return line;
 }
 

@@ -29,3 +29,20 @@ add_dependencies(phasecast_viewer_soak_tests phasecast)
 phasecast_timeout(soak_timeout 120)
 gtest_discover_tests(phasecast_viewer_soak_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${soak_timeout})
 phasecast_test_labels(phasecast_viewer_soak_tests e2e viewer soak)
+
+# The progressive open (issue 10): frame 0 shown while the other frames arrive, their progress on
+# screen, then every phase as the resident load draws it. The reader is held at a point of the
+# file by a preloaded shim until the test has read what the viewer drew (order, not timing).
+add_library(phasecast_read_gate_shim SHARED ReadGateShim.c)
+target_link_libraries(phasecast_read_gate_shim PRIVATE ${CMAKE_DL_LIBS})
+# Never sanitized: it is preloaded into the shell and the viewer alike (see the write shim).
+target_compile_options(phasecast_read_gate_shim PRIVATE -fno-sanitize=all)
+target_link_options(phasecast_read_gate_shim PRIVATE -fno-sanitize=all)
+find_package(ZLIB REQUIRED)
+add_executable(phasecast_progressive_viewer_tests ProgressiveViewerTest.cpp)
+target_link_libraries(phasecast_progressive_viewer_tests PRIVATE phasecast_io phasecast_test_support ZLIB::ZLIB)
+target_compile_definitions(phasecast_progressive_viewer_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>"
+                           PHASECAST_READ_GATE_SHIM="$<TARGET_FILE:phasecast_read_gate_shim>")
+add_dependencies(phasecast_progressive_viewer_tests phasecast phasecast_read_gate_shim)
+gtest_discover_tests(phasecast_progressive_viewer_tests DISCOVERY_TIMEOUT 60)
+phasecast_test_labels(phasecast_progressive_viewer_tests e2e viewer)

@@ -1,0 +1,161 @@
+// The viewer's progressive open under Xvfb (issue 10): a lone multi-frame .nii.gz is shown from
+// frame 0 while the other frames are still being read, with their progress on screen, and once
+// they are in every phase is drawn as a resident load draws it. Checked by the order of events,
+// never by a timing: the file is two gzip members (the header and frame 0, then the rest), and
+// a preloaded shim (ReadGateShim.c) holds the reader at the end of the first member until this
+// test has read the viewer's `stats` line, printed after it drew its first frames. Every phase
+// is then captured and compared with `phasecast render` of the same file, which writes the
+// resident load's pictures byte for byte (ProgressiveLoadTest).
+#include "support/ImageCompare.h"
+#include "support/RunCommand.h"
+#include "support/SyntheticVolumes.h"
+#include "support/TestData.h"
+#include "support/TestNifti.h"
+
+#include "io/video/PngWriter.h"
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <sys/wait.h>
+
+using namespace phasecast;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int Phases = 6;
+constexpr int Side = 24;
+constexpr const char* Window = "96x96";
+
+std::string gzipMember(const std::string& bytes) {
+    z_stream z{};
+    deflateInit2(&z, 1, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
+    std::string out(deflateBound(&z, uLong(bytes.size())), '\0');
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+    z.avail_in = uInt(bytes.size());
+    z.next_out = reinterpret_cast<Bytef*>(out.data());
+    z.avail_out = uInt(out.size());
+    deflate(&z, Z_FINISH);
+    out.resize(z.total_out);
+    deflateEnd(&z);
+    return out;
+}
+
+// A ball beating about the centre, Phases frames, as a .nii.gz of two members; returns the
+// byte count of the first (header and frame 0).
+std::size_t writeBeatingNifti(const fs::path& file) {
+    fusion::VolumeGeometry g;
+    g.dims = ivec3(Side);
+    g.spacing = dvec3(2.0);
+    g.origin = -dvec3(g.dims - 1) * g.spacing * 0.5;
+    const auto seq = test::sampleOnGrid(g, Phases, [&](const dvec3& p, double phi) {
+        const double r = Side * 0.5 * (0.55 + 0.25 * std::cos(6.2832 * phi));
+        return 0.1 + 0.8 * std::clamp((r - glm::length(p)) / 4.0 + 0.5, 0.0, 1.0);
+    });
+    const std::string bytes = test::niftiBytes(*seq);
+    const std::size_t frame0End = 352 + seq->bytesPerFrame();  // NIfTI-1: vox_offset 352
+    const std::string first = gzipMember(bytes.substr(0, frame0End)), rest = gzipMember(bytes.substr(frame0End));
+    std::ofstream(file, std::ios::binary) << first << rest;
+    return first.size();
+}
+
+std::map<std::string, std::string> statsFields(const std::string& line) {
+    std::map<std::string, std::string> fields;
+    std::istringstream words(line.substr(7));
+    for (std::string w; words >> w;)
+        if (const auto eq = w.find('='); eq != std::string::npos) fields[w.substr(0, eq)] = w.substr(eq + 1);
+    return fields;
+}
+
+long field(const std::map<std::string, std::string>& f, const std::string& key) {
+    const auto it = f.find(key);
+    return it == f.end() ? -1 : std::stol(it->second);
+}
+
+}  // namespace
+
+TEST(ProgressiveViewer, FrameZeroIsShownWhileTheOthersArriveThenEveryPhaseIsTheResidentOne) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY: the viewer tests need a window (run under xvfb-run)";
+    const fs::path dir = fs::weakly_canonical(test::scratchDir("progressive-viewer"));
+    const fs::path file = dir / "beating.nii.gz";
+    const std::size_t firstMember = writeBeatingNifti(file);
+    const fs::path gate = dir / "gate-open";
+    fs::remove(gate);
+
+    // Two frames drawn and counted while only frame 0 can have been read, then every phase
+    // captured (each capture waits for the frames still arriving).
+    std::string script = "wait 2; stats";
+    for (int k = 0; k < Phases; ++k) script += "; frame " + std::to_string(k) + "; capture " + (dir / ("phase" + std::to_string(k) + ".png")).string() + " overwrite";
+    script += "; stats; quit";
+    const std::string command = "LD_PRELOAD=" + test::quoted(PHASECAST_READ_GATE_SHIM) + " PHASECAST_GATE_FILE=" + test::quoted(file.string()) +
+                                " PHASECAST_GATE_BYTES=" + std::to_string(firstMember) + " PHASECAST_GATE_OPEN=" + test::quoted(gate.string()) +
+                                " " + test::quoted(PHASECAST_BINARY) + " view " + test::quoted(file.string()) + " --size " + Window +
+                                " --script " + test::quoted(script) + " 2>&1";
+    FILE* viewer = popen(command.c_str(), "r");
+    ASSERT_NE(viewer, nullptr);
+    std::vector<std::string> lines;
+    std::array<char, 4096> buf{};
+    while (std::fgets(buf.data(), int(buf.size()), viewer)) {
+        lines.emplace_back(buf.data());
+        // The viewer has told what it drew with frame 0 alone: let the reader go on.
+        if (lines.back().rfind("stats: ", 0) == 0 && !fs::exists(gate)) std::ofstream(gate) << "open\n";
+    }
+    const int status = pclose(viewer);
+    std::string output;
+    for (const auto& l : lines) output += l;
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+
+    std::vector<std::map<std::string, std::string>> stats;
+    std::size_t openedAt = lines.size(), allReadAt = lines.size(), firstStatsAt = lines.size();
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (lines[i].rfind("stats: ", 0) == 0) {
+            if (stats.empty()) firstStatsAt = i;
+            stats.push_back(statsFields(lines[i]));
+        }
+        if (lines[i].find("phase 0 shown, reading the other " + std::to_string(Phases - 1) + " frames") != std::string::npos) openedAt = i;
+        if (lines[i].find("all " + std::to_string(Phases) + " frames read") != std::string::npos) allReadAt = i;
+    }
+    ASSERT_EQ(stats.size(), 2u) << output;
+    // Before the gate opened: pictures drawn from frame 0, the only frame resident, with the
+    // reading progress on screen in each of them.
+    const auto& early = stats[0];
+    EXPECT_GE(field(early, "frames"), 2) << output;
+    EXPECT_EQ(field(early, "resident"), 1) << output;
+    EXPECT_EQ(field(early, "of"), Phases) << output;
+    EXPECT_EQ(field(early, "reading"), 1) << output;
+    EXPECT_EQ(field(early, "shown"), 0) << "every phase is drawn from frame 0 while it is the only one in\n" << output;
+    EXPECT_EQ(field(early, "progress_drawn"), field(early, "frames")) << "the progress is shown in every picture drawn while frames arrive";
+    EXPECT_LT(openedAt, firstStatsAt) << "the viewer said it shows phase 0 and reads the others\n" << output;
+    EXPECT_LT(firstStatsAt, allReadAt) << "and only later that every frame was read\n" << output;
+    EXPECT_LT(allReadAt, lines.size()) << output;
+    const auto& late = stats[1];
+    EXPECT_EQ(field(late, "resident"), Phases);
+    EXPECT_EQ(field(late, "reading"), 0);
+    EXPECT_EQ(field(late, "uploads"), Phases) << "each frame uploaded once";
+    EXPECT_EQ(field(late, "gl_errors"), 0);
+
+    // Every phase as the resident load draws it.
+    const test::CommandResult r = test::runPhasecast("render " + test::quoted(file.string()) + " --out " + test::quoted((dir / "render").string()) +
+                                                     " --size " + Window + " --phases all --quiet --overwrite");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    for (int k = 0; k < Phases; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "phase_%03d.png", k);
+        const fs::path captured = dir / ("phase" + std::to_string(k) + ".png");
+        ASSERT_TRUE(fs::exists(captured)) << output;
+        const fusion::RgbaImage a = io::readPng(captured), b = io::readPng(dir / "render" / name);
+        const test::ImageDifference d = test::compareImages(a, b);
+        EXPECT_LE(d.maxDifference, 1) << "phase " << k << ": " << test::writeFailureImages("progressive-viewer-" + std::to_string(k), a, b);
+        EXPECT_LE(d.meanDifference, 0.01) << "phase " << k;
+        if (k == Phases / 2) EXPECT_GT(test::compareImages(a, io::readPng(dir / "phase0.png")).maxDifference, 8) << "the phases differ";
+    }
+}
