@@ -120,7 +120,7 @@ bool ProgressiveLoad::complete() const { return sequence_ && joined_ == sequence
 std::size_t ProgressiveLoad::total() const { return sequence_ ? sequence_->frameCount() : 0; }
 
 void ProgressiveLoad::releaseHostFrame(std::size_t k) {
-    if (k == 0 || !sequence_ || k >= sequence_->frames.size() || !sequence_->frames[k]) return;
+    if (!sequence_ || k >= sequence_->frames.size() || !sequence_->frames[k]) return;
     sequence_->frames[k].reset();
     ++released_;
 #if defined(__GLIBC__)

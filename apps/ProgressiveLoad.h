@@ -44,9 +44,10 @@ public:
     bool complete() const;
     std::size_t joined() const { return joined_; }
     std::size_t total() const;
-    // Drops the sequence's host copy of frame k, k > 0, once the GPU has it and nothing on the
-    // host reads it any more (`render`: no picking, no registration). Frame 0 stays: the
-    // scene's transfer function and the slice views' automatic window are taken from it.
+    // Drops the sequence's host copy of frame k once the GPU has it and nothing on the host
+    // reads it any more (`render`: no picking, no registration). Frame 0 may go too once what is
+    // fitted to it is taken: the scene's transfer function (firstScene) and the slice views'
+    // automatic window (fusion::automaticWindow, kept per sequence).
     void releaseHostFrame(std::size_t k);
     std::size_t hostFramesReleased() const { return released_; }
 

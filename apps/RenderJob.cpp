@@ -11,6 +11,7 @@
 #include "annotations/AnnotatedView.h"
 #include "render/GpuScene.h"
 #include "render/LayoutRenderer.h"
+#include "fusion/SliceDrawing.h"
 
 #include <algorithm>
 #include <array>
@@ -173,10 +174,16 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
     checkSceneFitsGpu(scene);  // exit 4 with the sizes, before a texture is made
     render::GpuScene gpu(request.gpuBudgetBytes);
     if (arriving) {
-        // Streaming re-reads host frames: such a sequence is read whole and kept.
+        // A sequence over the GPU budget streams from its host frames, which all stay; phase 0
+        // is drawn once frame 0 is in either way (each phase waits for its own frames below).
         const fusion::VolumeSequence& seq = referenceSequence(scene);
-        if (!gpu.fitsResident(seq)) arriving->waitForAll();
-        else gpu.onFrameUploaded([arriving](const fusion::VolumeSequence&, std::size_t k) { arriving->releaseHostFrame(k); });
+        if (gpu.fitsResident(seq)) {
+            // Once a frame's texture is made nothing here reads its host copy, frame 0's
+            // included, but for the slice views' automatic window: taken now, while it is there.
+            for (const auto& v : scene.volumes)
+                if (v.sequence && v.sequence->frames.at(0)) fusion::automaticWindow(v.sequence);
+            gpu.onFrameUploaded([arriving](const fusion::VolumeSequence&, std::size_t k) { arriving->releaseHostFrame(k); });
+        }
     }
     const auto uploadArrived = [&] {
         if (!arriving || gpu.volumesComplete(scene)) return;

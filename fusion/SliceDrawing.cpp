@@ -55,7 +55,12 @@ dvec2 automaticWindow(const std::shared_ptr<const VolumeSequence>& sequence) {
     const std::size_t stride = std::max<std::size_t>(1, n / (1u << 20));
     std::vector<double> values;
     values.reserve(n / stride + 1);
-    for (std::size_t i = 0; i < n; i += stride) values.push_back(sequence->value(0, i));
+    // Frame 0; a sequence whose host copy of it has gone (apps/ProgressiveLoad: `render` takes
+    // this window before it drops frame 0) falls back to the first frame still on the host.
+    const auto onHost = std::find_if(sequence->frames.begin(), sequence->frames.end(), [](const FrameData& f) { return bool(f); });
+    if (onHost == sequence->frames.end()) throw std::invalid_argument("the automatic window needs a frame on the host");
+    const std::size_t frame = std::size_t(onHost - sequence->frames.begin());
+    for (std::size_t i = 0; i < n; i += stride) values.push_back(sequence->value(frame, i));
     const auto at = [&](double q) {
         auto k = values.begin() + std::ptrdiff_t(q * double(values.size() - 1));
         std::nth_element(values.begin(), k, values.end());

@@ -70,6 +70,7 @@ void FrameRing::request(const std::vector<std::size_t>& wanted) {
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t k = wanted[i];
         if (resident(k) || pending(k)) continue;
+        if (!sequence_->frames[k]) continue;  // still being read: the nearest resident one is drawn
         // One slot always stays drawable: at most slots - 1 uploads in flight.
         if (pending_.size() + 1 >= slots_.size()) break;
         const long staging = freeStaging();

@@ -3,7 +3,8 @@
 // recently used. Uploads never make playback wait: a worker thread copies the frame into
 // persistently mapped staging memory, the GL thread then starts a DMA transfer from it, and a
 // fence says when the slot may be drawn. Until then the nearest resident frame is shown, and the
-// caller is told so.
+// caller is told so. A frame whose host data has not arrived yet (a progressive read) is not
+// uploaded until it has; the nearest resident frame stands in for it meanwhile.
 #pragma once
 
 #include "fusion/VolumeSequence.h"

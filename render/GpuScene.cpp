@@ -215,7 +215,23 @@ void GpuScene::addArrivedOccupancy(LayerOccupancy& o, const BrickGrid& grid) {
     }
 }
 
+void GpuScene::boundArrivedFrames(Resident& r) {
+    bool all = true;
+    for (std::size_t k = 0; k < r.source->frameCount(); ++k) {
+        if (!r.source->frames[k]) {
+            all = false;
+            continue;
+        }
+        if (!r.bricks.hasFrame(k)) r.bricks.addFrame(*r.source, k);
+    }
+    r.complete = all;
+}
+
 void GpuScene::uploadArrivedFrames(Resident& r) {
+    if (r.ring) {  // streamed: the ring uploads frames as playback asks for them
+        boundArrivedFrames(r);
+        return;
+    }
     for (std::size_t k : r.textures.uploadArrived(*r.source)) {
         if (!r.bricks.hasFrame(k)) r.bricks.addFrame(*r.source, k);  // now, while its host copy is surely there
         ++uploads_;
@@ -251,16 +267,17 @@ GpuScene::Resident GpuScene::makeResidentVolume(const std::shared_ptr<const Volu
         budgetLeft -= std::min(budgetLeft, all);
         return r;
     }
-    // Streaming re-reads frames from the host: it needs them all (GpuScene's callers read such a
-    // sequence whole first; fitsResident says which).
-    if (arriving) throw std::invalid_argument("a sequence over the GPU budget streams and must be read whole first");
-    Resident r{sequence, {}, BrickGrid::build(*sequence), nullptr, true};
-    // Over the budget: as many frame slots as fit (two at least), the first frames filled now so
-    // that the first picture has its phase.
+    // Over the budget: streamed from the host frames, which stay (nothing is told they may go).
+    // A sequence still arriving streams the frames that are in; its bounds come frame by frame.
+    Resident r{sequence, {}, arriving ? BrickGrid::shaped(*sequence) : BrickGrid::build(*sequence), nullptr, !arriving};
+    // As many frame slots as fit (two at least), the first frames there are filled now so that
+    // the first picture has its phase.
     const std::size_t slots = std::max<std::size_t>(2, budgetLeft / frameBytes);
     r.ring = std::make_unique<FrameRing>(sequence, slots);
+    if (arriving) boundArrivedFrames(r);
     std::vector<std::size_t> first;
-    for (std::size_t k = 0; k < r.ring->slotCount(); ++k) first.push_back(k);
+    for (std::size_t k = 0; k < sequence->frameCount() && first.size() < r.ring->slotCount(); ++k)
+        if (sequence->frames[k]) first.push_back(k);
     r.ring->request(first);
     r.ring->finish();
     budgetLeft -= std::min(budgetLeft, r.ring->bytes());

@@ -6,7 +6,8 @@
 // empty) is uploaded as its frames come: each sync() uploads the frames that have arrived since,
 // and a frame not yet there is drawn from the nearest one that is (FrameView::substituted), so
 // the first picture needs only phase 0. Once a frame is uploaded its host copy is not read again
-// (the owner may free it: on llvmpipe textures are host memory too).
+// (the owner may free it: on llvmpipe textures are host memory too). A sequence over the budget
+// streams (FrameRing) the frames that have arrived, and keeps reading their host copies.
 // Also the transfer-function texture (one row per volume layer). GPU memory is counted.
 #pragma once
 
@@ -83,7 +84,7 @@ public:
     FrameView volumeFrame(const fusion::VolumeLayer& layer, std::size_t frame) const;
     bool streamed(const fusion::VolumeLayer& layer) const;
     // Whether all of `sequence` would be resident under what is left of the budget (else it
-    // streams, which needs every frame on the host: read it whole first).
+    // streams from host frames, which must then all stay on the host).
     bool fitsResident(const fusion::VolumeSequence& sequence) const;
     // Whether every frame of every volume layer is uploaded (a sequence still arriving is not).
     bool volumesComplete(const fusion::Scene& scene) const;
@@ -127,6 +128,7 @@ private:
         bool complete = true;             // false while frames are still arriving
     };
     void uploadArrivedFrames(Resident& r);
+    void boundArrivedFrames(Resident& r);  // a streamed sequence still arriving
     FrameUploaded frameUploaded_;
     Resident makeResidentVolume(const std::shared_ptr<const fusion::VolumeSequence>& sequence, std::size_t& budgetLeft);
     std::size_t budget_ = 0;

@@ -97,10 +97,10 @@ bool pollLoader(ViewerState& s) {
     s.loader.reset();
     s.arriving.reset();  // a load of the scene before this one stops here
     adoptScene(s, std::move(*scene), path);
-    // A sequence too large for the GPU streams from host frames: read it whole first. A scripted
-    // or capture run draws while the frames arrive too; its commands and its capture wait for
-    // them (ViewerState::finishArrivingFrames), so that their pictures are never a substitute.
-    if (arriving && !s.gpu->fitsResident(*s.scene.volumes[0].sequence)) arriving->waitForAll();
+    // Phase 0 is shown while the other frames arrive, resident or streamed (a sequence over the
+    // GPU budget streams the frames that are in). A scripted or capture run draws meanwhile too;
+    // its commands and its capture wait for them (ViewerState::finishArrivingFrames), so that
+    // their pictures are never a substitute.
     upload(s);
     s.report("opened " + (path.empty() ? std::string("the demo") : path.string()) +
              (arriving && !arriving->complete() ? ": phase 0 shown, reading the other " + std::to_string(arriving->total() - arriving->joined()) + " frames"

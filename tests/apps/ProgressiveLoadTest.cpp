@@ -154,11 +154,54 @@ TEST_F(ProgressiveLoading, RenderedPhasesEqualTheResidentOnesAndHostCopiesAreDro
     EXPECT_NE(contents(resident.written[0]), contents(resident.written[Phases / 2])) << "the phases differ";
     EXPECT_TRUE(load.complete());
     EXPECT_EQ(progressive.uploadedFrames, std::size_t(Phases));
-    // Every host copy but frame 0's went once its texture was made.
-    EXPECT_EQ(load.hostFramesReleased(), std::size_t(Phases - 1));
+    // Every host copy went once its texture was made, frame 0's too (what is fitted to it, the
+    // transfer function and the slice views' automatic window, was taken before).
+    EXPECT_EQ(load.hostFramesReleased(), std::size_t(Phases));
     const fusion::VolumeSequence& seq = *arriving.volumes[0].sequence;
-    EXPECT_TRUE(bool(seq.frames[0]));
-    for (int k = 1; k < Phases; ++k) EXPECT_FALSE(bool(seq.frames[std::size_t(k)])) << "frame " << k;
+    for (int k = 0; k < Phases; ++k) EXPECT_FALSE(bool(seq.frames[std::size_t(k)])) << "frame " << k;
+}
+
+// Slice views window the data by frame 0's percentiles: taken before its host copy went, so a
+// layout of slices and the 3D view is drawn as the resident load draws it.
+TEST_F(ProgressiveLoading, SliceViewsEqualTheResidentOnesThoughFrameZerosHostCopyWent) {
+    constexpr int Phases = 4;
+    const fs::path file = beatingNifti(dir, "beating.nii.gz", 24, Phases);
+    app::RenderRequest request;
+    request.size = {96, 96};
+    request.layout = "2x2";
+    app::ConsoleProgress quiet(false);
+    app::ProgressiveLoad load(file);
+    const fusion::Scene arriving = load.firstScene();
+    const app::RenderResult progressive = app::renderScene(arriving, request, dir / "progressive", quiet, &load);
+    const app::RenderResult resident = app::renderScene(app::loadScene(file), request, dir / "resident", quiet);
+    EXPECT_FALSE(bool(arriving.volumes[0].sequence->frames[0])) << "frame 0's host copy went";
+    ASSERT_EQ(progressive.written.size(), std::size_t(Phases));
+    ASSERT_EQ(resident.written.size(), std::size_t(Phases));
+    for (int k = 0; k < Phases; ++k)
+        EXPECT_EQ(contents(progressive.written[std::size_t(k)]), contents(resident.written[std::size_t(k)])) << "phase " << k;
+}
+
+// Over the GPU budget the sequence streams from its host frames: rendered while they arrive
+// (not read whole first), every host copy kept, the pictures those of the resident load.
+TEST_F(ProgressiveLoading, ASequenceOverTheGpuBudgetStreamsWhileItArrives) {
+    constexpr int Phases = 8;
+    const fs::path file = beatingNifti(dir, "beating.nii.gz", 24, Phases);
+    app::RenderRequest request;
+    request.size = {48, 48};
+    request.gpuBudgetBytes = 3 * 24 * 24 * 24 * 2 + 64 * 1024;  // three frames and the small textures
+    app::ConsoleProgress quiet(false);
+    app::ProgressiveLoad load(file);
+    const fusion::Scene arriving = load.firstScene();
+    const app::RenderResult progressive = app::renderScene(arriving, request, dir / "progressive", quiet, &load);
+    app::RenderRequest whole = request;
+    whole.gpuBudgetBytes = 0;
+    const app::RenderResult resident = app::renderScene(app::loadScene(file), whole, dir / "resident", quiet);
+    EXPECT_TRUE(load.complete());
+    EXPECT_EQ(load.hostFramesReleased(), 0u) << "the ring streams from the host frames";
+    EXPECT_LE(progressive.gpuMiB * 1048576.0, double(request.gpuBudgetBytes));
+    ASSERT_EQ(progressive.written.size(), std::size_t(Phases));
+    for (int k = 0; k < Phases; ++k)
+        EXPECT_EQ(contents(progressive.written[std::size_t(k)]), contents(resident.written[std::size_t(k)])) << "phase " << k;
 }
 
 TEST_F(ProgressiveLoading, AFileCutAfterItsFirstFramesLeavesNoPictureOfTheFailedRun) {
@@ -211,9 +254,10 @@ TEST_F(ProgressiveLoading, RenderHoldsOneCopyOfTheDataPlusAFixedOverhead) {
     const long peak = peakRenderKiB(big, dir / "big");
     std::printf("[ RSS      ] fixed overhead %.1f MiB, 20 x 96^3 peak %.1f MiB: %.3f x the %.1f MiB decoded above it\n",
                 overhead / 1024.0, peak / 1024.0, (peak - overhead) / decodedKiB, decodedKiB / 1024.0);
-    // Textures (host memory on llvmpipe) + frame 0 kept + one frame in flight is 1.1 x; before
-    // this work it was 2.05 x here (the frames and the textures; at 256^3 also the inflated
-    // stream), and 1.6 x without giving the freed frames' pages back (ProgressiveLoad).
+    // Textures (host memory on llvmpipe) + a frame or two in flight is 1.05-1.1 x (1.07-1.08 x
+    // measured; 1.13 x while frame 0's host copy was kept); before this work it was 2.05 x here
+    // (the frames and the textures; at 256^3 also the inflated stream), and 1.6 x without giving
+    // the freed frames' pages back (ProgressiveLoad).
     ASSERT_GT(overhead, 0);
     ASSERT_GT(peak, 0);
     EXPECT_LE(double(peak - overhead), 1.15 * decodedKiB);

@@ -84,4 +84,50 @@ TEST_F(Streaming, AFrameNotYetResidentShowsTheNearestAndSaysSo) {
     std::printf("[ STREAM   ] %zu of 9 jumps drew the nearest resident frame\n", substituted);
 }
 
+// A sequence over the budget whose frames are still being read (a progressive open): phase 0 is
+// drawn as soon as frame 0 is in, every other phase from the nearest frame in until its own
+// comes, and once all are in playback streams the same pictures as resident.
+TEST_F(Streaming, AnArrivingSequenceOverTheBudgetShowsFrameZeroAtOnce) {
+    const fusion::Scene whole = beatingSphere();
+    const fusion::VolumeSequence& all = *whole.volumes[0].sequence;
+    auto arriving = std::make_shared<fusion::VolumeSequence>(all);
+    for (std::size_t k = 1; k < arriving->frames.size(); ++k) arriving->frames[k].reset();
+    fusion::Scene scene = whole;
+    scene.volumes[0].sequence = arriving;
+    const std::size_t frameBytes = all.bytesPerFrame();
+    render::GpuScene resident;
+    resident.sync(whole);
+    render::GpuScene streamed(3 * frameBytes + 64 * 1024);
+    ASSERT_FALSE(streamed.fitsResident(*arriving));
+    streamed.sync(scene);
+    ASSERT_TRUE(streamed.streamed(scene.volumes[0]));
+    EXPECT_FALSE(streamed.volumesComplete(scene));
+    render::RayCaster caster;
+    const fusion::SceneFrame phase0 = fusion::frameAt(scene, 0.0);
+    EXPECT_EQ(test::compareImages(caster.render(scene, phase0, streamed, Size), caster.render(whole, phase0, resident, Size)).maxDifference, 0);
+    // Frame 7 is not read yet: the ring cannot have it, and frame 0 stands in.
+    const fusion::SceneFrame phase7 = fusion::frameAt(scene, 7.0 / Phases);
+    streamed.prefetch(scene, phase7, 1);
+    streamed.finishStreaming();
+    const render::FrameView view = streamed.volumeFrame(scene.volumes[0], 7);
+    EXPECT_TRUE(view.substituted());
+    EXPECT_EQ(view.frame, 0u);
+
+    for (std::size_t k = 1; k < arriving->frames.size(); ++k) {
+        arriving->frames[k] = all.frames[k];
+        streamed.sync(scene);
+    }
+    EXPECT_TRUE(streamed.volumesComplete(scene));
+    for (int k = 0; k < Phases; ++k) {
+        const fusion::SceneFrame frame = fusion::frameAt(scene, double(k) / Phases);
+        streamed.prefetch(scene, frame, 1);
+        streamed.finishStreaming();
+        ASSERT_FALSE(streamed.volumeFrame(scene.volumes[0], frame.volumes[0].frames.a).substituted()) << "frame " << k;
+        const test::ImageDifference d =
+            test::compareImages(caster.render(scene, frame, streamed, Size), caster.render(whole, frame, resident, Size));
+        ASSERT_EQ(d.maxDifference, 0) << "phase " << k;
+    }
+    EXPECT_LE(streamed.gpuBytes(), 3 * frameBytes + 64 * 1024) << "the ring stays within its budget";
+}
+
 }  // namespace
