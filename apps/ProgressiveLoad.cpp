@@ -32,6 +32,11 @@ struct ProgressiveLoad::Shared {
     std::exception_ptr failure;
     bool finished = false;
     bool stop = false;
+    // A frame buffer given back after its upload, for the next frame to be read into: the reader
+    // then writes pages that are there already instead of faulting in (and zeroing) fresh ones,
+    // which is about a tenth of the inflate's time (docs/PERFORMANCE.md). One is enough: while
+    // frame k + 1 is read, frame k is uploaded and given back for frame k + 2.
+    std::shared_ptr<std::vector<std::byte>> spare;
 };
 
 ProgressiveLoad::ProgressiveLoad(std::filesystem::path file, io::Progress progress)
@@ -49,6 +54,12 @@ ProgressiveLoad::ProgressiveLoad(std::filesystem::path file, io::Progress progre
             shared->arrived.emplace_back(k, std::move(data));
             shared->changed.notify_all();
         };
+        to.buffers = [&](std::size_t bytes) {
+            const std::lock_guard lock(shared->mutex);
+            std::shared_ptr<std::vector<std::byte>> buffer = std::move(shared->spare);
+            if (buffer && buffer->size() != bytes) buffer.reset();
+            return buffer;
+        };
         std::exception_ptr failure;
         try {
             io::readVolumeFrameByFrame(file, to, progress);
@@ -59,6 +70,7 @@ ProgressiveLoad::ProgressiveLoad(std::filesystem::path file, io::Progress progre
         const std::lock_guard lock(shared->mutex);
         shared->failure = failure;
         shared->finished = true;
+        shared->spare.reset();  // no frame is read any more
         shared->changed.notify_all();
     });
 }
@@ -121,8 +133,18 @@ std::size_t ProgressiveLoad::total() const { return sequence_ ? sequence_->frame
 
 void ProgressiveLoad::releaseHostFrame(std::size_t k) {
     if (!sequence_ || k >= sequence_->frames.size() || !sequence_->frames[k]) return;
-    sequence_->frames[k].reset();
+    fusion::FrameData frame = std::move(sequence_->frames[k]);
     ++released_;
+    if (frame.use_count() == 1) {  // held nowhere else: the reader may have it for a later frame
+        const std::lock_guard lock(shared_->mutex);
+        if (!shared_->finished && !shared_->spare) {
+            // Only NIfTI opens progressively, and its reader makes every frame as a non-const
+            // vector (make_shared): writing it again through this cast is sound.
+            shared_->spare = std::const_pointer_cast<std::vector<std::byte>>(std::move(frame));
+            return;
+        }
+    }
+    frame.reset();
 #if defined(__GLIBC__)
     // The frames were allocated on the reading thread, in its malloc arena, where glibc keeps
     // freed memory for reuse (its mmap threshold rises after the first large free); the textures

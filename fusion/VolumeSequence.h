@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,6 +44,10 @@ enum class PhaseSource { EvenlySpaced, FileTiming, TriggerTime, Timestamps, Acdc
 const char* phaseSourceName(PhaseSource source);
 
 using FrameData = std::shared_ptr<const std::vector<std::byte>>;
+// Where a reader takes the buffer of its next frame (`bytes` long; every byte is overwritten): a
+// buffer the caller gives back for reuse (a frame whose texture has it already), or empty
+// (or of another size) for a new one. Saves a progressive read the first touch of fresh pages.
+using FrameBufferSource = std::function<std::shared_ptr<std::vector<std::byte>>(std::size_t bytes)>;
 
 // How a reader read a file, for `phasecast info`: the path it took through the format
 // ("NIfTI-2, qform (qfac -1)", "DICOM enhanced multi-frame"), the DICOM SOP class UID when the

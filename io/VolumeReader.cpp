@@ -37,6 +37,7 @@ void readVolumeFrameByFrame(const std::filesystem::path& file, const FrameByFram
         nifti.prepare = [&](fusion::VolumeSequence& header) { applyAcdcInfoBeside(file, header); };
         nifti.onHeader = to.onHeader;
         nifti.onFrame = to.onFrame;
+        nifti.buffers = to.buffers;
         readNiftiFrameByFrame(file, nifti, progress);
         return;
     }

@@ -27,6 +27,7 @@ fusion::VolumeSequence readVolumeSequence(const std::filesystem::path& file, con
 struct FrameByFrame {
     std::function<void(const fusion::VolumeSequence& header)> onHeader;
     std::function<void(std::size_t k, fusion::FrameData frame)> onFrame;
+    fusion::FrameBufferSource buffers;  // NIfTI: where each frame's buffer comes from (may be empty)
 };
 void readVolumeFrameByFrame(const std::filesystem::path& file, const FrameByFrame& to, const Progress& progress = {});
 

@@ -1,7 +1,9 @@
-// Gzip inflate of one .nii.gz, three ways, for docs/PERFORMANCE.md: libdeflate whole-buffer (the
+// Gzip inflate of one .nii.gz, four ways, for docs/PERFORMANCE.md: libdeflate whole-buffer (the
 // file read into memory, inflated into one output buffer), ISA-L streaming (1 MiB reads,
-// inflated into one output buffer chunk by chunk, as io/nifti/NiftiVoxels does into frames) and
-// zlib streaming (gzread). Prints seconds and MB/s of output for each, best of `repeats`.
+// inflated into one fresh output buffer chunk by chunk, as io/nifti/NiftiVoxels does into new
+// frames), ISA-L streaming into two reused 32 MiB buffers (as it does into frames given back by
+// apps/ProgressiveLoad) and zlib streaming (gzread). Prints seconds and MB/s of output for each,
+// best of `repeats`.
 // Build: g++ -O2 -std=c++20 scripts/inflate_bench.cpp -o /tmp/inflate_bench -ldeflate -lisal -lz
 // Run:   /tmp/inflate_bench FILE.nii.gz [repeats]
 #include <isa-l/igzip_lib.h>
@@ -84,6 +86,41 @@ double isalStreaming(const char* path, std::size_t& out) {
     return now() - t0;
 }
 
+// The same inflate into two 32 MiB buffers used in turn (a 256^3 int16 frame each), faulted in
+// before the clock starts: what apps/ProgressiveLoad does once frames are given back for reuse,
+// so the inflate without the first touch of fresh pages.
+double isalStreamingReused(const char* path, std::size_t& out) {
+    constexpr std::size_t Chunk = 32u << 20;
+    static std::vector<unsigned char> buffers(2 * Chunk, 1);
+    const double t0 = now();
+    FILE* f = std::fopen(path, "rb");
+    std::vector<unsigned char> in(1u << 20);
+    inflate_state s;
+    isal_inflate_init(&s);
+    s.crc_flag = ISAL_GZIP;
+    std::size_t total = 0, turn = 0;
+    s.next_out = buffers.data();
+    s.avail_out = unsigned(Chunk);
+    while (s.block_state != ISAL_BLOCK_FINISH) {
+        if (s.avail_out == 0) {
+            total += Chunk;
+            turn ^= 1;
+            s.next_out = buffers.data() + turn * Chunk;
+            s.avail_out = unsigned(Chunk);
+        }
+        if (s.avail_in == 0) {
+            const std::size_t n = std::fread(in.data(), 1, in.size(), f);
+            if (n == 0) break;
+            s.next_in = in.data();
+            s.avail_in = unsigned(n);
+        }
+        if (isal_inflate(&s) != ISAL_DECOMP_OK) std::abort();
+    }
+    std::fclose(f);
+    out = total + (Chunk - s.avail_out);
+    return now() - t0;
+}
+
 double zlibStreaming(const char* path, std::size_t& out) {
     const double t0 = now();
     std::vector<unsigned char> tail(4);
@@ -107,7 +144,7 @@ int main(int argc, char** argv) {
     const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
     struct Way { const char* name; double (*run)(const char*, std::size_t&); };
     for (const Way& w : {Way{"libdeflate, whole buffer", libdeflateWhole}, Way{"ISA-L igzip, streaming", isalStreaming},
-                         Way{"zlib gzread, streaming", zlibStreaming}}) {
+                         Way{"ISA-L, 2 reused buffers", isalStreamingReused}, Way{"zlib gzread, streaming", zlibStreaming}}) {
         double best = 1e9, bestCpu = 1e9;
         std::size_t out = 0;
         for (int r = 0; r < repeats; ++r) {

@@ -169,7 +169,7 @@ void readNiftiFrameByFrame(const std::filesystem::path& file, const NiftiFrameBy
     }
     if (to.onHeader) to.onHeader(read.sequence);
     readNiftiFrames(file, read.voxels, [&](std::size_t k, FrameData d) { to.onFrame(k, std::move(d)); }, progress,
-                    &read.sequence.readReport.notes);
+                    &read.sequence.readReport.notes, to.buffers);
 }
 
 }  // namespace phasecast::io

@@ -22,6 +22,7 @@ struct NiftiFrameByFrame {
     std::function<void(fusion::VolumeSequence& header)> prepare;
     std::function<void(const fusion::VolumeSequence& header)> onHeader;
     std::function<void(std::size_t k, fusion::FrameData frame)> onFrame;
+    fusion::FrameBufferSource buffers;  // may be empty: each frame in a new buffer
 };
 void readNiftiFrameByFrame(const std::filesystem::path& file, const NiftiFrameByFrame& to, const Progress& progress = {});
 

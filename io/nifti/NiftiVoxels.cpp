@@ -100,7 +100,7 @@ void convertFrame(const NiftiHeaderSummary& h, const unsigned char* s, unsigned 
 }  // namespace
 
 void readNiftiFrames(const std::filesystem::path& file, const NiftiVoxels& v, const NiftiFrameSink& sink, const Progress& progress,
-                     std::vector<std::string>* notes) {
+                     std::vector<std::string>* notes, const fusion::FrameBufferSource& buffers) {
     const NiftiHeaderSummary& h = v.header;
     const std::size_t voxelsPerFrame = std::size_t(v.dims.x) * v.dims.y * v.dims.z;
     const std::size_t storedBytesPerVoxel = std::size_t(h.bitpix / 8);
@@ -125,7 +125,9 @@ void readNiftiFrames(const std::filesystem::path& file, const NiftiVoxels& v, co
     if (progress) progress(0.05, source.compressed() ? "decompressing" : "reading voxels");
     std::vector<unsigned char> stored(asStored ? 0 : storedFrameBytes);
     for (int f = 0; f < v.frames; ++f) {
-        auto data = std::make_shared<std::vector<std::byte>>(keptFrameBytes);
+        // Every byte of the buffer is written below (read whole, or converted whole).
+        std::shared_ptr<std::vector<std::byte>> data = buffers ? buffers(keptFrameBytes) : nullptr;
+        if (!data || data->size() != keptFrameBytes) data = std::make_shared<std::vector<std::byte>>(keptFrameBytes);
         auto* dst = reinterpret_cast<unsigned char*>(data->data());
         unsigned char* into = asStored ? dst : stored.data();
         if (source.read(into, storedFrameBytes) != storedFrameBytes) throw shortData();

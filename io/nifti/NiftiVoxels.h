@@ -33,8 +33,10 @@ using NiftiFrameSink = std::function<void(std::size_t k, fusion::FrameData frame
 // Throws InputError for a truncated or corrupt data block (possibly after some frames were
 // handed over: the caller drops them). Bytes after the data the header needs are not read into
 // the image; `notes` (when given) gets a line saying how many there were.
+// `buffers` (may be empty) gives each frame's buffer.
 void readNiftiFrames(const std::filesystem::path& file, const NiftiVoxels& voxels, const NiftiFrameSink& sink,
-                     const Progress& progress = {}, std::vector<std::string>* notes = nullptr);
+                     const Progress& progress = {}, std::vector<std::string>* notes = nullptr,
+                     const fusion::FrameBufferSource& buffers = {});
 // The same, every frame kept.
 std::vector<fusion::FrameData> readNiftiFrames(const std::filesystem::path& file, const NiftiVoxels& voxels,
                                                const Progress& progress = {}, std::vector<std::string>* notes = nullptr);

@@ -131,6 +131,38 @@ TEST_F(ProgressiveLoading, FrameZeroIsUploadedAndDrawnBeforeTheLastFrameIsInflat
         << "the phases differ, so equality above means something";
 }
 
+// A frame read into a buffer given back for reuse (ProgressiveLoad hands the reader a frame
+// whose texture is made) is the same frame, byte for byte, as one read into a new buffer: every
+// byte is written, stored as it is or byte-swapped (a big-endian file).
+TEST_F(ProgressiveLoading, FramesReadIntoGivenBackBuffersEqualFreshOnes) {
+    fusion::VolumeGeometry g;
+    g.dims = {11, 9, 7};
+    g.spacing = dvec3(2.0);
+    const auto seq = test::sampleOnGrid(g, 3, [](const dvec3& p, double phi) { return 0.2 + 0.1 * std::sin(p.x + 5.0 * phi) + 0.002 * p.y; });
+    for (const bool bigEndian : {false, true}) {
+        test::NiftiWriteOptions o;
+        o.bigEndian = bigEndian;
+        const fs::path file = dir / (bigEndian ? "big-endian.nii.gz" : "little-endian.nii.gz");
+        std::ofstream(file, std::ios::binary) << gzip(test::niftiBytes(*seq, o));
+        const fusion::VolumeSequence fresh = io::readVolumeSequence(file);
+        std::vector<const std::vector<std::byte>*> given;
+        std::vector<fusion::FrameData> frames;
+        io::FrameByFrame to;
+        to.buffers = [&](std::size_t bytes) {
+            auto b = std::make_shared<std::vector<std::byte>>(bytes, std::byte{0xAB});  // what a used frame leaves
+            given.push_back(b.get());
+            return b;
+        };
+        to.onFrame = [&](std::size_t, fusion::FrameData d) { frames.push_back(std::move(d)); };
+        io::readVolumeFrameByFrame(file, to);
+        ASSERT_EQ(frames.size(), 3u);
+        for (std::size_t k = 0; k < frames.size(); ++k) {
+            EXPECT_EQ(frames[k].get(), given.at(k)) << "frame " << k << " was read into the buffer given";
+            EXPECT_EQ(*frames[k], *fresh.frames[k]) << "frame " << k << (bigEndian ? " (big-endian)" : "");
+        }
+    }
+}
+
 TEST_F(ProgressiveLoading, RenderedPhasesEqualTheResidentOnesAndHostCopiesAreDropped) {
     constexpr int Phases = 8;
     const fs::path file = beatingNifti(dir, "beating.nii.gz", 24, Phases);
