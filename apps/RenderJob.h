@@ -80,9 +80,10 @@ struct RenderResult {
 // overwrites. Throws UsageError, io::InputError, render::ContextError / ShaderError.
 // `arriving` (a scene from ProgressiveLoad::firstScene()): the frames still being read are
 // uploaded as they come, each phase is rendered as soon as its frames are in (phase 0 first,
-// while the others inflate), and the host copy of each uploaded frame but frame 0 is dropped
-// (nothing in a render reads it again), so that host memory holds about one copy of the data.
-// A sequence that would stream (over the GPU budget) is read whole first and kept.
+// while the others inflate), and the host copy of each uploaded frame is dropped, frame 0's too
+// once the slice views' automatic window is taken from it (nothing else in a render reads it
+// again), so that host memory holds about one copy of the data. A sequence that streams (over
+// the GPU budget) streams while it arrives and keeps every host frame (the ring reads them).
 RenderResult renderScene(const fusion::Scene& scene, const RenderRequest& request, const std::filesystem::path& outDir,
                          ConsoleProgress& progress, ProgressiveLoad* arriving = nullptr);
 

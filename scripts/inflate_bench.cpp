@@ -5,7 +5,8 @@
 // apps/ProgressiveLoad) and zlib streaming (gzread). Prints seconds and MB/s of output for each,
 // best of `repeats`.
 // Build: g++ -O2 -std=c++20 scripts/inflate_bench.cpp -o /tmp/inflate_bench -ldeflate -lisal -lz
-// Run:   /tmp/inflate_bench FILE.nii.gz [repeats]
+// Run:   /tmp/inflate_bench FILE.nii.gz [repeats] [way]   (way: a prefix of a name below, e.g.
+//        "ISA-L igzip" alone right after dropping the page cache, for a cold figure)
 #include <isa-l/igzip_lib.h>
 #include <libdeflate.h>
 #include <zlib.h>
@@ -145,6 +146,7 @@ int main(int argc, char** argv) {
     struct Way { const char* name; double (*run)(const char*, std::size_t&); };
     for (const Way& w : {Way{"libdeflate, whole buffer", libdeflateWhole}, Way{"ISA-L igzip, streaming", isalStreaming},
                          Way{"ISA-L, 2 reused buffers", isalStreamingReused}, Way{"zlib gzread, streaming", zlibStreaming}}) {
+        if (argc > 3 && std::string(w.name).rfind(argv[3], 0) != 0) continue;
         double best = 1e9, bestCpu = 1e9;
         std::size_t out = 0;
         for (int r = 0; r < repeats; ++r) {
