@@ -42,7 +42,12 @@ render::ViewRect ViewerState::dockedViewRect(ivec2 fb) const {
 
 fusion::RgbaImage ViewerState::renderView(ivec2 size) {
     showLandmarks(*this);  // the markers draw the pairs as edited now
-    return view->render(*caster, scene, currentFrame(), *gpu, size);
+    // A streamed sequence's frame of this phase is waited for, as `render` does: a capture or a
+    // screenshot is exact, never the nearest resident frame standing in.
+    const fusion::SceneFrame frame = currentFrame();
+    gpu->prefetch(scene, frame, 1);
+    gpu->finishStreaming();
+    return view->render(*caster, scene, frame, *gpu, size);
 }
 
 void ViewerState::report(std::string text, bool error) {

@@ -120,7 +120,8 @@ struct ViewerState {
     // Where the view goes in a framebuffer of this size, given which panels are shown.
     render::ViewRect dockedViewRect(ivec2 framebuffer) const;
     int sidePanelWidth(ivec2 framebuffer) const;
-    // The 3D view offscreen at `size` with annotations (when on): captures, screenshots.
+    // The 3D view offscreen at `size` with annotations (when on): captures, screenshots. Waits
+    // for a streamed sequence's frames of this phase.
     fusion::RgbaImage renderView(ivec2 size);
     void report(std::string text, bool error = false);
     // The frames of a progressive open that have come since join the scene (the next sync
