@@ -5,7 +5,8 @@
 // which are exactly the voxels a trilinear sample between those centres reads (no apron; the
 // first and last bricks also own the half voxel to the texture's edge, where clamping reads
 // the edge voxel). Built once per sequence (at upload) from the frames' typed buffers, on
-// worker threads. A brick's occupancy under a transfer function (does any texel value in its
+// worker threads; for a sequence still arriving, frame by frame as each comes (shaped(),
+// addFrame()) on the uploading thread, beside the inflate. A brick's occupancy under a transfer function (does any texel value in its
 // range classify with non-zero opacity?) is recomputed only when the transfer function, the
 // layer opacity or the step changes, never per frame. Plain data: the GPU scene uploads the
 // occupancy as a texture, and the march leaps over empty bricks.
