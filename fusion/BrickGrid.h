@@ -5,7 +5,8 @@
 // which are exactly the voxels a trilinear sample between those centres reads (no apron; the
 // first and last bricks also own the half voxel to the texture's edge, where clamping reads
 // the edge voxel). Built once per sequence (at upload) from the frames' typed buffers, on
-// worker threads. A brick's occupancy under a transfer function (does any texel value in its
+// worker threads; for a sequence still arriving, frame by frame as each comes (shaped(),
+// addFrame()) on the uploading thread, beside the inflate. A brick's occupancy under a transfer function (does any texel value in its
 // range classify with non-zero opacity?) is recomputed only when the transfer function, the
 // layer opacity or the step changes, never per frame. Plain data: the GPU scene uploads the
 // occupancy as a texture, and the march leaps over empty bricks.
@@ -50,6 +51,9 @@ public:
     // transfer coordinate u = texel * tfFromTexel.x + tfFromTexel.y, to a non-zero opacity of
     // `marchTable` (TransferFunction::marchTable, linearly interpolated as the march reads it).
     std::vector<std::uint8_t> occupancy(dvec2 tfFromTexel, const std::vector<glm::vec4>& marchTable) const;
+    // The same for one frame alone (bricksPerFrame() entries): a frame that has just arrived,
+    // added to the others' without recomputing them.
+    std::vector<std::uint8_t> frameOccupancy(dvec2 tfFromTexel, const std::vector<glm::vec4>& marchTable, std::size_t frame) const;
 
     // The occupied bricks of each frame (of an `occupancy()` result) as one box of brick indices,
     // inclusive; empty where no brick of the frame is occupied.
@@ -58,6 +62,8 @@ public:
         bool empty() const { return lo.x > hi.x; }
     };
     std::vector<BrickBox> occupiedBoxes(const std::vector<std::uint8_t>& occupancy) const;
+    // The box of one frame's occupancy (bricksPerFrame() entries from `frameOccupancy`).
+    BrickBox occupiedBox(const std::uint8_t* frameOccupancy) const;
     // The texture coordinates a non-empty box covers: the first and last bricks along an axis
     // reach the texture's edges.
     std::pair<dvec3, dvec3> textureBox(const BrickBox& box) const;

@@ -152,6 +152,17 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
     syncOccupancy(scene);
 }
 
+namespace {
+// The texture-coordinate box of a frame's occupied bricks (lo > hi where none is), widened by a
+// thousandth of a voxel so that rounding in the ray's box test never drops a sample at its face.
+std::pair<glm::vec3, glm::vec3> textureBoxOf(const BrickGrid& grid, const BrickGrid::BrickBox& box, const VolumeSequence& s) {
+    if (box.empty()) return {glm::vec3(1.0f), glm::vec3(0.0f)};
+    const glm::vec3 margin = 1e-3f / glm::vec3(s.geometry.dims);
+    const auto [lo, hi] = grid.textureBox(box);
+    return {glm::vec3(lo) - margin, glm::vec3(hi) + margin};
+}
+}  // namespace
+
 void GpuScene::syncOccupancy(const Scene& scene) {
     occupancy_.resize(scene.volumes.size());
     GLint maxSide = 0;
@@ -166,11 +177,14 @@ void GpuScene::syncOccupancy(const Scene& scene) {
         const dvec2 tf = transferFromTexel(layer);
         std::vector<glm::vec4> table = layer.transferFunction.marchTable(layer.opacity, scene.stepMm());
         const BrickGrid& grid = volumes_.at(layer.sequence.get()).bricks;
-        // A sequence still arriving: rebuilt as its frames' bounds come (frames without bounds
-        // are all occupied, BrickGrid::occupancy).
-        const std::size_t bounded = grid.framesWithBounds();
-        if (o.sequence == layer.sequence && o.tfFromTexel == tf && o.table == table && o.framesBounded == bounded) continue;
-        o.framesBounded = bounded;
+        if (o.sequence == layer.sequence && o.tfFromTexel == tf && o.table == table) {
+            // A sequence still arriving: only the frames whose bounds came since are classified
+            // and uploaded (frames without bounds stay all occupied, BrickGrid::frameOccupancy).
+            addArrivedOccupancy(o, grid);
+            continue;
+        }
+        o.frameBounded.assign(grid.frameCount(), false);
+        for (std::size_t f = 0; f < grid.frameCount(); ++f) o.frameBounded[f] = grid.hasFrame(f);
         const ivec3 b = grid.bricks();
         const int depth = b.z * int(grid.frameCount());
         o.sequence = layer.sequence;
@@ -184,23 +198,40 @@ void GpuScene::syncOccupancy(const Scene& scene) {
             o.texture = gl::Texture::create3D(GL_R8, b.x, b.y, depth);
             o.texture.upload3D(GL_RED, GL_UNSIGNED_BYTE, occupied.data());
             o.texture.setNearestClamp();
-            // Widened by a thousandth of a voxel so that rounding in the ray's box test never
-            // drops a sample at its face.
-            const glm::vec3 margin = 1e-3f / glm::vec3(layer.sequence->geometry.dims);
-            for (const BrickGrid::BrickBox& box : grid.occupiedBoxes(occupied)) {
-                if (box.empty()) {
-                    o.boxes.emplace_back(glm::vec3(1.0f), glm::vec3(0.0f));
-                    continue;
-                }
-                const auto [lo, hi] = grid.textureBox(box);
-                o.boxes.emplace_back(glm::vec3(lo) - margin, glm::vec3(hi) + margin);
-            }
+            for (const BrickGrid::BrickBox& box : grid.occupiedBoxes(occupied)) o.boxes.push_back(textureBoxOf(grid, box, *o.sequence));
         }
         o.table = std::move(table);
     }
 }
 
+void GpuScene::addArrivedOccupancy(LayerOccupancy& o, const BrickGrid& grid) {
+    for (std::size_t f = 0; f < grid.frameCount(); ++f) {
+        if (o.frameBounded[f] || !grid.hasFrame(f)) continue;
+        o.frameBounded[f] = true;
+        if (!o.texture) continue;  // the layer cannot skip
+        const std::vector<std::uint8_t> occupied = grid.frameOccupancy(o.tfFromTexel, o.table, f);
+        o.texture.upload3DSlices(int(f) * o.bricks.z, o.bricks.z, GL_RED, GL_UNSIGNED_BYTE, occupied.data());
+        o.boxes.at(f) = textureBoxOf(grid, grid.occupiedBox(occupied.data()), *o.sequence);
+    }
+}
+
+void GpuScene::boundArrivedFrames(Resident& r) {
+    bool all = true;
+    for (std::size_t k = 0; k < r.source->frameCount(); ++k) {
+        if (!r.source->frames[k]) {
+            all = false;
+            continue;
+        }
+        if (!r.bricks.hasFrame(k)) r.bricks.addFrame(*r.source, k);
+    }
+    r.complete = all;
+}
+
 void GpuScene::uploadArrivedFrames(Resident& r) {
+    if (r.ring) {  // streamed: the ring uploads frames as playback asks for them
+        boundArrivedFrames(r);
+        return;
+    }
     for (std::size_t k : r.textures.uploadArrived(*r.source)) {
         if (!r.bricks.hasFrame(k)) r.bricks.addFrame(*r.source, k);  // now, while its host copy is surely there
         ++uploads_;
@@ -236,16 +267,17 @@ GpuScene::Resident GpuScene::makeResidentVolume(const std::shared_ptr<const Volu
         budgetLeft -= std::min(budgetLeft, all);
         return r;
     }
-    // Streaming re-reads frames from the host: it needs them all (GpuScene's callers read such a
-    // sequence whole first; fitsResident says which).
-    if (arriving) throw std::invalid_argument("a sequence over the GPU budget streams and must be read whole first");
-    Resident r{sequence, {}, BrickGrid::build(*sequence), nullptr, true};
-    // Over the budget: as many frame slots as fit (two at least), the first frames filled now so
-    // that the first picture has its phase.
+    // Over the budget: streamed from the host frames, which stay (nothing is told they may go).
+    // A sequence still arriving streams the frames that are in; its bounds come frame by frame.
+    Resident r{sequence, {}, arriving ? BrickGrid::shaped(*sequence) : BrickGrid::build(*sequence), nullptr, !arriving};
+    // As many frame slots as fit (two at least), the first frames there are filled now so that
+    // the first picture has its phase.
     const std::size_t slots = std::max<std::size_t>(2, budgetLeft / frameBytes);
     r.ring = std::make_unique<FrameRing>(sequence, slots);
+    if (arriving) boundArrivedFrames(r);
     std::vector<std::size_t> first;
-    for (std::size_t k = 0; k < r.ring->slotCount(); ++k) first.push_back(k);
+    for (std::size_t k = 0; k < sequence->frameCount() && first.size() < r.ring->slotCount(); ++k)
+        if (sequence->frames[k]) first.push_back(k);
     r.ring->request(first);
     r.ring->finish();
     budgetLeft -= std::min(budgetLeft, r.ring->bytes());
