@@ -23,13 +23,18 @@
 # 2 x 50 + 10 x 45 + 30 = 580 s, under the device tool's 10 minutes, so that a hung step still
 # leaves the others' files (a whole run takes about 2.5 minutes). (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
 # 1920x1080 take seconds.)
-# Usage: bash scripts/gpu-run.sh [bench arguments...]
+# STEPS (comma-separated, default all): run only these of tests, phasecast, noskip, fused,
+# fusednoskip, shading, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk (when device time is
+# short); the others report null.
+# Usage: [STEPS=a,b] bash scripts/gpu-run.sh [bench arguments...]
 set -u
 OUT=${OUT:-/tmp/out}
 TEST_LIMIT_S=${TEST_LIMIT_S:-50}
 BENCH_LIMIT_S=${BENCH_LIMIT_S:-45}
 ACDC_LIMIT_S=${ACDC_LIMIT_S:-30}
 mkdir -p "$OUT"
+STEPS=${STEPS:-all}
+want() { [ "$STEPS" = all ] || [[ ",$STEPS," == *",$1,"* ]]; }
 
 main() {
 if [ -d .gl ]; then
@@ -72,17 +77,18 @@ if command -v nvidia-smi >/dev/null; then
 fi
 
 echo "== GL tests on the GPU"
-for t in phasecast_render_tests phasecast_bench_tests; do
+want tests && for t in phasecast_render_tests phasecast_bench_tests; do
   timeout "$TEST_LIMIT_S" ".bundle/$t" --gtest_brief=1 >>"$OUT/gpu-tests.log" 2>&1
   echo "$t: exit $?"
 done
-tail -4 "$OUT/gpu-tests.log"
+want tests && tail -4 "$OUT/gpu-tests.log"
 
 # bench NAME BINARY ARGS...: the report goes to /tmp/pc-NAME.json ("null" if the run failed),
 # within LIMIT_S seconds (BENCH_LIMIT_S unless the caller sets it).
 bench() {
   local name=$1 binary=$2
   shift 2
+  if ! want "$name"; then echo null >"/tmp/pc-$name.json"; return; fi
   echo "== $binary bench $*   ($(date -u +%T))"
   rm -f "/tmp/pc-$name.json"
   timeout "${LIMIT_S:-$BENCH_LIMIT_S}" ".bundle/$binary" bench "$@" --json "/tmp/pc-$name.json"
@@ -121,7 +127,7 @@ fi
 bench zoomed phasecast-gpu --zoom 2.5 --modes static,beating "$@"
 bench zoomedfused phasecast-gpu --zoom 2.5 --fused --modes static "$@"
 if [ -x .bundle/phasecast-vtk-peer ]; then
-  mkdir -p /tmp/pc-zoomed
+  rm -rf /tmp/pc-zoomed && mkdir -p /tmp/pc-zoomed
   bench zoomedvtk phasecast-vtk-peer --peer vtk --zoom 2.5 --modes vtk-static --pictures /tmp/pc-zoomed "$@"
   for f in /tmp/pc-zoomed/*-frame0.png; do [ -f "$f" ] && cp "$f" "$OUT/$(basename "$f" -frame0.png)-zoomed-frame0.png"; done
 else
