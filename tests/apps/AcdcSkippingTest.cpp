@@ -8,6 +8,7 @@
 // the 8 mm bricks save 1.05-1.30x (docs/PERFORMANCE.md).
 #include "support/GlFixture.h"
 #include "support/ImageCompare.h"
+#include "support/SkipComparison.h"
 #include "support/TestData.h"
 
 #include "fusion/DefaultScene.h"
@@ -55,12 +56,9 @@ TEST_F(AcdcSkipping, EveryPatientKeepsItsPictureAndEveryVisibleSample) {
         gpu.sync(scene);
         render::RayCaster caster;
         const fusion::SceneFrame frame = fusion::frameAt(scene, 0.0);
-        scene.render.skipEmptySpace = false;
-        const render::RayCaster::MarchCounts full = caster.countMarch(scene, frame, gpu, Size);
-        const fusion::RgbaImage unskipped = caster.render(scene, frame, gpu, Size);
-        scene.render.skipEmptySpace = true;
-        const render::RayCaster::MarchCounts skipped = caster.countMarch(scene, frame, gpu, Size);
-        const fusion::RgbaImage picture = caster.render(scene, frame, gpu, Size);
+        const test::SkipComparison c = test::marchWithAndWithoutSkipping(scene, frame, gpu, caster, Size);
+        const render::RayCaster::MarchCounts &full = c.full, &skipped = c.skipped;
+        const fusion::RgbaImage &unskipped = c.unskipped, &picture = c.picture;
         const test::ImageDifference d = test::compareImages(picture, unskipped);
         std::printf("[ SAMPLES  ] %s: %llu unskipped, %llu skipped (%.2fx fewer; %llu visible: at most %.2fx), "
                     "%llu brick visits, %.1f dB\n",

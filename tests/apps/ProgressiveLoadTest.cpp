@@ -12,6 +12,7 @@
 #include "SceneLoading.h"
 
 #include "support/GlFixture.h"
+#include "support/GzipMember.h"
 #include "support/ImageCompare.h"
 #include "support/SyntheticVolumes.h"
 #include "support/TestData.h"
@@ -24,7 +25,6 @@
 #include "render/RayCaster.h"
 
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <fstream>
@@ -34,21 +34,6 @@ using namespace phasecast;
 namespace fs = std::filesystem;
 
 namespace {
-
-// One gzip member, as phasecast phantom and nibabel write them.
-std::string gzip(const std::string& bytes) {
-    z_stream z{};
-    deflateInit2(&z, 1, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
-    std::string out(deflateBound(&z, uLong(bytes.size())), '\0');
-    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
-    z.avail_in = uInt(bytes.size());
-    z.next_out = reinterpret_cast<Bytef*>(out.data());
-    z.avail_out = uInt(out.size());
-    deflate(&z, Z_FINISH);
-    out.resize(z.total_out);
-    deflateEnd(&z);
-    return out;
-}
 
 // A ball beating about the centre of a `side`^3 grid at 2 mm, `phases` frames, as a .nii.gz.
 fs::path beatingNifti(const fs::path& dir, const std::string& name, int side, int phases) {
@@ -62,7 +47,7 @@ fs::path beatingNifti(const fs::path& dir, const std::string& name, int side, in
         return 0.1 + 0.8 * std::clamp((r - glm::length(p)) / 4.0 + 0.5, 0.0, 1.0);
     });
     const fs::path file = dir / name;
-    std::ofstream(file, std::ios::binary) << gzip(test::niftiBytes(*seq));
+    std::ofstream(file, std::ios::binary) << test::gzipMember(test::niftiBytes(*seq));
     return file;
 }
 
@@ -143,7 +128,7 @@ TEST_F(ProgressiveLoading, FramesReadIntoGivenBackBuffersEqualFreshOnes) {
         test::NiftiWriteOptions o;
         o.bigEndian = bigEndian;
         const fs::path file = dir / (bigEndian ? "big-endian.nii.gz" : "little-endian.nii.gz");
-        std::ofstream(file, std::ios::binary) << gzip(test::niftiBytes(*seq, o));
+        std::ofstream(file, std::ios::binary) << test::gzipMember(test::niftiBytes(*seq, o));
         const fusion::VolumeSequence fresh = io::readVolumeSequence(file);
         std::vector<const std::vector<std::byte>*> given;
         std::vector<fusion::FrameData> frames;

@@ -5,6 +5,7 @@
 // stays within 50 dB of the unskipped one and within the usual bound of the reference.
 #include "support/GlFixture.h"
 #include "support/ImageCompare.h"
+#include "support/SkipComparison.h"
 
 #include "fusion/BrickGrid.h"
 #include "fusion/DefaultScene.h"
@@ -57,12 +58,9 @@ TEST_F(EmptySpaceSkipping, SkippingCutsSamplesAndKeepsThePicture) {
     render::RayCaster caster;
     for (double phase : {0.0, fusion::PhantomEndSystole}) {
         const fusion::SceneFrame frame = fusion::frameAt(scene, phase);
-        scene.render.skipEmptySpace = false;
-        const render::RayCaster::MarchCounts fullCounts = caster.countMarch(scene, frame, gpu, Size);
-        const fusion::RgbaImage unskipped = caster.render(scene, frame, gpu, Size);
-        scene.render.skipEmptySpace = true;
-        const render::RayCaster::MarchCounts skippedCounts = caster.countMarch(scene, frame, gpu, Size);
-        const fusion::RgbaImage picture = caster.render(scene, frame, gpu, Size);
+        const test::SkipComparison c = test::marchWithAndWithoutSkipping(scene, frame, gpu, caster, Size);
+        const render::RayCaster::MarchCounts &fullCounts = c.full, &skippedCounts = c.skipped;
+        const fusion::RgbaImage &unskipped = c.unskipped, &picture = c.picture;
         const std::uint64_t full = fullCounts.samples, skipped = skippedCounts.samples;
         // Only transparent samples may be skipped: the visible ones stay, ray for ray.
         EXPECT_EQ(skippedCounts.visibleSamples, fullCounts.visibleSamples);
@@ -118,12 +116,9 @@ TEST_F(EmptySpaceSkipping, FusedStepsFetchOnlyOccupiedVolumes) {
     gpu.sync(scene);
     render::RayCaster caster;
     const fusion::SceneFrame frame = fusion::frameAt(scene, 0.0);
-    scene.render.skipEmptySpace = false;
-    const render::RayCaster::MarchCounts full = caster.countMarch(scene, frame, gpu, Size);
-    const fusion::RgbaImage unskipped = caster.render(scene, frame, gpu, Size);
-    scene.render.skipEmptySpace = true;
-    const render::RayCaster::MarchCounts skipped = caster.countMarch(scene, frame, gpu, Size);
-    const fusion::RgbaImage picture = caster.render(scene, frame, gpu, Size);
+    const test::SkipComparison c = test::marchWithAndWithoutSkipping(scene, frame, gpu, caster, Size);
+    const render::RayCaster::MarchCounts &full = c.full, &skipped = c.skipped;
+    const fusion::RgbaImage &unskipped = c.unskipped, &picture = c.picture;
     std::printf("[ FETCHES  ] unskipped %llu steps, %llu fetches; skipped %llu steps inside %llu volumes, %llu fetched\n",
                 (unsigned long long)full.samples, (unsigned long long)full.volumeFetches,
                 (unsigned long long)skipped.samples, (unsigned long long)skipped.volumesInside,

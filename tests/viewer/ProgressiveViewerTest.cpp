@@ -6,6 +6,7 @@
 // test has read the viewer's `stats` line, printed after it drew its first frames. Every phase
 // is then captured and compared with `phasecast render` of the same file, which writes the
 // resident load's pictures byte for byte (ProgressiveLoadTest).
+#include "support/GzipMember.h"
 #include "support/ImageCompare.h"
 #include "support/RunCommand.h"
 #include "support/SyntheticVolumes.h"
@@ -15,7 +16,6 @@
 #include "io/video/PngWriter.h"
 
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <array>
@@ -35,20 +35,6 @@ namespace {
 constexpr int Phases = 6;
 constexpr const char* Window = "96x96";
 
-std::string gzipMember(const std::string& bytes) {
-    z_stream z{};
-    deflateInit2(&z, 1, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
-    std::string out(deflateBound(&z, uLong(bytes.size())), '\0');
-    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
-    z.avail_in = uInt(bytes.size());
-    z.next_out = reinterpret_cast<Bytef*>(out.data());
-    z.avail_out = uInt(out.size());
-    deflate(&z, Z_FINISH);
-    out.resize(z.total_out);
-    deflateEnd(&z);
-    return out;
-}
-
 // A ball beating about the centre, Phases frames, as a .nii.gz of two members; returns the
 // byte count of the first (header and frame 0).
 std::size_t writeBeatingNifti(const fs::path& file, int side) {
@@ -62,7 +48,7 @@ std::size_t writeBeatingNifti(const fs::path& file, int side) {
     });
     const std::string bytes = test::niftiBytes(*seq);
     const std::size_t frame0End = 352 + seq->bytesPerFrame();  // NIfTI-1: vox_offset 352
-    const std::string first = gzipMember(bytes.substr(0, frame0End)), rest = gzipMember(bytes.substr(frame0End));
+    const std::string first = test::gzipMember(bytes.substr(0, frame0End)), rest = test::gzipMember(bytes.substr(frame0End));
     std::ofstream(file, std::ios::binary) << first << rest;
     return first.size();
 }

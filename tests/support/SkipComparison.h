@@ -1,0 +1,32 @@
+// One frame marched twice, without and with empty-space skipping: the counted work and the
+// picture of each, for the tests that hold skipping to the unskipped march (the same visible
+// samples, the same picture). Needs a current GL context.
+#pragma once
+
+#include "fusion/Image.h"
+#include "fusion/Scene.h"
+#include "fusion/SceneFrame.h"
+#include "render/GpuScene.h"
+#include "render/RayCaster.h"
+
+namespace phasecast::test {
+
+struct SkipComparison {
+    render::RayCaster::MarchCounts full, skipped;
+    fusion::RgbaImage unskipped, picture;  // without and with skipping
+};
+
+// Leaves scene.render.skipEmptySpace on.
+inline SkipComparison marchWithAndWithoutSkipping(fusion::Scene& scene, const fusion::SceneFrame& frame,
+                                                  const render::GpuScene& gpu, render::RayCaster& caster, ivec2 size) {
+    SkipComparison c;
+    scene.render.skipEmptySpace = false;
+    c.full = caster.countMarch(scene, frame, gpu, size);
+    c.unskipped = caster.render(scene, frame, gpu, size);
+    scene.render.skipEmptySpace = true;
+    c.skipped = caster.countMarch(scene, frame, gpu, size);
+    c.picture = caster.render(scene, frame, gpu, size);
+    return c;
+}
+
+}  // namespace phasecast::test
