@@ -55,6 +55,14 @@ double libdeflateWhole(const char* path, std::size_t& out) {
     return now() - t0;
 }
 
+// The next read of the compressed file into `in` for the inflate; false at its end.
+bool refill(inflate_state& s, std::vector<unsigned char>& in, FILE* f) {
+    const std::size_t n = std::fread(in.data(), 1, in.size(), f);
+    s.next_in = in.data();
+    s.avail_in = unsigned(n);
+    return n > 0;
+}
+
 double isalStreaming(const char* path, std::size_t& out) {
     const double t0 = now();
     FILE* f = std::fopen(path, "rb");
@@ -74,12 +82,7 @@ double isalStreaming(const char* path, std::size_t& out) {
     s.next_out = bytes.data();
     s.avail_out = unsigned(bytes.size());
     while (s.block_state != ISAL_BLOCK_FINISH) {
-        if (s.avail_in == 0) {
-            const std::size_t n = std::fread(in.data(), 1, in.size(), f);
-            if (n == 0) break;
-            s.next_in = in.data();
-            s.avail_in = unsigned(n);
-        }
+        if (s.avail_in == 0 && !refill(s, in, f)) break;
         if (isal_inflate(&s) != ISAL_DECOMP_OK) std::abort();
     }
     std::fclose(f);
@@ -109,12 +112,7 @@ double isalStreamingReused(const char* path, std::size_t& out) {
             s.next_out = buffers.data() + turn * Chunk;
             s.avail_out = unsigned(Chunk);
         }
-        if (s.avail_in == 0) {
-            const std::size_t n = std::fread(in.data(), 1, in.size(), f);
-            if (n == 0) break;
-            s.next_in = in.data();
-            s.avail_in = unsigned(n);
-        }
+        if (s.avail_in == 0 && !refill(s, in, f)) break;
         if (isal_inflate(&s) != ISAL_DECOMP_OK) std::abort();
     }
     std::fclose(f);
