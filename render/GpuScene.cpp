@@ -120,7 +120,6 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
         keepVolumes.insert(v.sequence.get());
         if (volumes_.count(v.sequence.get())) continue;
         const auto& r = volumes_.emplace(v.sequence.get(), makeResidentVolume(v.sequence, budgetLeft)).first->second;
-        if (r.ring) uploads_ += r.ring->uploads();
         done += v.sequence->frameCount();
         if (progress) progress(done, total);
     }
@@ -134,7 +133,11 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
         done += p.images->frameCount();
         if (progress) progress(done, total);
     }
-    std::erase_if(volumes_, [&](const auto& e) { return !keepVolumes.count(e.first); });
+    std::erase_if(volumes_, [&](const auto& e) {
+        const bool gone = !keepVolumes.count(e.first);
+        if (gone && e.second.ring) uploads_ += e.second.ring->uploads();  // the count outlives the ring
+        return gone;
+    });
     std::erase_if(planes_, [&](const auto& e) { return !keepPlanes.count(e.first); });
 
     std::vector<glm::vec4> rows(std::size_t(PC_TF_SIZE) * PC_MAX_VOLUMES, glm::vec4(0.0f));
@@ -238,6 +241,13 @@ void GpuScene::uploadArrivedFrames(Resident& r) {
         if (frameUploaded_) frameUploaded_(*r.source, k);
     }
     r.complete = r.textures.complete();
+}
+
+std::size_t GpuScene::uploadCount() const {
+    std::size_t n = uploads_;
+    for (const auto& [key, r] : volumes_)
+        if (r.ring) n += r.ring->uploads();
+    return n;
 }
 
 bool GpuScene::fitsResident(const VolumeSequence& sequence) const {

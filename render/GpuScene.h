@@ -110,8 +110,9 @@ public:
     }
     // Bytes of texture memory held: frames plus transfer functions.
     std::size_t gpuBytes() const;
-    // Frames uploaded since creation (a test checks that playback uploads nothing).
-    std::size_t uploadCount() const { return uploads_; }
+    // Frames uploaded since creation (a test checks that playback of resident frames uploads
+    // nothing), streamed frames included: those a ring uploads as playback asks for them.
+    std::size_t uploadCount() const;
 
     // Overwrites the texture of one resident frame from host memory: what a renderer without
     // resident phases does every frame. Only the benchmark's `reupload` mode calls it.

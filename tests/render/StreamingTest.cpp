@@ -44,6 +44,9 @@ TEST_F(Streaming, ThreeFrameBudgetPlaysTheSamePicturesAsResident) {
     ASSERT_FALSE(resident.streamed(scene.volumes[0]));
     ASSERT_TRUE(streamed.streamed(scene.volumes[0]));
     EXPECT_LE(streamed.gpuBytes(), 3 * frameBytes + 64 * 1024) << "the ring stays within its budget";
+    const std::size_t firstFill = streamed.uploadCount();
+    // The first fill: all slots but one (a ring keeps a slot drawable while uploads are in flight).
+    EXPECT_EQ(firstFill, 2u);
 
     render::RayCaster caster;
     for (int direction : {1, -1})
@@ -59,6 +62,9 @@ TEST_F(Streaming, ThreeFrameBudgetPlaysTheSamePicturesAsResident) {
             const test::ImageDifference d = test::compareImages(actual, expected);
             ASSERT_EQ(d.maxDifference, 0) << "phase " << k << " direction " << direction;
         }
+    // Three slots for more frames than that: playing them streams, and the count says so.
+    EXPECT_GT(streamed.uploadCount(), firstFill + std::size_t(Phases)) << "streamed frames count as uploads";
+    EXPECT_EQ(resident.uploadCount(), std::size_t(Phases)) << "resident playback uploads nothing";
 }
 
 TEST_F(Streaming, AFrameNotYetResidentShowsTheNearestAndSaysSo) {
