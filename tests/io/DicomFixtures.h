@@ -19,6 +19,40 @@
 
 namespace phasecast::test {
 
+namespace detail {
+inline gdcm::DataElement sequenceOf(const gdcm::Tag& tag, const std::vector<gdcm::DataSet>& items) {
+    gdcm::SmartPointer<gdcm::SequenceOfItems> sq = new gdcm::SequenceOfItems;
+    sq->SetLengthToUndefined();
+    for (const auto& ds : items) {
+        gdcm::Item item;
+        item.SetVLToUndefined();
+        item.SetNestedDataSet(ds);
+        sq->AddItem(item);
+    }
+    gdcm::DataElement de(tag);
+    de.SetVR(gdcm::VR::SQ);
+    de.SetValue(*sq);
+    de.SetVLToUndefined();
+    return de;
+}
+template <typename A> gdcm::DataSet with(gdcm::DataSet ds, A attribute) {
+    ds.Replace(attribute.GetAsDataElement());
+    return ds;
+}
+// The Image Pixel module of a one-sample grey image: MONOCHROME2, `bits` allocated and stored.
+inline void putMonochromePixelModule(gdcm::DataSet& ds, int rows, int columns, unsigned short bits, bool isSigned) {
+    const auto put = [&](auto attribute) { ds.Replace(attribute.GetAsDataElement()); };
+    put(gdcm::Attribute<0x0028, 0x0002>{1});
+    put(gdcm::Attribute<0x0028, 0x0004>{"MONOCHROME2"});
+    put(gdcm::Attribute<0x0028, 0x0010>{static_cast<unsigned short>(rows)});
+    put(gdcm::Attribute<0x0028, 0x0011>{static_cast<unsigned short>(columns)});
+    put(gdcm::Attribute<0x0028, 0x0100>{bits});
+    put(gdcm::Attribute<0x0028, 0x0101>{bits});
+    put(gdcm::Attribute<0x0028, 0x0102>{static_cast<unsigned short>(bits - 1)});
+    put(gdcm::Attribute<0x0028, 0x0103>{static_cast<unsigned short>(isSigned ? 1 : 0)});
+}
+}  // namespace detail
+
 struct MrSlice {
     int columns = 6, rows = 5;
     dvec3 position{0.0};
@@ -52,14 +86,7 @@ inline void writeMrSlice(const MrSlice& s, const std::filesystem::path& file) {
     put(gdcm::Attribute<0x0018, 0x0050>{8.0});  // a thickness unlike the pitch: the reader must not use it
     if (s.triggerTimeMs) put(gdcm::Attribute<0x0018, 0x1060>{*s.triggerTimeMs});
     if (s.nominalIntervalMs > 0.0) put(gdcm::Attribute<0x0018, 0x1062>{int(s.nominalIntervalMs)});
-    put(gdcm::Attribute<0x0028, 0x0002>{1});
-    put(gdcm::Attribute<0x0028, 0x0004>{"MONOCHROME2"});
-    put(gdcm::Attribute<0x0028, 0x0010>{static_cast<unsigned short>(s.rows)});
-    put(gdcm::Attribute<0x0028, 0x0011>{static_cast<unsigned short>(s.columns)});
-    put(gdcm::Attribute<0x0028, 0x0100>{16});
-    put(gdcm::Attribute<0x0028, 0x0101>{16});
-    put(gdcm::Attribute<0x0028, 0x0102>{15});
-    put(gdcm::Attribute<0x0028, 0x0103>{1});
+    detail::putMonochromePixelModule(ds, s.rows, s.columns, 16, true);
     if (s.withPixelData) {
         if (s.pixels.size() != std::size_t(s.columns) * s.rows) throw std::logic_error("writeMrSlice: pixel count");
         gdcm::DataElement pixelData(gdcm::Tag(0x7fe0, 0x0010));
@@ -97,28 +124,6 @@ struct EnhancedMr {
     bool volumeMacros = false;
 };
 
-namespace detail {
-inline gdcm::DataElement sequenceOf(const gdcm::Tag& tag, const std::vector<gdcm::DataSet>& items) {
-    gdcm::SmartPointer<gdcm::SequenceOfItems> sq = new gdcm::SequenceOfItems;
-    sq->SetLengthToUndefined();
-    for (const auto& ds : items) {
-        gdcm::Item item;
-        item.SetVLToUndefined();
-        item.SetNestedDataSet(ds);
-        sq->AddItem(item);
-    }
-    gdcm::DataElement de(tag);
-    de.SetVR(gdcm::VR::SQ);
-    de.SetValue(*sq);
-    de.SetVLToUndefined();
-    return de;
-}
-template <typename A> gdcm::DataSet with(gdcm::DataSet ds, A attribute) {
-    ds.Replace(attribute.GetAsDataElement());
-    return ds;
-}
-}  // namespace detail
-
 // Enhanced MR Image Storage with shared (orientation, pixel measures) and per-frame (position,
 // cardiac synchronization, frame content) functional groups, no top-level geometry.
 inline void writeEnhancedMr(const EnhancedMr& m, const std::filesystem::path& file) {
@@ -138,14 +143,7 @@ inline void writeEnhancedMr(const EnhancedMr& m, const std::filesystem::path& fi
     put(gdcm::Attribute<0x0020, 0x000e>{"1.2.826.0.1.3680043.2.1125.98.1"});
     put(gdcm::Attribute<0x0020, 0x0013>{1});
     put(gdcm::Attribute<0x0028, 0x0008>{int(m.frames.size())});
-    put(gdcm::Attribute<0x0028, 0x0002>{1});
-    put(gdcm::Attribute<0x0028, 0x0004>{"MONOCHROME2"});
-    put(gdcm::Attribute<0x0028, 0x0010>{static_cast<unsigned short>(m.rows)});
-    put(gdcm::Attribute<0x0028, 0x0011>{static_cast<unsigned short>(m.columns)});
-    put(gdcm::Attribute<0x0028, 0x0100>{16});
-    put(gdcm::Attribute<0x0028, 0x0101>{16});
-    put(gdcm::Attribute<0x0028, 0x0102>{15});
-    put(gdcm::Attribute<0x0028, 0x0103>{1});
+    detail::putMonochromePixelModule(ds, m.rows, m.columns, 16, true);
 
     gdcm::DataSet shared;
     const double cosines[6] = {m.rowDirection.x, m.rowDirection.y, m.rowDirection.z, m.columnDirection.x, m.columnDirection.y, m.columnDirection.z};
@@ -244,12 +242,9 @@ inline void writeUltrasoundCine(const UltrasoundCine& c, const std::filesystem::
     }
     if (c.heartRate > 0) put(gdcm::Attribute<0x0018, 0x1088>{c.heartRate});
     if (!c.regions.empty()) {
-        gdcm::SmartPointer<gdcm::SequenceOfItems> sq = new gdcm::SequenceOfItems;
-        sq->SetLengthToUndefined();
+        std::vector<gdcm::DataSet> items;
         for (const UltrasoundRegionSpec& r : c.regions) {
-            gdcm::Item item;
-            item.SetVLToUndefined();
-            gdcm::DataSet& n = item.GetNestedDataSet();
+            gdcm::DataSet n;
             const auto add = [&](auto attribute) { n.Replace(attribute.GetAsDataElement()); };
             add(gdcm::Attribute<0x0018, 0x6012>{static_cast<unsigned short>(r.format)});
             add(gdcm::Attribute<0x0018, 0x6014>{static_cast<unsigned short>(r.type)});
@@ -261,22 +256,11 @@ inline void writeUltrasoundCine(const UltrasoundCine& c, const std::filesystem::
             add(gdcm::Attribute<0x0018, 0x6026>{static_cast<unsigned short>(r.units)});
             add(gdcm::Attribute<0x0018, 0x602c>{r.delta});
             add(gdcm::Attribute<0x0018, 0x602e>{r.delta});
-            sq->AddItem(item);
+            items.push_back(std::move(n));
         }
-        gdcm::DataElement de(gdcm::Tag(0x0018, 0x6011));
-        de.SetVR(gdcm::VR::SQ);
-        de.SetValue(*sq);
-        de.SetVLToUndefined();
-        ds.Replace(de);
+        ds.Replace(detail::sequenceOf(gdcm::Tag(0x0018, 0x6011), items));
     }
-    put(gdcm::Attribute<0x0028, 0x0002>{1});
-    put(gdcm::Attribute<0x0028, 0x0004>{"MONOCHROME2"});
-    put(gdcm::Attribute<0x0028, 0x0010>{static_cast<unsigned short>(c.rows)});
-    put(gdcm::Attribute<0x0028, 0x0011>{static_cast<unsigned short>(c.columns)});
-    put(gdcm::Attribute<0x0028, 0x0100>{8});
-    put(gdcm::Attribute<0x0028, 0x0101>{8});
-    put(gdcm::Attribute<0x0028, 0x0102>{7});
-    put(gdcm::Attribute<0x0028, 0x0103>{0});
+    detail::putMonochromePixelModule(ds, c.rows, c.columns, 8, false);
     std::vector<char> pixels = c.pixels;
     if (pixels.empty()) {
         pixels.resize(std::size_t(c.columns) * c.rows * c.frames);
