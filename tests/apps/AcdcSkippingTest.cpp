@@ -16,7 +16,6 @@
 #include "io/VolumeReader.h"
 #include "render/GpuScene.h"
 #include "render/RayCaster.h"
-#include "render/reference/CpuRayCaster.h"
 
 #include <algorithm>
 
@@ -90,14 +89,8 @@ TEST_F(AcdcSkipping, UnskippedMarchTakesTheReferenceSamplesOnTheLargestPatient) 
         }
     }
     fusion::Scene scene = acdcScene(largest);
-    scene.render.skipEmptySpace = false;
-    const fusion::SceneFrame frame = fusion::frameAt(scene, 0.0);
-    std::uint64_t referenceSamples = 0;
-    render::reference::renderReference(scene, frame, Size, &referenceSamples);
-    render::GpuScene gpu;
-    gpu.sync(scene);
-    render::RayCaster caster;
-    const std::uint64_t gpuSamples = caster.countSamples(scene, frame, gpu, Size);
+    const test::ReferenceSamples counts = test::unskippedAndReferenceSamples(scene, fusion::frameAt(scene, 0.0), Size);
+    const std::uint64_t gpuSamples = counts.march, referenceSamples = counts.reference;
     std::printf("[ SAMPLES  ] %s: march %llu, reference %llu\n", largest.filename().c_str(),
                 (unsigned long long)gpuSamples, (unsigned long long)referenceSamples);
     EXPECT_GT(referenceSamples, 100000u);

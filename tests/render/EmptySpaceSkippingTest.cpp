@@ -37,14 +37,8 @@ class EmptySpaceSkipping : public test::GlTest {};
 
 TEST_F(EmptySpaceSkipping, UnskippedMarchTakesTheReferenceSamples) {
     fusion::Scene scene = phantomScene();
-    scene.render.skipEmptySpace = false;
-    const fusion::SceneFrame frame = fusion::frameAt(scene, 0.0);
-    std::uint64_t referenceSamples = 0;
-    render::reference::renderReference(scene, frame, Size, &referenceSamples);
-    render::GpuScene gpu;
-    gpu.sync(scene);
-    render::RayCaster caster;
-    const std::uint64_t gpuSamples = caster.countSamples(scene, frame, gpu, Size);
+    const test::ReferenceSamples counts = test::unskippedAndReferenceSamples(scene, fusion::frameAt(scene, 0.0), Size);
+    const std::uint64_t gpuSamples = counts.march, referenceSamples = counts.reference;
     EXPECT_GT(referenceSamples, 100000u);
     // The same ray lattice and termination; a float-vs-double difference in where a ray's
     // accumulated opacity crosses 0.99 may end a few rays one sample apart.

@@ -1,6 +1,7 @@
 // One frame marched twice, without and with empty-space skipping: the counted work and the
 // picture of each, for the tests that hold skipping to the unskipped march (the same visible
-// samples, the same picture). Needs a current GL context.
+// samples, the same picture); and the unskipped march's samples beside the CPU reference's.
+// Needs a current GL context.
 #pragma once
 
 #include "fusion/Image.h"
@@ -8,6 +9,9 @@
 #include "fusion/SceneFrame.h"
 #include "render/GpuScene.h"
 #include "render/RayCaster.h"
+#include "render/reference/CpuRayCaster.h"
+
+#include <cstdint>
 
 namespace phasecast::test {
 
@@ -27,6 +31,23 @@ inline SkipComparison marchWithAndWithoutSkipping(fusion::Scene& scene, const fu
     c.skipped = caster.countMarch(scene, frame, gpu, size);
     c.picture = caster.render(scene, frame, gpu, size);
     return c;
+}
+
+struct ReferenceSamples {
+    std::uint64_t march = 0, reference = 0;
+};
+
+// The samples of the unskipped march and of the CPU reference for one frame (leaves
+// scene.render.skipEmptySpace off): the same ray lattice, so they must agree.
+inline ReferenceSamples unskippedAndReferenceSamples(fusion::Scene& scene, const fusion::SceneFrame& frame, ivec2 size) {
+    scene.render.skipEmptySpace = false;
+    ReferenceSamples r;
+    render::reference::renderReference(scene, frame, size, &r.reference);
+    render::GpuScene gpu;
+    gpu.sync(scene);
+    render::RayCaster caster;
+    r.march = caster.countSamples(scene, frame, gpu, size);
+    return r;
 }
 
 }  // namespace phasecast::test
