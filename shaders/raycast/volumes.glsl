@@ -88,7 +88,10 @@ const uint ALL_VOLUMES = 0xffffffffu;
 bool sampledVolume(VolumeRay rays[NUM_VOLUMES], int i, float t, uint candidates, inout uvec2 work) {
     if (!insideVolume(rays[i], t)) return false;
     ++work.x;
+#if NUM_VOLUMES > 1
+    // With one volume a sampled step is an occupied one: no bit to test.
     if (((candidates >> uint(i)) & 1u) == 0u) return false;
+#endif
     ++work.y;
     return true;
 }
