@@ -82,6 +82,34 @@ std::vector<PixelRect> layoutRects(LayoutKind layout, ivec2 target) {
     return {{{0, 0}, target}};
 }
 
+std::vector<PixelRect> uncoveredRects(const std::vector<PixelRect>& rects, ivec2 target) {
+    // Bands between consecutive horizontal edges: within one, every rectangle either covers
+    // the whole band's height or none of it, so the uncovered pixels are runs along x.
+    std::vector<int> edges{0, target.y};
+    for (const PixelRect& r : rects) {
+        edges.push_back(std::clamp(r.origin.y, 0, target.y));
+        edges.push_back(std::clamp(r.origin.y + r.size.y, 0, target.y));
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    std::vector<PixelRect> gaps;
+    for (std::size_t b = 0; b + 1 < edges.size(); ++b) {
+        const int y0 = edges[b], y1 = edges[b + 1];
+        std::vector<std::pair<int, int>> covered;  // [x0, x1) of the rectangles spanning the band
+        for (const PixelRect& r : rects)
+            if (r.origin.y <= y0 && r.origin.y + r.size.y >= y1)
+                covered.emplace_back(std::clamp(r.origin.x, 0, target.x), std::clamp(r.origin.x + r.size.x, 0, target.x));
+        std::sort(covered.begin(), covered.end());
+        int x = 0;
+        for (const auto& [c0, c1] : covered) {
+            if (c0 > x) gaps.push_back({{x, y0}, {c0 - x, y1 - y0}});
+            x = std::max(x, c1);
+        }
+        if (x < target.x) gaps.push_back({{x, y0}, {target.x - x, y1 - y0}});
+    }
+    return gaps;
+}
+
 std::optional<SlotHit> slotAt(const std::vector<PixelRect>& rects, ivec2 target, dvec2 topDown) {
     for (std::size_t i = 0; i < rects.size(); ++i) {
         const PixelRect& r = rects[i];

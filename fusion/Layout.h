@@ -34,6 +34,12 @@ inline constexpr int LayoutGap = 2;
 // One rectangle per slot, in slot order, tiling `target` with gaps; every rectangle at least
 // one pixel.
 std::vector<PixelRect> layoutRects(LayoutKind layout, ivec2 target);
+// The pixels of `target` that none of `rects` covers (a layout's gaps), as disjoint rectangles:
+// one per horizontal band between the rectangles' edges and uncovered run within it. The
+// layout renderer fills them in small passes of their own instead of clearing the whole target
+// first (a full-target clear goes through the graphics pipeline, which datacenter GPUs run on
+// a few units: docs/PERFORMANCE.md).
+std::vector<PixelRect> uncoveredRects(const std::vector<PixelRect>& rects, ivec2 target);
 
 // The slot under a point of the target in picture coordinates (top-down, as mouse positions)
 // and that point in the slot's own picture coordinates; nothing in a gap or outside.

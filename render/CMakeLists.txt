@@ -10,6 +10,7 @@ add_library(phasecast_render STATIC
   FrameRing.cpp
   GpuScene.cpp
   LayoutRenderer.cpp
+  FillPass.cpp
   LinePass.cpp
   RayCaster.cpp
   ReslicePass.cpp

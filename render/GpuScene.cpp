@@ -119,7 +119,7 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
         if (!v.sequence) continue;
         keepVolumes.insert(v.sequence.get());
         if (volumes_.count(v.sequence.get())) continue;
-        const auto& r = volumes_.emplace(v.sequence.get(), makeResidentVolume(v.sequence, budgetLeft)).first->second;
+        volumes_.emplace(v.sequence.get(), makeResidentVolume(v.sequence, budgetLeft));
         done += v.sequence->frameCount();
         if (progress) progress(done, total);
     }

@@ -10,8 +10,8 @@ using namespace fusion;
 
 namespace {
 // The colour of the gaps between views: dark gray, so that black backgrounds stay apart.
-constexpr std::uint8_t GapColour[4] = {48, 48, 52, 255};
-constexpr std::uint8_t EmptyColour[4] = {16, 16, 20, 255};
+constexpr FillPass::Rgba8 GapColour{48, 48, 52, 255};
+constexpr FillPass::Rgba8 EmptyColour{16, 16, 20, 255};
 
 bool viewable(const SceneFrame& frame, int planeLayer) {
     for (const PlaneAtPhase& p : frame.planes)
@@ -31,25 +31,25 @@ PlacedView LayoutRenderer::renderView(const Scene& scene, const SceneFrame& fram
     PlacedView placed{view, rect, std::nullopt};
     if (!view.spec.isSlice()) {
         caster_.march(scene, frame, gpu, target, rect);
-        if (markCursor_ && scene.workspace.crosshair) {
-            // The cursor's marker: 4 % of the reference volume's diagonal each way.
-            const WorldCursor cursor = scene.workspace.cursor.value_or(centredCursor(scene));
-            const auto [lo, hi] = sliceFitBounds(scene, frame);
-            lines_.draw(cursorMarker(scene.camera, rect.size, cursor, 0.04 * glm::length(hi - lo)),
-                        std::max(0.5, std::min(rect.size.x, rect.size.y) / 512.0), target, rect);
-        }
         return placed;
     }
     if (view.spec.kind == ViewKind::Plane && !viewable(frame, view.spec.plane)) {
         // The plane is hidden (or gone): an empty view rather than another plane's picture.
-        glClearTexSubImage(target.colour().id(), 0, rect.origin.x, rect.origin.y, 0, rect.size.x, rect.size.y, 1, GL_RGBA,
-                           GL_UNSIGNED_BYTE, EmptyColour);
+        fill_.fill({rect}, EmptyColour, target);
         return placed;
     }
     const SliceDrawing drawing = describeSlice(scene, frame, view, rect.size, seconds);
     reslice_.draw(scene, frame, gpu, drawing, target, rect);
     placed.geometry = drawing.geometry;
     return placed;
+}
+
+void LayoutRenderer::markCursor(const Scene& scene, const SceneFrame& frame, const gl::Framebuffer& target, ViewRect rect) {
+    // The cursor's marker: 4 % of the reference volume's diagonal each way.
+    const WorldCursor cursor = scene.workspace.cursor.value_or(centredCursor(scene));
+    const auto [lo, hi] = sliceFitBounds(scene, frame);
+    lines_.draw(cursorMarker(scene.camera, rect.size, cursor, 0.04 * glm::length(hi - lo)),
+                std::max(0.5, std::min(rect.size.x, rect.size.y) / 512.0), target, rect);
 }
 
 std::vector<PlacedView> LayoutRenderer::render(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
@@ -60,18 +60,21 @@ std::vector<PlacedView> LayoutRenderer::render(const Scene& scene, const SceneFr
 std::vector<PlacedView> LayoutRenderer::render(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
                                                const gl::Framebuffer& target, ViewRect area, double seconds) {
     const std::vector<ViewState> views = slotViews(scene.workspace, scene.planes.size());
-    std::vector<ViewRect> rects = layoutViewRects(scene.workspace.layout, area.size);
-    for (ViewRect& r : rects) r.origin += area.origin;
-    if (rects.size() > 1)
-        glClearTexSubImage(target.colour().id(), 0, area.origin.x, area.origin.y, 0, area.size.x, area.size.y, 1, GL_RGBA,
-                           GL_UNSIGNED_BYTE, GapColour);
-    // The 3D views mark the cursor only where slice views follow it.
-    markCursor_ = std::any_of(views.begin(), views.begin() + std::ptrdiff_t(std::min(views.size(), rects.size())),
-                              [](const ViewState& v) { return v.spec.isSlice(); });
+    const std::vector<PixelRect> cells = layoutRects(scene.workspace.layout, area.size);
+    // The gaps between the views, in passes of their own: every pixel of the area is written
+    // once, and the passes need no barrier between them (they write disjoint pixels).
+    std::vector<ViewRect> gaps;
+    for (const PixelRect& g : uncoveredRects(cells, area.size)) gaps.push_back({g.origin + area.origin, g.size});
+    fill_.fill(gaps, GapColour, target);
     std::vector<PlacedView> placed;
-    for (std::size_t i = 0; i < rects.size() && i < views.size(); ++i)
-        placed.push_back(renderView(scene, frame, gpu, views[i], target, rects[i], seconds));
-    markCursor_ = false;
+    for (std::size_t i = 0; i < cells.size() && i < views.size(); ++i)
+        placed.push_back(renderView(scene, frame, gpu, views[i], target, {cells[i].origin + area.origin, cells[i].size}, seconds));
+    // The 3D views mark the cursor only where slice views follow it; drawn after every view, so
+    // that the one barrier the marker needs (it draws over the march's pixels) comes last.
+    const bool followed = std::any_of(placed.begin(), placed.end(), [](const PlacedView& p) { return p.view.spec.isSlice(); });
+    if (followed && scene.workspace.crosshair)
+        for (const PlacedView& p : placed)
+            if (!p.view.spec.isSlice()) markCursor(scene, frame, target, p.rect);
     return placed;
 }
 

@@ -11,6 +11,7 @@
 
 #include "fusion/Image.h"
 #include "fusion/SliceDrawing.h"
+#include "render/FillPass.h"
 #include "render/GpuScene.h"
 #include "render/LinePass.h"
 #include "render/RayCaster.h"
@@ -59,10 +60,11 @@ public:
 
 private:
     const gl::Framebuffer& offscreen(ivec2 size);
+    void markCursor(const fusion::Scene& scene, const fusion::SceneFrame& frame, const gl::Framebuffer& target, ViewRect rect);
     RayCaster caster_;
     ReslicePass reslice_;
     LinePass lines_;
-    bool markCursor_ = false;  // while rendering a layout with slice views
+    FillPass fill_;
     std::unique_ptr<gl::Framebuffer> offscreen_;
 };
 

@@ -3,6 +3,7 @@
 #include "fusion/Workspace.h"
 
 #include "fusion/SceneFrame.h"
+#include "render/FillPass.h"
 #include "render/GpuScene.h"
 #include "render/LayoutRenderer.h"
 #include "render/gl/Framebuffer.h"
@@ -82,6 +83,16 @@ LayoutCost runLayoutBenchmark(const Scene& sceneIn, LayoutKind layout, ivec2 siz
         });
         cost.parts.push_back({views[i].spec.name(), rects[i].size, part.gpuMs, part.wallMs});
     }
+    render::FillPass fill;
+    std::vector<render::ViewRect> gaps;
+    for (const PixelRect& g : uncoveredRects(layoutRects(layout, size), size)) gaps.push_back({g.origin, g.size});
+    const Timing gapFill = medianMs(laidOut, frames, warmup, [&](const SceneFrame&) { fill.fill(gaps, {48, 48, 52, 255}, target); });
+    const std::uint8_t grey[4] = {48, 48, 52, 255};
+    const Timing clear = medianMs(laidOut, frames, warmup, [&](const SceneFrame&) {
+        glClearTexSubImage(target.colour().id(), 0, 0, 0, 0, size.x, size.y, 1, GL_RGBA, GL_UNSIGNED_BYTE, grey);
+    });
+    cost.gapsGpuMs = gapFill.gpuMs, cost.gapsWallMs = gapFill.wallMs;
+    cost.fullClearGpuMs = clear.gpuMs, cost.fullClearWallMs = clear.wallMs;
     cost.threeDGpuMs = threeD.gpuMs, cost.layoutGpuMs = all.gpuMs, cost.sliceGpuMs = slice.gpuMs;
     cost.threeDWallMs = threeD.wallMs, cost.layoutWallMs = all.wallMs, cost.sliceWallMs = slice.wallMs;
     return cost;
@@ -101,6 +112,10 @@ nlohmann::json LayoutCost::toJson() const {
             {"layoutOverThreeD", layoutRatio()},
             {"sliceOverThreeD", sliceRatio()},
             {"ratiosFrom", gpuTimed() ? "gpu" : "wall"},
+            {"gapsGpuMs", gapsGpuMs},
+            {"gapsWallMs", gapsWallMs},
+            {"fullClearGpuMs", fullClearGpuMs},
+            {"fullClearWallMs", fullClearWallMs},
             {"views", [&] {
                  nlohmann::json views = nlohmann::json::array();
                  for (const ViewPart& v : parts)
@@ -128,8 +143,13 @@ std::string LayoutCost::table() const {
         sumGpu += v.gpuMs, sumWall += v.wallMs;
     }
     if (!parts.empty()) {
-        std::snprintf(text, sizeof text, "  sum of the views  %8.3f  %8.3f  (the layout less this: gaps' clear, cursor marker)\n",
+        std::snprintf(text, sizeof text, "  sum of the views  %8.3f  %8.3f  (the layout less this: gaps' fill, cursor marker)\n",
                       sumGpu, sumWall);
+        table += text;
+        std::snprintf(text, sizeof text,
+                      "  gaps' fill        %8.3f  %8.3f  (compute passes over the gaps alone)\n"
+                      "  full clear        %8.3f  %8.3f  (glClearTexSubImage of the whole target alone: the layout before 2026-12-21)\n",
+                      gapsGpuMs, gapsWallMs, fullClearGpuMs, fullClearWallMs);
         table += text;
     }
     return table;

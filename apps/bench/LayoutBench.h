@@ -2,7 +2,9 @@
 // beating frame (the phase changes every frame, by rebinding resident textures) of the 3D view
 // alone, of layout L, and of one slice view (axial) alone, all at the same picture size; and
 // each view of layout L drawn alone into its own rectangle, so that the sum of the views can be
-// held against the whole layout (what is left is the gaps' clear and the cursor's marker).
+// held against the whole layout (what is left is the gaps' fill and the cursor's marker). Also
+// timed alone: the gaps' fill (render::FillPass), and a clear of the whole target through
+// glClearTexSubImage, what the layout did before 2026-12-21 (docs/PERFORMANCE.md).
 // The targets (issue 8): 2x2 <= 1.3 x the 3D view at 1920x1080; a slice view <= 5 % of it.
 #pragma once
 
@@ -26,6 +28,8 @@ struct LayoutCost {
     double threeDGpuMs = 0, layoutGpuMs = 0, sliceGpuMs = 0;
     double threeDWallMs = 0, layoutWallMs = 0, sliceWallMs = 0;  // up to glFinish, per frame
     std::vector<ViewPart> parts;  // the layout's views, each alone in its rectangle
+    double gapsGpuMs = 0, gapsWallMs = 0;            // the gaps' fill passes alone
+    double fullClearGpuMs = 0, fullClearWallMs = 0;  // glClearTexSubImage of the whole target alone
     // Ratios from GPU time where the driver times (a 3D view takes more than a microsecond),
     // else from wall time (llvmpipe's timer reads about 0).
     bool gpuTimed() const { return threeDGpuMs > 1e-3; }

@@ -2,7 +2,7 @@
 // needs only libepoxy, the GL loaders, zlib and libdeflate, for GPU machines that have none of
 // phasecast's other libraries.
 //   phasecast-gpu bench [FILE] [--size WxH] [--volume N] [--phases P] [--frames F] [--step S]
-//                       [--modes static,beating,reupload,streamed,beating-paced,streamed-paced] [--ceiling] [--fused] [--shading]
+//                       [--modes static,beating,reupload,streamed,beating-paced,streamed-paced] [--ceiling] [--fused [--without-mr]] [--shading]
 //                       [--no-skip] [--layout L] [--json FILE [--overwrite]]
 // FILE: a NIfTI, MetaImage or NRRD cine (io/VolumeFileReader.h), in the scene `phasecast render
 // FILE` draws (fusion/DefaultScene: its camera and transfer function); without it the phantom.
@@ -63,6 +63,11 @@ int main(int argc, char** argv) {
     int usVolume = 96;
     bench->add_flag("--fused", fused, "add two ultrasound planes and a 3D ultrasound sequence to the MR");
     auto* usOption = bench->add_option("--us-volume", usVolume, "voxels per axis of the 3D ultrasound")->check(CLI::Range(8, 512));
+    bool withoutMr = false;
+    bench->add_flag("--without-mr", withoutMr,
+                    "with --fused: the MR layer at opacity 0 (no brick of it occupied, so never fetched), the same step: "
+                    "what the ultrasound alone costs in the fused march")
+        ->needs("--fused");
     // The simulated ultrasound is placed on the phantom's heart: a file's heart is elsewhere.
     inputOption->excludes("--fused")->excludes(usOption);
     bool noSkip = false;
@@ -85,10 +90,13 @@ int main(int argc, char** argv) {
         std::string description;
         fusion::Scene scene = input.empty() ? bench::phantomMrScene(args.volume, args.phases) : fileScene(input, description);
         if (fused) scene = bench::withPhantomUltrasound(std::move(scene), usVolume);
+        // Opacity 0, not hidden: a hidden layer would no longer set the step (Scene::stepMm).
+        if (withoutMr) scene.volumes.front().opacity = 0.0;
         const auto t1 = std::chrono::steady_clock::now();
         if (input.empty())
             description = "phantom " + std::to_string(args.volume) + "^3 x " + std::to_string(args.phases) + " phases uint16" +
-                          (fused ? " + 2 US planes + 3D US " + std::to_string(usVolume) + "^3" : "");
+                          (fused ? " + 2 US planes + 3D US " + std::to_string(usVolume) + "^3" : "") +
+                          (withoutMr ? " (MR at opacity 0)" : "");
         // The input is read before the GL context is made: a bad file is exit 3 on any machine.
         auto context = render::HeadlessContext::create();
         render::requireGl45();

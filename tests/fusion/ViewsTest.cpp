@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace phasecast;
 using namespace phasecast::fusion;
 
@@ -251,4 +253,38 @@ TEST(Layout, RectanglesTileTheTargetAndSlotsAreFound) {
     EXPECT_EQ(r[0].origin.y + r[0].size.y, target.y);
     EXPECT_EQ(defaultLayoutViews(LayoutKind::TwoByTwo, 0)[1].kind, ViewKind::Axial);
     EXPECT_EQ(defaultLayoutViews(LayoutKind::PlaneCheck, 2)[1].kind, ViewKind::Plane);
+}
+
+// The gaps the layout renderer fills: with the views they cover every pixel of the target
+// exactly once (counted pixel by pixel, so an overlap or a hole fails), at odd and even sizes.
+TEST(Layout, GapsAndViewsCoverEveryPixelOnce) {
+    for (const ivec2 target : {ivec2{301, 200}, ivec2{1920, 1080}, ivec2{7, 5}, ivec2{2, 2}}) {
+        for (LayoutKind k : {LayoutKind::Single, LayoutKind::OneByTwo, LayoutKind::TwoByTwo, LayoutKind::OnePlusThree,
+                             LayoutKind::PlaneCheck}) {
+            const std::vector<PixelRect> views = layoutRects(k, target), gaps = uncoveredRects(views, target);
+            std::vector<int> cover(std::size_t(target.x) * target.y, 0);
+            const auto paint = [&](const PixelRect& r) {
+                for (int y = r.origin.y; y < r.origin.y + r.size.y; ++y)
+                    for (int x = r.origin.x; x < r.origin.x + r.size.x; ++x)
+                        if (x >= 0 && y >= 0 && x < target.x && y < target.y) ++cover[std::size_t(y) * target.x + x];
+            };
+            for (const PixelRect& r : gaps) {
+                EXPECT_GT(r.size.x, 0);
+                EXPECT_GT(r.size.y, 0);
+                paint(r);
+            }
+            for (const PixelRect& r : views) paint(r);
+            EXPECT_EQ(std::count(cover.begin(), cover.end(), 1), long(cover.size()))
+                << layoutName(k) << " at " << target.x << "x" << target.y;
+            if (k == LayoutKind::Single) {
+                EXPECT_TRUE(gaps.empty());
+            }
+        }
+    }
+    // 2x2 at full HD: the gaps are the two 2-pixel strips of the cross, a few bands of them.
+    const auto gaps = uncoveredRects(layoutRects(LayoutKind::TwoByTwo, {1920, 1080}), {1920, 1080});
+    long area = 0;
+    for (const PixelRect& r : gaps) area += long(r.size.x) * r.size.y;
+    EXPECT_EQ(area, 2L * 1080 + 2L * 1920 - 4);
+    EXPECT_LE(gaps.size(), 5u);
 }
