@@ -12,6 +12,7 @@ add_library(phasecast_render STATIC
   LayoutRenderer.cpp
   FillPass.cpp
   LinePass.cpp
+  TextureAccess.cpp
   RayCaster.cpp
   ReslicePass.cpp
   ShaderPreprocessor.cpp

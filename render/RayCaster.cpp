@@ -60,6 +60,9 @@ unsigned shadingMask(const Scene& scene, const SceneFrame& frame) {
 
 RayCaster::RayCaster() = default;
 
+void RayCaster::setTextureAccess(TextureAccess access) { access_.set(access); }
+TextureAccess RayCaster::textureAccess() { return access_.get(); }
+
 // GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS of the current context.
 static int computeSamplerLimit() {
     GLint units = 0;
@@ -78,7 +81,8 @@ static bool canSkip(const Scene& scene, const SceneFrame& frame, const GpuScene&
     return true;
 }
 
-std::vector<std::string> RayCaster::variantDefines(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu) {
+std::vector<std::string> RayCaster::variantDefines(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
+                                                   TextureAccess access) {
     std::vector<std::string> d;
     d.push_back("NUM_VOLUMES " + std::to_string(frame.volumes.size()));
     d.push_back("NUM_PLANES " + std::to_string(frame.planes.size()));
@@ -109,6 +113,12 @@ std::vector<std::string> RayCaster::variantDefines(const Scene& scene, const Sce
     const auto samplers = [&](bool skip) {
         return volumes * (1 + (blend ? 1 : 0) + (skip ? 1 : 0)) + (volumes > 0 ? 1 : 0) + planes * (blend ? 2 : 1);
     };
+    if (access == TextureAccess::Bindless) {
+        // Handles take no unit: every sampler the scene needs, and skipping always.
+        d.push_back("BINDLESS");
+        if (canSkip(scene, frame, gpu)) d.push_back("SKIP_EMPTY");
+        return d;
+    }
     const int limit = computeSamplerLimit();
     const bool skip = canSkip(scene, frame, gpu) && samplers(true) <= limit;
     if (samplers(skip) > limit)
@@ -128,7 +138,7 @@ const gl::Program& RayCaster::program(const std::vector<std::string>& defines) {
 }
 
 void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
-                            ViewRect rect) const {
+                            ViewRect rect, TextureAccess access) const {
     const double aspect = double(rect.size.x) / double(rect.size.y);
     const RayBasis rays = scene.camera.rayBasis(aspect);
     const double step = scene.stepMm();
@@ -147,15 +157,15 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
         const VolumeAtPhase& v = frame.volumes[i];
         const VolumeLayer& layer = scene.volumes[v.layer];
         const FrameView a = gpu.volumeFrame(layer, v.frames.a), b = gpu.volumeFrame(layer, v.frames.b);
-        a.texture->bind(GLuint(PC_UNIT_VOLUME_A + i));
-        b.texture->bind(GLuint(PC_UNIT_VOLUME_B + i));
+        useTexture(p, access, at("uVolumeA", i), GLuint(PC_UNIT_VOLUME_A + i), *a.texture);
+        useTexture(p, access, at("uVolumeB", i), GLuint(PC_UNIT_VOLUME_B + i), *b.texture);
         p.set(at("uTextureFromWorld", i), glm::mat4(v.textureFromWorld));
         p.set(at("uTfFromTexel", i), glm::vec2(transferFromTexel(layer)));
         p.set(at("uVolumeBlend", i), float(v.frames.weight));
         p.set(at("uTransferRow", i), (float(v.layer) + 0.5f) / float(PC_MAX_VOLUMES));
         if (const gl::Texture& occupancy = gpu.occupancy(v.layer)) {
             const ivec3 bricks = gpu.bricks(v.layer);
-            occupancy.bind(GLuint(PC_UNIT_OCCUPANCY + i));
+            useTexture(p, access, at("uOccupancy", i), GLuint(PC_UNIT_OCCUPANCY + i), occupancy);
             const glm::vec3 brickVoxels(gpu.brickVoxels(v.layer));
             p.set(at("uBrickScale", i), glm::vec3(layer.sequence->geometry.dims) / brickVoxels);
             p.set(at("uBrickOffset", i), 0.5f / brickVoxels);
@@ -173,13 +183,13 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
         }
         p.set(at("uUnitStepsPerStep", i), float(layer.transferFunction.unitDistanceMm / step));
     }
-    gpu.transferFunctions().bind(PC_UNIT_TRANSFER);
+    useTexture(p, access, "uTransfer", PC_UNIT_TRANSFER, gpu.transferFunctions());
     for (std::size_t i = 0; i < frame.planes.size(); ++i) {
         const PlaneAtPhase& pl = frame.planes[i];
         const PlaneLayer& layer = scene.planes[pl.layer];
         const ResidentSequence& resident = gpu.plane(layer);
-        resident.frame(pl.frames.a).bind(GLuint(PC_UNIT_PLANE_A + i));
-        resident.frame(pl.frames.b).bind(GLuint(PC_UNIT_PLANE_B + i));
+        useTexture(p, access, at("uPlaneA", i), GLuint(PC_UNIT_PLANE_A + i), resident.frame(pl.frames.a));
+        useTexture(p, access, at("uPlaneB", i), GLuint(PC_UNIT_PLANE_B + i), resident.frame(pl.frames.b));
         p.set(at("uPlaneFromWorld", i), glm::mat4(planeFromWorld(pl.worldFromTexture)));
         p.set(at("uPlaneWindow", i), glm::vec2(planeWindowTransform(layer)));
         p.set(at("uPlaneOpacity", i), float(layer.opacity));
@@ -228,8 +238,9 @@ void RayCaster::setShadingUniforms(const gl::Program& p, const Scene& scene, con
 
 void RayCaster::march(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, const gl::Framebuffer& target,
                       ViewRect rect) {
-    const gl::Program& p = program(variantDefines(scene, frame, gpu));
-    setUniforms(p, scene, frame, gpu, rect);
+    const TextureAccess access = textureAccess();
+    const gl::Program& p = program(variantDefines(scene, frame, gpu, access));
+    setUniforms(p, scene, frame, gpu, rect, access);
     target.bindAsImage(PC_IMAGE_OUTPUT);
     p.dispatchCovering(rect.size);
 }
@@ -265,11 +276,12 @@ RayCaster::MarchCounts RayCaster::countMarch(const Scene& scene, const SceneFram
     if (!counters_) counters_ = gl::Buffer::create(sizeof counts);
     counters_.write(counts, sizeof counts);
     counters_.bindStorage(PC_BUFFER_COUNTERS);
-    std::vector<std::string> defines = variantDefines(scene, frame, gpu);
+    const TextureAccess access = textureAccess();
+    std::vector<std::string> defines = variantDefines(scene, frame, gpu, access);
     defines.push_back("COUNT_SAMPLES");
     const gl::Program& p = program(defines);
     const gl::Framebuffer& target = offscreen(size);
-    setUniforms(p, scene, frame, gpu, {{0, 0}, size});
+    setUniforms(p, scene, frame, gpu, {{0, 0}, size}, access);
     target.bindAsImage(PC_IMAGE_OUTPUT);
     p.dispatchCovering(size);
     counters_.read(counts, sizeof counts);

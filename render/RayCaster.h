@@ -7,6 +7,7 @@
 #include "fusion/Image.h"
 #include "fusion/SceneFrame.h"
 #include "render/GpuScene.h"
+#include "render/TextureAccess.h"
 #include "render/ViewRect.h"
 #include "render/gl/Buffer.h"
 #include "render/gl/Framebuffer.h"
@@ -47,14 +48,20 @@ public:
     };
     MarchCounts countMarch(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu, ivec2 size);
 
-    // The #defines of the variant a scene frame needs.
+    // The #defines of the variant a scene frame needs; with texture units, the scene's samplers
+    // are checked against the driver's limit (ContextError beyond it).
     static std::vector<std::string> variantDefines(const fusion::Scene& scene, const fusion::SceneFrame& frame,
-                                                   const GpuScene& gpu);
+                                                   const GpuScene& gpu, TextureAccess access = TextureAccess::Units);
+
+    // Units or bindless handles (render/TextureAccess.h): preferredTextureAccess() unless set.
+    // Bindless needs GL_ARB_bindless_texture (ContextError without it).
+    void setTextureAccess(TextureAccess access);
+    TextureAccess textureAccess();
 
 private:
     const gl::Program& program(const std::vector<std::string>& defines);
     void setUniforms(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame,
-                     const GpuScene& gpu, ViewRect rect) const;
+                     const GpuScene& gpu, ViewRect rect, TextureAccess access) const;
     static void setClipUniforms(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame);
     static void setShadingUniforms(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame,
                                    const dvec3& forward);
@@ -62,6 +69,7 @@ private:
     std::map<std::string, gl::Program> programs_;
     std::unique_ptr<gl::Framebuffer> offscreen_;
     gl::Buffer counters_;
+    TextureAccessChoice access_;
 };
 
 }  // namespace phasecast::render

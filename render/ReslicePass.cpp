@@ -32,7 +32,11 @@ bool blends(const Scene& scene, const SceneFrame& frame, const SliceDrawing& d) 
 }
 }  // namespace
 
-std::vector<std::string> ReslicePass::variantDefines(const Scene& scene, const SceneFrame& frame, const SliceDrawing& d) {
+void ReslicePass::setTextureAccess(TextureAccess access) { access_.set(access); }
+TextureAccess ReslicePass::textureAccess() { return access_.get(); }
+
+std::vector<std::string> ReslicePass::variantDefines(const Scene& scene, const SceneFrame& frame, const SliceDrawing& d,
+                                                     TextureAccess access) {
     std::vector<std::string> defines{"NUM_VOLUMES " + std::to_string(d.volumes.size())};
     if (!d.volumes.empty()) {
         std::string modes;
@@ -44,6 +48,7 @@ std::vector<std::string> ReslicePass::variantDefines(const Scene& scene, const S
         defines.push_back("PLANE_MODE " + std::to_string(int(d.plane->style.mode)));
     }
     if (blends(scene, frame, d)) defines.push_back("TEMPORAL_BLEND");
+    if (access == TextureAccess::Bindless) defines.push_back("BINDLESS");
     return defines;
 }
 
@@ -59,7 +64,8 @@ void ReslicePass::draw(const Scene& scene, const SceneFrame& frame, const GpuSce
                        const gl::Framebuffer& target, ViewRect rect) {
     if (d.geometry.size != rect.size) throw std::invalid_argument("reslice: the drawing was made for another size");
     if (d.volumes.size() > PC_MAX_VOLUMES) throw std::invalid_argument("reslice: too many volumes");
-    const gl::Program& p = program(variantDefines(scene, frame, d));
+    const TextureAccess access = textureAccess();
+    const gl::Program& p = program(variantDefines(scene, frame, d, access));
     const SliceGeometry& g = d.geometry;
     glProgramUniform2i(p.id(), p.location("uViewport"), rect.size.x, rect.size.y);
     glProgramUniform2i(p.id(), p.location("uViewportOrigin"), rect.origin.x, rect.origin.y);
@@ -80,8 +86,8 @@ void ReslicePass::draw(const Scene& scene, const SceneFrame& frame, const GpuSce
         const VolumeAtPhase& at_ = frame.volumes[v.inFrame];
         const VolumeLayer& layer = scene.volumes[at_.layer];
         // Through volumeFrame: a frame still arriving (or streaming) is drawn from the nearest in.
-        gpu.volumeFrame(layer, at_.frames.a).texture->bind(GLuint(PC_UNIT_VOLUME_A + i));
-        gpu.volumeFrame(layer, at_.frames.b).texture->bind(GLuint(PC_UNIT_VOLUME_B + i));
+        useTexture(p, access, at("uVolumeA", i), GLuint(PC_UNIT_VOLUME_A + i), *gpu.volumeFrame(layer, at_.frames.a).texture);
+        useTexture(p, access, at("uVolumeB", i), GLuint(PC_UNIT_VOLUME_B + i), *gpu.volumeFrame(layer, at_.frames.b).texture);
         p.set(at("uTextureFromWorld", i), glm::mat4(at_.textureFromWorld));
         p.set(at("uVolumeWindow", i), windowFromTexel(*layer.sequence, v.windowLo, v.windowHi));
         p.set(at("uVolumeColourMap", i), int(v.style.colorMap));
@@ -93,8 +99,8 @@ void ReslicePass::draw(const Scene& scene, const SceneFrame& frame, const GpuSce
         const PlaneAtPhase& pl = frame.planes[d.plane->inFrame];
         const PlaneLayer& layer = scene.planes[pl.layer];
         const ResidentSequence& resident = gpu.plane(layer);
-        resident.frame(pl.frames.a).bind(GLuint(PC_UNIT_PLANE_A));
-        resident.frame(pl.frames.b).bind(GLuint(PC_UNIT_PLANE_B));
+        useTexture(p, access, "uPlaneA", PC_UNIT_PLANE_A, resident.frame(pl.frames.a));
+        useTexture(p, access, "uPlaneB", PC_UNIT_PLANE_B, resident.frame(pl.frames.b));
         p.set("uPlaneFromWorld", glm::mat4(planeFromWorld(pl.worldFromTexture)));
         p.set("uPlaneWindow", glm::vec2(planeWindowTransform(layer)));
         p.set("uPlaneColourMap", layer.images->components >= 3 ? -1 : int(layer.colorMap));

@@ -8,6 +8,7 @@
 
 #include "fusion/SliceDrawing.h"
 #include "render/GpuScene.h"
+#include "render/TextureAccess.h"
 #include "render/ViewRect.h"
 #include "render/gl/Framebuffer.h"
 #include "render/gl/Program.h"
@@ -25,11 +26,17 @@ public:
               const fusion::SliceDrawing& drawing, const gl::Framebuffer& target, ViewRect rect);
 
     static std::vector<std::string> variantDefines(const fusion::Scene& scene, const fusion::SceneFrame& frame,
-                                                   const fusion::SliceDrawing& drawing);
+                                                   const fusion::SliceDrawing& drawing,
+                                                   TextureAccess access = TextureAccess::Units);
+
+    // As RayCaster's: units or bindless handles, preferredTextureAccess() unless set.
+    void setTextureAccess(TextureAccess access);
+    TextureAccess textureAccess();
 
 private:
     const gl::Program& program(const std::vector<std::string>& defines);
     std::map<std::string, gl::Program> programs_;
+    TextureAccessChoice access_;
 };
 
 }  // namespace phasecast::render

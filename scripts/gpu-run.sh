@@ -6,7 +6,8 @@
 #   3. phasecast-gpu bench --no-skip (static, beating), --fused (static, beating),
 #      --fused --no-skip (static), --fused --without-mr (static: the ultrasound's own work in the
 #      fused march), --shading and --layout 2x2: what empty-space skipping, the ultrasound
-#      layers, gradient shading and the review layout cost;
+#      layers, gradient shading and the review layout cost; static and beating, MR alone and
+#      fused, with PHASECAST_TEXTURE_UNITS=1 (texture units instead of bindless handles);
 #   4. phasecast-gpu bench .bundle/acdc/<largest patient>_4d.nii.gz --modes static,beating: a
 #      real ACDC cine in the scene `phasecast render` draws of it (skipped without .bundle/acdc);
 #   5. phasecast-vtk-peer bench --peer vtk: vtk-static, vtk-swapped, and the PSNR of VTK's
@@ -21,17 +22,17 @@
 # step's start and end time), gpu-tests.log, gpu-clocks.csv (SM/memory clocks, power and
 # utilisation every 200 ms, where nvidia-smi is), phasecast-frame0.png, vtk-frame0.png.
 # Each step has its own time limit (TEST_LIMIT_S, BENCH_LIMIT_S, ACDC_LIMIT_S seconds), together
-# 2 x 50 + 11 x 40 + 30 = 570 s, under the device tool's 10 minutes, so that a hung step still
+# 2 x 50 + 13 x 35 + 30 = 585 s, under the device tool's 10 minutes, so that a hung step still
 # leaves the others' files (a whole run takes about 2.5 minutes). (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
 # 1920x1080 take seconds.)
 # STEPS (comma-separated, default all): run only these of tests, phasecast, noskip, fused,
-# fusednoskip, fusedwithoutmr, shading, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk (when device time is
+# fusednoskip, fusedwithoutmr, shading, units, unitsfused, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk (when device time is
 # short); the others report null.
 # Usage: [STEPS=a,b] bash scripts/gpu-run.sh [bench arguments...]
 set -u
 OUT=${OUT:-/tmp/out}
 TEST_LIMIT_S=${TEST_LIMIT_S:-50}
-BENCH_LIMIT_S=${BENCH_LIMIT_S:-40}
+BENCH_LIMIT_S=${BENCH_LIMIT_S:-35}
 ACDC_LIMIT_S=${ACDC_LIMIT_S:-30}
 mkdir -p "$OUT"
 STEPS=${STEPS:-all}
@@ -102,6 +103,9 @@ bench fused phasecast-gpu --fused --modes static,beating "$@"
 bench fusednoskip phasecast-gpu --fused --no-skip --modes static "$@"
 bench fusedwithoutmr phasecast-gpu --fused --without-mr --modes static "$@"
 bench shading phasecast-gpu --shading --modes static,beating "$@"
+# The same march through texture units instead of bindless handles (render/TextureAccess.h).
+PHASECAST_TEXTURE_UNITS=1 bench units phasecast-gpu --modes static,beating "$@"
+PHASECAST_TEXTURE_UNITS=1 bench unitsfused phasecast-gpu --fused --modes static,beating "$@"
 bench layout phasecast-gpu --layout 2x2 "$@"
 acdc=$(ls .bundle/acdc/*_4d.nii.gz 2>/dev/null | head -1)
 if [ -n "$acdc" ]; then
@@ -141,7 +145,7 @@ fi
   printf '{\n"machine": {"date": "%s", "gpu": "%s", "arguments": "%s"},\n' "$(date -u +%Y-%m-%dT%H:%MZ)" \
     "$(echo "$gpu" | tr -d '"')" "$(echo "$*" | tr -d '"')"
   sep=""
-  for pair in phasecast:phasecast noskip:noskip fused:fused fusedNoskip:fusednoskip fusedWithoutMr:fusedwithoutmr shading:shading \
+  for pair in phasecast:phasecast noskip:noskip fused:fused fusedNoskip:fusednoskip fusedWithoutMr:fusedwithoutmr shading:shading units:units unitsFused:unitsfused \
               layout2x2:layout acdc:acdc vtk:vtk zoomed:zoomed zoomedFused:zoomedfused zoomedVtk:zoomedvtk; do
     printf '%s"%s": %s' "$sep" "${pair%%:*}" "$(cat "/tmp/pc-${pair#*:}.json" 2>/dev/null || echo null)"
     sep=$',\n'

@@ -18,6 +18,16 @@
 
 #define PC_UNIT_OCCUPANCY 25  /* PC_MAX_VOLUMES units: brick occupancy, frames stacked in z */
 
+/* Samplers are bound to the units above, or, with BINDLESS (where the driver has
+   GL_ARB_bindless_texture: render/TextureAccess.h), set as 64-bit texture handles, with no
+   unit limit. GLSL only: the first include of this file comes before any declaration. */
+#if defined(BINDLESS) && !defined(__cplusplus)
+#extension GL_ARB_bindless_texture : require
+#define PC_SAMPLER(unit) layout(bindless_sampler)
+#else
+#define PC_SAMPLER(unit) layout(binding = unit)
+#endif
+
 #define PC_IMAGE_OUTPUT 0     /* image unit: the RGBA8 picture a compute pass writes */
 #define PC_BUFFER_COUNTERS 0  /* shader storage: work counters (samples taken), COUNT_SAMPLES */
 #define PC_TILE_X 8           /* compute work-group size of the per-pixel passes */

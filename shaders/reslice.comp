@@ -61,9 +61,9 @@ vec3 overlay(int mode, vec3 below, vec3 c, float cover, float opacity, int map, 
 }
 
 #if NUM_VOLUMES > 0
-layout(binding = PC_UNIT_VOLUME_A) uniform sampler3D uVolumeA[NUM_VOLUMES];
+PC_SAMPLER(PC_UNIT_VOLUME_A) uniform sampler3D uVolumeA[NUM_VOLUMES];
 #ifdef TEMPORAL_BLEND
-layout(binding = PC_UNIT_VOLUME_B) uniform sampler3D uVolumeB[NUM_VOLUMES];
+PC_SAMPLER(PC_UNIT_VOLUME_B) uniform sampler3D uVolumeB[NUM_VOLUMES];
 uniform float uVolumeBlend[NUM_VOLUMES];
 #endif
 uniform mat4 uTextureFromWorld[NUM_VOLUMES];
@@ -87,9 +87,9 @@ bool volumeGray(int i, vec3 world, out float g) {
 #endif
 
 #ifdef PLANE_OVERLAY
-layout(binding = PC_UNIT_PLANE_A) uniform sampler2D uPlaneA;
+PC_SAMPLER(PC_UNIT_PLANE_A) uniform sampler2D uPlaneA;
 #ifdef TEMPORAL_BLEND
-layout(binding = PC_UNIT_PLANE_B) uniform sampler2D uPlaneB;
+PC_SAMPLER(PC_UNIT_PLANE_B) uniform sampler2D uPlaneB;
 uniform float uPlaneBlend;
 #endif
 uniform mat4 uPlaneFromWorld;

@@ -66,6 +66,7 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
 
     render::gl::Framebuffer target(o.size.x, o.size.y);
     render::RayCaster caster;
+    report.textureAccess = caster.textureAccess() == render::TextureAccess::Bindless ? "bindless handles" : "texture units";
     std::vector<render::gl::TimerQuery> queries;
     for (int i = 0; i < o.frames; ++i) queries.push_back(render::gl::TimerQuery::create());
 
@@ -185,6 +186,7 @@ nlohmann::json BenchReport::toJson() const {
     j["glVersion"] = version;
     j["context"] = context;
     j["drawnBy"] = peer.empty() ? "phasecast" : peer;
+    if (!textureAccess.empty()) j["textureAccess"] = textureAccess;
     if (!input.empty()) j["input"] = input;
     j["size"] = {size.x, size.y};
     j["gpuTextureBytes"] = gpuBytes;
@@ -227,6 +229,7 @@ std::string BenchReport::table() const {
     std::ostringstream s;
     s << "renderer: " << renderer << " (" << version << ")\n";
     if (!peer.empty()) s << "drawn by: " << peer << "\n";
+    if (!textureAccess.empty()) s << "textures: " << textureAccess << "\n";
     s << "size " << size.x << "x" << size.y << ", step " << stepMm << " mm, ";
     if (gpuBytes > 0) s << "textures " << (gpuBytes >> 20) << " MiB, ";
     s << samplesPerFrame / 1e6 << " M volume samples/frame before early termination\n";

@@ -64,6 +64,7 @@ struct ModeResult {
 
 struct BenchReport {
     std::string renderer, version, context;
+    std::string textureAccess;  // "bindless handles" or "texture units" (render/TextureAccess.h); phasecast only
     std::string input;  // what was benched ("phantom 256^3 x 20 phases uint16", a file's name and grid)
     std::string peer;  // what drew the pictures when not phasecast (the VTK peer); empty for ours
     ivec2 size{0, 0};

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace phasecast::render::gl {
 
@@ -44,6 +45,33 @@ Texture::Texture(GLenum target, GLenum internalFormat, int w, int h, int d) : ta
     if (error == GL_OUT_OF_MEMORY)
         throw render::ContextError("out of GPU memory allocating a texture of " + std::to_string(bytes_ >> 20) + " MiB");
     if (error != GL_NO_ERROR) throw render::ContextError("texture storage failed (GL error 0x" + std::to_string(error) + ")");
+}
+
+Texture::~Texture() {
+    if (handle_) glMakeTextureHandleNonResidentARB(handle_);
+}
+
+Texture::Texture(Texture&& o) noexcept
+    : object_(std::move(o.object_)), target_(o.target_), w_(o.w_), h_(o.h_), d_(o.d_), bytes_(o.bytes_),
+      handle_(std::exchange(o.handle_, 0)) {}
+
+Texture& Texture::operator=(Texture&& o) noexcept {
+    if (this != &o) {
+        if (handle_) glMakeTextureHandleNonResidentARB(handle_);
+        object_ = std::move(o.object_);
+        target_ = o.target_, w_ = o.w_, h_ = o.h_, d_ = o.d_, bytes_ = o.bytes_;
+        handle_ = std::exchange(o.handle_, 0);
+    }
+    return *this;
+}
+
+GLuint64 Texture::residentHandle() const {
+    if (!handle_ && object_) {
+        handle_ = glGetTextureHandleARB(id());
+        if (!handle_) throw render::ContextError("no bindless handle for a texture (GL_ARB_bindless_texture)");
+        glMakeTextureHandleResidentARB(handle_);
+    }
+    return handle_;
 }
 
 Texture Texture::create1D(GLenum f, int w) { return Texture(GL_TEXTURE_1D, f, w, 1, 1); }

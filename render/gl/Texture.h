@@ -13,6 +13,9 @@ class Buffer;
 class Texture {
 public:
     Texture() = default;
+    ~Texture();
+    Texture(Texture&& other) noexcept;
+    Texture& operator=(Texture&& other) noexcept;
     static Texture create1D(GLenum internalFormat, int width);
     static Texture create2D(GLenum internalFormat, int width, int height);
     static Texture create3D(GLenum internalFormat, int width, int height, int depth);
@@ -29,6 +32,10 @@ public:
     void setLinearClamp();
     void setNearestClamp();
     void bind(GLuint unit) const { glBindTextureUnit(unit, object_.id()); }
+    // The texture's bindless handle (GL_ARB_bindless_texture), made resident on first use and
+    // non-resident when the texture goes. Its sampling state is fixed from then on: set the
+    // filtering first.
+    GLuint64 residentHandle() const;
 
     GLuint id() const { return object_.id(); }
     explicit operator bool() const { return bool(object_); }
@@ -43,6 +50,7 @@ private:
     GLenum target_ = 0;
     int w_ = 0, h_ = 0, d_ = 0;
     std::size_t bytes_ = 0;
+    mutable GLuint64 handle_ = 0;
 };
 
 // Bytes per texel of the sized internal formats phasecast uses.

@@ -6,12 +6,12 @@
 #include "bindings.glsl"
 
 #if NUM_PLANES > 0
-layout(binding = PC_UNIT_PLANE_A) uniform sampler2D uPlaneA[NUM_PLANES];
+PC_SAMPLER(PC_UNIT_PLANE_A) uniform sampler2D uPlaneA[NUM_PLANES];
 #ifdef TEMPORAL_BLEND
 #ifndef PLANE_BLEND_MASK
 #define PLANE_BLEND_MASK 0xffu  /* bit i: plane i blends its two frames */
 #endif
-layout(binding = PC_UNIT_PLANE_B) uniform sampler2D uPlaneB[NUM_PLANES];
+PC_SAMPLER(PC_UNIT_PLANE_B) uniform sampler2D uPlaneB[NUM_PLANES];
 uniform float uPlaneBlend[NUM_PLANES];
 #endif
 uniform mat4 uPlaneFromWorld[NUM_PLANES];

@@ -10,7 +10,7 @@
 #include "bindings.glsl"
 
 #if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
-layout(binding = PC_UNIT_OCCUPANCY) uniform sampler3D uOccupancy[NUM_VOLUMES];
+PC_SAMPLER(PC_UNIT_OCCUPANCY) uniform sampler3D uOccupancy[NUM_VOLUMES];
 uniform vec3 uBrickScale[NUM_VOLUMES];   // bricks per texture unit: dims / brick voxels
 uniform vec3 uBrickOffset[NUM_VOLUMES];  // 0.5 / brick voxels: brick = tc * scale - offset
 uniform ivec3 uBricks[NUM_VOLUMES];

@@ -9,15 +9,15 @@
 #include "bindings.glsl"
 
 #if NUM_VOLUMES > 0
-layout(binding = PC_UNIT_VOLUME_A) uniform sampler3D uVolumeA[NUM_VOLUMES];
+PC_SAMPLER(PC_UNIT_VOLUME_A) uniform sampler3D uVolumeA[NUM_VOLUMES];
 #ifdef TEMPORAL_BLEND
 #ifndef VOLUME_BLEND_MASK
 #define VOLUME_BLEND_MASK 0xffu  /* bit i: volume i blends its two frames */
 #endif
-layout(binding = PC_UNIT_VOLUME_B) uniform sampler3D uVolumeB[NUM_VOLUMES];
+PC_SAMPLER(PC_UNIT_VOLUME_B) uniform sampler3D uVolumeB[NUM_VOLUMES];
 uniform float uVolumeBlend[NUM_VOLUMES];
 #endif
-layout(binding = PC_UNIT_TRANSFER) uniform sampler2D uTransfer;
+PC_SAMPLER(PC_UNIT_TRANSFER) uniform sampler2D uTransfer;
 uniform mat4 uTextureFromWorld[NUM_VOLUMES];
 uniform vec2 uTfFromTexel[NUM_VOLUMES];  // transfer coordinate = texel * x + y
 uniform float uTransferRow[NUM_VOLUMES];  // texture row of the layer's transfer function
