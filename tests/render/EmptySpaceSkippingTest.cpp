@@ -4,6 +4,7 @@
 // must cut them (>= 2x on the phantom at its default transfer function) while the picture
 // stays within 50 dB of the unskipped one and within the usual bound of the reference.
 #include "support/GlFixture.h"
+#include "support/PhantomScene.h"
 #include "support/ImageCompare.h"
 #include "support/SkipComparison.h"
 
@@ -24,14 +25,7 @@ namespace {
 
 const ivec2 Size{128, 128};
 
-fusion::Scene phantomScene() {
-    fusion::PhantomOptions o;
-    o.size = 64;
-    o.phases = 3;
-    fusion::Scene scene = fusion::sceneForVolume(std::make_shared<fusion::VolumeSequence>(fusion::makeHeartPhantom(o)));
-    scene.camera.zoom(1.5);
-    return scene;
-}
+fusion::Scene phantomScene() { return test::phantomScene(64, 3, 1.5); }
 
 class EmptySpaceSkipping : public test::GlTest {};
 

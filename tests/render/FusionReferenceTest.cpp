@@ -3,6 +3,7 @@
 // modes, a clipped fusion view, temporal blending, colour planes. Each >= 40 dB, and the
 // configurations must differ from each other where they should (a plane's depth shows).
 #include "support/GlFixture.h"
+#include "support/PhantomScene.h"
 #include "support/ImageCompare.h"
 #include "support/SyntheticVolumes.h"
 
@@ -24,13 +25,7 @@ const ivec2 Size{112, 96};
 class FusionReference : public test::GlTest {
 protected:
     static fusion::Scene baseScene(int phases = 1) {
-        fusion::PhantomOptions o;
-        o.size = 48;
-        o.phases = phases;
-        auto mr = std::make_shared<fusion::VolumeSequence>(fusion::makeHeartPhantom(o));
-        fusion::Scene scene = fusion::sceneForVolume(mr);
-        scene.camera.zoom(1.6);
-        return scene;
+        return test::phantomScene(48, phases, 1.6);
     }
     // A plane facing the camera (the default anterior camera looks along +y), at depth y.
     static fusion::PlaneLayer facingPlane(double y, int frames = 1, bool colour = false) {

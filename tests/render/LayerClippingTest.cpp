@@ -2,6 +2,7 @@
 // plane's pixels are exactly those of the plane drawn alone, while a scene-wide clip at the same
 // place would have cut the plane away; the MR's own crop box and clip planes match the reference.
 #include "support/GlFixture.h"
+#include "support/PhantomScene.h"
 #include "support/ReferenceMatch.h"
 #include "support/SyntheticVolumes.h"
 
@@ -16,11 +17,7 @@ const ivec2 Size{112, 96};
 const dvec3 Blue(0.0, 0.0, 1.0);
 
 fusion::Scene fusedScene() {
-    fusion::PhantomOptions o;
-    o.size = 48;
-    o.phases = 1;
-    fusion::Scene scene = fusion::sceneForVolume(std::make_shared<fusion::VolumeSequence>(fusion::makeHeartPhantom(o)));
-    scene.camera.zoom(1.6);
+    fusion::Scene scene = test::phantomScene(48, 1, 1.6);
     scene.render.background = Blue;
     // An opaque plane through the heart, facing the default anterior camera (which looks along +y).
     fusion::PlaneLayer plane;

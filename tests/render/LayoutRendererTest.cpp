@@ -4,6 +4,7 @@
 // a hidden plane is one flat colour. (The gaps and empty views are compute fills, not clears:
 // docs/PERFORMANCE.md.)
 #include "support/GlFixture.h"
+#include "support/PhantomScene.h"
 
 #include "fusion/DefaultScene.h"
 #include "fusion/Layout.h"
@@ -24,13 +25,6 @@ class LayoutRendering : public test::GlTest {};
 
 const ivec2 Size{301, 200};  // odd: the gaps are not symmetric
 
-fusion::Scene phantomScene() {
-    fusion::PhantomOptions o;
-    o.size = 48;
-    o.phases = 2;
-    return fusion::sceneForVolume(std::make_shared<fusion::VolumeSequence>(fusion::makeHeartPhantom(o)));
-}
-
 bool pixelIs(const fusion::RgbaImage& image, int x, int y, const std::uint8_t (&rgba)[4]) {
     return std::memcmp(image.at(x, y), rgba, 4) == 0;
 }
@@ -48,7 +42,7 @@ int differingPixels(const fusion::RgbaImage& layout, const fusion::PixelRect& r,
 }  // namespace
 
 TEST_F(LayoutRendering, GapsAreFilledAndEveryViewIsItsOwnPicture) {
-    fusion::Scene scene = phantomScene();
+    fusion::Scene scene = test::phantomScene(48, 2);
     scene.workspace.layout = fusion::LayoutKind::TwoByTwo;
     render::GpuScene gpu;
     gpu.sync(scene);
@@ -87,7 +81,7 @@ TEST_F(LayoutRendering, GapsAreFilledAndEveryViewIsItsOwnPicture) {
 }
 
 TEST_F(LayoutRendering, AHiddenPlanesViewIsEmpty) {
-    fusion::Scene scene = phantomScene();
+    fusion::Scene scene = test::phantomScene(48, 2);
     scene.planes.push_back(fusion::phantomPlaneLayer(
         "apical 4-chamber", fusion::simulatePhantomView(fusion::phantomApicalFourChamber(0.6, 64), 2, fusion::SpeckleOptions{})));
     scene.planes.back().visible = false;

@@ -2,6 +2,7 @@
 // the projected pixel is the transfer function at the ray's extreme with the layer's own opacity
 // (the table's step correction undone), whatever the step.
 #include "support/GlFixture.h"
+#include "support/PhantomScene.h"
 #include "support/ReferenceMatch.h"
 #include "support/SyntheticVolumes.h"
 
@@ -16,12 +17,7 @@ const ivec2 Size{112, 112};
 const dvec3 Centre(2.0, -3.0, 1.0);  // obliqueGeometry() is centred here
 
 fusion::Scene phantomScene() {
-    fusion::PhantomOptions o;
-    o.size = 56;
-    o.phases = 1;
-    fusion::Scene scene = fusion::sceneForVolume(std::make_shared<fusion::VolumeSequence>(fusion::makeHeartPhantom(o)));
-    scene.camera.zoom(1.6);
-    return scene;
+    return test::phantomScene(56, 1, 1.6);
 }
 
 // Opaque grey: colour = value, opacity 1 (so the projected pixel is the value itself).

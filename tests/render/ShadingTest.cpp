@@ -4,6 +4,7 @@
 // the brightness is symmetric about the ball's centre whatever the grid, and ambient alone scales
 // the unshaded picture exactly.
 #include "support/GlFixture.h"
+#include "support/PhantomScene.h"
 #include "support/ReferenceMatch.h"
 #include "support/SyntheticVolumes.h"
 
@@ -63,11 +64,7 @@ class Shading : public test::GlTest {};
 }  // namespace
 
 TEST_F(Shading, PhantomMatchesTheReference) {
-    fusion::PhantomOptions o;
-    o.size = 64;
-    o.phases = 1;
-    fusion::Scene scene = fusion::sceneForVolume(std::make_shared<fusion::VolumeSequence>(fusion::makeHeartPhantom(o)));
-    scene.camera.zoom(1.8);
+    fusion::Scene scene = test::phantomScene(64, 1, 1.8);
     scene.volumes[0].shading = lit(0.3, 0.7, 0.4);
     test::expectReferenceMatch(scene, 0.0, Size, "shaded-phantom");
 }
