@@ -60,6 +60,13 @@ unsigned shadingMask(const Scene& scene, const SceneFrame& frame) {
 
 RayCaster::RayCaster() = default;
 
+std::vector<std::string> RayCaster::marchDefines(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
+                                                 TextureAccess access) const {
+    std::vector<std::string> d = variantDefines(scene, frame, gpu, access);
+    if (pairedSteps_) d.push_back("PAIRED_STEPS");
+    return d;
+}
+
 void RayCaster::setTextureAccess(TextureAccess access) { access_.set(access); }
 TextureAccess RayCaster::textureAccess() { return access_.get(); }
 
@@ -239,7 +246,7 @@ void RayCaster::setShadingUniforms(const gl::Program& p, const Scene& scene, con
 void RayCaster::march(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, const gl::Framebuffer& target,
                       ViewRect rect) {
     const TextureAccess access = textureAccess();
-    const gl::Program& p = program(variantDefines(scene, frame, gpu, access));
+    const gl::Program& p = program(marchDefines(scene, frame, gpu, access));
     setUniforms(p, scene, frame, gpu, rect, access);
     target.bindAsImage(PC_IMAGE_OUTPUT);
     p.dispatchCovering(rect.size);
@@ -277,7 +284,7 @@ RayCaster::MarchCounts RayCaster::countMarch(const Scene& scene, const SceneFram
     counters_.write(counts, sizeof counts);
     counters_.bindStorage(PC_BUFFER_COUNTERS);
     const TextureAccess access = textureAccess();
-    std::vector<std::string> defines = variantDefines(scene, frame, gpu, access);
+    std::vector<std::string> defines = marchDefines(scene, frame, gpu, access);
     defines.push_back("COUNT_SAMPLES");
     const gl::Program& p = program(defines);
     const gl::Framebuffer& target = offscreen(size);

@@ -58,8 +58,15 @@ public:
     void setTextureAccess(TextureAccess access);
     TextureAccess textureAccess();
 
+    // Two lattice samples fetched per loop iteration (PAIRED_STEPS, the default), so that each
+    // ray's two chains of dependent fetches overlap; off: one a step. The same picture and
+    // counts either way (RayCastReference test); the bench's --single-step measures the other.
+    void setPairedSteps(bool paired) { pairedSteps_ = paired; }
+
 private:
     const gl::Program& program(const std::vector<std::string>& defines);
+    std::vector<std::string> marchDefines(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
+                                          TextureAccess access) const;
     void setUniforms(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame,
                      const GpuScene& gpu, ViewRect rect, TextureAccess access) const;
     static void setClipUniforms(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame);
@@ -70,6 +77,7 @@ private:
     std::unique_ptr<gl::Framebuffer> offscreen_;
     gl::Buffer counters_;
     TextureAccessChoice access_;
+    bool pairedSteps_ = true;
 };
 
 }  // namespace phasecast::render

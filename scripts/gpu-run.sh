@@ -7,7 +7,8 @@
 #      --fused --no-skip (static), --fused --without-mr (static: the ultrasound's own work in the
 #      fused march), --shading and --layout 2x2: what empty-space skipping, the ultrasound
 #      layers, gradient shading and the review layout cost; static and beating, MR alone and
-#      fused, with PHASECAST_TEXTURE_UNITS=1 (texture units instead of bindless handles);
+#      fused, with PHASECAST_TEXTURE_UNITS=1 (texture units instead of bindless handles), and
+#      with --single-step (one sample a loop iteration; --no-skip too);
 #   4. phasecast-gpu bench .bundle/acdc/<largest patient>_4d.nii.gz --modes static,beating: a
 #      real ACDC cine in the scene `phasecast render` draws of it (skipped without .bundle/acdc);
 #   5. phasecast-vtk-peer bench --peer vtk: vtk-static, vtk-swapped, and the PSNR of VTK's
@@ -21,18 +22,20 @@
 # Under $OUT (6 files): gpu-run.json (machine + every report), gpu-run.log (the tables, each
 # step's start and end time), gpu-tests.log, gpu-clocks.csv (SM/memory clocks, power and
 # utilisation every 200 ms, where nvidia-smi is), phasecast-frame0.png, vtk-frame0.png.
-# Each step has its own time limit (TEST_LIMIT_S, BENCH_LIMIT_S, ACDC_LIMIT_S seconds), together
-# 2 x 50 + 13 x 35 + 30 = 585 s, under the device tool's 10 minutes, so that a hung step still
+# Each step has its own time limit (TEST_LIMIT_S, MAIN_LIMIT_S, BENCH_LIMIT_S, VTK_LIMIT_S, ACDC_LIMIT_S seconds), together
+# 2 x 50 + 40 + 13 x 25 + 2 x 45 (VTK) + 30 = 585 s, under the device tool's 10 minutes, so that a hung step still
 # leaves the others' files (a whole run takes about 2.5 minutes). (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
 # 1920x1080 take seconds.)
 # STEPS (comma-separated, default all): run only these of tests, phasecast, noskip, fused,
-# fusednoskip, fusedwithoutmr, shading, units, unitsfused, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk (when device time is
+# fusednoskip, fusedwithoutmr, shading, units, unitsfused, single, singlefused, singlenoskip, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk (when device time is
 # short); the others report null.
 # Usage: [STEPS=a,b] bash scripts/gpu-run.sh [bench arguments...]
 set -u
 OUT=${OUT:-/tmp/out}
 TEST_LIMIT_S=${TEST_LIMIT_S:-50}
-BENCH_LIMIT_S=${BENCH_LIMIT_S:-35}
+BENCH_LIMIT_S=${BENCH_LIMIT_S:-25}
+VTK_LIMIT_S=${VTK_LIMIT_S:-45}
+MAIN_LIMIT_S=${MAIN_LIMIT_S:-40}  # the first bench: the ceiling and six modes, two of them paced
 ACDC_LIMIT_S=${ACDC_LIMIT_S:-30}
 mkdir -p "$OUT"
 STEPS=${STEPS:-all}
@@ -97,7 +100,7 @@ bench() {
   echo "$name: exit $? ($(date -u +%T))"
   [ -s "/tmp/pc-$name.json" ] || echo null >"/tmp/pc-$name.json"
 }
-bench phasecast phasecast-gpu --ceiling "$@"
+LIMIT_S=$MAIN_LIMIT_S bench phasecast phasecast-gpu --ceiling "$@"
 bench noskip phasecast-gpu --no-skip --modes static,beating "$@"
 bench fused phasecast-gpu --fused --modes static,beating "$@"
 bench fusednoskip phasecast-gpu --fused --no-skip --modes static "$@"
@@ -106,6 +109,10 @@ bench shading phasecast-gpu --shading --modes static,beating "$@"
 # The same march through texture units instead of bindless handles (render/TextureAccess.h).
 PHASECAST_TEXTURE_UNITS=1 bench units phasecast-gpu --modes static,beating "$@"
 PHASECAST_TEXTURE_UNITS=1 bench unitsfused phasecast-gpu --fused --modes static,beating "$@"
+# One lattice sample a loop iteration instead of two (RayCaster::setPairedSteps).
+bench single phasecast-gpu --single-step --modes static,beating "$@"
+bench singlefused phasecast-gpu --single-step --fused --modes static,beating "$@"
+bench singlenoskip phasecast-gpu --single-step --no-skip --modes static "$@"
 bench layout phasecast-gpu --layout 2x2 "$@"
 acdc=$(ls .bundle/acdc/*_4d.nii.gz 2>/dev/null | head -1)
 if [ -n "$acdc" ]; then
@@ -125,7 +132,7 @@ else
   echo null >/tmp/pc-acdc.json
 fi
 if [ -x .bundle/phasecast-vtk-peer ]; then
-  bench vtk phasecast-vtk-peer --peer vtk --pictures "$OUT" "$@"
+  LIMIT_S=$VTK_LIMIT_S bench vtk phasecast-vtk-peer --peer vtk --pictures "$OUT" "$@"
 else
   echo "no phasecast-vtk-peer in the bundle (PHASECAST_VTK_PEER was off)"
   echo null >/tmp/pc-vtk.json
@@ -134,7 +141,7 @@ bench zoomed phasecast-gpu --zoom 2.5 --modes static,beating "$@"
 bench zoomedfused phasecast-gpu --zoom 2.5 --fused --modes static "$@"
 if [ -x .bundle/phasecast-vtk-peer ]; then
   rm -rf /tmp/pc-zoomed && mkdir -p /tmp/pc-zoomed
-  bench zoomedvtk phasecast-vtk-peer --peer vtk --zoom 2.5 --modes vtk-static --pictures /tmp/pc-zoomed "$@"
+  LIMIT_S=$VTK_LIMIT_S bench zoomedvtk phasecast-vtk-peer --peer vtk --zoom 2.5 --modes vtk-static --pictures /tmp/pc-zoomed "$@"
   for f in /tmp/pc-zoomed/*-frame0.png; do [ -f "$f" ] && cp "$f" "$OUT/$(basename "$f" -frame0.png)-zoomed-frame0.png"; done
 else
   echo null >/tmp/pc-zoomedvtk.json
@@ -145,7 +152,7 @@ fi
   printf '{\n"machine": {"date": "%s", "gpu": "%s", "arguments": "%s"},\n' "$(date -u +%Y-%m-%dT%H:%MZ)" \
     "$(echo "$gpu" | tr -d '"')" "$(echo "$*" | tr -d '"')"
   sep=""
-  for pair in phasecast:phasecast noskip:noskip fused:fused fusedNoskip:fusednoskip fusedWithoutMr:fusedwithoutmr shading:shading units:units unitsFused:unitsfused \
+  for pair in phasecast:phasecast noskip:noskip fused:fused fusedNoskip:fusednoskip fusedWithoutMr:fusedwithoutmr shading:shading units:units unitsFused:unitsfused single:single singleFused:singlefused singleNoskip:singlenoskip \
               layout2x2:layout acdc:acdc vtk:vtk zoomed:zoomed zoomedFused:zoomedfused zoomedVtk:zoomedvtk; do
     printf '%s"%s": %s' "$sep" "${pair%%:*}" "$(cat "/tmp/pc-${pair#*:}.json" 2>/dev/null || echo null)"
     sep=$',\n'

@@ -5,7 +5,8 @@
 // 17.5 ms as a fragment shader and 0.73 ms as a compute shader on an H200).
 // Variants by prepended defines: NUM_VOLUMES, NUM_PLANES, NUM_CLIP_PLANES, CROP_BOX,
 // TEMPORAL_BLEND, OVERLAP_MAX, JITTER, COUNT_SAMPLES, LAYER_CLIP_PLANES, LAYER_CROP, SHADING_MASK,
-// PROJECTION_MAX / PROJECTION_MIN (MIP / MinIP: planes composite over the projected volumes).
+// PROJECTION_MAX / PROJECTION_MIN (MIP / MinIP: planes composite over the projected volumes),
+// PAIRED_STEPS (two lattice samples fetched per iteration; the same picture).
 // The CPU reference (render/reference/CpuRayCaster.cpp) implements the same optical model step
 // by step.
 #include "bindings.glsl"
@@ -140,6 +141,20 @@ void main() {
             projectVolumes(rays, t, extremes);
 #else
             vec4 sampled = sampleVolumes(rays, t, occupiedVolumes, volumeWork);
+#ifdef PAIRED_STEPS
+            // The next lattice sample too, fetched before this one is composited: the march is
+            // bound by each ray's chain of dependent fetches (texel, then its transfer-function
+            // entry), and two independent chains a step halve its length. Taken only where the
+            // next step lies in the same occupied run (the same candidate volumes); otherwise it
+            // is fetched and dropped. The composite order, and so the picture, is unchanged.
+            float tNext = t0 + (float(k + 1) + offset) * uStep;
+            bool paired = k + 1 < steps && tNext <= t1;
+#ifdef SKIP_EMPTY
+            paired = paired && tNext < occupiedUntil;
+#endif
+            uvec2 nextWork = uvec2(0u);
+            vec4 sampledNext = sampleVolumes(rays, tNext, occupiedVolumes, nextWork);
+#endif
             compositeUnder(acc, sampled);
 #ifdef COUNT_SAMPLES
             if (sampled.a > 0.0) ++visible;
@@ -150,6 +165,24 @@ void main() {
 #endif
 #endif
             if (acc.a >= uTermination) break;
+#if defined(PAIRED_STEPS) && NUM_VOLUMES > 0 && !defined(PROJECTION)
+            if (paired) {
+                ++k;
+#if NUM_PLANES > 0
+                while (nextHit <= tNext) {
+                    compositeUnder(acc, takePlaneHit(planeHits, nextHit));
+                    nextHit = nearestPlaneHit(planeHits);
+                }
+#endif
+                compositeUnder(acc, sampledNext);
+                volumeWork += nextWork;
+#ifdef COUNT_SAMPLES
+                if (sampledNext.a > 0.0) ++visible;
+                ++samples;
+#endif
+                if (acc.a >= uTermination) break;
+            }
+#endif
         }
     }
 #if NUM_PLANES > 0

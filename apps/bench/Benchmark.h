@@ -40,6 +40,7 @@ struct BenchOptions {
     int warmup = 20;
     std::vector<std::string> modes = {"static", "beating", "reupload", "streamed", "beating-paced", "streamed-paced"};
     bool ceiling = false;  // measure the trilinear fetch ceiling first
+    bool pairedSteps = true;  // RayCaster::setPairedSteps (--single-step: off)
     void addShadedModes() { modes.insert(modes.end(), {"static-shaded", "beating-shaded"}); }
 };
 

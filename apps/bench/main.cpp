@@ -3,7 +3,7 @@
 // phasecast's other libraries.
 //   phasecast-gpu bench [FILE] [--size WxH] [--volume N] [--phases P] [--frames F] [--step S]
 //                       [--modes static,beating,reupload,streamed,beating-paced,streamed-paced] [--ceiling] [--fused [--without-mr]] [--shading]
-//                       [--no-skip] [--layout L] [--json FILE [--overwrite]]
+//                       [--no-skip] [--single-step] [--layout L] [--json FILE [--overwrite]]
 // FILE: a NIfTI, MetaImage or NRRD cine (io/VolumeFileReader.h), in the scene `phasecast render
 // FILE` draws (fusion/DefaultScene: its camera and transfer function); without it the phantom.
 // Exit codes as phasecast's: 2 usage, 3 bad input, 4 GPU/context, 5 the JSON could not be written.
@@ -70,6 +70,8 @@ int main(int argc, char** argv) {
         ->needs("--fused");
     // The simulated ultrasound is placed on the phantom's heart: a file's heart is elsewhere.
     inputOption->excludes("--fused")->excludes(usOption);
+    bool singleStep = false;
+    bench->add_flag("--single-step", singleStep, "march one sample a loop iteration instead of two (the same picture)");
     bool noSkip = false;
     bench->add_flag("--no-skip", noSkip, "march every sample: no empty-space skipping");
     bench::BenchOptions o;
@@ -83,6 +85,7 @@ int main(int argc, char** argv) {
     }
     o.frames = args.frames;
     o.ceiling = ceiling;
+    o.pairedSteps = !singleStep;
     if (!args.modes.empty()) o.modes = args.modes;
     try {
         if (!args.json.empty()) io::checkOutputTarget(args.json, overwrite ? io::Overwrite::Yes : io::Overwrite::No);

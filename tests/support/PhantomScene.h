@@ -5,6 +5,7 @@
 
 #include "fusion/DefaultScene.h"
 #include "fusion/Phantom.h"
+#include "support/SyntheticVolumes.h"
 
 #include <memory>
 
@@ -16,6 +17,31 @@ inline fusion::Scene phantomScene(int size, int phases, double zoom = 1.0) {
     o.phases = phases;
     fusion::Scene scene = fusion::sceneForVolume(std::make_shared<fusion::VolumeSequence>(fusion::makeHeartPhantom(o)));
     if (zoom != 1.0) scene.camera.zoom(zoom);
+    return scene;
+}
+
+// A fused scene with every texture the march reads: the phantom (48^3, 4 phases) and a second,
+// oblique volume of the same anatomy with the ultrasound preset, both blending in time, and two
+// planes facing the camera (5 frames, blending) in front of and behind the heart.
+inline fusion::Scene fusedPhantomScene() {
+    fusion::Scene scene = phantomScene(48, 4, 1.6);
+    scene.volumes[0].interpolateTime = true;
+    fusion::VolumeLayer second;
+    second.sequence = sampleOnGrid(obliqueGeometry(), 4, [](const dvec3& p, double phi) {
+        return fusion::phantomIntensity(p + dvec3(6, 0, 0), phi);
+    });
+    second.transferFunction = fusion::TransferFunction::ultrasound(0.0, 40000.0);
+    second.transferFunction.unitDistanceMm = 2.0;
+    second.interpolateTime = true;
+    scene.volumes.push_back(second);
+    for (double y : {-20.0, 25.0}) {
+        fusion::PlaneLayer p;
+        p.name = "US";
+        p.images = makePlane(dvec3(0.0, y, 0.0), dvec3(1, 0, 0), dvec3(0, 0, -1), 110.0, 64, 5, false);
+        p.opacity = 0.6;
+        p.interpolateTime = true;
+        scene.planes.push_back(p);
+    }
     return scene;
 }
 
