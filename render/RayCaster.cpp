@@ -64,6 +64,10 @@ std::vector<std::string> RayCaster::marchDefines(const Scene& scene, const Scene
                                                  TextureAccess access) const {
     std::vector<std::string> d = variantDefines(scene, frame, gpu, access);
     if (pairedSteps_) d.push_back("PAIRED_STEPS");
+    if (tile_.x > 0 && tile_.y > 0) {
+        d.push_back("PC_TILE_X " + std::to_string(tile_.x));
+        d.push_back("PC_TILE_Y " + std::to_string(tile_.y));
+    }
     return d;
 }
 

@@ -62,6 +62,9 @@ public:
     // ray's two chains of dependent fetches overlap; off: one a step. The same picture and
     // counts either way (RayCastReference test); the bench's --single-step measures the other.
     void setPairedSteps(bool paired) { pairedSteps_ = paired; }
+    // The march's work-group shape (default 8 x 8, PC_TILE_X/Y in bindings.glsl): measured by
+    // bench --tiles.
+    void setTile(ivec2 tile) { tile_ = tile; }
 
 private:
     const gl::Program& program(const std::vector<std::string>& defines);
@@ -78,6 +81,7 @@ private:
     gl::Buffer counters_;
     TextureAccessChoice access_;
     bool pairedSteps_ = true;
+    ivec2 tile_{0, 0};  // 0: bindings.glsl's
 };
 
 }  // namespace phasecast::render

@@ -8,7 +8,8 @@
 #      fused march), --shading and --layout 2x2: what empty-space skipping, the ultrasound
 #      layers, gradient shading and the review layout cost; static and beating, MR alone and
 #      fused, with PHASECAST_TEXTURE_UNITS=1 (texture units instead of bindless handles), and
-#      with --single-step (one sample a loop iteration; --no-skip too);
+#      with --single-step (one sample a loop iteration; --no-skip and zoomed fused too); static with each of ten
+#      march work-group shapes (--tiles: MR, fused, zoomed);
 #   4. phasecast-gpu bench .bundle/acdc/<largest patient>_4d.nii.gz --modes static,beating: a
 #      real ACDC cine in the scene `phasecast render` draws of it (skipped without .bundle/acdc);
 #   5. phasecast-vtk-peer bench --peer vtk: vtk-static, vtk-swapped, and the PSNR of VTK's
@@ -23,17 +24,17 @@
 # step's start and end time), gpu-tests.log, gpu-clocks.csv (SM/memory clocks, power and
 # utilisation every 200 ms, where nvidia-smi is), phasecast-frame0.png, vtk-frame0.png.
 # Each step has its own time limit (TEST_LIMIT_S, MAIN_LIMIT_S, BENCH_LIMIT_S, VTK_LIMIT_S, ACDC_LIMIT_S seconds), together
-# 2 x 50 + 40 + 13 x 25 + 2 x 45 (VTK) + 30 = 585 s, under the device tool's 10 minutes, so that a hung step still
+# 2 x 45 + 40 + 17 x 20 + 2 x 45 (VTK) + 30 = 590 s, under the device tool's 10 minutes, so that a hung step still
 # leaves the others' files (a whole run takes about 2.5 minutes). (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
 # 1920x1080 take seconds.)
 # STEPS (comma-separated, default all): run only these of tests, phasecast, noskip, fused,
-# fusednoskip, fusedwithoutmr, shading, units, unitsfused, single, singlefused, singlenoskip, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk (when device time is
+# fusednoskip, fusedwithoutmr, shading, units, unitsfused, single, singlefused, singlenoskip, singlezoomedfused, tiles, tilesfused, tileszoomed, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk (when device time is
 # short); the others report null.
 # Usage: [STEPS=a,b] bash scripts/gpu-run.sh [bench arguments...]
 set -u
 OUT=${OUT:-/tmp/out}
-TEST_LIMIT_S=${TEST_LIMIT_S:-50}
-BENCH_LIMIT_S=${BENCH_LIMIT_S:-25}
+TEST_LIMIT_S=${TEST_LIMIT_S:-45}
+BENCH_LIMIT_S=${BENCH_LIMIT_S:-20}
 VTK_LIMIT_S=${VTK_LIMIT_S:-45}
 MAIN_LIMIT_S=${MAIN_LIMIT_S:-40}  # the first bench: the ceiling and six modes, two of them paced
 ACDC_LIMIT_S=${ACDC_LIMIT_S:-30}
@@ -113,6 +114,12 @@ PHASECAST_TEXTURE_UNITS=1 bench unitsfused phasecast-gpu --fused --modes static,
 bench single phasecast-gpu --single-step --modes static,beating "$@"
 bench singlefused phasecast-gpu --single-step --fused --modes static,beating "$@"
 bench singlenoskip phasecast-gpu --single-step --no-skip --modes static "$@"
+bench singlezoomedfused phasecast-gpu --single-step --zoom 2.5 --fused --modes static "$@"
+# The march's work-group shape: static with each tile (MR, fused, zoomed).
+tiles=8x4,8x8,16x4,16x8,16x16,32x1,32x2,32x4,32x8,64x1
+bench tiles phasecast-gpu --tiles $tiles "$@"
+bench tilesfused phasecast-gpu --fused --tiles $tiles "$@"
+bench tileszoomed phasecast-gpu --zoom 2.5 --tiles $tiles "$@"
 bench layout phasecast-gpu --layout 2x2 "$@"
 acdc=$(ls .bundle/acdc/*_4d.nii.gz 2>/dev/null | head -1)
 if [ -n "$acdc" ]; then
@@ -152,7 +159,7 @@ fi
   printf '{\n"machine": {"date": "%s", "gpu": "%s", "arguments": "%s"},\n' "$(date -u +%Y-%m-%dT%H:%MZ)" \
     "$(echo "$gpu" | tr -d '"')" "$(echo "$*" | tr -d '"')"
   sep=""
-  for pair in phasecast:phasecast noskip:noskip fused:fused fusedNoskip:fusednoskip fusedWithoutMr:fusedwithoutmr shading:shading units:units unitsFused:unitsfused single:single singleFused:singlefused singleNoskip:singlenoskip \
+  for pair in phasecast:phasecast noskip:noskip fused:fused fusedNoskip:fusednoskip fusedWithoutMr:fusedwithoutmr shading:shading units:units unitsFused:unitsfused single:single singleFused:singlefused singleNoskip:singlenoskip singleZoomedFused:singlezoomedfused tiles:tiles tilesFused:tilesfused tilesZoomed:tileszoomed \
               layout2x2:layout acdc:acdc vtk:vtk zoomed:zoomed zoomedFused:zoomedfused zoomedVtk:zoomedvtk; do
     printf '%s"%s": %s' "$sep" "${pair%%:*}" "$(cat "/tmp/pc-${pair#*:}.json" 2>/dev/null || echo null)"
     sep=$',\n'

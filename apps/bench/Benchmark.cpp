@@ -67,6 +67,7 @@ BenchReport runBenchmark(const Scene& sceneIn, const BenchOptions& o) {
     render::gl::Framebuffer target(o.size.x, o.size.y);
     render::RayCaster caster;
     caster.setPairedSteps(o.pairedSteps);
+    caster.setTile(o.tile);
     report.textureAccess = caster.textureAccess() == render::TextureAccess::Bindless ? "bindless handles" : "texture units";
     std::vector<render::gl::TimerQuery> queries;
     for (int i = 0; i < o.frames; ++i) queries.push_back(render::gl::TimerQuery::create());

@@ -41,6 +41,7 @@ struct BenchOptions {
     std::vector<std::string> modes = {"static", "beating", "reupload", "streamed", "beating-paced", "streamed-paced"};
     bool ceiling = false;  // measure the trilinear fetch ceiling first
     bool pairedSteps = true;  // RayCaster::setPairedSteps (--single-step: off)
+    ivec2 tile{0, 0};         // RayCaster::setTile; 0: the default 8 x 8
     void addShadedModes() { modes.insert(modes.end(), {"static-shaded", "beating-shaded"}); }
 };
 

@@ -3,7 +3,7 @@
 // phasecast's other libraries.
 //   phasecast-gpu bench [FILE] [--size WxH] [--volume N] [--phases P] [--frames F] [--step S]
 //                       [--modes static,beating,reupload,streamed,beating-paced,streamed-paced] [--ceiling] [--fused [--without-mr]] [--shading]
-//                       [--no-skip] [--single-step] [--layout L] [--json FILE [--overwrite]]
+//                       [--no-skip] [--single-step] [--layout L] [--tiles 8x8,16x16,...] [--json FILE [--overwrite]]
 // FILE: a NIfTI, MetaImage or NRRD cine (io/VolumeFileReader.h), in the scene `phasecast render
 // FILE` draws (fusion/DefaultScene: its camera and transfer function); without it the phantom.
 // Exit codes as phasecast's: 2 usage, 3 bad input, 4 GPU/context, 5 the JSON could not be written.
@@ -70,6 +70,10 @@ int main(int argc, char** argv) {
         ->needs("--fused");
     // The simulated ultrasound is placed on the phantom's heart: a file's heart is elsewhere.
     inputOption->excludes("--fused")->excludes(usOption);
+    std::vector<std::string> tileNames;
+    bench->add_option("--tiles", tileNames, "instead: static with each of these march work-group shapes, e.g. 8x8,16x16,32x4")
+        ->delimiter(',');
+    std::vector<ivec2> tiles;
     bool singleStep = false;
     bench->add_flag("--single-step", singleStep, "march one sample a loop iteration instead of two (the same picture)");
     bool noSkip = false;
@@ -80,6 +84,11 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
         o.size = bench::parseSize(args.size);
+        for (const std::string& name : tileNames) {
+            const ivec2 tile = bench::parseSize(name);
+            if (tile.x * tile.y > 1024) throw CLI::ValidationError("--tiles", name + ": at most 1024 invocations a work group");
+            tiles.push_back(tile);
+        }
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 2;
     }
@@ -114,6 +123,22 @@ int main(int argc, char** argv) {
             std::printf("%s", cost.table().c_str());
             if (!args.json.empty())
                 io::writeOutputFile(args.json, overwrite ? io::Overwrite::Yes : io::Overwrite::No, cost.toJson().dump(2) + "\n");
+            return 0;
+        }
+        if (!tiles.empty()) {
+            nlohmann::json timed = nlohmann::json::array();
+            std::printf("%s: static, march work-group shape against GPU ms (median of %d frames)\n", description.c_str(), o.frames);
+            for (const ivec2 tile : tiles) {
+                bench::BenchOptions t = o;
+                t.tile = tile;
+                t.modes = {"static"};
+                const bench::ModeResult m = bench::runBenchmark(scene, t).modes.at(0);
+                std::printf("  %3dx%-3d %8.3f ms GPU  %8.3f ms wall\n", tile.x, tile.y, m.medianGpuMs, m.medianWallMs);
+                timed.push_back({{"tile", {tile.x, tile.y}}, {"medianGpuMs", m.medianGpuMs}, {"medianWallMs", m.medianWallMs}});
+            }
+            if (!args.json.empty())
+                io::writeOutputFile(args.json, overwrite ? io::Overwrite::Yes : io::Overwrite::No,
+                                    nlohmann::json{{"input", description}, {"renderer", render::glRendererString()}, {"tiles", timed}}.dump(2) + "\n");
             return 0;
         }
         if (shading) o.addShadedModes();

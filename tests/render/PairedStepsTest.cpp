@@ -3,7 +3,7 @@
 // of one sample an iteration exactly, in every configuration that changes the loop: empty-space
 // skipping (the pair must not straddle an occupancy change), planes between the two samples,
 // early termination after the first, temporal blending of two volumes, jitter, shading, and
-// MIP (which does not pair).
+// MIP (which does not pair). The work-group shape changes no pixel either.
 #include "support/GlFixture.h"
 #include "support/ImageCompare.h"
 #include "support/PhantomScene.h"
@@ -61,4 +61,19 @@ TEST_F(PairedSteps, MaximumIntensityProjection) {
     fusion::Scene scene = test::phantomScene(48, 1, 1.6);
     scene.render.mode = fusion::RenderMode::MaximumIntensity;
     expectSameMarch(scene, 0.0, "mip");
+}
+
+// The march's work-group shape (bench --tiles measures it) changes which invocations run
+// together, never a pixel: an 8x8 and a 32x2 tiling, and one whose tiles overhang the picture.
+TEST_F(PairedSteps, TheWorkGroupShapeChangesNoPixel) {
+    const fusion::Scene scene = test::fusedPhantomScene();
+    render::GpuScene gpu;
+    gpu.sync(scene);
+    const fusion::SceneFrame frame = fusion::frameAt(scene, 0.3);
+    render::RayCaster square, wide, odd;
+    wide.setTile({32, 2});
+    odd.setTile({5, 7});
+    const fusion::RgbaImage a = square.render(scene, frame, gpu, Size);
+    EXPECT_EQ(wide.render(scene, frame, gpu, Size).pixels, a.pixels);
+    EXPECT_EQ(odd.render(scene, frame, gpu, Size).pixels, a.pixels);
 }
