@@ -20,12 +20,13 @@
 # Defaults: 1920x1080, the 20 x 256^3 uint16 phantom, a half-voxel step, 200 frames a mode;
 # the arguments go to every bench command (e.g. --frames 100, --size 1280x720), less the
 # phantom's --volume and --phases for the ACDC step.
-# Under $OUT (6 files): gpu-run.json (machine + every report), gpu-run.log (the tables, each
+# Under $OUT (8 files): gpu-run.json (machine + every report), gpu-run.log (the tables, each
 # step's start and end time), gpu-tests.log, gpu-clocks.csv (SM/memory clocks, power and
-# utilisation every 200 ms, where nvidia-smi is), phasecast-frame0.png, vtk-frame0.png.
+# utilisation every 200 ms, where nvidia-smi is), phasecast-frame0.png, vtk-frame0.png and
+# their *-zoomed-frame0.png.
 # Each step has its own time limit (TEST_LIMIT_S, MAIN_LIMIT_S, BENCH_LIMIT_S, VTK_LIMIT_S, ACDC_LIMIT_S seconds), together
 # 2 x 45 + 40 + 17 x 20 + 2 x 45 (VTK) + 30 = 590 s, under the device tool's 10 minutes, so that a hung step still
-# leaves the others' files (a whole run takes about 2.5 minutes). (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
+# leaves the others' files (a whole run takes about 3-4 minutes). (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
 # 1920x1080 take seconds.)
 # STEPS (comma-separated, default all): run only these of tests, phasecast, noskip, fused,
 # fusednoskip, fusedwithoutmr, shading, units, unitsfused, single, singlefused, singlenoskip, singlezoomedfused, tiles, tilesfused, tileszoomed, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk (when device time is
