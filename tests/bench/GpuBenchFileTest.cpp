@@ -99,6 +99,34 @@ TEST(GpuBenchFile, SkippingOnlyRemovesSamples) {
     EXPECT_LE(skipped, double(referenceSamples(file, 0.0)));
 }
 
+// The march's variants the bench measures on a GPU: one sample an iteration counts what two do;
+// --tiles times each work-group shape into its own JSON; the report says how textures are
+// reached (llvmpipe has no bindless handles); bad shapes and --without-mr alone are usage errors.
+TEST(GpuBenchFile, MarchVariantsAndTilesAreBenchedAndReported) {
+    const auto dir = test::scratchDir("gpu-bench-file-variants");
+    const auto file = writeBeatingCine(dir);
+    const auto paired = dir / "paired.json", single = dir / "single.json", tiles = dir / "tiles.json";
+    const std::string common = "'" + file.string() + "' --size 48x36 --frames 10 --modes static,beating --json ";
+    ASSERT_EQ(runGpuBench(common + "'" + paired.string() + "'").exitCode, 0);
+    ASSERT_EQ(runGpuBench(common + "'" + single.string() + "' --single-step").exitCode, 0);
+    const nlohmann::json a = nlohmann::json::parse(std::ifstream(paired)), b = nlohmann::json::parse(std::ifstream(single));
+    EXPECT_EQ(a["textureAccess"], "texture units");
+    for (const char* mode : {"static", "beating"})
+        EXPECT_EQ(a["modes"][mode]["countedSamples"], b["modes"][mode]["countedSamples"]) << mode;
+
+    const BenchRun run = runGpuBench("'" + file.string() + "' --size 48x36 --frames 10 --tiles 8x8,32x2,5x7 --json '" +
+                                     tiles.string() + "'");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const nlohmann::json t = nlohmann::json::parse(std::ifstream(tiles));
+    ASSERT_EQ(t["tiles"].size(), 3u);
+    EXPECT_EQ(t["tiles"][1]["tile"], nlohmann::json::array({32, 2}));
+    for (const auto& e : t["tiles"]) EXPECT_GT(e["medianWallMs"].get<double>(), 0.0);
+
+    EXPECT_EQ(runGpuBench("'" + file.string() + "' --tiles 64x64").exitCode, 2) << "more than 1024 invocations";
+    EXPECT_EQ(runGpuBench("'" + file.string() + "' --tiles 8").exitCode, 2);
+    EXPECT_EQ(runGpuBench("--without-mr --size 16x16 --frames 10").exitCode, 2) << "--without-mr needs --fused";
+}
+
 TEST(GpuBenchFile, BadFileIsExit3AndTheFusedPhantomIsNotForAFile) {
     const auto dir = test::scratchDir("gpu-bench-file-bad");
     const auto bad = dir / "broken.nii";
