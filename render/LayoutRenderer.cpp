@@ -9,8 +9,6 @@ namespace phasecast::render {
 using namespace fusion;
 
 namespace {
-// The colour of the gaps between views: dark gray, so that black backgrounds stay apart.
-constexpr FillPass::Rgba8 GapColour{48, 48, 52, 255};
 constexpr FillPass::Rgba8 EmptyColour{16, 16, 20, 255};
 
 bool viewable(const SceneFrame& frame, int planeLayer) {

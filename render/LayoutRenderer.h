@@ -36,6 +36,9 @@ std::vector<ViewRect> layoutViewRects(fusion::LayoutKind layout, ivec2 size);
 
 class LayoutRenderer {
 public:
+    // The colour of the gaps between views: dark grey, so that black backgrounds stay apart.
+    static constexpr FillPass::Rgba8 GapColour{48, 48, 52, 255};
+
     // The scene's workspace layout into the whole target; `seconds` is wall time (flicker).
     std::vector<PlacedView> render(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
                                    const gl::Framebuffer& target, double seconds = 0.0);

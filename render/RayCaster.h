@@ -60,7 +60,7 @@ public:
 
     // Two lattice samples fetched per loop iteration (PAIRED_STEPS, the default), so that each
     // ray's two chains of dependent fetches overlap; off: one a step. The same picture and
-    // counts either way (RayCastReference test); the bench's --single-step measures the other.
+    // counts either way (PairedSteps tests); the bench's --single-step measures the other.
     void setPairedSteps(bool paired) { pairedSteps_ = paired; }
     // The march's work-group shape (default 8 x 8, PC_TILE_X/Y in bindings.glsl): measured by
     // bench --tiles.

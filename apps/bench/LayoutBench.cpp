@@ -86,10 +86,10 @@ LayoutCost runLayoutBenchmark(const Scene& sceneIn, LayoutKind layout, ivec2 siz
     render::FillPass fill;
     std::vector<render::ViewRect> gaps;
     for (const PixelRect& g : uncoveredRects(layoutRects(layout, size), size)) gaps.push_back({g.origin, g.size});
-    const Timing gapFill = medianMs(laidOut, frames, warmup, [&](const SceneFrame&) { fill.fill(gaps, {48, 48, 52, 255}, target); });
-    const std::uint8_t grey[4] = {48, 48, 52, 255};
+    const Timing gapFill = medianMs(laidOut, frames, warmup, [&](const SceneFrame&) { fill.fill(gaps, render::LayoutRenderer::GapColour, target); });
     const Timing clear = medianMs(laidOut, frames, warmup, [&](const SceneFrame&) {
-        glClearTexSubImage(target.colour().id(), 0, 0, 0, 0, size.x, size.y, 1, GL_RGBA, GL_UNSIGNED_BYTE, grey);
+        glClearTexSubImage(target.colour().id(), 0, 0, 0, 0, size.x, size.y, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                           render::LayoutRenderer::GapColour.data());
     });
     cost.gapsGpuMs = gapFill.gpuMs, cost.gapsWallMs = gapFill.wallMs;
     cost.fullClearGpuMs = clear.gpuMs, cost.fullClearWallMs = clear.wallMs;
