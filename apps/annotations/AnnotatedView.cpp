@@ -25,9 +25,12 @@ std::vector<render::PlacedView> AnnotatedView::draw(render::LayoutRenderer& rend
                                                     double seconds) {
     std::vector<render::PlacedView> placed = renderer.render(scene, frame, gpu, target, rect, seconds);
     if (!annotations_) return placed;
-    for (const render::PlacedView& v : placed) {
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+        const render::PlacedView& v = placed[i];
         ViewAnnotations a = v.geometry ? annotationsForSlice(scene, frame, v.geometry->right, v.geometry->up, v.geometry->mmPerPixel)
                                        : annotations3d(scene, frame, scene.camera);
+        // The phase, frames, ED/ES and legend once a picture, in the first view.
+        if (i > 0) asSecondaryView(a, viewTitle(scene, v.view.spec));
         // A plane view of a hidden plane shows nothing, no landmarks either.
         if (v.geometry || !v.view.spec.isSlice()) {
             a.landmarks = fusion::landmarkMarkers(scene, frame, scene.camera, v.geometry, v.rect.size);

@@ -82,4 +82,18 @@ ViewAnnotations annotationsForSlice(const fusion::Scene& scene, const fusion::Sc
     return a;
 }
 
+std::string viewTitle(const fusion::Scene& scene, const fusion::ViewSpec& spec) {
+    if (spec.kind == fusion::ViewKind::ThreeD) return "3D";
+    if (spec.kind != fusion::ViewKind::Plane) return spec.name();
+    const bool named = spec.plane >= 0 && std::size_t(spec.plane) < scene.planes.size() && !scene.planes[std::size_t(spec.plane)].name.empty();
+    return "plane: " + (named ? scene.planes[std::size_t(spec.plane)].name : std::to_string(spec.plane));
+}
+
+void asSecondaryView(ViewAnnotations& a, std::string title) {
+    a.title = std::move(title);
+    a.frames.clear();
+    a.legend.clear();
+    a.event = fusion::CardiacEvent::None;
+}
+
 }  // namespace phasecast::annotations

@@ -6,6 +6,9 @@
 
 #include "fusion/Scene.h"
 #include "fusion/SceneFrame.h"
+#include "fusion/ViewSpec.h"
+
+#include <string>
 
 namespace phasecast::annotations {
 
@@ -22,5 +25,11 @@ ViewAnnotations annotations3d(const fusion::Scene& scene, const fusion::SceneFra
 // per view rectangle, then Annotator::draw(target, rect, ...).
 ViewAnnotations annotationsForSlice(const fusion::Scene& scene, const fusion::SceneFrame& frame, const dvec3& screenRight,
                                     const dvec3& screenUp, double mmPerPixel);
+
+// A view's name as its title shows it: "3D", "axial", ..., "plane: " and the plane layer's name.
+std::string viewTitle(const fusion::Scene& scene, const fusion::ViewSpec& spec);
+// Makes `a` the annotations of one of a layout's other views (not the first): its title only
+// where the first view has the phase, the frames, the ED/ES tag and the legend.
+void asSecondaryView(ViewAnnotations& a, std::string title);
 
 }  // namespace phasecast::annotations

@@ -27,6 +27,32 @@ std::array<MarkerAxis, 3> orientationAxes(const ViewAnnotations& a) {
     return axes;
 }
 
+std::vector<MarkerLabel> markerLabels(const std::array<MarkerAxis, 3>& axes) {
+    struct End {
+        MarkerLabel label;
+        double length;
+    };
+    std::vector<End> ends;
+    for (int i = 0; i < 3; ++i) {
+        const MarkerAxis& m = axes[std::size_t(i)];
+        if (!m.labelled) continue;
+        const double length = glm::length(m.tip);
+        ends.push_back({{m.tip, m.positive, i, true}, length});
+        ends.push_back({{-m.tip, m.negative, i, false}, length});
+    }
+    std::stable_sort(ends.begin(), ends.end(), [](const End& a, const End& b) { return a.length > b.length; });
+    const double together = std::cos(glm::radians(35.0));
+    std::vector<MarkerLabel> labels;
+    for (const End& e : ends) {
+        auto near = std::find_if(labels.begin(), labels.end(), [&](const MarkerLabel& l) {
+            return glm::dot(glm::normalize(l.tip), glm::normalize(e.label.tip)) > together;
+        });
+        if (near == labels.end()) labels.push_back(e.label);
+        else near->text += e.label.text;
+    }
+    return labels;
+}
+
 ScaleBar chooseScaleBar(double mmPerPixel, int viewWidthPixels) {
     ScaleBar bar;
     if (!(mmPerPixel > 0.0) || !std::isfinite(mmPerPixel) || viewWidthPixels <= 0) return bar;
@@ -54,6 +80,7 @@ long shown(double value) { return long(std::floor(value + 0.5 + 1e-9 * std::max(
 std::string percent(double phase) { return "phase " + std::to_string(shown(100.0 * phase)) + " %"; }
 
 std::vector<std::string> timingLines(const ViewAnnotations& a, bool compact) {
+    if (a.title) return {*a.title};
     char line[160];
     std::vector<std::string> lines;
     // Small views: the phase and time only, so that the line fits beside the tag.
@@ -74,6 +101,18 @@ std::vector<std::string> timingLines(const ViewAnnotations& a, bool compact) {
 float textWidth(const ImFont* font, const std::string& text) {
     return font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text.c_str()).x;
 }
+
+// `text` cut to fit `width` pixels, ending in "..." when cut (whole UTF-8 characters only).
+std::string fitted(const ImFont* font, std::string text, float width) {
+    if (textWidth(font, text) <= width) return text;
+    const auto continuation = [](char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; };
+    while (!text.empty()) {
+        while (!text.empty() && continuation(text.back())) text.pop_back();
+        if (!text.empty()) text.pop_back();  // the character's lead byte, or an ASCII letter
+        if (textWidth(font, text + "...") <= width) return text + "...";
+    }
+    return "";
+}
 }  // namespace
 
 AnnotationLayout layoutAnnotations(const AnnotationFonts& fonts, ivec2 targetSize, render::ViewRect rect,
@@ -92,10 +131,13 @@ AnnotationLayout layoutAnnotations(const AnnotationFonts& fonts, ivec2 targetSiz
     const int tagH = int(std::lround(big->FontSize * 1.2f)) + 2 * pad;
     l.tag = {v.x + v.w - pad - tagW, v.y + pad, tagW, tagH};
 
+    const int maxW = l.tag.x - v.x - 2 * pad;  // never under the tag
     l.timingLines = timingLines(a, l.compact);
     float widest = 0;
-    for (const std::string& s : l.timingLines) widest = std::max(widest, textWidth(font, s));
-    const int maxW = l.tag.x - v.x - 2 * pad;  // never under the tag
+    for (std::string& s : l.timingLines) {
+        s = fitted(font, s, float(maxW - 2 * pad));
+        widest = std::max(widest, textWidth(font, s));
+    }
     l.timing = {v.x + pad, v.y + pad, std::max(0, std::min(int(std::ceil(widest)) + 2 * pad, maxW)),
                 int(l.timingLines.size()) * line + 2 * pad};
 
@@ -120,6 +162,10 @@ AnnotationLayout layoutAnnotations(const AnnotationFonts& fonts, ivec2 targetSiz
             legendW = std::max(legendW, 3.5f * f + textWidth(font, a.legend[i].name + "  " + a.legend[i].colourMap));
         const int h = int(rows) * line + 2 * pad;
         l.legend = {left, v.y + v.h - pad - h, std::max(0, std::min(int(std::ceil(legendW)) + 2 * pad, right - left)), h};
+        // Names that do not fit the box end in "...", never cut mid-letter by the box's edge.
+        const float textRoom = float(l.legend.w - 2 * pad) - 3.5f * f;
+        for (std::size_t i = 0; i < rows; ++i)
+            l.legendLines.push_back(fitted(font, a.legend[i].name + "  " + a.legend[i].colourMap, textRoom));
     }
     return l;
 }

@@ -25,6 +25,7 @@ struct AnnotationLayout {
     Box view;               // the view rectangle itself
     Box timing, tag, marker, scaleBar, legend;
     std::vector<std::string> timingLines;
+    std::vector<std::string> legendLines;  // each legend row's text, cut to fit the box
     ScaleBar bar;           // pixels == 0: no scale bar
     std::vector<Box> all() const { return {timing, tag, marker, scaleBar, legend}; }
 };

@@ -41,6 +41,10 @@ struct ViewAnnotations {
     // The scene's landmark points seen in this view (fusion/LandmarkMarkers.h), at their pixels
     // in the view (rows top-down from the view's top-left corner).
     std::vector<fusion::LandmarkMarker> landmarks;
+    // A layout's other views: the view's name ("axial", "plane: apical 4-chamber") in the
+    // top-left box instead of the phase and frames; they carry no ED/ES tag and no legend, which
+    // the layout's first view shows once for the whole picture.
+    std::optional<std::string> title;
 };
 
 // Landmark marker colours: the reference (MR) point of a pair and the moving modality's (red and
@@ -62,6 +66,17 @@ struct MarkerAxis {
     bool labelled = true;
 };
 std::array<MarkerAxis, 3> orientationAxes(const ViewAnnotations& a);
+
+// The marker's letters as drawn: one label at each labelled axis end, except that ends pointing
+// within 35 degrees of each other share one label (an oblique view's "PS": mostly posterior, then
+// superior), its letters in the order of their axes' projected lengths, at the longest one's tip.
+struct MarkerLabel {
+    dvec2 tip{0.0};  // the dominant end's tip (unit radius, y down)
+    std::string text;
+    int axis = 0;        // the dominant axis (0 x, 1 y, 2 z), for its colour
+    bool positive = true;  // the dominant end is the axis's positive one
+};
+std::vector<MarkerLabel> markerLabels(const std::array<MarkerAxis, 3>& axes);
 
 // The scale bar of a slice view: the longest of 1, 2, 5 x 10^k mm not over a fifth of the
 // view's width, and its length in whole pixels.

@@ -74,17 +74,15 @@ void drawMarker(ImDrawList& dl, const AnnotationLayout& l, ImFont* font, const V
         const ImVec2 tail(c.x - r * float(m.tip.x), c.y - r * float(m.tip.y));
         dl.AddLine(tail, c, (colours[i] & 0x00FFFFFF) | 0x80000000, 1.5f);
         dl.AddLine(c, tip, colours[i], std::max(2.0f, font->FontSize / 7.0f));
-        if (!m.labelled) continue;
-        // Letters just beyond the tips, centred on the axis direction.
+    }
+    // Letters just beyond the tips, centred on the axis direction; a negative end's dimmer.
+    for (const MarkerLabel& m : markerLabels(axes)) {
         const dvec2 unit = m.tip / glm::length(m.tip);
-        const auto label = [&](const char* text, float sign, ImU32 colour) {
-            const ImVec2 size = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text);
-            const float x = c.x + sign * (r * float(m.tip.x) + 0.6f * font->FontSize * float(unit.x));
-            const float y = c.y + sign * (r * float(m.tip.y) + 0.6f * font->FontSize * float(unit.y));
-            dl.AddText(font, font->FontSize, ImVec2(x - 0.5f * size.x, y - 0.5f * size.y), colour, text);
-        };
-        label(m.negative, -1.0f, (colours[i] & 0x00FFFFFF) | 0xA0000000);
-        label(m.positive, 1.0f, colours[i]);
+        const ImVec2 size = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, m.text.c_str());
+        const float x = c.x + r * float(m.tip.x) + 0.6f * font->FontSize * float(unit.x);
+        const float y = c.y + r * float(m.tip.y) + 0.6f * font->FontSize * float(unit.y);
+        const ImU32 colour = m.positive ? colours[m.axis] : (colours[m.axis] & 0x00FFFFFF) | 0xA0000000;
+        dl.AddText(font, font->FontSize, ImVec2(x - 0.5f * size.x, y - 0.5f * size.y), colour, m.text.c_str());
     }
     dl.PopClipRect();
 }
@@ -126,7 +124,7 @@ void drawLegend(ImDrawList& dl, const AnnotationLayout& l, ImFont* font, const V
                              IM_COL32(c[0], c[1], c[2], 255));
         }
         dl.AddRect(ImVec2(sx, sy0), ImVec2(sx + sw, sy1), Faint);
-        dl.AddText(font, f, ImVec2(sx + sw + 0.5f * f, y), Text, (e.name + "  " + e.colourMap).c_str());
+        dl.AddText(font, f, ImVec2(sx + sw + 0.5f * f, y), Text, l.legendLines[i].c_str());
     }
     dl.PopClipRect();
 }

@@ -1,6 +1,7 @@
 // `phasecast render` with annotations (the default) and with --no-annotations: only the
 // annotation boxes differ, and each of them does; on real ACDC MR the ED/ES tag shows on the
-// Info.cfg frames only; a scene file without a camera opens fitted to all its layers; a scene
+// Info.cfg frames only, and once a layout (its first view has the phase, tag and legend, the
+// others their name); long legend names end in "..."; a scene file without a camera opens fitted to all its layers; a scene
 // of planes only renders one picture per frame of its first plane.
 #include "support/ImageCompare.h"
 #include "support/RunCommand.h"
@@ -10,12 +11,14 @@
 #include "annotations/AnnotationLayout.h"
 #include "fusion/SceneFrame.h"
 #include "io/AcdcInfo.h"
+#include "render/LayoutRenderer.h"
 #include "io/video/PngWriter.h"
 #include "io/scene/SceneFile.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 
@@ -125,6 +128,64 @@ TEST(AcdcAnnotations, EdEsTagOnTheInfoCfgFramesOnly) {
     EXPECT_EQ(amberFraction(middlePicture, tag), 0.0);
     EXPECT_EQ(differingPixels(middlePicture, io::readPng(phaseFile(out / "without", middle)), tag), 0)
         << "frame " << middle << " is neither ED nor ES: no tag";
+}
+
+// A 2x2 layout of a real ACDC frame at ED: the phase, the modalities' frames, the ED tag and the
+// legend once, in the first (3D) view; the three slice views carry their name where the first
+// has the phase, and no tag or legend (each view still has its orientation marker).
+TEST(AcdcAnnotations, LayoutShowsPhaseTagAndLegendOnceInItsFirstView) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient001/patient001_4d.nii.gz");
+    const fs::path patient = test::dataDir() / "mr-4d-acdc" / "patient001";
+    const int ed = io::readAcdcInfo(patient / "Info.cfg").endDiastole - 1;
+    const fs::path out = test::scratchDir("acdc-layout-annotations");
+    const fs::path nii = patient / "patient001_4d.nii.gz";
+    const ivec2 size{640, 480};
+    renderPhases(nii, out / "with", "640x480", std::to_string(ed), "--layout 2x2");
+    renderPhases(nii, out / "without", "640x480", std::to_string(ed), "--layout 2x2 --no-annotations");
+    const fusion::RgbaImage a = io::readPng(phaseFile(out / "with", ed)), b = io::readPng(phaseFile(out / "without", ed));
+    const AnnotationFonts fonts;
+    const std::vector<render::ViewRect> rects = render::layoutViewRects(fusion::LayoutKind::TwoByTwo, size);
+    ASSERT_EQ(rects.size(), 4u);
+    ViewAnnotations full;  // what a view with every annotation would place (three modality lines)
+    full.frames.resize(1);
+    full.legend = {{"MR", "transfer function", {}}};
+    for (std::size_t i = 0; i < rects.size(); ++i) {
+        SCOPED_TRACE("view " + std::to_string(i));
+        const AnnotationLayout l = layoutAnnotations(fonts, size, rects[i], full);
+        const float f = l.fontPixels;
+        // The legend's colour swatches and the timing box's second line (the first modality's frame).
+        const Box swatches{l.legend.x, l.legend.y, int(3.5f * f), l.legend.h};
+        const Box frameLine{l.timing.x, l.timing.y + l.timing.h / 2, l.timing.w, l.timing.h / 2};
+        EXPECT_GT(differingPixels(a, b, l.marker), 100) << "orientation marker";
+        if (i == 0) {
+            EXPECT_GT(amberFraction(a, l.tag), 0.4) << "ED tag";
+            EXPECT_GT(differingPixels(a, b, swatches), 50) << "legend";
+            EXPECT_GT(differingPixels(a, b, frameLine), 20) << "the modality's frame under the phase";
+        } else {
+            EXPECT_EQ(amberFraction(a, l.tag), 0.0) << "no second ED tag";
+            EXPECT_EQ(differingPixels(a, b, l.tag), 0);
+            EXPECT_EQ(differingPixels(a, b, swatches), 0) << "no second legend";
+            EXPECT_EQ(differingPixels(a, b, frameLine), 0) << "one line: the view's name";
+            const Box title{l.timing.x, l.timing.y, l.timing.w, l.timing.h / 2};
+            EXPECT_GT(differingPixels(a, b, title), 20) << "the view's name";
+        }
+    }
+}
+
+TEST(AnnotationLayout, LongLegendNamesEndInAnEllipsisInsideTheirBox) {
+    const AnnotationFonts fonts;
+    ViewAnnotations a;
+    a.legend = {{"a-very-long-modality-name-from-a-file.nii.gz", "transfer function", {}}, {"US", "grey", {}}};
+    const AnnotationLayout l = layoutAnnotations(fonts, {320, 240}, {{0, 0}, {320, 240}}, a);
+    ASSERT_EQ(l.legendLines.size(), 2u);
+    const ImFont* font = fonts.font(l.fontPixels);
+    const float room = float(l.legend.w) - 2.0f * std::round(0.4f * l.fontPixels) - 3.5f * l.fontPixels;
+    const std::string& cut = l.legendLines[0];
+    ASSERT_GE(cut.size(), 4u);
+    EXPECT_EQ(cut.substr(cut.size() - 3), "...") << cut;
+    EXPECT_EQ(cut.compare(0, cut.size() - 3, a.legend[0].name, 0, cut.size() - 3), 0) << "a prefix of the name: " << cut;
+    EXPECT_LE(font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, cut.c_str()).x, room);
+    EXPECT_EQ(l.legendLines[1], "US  grey") << "what fits stays whole";
 }
 
 TEST_F(AnnotatedRender, SceneWithoutACameraOpensFittedToAllLayers) {

@@ -1,6 +1,7 @@
 // The orientation marker's letters agree with where the camera's projection puts the patient's
 // axes, in every standard view; the scale bar drawn into a picture is as long, in pixels, as
-// its millimetres at the view's scale; annotations stay inside their boxes.
+// its millimetres at the view's scale; annotations stay inside their boxes; axis ends pointing together (an
+// oblique slice's P and S) share one label.
 #include "support/GlFixture.h"
 
 #include "annotations/AnnotationContent.h"
@@ -84,6 +85,26 @@ TEST(OrientationMarker, SliceViewsLookIntoTheScreenAsACameraDoes) {
     c.target = {0, 0, 0};
     c.up = {0, -1, 0};
     EXPECT_NEAR(glm::dot(glm::normalize(c.rayBasis(1.0).rightStep), dvec3(1, 0, 0)), 1.0, 1e-12);
+}
+
+TEST(OrientationMarker, EndsPointingTogetherShareOneLabel) {
+    // The default oblique slice (an axial one tilted 30 degrees about x): screen up is mostly
+    // posterior, partly superior, so P and S would be drawn on top of each other, and A and I.
+    const fusion::Scene scene;
+    const dvec3 up = glm::normalize(dvec3(0, 0.866, 0.5));
+    const ViewAnnotations a = annotationsForSlice(scene, {}, {1, 0, 0}, up, 0.5);
+    const std::vector<MarkerLabel> labels = markerLabels(orientationAxes(a));
+    std::vector<std::string> texts;
+    for (const MarkerLabel& l : labels) texts.push_back(l.text);
+    EXPECT_EQ(texts, (std::vector<std::string>{"L", "R", "PS", "AI"})) << "longest projection first, then its companion";
+    for (std::size_t i = 0; i < labels.size(); ++i)
+        for (std::size_t j = i + 1; j < labels.size(); ++j)
+            EXPECT_LT(glm::dot(glm::normalize(labels[i].tip), glm::normalize(labels[j].tip)), std::cos(glm::radians(35.0)))
+                << labels[i].text << " and " << labels[j].text << " apart";
+    // Axis-aligned views keep one letter an end.
+    const std::vector<MarkerLabel> axial = markerLabels(orientationAxes(annotationsForSlice(scene, {}, {1, 0, 0}, {0, -1, 0}, 0.5)));
+    ASSERT_EQ(axial.size(), 4u);
+    for (const MarkerLabel& l : axial) EXPECT_EQ(l.text.size(), 1u) << l.text;
 }
 
 TEST(ScaleBar, NiceLengthsUpToAFifthOfTheView) {
