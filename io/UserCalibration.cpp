@@ -68,6 +68,8 @@ void applyPlaneCalibration(fusion::PlaneLayer& layer, double endDiastolePhase) {
         return;
     }
     if (c.mmPerPixel < 0.0 || !std::isfinite(c.mmPerPixel)) throw std::invalid_argument("the pixel size must be positive");
+    if (c.mmPerPixel > 0.0 && layer.tracking.enabled)
+        throw std::invalid_argument("a tracked plane's pixel size is in its PLUS transforms (ImageToProbe)");
     auto out = std::make_shared<fusion::VolumeSequence>(read);
     if (c.mmPerPixel > 0.0) out->geometry.spacing.x = out->geometry.spacing.y = c.mmPerPixel;
     if (!c.rPeakFrames.empty()) {

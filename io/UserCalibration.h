@@ -33,7 +33,8 @@ std::vector<std::size_t> markedBeatFrames(int frameCount, const std::vector<int>
 // and layer.calibration: square pixels of calibration.mmPerPixel, and the frames of the chosen
 // beat with their R-peak phases. With nothing to apply the images are the ones read. The frame
 // data is shared, not copied. Throws std::invalid_argument for marks that do not fit the images
-// (a frame past the end, a beat not there, per-frame poses, a non-positive scale).
+// (a frame past the end, a beat not there, per-frame poses, a non-positive scale) and for a
+// pixel size on a tracked plane (PLUS keeps the scale in its transforms).
 void applyPlaneCalibration(fusion::PlaneLayer& layer, double endDiastolePhase = 0.0);
 
 // The images as read: layer.sourceImages when the calibration made layer.images, else layer.images.

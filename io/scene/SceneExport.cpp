@@ -134,11 +134,24 @@ ExportedScene exportScene(const Scene& scene, const fs::path& outDir, Overwrite 
         const fs::path file = outDir / (base + ".igs.mha");
         const std::vector<dmat4> poses = p.worldFromImage.empty() ? std::vector<dmat4>{dmat4(1.0)} : p.worldFromImage;
         writePlusSequence(*p.images, poses, file, cycleMs, overwrite);
+        // A fan's depths are mm at the images' pixel size, and the PLUS file's pixels are its
+        // Image frame's units: square pixels of s mm keep their fan at depths / s. (Oblong pixels
+        // would need an elliptic fan: their depths stay as they were; docs/FILE_FORMATS.md.)
+        const dvec3 pixel = p.images->geometry.spacing;
+        if (p.sector == SectorMode::Fan && pixel.x == pixel.y) {
+            p.fan.nearMm /= pixel.x;
+            p.fan.farMm /= pixel.x;
+        }
         out.files.push_back(file);
         p.source = fs::absolute(file).string();
         p.images = withScenePhases(*p.images);
         p.worldFromImage.clear();
         p.tracking = PoseTracking{true, "", "Reference"};
+        // The user's calibration is in the file now: the pixel size in ImageToReference (PLUS's
+        // Image frame is pixels), the marked beat as the frames written with their phases
+        // ("framePhases"). Kept in the scene, the scale would apply a second time.
+        p.calibration = {};
+        p.sourceImages.reset();
         if (!p.registration.isIdentity())
             registrations.push_back({exported.volumes.size() + i, writeRegistration(p.registration, outDir, base, overwrite, out.files)});
     }

@@ -4,7 +4,8 @@
 // ImageToReference, each registration ITK transform files (.tfm, one per phase; the modality is
 // ITK's moving image, the reference the fixed one, as Slicer saves a transform). DIR/scene.json
 // names them all (registrations by file, frame phases inline, planes "tracked" in Reference).
-// Landmarks are not exported here.
+// A plane's user calibration is in its file (the pixel size in ImageToReference, the marked
+// beat as its frames), so the exported scene has none. Landmark pairs go out as Slicer markups.
 #pragma once
 
 #include "fusion/Scene.h"

@@ -237,6 +237,11 @@ void readPlane(JsonObject& o, Parsed& out) {
     readRegistration(o, layer.registration, pending);
     readLayerClipping(o, layer.clipping);
     readPlaneCalibration(o, layer.calibration);
+    // PLUS keeps the pixel size in the transforms (ImageToProbe; an exported sequence's
+    // ImageToReference): a second scale would shrink the plane by it.
+    if (layer.tracking.enabled && layer.calibration.mmPerPixel > 0.0)
+        o.fail("mmPerPixel", "a tracked plane's pixel size is in its PLUS transforms (ImageToProbe, ImageToReference); "
+                             "remove \"mmPerPixel\"");
     o.rejectUnknownKeys();
     out.scene.planes.push_back(std::move(layer));
     out.loads.push_back(std::move(pending));

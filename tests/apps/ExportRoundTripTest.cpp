@@ -2,11 +2,14 @@
 // registration, two planes) exported as Slicer and PLUS files with ITK transforms, read back
 // through the exported scene file, must hold the same data, place every frame alike and render
 // the same pictures (render::RayCaster::render on both scenes, several phases).
+#include "scene/SceneTestFiles.h"
 #include "support/GlFixture.h"
 #include "support/ImageCompare.h"
 #include "support/TestData.h"
 
+#include "fusion/PlaneTexels.h"
 #include "fusion/SceneFrame.h"
+#include "io/InputError.h"
 #include "io/scene/PhantomScene.h"
 #include "io/scene/SceneExport.h"
 #include "io/scene/SlicerMarkups.h"
@@ -15,6 +18,10 @@
 #include "io/output/OutputError.h"
 #include "render/GpuScene.h"
 #include "render/RayCaster.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
 
 using namespace phasecast;
 
@@ -55,7 +62,101 @@ RoundTrip exportPhantom() {
 
 class ExportRoundTrip : public test::GlTest {};
 
+// The world corners of plane `plane`'s frame at `phase`: (u, v) = (0,0), (1,0), (0,1), (1,1).
+std::vector<dvec3> planeCorners(const fusion::Scene& scene, std::size_t plane, double phase) {
+    const dmat4 m = fusion::frameAt(scene, phase).planes.at(plane).worldFromTexture;
+    std::vector<dvec3> corners;
+    for (double v : {0.0, 1.0})
+        for (double u : {0.0, 1.0}) corners.push_back(transformPoint(m, dvec3(u, v, 0.5)));
+    return corners;
+}
+
+void expectSamePlaneGeometry(const fusion::Scene& a, const fusion::Scene& b, std::size_t plane) {
+    for (double phase : {0.0, 0.13, 0.5, 0.87}) {
+        const std::vector<dvec3> ca = planeCorners(a, plane, phase), cb = planeCorners(b, plane, phase);
+        for (std::size_t k = 0; k < ca.size(); ++k)
+            EXPECT_LT(glm::distance(ca[k], cb[k]), 1e-6) << "corner " << k << " at phase " << phase;
+    }
+}
+
+nlohmann::json readJson(const std::filesystem::path& file) {
+    nlohmann::json j;
+    std::ifstream(file) >> j;
+    return j;
+}
+
 }  // namespace
+
+// A plane with the user's pixel size (and a fan in mm at that size): the PLUS file holds the
+// scale in its ImageToReference, the exported scene no second one, so the plane's corners and
+// its fan are where they were. An old export that kept both is refused naming the field.
+TEST(ExportRoundTripIo, APlaneWithTheUsersPixelSizeKeepsItsCornersAndFan) {
+    io::forgetInputs();
+    const auto dir = test::scratchDir("export-pixel-size");
+    test::writeTinyVolume(dir / "in" / "mr.nii.gz", {6, 6, 4}, 4);
+    test::writeTinyVolume(dir / "in" / "echo.nii.gz", {16, 20, 1}, 12);
+    test::writeText(dir / "in" / "scene.json", R"({"format": "phasecast-scene", "version": 2, "modalities": [
+        {"kind": "volume", "source": "mr.nii.gz"},
+        {"kind": "plane", "name": "echo", "source": "echo.nii.gz", "mmPerPixel": 0.3,
+         "pose": [[0, -1, 0, 12], [1, 0, 0, -3], [0, 0, 1, 7.5], [0, 0, 0, 1]],
+         "fan": {"apexPixel": [8, 0], "halfAngleDegrees": 30, "nearMm": 0.65, "farMm": 4.45}}]})");
+    const fusion::Scene original = io::readScene(dir / "in" / "scene.json");
+    ASSERT_EQ(original.planes.at(0).images->geometry.spacing.x, 0.3);
+    const io::ExportedScene files = io::exportScene(original, dir / "out", io::Overwrite::No);
+    const fusion::Scene exported = io::readScene(files.scene);
+
+    expectSamePlaneGeometry(original, exported, 0);
+    // The width is 16 pixels of 0.3 mm, as entered (not 0.09 mm: the scale applied twice).
+    const std::vector<dvec3> c = planeCorners(exported, 0, 0.0);
+    EXPECT_NEAR(glm::distance(c[0], c[1]), 16 * 0.3, 1e-9);
+    EXPECT_NEAR(glm::distance(c[0], c[2]), 20 * 0.3, 1e-9);
+    // The same pixels are in the fan.
+    const fusion::PlaneLayer &a = original.planes[0], &b = exported.planes[0];
+    const fusion::PlaneTexels ta = fusion::planeTexels(*a.images, 0, a.sector, a.fan);
+    const fusion::PlaneTexels tb = fusion::planeTexels(*b.images, 0, b.sector, b.fan);
+    int inFan = 0;
+    for (int y = 0; y < 20; ++y)
+        for (int x = 0; x < 16; ++x) {
+            EXPECT_EQ(tb.inSector(x, y), ta.inSector(x, y)) << x << ", " << y;
+            inFan += ta.inSector(x, y);
+        }
+    EXPECT_GT(inFan, 20) << "the fan holds pixels";
+    EXPECT_LT(inFan, 16 * 20 - 20) << "and leaves some out";
+
+    nlohmann::json scene = readJson(files.scene);
+    nlohmann::json& plane = scene["modalities"][1];
+    EXPECT_FALSE(plane.contains("mmPerPixel")) << plane.dump();
+    EXPECT_EQ(plane["poses"], "tracked");
+    // What the export wrote before: the scale in the file and in the scene.
+    plane["mmPerPixel"] = 0.3;
+    test::writeText(dir / "out" / "twice.json", scene.dump());
+    try {
+        io::readScene(dir / "out" / "twice.json");
+        FAIL() << "a tracked plane with a second pixel size was read";
+    } catch (const io::InputError& e) {
+        EXPECT_EQ(e.field(), "/modalities/1/mmPerPixel") << e.what();
+    }
+}
+
+// The reported scene: ACDC patient001 with the real echo (no pixel size of its own) at 0.3 mm.
+TEST(ExportRoundTripIo, TheEchoAtTheUsersPixelSizeKeepsItsCorners) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient001/patient001_4d.nii.gz");
+    PHASECAST_REQUIRE_DATA("us-2d-echo/US-PAL-8-10x-echo.dcm");
+    io::forgetInputs();
+    const auto dir = test::scratchDir("export-echo");
+    test::writeText(dir / "scene.json", R"({"format": "phasecast-scene", "version": 2, "modalities": [
+        {"kind": "volume", "name": "MR", "source": ")" + (test::dataDir() / "mr-4d-acdc/patient001/patient001_4d.nii.gz").string() + R"("},
+        {"kind": "plane", "name": "echo", "source": ")" + (test::dataDir() / "us-2d-echo/US-PAL-8-10x-echo.dcm").string() +
+                                                       R"(", "mmPerPixel": 0.3}]})");
+    const fusion::Scene original = io::readScene(dir / "scene.json");
+    const io::ExportedScene files = io::exportScene(original, dir / "out", io::Overwrite::No);
+    const fusion::Scene exported = io::readScene(files.scene);
+    expectSamePlaneGeometry(original, exported, 0);
+    const std::vector<dvec3> c = planeCorners(exported, 0, 0.0);
+    EXPECT_NEAR(glm::distance(c[0], c[1]), 600 * 0.3, 1e-6);  // 600 x 430 pixels
+    EXPECT_NEAR(glm::distance(c[0], c[2]), 430 * 0.3, 1e-6);
+    EXPECT_FALSE(readJson(files.scene)["modalities"][1].contains("mmPerPixel"));
+}
 
 TEST(ExportRoundTripIo, LandmarkPairsBecomeSlicerMarkupsPairedByLabel) {
     io::forgetInputs();
