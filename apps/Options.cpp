@@ -47,11 +47,13 @@ std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameC
     while (std::getline(ss, part, ',')) {
         if (part == "ed" || part == "ED") {
             out.insert(keyFrame(keys.endDiastole, "ed", "end-diastole",
-                                "an ACDC Info.cfg beside the file or the trigger times of a gated DICOM series tell it"));
+                                "the scene's playback \"endDiastolePhase\", an ACDC Info.cfg beside the file or the "
+                                "trigger times of a gated DICOM series tell it"));
             continue;
         }
         if (part == "es" || part == "ES") {
-            out.insert(keyFrame(keys.endSystole, "es", "end-systole", "an ACDC Info.cfg beside the file tells it"));
+            out.insert(keyFrame(keys.endSystole, "es", "end-systole",
+                                "the scene's playback \"endSystolePhase\" or an ACDC Info.cfg beside the file tells it"));
             continue;
         }
         const auto dash = part.find('-');

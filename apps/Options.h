@@ -18,8 +18,8 @@ public:
 
 ivec2 parseSize(const std::string& text);
 
-// End-diastole and end-systole frames (0-based) of the reference sequence, -1 where the data
-// does not say (fusion::VolumeSequence::endDiastoleFrame / endSystoleFrame).
+// End-diastole and end-systole frames (0-based) of the reference sequence, -1 where the scene
+// does not say (keyFrames in RenderJob.h).
 struct KeyFrames {
     int endDiastole = -1;
     int endSystole = -1;

@@ -4,6 +4,8 @@
 #include "MovieExport.h"
 #include "ProgressiveLoad.h"
 
+#include "fusion/CardiacEvents.h"
+#include "fusion/PhaseMapping.h"
 #include "fusion/SceneFrame.h"
 #include "io/InputError.h"
 #include "io/video/PngWriter.h"
@@ -93,16 +95,13 @@ void checkPlaneViews(const fusion::Scene& scene, const std::vector<fusion::ViewS
 
 KeyFrames keyFrames(const fusion::Scene& scene) {
     const fusion::VolumeSequence& s = referenceSequence(scene);
-    KeyFrames k{s.endDiastoleFrame, s.endSystoleFrame};
-    // A gated DICOM series is triggered on the R wave, which is end-diastole by definition;
-    // DICOM stores no end-systole.
-    if (k.endDiastole < 0 && s.phaseSource == fusion::PhaseSource::TriggerTime && !s.framePhases.empty()) {
-        const auto distance = [](double p) { return std::min(p, 1.0 - p); };
-        k.endDiastole = int(std::min_element(s.framePhases.begin(), s.framePhases.end(),
-                                             [&](double a, double b) { return distance(a) < distance(b); }) -
-                            s.framePhases.begin());
-    }
-    return k;
+    // The events the viewer tags (fusion/CardiacEvents: the scene's phases, the data's frames,
+    // gating), as the reference frames shown at them.
+    const fusion::CardiacEventPhases events = fusion::cardiacEventPhases(scene);
+    const auto frameAt = [&](const std::optional<double>& phase) {
+        return phase && !s.framePhases.empty() ? int(fusion::nearestFrame(s.framePhases, *phase)) : -1;
+    };
+    return {frameAt(events.endDiastole), frameAt(events.endSystole)};
 }
 
 std::vector<std::size_t> selectPhases(const fusion::Scene& scene, const std::string& phases) {

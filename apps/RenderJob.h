@@ -50,8 +50,9 @@ void checkDrawable(const RenderRequest& request);
 // the scene's bounds; an empty name keeps the camera. Throws UsageError for an unknown name.
 void applyStandardView(fusion::Scene& scene, const std::string& view);
 
-// ED/ES of the reference sequence: from the data (ACDC Info.cfg), else end-diastole as the frame
-// at the R wave (phase nearest 0) when the phases come from DICOM trigger times.
+// ED/ES as frames of the reference sequence: the frames shown at the scene's events
+// (fusion::cardiacEventPhases: the scene's playback phases, the data's frames such as ACDC
+// Info.cfg, end-diastole at the R wave of DICOM trigger times), -1 where none is known.
 KeyFrames keyFrames(const fusion::Scene& scene);
 std::vector<std::size_t> selectPhases(const fusion::Scene& scene, const std::string& phases);
 

@@ -50,8 +50,10 @@ CardiacEventPhases cardiacEventPhases(const Scene& scene) {
     if (pb.endSystolePhase) out.endSystole = *pb.endSystolePhase, out.endSystoleSource = EventSource::User;
     else if (auto p = phaseFromData(scene, &VolumeSequence::endSystoleFrame)) out.endSystole = p, out.endSystoleSource = EventSource::Data;
     const VolumeSequence* reference = scene.referenceSequence();
+    // Trigger delays are phases after the R wave (end-diastole): the frame nearest it, either
+    // side (a frame at 0.97 is 0.03 before the next R, nearer than one at 0.05 after this one).
     if (!out.endDiastole && reference && reference->phaseSource == PhaseSource::TriggerTime && !reference->framePhases.empty()) {
-        out.endDiastole = *std::min_element(reference->framePhases.begin(), reference->framePhases.end());
+        out.endDiastole = reference->framePhases[nearestFrame(reference->framePhases, 0.0)];
         out.endDiastoleSource = EventSource::Gating;
     }
     return out;

@@ -20,10 +20,10 @@ struct CardiacEventPhases {
     EventSource endDiastoleSource = EventSource::None, endSystoleSource = EventSource::None;
 };
 
-// Per event, the first of: the phase the user set (Playback), the frame the data names (the
-// first modality with ED/ES frames, e.g. ACDC Info.cfg), and for ED only, ECG-gated timing of
-// the reference modality (trigger times: the first frame after the R-wave trigger is, by the
-// definition of gating, end-diastole).
+// Per event, the first of: the phase the scene sets (Playback: the user's, or an export's), the
+// frame the data names (the first modality with ED/ES frames, e.g. ACDC Info.cfg), and for ED
+// only, ECG-gated timing of the reference modality (trigger times: the frame at the R-wave
+// trigger, the phase nearest 0 either side, is by the definition of gating end-diastole).
 CardiacEventPhases cardiacEventPhases(const Scene& scene);
 
 // The event the picture at `phase` shows: the reference modality's frame shown there is the

@@ -2,6 +2,7 @@
 
 #include "io/scene/SlicerMarkups.h"
 
+#include "fusion/CardiacEvents.h"
 #include "io/scene/ItkTransformFile.h"
 #include "io/JsonFields.h"
 #include "io/scene/SceneFile.h"
@@ -117,6 +118,12 @@ ExportedScene exportScene(const Scene& scene, const fs::path& outDir, Overwrite 
     const double cycleMs = scene.playback.bpm > 0.0 ? 60000.0 / scene.playback.bpm : 1000.0;
 
     Scene exported = scene;
+    // ED/ES as the scene has them (the user's, the data's: an ACDC Info.cfg beside the NIfTI,
+    // gating): the data's do not travel with the Slicer and PLUS files, so the exported scene
+    // states them as phases.
+    const CardiacEventPhases events = cardiacEventPhases(scene);
+    exported.playback.endDiastolePhase = events.endDiastole;
+    exported.playback.endSystolePhase = events.endSystole;
     std::vector<std::pair<std::size_t, OrderedJson>> registrations;  // modality index -> file form
     for (std::size_t i = 0; i < exported.volumes.size(); ++i) {
         VolumeLayer& v = exported.volumes[i];

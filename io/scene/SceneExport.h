@@ -4,8 +4,10 @@
 // ImageToReference, each registration ITK transform files (.tfm, one per phase; the modality is
 // ITK's moving image, the reference the fixed one, as Slicer saves a transform). DIR/scene.json
 // names them all (registrations by file, frame phases inline, planes "tracked" in Reference).
-// A plane's user calibration is in its file (the pixel size in ImageToReference, the marked
-// beat as its frames), so the exported scene has none. Landmark pairs go out as Slicer markups.
+// What the written files cannot carry goes into the scene: ED/ES as playback phases (an ACDC
+// Info.cfg stays behind). A plane's user calibration is in its file (the pixel size in
+// ImageToReference, the marked beat as its frames), so the exported scene has none. Landmark
+// pairs go out as Slicer markups besides.
 #pragma once
 
 #include "fusion/Scene.h"

@@ -5,6 +5,7 @@
 #include "scene/SceneTestFiles.h"
 #include "support/GlFixture.h"
 #include "support/ImageCompare.h"
+#include "support/RunCommand.h"
 #include "support/TestData.h"
 
 #include "fusion/PlaneTexels.h"
@@ -24,6 +25,7 @@
 #include <fstream>
 
 using namespace phasecast;
+using test::quoted;
 
 namespace {
 
@@ -261,4 +263,25 @@ TEST_F(ExportRoundTrip, RendersTheSamePictures) {
         EXPECT_GT(test::coveredFraction(a), 0.05) << "the original picture shows nothing";
         EXPECT_GE(d.psnr, MinPsnr) << "pictures in " << test::writeFailureImages(name, b, a);
     }
+}
+
+// The reported commands: `export` of the ACDC simulate-us scene, then `render --phases ed,es` of
+// the exported scene picks Info.cfg's frames (ED 1, ES 12: frames 0 and 11).
+TEST(ExportCommand, AcdcEdEsSurviveForRender) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient001/patient001_4d.nii.gz");
+    const auto dir = test::scratchDir("export-ed-es");
+    const auto mr = test::dataDir() / "mr-4d-acdc/patient001/patient001_4d.nii.gz";
+    const auto sim = test::runPhasecast("simulate-us " + quoted(mr.string()) + " --out " + quoted((dir / "sim").string()));
+    ASSERT_EQ(sim.exitCode, 0) << sim.output;
+    const auto exported = test::runPhasecast("export " + quoted((dir / "sim" / "scene.json").string()) + " --out " +
+                                             quoted((dir / "exp").string()));
+    ASSERT_EQ(exported.exitCode, 0) << exported.output;
+    const nlohmann::json playback = readJson(dir / "exp" / "scene.json")["playback"];
+    EXPECT_NEAR(playback.value("endDiastolePhase", -1.0), 0.0, 1e-12) << playback.dump();
+    EXPECT_NEAR(playback.value("endSystolePhase", -1.0), 11.0 / 30.0, 1e-12) << playback.dump();  // 30 frames
+    const auto r = test::runPhasecast("render " + quoted((dir / "exp" / "scene.json").string()) + " --out " +
+                                      quoted((dir / "pictures").string()) + " --phases ed,es --size 32x32 --quiet");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(std::filesystem::exists(dir / "pictures" / "phase_000.png"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "pictures" / "phase_011.png"));
 }

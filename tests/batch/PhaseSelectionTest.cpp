@@ -7,6 +7,8 @@
 
 #include "fusion/DefaultScene.h"
 #include "io/AcdcInfo.h"
+#include "io/output/InputRegistry.h"
+#include "io/scene/SceneExport.h"
 #include "support/TestData.h"
 
 #include <gtest/gtest.h>
@@ -65,4 +67,43 @@ TEST(PhaseSelection, TriggerTimedSeriesHasEndDiastoleAtTheTrigger) {
     EXPECT_THROW(selectPhases(scene, "ed,es"), UsageError);
     seq->phaseSource = fusion::PhaseSource::EvenlySpaced;  // no timing from the file: no ED either
     EXPECT_THROW(selectPhases(fusion::sceneForVolume(seq), "ed"), UsageError);
+}
+
+// ED/ES set in the scene (the viewer's marks, an export's phases) name the reference frames shown
+// at them, over the data's frames, as the viewer's ED/ES tag does (fusion/CardiacEvents).
+TEST(PhaseSelection, TheScenesPhasesNameTheKeyFrames) {
+    auto seq = std::make_shared<fusion::VolumeSequence>();
+    seq->geometry.dims = {2, 2, 2};
+    for (int k = 0; k < 30; ++k) seq->frames.push_back(std::make_shared<const std::vector<std::byte>>(8));
+    seq->setEvenPhases();
+    seq->endDiastoleFrame = 0;
+    seq->endSystoleFrame = 11;
+    fusion::Scene scene = fusion::sceneForVolume(seq);
+    EXPECT_EQ(selectPhases(scene, "ed,es"), (V{0, 11}));
+    scene.playback.endSystolePhase = 7.0 / 30.0;
+    EXPECT_EQ(selectPhases(scene, "es"), (V{7}));
+    EXPECT_EQ(selectPhases(scene, "ed"), (V{0})) << "ED still from the data";
+    scene.playback.endDiastolePhase = 0.51;  // frame 15 is at 0.5, the nearest
+    EXPECT_EQ(selectPhases(scene, "ed,es"), (V{7, 15}));
+    seq->endDiastoleFrame = seq->endSystoleFrame = -1;
+    fusion::Scene marked = fusion::sceneForVolume(seq);  // no data: the scene's phases alone
+    marked.playback.endDiastolePhase = 0.99;  // nearer frame 0 (cyclically) than frame 29 at 0.967
+    EXPECT_EQ(selectPhases(marked, "ed"), (V{0}));
+    EXPECT_THROW(selectPhases(marked, "es"), UsageError);
+}
+
+// `phasecast export` writes Slicer and PLUS files, which cannot say which frame is ED or ES;
+// the exported scene says so instead, so that `render --phases ed,es` picks the same frames.
+TEST(PhaseSelection, AcdcEdEsSurviveExport) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient001/patient001_4d.nii.gz");
+    io::forgetInputs();
+    const auto dir = test::scratchDir("ed-es-export");
+    const fusion::Scene scene = loadScene(test::dataDir() / "mr-4d-acdc/patient001/patient001_4d.nii.gz");
+    ASSERT_EQ(selectPhases(scene, "ed,es"), (V{0, 11}));
+    const io::ExportedScene files = io::exportScene(scene, dir / "out", io::Overwrite::No);
+    const fusion::Scene exported = loadScene(files.scene);
+    ASSERT_EQ(exported.referenceFrameCount(), scene.referenceFrameCount());
+    EXPECT_EQ(selectPhases(exported, "ed,es"), (V{0, 11}));
+    EXPECT_EQ(keyFrames(exported).endDiastole, 0);
+    EXPECT_EQ(keyFrames(exported).endSystole, 11);
 }
