@@ -15,6 +15,7 @@
 #include "io/scene/ItkTransformFile.h"
 #include "io/scene/PhaseTransformList.h"
 #include "io/scene/SceneFile.h"
+#include "io/output/OutputFile.h"
 
 #include <nlohmann/json.hpp>
 
@@ -46,12 +47,9 @@ Outputs outputPaths(const RegisterArgs& args, const std::vector<std::size_t>& ke
     std::vector<fs::path> all = o.transforms;
     all.push_back(o.scene);
     if (!o.phaseList.empty()) all.push_back(o.phaseList);
-    // Before the work, not after it.
-    for (const fs::path& p : all) {
-        const fs::path folder = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-        if (!fs::is_directory(folder)) throw io::InputError(p, "", "the folder " + folder.string() + " does not exist");
-        if (!args.overwrite && fs::exists(p)) throw io::InputError(p, "", "exists already; not overwriting it (pass --overwrite)");
-    }
+    // Before the work, not after it: a refused target is io::OutputError (exit 5), as the
+    // writers would throw at the end.
+    for (const fs::path& p : all) io::checkOutputTarget(p, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     return o;
 }
 

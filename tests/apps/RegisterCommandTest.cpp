@@ -2,6 +2,7 @@
 // pose (`simulate-us --poses`), started 6 mm and 5 degrees off through --init, comes back to
 // the truth within 1 mm and 1 degree for each phase asked; the ITK files, the phase list and
 // the updated scene all say so; bad input exits with 3 and names what was wrong.
+#include "scene/SceneTestFiles.h"
 #include "support/RunCommand.h"
 #include "support/TestData.h"
 
@@ -76,10 +77,11 @@ TEST(RegisterCommand, RecoversASimulatedObliquePlanePerPhaseAndWritesTransformsA
     EXPECT_LT(fusion::poseDifference(list.referenceFromModality[0], key0, fan).rmsMm, 1e-4);  // text precision
     EXPECT_EQ(reg.referenceFromModality[1], dmat4(1.0));
 
-    // Again without --overwrite: refused before any work, naming the file.
+    // Again without --overwrite: refused before any work, naming the file (exit 5, as every
+    // command's refused output).
     const auto again = test::runPhasecast("register " + quoted(scene.string()) + " --moving oblique --phases 0,9 --out " +
                                           quoted((dir / "T.tfm").string()) + " --quiet");
-    EXPECT_EQ(again.exitCode, 3) << again.output;
+    EXPECT_EQ(again.exitCode, 5) << again.output;
     EXPECT_NE(again.output.find("T_0.tfm"), std::string::npos) << again.output;
     const auto unknown = test::runPhasecast("register " + quoted(scene.string()) + " --moving nothing --out " +
                                             quoted((dir / "U.tfm").string()) + " --quiet");
@@ -135,6 +137,29 @@ TEST(RegisterCommand, StartsFromTheScenesLandmarkPairs) {
                                         " --moving oblique --phases 0 --from-landmarks --out " + quoted((dir / "U.tfm").string()) + " --quiet");
     EXPECT_EQ(bad.exitCode, 3) << bad.output;
     EXPECT_NE(bad.output.find("/landmarks"), std::string::npos) << bad.output;
+}
+
+// Outputs go through the output module's checks before the registration starts: a file that
+// exists (without --overwrite) or a missing folder is exit 5, "output not written", as for every
+// other command (README, exit codes), and nothing is written.
+TEST(RegisterCommand, RefusedOutputsExitFiveBeforeTheWork) {
+    const auto dir = test::scratchDir("register-refused");
+    ASSERT_EQ(test::runPhasecast("phantom --out " + quoted((dir / "ph").string()) + " --size 24 --phases 3").exitCode, 0);
+    const std::string start = "register " + quoted((dir / "ph" / "scene.json").string()) + " --moving 'short axis' --phases 0 --quiet --out ";
+    test::writeText(dir / "T.tfm", "mine\n");
+    const auto exists = test::runPhasecast(start + quoted((dir / "T.tfm").string()));
+    EXPECT_EQ(exists.exitCode, 5) << exists.output;
+    EXPECT_NE(exists.output.find("output not written"), std::string::npos) << exists.output;
+    EXPECT_NE(exists.output.find("T.tfm"), std::string::npos) << exists.output;
+    std::ifstream kept(dir / "T.tfm");
+    std::string line;
+    std::getline(kept, line);
+    EXPECT_EQ(line, "mine") << "the file is as it was";
+    EXPECT_FALSE(std::filesystem::exists(dir / "T.scene.json"));
+    const auto missing = test::runPhasecast(start + quoted((dir / "nowhere" / "T.tfm").string()));
+    EXPECT_EQ(missing.exitCode, 5) << missing.output;
+    EXPECT_NE(missing.output.find("output not written"), std::string::npos) << missing.output;
+    EXPECT_NE(missing.output.find("nowhere"), std::string::npos) << missing.output;
 }
 
 TEST(LandmarkCommand, CollinearPairsAreRefusedWithExitThreeNamingTheFile) {
