@@ -8,6 +8,7 @@
 #include "fusion/PhaseMapping.h"
 #include "fusion/SceneFrame.h"
 #include "io/InputError.h"
+#include "io/video/MovieWriter.h"
 #include "io/video/PngWriter.h"
 #include "render/GlContext.h"
 #include "annotations/AnnotatedView.h"
@@ -60,6 +61,9 @@ void checkLayoutNames(const std::string& layout, const std::vector<std::string>&
 void checkDrawable(const RenderRequest& request) {
     checkLayoutNames(request.layout, request.views);
     if (!request.layout.empty() && !request.views.empty()) throw UsageError("give a layout or views, not both");
+    if (!request.movie.empty() && !io::isMovieFileName(request.movie))
+        throw UsageError(std::string("--movie: expected a file ending in ") + io::movieFileExtensions() + "; got '" +
+                         request.movie.string() + "'");
     if (!request.views.empty() && !request.movie.empty()) throw UsageError("views write pictures; a movie takes a layout");
 }
 

@@ -46,11 +46,18 @@ void verifyMovie(const fs::path& written, std::size_t expectedFrames, const fs::
 }
 }  // namespace
 
+bool isMovieFileName(const fs::path& file) {
+    const std::string ext = lowercase(file.extension().string());
+    return ext == ".mp4" || ext == ".avi";
+}
+
+const char* movieFileExtensions() { return ".mp4 or .avi"; }
+
 MovieWriter::MovieWriter(const fs::path& file, const MovieOptions& options) : impl_(std::make_unique<Impl>()) {
     Impl& m = *impl_;
     m.options = options;
     const std::string ext = lowercase(file.extension().string());
-    if (ext != ".mp4" && ext != ".avi") throw InputError(file, "", "expected a movie file ending in .mp4 or .avi");
+    if (!isMovieFileName(file)) throw InputError(file, "", std::string("expected a movie file ending in ") + movieFileExtensions());
     if (!(options.fps > 0.0 && options.fps <= 240.0)) throw InputError(file, "fps", "expected a frame rate in (0, 240]");
     if (options.size.x < 2 || options.size.y < 2) throw InputError(file, "size", "expected at least 2x2 pixels");
 

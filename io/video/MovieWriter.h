@@ -16,6 +16,11 @@
 
 namespace phasecast::io {
 
+// Whether the file name is one of a movie MovieWriter writes, and those endings as text
+// (".mp4 or .avi"), for the messages of the commands that take a movie name.
+bool isMovieFileName(const std::filesystem::path& file);
+const char* movieFileExtensions();
+
 struct MovieOptions {
     double fps = 25.0;
     ivec2 size{512, 512};

@@ -22,6 +22,17 @@ TEST(Command, UsageErrorsExitWithTwo) {
     EXPECT_EQ(test::runPhasecast("render --out " + quoted(dir.string()) + " --phases 99").exitCode, 2);
 }
 
+// A movie name of a kind phasecast does not write is a mistake on the command line (exit 2),
+// found before anything is read or rendered, and the message names the kinds it writes.
+TEST(Command, AMovieOfAnUnknownKindIsAUsageError) {
+    const auto dir = test::scratchDir("usage-movie");
+    const auto r = test::runPhasecast("render --movie " + quoted((dir / "o.gif").string()));
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find(".mp4 or .avi"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("o.gif"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "o.gif"));
+}
+
 TEST(Command, PhantomWritesA4DNiftiThatReadsBack) {
     const auto dir = test::scratchDir("phantom");
     const auto r = test::runPhasecast("phantom --out " + quoted(dir.string()) + " --size 32 --phases 5");
