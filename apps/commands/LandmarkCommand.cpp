@@ -22,23 +22,27 @@ bool isMarkups(const std::filesystem::path& p) {
     return name.size() > 9 && name.compare(name.size() - 9, 9, ".mrk.json") == 0;
 }
 
-// The first point list of each Slicer file, paired by label (all of them fitted).
+// The first point list of each Slicer file, paired by label; pairs whose MR point is marked a
+// held-out target (io/scene/SlicerMarkups.h) give the TRE, the others are fitted.
 io::LandmarkFile readMarkupPairs(const LandmarkArgs& args) {
     if (args.movingMarkups.empty()) throw UsageError("a .mrk.json of the MR needs --moving-markups with the ultrasound's");
     const auto mr = io::readSlicerMarkups(args.pairs), us = io::readSlicerMarkups(args.movingMarkups);
     if (mr.empty()) throw io::InputError(args.pairs, "/markups", "no point list (\"Fiducial\") in the file");
     if (us.empty()) throw io::InputError(args.movingMarkups, "/markups", "no point list (\"Fiducial\") in the file");
-    io::LandmarkFile out;
-    out.fit = io::pairByLabel(mr[0], us[0], args.movingMarkups);
-    return out;
+    return io::pairByLabel(mr[0], us[0], args.movingMarkups);
 }
 
+// Every pair, the fitted ones first, numbered 1..N; the held-out ones marked as targets, so that
+// reading the files back (readMarkupPairs) holds them out again.
 void exportMarkups(const io::LandmarkFile& pairs, const LandmarkArgs& args) {
     io::MarkupList mr{"mr", {}}, us{"us", {}};
-    for (std::size_t i = 0; i < pairs.fit.a.size(); ++i) {
-        mr.points.push_back({std::to_string(i + 1), pairs.fit.a[i]});
-        us.points.push_back({std::to_string(i + 1), pairs.fit.b[i]});
-    }
+    for (const fusion::LandmarkPairs* set : {&pairs.fit, &pairs.heldOut})
+        for (std::size_t i = 0; i < set->a.size(); ++i) {
+            const std::string label = std::to_string(mr.points.size() + 1);
+            const bool target = set == &pairs.heldOut;
+            mr.points.push_back({label, set->a[i], target});
+            us.points.push_back({label, set->b[i], target});
+        }
     const io::Overwrite o = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
     io::writeSlicerMarkups({mr}, args.exportMarkups.string() + "-mr.mrk.json", o);
     io::writeSlicerMarkups({us}, args.exportMarkups.string() + "-us.mrk.json", o);

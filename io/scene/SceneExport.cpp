@@ -66,7 +66,8 @@ OrderedJson writeRegistration(const Registration& reg, const fs::path& outDir, c
 // refused (OutputError, exit 5) with nothing written.
 // The scene's landmark pairs as 3D Slicer markups, one file per moving modality: two point
 // lists, the reference's ("MR") and the modality's, paired by label ("L1 @0.250": pair 1, picked
-// at phase 0.25; a "T" marks a held-out target), as `phasecast landmarks --moving-markups` reads.
+// at phase 0.25; a "T" shows a held-out target, which its control points' description marks for
+// the reader: io/scene/SlicerMarkups.h), as `phasecast landmarks --moving-markups` reads.
 std::map<std::string, std::vector<MarkupList>> landmarkMarkups(const Scene& scene) {
     std::map<std::string, std::vector<MarkupList>> byModality;
     std::map<std::string, int> counts;
@@ -75,8 +76,8 @@ std::map<std::string, std::vector<MarkupList>> landmarkMarkups(const Scene& scen
         if (lists.empty()) lists = {MarkupList{"MR", {}}, MarkupList{l.modality, {}}};
         char label[64];
         std::snprintf(label, sizeof label, "%s%d @%.3f", l.target ? "T" : "L", ++counts[l.modality], l.phase);
-        lists[0].points.push_back({label, l.reference});
-        lists[1].points.push_back({label, l.moving});
+        lists[0].points.push_back({label, l.reference, l.target});
+        lists[1].points.push_back({label, l.moving, l.target});
     }
     return byModality;
 }

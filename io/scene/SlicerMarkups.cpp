@@ -11,6 +11,9 @@ namespace phasecast::io {
 namespace {
 
 constexpr const char* Schema = "https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/Markups/Resources/Schema/markups-schema-v1.0.3.json#";
+// A control point's "description" (Slicer shows it in the Markups module's point table) that
+// marks a pair held out of the fit: the target the TRE is measured on.
+constexpr const char* HeldOutTarget = "held-out target";
 
 std::string text(const Json& v, const std::string& key) {
     const auto it = v.find(key);
@@ -41,7 +44,7 @@ MarkupList readList(const Json& m, const std::filesystem::path& file, const std:
         if (status == "undefined" || !cp.contains("position")) continue;
         dvec3 x = jsonVec3(cp["position"], file, childPointer(p, "position")) * scale;
         if (system == "RAS") x = dvec3(-x.x, -x.y, x.z);
-        out.points.push_back({text(cp, "label"), x});
+        out.points.push_back({text(cp, "label"), x, text(cp, "description") == HeldOutTarget});
     }
     return out;
 }
@@ -79,6 +82,7 @@ void writeSlicerMarkups(const std::vector<MarkupList>& lists, const std::filesys
         for (std::size_t i = 0; i < l.points.size(); ++i)
             m["controlPoints"].push_back({{"id", std::to_string(i + 1)},
                                           {"label", l.points[i].label},
+                                          {"description", l.points[i].target ? HeldOutTarget : ""},
                                           {"position", toJson(l.points[i].lps)},
                                           {"positionStatus", "defined"}});
         doc["markups"].push_back(m);
@@ -87,8 +91,8 @@ void writeSlicerMarkups(const std::vector<MarkupList>& lists, const std::filesys
     writeOutputFile(file, overwrite, body);
 }
 
-fusion::LandmarkPairs pairByLabel(const MarkupList& reference, const MarkupList& moving, const std::filesystem::path& movingFile) {
-    fusion::LandmarkPairs pairs;
+LandmarkFile pairByLabel(const MarkupList& reference, const MarkupList& moving, const std::filesystem::path& movingFile) {
+    LandmarkFile out;
     for (const MarkupPoint& r : reference.points) {
         const MarkupPoint* match = nullptr;
         for (const MarkupPoint& m : moving.points)
@@ -97,10 +101,11 @@ fusion::LandmarkPairs pairByLabel(const MarkupList& reference, const MarkupList&
                 match = &m;
             }
         if (!match) throw InputError(movingFile, "label " + r.label, "no point with this label (points pair by label)");
+        fusion::LandmarkPairs& pairs = r.target ? out.heldOut : out.fit;
         pairs.a.push_back(r.lps);
         pairs.b.push_back(match->lps);
     }
-    return pairs;
+    return out;
 }
 
 }  // namespace phasecast::io

@@ -183,13 +183,15 @@ TEST(ExportRoundTripIo, LandmarkPairsBecomeSlicerMarkupsPairedByLabel) {
     ASSERT_EQ(markups.size(), 1u);
     const std::vector<io::MarkupList> lists = io::readSlicerMarkups(markups[0]);
     ASSERT_EQ(lists.size(), 2u);
-    const fusion::LandmarkPairs pairs = io::pairByLabel(lists[0], lists[1], markups[0]);
-    ASSERT_EQ(pairs.a.size(), 3u);
+    const io::LandmarkFile pairs = io::pairByLabel(lists[0], lists[1], markups[0]);
+    ASSERT_EQ(pairs.fit.a.size(), 2u);
+    ASSERT_EQ(pairs.heldOut.a.size(), 1u) << "the held-out target is read back held out";
     for (std::size_t i = 0; i < 3; ++i) {
-        EXPECT_LT(glm::length(pairs.a[i] - scene.landmarks[i].reference), 1e-9) << i;
-        EXPECT_LT(glm::length(pairs.b[i] - scene.landmarks[i].moving), 1e-9) << i;
+        const fusion::LandmarkPairs& set = i < 2 ? pairs.fit : pairs.heldOut;
+        EXPECT_LT(glm::length(set.a[i % 2] - scene.landmarks[i].reference), 1e-9) << i;
+        EXPECT_LT(glm::length(set.b[i % 2] - scene.landmarks[i].moving), 1e-9) << i;
     }
-    EXPECT_EQ(lists[0].points[2].label.front(), 'T') << "the held-out target is marked";
+    EXPECT_EQ(lists[0].points[2].label.front(), 'T') << "the held-out target is labelled";
 }
 
 TEST(ExportRoundTripIo, WritesSlicerPlusAndItkFiles) {

@@ -199,3 +199,34 @@ TEST(LandmarkCommand, SlicerMarkupsInAndOut) {
     // Without the partner file: a usage error.
     EXPECT_EQ(test::runPhasecast("landmarks " + quoted((dir / "mr.mrk.json").string())).exitCode, 2);
 }
+
+// --export-markups writes every pair: the held-out target too, marked so, so that reading the
+// files back fits the same pairs and measures the same TRE on the same target.
+TEST(LandmarkCommand, ExportedMarkupsKeepTheHeldOutPair) {
+    const auto dir = test::scratchDir("landmarks-held-out");
+    test::writeText(dir / "pairs.txt", "# mr x y z   us x y z\n"
+                                       "10 20 0 9.762 19.867 5.020 fit\n"
+                                       "-30 5 10 -27.642 -2.613 15.009 fit\n"
+                                       "25 -15 -20 29.918 -12.862 -14.940 fit\n"
+                                       "0 0 25 3.040 -1.836 29.726 fit\n"
+                                       "-15 -25 5 -7.429 -29.244 9.548 fit\n"
+                                       "40 30 -10 37.344 34.586 -4.283 fit\n"
+                                       "5 -35 15 14.063 -35.643 20.370 test\n");
+    const auto text = test::runPhasecast("landmarks " + quoted((dir / "pairs.txt").string()) + " --export-markups " +
+                                         quoted((dir / "m").string()));
+    ASSERT_EQ(text.exitCode, 0) << text.output;
+    const auto summary = [](const std::string& output) { return output.substr(0, output.find('\n')); };
+    EXPECT_NE(summary(text.output).find("fitted 6 pairs"), std::string::npos) << text.output;
+    EXPECT_NE(summary(text.output).find("over 1 held-out pairs"), std::string::npos) << text.output;
+    const auto mr = io::readSlicerMarkups(dir / "m-mr.mrk.json"), us = io::readSlicerMarkups(dir / "m-us.mrk.json");
+    ASSERT_EQ(mr.at(0).points.size(), 7u);
+    ASSERT_EQ(us.at(0).points.size(), 7u);
+    EXPECT_TRUE(mr[0].points[6].target);
+    EXPECT_EQ(mr[0].points[6].lps, dvec3(5, -35, 15));
+    EXPECT_LT(glm::distance(us[0].points[6].lps, dvec3(14.063, -35.643, 20.370)), 1e-12);
+    for (std::size_t i = 0; i < 6; ++i) EXPECT_FALSE(mr[0].points[i].target) << i;
+    const auto back = test::runPhasecast("landmarks " + quoted((dir / "m-mr.mrk.json").string()) + " --moving-markups " +
+                                         quoted((dir / "m-us.mrk.json").string()));
+    ASSERT_EQ(back.exitCode, 0) << back.output;
+    EXPECT_EQ(summary(back.output), summary(text.output)) << "the same fit, FRE and TRE";
+}

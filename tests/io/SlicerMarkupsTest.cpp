@@ -60,7 +60,9 @@ TEST(SlicerMarkups, ReadsAFileWrittenToSlicersSchemaInLpsMillimetres) {
     EXPECT_EQ(lists[1].points[0].lps, dvec3(-1.0, -2.0, 3.0));
     EXPECT_EQ(lists[1].points[1].lps, dvec3(4.0, -5.0, 6.0));
     // Paired by label, in the reference's order.
-    const fusion::LandmarkPairs pairs = io::pairByLabel(lists[0], lists[1], dir / "f.mrk.json");
+    const io::LandmarkFile split = io::pairByLabel(lists[0], lists[1], dir / "f.mrk.json");
+    EXPECT_TRUE(split.heldOut.a.empty());  // Slicer's own points have no held-out target
+    const fusion::LandmarkPairs& pairs = split.fit;
     ASSERT_EQ(pairs.a.size(), 2u);
     EXPECT_EQ(pairs.a[1], dvec3(3.0, -8.0, 22.5));
     EXPECT_EQ(pairs.b[1], dvec3(-1.0, -2.0, 3.0));
@@ -84,6 +86,31 @@ TEST(SlicerMarkups, WrittenFilesReadBackExactlyAndCarryTheSchema) {
     EXPECT_NE(body.find("markups-schema-v1.0.3.json"), std::string::npos);
     EXPECT_NE(body.find("\"coordinateSystem\": \"LPS\""), std::string::npos) << body;
     EXPECT_THROW(io::writeSlicerMarkups(lists, dir / "out.mrk.json", io::Overwrite::No), io::OutputError);
+}
+
+// A held-out pair goes out as points whose description says so and comes back held out, in
+// either list's order; the fitted pairs stay fitted.
+TEST(SlicerMarkups, HeldOutTargetsReadBackHeldOut) {
+    const auto dir = test::scratchDir("mrk-targets");
+    const std::vector<io::MarkupList> lists = {{"mr", {{"1", {1, 2, 3}}, {"2", {4, 5, 6}, true}, {"3", {7, 8, 9}}}},
+                                               {"us", {{"3", {-7, 8, 9}}, {"2", {-4, 5, 6}, true}, {"1", {-1, 2, 3}}}}};
+    io::writeSlicerMarkups({lists[0]}, dir / "mr.mrk.json", io::Overwrite::No);
+    io::writeSlicerMarkups({lists[1]}, dir / "us.mrk.json", io::Overwrite::No);
+    const auto mr = io::readSlicerMarkups(dir / "mr.mrk.json"), us = io::readSlicerMarkups(dir / "us.mrk.json");
+    ASSERT_EQ(mr.at(0).points.size(), 3u);
+    EXPECT_FALSE(mr[0].points[0].target);
+    EXPECT_TRUE(mr[0].points[1].target);
+    EXPECT_TRUE(us.at(0).points[1].target);
+    std::ifstream in(dir / "mr.mrk.json");
+    const std::string body((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(body.find("\"description\": \"held-out target\""), std::string::npos) << body;
+    const io::LandmarkFile pairs = io::pairByLabel(mr[0], us[0], dir / "us.mrk.json");
+    ASSERT_EQ(pairs.fit.a.size(), 2u);
+    ASSERT_EQ(pairs.heldOut.a.size(), 1u);
+    EXPECT_EQ(pairs.heldOut.a[0], dvec3(4, 5, 6));
+    EXPECT_EQ(pairs.heldOut.b[0], dvec3(-4, 5, 6));
+    EXPECT_EQ(pairs.fit.a[1], dvec3(7, 8, 9));
+    EXPECT_EQ(pairs.fit.b[1], dvec3(-7, 8, 9));
 }
 
 TEST(SlicerMarkups, BadFieldsAndMissingPartnersAreNamed) {
