@@ -6,10 +6,12 @@
 #include "io/InputError.h"
 #include "io/scene/PhantomScene.h"
 #include "io/scene/SceneFile.h"
+#include "io/UserCalibration.h"
 #include "io/VolumeReader.h"
 #include "io/output/InputRegistry.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 
 namespace phasecast::app {
@@ -54,6 +56,10 @@ fusion::Scene loadScene(const std::filesystem::path& file, const io::Progress& p
     }
     checkRenderable(scene, file);
     return scene;
+}
+
+void warnPlanesWithoutScale(const fusion::Scene& scene) {
+    for (const std::string& warning : io::pixelScaleWarnings(scene)) std::fprintf(stderr, "phasecast: %s\n", warning.c_str());
 }
 
 fusion::Scene sceneOfSequence(std::shared_ptr<const fusion::VolumeSequence> seq, const std::filesystem::path& file) {

@@ -12,6 +12,10 @@ namespace phasecast::app {
 
 // Throws io::InputError for a bad file (exit 3).
 fusion::Scene loadScene(const std::filesystem::path& fileOrScene, const io::Progress& progress = {});
+// Prints io::pixelScaleWarnings on stderr, once per plane without a scale: after the scene is
+// read (and its progress line finished), so that a plane the scene gives a scale says nothing.
+void warnPlanesWithoutScale(const fusion::Scene& scene);
+
 // The scene of one volume file's sequence (what loadScene makes of a file that is not a scene):
 // the sequence needs only frame 0 (the transfer function is fitted to it).
 fusion::Scene sceneOfSequence(std::shared_ptr<const fusion::VolumeSequence> sequence, const std::filesystem::path& file);

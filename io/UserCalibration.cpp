@@ -120,4 +120,11 @@ std::string pixelScaleNote(const fusion::PlaneLayer& layer) {
     return text;
 }
 
+std::vector<std::string> pixelScaleWarnings(const fusion::Scene& scene) {
+    std::vector<std::string> warnings;
+    for (const fusion::PlaneLayer& p : scene.planes)
+        if (lacksPixelScale(p)) warnings.push_back(pixelScaleNote(p));
+    return warnings;
+}
+
 }  // namespace phasecast::io

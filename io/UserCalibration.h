@@ -45,5 +45,10 @@ const fusion::VolumeSequence* imagesAsRead(const fusion::PlaneLayer& layer);
 std::string pixelScaleNote(const fusion::PlaneLayer& layer);
 // True when the plane is drawn at 1 mm per pixel for want of a scale.
 bool lacksPixelScale(const fusion::PlaneLayer& layer);
+// The warning (pixelScaleNote) of every plane drawn at 1 mm per pixel for want of a scale, in
+// plane order: none for a plane whose scale is known (the file's, PLUS's, the user's). The
+// readers only note where a scale came from (ReadReport::notes); the commands and the viewer
+// say this once the scene is read and its calibration applied.
+std::vector<std::string> pixelScaleWarnings(const fusion::Scene& scene);
 
 }  // namespace phasecast::io

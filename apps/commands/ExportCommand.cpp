@@ -3,6 +3,7 @@
 // scene file that reads them back (io/scene/SceneExport.h; docs/FILE_FORMATS.md, "Export"). Every file
 // goes through the output module: a refused target or a failed write is io::OutputError, exit 5.
 #include "Commands.h"
+#include "SceneLoading.h"
 
 #include "io/scene/SceneExport.h"
 #include "io/scene/SceneFile.h"
@@ -13,6 +14,7 @@ namespace phasecast::app {
 
 int runExport(const ExportArgs& args) {
     const fusion::Scene scene = io::readScene(args.scene);
+    warnPlanesWithoutScale(scene);  // its PLUS file would hold 1 mm pixels
     const io::ExportedScene out = io::exportScene(scene, args.outDir, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     for (const auto& f : out.files) std::printf("%s\n", f.string().c_str());
     return 0;

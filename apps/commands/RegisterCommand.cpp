@@ -8,6 +8,7 @@
 
 #include "ConsoleProgress.h"
 #include "Options.h"
+#include "SceneLoading.h"
 
 #include "fusion/Landmarks.h"
 #include "fusion/registration/PhaseRegistration.h"
@@ -85,6 +86,7 @@ dmat4 landmarkStart(const fusion::Scene& scene, const RegisterArgs& args) {
 
 int runRegister(const RegisterArgs& args) {
     fusion::Scene scene = io::readScene(args.scene);
+    warnPlanesWithoutScale(scene);
     const std::optional<fusion::MovingLayer> layer = fusion::findMovingLayer(scene, args.moving);
     if (!layer) throw io::InputError(args.scene, "", "no plane or (non-reference) volume layer named '" + args.moving + "'");
     std::vector<fusion::PhaseKey> keys;

@@ -69,6 +69,7 @@ int runRender(const RenderArgs& args) {
         scene = args.input.empty() ? demoScene({}, std::ref(progress)) : loadScene(args.input, std::ref(progress));
     }
     progress.finish();
+    warnPlanesWithoutScale(scene);
     const double loadSeconds = since();
     if (!scene.referenceSequence()) throw io::InputError(args.input, "modalities", "expected a volume or plane modality to render");
     applyStandardView(scene, request.view);

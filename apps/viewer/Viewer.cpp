@@ -5,6 +5,7 @@
 #include "Options.h"
 #include "GpuFit.h"
 #include "io/InputError.h"
+#include "io/UserCalibration.h"
 #include "io/output/OutputError.h"
 #include "io/video/PngWriter.h"
 #include "render/GlContext.h"
@@ -106,6 +107,7 @@ bool pollLoader(ViewerState& s) {
              (arriving && !arriving->complete() ? ": phase 0 shown, reading the other " + std::to_string(arriving->total() - arriving->joined()) + " frames"
                                                 : std::string()));
     if (arriving && !arriving->complete()) s.arriving = std::move(arriving);
+    for (const std::string& warning : io::pixelScaleWarnings(s.scene)) s.report(warning, true);
     return true;
 }
 

@@ -10,7 +10,6 @@
 #include "io/InputError.h"
 #include "io/dicom/SliceStack.h"
 
-#include <cstdio>
 #include <numeric>
 
 namespace phasecast::io {
@@ -73,9 +72,10 @@ VolumeSequence readDicomFile(const std::filesystem::path& file, const Progress& 
     seq.frames = std::move(obj.frames);
     placePlane(h, seq);
     timeFrames(h, seq);
-    // Ultrasound: phases by R wave (0018,6060), and say where the pixel scale came from.
-    if (h.modality == "US")
-        std::fprintf(stderr, "%s\n", applyUltrasoundCineFields(readUltrasoundCineFields(file), seq, file).c_str());
+    // Ultrasound: phases by R wave (0018,6060), and where the pixel scale came from as a note
+    // (`info` shows it). Whether a missing scale needs a warning is the scene's to say: a scene
+    // may give one (io/UserCalibration.h, pixelScaleWarnings).
+    if (h.modality == "US") seq.readReport.notes.push_back(applyUltrasoundCineFields(readUltrasoundCineFields(file), seq, file));
     validateRead(seq, file);
     if (progress) progress(1.0, "reading DICOM");
     return seq;

@@ -87,6 +87,12 @@ nlohmann::json readJson(const std::filesystem::path& file) {
     return j;
 }
 
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+}
+
 }  // namespace
 
 // A plane with the user's pixel size (and a fan in mm at that size): the PLUS file holds the
@@ -286,4 +292,26 @@ TEST(ExportCommand, AcdcEdEsSurviveForRender) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_TRUE(std::filesystem::exists(dir / "pictures" / "phase_000.png"));
     EXPECT_TRUE(std::filesystem::exists(dir / "pictures" / "phase_011.png"));
+}
+
+// The echo has no pixel size of its own: without one in the scene the command says so once;
+// with the scene's "mmPerPixel" it says nothing.
+TEST(ExportCommand, TheNoScaleWarningIsSaidOnceAndOnlyWithoutAScale) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient001/patient001_4d.nii.gz");
+    PHASECAST_REQUIRE_DATA("us-2d-echo/US-PAL-8-10x-echo.dcm");
+    const auto dir = test::scratchDir("export-echo-warning");
+    const auto scene = [&](const std::string& name, const std::string& fields) {
+        test::writeText(dir / name, R"({"format": "phasecast-scene", "version": 2, "modalities": [
+            {"kind": "volume", "source": ")" + (test::dataDir() / "mr-4d-acdc/patient001/patient001_4d.nii.gz").string() + R"("},
+            {"kind": "plane", "name": "echo", "source": ")" + (test::dataDir() / "us-2d-echo/US-PAL-8-10x-echo.dcm").string() +
+                                                            "\"" + fields + "}]}");
+        return quoted((dir / name).string());
+    };
+    const auto without = test::runPhasecast("export " + scene("without.json", "") + " --out " + quoted((dir / "a").string()));
+    ASSERT_EQ(without.exitCode, 0) << without.output;
+    EXPECT_EQ(count(without.output, "1 mm per pixel"), 1u) << without.output;
+    EXPECT_NE(without.output.find("warning: echo has no pixel size"), std::string::npos) << without.output;
+    const auto with = test::runPhasecast("export " + scene("with.json", R"(, "mmPerPixel": 0.3)") + " --out " + quoted((dir / "b").string()));
+    ASSERT_EQ(with.exitCode, 0) << with.output;
+    EXPECT_EQ(count(with.output, "1 mm per pixel"), 0u) << with.output;
 }
