@@ -68,6 +68,8 @@ void applyPlaneCalibration(fusion::PlaneLayer& layer, double endDiastolePhase) {
         return;
     }
     if (c.mmPerPixel < 0.0 || !std::isfinite(c.mmPerPixel)) throw std::invalid_argument("the pixel size must be positive");
+    if (c.mmPerPixel > 0.0 && layer.tracking.enabled)
+        throw std::invalid_argument("a tracked plane's pixel size is in its PLUS transforms (ImageToProbe)");
     auto out = std::make_shared<fusion::VolumeSequence>(read);
     if (c.mmPerPixel > 0.0) out->geometry.spacing.x = out->geometry.spacing.y = c.mmPerPixel;
     if (!c.rPeakFrames.empty()) {
@@ -116,6 +118,13 @@ std::string pixelScaleNote(const fusion::PlaneLayer& layer) {
                       "PLUS calibration): shown at 1 mm per pixel until you enter mm per pixel or the image depth",
                       layer.name.c_str());
     return text;
+}
+
+std::vector<std::string> pixelScaleWarnings(const fusion::Scene& scene) {
+    std::vector<std::string> warnings;
+    for (const fusion::PlaneLayer& p : scene.planes)
+        if (lacksPixelScale(p)) warnings.push_back(pixelScaleNote(p));
+    return warnings;
 }
 
 }  // namespace phasecast::io

@@ -8,6 +8,7 @@
 
 #include "ConsoleProgress.h"
 #include "Options.h"
+#include "SceneLoading.h"
 
 #include "fusion/Landmarks.h"
 #include "fusion/registration/PhaseRegistration.h"
@@ -15,6 +16,7 @@
 #include "io/scene/ItkTransformFile.h"
 #include "io/scene/PhaseTransformList.h"
 #include "io/scene/SceneFile.h"
+#include "io/output/OutputFile.h"
 
 #include <nlohmann/json.hpp>
 
@@ -46,12 +48,9 @@ Outputs outputPaths(const RegisterArgs& args, const std::vector<std::size_t>& ke
     std::vector<fs::path> all = o.transforms;
     all.push_back(o.scene);
     if (!o.phaseList.empty()) all.push_back(o.phaseList);
-    // Before the work, not after it.
-    for (const fs::path& p : all) {
-        const fs::path folder = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-        if (!fs::is_directory(folder)) throw io::InputError(p, "", "the folder " + folder.string() + " does not exist");
-        if (!args.overwrite && fs::exists(p)) throw io::InputError(p, "", "exists already; not overwriting it (pass --overwrite)");
-    }
+    // Before the work, not after it: a refused target is io::OutputError (exit 5), as the
+    // writers would throw at the end.
+    for (const fs::path& p : all) io::checkOutputTarget(p, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     return o;
 }
 
@@ -87,6 +86,7 @@ dmat4 landmarkStart(const fusion::Scene& scene, const RegisterArgs& args) {
 
 int runRegister(const RegisterArgs& args) {
     fusion::Scene scene = io::readScene(args.scene);
+    warnPlanesWithoutScale(scene);
     const std::optional<fusion::MovingLayer> layer = fusion::findMovingLayer(scene, args.moving);
     if (!layer) throw io::InputError(args.scene, "", "no plane or (non-reference) volume layer named '" + args.moving + "'");
     std::vector<fusion::PhaseKey> keys;

@@ -2,6 +2,7 @@
 
 #include "io/scene/SlicerMarkups.h"
 
+#include "fusion/CardiacEvents.h"
 #include "io/scene/ItkTransformFile.h"
 #include "io/JsonFields.h"
 #include "io/scene/SceneFile.h"
@@ -65,7 +66,8 @@ OrderedJson writeRegistration(const Registration& reg, const fs::path& outDir, c
 // refused (OutputError, exit 5) with nothing written.
 // The scene's landmark pairs as 3D Slicer markups, one file per moving modality: two point
 // lists, the reference's ("MR") and the modality's, paired by label ("L1 @0.250": pair 1, picked
-// at phase 0.25; a "T" marks a held-out target), as `phasecast landmarks --moving-markups` reads.
+// at phase 0.25; a "T" shows a held-out target, which its control points' description marks for
+// the reader: io/scene/SlicerMarkups.h), as `phasecast landmarks --moving-markups` reads.
 std::map<std::string, std::vector<MarkupList>> landmarkMarkups(const Scene& scene) {
     std::map<std::string, std::vector<MarkupList>> byModality;
     std::map<std::string, int> counts;
@@ -74,8 +76,8 @@ std::map<std::string, std::vector<MarkupList>> landmarkMarkups(const Scene& scen
         if (lists.empty()) lists = {MarkupList{"MR", {}}, MarkupList{l.modality, {}}};
         char label[64];
         std::snprintf(label, sizeof label, "%s%d @%.3f", l.target ? "T" : "L", ++counts[l.modality], l.phase);
-        lists[0].points.push_back({label, l.reference});
-        lists[1].points.push_back({label, l.moving});
+        lists[0].points.push_back({label, l.reference, l.target});
+        lists[1].points.push_back({label, l.moving, l.target});
     }
     return byModality;
 }
@@ -117,6 +119,12 @@ ExportedScene exportScene(const Scene& scene, const fs::path& outDir, Overwrite 
     const double cycleMs = scene.playback.bpm > 0.0 ? 60000.0 / scene.playback.bpm : 1000.0;
 
     Scene exported = scene;
+    // ED/ES as the scene has them (the user's, the data's: an ACDC Info.cfg beside the NIfTI,
+    // gating): the data's do not travel with the Slicer and PLUS files, so the exported scene
+    // states them as phases.
+    const CardiacEventPhases events = cardiacEventPhases(scene);
+    exported.playback.endDiastolePhase = events.endDiastole;
+    exported.playback.endSystolePhase = events.endSystole;
     std::vector<std::pair<std::size_t, OrderedJson>> registrations;  // modality index -> file form
     for (std::size_t i = 0; i < exported.volumes.size(); ++i) {
         VolumeLayer& v = exported.volumes[i];
@@ -134,11 +142,24 @@ ExportedScene exportScene(const Scene& scene, const fs::path& outDir, Overwrite 
         const fs::path file = outDir / (base + ".igs.mha");
         const std::vector<dmat4> poses = p.worldFromImage.empty() ? std::vector<dmat4>{dmat4(1.0)} : p.worldFromImage;
         writePlusSequence(*p.images, poses, file, cycleMs, overwrite);
+        // A fan's depths are mm at the images' pixel size, and the PLUS file's pixels are its
+        // Image frame's units: square pixels of s mm keep their fan at depths / s. (Oblong pixels
+        // would need an elliptic fan: their depths stay as they were; docs/FILE_FORMATS.md.)
+        const dvec3 pixel = p.images->geometry.spacing;
+        if (p.sector == SectorMode::Fan && pixel.x == pixel.y) {
+            p.fan.nearMm /= pixel.x;
+            p.fan.farMm /= pixel.x;
+        }
         out.files.push_back(file);
         p.source = fs::absolute(file).string();
         p.images = withScenePhases(*p.images);
         p.worldFromImage.clear();
         p.tracking = PoseTracking{true, "", "Reference"};
+        // The user's calibration is in the file now: the pixel size in ImageToReference (PLUS's
+        // Image frame is pixels), the marked beat as the frames written with their phases
+        // ("framePhases"). Kept in the scene, the scale would apply a second time.
+        p.calibration = {};
+        p.sourceImages.reset();
         if (!p.registration.isIdentity())
             registrations.push_back({exported.volumes.size() + i, writeRegistration(p.registration, outDir, base, overwrite, out.files)});
     }

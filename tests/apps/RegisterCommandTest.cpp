@@ -2,6 +2,7 @@
 // pose (`simulate-us --poses`), started 6 mm and 5 degrees off through --init, comes back to
 // the truth within 1 mm and 1 degree for each phase asked; the ITK files, the phase list and
 // the updated scene all say so; bad input exits with 3 and names what was wrong.
+#include "scene/SceneTestFiles.h"
 #include "support/RunCommand.h"
 #include "support/TestData.h"
 
@@ -76,10 +77,11 @@ TEST(RegisterCommand, RecoversASimulatedObliquePlanePerPhaseAndWritesTransformsA
     EXPECT_LT(fusion::poseDifference(list.referenceFromModality[0], key0, fan).rmsMm, 1e-4);  // text precision
     EXPECT_EQ(reg.referenceFromModality[1], dmat4(1.0));
 
-    // Again without --overwrite: refused before any work, naming the file.
+    // Again without --overwrite: refused before any work, naming the file (exit 5, as every
+    // command's refused output).
     const auto again = test::runPhasecast("register " + quoted(scene.string()) + " --moving oblique --phases 0,9 --out " +
                                           quoted((dir / "T.tfm").string()) + " --quiet");
-    EXPECT_EQ(again.exitCode, 3) << again.output;
+    EXPECT_EQ(again.exitCode, 5) << again.output;
     EXPECT_NE(again.output.find("T_0.tfm"), std::string::npos) << again.output;
     const auto unknown = test::runPhasecast("register " + quoted(scene.string()) + " --moving nothing --out " +
                                             quoted((dir / "U.tfm").string()) + " --quiet");
@@ -137,6 +139,29 @@ TEST(RegisterCommand, StartsFromTheScenesLandmarkPairs) {
     EXPECT_NE(bad.output.find("/landmarks"), std::string::npos) << bad.output;
 }
 
+// Outputs go through the output module's checks before the registration starts: a file that
+// exists (without --overwrite) or a missing folder is exit 5, "output not written", as for every
+// other command (README, exit codes), and nothing is written.
+TEST(RegisterCommand, RefusedOutputsExitFiveBeforeTheWork) {
+    const auto dir = test::scratchDir("register-refused");
+    ASSERT_EQ(test::runPhasecast("phantom --out " + quoted((dir / "ph").string()) + " --size 24 --phases 3").exitCode, 0);
+    const std::string start = "register " + quoted((dir / "ph" / "scene.json").string()) + " --moving 'short axis' --phases 0 --quiet --out ";
+    test::writeText(dir / "T.tfm", "mine\n");
+    const auto exists = test::runPhasecast(start + quoted((dir / "T.tfm").string()));
+    EXPECT_EQ(exists.exitCode, 5) << exists.output;
+    EXPECT_NE(exists.output.find("output not written"), std::string::npos) << exists.output;
+    EXPECT_NE(exists.output.find("T.tfm"), std::string::npos) << exists.output;
+    std::ifstream kept(dir / "T.tfm");
+    std::string line;
+    std::getline(kept, line);
+    EXPECT_EQ(line, "mine") << "the file is as it was";
+    EXPECT_FALSE(std::filesystem::exists(dir / "T.scene.json"));
+    const auto missing = test::runPhasecast(start + quoted((dir / "nowhere" / "T.tfm").string()));
+    EXPECT_EQ(missing.exitCode, 5) << missing.output;
+    EXPECT_NE(missing.output.find("output not written"), std::string::npos) << missing.output;
+    EXPECT_NE(missing.output.find("nowhere"), std::string::npos) << missing.output;
+}
+
 TEST(LandmarkCommand, CollinearPairsAreRefusedWithExitThreeNamingTheFile) {
     const auto dir = test::scratchDir("landmarks-collinear");
     // Four pairs on one line in the MR: the rotation about that line is undetermined.
@@ -173,4 +198,35 @@ TEST(LandmarkCommand, SlicerMarkupsInAndOut) {
     EXPECT_LT(glm::length(back[0].points[1].lps - transformPoint(usFromMr, mr[1])), 1e-9);
     // Without the partner file: a usage error.
     EXPECT_EQ(test::runPhasecast("landmarks " + quoted((dir / "mr.mrk.json").string())).exitCode, 2);
+}
+
+// --export-markups writes every pair: the held-out target too, marked so, so that reading the
+// files back fits the same pairs and measures the same TRE on the same target.
+TEST(LandmarkCommand, ExportedMarkupsKeepTheHeldOutPair) {
+    const auto dir = test::scratchDir("landmarks-held-out");
+    test::writeText(dir / "pairs.txt", "# mr x y z   us x y z\n"
+                                       "10 20 0 9.762 19.867 5.020 fit\n"
+                                       "-30 5 10 -27.642 -2.613 15.009 fit\n"
+                                       "25 -15 -20 29.918 -12.862 -14.940 fit\n"
+                                       "0 0 25 3.040 -1.836 29.726 fit\n"
+                                       "-15 -25 5 -7.429 -29.244 9.548 fit\n"
+                                       "40 30 -10 37.344 34.586 -4.283 fit\n"
+                                       "5 -35 15 14.063 -35.643 20.370 test\n");
+    const auto text = test::runPhasecast("landmarks " + quoted((dir / "pairs.txt").string()) + " --export-markups " +
+                                         quoted((dir / "m").string()));
+    ASSERT_EQ(text.exitCode, 0) << text.output;
+    const auto summary = [](const std::string& output) { return output.substr(0, output.find('\n')); };
+    EXPECT_NE(summary(text.output).find("fitted 6 pairs"), std::string::npos) << text.output;
+    EXPECT_NE(summary(text.output).find("over 1 held-out pairs"), std::string::npos) << text.output;
+    const auto mr = io::readSlicerMarkups(dir / "m-mr.mrk.json"), us = io::readSlicerMarkups(dir / "m-us.mrk.json");
+    ASSERT_EQ(mr.at(0).points.size(), 7u);
+    ASSERT_EQ(us.at(0).points.size(), 7u);
+    EXPECT_TRUE(mr[0].points[6].target);
+    EXPECT_EQ(mr[0].points[6].lps, dvec3(5, -35, 15));
+    EXPECT_LT(glm::distance(us[0].points[6].lps, dvec3(14.063, -35.643, 20.370)), 1e-12);
+    for (std::size_t i = 0; i < 6; ++i) EXPECT_FALSE(mr[0].points[i].target) << i;
+    const auto back = test::runPhasecast("landmarks " + quoted((dir / "m-mr.mrk.json").string()) + " --moving-markups " +
+                                         quoted((dir / "m-us.mrk.json").string()));
+    ASSERT_EQ(back.exitCode, 0) << back.output;
+    EXPECT_EQ(summary(back.output), summary(text.output)) << "the same fit, FRE and TRE";
 }
