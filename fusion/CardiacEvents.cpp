@@ -17,9 +17,9 @@ const char* cardiacEventTag(CardiacEvent event) {
 
 const char* eventSourceName(EventSource source) {
     switch (source) {
-    case EventSource::User: return "set by the user";
+    case EventSource::User: return "set in the scene";  // marked in the viewer, or a scene file's playback
     case EventSource::Data: return "from the data";
-    case EventSource::Gating: return "ECG gating (first frame after the trigger)";
+    case EventSource::Gating: return "ECG gating (the frame nearest the R wave)";
     case EventSource::None: break;
     }
     return "unknown";
