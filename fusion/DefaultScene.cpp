@@ -1,5 +1,7 @@
 #include "fusion/DefaultScene.h"
 
+#include "fusion/SceneFrame.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -41,37 +43,79 @@ TransferFunction presetForData(const std::string& preset, const VolumeSequence& 
     return tf;
 }
 
+std::optional<int> sliceAxis(const VolumeGeometry& g) {
+    // One image (one slice over time): along its normal, whatever thickness the file gives it.
+    for (const int c : {2, 0, 1})
+        if (g.dims[c] == 1 && g.dims[(c + 1) % 3] > 1 && g.dims[(c + 2) % 3] > 1) return c;
+    const dvec3 sp = g.spacing;
+    const int coarse = sp.z >= sp.x && sp.z >= sp.y ? 2 : (sp.y >= sp.x ? 1 : 0);
+    if (sp[coarse] > 1.5 * std::min({sp.x, sp.y, sp.z}) && g.dims[coarse] > 1) return coarse;
+    return std::nullopt;
+}
+
+namespace {
+struct ViewAxes {
+    dvec3 forward, up;
+};
+
+// Along the slice axis of a grid placed in the world by worldFromTexture, as the images were
+// acquired: image rows down, columns right, so into the screen is columns x rows. That is the
+// slice axis of the grid's right-handed twin: a left-handed grid (NIfTI qfac = -1, ACDC) is the
+// same stack with its k order reversed and is viewed alike; and it is the normal of a tracked
+// image whose calibration is not orthogonal.
+std::optional<ViewAxes> acquiredAxes(const VolumeGeometry& g, const dmat4& worldFromTexture) {
+    const std::optional<int> axis = sliceAxis(g);
+    if (!axis) return std::nullopt;
+    const dmat3 m(worldFromTexture);
+    const int columns = *axis == 0 ? 1 : 0, rows = *axis == 2 ? 1 : 2;  // the second in-plane axis runs down
+    return ViewAxes{glm::normalize(glm::cross(m[columns], m[rows])), -glm::normalize(m[rows])};
+}
+
+// The reference modality's view axes where it lies at its first frame (with its registration,
+// and a tracked plane's pose of that frame); none where it is hidden or has no slice axis.
+std::optional<ViewAxes> referenceAxes(const Scene& scene) {
+    const VolumeSequence* reference = scene.referenceSequence();
+    if (!reference || reference->framePhases.empty()) return std::nullopt;
+    const SceneFrame frame = frameAt(scene, reference->framePhases[0]);
+    if (!scene.volumes.empty()) {
+        for (const VolumeAtPhase& v : frame.volumes)
+            if (v.layer == 0) return acquiredAxes(reference->geometry, glm::inverse(v.textureFromWorld));
+        return std::nullopt;
+    }
+    for (const PlaneAtPhase& p : frame.planes)
+        if (p.layer == 0) return acquiredAxes(reference->geometry, p.worldFromTexture);
+    return std::nullopt;
+}
+}  // namespace
+
+Camera defaultCamera(const Scene& scene, double fovYDegrees) {
+    const auto [lo, hi] = scene.worldBounds();
+    Camera camera = Camera::standardView(AnatomicalView::Anterior, lo, hi, fovYDegrees);
+    // A stack of thick slices (a cine's short-axis stack) or a single image reads best along its
+    // slice axis, as the images were acquired. For ACDC's short-axis stacks this is the standard
+    // cardiac short-axis view, judged from the pixels: anterior wall and lung up, RV and septum
+    // on the left, lateral wall (the patient's left) on the right, diaphragm down, seen from the
+    // apex (from the base for patient005, whose header alone is right-handed). ACDC's sforms are
+    // not the scanner's geometry (axis-aligned, centred on z = 0, patient005's turned 90 degrees
+    // in-plane against the others although their pixels lie alike), so the orientation marker's
+    // "P" at the top of these pictures is the header's label, not the anatomy: turning the
+    // camera to the header's anterior would show the heart upside down.
+    if (const std::optional<ViewAxes> axes = referenceAxes(scene)) {
+        camera.eye = camera.target - axes->forward * camera.distance();
+        camera.up = axes->up;
+    }
+    return camera;
+}
+
 Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::string& name, const std::string& source) {
     Scene scene;
     VolumeLayer layer;
     layer.name = name;
     layer.source = source;
     layer.transferFunction = presetForData("cardiac-mr", *sequence);
-    const dvec3 sp = sequence->geometry.spacing;
     layer.sequence = std::move(sequence);
     scene.volumes.push_back(std::move(layer));
-    const auto [blo, bhi] = scene.worldBounds();
-    scene.camera = Camera::standardView(AnatomicalView::Anterior, blo, bhi);
-    // A stack of thick slices (a cine's short-axis stack) reads best along its slice axis, as the
-    // images were acquired: image rows down, columns right. For ACDC's short-axis stacks this is
-    // the standard cardiac short-axis view, judged from the pixels: anterior wall and lung up, RV
-    // and septum on the left, lateral wall (the patient's left) on the right, diaphragm down,
-    // seen from the apex (from the base for patient005, whose header alone is right-handed).
-    // ACDC's sforms are not the scanner's geometry (axis-aligned, centred on z = 0, patient005's
-    // turned 90 degrees in-plane against the others although their pixels lie alike), so the
-    // orientation marker's "P" at the top of these pictures is the header's label, not the
-    // anatomy: turning the camera to the header's anterior would show the heart upside down.
-    const VolumeGeometry& g = scene.volumes[0].sequence->geometry;
-    const int coarse = sp.z >= sp.x && sp.z >= sp.y ? 2 : (sp.y >= sp.x ? 1 : 0);
-    if (sp[coarse] > 1.5 * std::min({sp.x, sp.y, sp.z}) && g.dims[coarse] > 1) {
-        // Along the slice axis of the grid's right-handed twin: a left-handed grid (NIfTI qfac
-        // = -1, ACDC) is the same stack with its k order reversed and must be viewed alike.
-        const dvec3 axis = g.direction[coarse] * (glm::determinant(g.direction) < 0.0 ? -1.0 : 1.0);
-        const int rows = coarse == 2 ? 1 : 2;  // the second in-plane axis runs down the image
-        const dvec3 rowAxis = g.direction[rows];
-        scene.camera.eye = scene.camera.target - axis * scene.camera.distance();
-        scene.camera.up = -rowAxis;
-    }
+    scene.camera = defaultCamera(scene);
     scene.playback.bpm = 60.0;
     return scene;
 }

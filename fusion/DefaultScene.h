@@ -1,16 +1,31 @@
-// A scene for one volume sequence opened on its own: the cardiac MR transfer function over
-// the data's histogram window (presetForData) and a camera looking at it from the patient's anterior side.
+// What phasecast shows before the user chooses: the scene for one volume sequence opened on its
+// own (the cardiac MR transfer function over the data's histogram window, presetForData, and
+// the default camera), and the default camera of any scene that brings none: along the
+// reference modality's slice axis as its images were acquired, else from the patient's anterior.
 #pragma once
 
 #include "fusion/Scene.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace phasecast::fusion {
 
 Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::string& name = "MR",
                      const std::string& source = {});
+
+// The index axis a grid's images were acquired across, where the grid reads best seen along it:
+// the normal of a single image (the one axis with one voxel, the others with more: a 2D image
+// sequence), else a slice axis coarser than 1.5 times the finest spacing (a stack of thick
+// slices, a cine's short-axis stack). None for a near-isotropic volume.
+std::optional<int> sliceAxis(const VolumeGeometry& geometry);
+
+// The camera of a scene that brings none, fitted to every layer (Scene::worldBounds): where the
+// reference modality (Scene::referenceSequence) has a slice axis, looking along it at its first
+// frame (a tracked plane's first pose) with image rows down and columns right, as acquired;
+// otherwise from the anterior.
+Camera defaultCamera(const Scene& scene, double fovYDegrees = 60.0);
 
 // The values at two percentiles (fractions in [0,1]) of frame 0's histogram (sampled on at most
 // about 200k voxels).

@@ -12,6 +12,7 @@ add_executable(phasecast_e2e_tests
   ExportRoundTripTest.cpp
   AcdcSkippingTest.cpp
   NiftiVersionOptionTest.cpp
+  DefaultViewRealDataTest.cpp
 )
 target_link_libraries(phasecast_e2e_tests PRIVATE phasecast_io phasecast_render phasecast_reference phasecast_test_support)
 target_compile_definitions(phasecast_e2e_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")

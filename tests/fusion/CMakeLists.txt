@@ -6,6 +6,7 @@ add_executable(phasecast_fusion_tests
   TransferFunctionTest.cpp
   BrickGridTest.cpp
   ViewsTest.cpp
+  DefaultViewTest.cpp
   PoseDragTest.cpp
   FanHandlesTest.cpp
   SimilarityMetricsTest.cpp
