@@ -46,11 +46,6 @@ std::size_t Scene::referenceFrameCount() const {
     return reference ? std::max<std::size_t>(reference->frameCount(), 1) : 1;
 }
 
-Camera fittedCamera(const Scene& scene, AnatomicalView view, double fovYDegrees) {
-    const auto [lo, hi] = scene.worldBounds();
-    return Camera::standardView(view, lo, hi, fovYDegrees);
-}
-
 double Scene::stepMm() const {
     double finest = std::numeric_limits<double>::max();
     for (const auto& v : volumes) {

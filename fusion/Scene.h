@@ -168,8 +168,4 @@ struct Scene {
     double stepMm() const;
 };
 
-// A camera that looks at every layer's bounds (Scene::worldBounds) from a side of the patient,
-// fitted into a view at least as wide as it is tall: for scenes that bring no camera.
-Camera fittedCamera(const Scene& scene, AnatomicalView view = AnatomicalView::Anterior, double fovYDegrees = 60.0);
-
 }  // namespace phasecast::fusion

@@ -469,7 +469,7 @@ Scene readScene(const fs::path& file, const Progress& progress) {
             throw InputError(file, pending.pointer + (timing ? "/rPeakFrames" : "/mmPerPixel"), e.what());
         }
     }
-    if (!parsed.hasCamera) parsed.scene.camera = fittedCamera(parsed.scene);
+    if (!parsed.hasCamera) parsed.scene.camera = defaultCamera(parsed.scene);
     if (progress) progress(1.0, "scene loaded");
     return std::move(parsed.scene);
 }
