@@ -27,6 +27,7 @@ add_library(phasecast_fusion STATIC
   Speckle.cpp
   TransferFunction.cpp
   Views.cpp
+  VolumePadding.cpp
   VolumeSequence.cpp
   Workspace.cpp
   registration/SimilarityMetrics.cpp

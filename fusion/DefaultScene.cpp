@@ -1,6 +1,7 @@
 #include "fusion/DefaultScene.h"
 
 #include "fusion/SceneFrame.h"
+#include "fusion/VolumePadding.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,14 +9,7 @@
 namespace phasecast::fusion {
 
 std::pair<double, double> valuePercentiles(const VolumeSequence& s, double loFraction, double hiFraction) {
-    const std::size_t n = s.geometry.voxelCount();
-    const std::size_t stride = std::max<std::size_t>(1, n / 200000);
-    std::vector<double> values;
-    values.reserve(n / stride + 1);
-    for (std::size_t i = 0; i < n; i += stride) {
-        const double v = s.value(0, i, 0);
-        if (std::isfinite(v)) values.push_back(v);
-    }
+    std::vector<double> values = signalSamples(s, 0, 200000);
     if (values.empty()) return {0.0, 1.0};
     const auto at = [&](double f) {
         const auto k = values.begin() + std::ptrdiff_t(std::clamp(f, 0.0, 1.0) * double(values.size() - 1));

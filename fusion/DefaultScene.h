@@ -28,7 +28,9 @@ std::optional<int> sliceAxis(const VolumeGeometry& geometry);
 Camera defaultCamera(const Scene& scene, double fovYDegrees = 60.0);
 
 // The values at two percentiles (fractions in [0,1]) of frame 0's histogram (sampled on at most
-// about 200k voxels).
+// about 200k voxels), over the voxels that carry signal: a volume's padding (fusion/VolumePadding.h:
+// the exact minimum where it fills more than half of the grid, the outside of a 3D ultrasound
+// sector) is left out, which MR has none of.
 std::pair<double, double> valuePercentiles(const VolumeSequence& sequence, double loFraction, double hiFraction);
 
 // Transfer-function range for a data set: robust low and high values (0.5 and 99.5 percentile

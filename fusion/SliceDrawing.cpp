@@ -1,6 +1,7 @@
 #include "fusion/SliceDrawing.h"
 
 #include "fusion/LandmarkMarkers.h"
+#include "fusion/VolumePadding.h"
 
 #include <algorithm>
 #include <map>
@@ -50,17 +51,15 @@ dvec2 automaticWindow(const std::shared_ptr<const VolumeSequence>& sequence) {
     std::erase_if(cache, [](const auto& e) { return e.second.sequence.expired(); });
     const auto it = cache.find(sequence.get());
     if (it != cache.end() && it->second.sequence.lock() == sequence) return it->second.window;
-    // A strided subset of at most ~1M voxels is enough for percentiles.
-    const std::size_t n = sequence->geometry.voxelCount();
-    const std::size_t stride = std::max<std::size_t>(1, n / (1u << 20));
-    std::vector<double> values;
-    values.reserve(n / stride + 1);
     // Frame 0; a sequence whose host copy of it has gone (apps/ProgressiveLoad: `render` takes
     // this window before it drops frame 0) falls back to the first frame still on the host.
     const auto onHost = std::find_if(sequence->frames.begin(), sequence->frames.end(), [](const FrameData& f) { return bool(f); });
     if (onHost == sequence->frames.end()) throw std::invalid_argument("the automatic window needs a frame on the host");
     const std::size_t frame = std::size_t(onHost - sequence->frames.begin());
-    for (std::size_t i = 0; i < n; i += stride) values.push_back(sequence->value(frame, i));
+    // A strided subset of at most ~1M voxels is enough for percentiles; a volume's padding (the
+    // zeros around a 3D ultrasound sector) is left out, as the transfer function's window does.
+    std::vector<double> values = signalSamples(*sequence, frame, std::size_t(1) << 20);
+    if (values.empty()) values.push_back(0.0);
     const auto at = [&](double q) {
         auto k = values.begin() + std::ptrdiff_t(q * double(values.size() - 1));
         std::nth_element(values.begin(), k, values.end());

@@ -47,9 +47,10 @@ inline constexpr std::size_t MaxSliceLines = 16;  // PC_MAX_VIEW_LINES in shader
 dvec3 planeLineColour(std::size_t planeLayer);
 inline constexpr dvec3 CrosshairColour{0.35, 1.0, 0.35};
 
-// The automatic window of a volume sequence: its 1st and 99th percentile over the first frame
-// (computed once per sequence and kept while the sequence lives; over the first frame still on
-// the host where frame 0's copy has gone; std::invalid_argument where none is).
+// The automatic window of a volume sequence: its 1st and 99th percentile over the first frame,
+// without its padding (fusion/VolumePadding.h) (computed once per sequence and kept while the
+// sequence lives; over the first frame still on the host where frame 0's copy has gone;
+// std::invalid_argument where none is).
 dvec2 automaticWindow(const std::shared_ptr<const VolumeSequence>& sequence);
 
 // What view `view` draws at this frame in a rectangle of `size` pixels; `seconds` is wall time

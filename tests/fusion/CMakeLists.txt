@@ -7,6 +7,7 @@ add_executable(phasecast_fusion_tests
   BrickGridTest.cpp
   ViewsTest.cpp
   DefaultViewTest.cpp
+  SparseVolumeTest.cpp
   PoseDragTest.cpp
   FanHandlesTest.cpp
   SimilarityMetricsTest.cpp
