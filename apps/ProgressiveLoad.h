@@ -46,8 +46,9 @@ public:
     std::size_t total() const;
     // Drops the sequence's host copy of frame k once the GPU has it and nothing on the host
     // reads it any more (`render`: no picking, no registration). Frame 0 may go too once what is
-    // fitted to it is taken: the scene's transfer function (firstScene) and the slice views'
-    // automatic window (fusion::automaticWindow, kept per sequence).
+    // fitted to it is taken: the scene's transfer function and camera (firstScene) and the slice
+    // views' automatic window and bounds (fusion::automaticWindow, fusion::signalBounds, kept per
+    // sequence).
     void releaseHostFrame(std::size_t k);
     std::size_t hostFramesReleased() const { return released_; }
 

@@ -12,6 +12,7 @@
 #include "render/GpuScene.h"
 #include "render/LayoutRenderer.h"
 #include "fusion/SliceDrawing.h"
+#include "fusion/VolumePadding.h"
 
 #include <algorithm>
 #include <array>
@@ -63,7 +64,7 @@ void checkDrawable(const RenderRequest& request) {
 
 void applyStandardView(fusion::Scene& scene, const std::string& view) {
     if (view.empty()) return;
-    const auto [lo, hi] = scene.worldBounds();
+    const auto [lo, hi] = scene.worldBounds(fusion::Scene::BoundsOf::Signal);  // as the default camera is fitted
     for (int v = 0; v < 6; ++v)
         if (view == fusion::anatomicalViewName(fusion::AnatomicalView(v))) {
             scene.camera = fusion::Camera::standardView(fusion::AnatomicalView(v), lo, hi, scene.camera.fovYDegrees);
@@ -179,9 +180,13 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
         const fusion::VolumeSequence& seq = referenceSequence(scene);
         if (gpu.fitsResident(seq)) {
             // Once a frame's texture is made nothing here reads its host copy, frame 0's
-            // included, but for the slice views' automatic window: taken now, while it is there.
+            // included, but for the slice views' automatic window and the bounds they fit: taken
+            // now, while it is there.
             for (const auto& v : scene.volumes)
-                if (v.sequence && v.sequence->frames.at(0)) fusion::automaticWindow(v.sequence);
+                if (v.sequence && v.sequence->frames.at(0)) {
+                    fusion::automaticWindow(v.sequence);
+                    fusion::signalBounds(v.sequence);
+                }
             gpu.onFrameUploaded([arriving](const fusion::VolumeSequence&, std::size_t k) { arriving->releaseHostFrame(k); });
         }
     }

@@ -83,7 +83,8 @@ std::optional<ViewAxes> referenceAxes(const Scene& scene) {
 }  // namespace
 
 Camera defaultCamera(const Scene& scene, double fovYDegrees) {
-    const auto [lo, hi] = scene.worldBounds();
+    // The data's bounds: a 3D ultrasound sector in an oblique grid fills a fifth of its box.
+    const auto [lo, hi] = scene.worldBounds(Scene::BoundsOf::Signal);
     Camera camera = Camera::standardView(AnatomicalView::Anterior, lo, hi, fovYDegrees);
     // A stack of thick slices (a cine's short-axis stack) or a single image reads best along its
     // slice axis, as the images were acquired. For ACDC's short-axis stacks this is the standard

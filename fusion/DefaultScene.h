@@ -21,7 +21,8 @@ Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::
 // slices, a cine's short-axis stack). None for a near-isotropic volume.
 std::optional<int> sliceAxis(const VolumeGeometry& geometry);
 
-// The camera of a scene that brings none, fitted to every layer (Scene::worldBounds): where the
+// The camera of a scene that brings none, fitted to every layer (Scene::worldBounds, of the
+// volumes' voxels that carry signal: a sparse 3D ultrasound is framed on its sector): where the
 // reference modality (Scene::referenceSequence) has a slice axis, looking along it at its first
 // frame (a tracked plane's first pose) with image rows down and columns right, as acquired;
 // otherwise from the anterior.

@@ -1,20 +1,39 @@
 #include "fusion/Scene.h"
 #include "fusion/SceneFrame.h"
+#include "fusion/VolumePadding.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 namespace phasecast::fusion {
 
-std::pair<dvec3, dvec3> Scene::worldBounds() const {
+std::pair<dvec3, dvec3> Scene::worldBounds(BoundsOf what) const {
     dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-    const auto add = [&](const dmat4& worldFromTexture) {
-        for (int i = 0; i < 8; ++i) {
-            const dvec3 p = transformPoint(worldFromTexture, dvec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
+    using Corners = std::array<dvec3, 8>;
+    const auto add = [&](const dmat4& worldFromTexture, const Corners& box) {
+        for (const dvec3& corner : box) {
+            const dvec3 p = transformPoint(worldFromTexture, corner);
             lo = glm::min(lo, p);
             hi = glm::max(hi, p);
         }
     };
+    Corners unitBox;
+    for (int i = 0; i < 8; ++i) unitBox[std::size_t(i)] = dvec3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+    // Each volume's box in its texture coordinates: the unit cube, or the corners of its
+    // signal's bounds (over its frames) in its own world, before registration, taken into
+    // texture coordinates.
+    std::vector<Corners> volumeBox(volumes.size(), unitBox);
+    if (what == BoundsOf::Signal)
+        for (std::size_t v = 0; v < volumes.size(); ++v) {
+            if (!volumes[v].visible || !volumes[v].sequence) continue;
+            const auto signal = signalBounds(volumes[v].sequence);
+            if (!signal) continue;  // without padding the unit cube stays, exactly
+            const auto [slo, shi] = *signal;
+            const dmat4 textureFromWorld = volumes[v].sequence->geometry.textureFromWorld();
+            for (int i = 0; i < 8; ++i)
+                volumeBox[v][std::size_t(i)] = transformPoint(textureFromWorld, dvec3(i & 1 ? shi.x : slo.x, i & 2 ? shi.y : slo.y, i & 4 ? shi.z : slo.z));
+        }
     // Every layer's frame phases: a tracked plane moves from frame to frame, and registrations
     // may differ per phase. Thinned to at most 1024 phases (a few ms of work).
     std::vector<double> phases{0.0};
@@ -28,8 +47,8 @@ std::pair<dvec3, dvec3> Scene::worldBounds() const {
     const std::size_t stride = phases.size() / 1024 + 1;
     for (std::size_t i = 0; i < phases.size(); i += stride) {
         const SceneFrame frame = frameAt(*this, phases[i]);
-        for (const auto& v : frame.volumes) add(glm::inverse(v.textureFromWorld));
-        for (const auto& p : frame.planes) add(p.worldFromTexture);
+        for (const auto& v : frame.volumes) add(glm::inverse(v.textureFromWorld), volumeBox[v.layer]);
+        for (const auto& p : frame.planes) add(p.worldFromTexture, unitBox);
     }
     if (lo.x > hi.x) return {dvec3(-1.0), dvec3(1.0)};
     return {lo, hi};

@@ -156,9 +156,13 @@ struct Scene {
     Workspace workspace;  // layout, views, cursor and slice styles of the review workspace
     std::vector<SceneLandmark> landmarks;  // registration landmark pairs, with their phase
 
+    // What worldBounds() bounds of each volume: its whole grid, or its voxels that carry signal
+    // over its frames (fusion/VolumePadding.h signalBounds: a 3D ultrasound sector without its
+    // zero padding; the whole grid where a volume has no padding). Planes count whole either way.
+    enum class BoundsOf { Grids, Signal };
     // World bounds of every visible modality (volumes and planes) over the cycle: at every
     // frame phase of every layer, so that tracked planes and per-phase registrations count.
-    std::pair<dvec3, dvec3> worldBounds() const;
+    std::pair<dvec3, dvec3> worldBounds(BoundsOf what = BoundsOf::Grids) const;
     // The reference modality: the first volume, or in a plane-only scene the first plane; null
     // when the scene has neither.
     const VolumeSequence* referenceSequence() const;

@@ -1,5 +1,7 @@
 #include "fusion/Views.h"
 
+#include "fusion/VolumePadding.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -122,13 +124,21 @@ std::optional<dmat4> referenceWorldFromIndex(const Scene& scene, const SceneFram
 
 // What slice views fit: the reference volume's box (the first visible volume), else the
 // scene's bounds. Ultrasound planes often reach far beyond the MR; fitting them would shrink
-// the anatomy.
+// the anatomy. Of a sparse volume (a 3D ultrasound sector in zero padding), the box of its
+// signal, as the default camera frames it.
 std::pair<dvec3, dvec3> sliceFitBounds(const Scene& scene, const SceneFrame& frame) {
     if (frame.volumes.empty()) return scene.worldBounds();
-    const dmat4 worldFromTexture = glm::inverse(frame.volumes[0].textureFromWorld);
+    const VolumeAtPhase& reference = frame.volumes[0];
+    dmat4 worldFromBox = glm::inverse(reference.textureFromWorld);  // the unit cube: the whole grid
+    const std::shared_ptr<const VolumeSequence>& sequence = scene.volumes[reference.layer].sequence;
+    if (const auto signal = signalBounds(sequence)) {
+        const auto [slo, shi] = *signal;
+        worldFromBox = worldFromBox * sequence->geometry.textureFromWorld() * glm::translate(dmat4(1.0), slo) *
+                       glm::scale(dmat4(1.0), shi - slo);
+    }
     dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
     for (int i = 0; i < 8; ++i) {
-        const dvec3 p = transformPoint(worldFromTexture, dvec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
+        const dvec3 p = transformPoint(worldFromBox, dvec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
     }

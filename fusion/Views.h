@@ -43,7 +43,8 @@ struct SliceGeometry {
 };
 
 // The cursor at the centre of the reference volume (or of the scene's bounds). Slice views fit
-// the same box: the reference volume's, else the scene's.
+// the same box: the reference volume's (of a sparse volume, its signal's: fusion/VolumePadding.h),
+// else the scene's.
 WorldCursor centredCursor(const Scene& scene);
 std::pair<dvec3, dvec3> sliceFitBounds(const Scene& scene, const SceneFrame& frame);
 

@@ -133,7 +133,7 @@ void scrubPhase(ViewerState& s, double phase) {
 }
 
 void applyStandardView(ViewerState& s, fusion::AnatomicalView view) {
-    const auto [lo, hi] = s.scene.worldBounds();
+    const auto [lo, hi] = s.scene.worldBounds(fusion::Scene::BoundsOf::Signal);  // as the default camera is fitted
     s.scene.camera = fusion::Camera::standardView(view, lo, hi, s.scene.camera.fovYDegrees);
 }
 

@@ -1,9 +1,12 @@
-// The default windows of a sparse volume (a 3D ultrasound sector in its zero padding) are the
-// percentiles of its signal, computed here independently over every non-zero voxel; a volume
-// without such padding (MR: noise everywhere; exactly half at its minimum; constant) keeps the
-// percentiles of all its voxels (fusion/DefaultScene.h, fusion/VolumePadding.h).
+// The defaults of a sparse volume (a 3D ultrasound sector in its zero padding): its windows are
+// the percentiles of its signal and its camera frames the bounds of its occupied voxels, both
+// computed here independently over every non-zero voxel; a volume without such padding (MR:
+// noise everywhere; exactly half at its minimum; constant) keeps the percentiles of all its
+// voxels and the bounds of its grid (fusion/DefaultScene.h, fusion/VolumePadding.h).
 #include "fusion/DefaultScene.h"
+#include "fusion/SceneFrame.h"
 #include "fusion/SliceDrawing.h"
+#include "fusion/Views.h"
 #include "fusion/VolumePadding.h"
 #include "support/DefaultSceneVolumes.h"
 
@@ -104,3 +107,66 @@ TEST(DefaultWindow, AVolumeWithoutPaddingKeepsThePercentilesOfAllItsVoxels) {
     EXPECT_EQ(presetWindow("cardiac-mr", *constant), std::pair(7.0, 8.0));
 }
 
+TEST(DefaultCamera, FramesTheOccupiedVoxelsOfASparseVolume) {
+    const SparseVolume s = sparseVolume();
+    const auto [lo, hi] = occupiedWorldBounds(*s.seq);
+    // The bounds of the voxels with signal, against the corners of every such voxel: exact up
+    // to rounding (the corners' box of an axis-aligned voxel cube is its centre +- half extent).
+    EXPECT_LT(glm::distance(lo, s.occupiedLo), 1e-9);
+    EXPECT_LT(glm::distance(hi, s.occupiedHi), 1e-9);
+    const Camera c = sceneForVolume(s.seq).camera;
+    const dvec3 centre = 0.5 * (s.occupiedLo + s.occupiedHi);
+    EXPECT_LT(glm::distance(c.target, centre), 1e-9) << "aimed at the signal, not at the grid's box";
+    const Camera fitted = Camera::standardView(AnatomicalView::Anterior, s.occupiedLo, s.occupiedHi);
+    EXPECT_NEAR(c.distance(), fitted.distance(), 1e-9) << "as close as the signal's bounding sphere allows";
+    const auto [glo, ghi] = s.seq->geometry.worldBounds();
+    EXPECT_LT(c.distance(), 0.6 * Camera::standardView(AnatomicalView::Anterior, glo, ghi).distance());
+}
+
+TEST(DefaultCamera, AVolumeWithoutPaddingIsFramedByItsGrid) {
+    VolumeGeometry g;
+    g.dims = {30, 20, 10};
+    g.direction = obliqueDirection(30.0, {1.0, 1.0, 0.0});
+    const auto seq = floatVolume(g, [](ivec3 i) { return i.x < 2 ? 0.0 : 5.0 + i.z; });  // a few zero columns: no padding
+    const auto [lo, hi] = occupiedWorldBounds(*seq);
+    const auto [glo, ghi] = g.worldBounds();
+    EXPECT_EQ(lo, glo);
+    EXPECT_EQ(hi, ghi);
+    const Camera c = sceneForVolume(seq).camera;
+    EXPECT_LT(glm::distance(c.target, 0.5 * (glo + ghi)), 1e-12);
+}
+
+TEST(DefaultSliceViews, FitAndCentreOnTheSignalOfASparseVolume) {
+    const SparseVolume s = sparseVolume();
+    Scene scene = sceneForVolume(s.seq);
+    const auto [lo, hi] = sliceFitBounds(scene, frameAt(scene, 0.0));
+    EXPECT_LT(glm::distance(lo, s.occupiedLo), 1e-9);
+    EXPECT_LT(glm::distance(hi, s.occupiedHi), 1e-9);
+    EXPECT_LT(glm::distance(centredCursor(scene).world, 0.5 * (s.occupiedLo + s.occupiedHi)), 1e-9);
+    // An axial slice (left-right across, anterior-posterior up) fits the signal's box with the
+    // views' 4 % margin.
+    ViewState axial;
+    axial.spec = *ViewSpec::parse("axial");
+    const SliceGeometry g = sliceGeometry(scene, frameAt(scene, 0.0), axial, centredCursor(scene), ivec2(200, 200));
+    const dvec3 extent = s.occupiedHi - s.occupiedLo;
+    EXPECT_NEAR(g.mmPerPixel, 1.04 * std::max(extent.x, extent.y) / 200.0, 1e-9);
+}
+
+TEST(DefaultCamera, FramesTheSignalOfEveryFrameOfASparseSequence) {
+    // A ball in zero padding that moves from frame to frame: every frame's ball stays in view.
+    VolumeGeometry g;
+    g.dims = {60, 20, 20};
+    const auto seq = floatVolume(g, [](ivec3 i) { return glm::length(dvec3(i) - dvec3(8, 10, 10)) < 5.0 ? 1.0 : 0.0; }, 1);
+    auto frame1 = floatVolume(g, [](ivec3 i) { return glm::length(dvec3(i) - dvec3(50, 10, 10)) < 5.0 ? 1.0 : 0.0; }, 1);
+    seq->frames.push_back(frame1->frames[0]);
+    seq->setEvenPhases();
+    const auto [lo0, hi0] = occupiedWorldBounds(*seq, 0);
+    const auto [lo1, hi1] = occupiedWorldBounds(*seq, 1);
+    EXPECT_LT(hi0.x, lo1.x) << "the two frames' balls do not overlap";
+    const auto bounds = signalBounds(seq);
+    ASSERT_TRUE(bounds);
+    EXPECT_EQ(bounds->first, glm::min(lo0, lo1));
+    EXPECT_EQ(bounds->second, glm::max(hi0, hi1));
+    const Camera c = sceneForVolume(seq).camera;
+    EXPECT_LT(glm::distance(c.target, 0.5 * (bounds->first + bounds->second)), 1e-9);
+}

@@ -33,6 +33,13 @@ fusion::Shading lit(double ambient, double diffuse, double specular) {
 fusion::Scene ballScene(double top = 40000.0) {
     auto seq = test::sampleOnGrid(test::obliqueGeometry(), 1, test::ball(BallCentre, BallRadius, 8.0));
     fusion::Scene scene = fusion::sceneForVolume(seq);
+    // Framed on the grid's box, as the pixels below were chosen for: the ball's zeros fill
+    // about 90 % of the grid, padding by fusion/VolumePadding.h, and the default camera now
+    // frames the ball alone.
+    const auto [lo, hi] = seq->geometry.worldBounds();
+    const fusion::Camera grid = fusion::Camera::standardView(fusion::AnatomicalView::Anterior, lo, hi);
+    scene.camera.eye = grid.target + glm::normalize(scene.camera.eye - scene.camera.target) * grid.distance();
+    scene.camera.target = grid.target;
     // White throughout, opaque from the middle of the edge on (the sphere of radius r): unshaded,
     // the ball is a flat white disc; shaded, its surface is lit by its normals.
     scene.volumes[0].transferFunction.points = {{0.0, {1.0, 1.0, 1.0, 0.0}},
