@@ -102,6 +102,15 @@ Camera defaultCamera(const Scene& scene, double fovYDegrees) {
     return camera;
 }
 
+double defaultHeartRate(const Scene& scene) {
+    const VolumeSequence* reference = scene.referenceSequence();
+    if (reference && reference->cycleMs > 0.0) {
+        const double bpm = 60000.0 / reference->cycleMs;
+        if (bpm <= 400.0 && std::isfinite(bpm)) return bpm;
+    }
+    return 60.0;
+}
+
 Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::string& name, const std::string& source) {
     Scene scene;
     VolumeLayer layer;
@@ -111,7 +120,7 @@ Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::
     layer.sequence = std::move(sequence);
     scene.volumes.push_back(std::move(layer));
     scene.camera = defaultCamera(scene);
-    scene.playback.bpm = 60.0;
+    scene.playback.bpm = defaultHeartRate(scene);
     return scene;
 }
 

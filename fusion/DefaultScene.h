@@ -28,6 +28,11 @@ std::optional<int> sliceAxis(const VolumeGeometry& geometry);
 // otherwise from the anterior.
 Camera defaultCamera(const Scene& scene, double fovYDegrees = 60.0);
 
+// The playback heart rate of a scene that states none: one beat per cycle of the reference
+// modality, 60000 / cycleMs, where its file's timing gives a cycle (stated or assumed, see
+// VolumeSequence::cycleAssumed) within the clock's (0, 400] bpm; else 60 bpm.
+double defaultHeartRate(const Scene& scene);
+
 // The values at two percentiles (fractions in [0,1]) of frame 0's histogram (sampled on at most
 // about 200k voxels), over the voxels that carry signal: a volume's padding (fusion/VolumePadding.h:
 // the exact minimum where it fills more than half of the grid, the outside of a 3D ultrasound

@@ -161,6 +161,8 @@ VolumeSequence simulatePlane(const VolumeSequence& source, const UltrasoundSimul
     out.framePhases = source.framePhases;
     out.phaseSource = source.phaseSource;
     out.frameTimeMs = source.frameTimeMs;
+    out.cycleMs = source.cycleMs;
+    out.cycleAssumed = source.cycleAssumed;
     out.endDiastoleFrame = source.endDiastoleFrame;
     out.endSystoleFrame = source.endSystoleFrame;
     return out;

@@ -134,6 +134,8 @@ void VolumeSequence::setEvenPhases() {
     framePhases.resize(frames.size());
     for (std::size_t k = 0; k < frames.size(); ++k) framePhases[k] = double(k) / double(frames.size());
     phaseSource = PhaseSource::EvenlySpaced;
+    cycleMs = 0.0;
+    cycleAssumed = false;
 }
 
 void VolumeSequence::validate() const {

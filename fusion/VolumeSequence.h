@@ -72,6 +72,12 @@ public:
     PhaseSource phaseSource = PhaseSource::EvenlySpaced;
     // Duration of one frame in ms when the file stores it (0 = unknown).
     double frameTimeMs = 0.0;
+    // The cardiac cycle (ms) framePhases are fractions of, where the file's timing gives one
+    // (0 = none: the phases are evenly spaced over a cycle of unknown length). cycleAssumed: the
+    // file gives frame times but no heart rate, nominal interval, trigger times or R waves, so
+    // nothing says the clip is one beat; cycleMs is then the clip's own length taken as one cycle.
+    double cycleMs = 0.0;
+    bool cycleAssumed = false;
     // False when the file gives no pixel size (uncalibrated ultrasound, plain videos): spacing is 1 mm.
     bool spatiallyCalibrated = true;
     // End-diastole / end-systole frame indices (0-based) when the data says so, else -1.
@@ -89,7 +95,7 @@ public:
     // frames on the host while some are not).
     std::pair<double, double> valueRange() const;
 
-    // Gives every frame evenly spaced phases k / n over one cycle.
+    // Gives every frame evenly spaced phases k / n over one cycle of unknown length (cycleMs 0).
     void setEvenPhases();
     // Checks the invariants (frame sizes, phases, positive finite spacing, orthonormal
     // direction); throws std::invalid_argument naming the field.

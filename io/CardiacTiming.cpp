@@ -29,17 +29,18 @@ std::vector<double> frameStartsFromVector(const std::vector<double>& frameTimeVe
     return starts;
 }
 
+double cineCycleMs(const std::vector<double>& frameStartsMs, double heartRateBpm) {
+    if (heartRateBpm > 0.0) return 60000.0 / heartRateBpm;
+    const std::size_t n = frameStartsMs.size();
+    if (n < 2) return 0.0;
+    const double span = frameStartsMs[n - 1] - frameStartsMs[0];
+    return span + span / double(n - 1);
+}
+
 std::vector<double> cinePhases(const std::vector<double>& frameStartsMs, double heartRateBpm) {
     const std::size_t n = frameStartsMs.size();
     std::vector<double> phases(n, 0.0);
-    if (n == 0) return phases;
-    if (heartRateBpm > 0.0) {
-        const double rr = 60000.0 / heartRateBpm;
-        for (std::size_t k = 0; k < n; ++k) phases[k] = cyclic(frameStartsMs[k] - frameStartsMs[0], rr);
-        return phases;
-    }
-    const double span = frameStartsMs[n - 1] - frameStartsMs[0];
-    const double cycle = n > 1 ? span + span / double(n - 1) : 0.0;
+    const double cycle = cineCycleMs(frameStartsMs, heartRateBpm);
     for (std::size_t k = 0; k < n; ++k)
         phases[k] = cycle > 0.0 ? cyclic(frameStartsMs[k] - frameStartsMs[0], cycle) : double(k) / double(n);
     return phases;

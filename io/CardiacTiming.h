@@ -21,6 +21,11 @@ std::vector<double> frameStartsFromVector(const std::vector<double>& frameTimeVe
 // Every phase lies in [0,1).
 std::vector<double> cinePhases(const std::vector<double>& frameStartsMs, double heartRateBpm);
 
+// The cycle (ms) cinePhases() takes the frames against: 60000 / heartRateBpm when given, else
+// the cine's own length t_last + mean frame time (an assumption: the file does not say that the
+// cine is one beat); 0 for fewer than two frames without a heart rate.
+double cineCycleMs(const std::vector<double>& frameStartsMs, double heartRateBpm);
+
 // The R-R interval (ms) of a gated series: the Nominal Interval (0018,1062) when given, else
 // 60000 / Heart Rate (0018,1088), else estimated from the trigger times as the last one plus the
 // mean step between them (the phases are assumed to sample one cycle evenly). 0 when it cannot

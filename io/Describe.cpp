@@ -32,6 +32,8 @@ nlohmann::json describeSequence(const VolumeSequence& s) {
     const auto [bmin, bmax] = g.worldBounds();
     j["worldBounds"] = {{"min", vec(bmin)}, {"max", vec(bmax)}};
     j["frameTimeMs"] = s.frameTimeMs > 0.0 ? nlohmann::json(s.frameTimeMs) : nlohmann::json(nullptr);
+    j["cycleMs"] = s.cycleMs > 0.0 ? nlohmann::json(s.cycleMs) : nlohmann::json(nullptr);
+    j["cycleAssumed"] = s.cycleAssumed;
     j["framePhases"] = s.framePhases;
     j["phaseSource"] = phaseSourceName(s.phaseSource);
     j["endDiastoleFrame"] = s.endDiastoleFrame >= 0 ? nlohmann::json(s.endDiastoleFrame) : nlohmann::json(nullptr);
@@ -133,6 +135,10 @@ std::string describeText(const nlohmann::json& j) {
     for (int r = 0; r < 3; ++r) out << (r == 0 ? "  direction    " : "               ") << numbers(j["direction"][r]) << "\n";
     out << "  bounds       " << numbers(j["worldBounds"]["min"]) << "  to  " << numbers(j["worldBounds"]["max"]) << " mm\n";
     if (!j["frameTimeMs"].is_null()) out << "  frame time   " << j["frameTimeMs"].get<double>() << " ms\n";
+    if (j.contains("cycleMs") && !j["cycleMs"].is_null())
+        out << "  cycle        " << j["cycleMs"].get<double>() << " ms"
+            << (j.value("cycleAssumed", false) ? "  (the clip taken as one cycle: no heart rate, nominal interval, trigger times or R waves in the file)" : "")
+            << "\n";
     out << "  phases       " << numbers(j["framePhases"], 2) << "  (" << j.value("phaseSource", std::string()) << ")\n";
     if (!j["endDiastoleFrame"].is_null())
         out << "  ED / ES      frame " << j["endDiastoleFrame"].get<int>() << " / " << j["endSystoleFrame"].dump() << "\n";

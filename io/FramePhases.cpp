@@ -1,5 +1,6 @@
 #include "io/FramePhases.h"
 
+#include "io/CardiacTiming.h"
 #include "io/InputError.h"
 #include "io/InputFiles.h"
 #include "io/TextFields.h"
@@ -45,11 +46,25 @@ std::vector<double> phasesFromRPeaks(const std::vector<double>& t, const std::ve
 bool assignFramePhases(fusion::VolumeSequence& seq, const std::vector<double>& times, double bpm,
                        const std::vector<double>& rPeaks) {
     if (times.size() != seq.frameCount()) return false;
-    if (rPeaks.size() >= 2) seq.framePhases = phasesFromRPeaks(times, rPeaks);
-    else if (bpm > 0.0) seq.framePhases = phasesFromHeartRate(times, bpm);
-    else return false;
+    if (rPeaks.size() >= 2) {
+        seq.framePhases = phasesFromRPeaks(times, rPeaks);
+        seq.cycleMs = 1000.0 * (rPeaks.back() - rPeaks.front()) / double(rPeaks.size() - 1);
+    } else if (bpm > 0.0) {
+        seq.framePhases = phasesFromHeartRate(times, bpm);
+        seq.cycleMs = 60000.0 / bpm;
+    } else {
+        return false;
+    }
     seq.phaseSource = fusion::PhaseSource::Timestamps;
+    seq.cycleAssumed = false;
     return true;
+}
+
+void assignCinePhases(fusion::VolumeSequence& seq, const std::vector<double>& frameStartsMs, double heartRateBpm) {
+    seq.framePhases = cinePhases(frameStartsMs, heartRateBpm);
+    seq.phaseSource = fusion::PhaseSource::FileTiming;
+    seq.cycleMs = cineCycleMs(frameStartsMs, heartRateBpm);
+    seq.cycleAssumed = !(heartRateBpm > 0.0);
 }
 
 std::vector<double> readRPeakTimes(const std::filesystem::path& file) {

@@ -15,10 +15,16 @@ std::vector<double> phasesFromHeartRate(const std::vector<double>& timesSeconds,
 std::vector<double> phasesFromRPeaks(const std::vector<double>& timesSeconds, const std::vector<double>& rPeakSeconds);
 
 // Sets sequence.framePhases and phaseSource (Timestamps) from the times when a heart rate
-// (> 0) or at least two R peaks are given; else leaves them evenly spaced. Returns whether
-// times were used. Throws std::invalid_argument for a non-positive heart rate or unsorted peaks.
+// (> 0) or at least two R peaks are given, and the cycle they are fractions of (60000 / bpm, or
+// the mean R-R interval); else leaves them as they are. Returns whether times were used. Throws
+// std::invalid_argument for a non-positive heart rate or unsorted peaks.
 bool assignFramePhases(fusion::VolumeSequence& sequence, const std::vector<double>& timesSeconds,
                        double heartRateBpm, const std::vector<double>& rPeakSeconds);
+
+// A cine's phases from its frames' start times (ms; io/CardiacTiming.h cinePhases, the cine rule),
+// phaseSource FileTiming, and its cycle (cineCycleMs): stated with a heart rate (R-R = 60000 /
+// heartRateBpm, > 0), else the clip's own length, marked as assumed (cycleAssumed).
+void assignCinePhases(fusion::VolumeSequence& sequence, const std::vector<double>& frameStartsMs, double heartRateBpm);
 
 // An R-peak list file: times in seconds, ascending, separated by spaces, commas or lines;
 // '#' starts a comment. Throws InputError.

@@ -84,6 +84,8 @@ void applyPlaneCalibration(fusion::PlaneLayer& layer, double endDiastolePhase) {
             out->framePhases.push_back(phases[k]);
         }
         out->phaseSource = fusion::PhaseSource::MarkedRPeaks;
+        out->cycleMs = 0.0;  // the marks give phases, not the beat's length in ms
+        out->cycleAssumed = false;
         // The beat starts at its R peak (end-diastole) where it has one; systole is not marked.
         out->endDiastoleFrame = c.rPeakFrames.size() == 1 ? c.rPeakFrames[0] : 0;
         out->endSystoleFrame = -1;

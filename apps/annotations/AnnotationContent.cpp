@@ -3,6 +3,7 @@
 #include "fusion/ColourMaps.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace phasecast::annotations {
 
@@ -43,10 +44,17 @@ double cycleMilliseconds(const fusion::Playback& playback) {
     return playback.bpm > 0.0 ? 60000.0 / playback.bpm : 1000.0;
 }
 
+bool cycleIsAssumed(const fusion::Scene& scene) {
+    const fusion::VolumeSequence* reference = scene.referenceSequence();
+    if (!reference || !reference->cycleAssumed || !(reference->cycleMs > 0.0) || !scene.playback.rPeaks.empty()) return false;
+    return std::abs(cycleMilliseconds(scene.playback) - reference->cycleMs) <= 1e-9 * reference->cycleMs;
+}
+
 ViewAnnotations sceneAnnotations(const fusion::Scene& scene, const fusion::SceneFrame& frame) {
     ViewAnnotations a;
     a.phase = frame.phase;
     a.cycleMs = cycleMilliseconds(scene.playback);
+    a.cycleAssumed = cycleIsAssumed(scene);
     a.event = fusion::cardiacEventAt(scene, frame.phase);
     const auto shownFrame = [](const fusion::FrameBlend& b) { return b.weight < 0.5 ? b.a : b.b; };
     for (const fusion::VolumeAtPhase& v : frame.volumes) {

@@ -12,6 +12,10 @@ namespace phasecast::annotations {
 // One heart cycle in ms: from the R peaks when the scene has them (their mean interval), else
 // from the heart rate.
 double cycleMilliseconds(const fusion::Playback& playback);
+// Whether the scene's cycle is its reference clip's length taken as one cycle: the playback runs
+// at the reference's assumed cycle (VolumeSequence::cycleAssumed), not at R peaks or another
+// heart rate the scene or the user gave.
+bool cycleIsAssumed(const fusion::Scene& scene);
 
 // Phase, time, frames, ED/ES and legend of the scene at `frame` (no orientation).
 ViewAnnotations sceneAnnotations(const fusion::Scene& scene, const fusion::SceneFrame& frame);

@@ -61,6 +61,7 @@ std::vector<std::string> timingLines(const ViewAnnotations& a, bool compact) {
     else std::snprintf(line, sizeof line, "%s  \xC2\xB7  %ld ms of %ld ms", percent(a.phase).c_str(), shown(a.phase * a.cycleMs), shown(a.cycleMs));
     lines.push_back(line);
     if (compact) return lines;
+    if (a.cycleAssumed) lines.push_back("clip taken as one cycle");
     const std::size_t shown = std::min<std::size_t>(a.frames.size(), 5);
     for (std::size_t i = 0; i < shown; ++i) {
         const ModalityFrame& f = a.frames[i];

@@ -34,6 +34,9 @@ struct ViewAnnotations {
     dvec3 screenRight{1, 0, 0}, screenUp{0, 0, 1}, viewDirection{0, 1, 0};
     double phase = 0.0;      // cardiac phase in [0,1)
     double cycleMs = 1000.0; // one heart cycle (RR interval)
+    // cycleMs is the reference clip's own length taken as one cycle: its file gives frame times
+    // but nothing that says how long a beat is (fusion::VolumeSequence::cycleAssumed).
+    bool cycleAssumed = false;
     std::vector<ModalityFrame> frames;
     fusion::CardiacEvent event = fusion::CardiacEvent::None;
     std::optional<double> mmPerPixel;  // slice views: draws a scale bar

@@ -4,6 +4,7 @@
 #include "io/dicom/DicomReader.h"
 
 #include "io/CardiacTiming.h"
+#include "io/FramePhases.h"
 #include "io/dicom/DicomMultiFrame.h"
 #include "io/dicom/DicomObject.h"
 #include "io/dicom/DicomUltrasoundRegions.h"
@@ -48,8 +49,10 @@ void timeFrames(const DicomHeader& h, VolumeSequence& seq) {
         seq.setEvenPhases();
         return;
     }
-    seq.framePhases = cinePhases(starts, h.heartRateBpm);
-    seq.phaseSource = PhaseSource::FileTiming;
+    // The R-R interval where the file states one (Nominal Interval, else Heart Rate); without
+    // it the cine is taken as one cycle, and says so (cycleAssumed).
+    const double rr = rrIntervalMs({}, h.nominalIntervalMs, h.heartRateBpm);
+    assignCinePhases(seq, starts, rr > 0.0 ? 60000.0 / rr : 0.0);
 }
 
 }  // namespace

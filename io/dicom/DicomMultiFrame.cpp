@@ -174,6 +174,8 @@ void phaseFromTriggers(const MultiFrameStack& in, const std::vector<std::vector<
     seq.framePhases = triggerPhases(triggers, rr);
     seq.phaseSource = PhaseSource::TriggerTime;
     seq.frameTimeMs = (triggers.back() - triggers.front()) / double(phases - 1);
+    seq.cycleMs = rr;  // gated: the trigger times sample one cycle
+    seq.cycleAssumed = false;
 }
 
 }  // namespace

@@ -303,6 +303,8 @@ VolumeSequence readDicomSeriesFiles(const std::vector<std::filesystem::path>& fi
             seq.framePhases = triggerPhases(triggers, rr);
             seq.phaseSource = PhaseSource::TriggerTime;
             seq.frameTimeMs = (triggers.back() - triggers.front()) / double(phases - 1);
+            seq.cycleMs = rr;  // gated: the trigger times sample one cycle
+            seq.cycleAssumed = false;
         } else {
             seq.setEvenPhases();
         }

@@ -105,16 +105,25 @@ std::optional<UltrasoundRegion> imageRegion(const std::vector<UltrasoundRegion>&
     return firstImage;
 }
 
-std::vector<double> rWavePhases(const UltrasoundCineFields& f, int frameCount) {
-    std::vector<double> starts;
-    if (frameCount > 1 && int(f.frameTimeVectorMs.size()) == frameCount) starts = frameStartsFromVector(f.frameTimeVectorMs);
-    else if (f.frameTimeMs > 0.0) starts = evenFrameStarts(frameCount, f.frameTimeMs);
-    if (starts.empty() || f.rWaveTimesMs.empty()) return {};
+namespace {
+// The R waves (ms) the phases run between: the file's, a single one extended by 60000 / Heart
+// Rate; none without frame times, or with one R wave and no heart rate.
+std::vector<double> rWavePeaks(const UltrasoundCineFields& f) {
     std::vector<double> peaks = f.rWaveTimesMs;
     if (peaks.size() == 1) {
         if (!(f.heartRateBpm > 0.0)) return {};
         peaks.push_back(peaks[0] + 60000.0 / f.heartRateBpm);
     }
+    return peaks;
+}
+}  // namespace
+
+std::vector<double> rWavePhases(const UltrasoundCineFields& f, int frameCount) {
+    std::vector<double> starts;
+    if (frameCount > 1 && int(f.frameTimeVectorMs.size()) == frameCount) starts = frameStartsFromVector(f.frameTimeVectorMs);
+    else if (f.frameTimeMs > 0.0) starts = evenFrameStarts(frameCount, f.frameTimeMs);
+    const std::vector<double> peaks = rWavePeaks(f);
+    if (starts.empty() || peaks.empty()) return {};
     return phasesFromRPeaks(starts, peaks);  // ms throughout: the phases do not depend on the unit
 }
 
@@ -124,6 +133,9 @@ std::string applyUltrasoundCineFields(const UltrasoundCineFields& fields, fusion
     if (!phases.empty()) {
         seq.framePhases = phases;
         seq.phaseSource = fusion::PhaseSource::FileTiming;
+        const std::vector<double> peaks = rWavePeaks(fields);
+        seq.cycleMs = (peaks.back() - peaks.front()) / double(peaks.size() - 1);  // the mean R-R interval
+        seq.cycleAssumed = false;
     }
     char note[256];
     const auto r = calibratingRegion(fields.regions);

@@ -1,6 +1,6 @@
 #include "io/meta/NrrdFrameTimes.h"
 
-#include "io/CardiacTiming.h"
+#include "io/FramePhases.h"
 #include "io/InputError.h"
 #include "io/TextFields.h"
 
@@ -25,8 +25,7 @@ void applyNrrdFrameTimes(const NrrdHeader& h, const NrrdLayout& L, fusion::Volum
         if (starts.size() > 1 && !(starts.back() > starts[starts.size() - 2]))
             throw InputError(file, field, "the frame times must increase");
     }
-    seq.framePhases = cinePhases(starts, 0.0);
-    seq.phaseSource = fusion::PhaseSource::FileTiming;
+    assignCinePhases(seq, starts, 0.0);  // one cycle over the sequence, assumed
     seq.frameTimeMs = starts.back() / double(starts.size() - 1);
 }
 

@@ -145,7 +145,12 @@ NiftiHeaderRead readNiftiHeader(const std::filesystem::path& file, const Progres
 
     seq.frames.resize(std::size_t(frames));
     seq.setEvenPhases();
-    if (seq.frameTimeMs > 0.0) seq.phaseSource = PhaseSource::FileTiming;
+    if (seq.frameTimeMs > 0.0) {
+        // Even phases over the frames' own length: one cycle assumed (NIfTI states no heart rate).
+        seq.phaseSource = PhaseSource::FileTiming;
+        seq.cycleMs = double(frames) * seq.frameTimeMs;
+        seq.cycleAssumed = true;
+    }
     return {std::move(seq), NiftiVoxels{header, dims, frames, perFrame}};
 }
 

@@ -156,6 +156,7 @@ struct Parsed {
     Scene scene;
     std::vector<PendingLoad> loads;  // one per layer, in file order
     bool hasCamera = false;          // without one the scene opens fitted to its layers
+    bool hasHeartRate = false;       // playback "bpm": without it, the reference's own cycle
 };
 
 void readVolume(JsonObject& o, Parsed& out) {
@@ -315,6 +316,8 @@ Parsed parseScene(const Json& json, const fs::path& file) {
         else readPlane(m, out);
     }
     out.hasCamera = root.has("camera");
+    const Json* playback = root.find("playback");
+    out.hasHeartRate = playback && playback->is_object() && playback->contains("bpm");
     // The renderer's limits, before any source is read (forty 3D volumes would otherwise be
     // loaded, gigabytes and many seconds, only to be refused).
     if (out.scene.volumes.size() > PC_MAX_VOLUMES)
@@ -356,6 +359,10 @@ void applyFramePhases(VolumeSequence& seq, const PendingLoad& pending, const fs:
         throw InputError(sceneFile, pending.pointer + "/framePhases",
                          "expected one phase per frame of the source (" + std::to_string(seq.frameCount()) + "), found " +
                              std::to_string(pending.framePhases.size()));
+    if (seq.framePhases != pending.framePhases) {  // the file's cycle is not what these phases are fractions of
+        seq.cycleMs = 0.0;
+        seq.cycleAssumed = false;
+    }
     seq.framePhases = pending.framePhases;
     seq.phaseSource = PhaseSource::Scene;
 }
@@ -470,6 +477,7 @@ Scene readScene(const fs::path& file, const Progress& progress) {
         }
     }
     if (!parsed.hasCamera) parsed.scene.camera = defaultCamera(parsed.scene);
+    if (!parsed.hasHeartRate) parsed.scene.playback.bpm = defaultHeartRate(parsed.scene);
     if (progress) progress(1.0, "scene loaded");
     return std::move(parsed.scene);
 }

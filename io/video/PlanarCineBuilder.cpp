@@ -1,6 +1,7 @@
 #include "io/video/PlanarCineBuilder.h"
 
 #include "io/CardiacTiming.h"
+#include "io/FramePhases.h"
 #include "io/InputError.h"
 
 #include <opencv2/imgproc.hpp>
@@ -89,8 +90,7 @@ VolumeSequence PlanarCineBuilder::finish(double frameTimeMs) {
     const int n = int(seq.frames.size());
     if (frameTimeMs > 0.0 && n > 1) {
         seq.frameTimeMs = frameTimeMs;
-        seq.framePhases = cinePhases(evenFrameStarts(n, frameTimeMs), 0.0);
-        seq.phaseSource = PhaseSource::FileTiming;
+        assignCinePhases(seq, evenFrameStarts(n, frameTimeMs), 0.0);  // one cycle over the video, assumed
     } else {
         seq.setEvenPhases();
     }

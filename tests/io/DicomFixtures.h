@@ -212,6 +212,7 @@ struct UltrasoundCine {
     std::vector<double> frameTimeVectorMs;      // (0018,1065)
     std::vector<float> rWavesMs;                // (0018,6060)
     int heartRate = 0;                          // (0018,1088) when > 0
+    int nominalIntervalMs = 0;                  // (0018,1062) when > 0
     std::string studyUid = "1.2.826.0.1.3680043.2.1125.98";
     std::vector<char> pixels;                   // columns * rows * frames; default i % 200
 };
@@ -241,6 +242,7 @@ inline void writeUltrasoundCine(const UltrasoundCine& c, const std::filesystem::
         put(rWaves);
     }
     if (c.heartRate > 0) put(gdcm::Attribute<0x0018, 0x1088>{c.heartRate});
+    if (c.nominalIntervalMs > 0) put(gdcm::Attribute<0x0018, 0x1062>{c.nominalIntervalMs});
     if (!c.regions.empty()) {
         std::vector<gdcm::DataSet> items;
         for (const UltrasoundRegionSpec& r : c.regions) {

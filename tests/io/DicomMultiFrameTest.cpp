@@ -79,6 +79,8 @@ TEST(DicomMultiFrame, EnhancedMrCineIsFourDWithPositionsAndTriggerTimes) {
     EXPECT_EQ(seq.phaseSource, fusion::PhaseSource::TriggerTime);
     for (int p = 0; p < 5; ++p) EXPECT_NEAR(seq.framePhases[std::size_t(p)], (160.0 * p + 1.5) / 800.0, 1e-9) << "phase " << p;
     EXPECT_NEAR(seq.frameTimeMs, 160.0, 1e-9);
+    EXPECT_DOUBLE_EQ(seq.cycleMs, 800.0);  // R-R Interval Time Nominal
+    EXPECT_FALSE(seq.cycleAssumed);
     expectVoxels(seq, 2, 5);
     EXPECT_EQ(seq.readReport.sopClassUid, "1.2.840.10008.5.1.4.1.1.4.1");
     EXPECT_NE(seq.readReport.path.find("2 slice(s) x 5 phase(s), phases by trigger delay"), std::string::npos) << seq.readReport.path;

@@ -35,10 +35,14 @@ TEST(DicomRealData, EchoPaletteRleDecodesToRgb) {
         EXPECT_GT(grayNonBlack, 10000u) << "frame " << f;
     }
 
-    // 76 ms frames, no heart rate in the file: the cine is one cycle of 10 frames.
+    // 76 ms frames (Frame Time), and no Heart Rate, Nominal Interval, Trigger Time or R Wave
+    // Time Vector in the file: the cine is taken as one cycle of 10 frames, 760 ms, and says
+    // that this is assumed (the ECG trace burnt into the frames is not read).
     EXPECT_EQ(seq.phaseSource, fusion::PhaseSource::FileTiming);
     EXPECT_DOUBLE_EQ(seq.frameTimeMs, 76.0);
     for (int k = 0; k < 10; ++k) EXPECT_NEAR(seq.framePhases[k], k / 10.0, 1e-12);
+    EXPECT_NEAR(seq.cycleMs, 760.0, 1e-9);
+    EXPECT_TRUE(seq.cycleAssumed);
 }
 
 TEST(DicomRealData, MrCineHas16FramesFromItsFrameTime) {
@@ -51,8 +55,13 @@ TEST(DicomRealData, MrCineHas16FramesFromItsFrameTime) {
     EXPECT_NEAR(seq.geometry.spacing.z, 10.0, 1e-9);  // Slice Thickness
     EXPECT_NEAR(seq.frameTimeMs, 69.47, 1e-9);
     EXPECT_EQ(seq.phaseSource, fusion::PhaseSource::FileTiming);
-    // Start times k * 69.47 ms over one cycle of 16 * 69.47 ms.
+    // Start times k * 69.47 ms (Frame Time (0018,1063), the Frame Increment Pointer's tag) over
+    // one cycle of 16 * 69.47 ms: the file has no Heart Rate, Nominal Interval or Trigger Time,
+    // so nothing says the 16 frames are one beat, and the cycle is marked as assumed.
     for (int k = 0; k < 16; ++k) EXPECT_NEAR(seq.framePhases[k], k * 69.47 / (16 * 69.47), 1e-12);
+    EXPECT_NEAR(seq.cycleMs, 16 * 69.47, 1e-9);
+    EXPECT_TRUE(seq.cycleAssumed);
+    for (int k = 0; k < 16; ++k) EXPECT_NEAR(seq.framePhases[k] * seq.cycleMs, k * 69.47, 1e-9) << "frame " << k << "'s time";
     // The heart moves: consecutive frames differ.
     EXPECT_NE(*seq.frames[0], *seq.frames[5]);
     EXPECT_GT(seq.valueRange().second, 100.0);

@@ -75,6 +75,8 @@ TEST(DicomSeries, GroupsPhasesByTriggerTimeOnAnObliqueGrid) {
     EXPECT_EQ(seq.phaseSource, fusion::PhaseSource::TriggerTime);
     for (int p = 0; p < kPhases; ++p)  // mean trigger of the phase over the slices / Nominal Interval
         EXPECT_NEAR(seq.framePhases[p], (300.0 * p + 1.5) / kNominalMs, 1e-9) << "phase " << p;
+    EXPECT_DOUBLE_EQ(seq.cycleMs, kNominalMs);  // the cycle the phases are fractions of, as gated
+    EXPECT_FALSE(seq.cycleAssumed);
 
     // Voxel (4, 3, 2) of phase 2: its value and where it sits in the LPS world.
     const Series axes = obliqueAxes();
