@@ -1,10 +1,13 @@
-// A scene for one volume sequence opened on its own: the cardiac MR transfer function over
-// the data's histogram window (presetForData) and a camera looking at it from the patient's anterior side.
+// What phasecast shows before the user chooses: the scene for one volume sequence opened on its
+// own (the cardiac MR transfer function over the data's histogram window, presetForData, and
+// the default camera), and the default camera of any scene that brings none: along the
+// reference modality's slice axis as its images were acquired, else from the patient's anterior.
 #pragma once
 
 #include "fusion/Scene.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace phasecast::fusion {
@@ -12,8 +15,28 @@ namespace phasecast::fusion {
 Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::string& name = "MR",
                      const std::string& source = {});
 
+// The index axis a grid's images were acquired across, where the grid reads best seen along it:
+// the normal of a single image (the one axis with one voxel, the others with more: a 2D image
+// sequence), else a slice axis coarser than 1.5 times the finest spacing (a stack of thick
+// slices, a cine's short-axis stack). None for a near-isotropic volume.
+std::optional<int> sliceAxis(const VolumeGeometry& geometry);
+
+// The camera of a scene that brings none, fitted to every layer (Scene::worldBounds, of the
+// volumes' voxels that carry signal: a sparse 3D ultrasound is framed on its sector): where the
+// reference modality (Scene::referenceSequence) has a slice axis, looking along it at its first
+// frame (a tracked plane's first pose) with image rows down and columns right, as acquired;
+// otherwise from the anterior.
+Camera defaultCamera(const Scene& scene, double fovYDegrees = 60.0);
+
+// The playback heart rate of a scene that states none: one beat per cycle of the reference
+// modality, 60000 / cycleMs, where its file's timing gives a cycle (stated or assumed, see
+// VolumeSequence::cycleAssumed) within the clock's (0, 400] bpm; else 60 bpm.
+double defaultHeartRate(const Scene& scene);
+
 // The values at two percentiles (fractions in [0,1]) of frame 0's histogram (sampled on at most
-// about 200k voxels).
+// about 200k voxels), over the voxels that carry signal: a volume's padding (fusion/VolumePadding.h:
+// the exact minimum where it fills more than half of the grid, the outside of a 3D ultrasound
+// sector) is left out, which MR has none of.
 std::pair<double, double> valuePercentiles(const VolumeSequence& sequence, double loFraction, double hiFraction);
 
 // Transfer-function range for a data set: robust low and high values (0.5 and 99.5 percentile

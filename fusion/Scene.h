@@ -156,9 +156,13 @@ struct Scene {
     Workspace workspace;  // layout, views, cursor and slice styles of the review workspace
     std::vector<SceneLandmark> landmarks;  // registration landmark pairs, with their phase
 
+    // What worldBounds() bounds of each volume: its whole grid, or its voxels that carry signal
+    // over its frames (fusion/VolumePadding.h signalBounds: a 3D ultrasound sector without its
+    // zero padding; the whole grid where a volume has no padding). Planes count whole either way.
+    enum class BoundsOf { Grids, Signal };
     // World bounds of every visible modality (volumes and planes) over the cycle: at every
     // frame phase of every layer, so that tracked planes and per-phase registrations count.
-    std::pair<dvec3, dvec3> worldBounds() const;
+    std::pair<dvec3, dvec3> worldBounds(BoundsOf what = BoundsOf::Grids) const;
     // The reference modality: the first volume, or in a plane-only scene the first plane; null
     // when the scene has neither.
     const VolumeSequence* referenceSequence() const;
@@ -167,9 +171,5 @@ struct Scene {
     // The world-space ray step in mm: stepScale times the finest spacing of the visible volumes.
     double stepMm() const;
 };
-
-// A camera that looks at every layer's bounds (Scene::worldBounds) from a side of the patient,
-// fitted into a view at least as wide as it is tall: for scenes that bring no camera.
-Camera fittedCamera(const Scene& scene, AnatomicalView view = AnatomicalView::Anterior, double fovYDegrees = 60.0);
 
 }  // namespace phasecast::fusion

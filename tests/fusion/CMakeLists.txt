@@ -6,6 +6,8 @@ add_executable(phasecast_fusion_tests
   TransferFunctionTest.cpp
   BrickGridTest.cpp
   ViewsTest.cpp
+  DefaultViewTest.cpp
+  SparseVolumeTest.cpp
   PoseDragTest.cpp
   FanHandlesTest.cpp
   SimilarityMetricsTest.cpp
