@@ -3,6 +3,7 @@
 #include "io/GridGeometry.h"
 #include "io/InputFiles.h"
 #include "io/meta/ImagePayload.h"
+#include "io/meta/SequenceTimestamps.h"
 #include "io/InputError.h"
 #include "io/TextFields.h"
 
@@ -170,6 +171,8 @@ VolumeSequence readMetaImage(const std::filesystem::path& file, const Progress& 
                 data.begin() + std::ptrdiff_t(f * frameBytes), data.begin() + std::ptrdiff_t((f + 1) * frameBytes)));
     }
     seq.setEvenPhases();
+    // A PLUS sequence's frame times, read as a volume sequence as well as a tracked one.
+    if (listAxis) applySequenceTimestamps(seq, sequenceTimestamps(h.fields, frames, file));
     validateRead(seq, file);
     if (headerOut) *headerOut = h;
     if (progress) progress(1.0, "read");

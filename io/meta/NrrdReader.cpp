@@ -4,6 +4,7 @@
 #include "io/InputError.h"
 #include "io/InputFiles.h"
 #include "io/meta/NrrdFrameTimes.h"
+#include "io/meta/SequenceTimestamps.h"
 #include "io/TextFields.h"
 
 #include <cstring>
@@ -82,6 +83,7 @@ VolumeSequence readNrrd(const std::filesystem::path& file, const Progress& progr
     }
     seq.setEvenPhases();
     applyNrrdFrameTimes(h, L, seq, file);
+    if (L.frameAxis >= 0) applySequenceTimestamps(seq, sequenceTimestamps(h.keyValues, frames, file));  // PLUS's NRRD
     seq.readReport.path = std::string("NRRD (") + (L.compression == Compression::None ? "raw" : "gzip") +
                           (L.dataFile.empty() ? "" : ", detached") + ")" +
                           (L.frameAxis >= 0 ? ", frames on axis " + std::to_string(L.frameAxis) + " (" +

@@ -7,6 +7,7 @@
 #include "io/MatrixText.h"
 #include "io/meta/MetaImageReader.h"
 #include "io/meta/NrrdReader.h"
+#include "io/meta/SequenceTimestamps.h"
 #include "io/tracked/PlusConfig.h"
 #include "io/TextFields.h"
 #include "io/output/InputRegistry.h"
@@ -22,7 +23,6 @@ using namespace fusion;
 void parseTrackedFields(const std::vector<std::pair<std::string, std::string>>& fields, std::size_t frameCount,
                         const std::filesystem::path& file, TrackedSequence& out) {
     out.frames.assign(frameCount, TrackedFrame{});
-    std::vector<bool> hasTimestamp(frameCount, false);
     // Statuses may come before or after their matrix; collect both, then combine.
     std::vector<std::map<std::string, std::string>> statuses(frameCount);
     for (const auto& [key, value] : fields) {
@@ -36,10 +36,7 @@ void parseTrackedFields(const std::vector<std::pair<std::string, std::string>>& 
             throw InputError(file, key.substr(0, 60), "frame " + std::to_string(frame) + " is beyond the " + std::to_string(frameCount) + " frames of the image");
         const std::string name = key.substr(underscore + 1);
         TrackedFrame& f = out.frames[frame];
-        if (name == "Timestamp") {
-            f.timestampSeconds = parseNumber(value, file, key);
-            hasTimestamp[frame] = true;
-        } else if (name == "ImageStatus" || name == "Status") {
+        if (name == "ImageStatus" || name == "Status") {
             // MetaImage sequences say ImageStatus; PLUS's NRRD writer (vtkPlusNrrdSequenceIO,
             // vtkIGSIONrrdSequenceIO) writes the same field as Seq_FrameNNNN_Status.
             f.imageOk = value == "OK";
@@ -53,7 +50,8 @@ void parseTrackedFields(const std::vector<std::pair<std::string, std::string>>& 
             TrackedTransform& t = f.transforms[transform];
             t.toFromFrom = parseMatrix4(value, file, key, false);
         }
-        // UnfilteredTimestamp, FrameNumber and other fields are not needed.
+        // Timestamp: sequenceTimestamps, below. UnfilteredTimestamp, FrameNumber and other
+        // fields are not needed.
     }
     // Field names in errors as PLUS writes them (4-digit frame numbers).
     const auto frameField = [](std::size_t frame, const std::string& name) {
@@ -63,11 +61,9 @@ void parseTrackedFields(const std::vector<std::pair<std::string, std::string>>& 
     };
     // Timestamps are all or nothing: a frame without one, where others have one, means the
     // image holds more frames than the header describes (it would read as time 0, untracked).
-    const bool anyTimestamp = std::find(hasTimestamp.begin(), hasTimestamp.end(), true) != hasTimestamp.end();
+    const std::vector<double> times = sequenceTimestamps(fields, frameCount, file);
+    for (std::size_t frame = 0; frame < times.size(); ++frame) out.frames[frame].timestampSeconds = times[frame];
     for (std::size_t frame = 0; frame < frameCount; ++frame) {
-        if (anyTimestamp && !hasTimestamp[frame])
-            throw InputError(file, frameField(frame, "Timestamp"),
-                             "missing: the image holds " + std::to_string(frameCount) + " frames but this one has no timestamp");
         for (auto& [name, t] : out.frames[frame].transforms) {
             const auto s = statuses[frame].find(name);
             t.ok = s == statuses[frame].end() || s->second == "OK";
@@ -111,6 +107,8 @@ TrackedSequence readTrackedSequence(const std::filesystem::path& file, const Tra
         else seq.staticTransforms["ImageToProbe"] = readMatrixFile(options.calibration);
     }
 
+    // The image readers took the phases from the timestamps where they increase (the cine rule,
+    // one cycle assumed: io/meta/SequenceTimestamps.h); a heart rate or R peaks place them here.
     std::vector<double> times;
     for (const auto& f : seq.frames) times.push_back(f.timestampSeconds);
     if (times.size() >= 2) seq.images.frameTimeMs = 1000.0 * (times.back() - times.front()) / double(times.size() - 1);
