@@ -27,7 +27,7 @@ def write(name, workspace, shift=None):
 # The cursor in the left ventricle, off the planes so that the crosshair shows beside them.
 cursor = [-6.0, -2.0, 0.0]
 write("layout-2x2", {"layout": "2x2", "cursor": cursor})
-check = {"layout": "plane", "views": [{"view": "3d"}, {"view": "plane:0", "zoom": 2.6}],
+check = {"layout": "plane", "views": [{"view": "3d"}, {"view": "plane:0", "zoom": 1.3}],
          "planeStyles": [{"overlay": "checkerboard", "checkerMm": 10}]}
 write("plane-checkerboard", check)
 write("plane-checkerboard-5mm", check, shift=5.0)
