@@ -1,11 +1,10 @@
 #include "fusion/SliceDrawing.h"
 
 #include "fusion/LandmarkMarkers.h"
+#include "fusion/PerSequenceCache.h"
 #include "fusion/VolumePadding.h"
 
 #include <algorithm>
-#include <map>
-#include <mutex>
 #include <stdexcept>
 
 namespace phasecast::fusion {
@@ -41,16 +40,8 @@ dvec3 planeLineColour(std::size_t planeLayer) {
 }
 
 dvec2 automaticWindow(const std::shared_ptr<const VolumeSequence>& sequence) {
-    struct Entry {
-        std::weak_ptr<const VolumeSequence> sequence;
-        dvec2 window;
-    };
-    static std::mutex mutex;
-    static std::map<const VolumeSequence*, Entry> cache;
-    const std::lock_guard<std::mutex> lock(mutex);
-    std::erase_if(cache, [](const auto& e) { return e.second.sequence.expired(); });
-    const auto it = cache.find(sequence.get());
-    if (it != cache.end() && it->second.sequence.lock() == sequence) return it->second.window;
+    static PerSequenceCache<dvec2> cache;
+    if (std::optional<dvec2> kept = cache.find(sequence)) return *kept;
     // Frame 0; a sequence whose host copy of it has gone (apps/ProgressiveLoad: `render` takes
     // this window before it drops frame 0) falls back to the first frame still on the host.
     const auto onHost = std::find_if(sequence->frames.begin(), sequence->frames.end(), [](const FrameData& f) { return bool(f); });
@@ -68,7 +59,7 @@ dvec2 automaticWindow(const std::shared_ptr<const VolumeSequence>& sequence) {
     dvec2 w(at(0.01), at(0.99));
     if (!(w.y > w.x)) w = dvec2(sequence->valueRange().first, sequence->valueRange().second);
     if (!(w.y > w.x)) w.y = w.x + 1.0;
-    cache[sequence.get()] = {sequence, w};
+    cache.keep(sequence, w);
     return w;
 }
 

@@ -1,10 +1,10 @@
 #include "fusion/VolumePadding.h"
 
+#include "fusion/PerSequenceCache.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
-#include <mutex>
 
 namespace phasecast::fusion {
 
@@ -78,16 +78,8 @@ std::pair<dvec3, dvec3> occupiedWorldBounds(const VolumeSequence& s, std::size_t
 
 std::optional<std::pair<dvec3, dvec3>> signalBounds(const std::shared_ptr<const VolumeSequence>& sequence) {
     using Bounds = std::optional<std::pair<dvec3, dvec3>>;
-    struct Entry {
-        std::weak_ptr<const VolumeSequence> sequence;
-        Bounds bounds;
-    };
-    static std::mutex mutex;
-    static std::map<const VolumeSequence*, Entry> cache;
-    const std::lock_guard<std::mutex> lock(mutex);
-    std::erase_if(cache, [](const auto& e) { return e.second.sequence.expired(); });
-    const auto it = cache.find(sequence.get());
-    if (it != cache.end() && it->second.sequence.lock() == sequence) return it->second.bounds;
+    static PerSequenceCache<Bounds> cache;
+    if (std::optional<Bounds> kept = cache.find(sequence)) return *kept;
     if (sequence->frames.empty() || !sequence->frames[0]) return std::nullopt;
     Bounds bounds;
     if (paddingValue(*sequence)) {
@@ -98,7 +90,7 @@ std::optional<std::pair<dvec3, dvec3>> signalBounds(const std::shared_ptr<const 
             bounds = std::pair{glm::min(bounds->first, lo), glm::max(bounds->second, hi)};
         }
     }
-    cache[sequence.get()] = {sequence, bounds};
+    cache.keep(sequence, bounds);
     return bounds;
 }
 
