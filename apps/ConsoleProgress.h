@@ -1,25 +1,35 @@
-// Progress of long operations on the terminal: one line, rewritten in place, on stderr.
+// Progress of long operations on stderr. On a terminal: one line, rewritten in place. Written to
+// a file or a pipe (a SLURM job's log, a script's capture): one line a stage and a line each
+// tenth of it, so that the log reads line by line instead of as one line of carriage returns.
 #pragma once
 
 #include <cstdio>
 #include <string>
 #include <string_view>
 
+#include <unistd.h>
+
 namespace phasecast::app {
 
 class ConsoleProgress {
 public:
-    explicit ConsoleProgress(bool enabled = true) : enabled_(enabled) {}
+    explicit ConsoleProgress(bool enabled = true) : enabled_(enabled), terminal_(isatty(fileno(stderr)) == 1) {}
     ~ConsoleProgress() { finish(); }
     void operator()(double fraction, std::string_view what) {
         if (!enabled_) return;
         const int percent = int(fraction * 100.0 + 0.5);
         if (percent == last_ && what == lastWhat_) return;
+        const bool stage = what != lastWhat_;
+        const bool tenth = percent / 10 != last_ / 10;
         last_ = percent;
         lastWhat_ = std::string(what);
-        std::fprintf(stderr, "\r%-40.40s %3d%%", lastWhat_.c_str(), percent);
+        if (terminal_) {
+            std::fprintf(stderr, "\r%-40.40s %3d%%", lastWhat_.c_str(), percent);
+            open_ = true;
+        } else if (stage || tenth) {
+            std::fprintf(stderr, "%-40.40s %3d%%\n", lastWhat_.c_str(), percent);
+        }
         std::fflush(stderr);
-        open_ = true;
     }
     void finish() {
         if (open_) std::fprintf(stderr, "\n");
@@ -28,6 +38,7 @@ public:
 
 private:
     bool enabled_;
+    bool terminal_;
     bool open_ = false;
     int last_ = -1;
     std::string lastWhat_;

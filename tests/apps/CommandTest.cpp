@@ -1,4 +1,5 @@
-// The command's own behaviour: usage errors, the phantom round trip, render numbering, info.
+// The command's own behaviour: usage errors, the phantom round trip, render numbering, progress
+// into a pipe as whole lines, info.
 #include "support/RunCommand.h"
 #include "support/TestData.h"
 
@@ -70,6 +71,29 @@ TEST(Command, RenderNumbersPicturesByReferenceFrame) {
     // Existing pictures are not replaced unless asked.
     EXPECT_EQ(test::runPhasecast("render " + quoted((dir / "mr.nii.gz").string()) + " --out " + quoted(out.string()) +
                                  " --size 64x48 --phases 2 --quiet").exitCode, 5);
+}
+
+// Progress written to a pipe (a log file, a SLURM job's output) is whole lines: each stage and
+// each tenth of it, no carriage returns that would make one long line of the log.
+TEST(Command, ProgressIntoAPipeIsWholeLines) {
+    const auto dir = test::scratchDir("progress-lines");
+    ASSERT_EQ(test::runPhasecast("phantom --out " + quoted(dir.string()) + " --size 32 --phases 12").exitCode, 0);
+    const auto r = test::runPhasecast("render " + quoted((dir / "mr.nii.gz").string()) + " --out " +
+                                      quoted((dir / "pictures").string()) + " --size 32x32 --phases 0-11");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(r.output.find('\r'), std::string::npos) << r.output;
+    std::size_t lines = 0, percentLines = 0, done = 0;
+    for (std::size_t start = 0; start < r.output.size();) {
+        const std::size_t end = std::min(r.output.find('\n', start), r.output.size());
+        const std::string line = r.output.substr(start, end - start);
+        ++lines;
+        if (line.size() >= 4 && line.compare(line.size() - 1, 1, "%") == 0) ++percentLines;
+        if (line.find("100%") != std::string::npos) ++done;
+        start = end + 1;
+    }
+    EXPECT_GE(percentLines, 2u) << "stages report their progress: " << r.output;
+    EXPECT_GE(done, 1u) << "a stage that ends says 100 %: " << r.output;
+    EXPECT_LE(percentLines, 11u * 6u) << "a line a tenth, not one an update: " << r.output;
 }
 
 TEST(Command, InfoJsonDescribesGeometryAndPhases) {
