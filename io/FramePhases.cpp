@@ -67,6 +67,15 @@ void assignCinePhases(fusion::VolumeSequence& seq, const std::vector<double>& fr
     seq.cycleAssumed = !(heartRateBpm > 0.0);
 }
 
+void assignGatedPhases(fusion::VolumeSequence& seq, const std::vector<double>& sortedTriggerTimesMs, double rrMs) {
+    seq.framePhases = triggerPhases(sortedTriggerTimesMs, rrMs);
+    seq.phaseSource = fusion::PhaseSource::TriggerTime;
+    const std::size_t n = sortedTriggerTimesMs.size();
+    seq.frameTimeMs = n > 1 ? (sortedTriggerTimesMs.back() - sortedTriggerTimesMs.front()) / double(n - 1) : 0.0;
+    seq.cycleMs = rrMs;
+    seq.cycleAssumed = false;
+}
+
 std::vector<double> readRPeakTimes(const std::filesystem::path& file) {
     requireRegularFile(file);
     std::ifstream in(file);

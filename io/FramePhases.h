@@ -26,6 +26,11 @@ bool assignFramePhases(fusion::VolumeSequence& sequence, const std::vector<doubl
 // heartRateBpm, > 0), else the clip's own length, marked as assumed (cycleAssumed).
 void assignCinePhases(fusion::VolumeSequence& sequence, const std::vector<double>& frameStartsMs, double heartRateBpm);
 
+// A gated series' phases: its (sorted) trigger times over the R-R interval rrMs (> 0:
+// io/CardiacTiming.h rrIntervalMs), the frame time their mean step, and the cycle that R-R
+// (stated, not assumed: the trigger times sample one cycle).
+void assignGatedPhases(fusion::VolumeSequence& sequence, const std::vector<double>& sortedTriggerTimesMs, double rrMs);
+
 // An R-peak list file: times in seconds, ascending, separated by spaces, commas or lines;
 // '#' starts a comment. Throws InputError.
 std::vector<double> readRPeakTimes(const std::filesystem::path& file);

@@ -1,6 +1,7 @@
 #include "io/dicom/DicomMultiFrame.h"
 
 #include "io/CardiacTiming.h"
+#include "io/FramePhases.h"
 #include "io/InputError.h"
 #include "io/dicom/SliceStack.h"
 
@@ -171,11 +172,7 @@ void phaseFromTriggers(const MultiFrameStack& in, const std::vector<std::vector<
         if (rrNominal <= 0.0 && f.rrIntervalMs && *f.rrIntervalMs > 0.0) rrNominal = *f.rrIntervalMs;
     const double rr = rrIntervalMs(triggers, rrNominal, h.heartRateBpm);
     if (!(rr > 0.0)) return;
-    seq.framePhases = triggerPhases(triggers, rr);
-    seq.phaseSource = PhaseSource::TriggerTime;
-    seq.frameTimeMs = (triggers.back() - triggers.front()) / double(phases - 1);
-    seq.cycleMs = rr;  // gated: the trigger times sample one cycle
-    seq.cycleAssumed = false;
+    assignGatedPhases(seq, triggers, rr);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "io/dicom/DicomReader.h"
 
 #include "io/CardiacTiming.h"
+#include "io/FramePhases.h"
 #include "io/dicom/DicomHeader.h"
 #include "io/dicom/DicomMultiFrame.h"
 #include "io/dicom/DicomObject.h"
@@ -300,11 +301,7 @@ VolumeSequence readDicomSeriesFiles(const std::vector<std::filesystem::path>& fi
         }
         const double rr = rrIntervalMs(triggers, nominal, heartRate);
         if (rr > 0.0) {
-            seq.framePhases = triggerPhases(triggers, rr);
-            seq.phaseSource = PhaseSource::TriggerTime;
-            seq.frameTimeMs = (triggers.back() - triggers.front()) / double(phases - 1);
-            seq.cycleMs = rr;  // gated: the trigger times sample one cycle
-            seq.cycleAssumed = false;
+            assignGatedPhases(seq, triggers, rr);
         } else {
             seq.setEvenPhases();
         }
