@@ -23,8 +23,18 @@ function(phasecast_test_labels target)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
 endfunction()
 
+# Hermetic per-user caches: every ctest run starts with its own empty Mesa shader cache and an
+# empty XDG cache (phasecast's own ~/.cache/phasecast, fontconfig's), so that a run sees what a
+# fresh machine sees whatever earlier runs left in the user's home (issue 25: a warm
+# ~/.cache/mesa_shader_cache hid a failure of the sanitized suite that a new machine met).
+# ctest reads CTestCustom.cmake from the top of the build tree once at the start of every run
+# (`ctest`, `ctest -R ...`, scripts/test.sh, scripts/sanitize.sh alike); the environment it sets
+# there is inherited by every test and every process a test starts, gtest-discovered or not.
+set(PHASECAST_TEST_CACHES "${CMAKE_BINARY_DIR}/test-caches")
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/CTestCustom.cmake.in ${CMAKE_BINARY_DIR}/CTestCustom.cmake @ONLY)
+
 # Each tier lives in its own folder with its own CMakeLists.txt.
-foreach(tier fusion render bench io scene apps batch viewer annotations crosscheck)
+foreach(tier fusion render bench io scene apps batch viewer annotations crosscheck sanitize)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/CMakeLists.txt)
     add_subdirectory(${tier})
   endif()

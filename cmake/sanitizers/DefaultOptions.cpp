@@ -53,3 +53,17 @@ PHASECAST_SANITIZER_HOOK const char* __ubsan_default_options() { return "print_s
 // suppression by library can name. With the library still mapped, its globals are scanned as
 // the roots they are, and a real leak in it is reported with its library's name.
 PHASECAST_SANITIZER_HOOK int dlclose(void*) { return 0; }
+
+// Mesa's on-disk shader cache is off in this build (unless MESA_SHADER_CACHE_DISABLE is set
+// already). Mesa writes a new cache entry on a queue thread of its own; when a process exits
+// with that write still in flight, LeakSanitizer reports the queued entry as a direct leak of
+// swrast_dri.so (about 27 kB), so the result depended on whether an earlier run had filled
+// ~/.cache/mesa_shader_cache: a new machine was red, a used one green (issue 25). Turning the
+// cache off removes the race at its source, where a suppression of swrast_dri.so would hide
+// every other leak report from Mesa's stacks too. tests/sanitize checks that a leak in our code
+// is still reported and that GL work from an empty HOME is clean. This runs before main, before
+// any GL library reads its environment (EGL loads the driver when a display is initialised).
+#include <cstdlib>
+__attribute__((constructor)) static void phasecastDisableMesaDiskCache() {
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", /*overwrite=*/0);
+}
