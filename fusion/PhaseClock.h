@@ -1,6 +1,12 @@
 // Turns wall time into a cardiac phase phi in [0,1): from a heart rate in bpm or from a list
 // of ECG R-peak times. One clock drives every modality of a scene.
+// Live time is apart from playback: R peaks (from a live ECG's QRS detector) and trigger messages
+// arrive as events, and phaseAt(timestamp) gives the phase of a moment of live time, such as a
+// live frame's own timestamp (fusion/ecg/LiveBeats.h says how it predicts between beats). The
+// offline clock (setRPeaks, advance, phase) is unaffected by live events.
 #pragma once
+
+#include "fusion/ecg/LiveBeats.h"
 
 #include <vector>
 
@@ -36,6 +42,22 @@ public:
     // Sets the phase directly (scrubbing); wraps into [0,1).
     void scrub(double phase);
 
+    // Live beats, ascending in live time (seconds, the time base of the frame timestamps). An R
+    // peak and a trigger are the same kind of event, counted apart; one at less than 200 ms after
+    // the newest beat is refused as the same beat (returns false).
+    bool addRPeak(double seconds);
+    bool addTrigger(double seconds);
+    long liveRPeakCount() const { return liveRPeaks_; }
+    long triggerCount() const { return triggers_; }
+    long refusedBeatCount() const { return live_.refused(); }
+    void clearLive();
+    bool hasLiveBeats() const { return !live_.empty(); }
+    // The phase of a moment of live time: against the last beat before it, over the predicted RR.
+    // Without live beats, the set heart rate runs from timestamp 0.
+    double phaseAt(double timestampSeconds) const;
+    // The heart rate the live beats predict at that moment (the set rate without them).
+    double liveHeartRate(double timestampSeconds) const;
+
     double phase() const;            // phi in [0,1)
     double cycleTime() const { return time_; }  // seconds of heart time since start
     int cycle() const;               // completed cycles
@@ -47,6 +69,9 @@ private:
     bool loop_ = true;
     double time_ = 0.0;  // heart time, seconds
     std::vector<double> rPeaks_;
+    LiveBeats live_;
+    long liveRPeaks_ = 0;
+    long triggers_ = 0;
     double periodSeconds() const;
 };
 
