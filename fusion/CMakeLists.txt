@@ -35,6 +35,8 @@ add_library(phasecast_fusion STATIC
   registration/IntensityRegistration.cpp
   registration/PhaseRegistration.cpp
   registration/SimulatedTrials.cpp
+  ecg/LiveBeats.cpp
+  ecg/QrsDetector.cpp
 )
 target_include_directories(phasecast_fusion PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

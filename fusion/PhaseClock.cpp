@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <algorithm>
 #include <stdexcept>
 
 namespace phasecast::fusion {
@@ -104,6 +103,30 @@ void PhaseClock::scrub(double phase) {
         const double span = rPeaks_.back() - rPeaks_.front();
         time_ = double(loops) * span + (rPeaks_[i] - rPeaks_.front()) + phase * (rPeaks_[i + 1] - rPeaks_[i]);
     }
+}
+
+bool PhaseClock::addRPeak(double seconds) {
+    const bool added = live_.add(seconds);
+    liveRPeaks_ += added ? 1 : 0;
+    return added;
+}
+
+bool PhaseClock::addTrigger(double seconds) {
+    const bool added = live_.add(seconds);
+    triggers_ += added ? 1 : 0;
+    return added;
+}
+
+void PhaseClock::clearLive() {
+    live_.clear();
+    liveRPeaks_ = 0;
+    triggers_ = 0;
+}
+
+double PhaseClock::phaseAt(double timestampSeconds) const { return live_.phaseAt(timestampSeconds, periodSeconds()); }
+
+double PhaseClock::liveHeartRate(double timestampSeconds) const {
+    return 60.0 / live_.predictedRR(timestampSeconds, periodSeconds());
 }
 
 int PhaseClock::cycle() const { return int(locate(time_, bpm_, rPeaks_).index); }

@@ -1,7 +1,7 @@
 # io: files <-> fusion objects. VTK readers, GDCM for DICOM, OpenCV for pictures and video,
 # zlib, libdeflate (scene exports) and ISA-L (NIfTI inflate, streaming); two libraries
 # (phasecast_io_volumes, lean, and phasecast_io, all).
-# One folder per format family: nifti, dicom, meta (MetaImage, NRRD), vtk, video, tracked (PLUS),
+# One folder per format family: nifti, dicom, meta (MetaImage, NRRD), vtk, video, tracked (PLUS), ecg (WFDB),
 # scene (scene files and what they refer to: transforms, landmarks, TFs, poses); the helpers every
 # reader shares (errors, input rules, text and JSON fields, geometry, cardiac timing, the format
 # dispatch) stay here, and output/ is the output module. Every .cpp in these folders belongs to one
@@ -32,7 +32,7 @@ target_link_libraries(phasecast_io_volumes PUBLIC phasecast_fusion phasecast_out
 # scene files) over phasecast_io_volumes; readVolumeSequence (io/VolumeReader.h)
 # adds those formats to the lean dispatch.
 set(PHASECAST_IO_SOURCES ${PHASECAST_IO_VOLUME_HEAVY})
-foreach(family IN ITEMS dicom vtk video tracked scene)
+foreach(family IN ITEMS dicom vtk video tracked scene ecg)
   file(GLOB family_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${family}/*.cpp)
   list(APPEND PHASECAST_IO_SOURCES ${family_sources})
 endforeach()

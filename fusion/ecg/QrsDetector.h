@@ -36,14 +36,12 @@ public:
     double latencySeconds() const;
 
     double sampleRateHz() const { return rate_; }
-    long beatCount() const { return beats_; }          // beats reported in all
-    long searchBackCount() const { return searchBacks_; }  // of which found by search-back
+    long beatCount() const;        // beats reported in all
+    long searchBackCount() const;  // of which found by search-back
 
 private:
     struct Impl;
     double rate_;
-    long beats_ = 0;
-    long searchBacks_ = 0;
     struct ImplDeleter { void operator()(Impl*) const; };
     std::unique_ptr<Impl, ImplDeleter> impl_;
 };

@@ -1,6 +1,8 @@
 add_executable(phasecast_fusion_tests
   CardiacEventsTest.cpp
   PhaseClockTest.cpp
+  LiveBeatsTest.cpp
+  QrsDetectorTest.cpp
   PhaseMappingTest.cpp
   GeometryTest.cpp
   TransferFunctionTest.cpp
