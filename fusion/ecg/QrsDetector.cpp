@@ -17,7 +17,8 @@ constexpr double LearningSeconds = 2.0;      // thresholds initialised over the 
 constexpr double RefineSeconds = 0.08;       // the R peak is searched this far either side
 constexpr double BaselineSeconds = 0.2;      // the local baseline: a median this far either side
 constexpr double HistorySeconds = 2.0;       // raw and filtered samples kept (refinement, slopes)
-constexpr std::size_t MaxNoisePeaks = 64;    // search-back candidates kept since the last QRS
+constexpr std::size_t MaxNoisePeaks = 64;
+constexpr double EarlyDrop = 0.8;          // a peak is past its top once 20 % below it    // search-back candidates kept since the last QRS
 
 // A second-order section (RBJ cookbook Butterworth, Q = 1/sqrt 2), transposed direct form II.
 struct Biquad {
@@ -106,6 +107,8 @@ struct QrsDetector::Impl {
     void refineR(Peak& p) const;
     double threshold() const;
     double rrAverage() const;
+    bool tWaveLike(const Peak& p) const;
+    bool clearlyQrs(const Peak& p) const;
 };
 
 QrsDetector::Impl::Impl(double sampleRate) : rate(sampleRate) {
@@ -150,7 +153,7 @@ void QrsDetector::Impl::push(double time, float mv) {
         learnSum += integrated[0];
     }
     findPeak();
-    if (holding && n - held.index >= refractory) {
+    if (holding && (n - held.index >= refractory || clearlyQrs(held))) {
         holding = false;
         release(held);
     }
@@ -248,12 +251,22 @@ double QrsDetector::Impl::rrAverage() const {
     return rr.empty() ? 0.0 : sum / double(rr.size());
 }
 
+// Soon after a QRS, a peak with less than half its slope is the T wave (section III-D).
+bool QrsDetector::Impl::tWaveLike(const Peak& p) const {
+    return haveQrs && p.index - lastQrs.index < tWave && p.slope < 0.5 * lastQrs.slope;
+}
+
+// A held peak over the threshold, past its top and no T wave, is a QRS whatever follows: a peak
+// within the refractory period after it could only move it, not make another beat. Released at
+// once it cuts the detector's delay by most of the refractory period.
+bool QrsDetector::Impl::clearlyQrs(const Peak& p) const {
+    return learningDone && p.height > threshold() && integrated[0] < EarlyDrop * p.height && !tWaveLike(p);
+}
+
 void QrsDetector::Impl::classify(Peak p) {
     if (haveQrs && p.index - lastQrs.index < refractory) return;
     if (p.height > threshold()) {
-        // Soon after a QRS, a peak with less than half its slope is the T wave (section III-D).
-        const bool tWaveLike = haveQrs && p.index - lastQrs.index < tWave && p.slope < 0.5 * lastQrs.slope;
-        if (!tWaveLike) {
+        if (!tWaveLike(p)) {
             accept(p, false);
             return;
         }
