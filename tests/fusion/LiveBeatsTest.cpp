@@ -14,14 +14,6 @@
 using phasecast::fusion::LiveBeats;
 using phasecast::fusion::PhaseClock;
 
-namespace {
-// The circular distance between two phases.
-double phaseDistance(double a, double b) {
-    const double d = std::abs(a - b);
-    return std::min(d, 1.0 - d);
-}
-}  // namespace
-
 TEST(LiveBeats, WithoutBeatsTheSetHeartRateRunsFromTimestampZero) {
     PhaseClock c(75.0);  // 0.8 s
     EXPECT_FALSE(c.hasLiveBeats());

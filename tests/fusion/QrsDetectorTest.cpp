@@ -110,8 +110,11 @@ TEST(QrsDetector, BeatsComeOutWithinTheStatedLatency) {
     for (std::size_t i = 0; i < ecg.samples.size(); ++i) {
         const double now = double(i) / rate;
         detector.push(now, ecg.samples[i]);
-        for (double r : detector.takeRPeaks())
-            if (r > 2.0) EXPECT_LE(now - r, detector.latencySeconds() + 1e-9) << "beat at " << r;  // after learning
+        for (double r : detector.takeRPeaks()) {
+            if (r > 2.0) {  // after the learning phase
+                EXPECT_LE(now - r, detector.latencySeconds() + 1e-9) << "beat at " << r;
+            }
+        }
     }
 }
 

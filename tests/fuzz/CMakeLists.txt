@@ -1,5 +1,5 @@
 # libFuzzer targets for every hand-written parser in io/ (headers of MetaImage, NRRD, PLUS
-# fields, ITK transforms, matrix text, ACDC Info.cfg, the NIfTI header check). Built only with
+# fields, ITK transforms, matrix text, ACDC Info.cfg, the NIfTI header check, WFDB records and annotations). Built only with
 # PHASECAST_FUZZ=ON and clang; scripts/fuzz.sh builds them in build-fuzz/ and runs each for a
 # bounded time on the seeds in seeds/.
 option(PHASECAST_FUZZ "Build the libFuzzer targets (clang only)" OFF)
@@ -11,7 +11,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 
-foreach(target MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader LandmarkFile DicomPreflight)
+foreach(target MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader LandmarkFile DicomPreflight WfdbRecord
+               WfdbAnnotations)
   add_executable(fuzz_${target} ${CMAKE_CURRENT_LIST_DIR}/${target}Fuzz.cpp)
   target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_LIST_DIR} ${PROJECT_SOURCE_DIR})
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
