@@ -173,3 +173,25 @@ TEST(QrsRecord100, FramesOfAReplayedStreamFollowTheEcg) {
     std::printf("  every peak known: median %.4f, max %.4f\n", a.median, a.worst);
     EXPECT_LT(a.worst, 0.025);
 }
+
+// Frames at timestamps chosen against the annotated beats, their phases worked out by hand: a
+// quarter of the predicted RR after beat 1000 while it is the newest, then half-way between
+// beats 1000 and 1001 once 1001 has come.
+TEST(QrsRecord100, AnnotatedBeatsGiveFramesAtKnownTimestampsTheirPhase) {
+    PHASECAST_REQUIRE_DATA("ecg-mitbih/100.hea");
+    const Record100 r = readRecord100();
+    fusion::PhaseClock clock(60.0);
+    for (std::size_t k = 0; k <= 1000; ++k) ASSERT_TRUE(clock.addRPeak(r.beats[k]));
+    std::vector<double> recent;
+    for (std::size_t k = 993; k <= 1000; ++k) recent.push_back(r.beats[k] - r.beats[k - 1]);
+    std::sort(recent.begin(), recent.end());
+    const double predicted = 0.5 * (recent[3] + recent[4]);
+    EXPECT_NEAR(60.0 / clock.liveHeartRate(r.beats[1000] + 0.01), predicted, 1e-12);
+    EXPECT_NEAR(clock.phaseAt(r.beats[1000] + 0.25 * predicted), 0.25, 1e-9);
+    EXPECT_NEAR(clock.phaseAt(r.beats[1000] + 1.25 * predicted), 0.25, 1e-9);  // no beat yet: on at the same rate
+    ASSERT_TRUE(clock.addRPeak(r.beats[1001]));
+    EXPECT_NEAR(clock.phaseAt(0.5 * (r.beats[1000] + r.beats[1001])), 0.5, 1e-9);
+    EXPECT_NEAR(clock.phaseAt(r.beats[1001]), 0.0, 1e-12);
+    // Record 100's heart rate there: about 75 bpm.
+    EXPECT_NEAR(clock.liveHeartRate(r.beats[1001] + 0.01), 75.0, 10.0);
+}
