@@ -1,21 +1,14 @@
 // phasecast: a beating heart from 4D cardiac MR, GPU ray-cast in real time, with registered
-// ultrasound in the same picture. Exit codes: 0 ok, 2 usage, 3 bad input, 4 GPU/context,
-// 5 an output could not be written.
+// ultrasound in the same picture. Exit codes: apps/ExitCode.h.
 #include "bench/Benchmark.h"
 // `batch` exits with the failure class of its failed items (docs/BATCH.md).
 #include "commands/Commands.h"
+#include "ExitCode.h"
 #include "Options.h"
 
-#include "io/InputError.h"
 #include "io/SourceSize.h"
-#include "io/output/OutputError.h"
-#include "render/GlContext.h"
-#include "render/ShaderPreprocessor.h"
 
 #include <CLI/CLI.hpp>
-
-#include <cstdio>
-#include <filesystem>
 
 using namespace phasecast;
 
@@ -179,10 +172,9 @@ int main(int argc, char** argv) {
     try {
         cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int code = cli.exit(e);
-        return code == 0 ? 0 : 2;
+        return app::parseFailureExit(cli, e);
     }
-    try {
+    return app::runCommand("phasecast", [&] {
         if (renderCmd->parsed() && viewsOption->count() > 0 && render.views.empty())
             throw app::UsageError("render: --views: no view given");
         if (memoryBudgetMiB > 0.0) io::setMemoryBudgetBytes(std::uint64_t(memoryBudgetMiB * 1048576.0));
@@ -198,30 +190,5 @@ int main(int argc, char** argv) {
         if (registerCmd->parsed()) return app::runRegister(reg);
         if (regBenchCmd->parsed()) return app::runRegisterBench(regBench);
         return app::runDefault();
-    } catch (const app::UsageError& e) {
-        std::fprintf(stderr, "phasecast: %s\n", e.what());
-        return 2;
-    } catch (const io::InputError& e) {
-        std::fprintf(stderr, "phasecast: %s\n", e.what());
-        return 3;
-    } catch (const io::OutputError& e) {
-        std::fprintf(stderr, "phasecast: output not written: %s\n", e.what());
-        return 5;
-    } catch (const render::ContextError& e) {
-        std::fprintf(stderr, "phasecast: GPU/context: %s\n", e.what());
-        return 4;
-    } catch (const render::ShaderError& e) {
-        std::fprintf(stderr, "phasecast: shader: %s\n", e.what());
-        return 4;
-    } catch (const std::filesystem::filesystem_error& e) {
-        // Every output goes through io/output (exit 5); what is left is reading: bad input.
-        std::fprintf(stderr, "phasecast: %s: %s\n", e.path1().string().c_str(), e.code().message().c_str());
-        return 3;
-    } catch (const std::bad_alloc&) {
-        std::fprintf(stderr, "phasecast: out of memory\n");
-        return 3;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "phasecast: %s\n", e.what());
-        return 1;
-    }
+    });
 }

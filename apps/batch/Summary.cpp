@@ -150,11 +150,15 @@ void printTable(std::FILE* out, const std::vector<ItemOutcome>& items, bool all)
 int exitCodeFor(const std::vector<ItemOutcome>& items) {
     std::set<int> codes;
     for (const auto& o : items) {
-        if (o.status == ItemStatus::Failed) codes.insert(o.exitCode >= 2 && o.exitCode <= 5 ? o.exitCode : 1);
-        if (o.status == ItemStatus::Missing) codes.insert(1);
+        if (o.status == ItemStatus::Failed) {
+            // A failure class of the table keeps its code; a crash or anything else is an error.
+            const ExitCodeInfo* known = exitCodeInfo(o.exitCode);
+            codes.insert(known && known->code != ExitCode::Ok && known->code != ExitCode::Error ? o.exitCode : toInt(ExitCode::Error));
+        }
+        if (o.status == ItemStatus::Missing) codes.insert(toInt(ExitCode::Error));
     }
-    if (codes.empty()) return 0;
-    return codes.size() == 1 ? *codes.begin() : 1;
+    if (codes.empty()) return toInt(ExitCode::Ok);
+    return codes.size() == 1 ? *codes.begin() : toInt(ExitCode::Error);
 }
 
 }  // namespace phasecast::app::batch

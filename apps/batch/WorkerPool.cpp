@@ -33,17 +33,6 @@ const char* statusName(ItemStatus s) {
     return "?";
 }
 
-std::string failureClassOf(int exitCode) {
-    switch (exitCode) {
-    case 0: return "";
-    case 2: return "usage";
-    case 3: return "input";
-    case 4: return "gpu";
-    case 5: return "output";
-    default: return exitCode > 128 ? "crashed" : "error";
-    }
-}
-
 namespace {
 
 struct Child {

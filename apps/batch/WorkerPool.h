@@ -12,6 +12,7 @@
 #pragma once
 
 #include "batch/Cohort.h"
+#include "ExitCode.h"
 
 #include <filesystem>
 #include <functional>
@@ -33,8 +34,8 @@ struct ItemOutcome {
     double seconds = 0.0;
 };
 
-// The exit-code class of a worker's exit code (0 = "").
-std::string failureClassOf(int exitCode);
+// The exit-code class of a worker's exit code (0 = ""): apps/ExitCode.h's table.
+using app::failureClassOf;
 
 struct WorkerOptions {
     std::filesystem::path executable;  // this phasecast binary

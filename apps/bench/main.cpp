@@ -6,19 +6,18 @@
 //                       [--no-skip] [--single-step] [--layout L] [--tiles 8x8,16x16,...] [--json FILE [--overwrite]]
 // FILE: a NIfTI, MetaImage or NRRD cine (io/VolumeFileReader.h), in the scene `phasecast render
 // FILE` draws (fusion/DefaultScene: its camera and transfer function); without it the phantom.
-// Exit codes as phasecast's: 2 usage, 3 bad input, 4 GPU/context, 5 the JSON could not be written.
+// Exit codes as phasecast's (apps/ExitCode.h): 5 when the JSON could not be written.
 // The VTK figures come from the separate phasecast-vtk-peer (apps/bench/vtkpeer).
 #include "bench/BenchCli.h"
 #include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
 #include "bench/LayoutBench.h"
+#include "ExitCode.h"
 
 #include "fusion/DefaultScene.h"
-#include "io/InputError.h"
 #include "io/VolumeFileReader.h"
 #include "io/output/OutputFile.h"
 #include "render/GlContext.h"
-#include "render/ShaderPreprocessor.h"
 
 #include <CLI/CLI.hpp>
 
@@ -90,13 +89,13 @@ int main(int argc, char** argv) {
             tiles.push_back(tile);
         }
     } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 2;
+        return phasecast::app::parseFailureExit(app, e);
     }
     o.frames = args.frames;
     o.ceiling = ceiling;
     o.pairedSteps = !singleStep;
     if (!args.modes.empty()) o.modes = args.modes;
-    try {
+    return phasecast::app::runCommand("phasecast-gpu", [&] {
         if (!args.json.empty()) io::checkOutputTarget(args.json, overwrite ? io::Overwrite::Yes : io::Overwrite::No);
         const auto t0 = std::chrono::steady_clock::now();
         std::string description;
@@ -150,20 +149,5 @@ int main(int argc, char** argv) {
         if (!args.json.empty())
             io::writeOutputFile(args.json, overwrite ? io::Overwrite::Yes : io::Overwrite::No, report.toJson().dump(2) + "\n");
         return 0;
-    } catch (const io::InputError& e) {
-        std::fprintf(stderr, "phasecast-gpu: %s\n", e.what());
-        return 3;
-    } catch (const io::OutputError& e) {
-        std::fprintf(stderr, "phasecast-gpu: output not written: %s\n", e.what());
-        return 5;
-    } catch (const render::ContextError& e) {
-        std::fprintf(stderr, "phasecast-gpu: %s\n", e.what());
-        return 4;
-    } catch (const render::ShaderError& e) {
-        std::fprintf(stderr, "phasecast-gpu: %s\n", e.what());
-        return 4;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "phasecast-gpu: %s\n", e.what());
-        return 1;
-    }
+    });
 }

@@ -2,6 +2,7 @@
 
 #include "viewer/ViewerState.h"
 
+#include "ExitCode.h"
 #include "Options.h"
 #include "GpuFit.h"
 #include "io/InputError.h"
@@ -88,7 +89,7 @@ bool pollLoader(ViewerState& s) {
         s.report(error, true);
         if (scripted(s) || !s.sceneReady) {
             if (scripted(s)) {
-                s.exitCode = 3;
+                s.exitCode = toInt(ExitCode::BadInput);
                 s.quit = true;
             }
         }
@@ -125,7 +126,8 @@ void drawMovieStep(ViewerState& s) {
     } catch (const std::exception& e) {
         s.movie.reset();
         s.report(std::string("movie export failed: ") + e.what(), true);
-        if (scripted(s)) s.exitCode = dynamic_cast<const io::OutputError*>(&e) ? 5 : 3, s.quit = true;
+        if (scripted(s))
+            s.exitCode = toInt(dynamic_cast<const io::OutputError*>(&e) ? ExitCode::Output : ExitCode::BadInput), s.quit = true;
     }
 }
 
@@ -174,7 +176,7 @@ void grabWindow(ViewerState& s) {
         s.report("grab: " + s.pendingGrab.string() + view);
     } catch (const io::OutputError& e) {
         s.report(e.what(), true);
-        if (scripted(s)) s.exitCode = 5, s.quit = true;
+        if (scripted(s)) s.exitCode = toInt(ExitCode::Output), s.quit = true;
     }
     s.pendingGrab.clear();
 }
@@ -279,15 +281,10 @@ int Viewer::run() {
         if (s.script) {
             try {
                 s.script->step(s);
-            } catch (const UsageError& e) {
+            } catch (const std::exception& e) {
+                // A failed action ends a scripted run with the command's exit code for it.
                 s.report(e.what(), true);
-                return 2;
-            } catch (const io::InputError& e) {
-                s.report(e.what(), true);
-                return 3;
-            } catch (const io::OutputError& e) {
-                s.report(e.what(), true);
-                return 5;
+                return toInt(failureOf(e).code);
             }
             if (s.quit) break;
             if (s.loader) continue;

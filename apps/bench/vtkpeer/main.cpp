@@ -10,8 +10,8 @@
 
 #include "bench/BenchCli.h"
 #include "bench/BenchScenes.h"
+#include "ExitCode.h"
 #include "render/GlContext.h"
-#include "render/ShaderPreprocessor.h"
 
 #include <CLI/CLI.hpp>
 
@@ -26,7 +26,7 @@ namespace {
 
 int cannotWrite(const std::string& path) {
     std::fprintf(stderr, "phasecast-vtk-peer: cannot write %s\n", path.c_str());
-    return 5;
+    return app::toInt(app::ExitCode::Output);
 }
 
 }  // namespace
@@ -48,11 +48,11 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
         o.size = bench::parseSize(args.size);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 2;
+        return phasecast::app::parseFailureExit(app, e);
     }
     o.frames = args.frames;
     if (!args.modes.empty()) o.modes = args.modes;
-    try {
+    return phasecast::app::runCommand("phasecast-vtk-peer", [&] {
         auto context = render::HeadlessContext::create();
         render::requireGl45();
         std::printf("GL_RENDERER %s\nGL_VERSION  %s\ncontext     %s\n", render::glRendererString().c_str(),
@@ -81,14 +81,5 @@ int main(int argc, char** argv) {
             }
         }
         return 0;
-    } catch (const render::ContextError& e) {
-        std::fprintf(stderr, "phasecast-vtk-peer: %s\n", e.what());
-        return 4;
-    } catch (const render::ShaderError& e) {
-        std::fprintf(stderr, "phasecast-vtk-peer: %s\n", e.what());
-        return 4;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "phasecast-vtk-peer: %s\n", e.what());
-        return 1;
-    }
+    });
 }
