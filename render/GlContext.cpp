@@ -4,11 +4,27 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <iterator>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
 
 namespace phasecast::render {
+
+std::string eglErrorText(int error) {
+    // EGL 1.5, section 3.1: EGL_SUCCESS and the errors after it, in order.
+    static constexpr const char* Names[] = {"EGL_SUCCESS", "EGL_NOT_INITIALIZED", "EGL_BAD_ACCESS", "EGL_BAD_ALLOC",
+                                            "EGL_BAD_ATTRIBUTE", "EGL_BAD_CONFIG", "EGL_BAD_CONTEXT",
+                                            "EGL_BAD_CURRENT_SURFACE", "EGL_BAD_DISPLAY", "EGL_BAD_MATCH",
+                                            "EGL_BAD_NATIVE_PIXMAP", "EGL_BAD_NATIVE_WINDOW", "EGL_BAD_PARAMETER",
+                                            "EGL_BAD_SURFACE", "EGL_CONTEXT_LOST"};
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "0x%X", unsigned(error));
+    const int index = error - EGL_SUCCESS;
+    if (index < 0 || index >= int(std::size(Names))) return hex;
+    return std::string(hex) + " (" + Names[index] + ")";
+}
 
 namespace {
 
@@ -32,7 +48,7 @@ EGLContext createContextOn(EGLDisplay display, std::string& why) {
                                      EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     EGLContext ctx = eglCreateContext(display, config ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, contextAttribs);
     if (ctx == EGL_NO_CONTEXT) {
-        why = "no OpenGL 4.5 core context (EGL error 0x" + std::to_string(eglGetError()) + ")";
+        why = "no OpenGL 4.5 core context (EGL error " + eglErrorText(eglGetError()) + ")";
         eglTerminate(display);
         return EGL_NO_CONTEXT;
     }

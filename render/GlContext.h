@@ -38,5 +38,8 @@ std::string glRendererString();
 std::string glVersionString();
 // Throws ContextError unless the current context is at least OpenGL 4.5.
 void requireGl45();
+// An eglGetError() code as the EGL specification writes it: "0x3003 (EGL_BAD_ALLOC)"; a code
+// outside the specification's table is the number alone, in hexadecimal.
+std::string eglErrorText(int error);
 
 }  // namespace phasecast::render

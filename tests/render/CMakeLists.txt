@@ -15,6 +15,7 @@ add_executable(phasecast_render_tests
   LayoutRendererTest.cpp
   TextureAccessTest.cpp
   PairedStepsTest.cpp
+  GlContextTest.cpp
 )
 target_link_libraries(phasecast_render_tests PRIVATE phasecast_render phasecast_reference phasecast_test_support)
 gtest_discover_tests(phasecast_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
