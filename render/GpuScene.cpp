@@ -26,13 +26,6 @@ ResidentSequence::Format ResidentSequence::volumeFormat(ScalarType type) {
     throw std::invalid_argument("unknown scalar type");
 }
 
-ResidentSequence ResidentSequence::volume(const VolumeSequence& s) {
-    if (s.components != 1) throw std::invalid_argument("volume layers need one scalar component per voxel");
-    ResidentSequence r = emptyVolume(s);
-    r.uploadArrived(s);
-    return r;
-}
-
 ResidentSequence ResidentSequence::emptyVolume(const VolumeSequence& s) {
     ResidentSequence r;
     r.frames_.resize(s.frameCount());

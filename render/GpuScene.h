@@ -30,9 +30,8 @@ namespace phasecast::render {
 class ResidentSequence {
 public:
     ResidentSequence() = default;
-    // Volumes: one 3D texture per frame; frames whose data has not arrived yet get theirs from
-    // uploadArrived(). Planes: 2D texels with the sector mask (PlaneTexels).
-    static ResidentSequence volume(const fusion::VolumeSequence& sequence);
+    // Volumes: one 3D texture per frame, made by uploadArrived() as each frame's data arrives.
+    // Planes: 2D texels with the sector mask (PlaneTexels).
     static ResidentSequence emptyVolume(const fusion::VolumeSequence& sequence);  // no texture yet
     // Uploads every frame whose data is present and whose texture is not made yet; returns the
     // frames uploaded, in order.

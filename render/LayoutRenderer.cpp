@@ -96,14 +96,4 @@ RgbaImage LayoutRenderer::renderSingle(const Scene& scene, const SceneFrame& fra
     return target.read();
 }
 
-std::vector<PlacedView> LayoutRenderer::draw(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
-                                             ivec2 viewport, double seconds) {
-    GLint window = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &window);
-    const gl::Framebuffer& target = offscreen(viewport);
-    std::vector<PlacedView> placed = render(scene, frame, gpu, target, seconds);
-    target.blitTo(GLuint(window));
-    return placed;
-}
-
 }  // namespace phasecast::render

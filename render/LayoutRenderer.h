@@ -54,10 +54,6 @@ public:
                              ivec2 size, double seconds = 0.0);
     fusion::RgbaImage renderSingle(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
                                    const fusion::ViewState& view, ivec2 size, double seconds = 0.0);
-    // The layout into the framebuffer bound for drawing (the window), through an offscreen
-    // target and a blit.
-    std::vector<PlacedView> draw(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
-                                 ivec2 viewport, double seconds = 0.0);
 
     RayCaster& rayCaster() { return caster_; }
 

@@ -263,14 +263,6 @@ const gl::Framebuffer& RayCaster::offscreen(ivec2 size) {
     return *offscreen_;
 }
 
-void RayCaster::draw(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, ivec2 viewport) {
-    GLint window = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &window);
-    const gl::Framebuffer& target = offscreen(viewport);
-    march(scene, frame, gpu, target, {{0, 0}, viewport});
-    target.blitTo(GLuint(window));
-}
-
 RgbaImage RayCaster::render(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, ivec2 size) {
     const gl::Framebuffer& target = offscreen(size);
     march(scene, frame, gpu, target, {{0, 0}, size});

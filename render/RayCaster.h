@@ -28,9 +28,6 @@ public:
     // Marches the scene at `frame` into `rect` of `target`.
     void march(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
                const gl::Framebuffer& target, ViewRect rect);
-    // Draws into the framebuffer bound for drawing (the window), `viewport` pixels: marched
-    // offscreen, then blitted.
-    void draw(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu, ivec2 viewport);
     // Renders offscreen at `size` and reads the picture back (rows top-down).
     fusion::RgbaImage render(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
                              ivec2 size);

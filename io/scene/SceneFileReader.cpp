@@ -437,7 +437,6 @@ void checkSourcesFitMemory(const Parsed& parsed, const fs::path& file) {
 }  // namespace
 
 Scene readScene(const fs::path& file, const Progress& progress) {
-    std::error_code ec;
     requireRegularFile(file);
     registerInput(file);
     std::ifstream in(file, std::ios::binary);

@@ -30,13 +30,6 @@ Object<ShaderKind> compile(GLenum stage, const std::string& file, const std::vec
 
 }  // namespace
 
-Program Program::build(const std::string& vertexFile, const std::string& fragmentFile,
-                       const std::vector<std::string>& defines) {
-    Object<ShaderKind> vs = compile(GL_VERTEX_SHADER, vertexFile, defines);
-    Object<ShaderKind> fs = compile(GL_FRAGMENT_SHADER, fragmentFile, defines);
-    return link({vs.id(), fs.id()}, vertexFile + " + " + fragmentFile);
-}
-
 Program Program::buildCompute(const std::string& computeFile, const std::vector<std::string>& defines) {
     Object<ShaderKind> cs = compile(GL_COMPUTE_SHADER, computeFile, defines);
     return link({cs.id()}, computeFile);

@@ -16,8 +16,6 @@ namespace phasecast::render::gl {
 class Program {
 public:
     Program() = default;
-    static Program build(const std::string& vertexFile, const std::string& fragmentFile,
-                         const std::vector<std::string>& defines);
     // A compute program (every per-pixel pass: the march, reslices, overlays).
     static Program buildCompute(const std::string& computeFile, const std::vector<std::string>& defines);
     // The local work-group size the linked compute program declares.
