@@ -2,24 +2,29 @@
 
 #include "fusion/PhaseMapping.h"
 
+#include <Eigen/SVD>
+
 #include <cmath>
 #include <stdexcept>
 
 namespace phasecast::fusion {
 
 namespace {
-// Polar decomposition m = r * s by iterated averaging with the inverse transpose.
+// Polar decomposition m = r * s (r orthogonal, s symmetric) from the SVD m = U diag(sigma) V^T:
+// r = U V^T, s = V diag(sigma) V^T. Exact for any matrix, a near-singular one included (a
+// Newton iteration on r + r^-T needs ~log2(1/sigma) steps for a small singular value sigma).
 void polar(const dmat3& m, dmat3& r, dmat3& s) {
-    r = m;
-    for (int i = 0; i < 30; ++i) {
-        const dmat3 next = 0.5 * (r + glm::transpose(glm::inverse(r)));
-        if (glm::length(next[0] - r[0]) + glm::length(next[1] - r[1]) + glm::length(next[2] - r[2]) < 1e-14) {
-            r = next;
-            break;
+    Eigen::Matrix3d e;
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) e(row, col) = m[col][row];  // glm is column-major
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(e, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::Matrix3d er = svd.matrixU() * svd.matrixV().transpose();
+    const Eigen::Matrix3d es = svd.matrixV() * svd.singularValues().asDiagonal() * svd.matrixV().transpose();
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) {
+            r[col][row] = er(row, col);
+            s[col][row] = es(row, col);
         }
-        r = next;
-    }
-    s = glm::transpose(r) * m;
     // A reflection (det < 0) has no quaternion: slerp the proper rotation -r and carry the
     // flip in the stretch, -s, so that (-r)(-s) is still m.
     if (glm::determinant(r) < 0.0) {

@@ -99,3 +99,39 @@ TEST(Registration, InterpolationKeepsAReflection) {
     }
     EXPECT_NEAR(r.at(0.25)[3].x, 2.0, 1e-9);
 }
+
+namespace {
+dmat3 rotationZ(double degrees) { return dmat3(glm::rotate(dmat4(1.0), glm::radians(degrees), dvec3(0, 0, 1))); }
+dmat4 affine(const dmat3& m) { return dmat4(m); }
+double maxDifference(const dmat3& a, const dmat3& b) {
+    double d = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) d = std::max(d, std::abs(a[c][r] - b[c][r]));
+    return d;
+}
+}  // namespace
+
+TEST(Registration, InterpolationOfARotatedStretchedReflection) {
+    // A flip with a stretch, rotated 30 and 70 degrees about z: the end points come back as they
+    // are, and half-way is the 50-degree rotation of the same flipped stretch.
+    const dmat3 stretch = dmat3(glm::scale(dmat4(1.0), dvec3(-2.0, 1.0, 0.5)));
+    const dmat4 a = affine(rotationZ(30.0) * stretch), b = affine(rotationZ(70.0) * stretch);
+    EXPECT_LT(maxDifference(dmat3(interpolateAffine(a, b, 0.0)), dmat3(a)), 1e-12);
+    EXPECT_LT(maxDifference(dmat3(interpolateAffine(a, b, 1.0)), dmat3(b)), 1e-12);
+    const dmat3 half = dmat3(interpolateAffine(a, b, 0.5));
+    EXPECT_LT(maxDifference(half, rotationZ(50.0) * stretch), 1e-11);
+    EXPECT_NEAR(glm::determinant(half), -1.0, 1e-12);
+}
+
+TEST(Registration, InterpolationOfANearlySingularTransform) {
+    // A slab squeezed to 1e-9 of its thickness: the rotation is still found exactly (an
+    // iteration on r + r^-T would need about 30 steps before it even began to converge).
+    const dmat3 squeeze = dmat3(glm::scale(dmat4(1.0), dvec3(1.0, 1.0, 1e-9)));
+    const dmat4 a = affine(rotationZ(20.0) * squeeze), b = affine(rotationZ(60.0) * squeeze);
+    const dmat3 half = dmat3(interpolateAffine(a, b, 0.5));
+    EXPECT_LT(maxDifference(half, rotationZ(40.0) * squeeze), 1e-11);
+    const dvec3 x = half * dvec3(1, 0, 0);
+    EXPECT_NEAR(std::atan2(x.y, x.x), glm::radians(40.0), 1e-12);
+    EXPECT_NEAR(glm::length(x), 1.0, 1e-12);
+    EXPECT_NEAR((half * dvec3(0, 0, 1)).z, 1e-9, 1e-18);
+}
