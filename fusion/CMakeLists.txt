@@ -3,7 +3,6 @@ add_library(phasecast_fusion STATIC
   BrickGrid.cpp
   Camera.cpp
   CardiacEvents.cpp
-  ColourMaps.cpp
   Clipping.cpp
   DefaultScene.cpp
   EchoModel.cpp

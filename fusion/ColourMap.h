@@ -1,23 +1,64 @@
-// Colour maps for gray values in [0,1]: gray, hot (black-red-yellow-white) and cool
-// (cyan-magenta). The GLSL colourMap in shaders/raycast/planes.glsl and shaders/reslice.comp
-// mirrors colourMapRgb.
+// The colour maps of gray values g in [0,1], as one table of data: each map's name (scene files,
+// scripts), its legend label, the other spellings it is read under, and its three channels,
+// each a clamped ramp clamp(slope * g + offset, 0, 1). Gray, hot (black-red-yellow-white) and
+// cool (cyan-magenta) are ramps; the arithmetic is the one the pictures were made with, so a
+// map's colours are the same bits on the CPU (here) and the GPU (shaders/colour_map.glsl, which
+// reads the same table: render/ShaderSources).
 #pragma once
 
 #include "fusion/Math.h"
 
 #include <algorithm>
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
 
 namespace phasecast::fusion {
 
+// The values index ColourMaps (and the GPU's table): append only.
 enum class ColorMap { Gray, Hot, Cool };
 
-inline dvec3 colourMapRgb(ColorMap map, double g) {
-    switch (map) {
-    case ColorMap::Hot: return glm::clamp(dvec3(3.0 * g, 3.0 * g - 1.0, 3.0 * g - 2.0), 0.0, 1.0);
-    case ColorMap::Cool: return {g, 1.0 - g, 1.0};
-    case ColorMap::Gray: break;
-    }
-    return dvec3(g);
+struct ColourMapInfo {
+    ColorMap map;
+    const char* name;     // in scene files and scripts
+    const char* label;    // in the legend of annotated pictures
+    const char* alias;    // another spelling read as this map; nullptr when none
+    std::array<double, 3> slope, offset;
+};
+
+inline constexpr ColourMapInfo ColourMaps[] = {
+    {ColorMap::Gray, "gray", "grey", "grey", {1.0, 1.0, 1.0}, {0.0, 0.0, 0.0}},
+    {ColorMap::Hot, "hot", "hot", nullptr, {3.0, 3.0, 3.0}, {0.0, -1.0, -2.0}},
+    {ColorMap::Cool, "cool", "cool", nullptr, {1.0, -1.0, 0.0}, {0.0, 1.0, 1.0}},
+};
+
+inline const ColourMapInfo& colourMapInfo(ColorMap map) { return ColourMaps[std::size_t(map)]; }
+inline const char* colourMapName(ColorMap map) { return colourMapInfo(map).name; }
+inline const char* colourMapLabel(ColorMap map) { return colourMapInfo(map).label; }
+
+// The map a name or alias stands for.
+inline std::optional<ColorMap> parseColourMap(std::string_view text) {
+    for (const ColourMapInfo& m : ColourMaps)
+        if (text == m.name || (m.alias && text == m.alias)) return m.map;
+    return std::nullopt;
 }
+
+// Every name, then every alias: what a reader accepts.
+inline std::vector<std::string> colourMapSpellings() {
+    std::vector<std::string> names;
+    for (const ColourMapInfo& m : ColourMaps) names.emplace_back(m.name);
+    for (const ColourMapInfo& m : ColourMaps)
+        if (m.alias) names.emplace_back(m.alias);
+    return names;
+}
+
+// The colour of gray level g in [0,1] (callers clamp it; colourMapped clamps first).
+inline dvec3 colourMapRgb(ColorMap map, double g) {
+    const ColourMapInfo& m = colourMapInfo(map);
+    return glm::clamp(dvec3(m.slope[0] * g + m.offset[0], m.slope[1] * g + m.offset[1], m.slope[2] * g + m.offset[2]), 0.0, 1.0);
+}
+inline dvec3 colourMapped(ColorMap map, double g) { return colourMapRgb(map, std::clamp(g, 0.0, 1.0)); }
 
 }  // namespace phasecast::fusion

@@ -32,11 +32,7 @@ uniform vec4 uLines[PC_MAX_VIEW_LINES];        // a.xy, b.xy in top-down view pi
 uniform vec3 uLineColours[PC_MAX_VIEW_LINES];
 uniform float uLineHalfWidth;
 
-vec3 colourMap(int map, float g) {
-    if (map == 1) return clamp(vec3(3.0 * g, 3.0 * g - 1.0, 3.0 * g - 2.0), 0.0, 1.0);
-    if (map == 2) return vec3(g, 1.0 - g, 1.0);
-    return vec3(g);
-}
+#include "colour_map.glsl"
 
 float luminance(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
 

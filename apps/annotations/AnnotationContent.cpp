@@ -1,6 +1,6 @@
 #include "annotations/AnnotationContent.h"
 
-#include "fusion/ColourMaps.h"
+#include "fusion/ColourMap.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,7 +29,7 @@ LegendEntry volumeLegend(const fusion::VolumeLayer& layer) {
 
 LegendEntry planeLegend(const fusion::PlaneLayer& layer) {
     const bool colour = layer.images && layer.images->components >= 3;
-    LegendEntry e{layer.name, colour ? "colour" : fusion::colourMapName(layer.colorMap), {}};
+    LegendEntry e{layer.name, colour ? "colour" : fusion::colourMapLabel(layer.colorMap), {}};
     for (int k = 0; k < RampSteps; ++k) {
         const double g = (k + 0.5) / RampSteps;
         e.ramp.push_back(bytes(colour ? dvec3(g) : fusion::colourMapped(layer.colorMap, g)));

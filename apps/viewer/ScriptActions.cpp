@@ -114,10 +114,11 @@ void ScriptRunner::step(ViewerState& s) {
         if (n == "window") {
             p.window = number(c, 1);
             p.level = number(c, 2);
-        } else if (c.args[1] == "gray") p.colorMap = fusion::ColorMap::Gray;
-        else if (c.args[1] == "hot") p.colorMap = fusion::ColorMap::Hot;
-        else if (c.args[1] == "cool") p.colorMap = fusion::ColorMap::Cool;
-        else throw UsageError("--script: '" + c.text + "': expected gray, hot or cool");
+        } else if (const auto map = fusion::parseColourMap(c.args[1])) {
+            p.colorMap = *map;
+        } else {
+            throw UsageError("--script: '" + c.text + "': expected gray, hot or cool");
+        }
     } else if (n == "shading") {
         const ModalityRef m = modalityAt(scene, modality(s, c));
         if (m.plane) throw UsageError("--script: '" + c.text + "': shading is for volumes");

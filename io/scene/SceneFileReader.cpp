@@ -2,6 +2,7 @@
 // (so that a typo in the last modality fails before any volume is loaded), then every source
 // is read, in order, with progress.
 #include "io/scene/SceneFile.h"
+#include "io/scene/SceneEnums.h"
 #include "io/scene/SceneLandmarks.h"
 #include "io/scene/ScenePlaneCalibration.h"
 
@@ -210,8 +211,7 @@ void readPlane(JsonObject& o, Parsed& out) {
     }
     layer.window = o.numberIn("window", layer.window, 0.0, 1e12);
     layer.level = o.number("level", layer.level);
-    const std::string map = o.choice("colorMap", "gray", {"gray", "hot", "cool"});
-    layer.colorMap = map == "hot" ? ColorMap::Hot : map == "cool" ? ColorMap::Cool : ColorMap::Gray;
+    layer.colorMap = readColourMap(o, "colorMap", ColorMap::Gray);
     if (std::optional<JsonObject> fan = o.optionalObject("fan")) {
         layer.sector = SectorMode::Fan;
         if (fan->has("apexPixel")) {
@@ -227,9 +227,9 @@ void readPlane(JsonObject& o, Parsed& out) {
         fan->rejectUnknownKeys();
         if (o.has("sector") && o.choice("sector", "fan", {"fan"}) != "fan") o.fail("sector", "expected \"fan\" with a fan");
     } else {
-        const std::string sector = o.choice("sector", "nonzero", {"nonzero", "all", "fan"});
-        if (sector == "fan") o.fail("fan", "\"sector\": \"fan\" needs a \"fan\" object (apexPixel, halfAngleDegrees, nearMm, farMm)");
-        layer.sector = sector == "all" ? SectorMode::All : SectorMode::NonZero;
+        layer.sector = readEnum(o, "sector", SectorMode::NonZero, {SectorMode::NonZero, SectorMode::All, SectorMode::Fan});
+        if (layer.sector == SectorMode::Fan)
+            o.fail("fan", "\"sector\": \"fan\" needs a \"fan\" object (apexPixel, halfAngleDegrees, nearMm, farMm)");
     }
     layer.opacity = o.numberIn("opacity", layer.opacity, 0.0, 1.0);
     layer.visible = o.boolean("visible", layer.visible);
@@ -270,9 +270,9 @@ void readView(JsonObject& root, Scene& scene) {
         for (int c = 0; c < 3; ++c)
             if (!(s.background[c] >= 0.0 && s.background[c] <= 1.0))
                 failAt(r->file(), childPointer(r->pointer("background"), std::size_t(c)), "expected a number in [0,1]");
-        s.overlap = r->choice("overlap", "composite", {"composite", "max-opacity"}) == "max-opacity" ? OverlapMode::MaxOpacity
-                                                                                                   : OverlapMode::Composite;
-        s.mode = readRenderMode(*r);
+        s.overlap = readEnum(*r, "overlap", OverlapMode::Composite, {OverlapMode::Composite, OverlapMode::MaxOpacity});
+        s.mode = readEnum(*r, "mode", RenderMode::Composite,
+                          {RenderMode::Composite, RenderMode::MaximumIntensity, RenderMode::MinimumIntensity});
         r->rejectUnknownKeys();
     }
     if (std::optional<JsonObject> p = root.optionalObject("playback")) {

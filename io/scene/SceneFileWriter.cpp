@@ -1,6 +1,7 @@
 // Writing scene files: every setting inline (registrations, poses, transfer-function points),
 // sources relative to the scene file's folder, numbers with enough digits to read back exactly.
 #include "io/scene/SceneFile.h"
+#include "io/scene/SceneEnums.h"
 #include "io/scene/SceneLandmarks.h"
 #include "io/scene/ScenePlaneCalibration.h"
 
@@ -54,15 +55,6 @@ void commonFields(OrderedJson& o, const std::string& name, const std::string& so
     if (!registration.isIdentity()) o["registration"] = registrationJson(registration);
 }
 
-const char* colorMapName(ColorMap m) {
-    switch (m) {
-    case ColorMap::Hot: return "hot";
-    case ColorMap::Cool: return "cool";
-    case ColorMap::Gray: break;
-    }
-    return "gray";
-}
-
 }  // namespace
 
 std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
@@ -102,8 +94,8 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
         }
         o["window"] = p.window;
         o["level"] = p.level;
-        o["colorMap"] = colorMapName(p.colorMap);
-        o["sector"] = p.sector == SectorMode::All ? "all" : p.sector == SectorMode::Fan ? "fan" : "nonzero";
+        o["colorMap"] = p.colorMap;
+        o["sector"] = p.sector;
         if (p.sector == SectorMode::Fan)
             o["fan"] = {{"apexPixel", {p.fan.apexPixel.x, p.fan.apexPixel.y}}, {"halfAngleDegrees", p.fan.halfAngleDegrees},
                         {"nearMm", p.fan.nearMm}, {"farMm", p.fan.farMm}, {"tiltDegrees", p.fan.tiltDegrees}};
@@ -122,8 +114,8 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
                       {"jitter", r.jitter},
                       {"jitterSeed", r.jitterSeed},
                       {"background", toJson(r.background)},
-                      {"overlap", r.overlap == OverlapMode::MaxOpacity ? "max-opacity" : "composite"},
-                      {"mode", renderModeName(r.mode)}};
+                      {"overlap", r.overlap},
+                      {"mode", r.mode}};
     const Playback& pb = scene.playback;
     root["playback"] = {{"bpm", pb.bpm},   {"rPeaks", pb.rPeaks},   {"speed", pb.speed},
                         {"loop", pb.loop}, {"playing", pb.playing}, {"phase", pb.phase}};

@@ -54,11 +54,6 @@ void readLayerClipping(JsonObject& layer, LayerClipping& clipping) {
     o->rejectUnknownKeys();
 }
 
-RenderMode readRenderMode(JsonObject& render) {
-    const std::string mode = render.choice("mode", "composite", {"composite", "mip", "minip"});
-    return mode == "mip" ? RenderMode::MaximumIntensity : mode == "minip" ? RenderMode::MinimumIntensity : RenderMode::Composite;
-}
-
 OrderedJson clipPlanesJson(const std::vector<ClipPlane>& planes) {
     OrderedJson clips = OrderedJson::array();
     for (const ClipPlane& p : planes) clips.push_back({{"point", toJson(p.point)}, {"normal", toJson(p.normal)}, {"enabled", p.enabled}});
@@ -83,15 +78,6 @@ void writeLayerClipping(OrderedJson& layer, const LayerClipping& clipping) {
     if (!clipping.planes.empty()) o["clipPlanes"] = clipPlanesJson(clipping.planes);
     if (clipping.cropBox.enabled) o["cropBox"] = cropBoxJson(clipping.cropBox);
     layer["clipping"] = o;
-}
-
-const char* renderModeName(RenderMode mode) {
-    switch (mode) {
-    case RenderMode::MaximumIntensity: return "mip";
-    case RenderMode::MinimumIntensity: return "minip";
-    case RenderMode::Composite: break;
-    }
-    return "composite";
 }
 
 }  // namespace phasecast::io

@@ -17,7 +17,6 @@ std::vector<fusion::ClipPlane> readClipPlanes(JsonObject& owner, const std::stri
 fusion::CropBox readCropBox(JsonObject& owner, const std::string& key, const fusion::CropBox& fallback);
 void readShading(JsonObject& volume, fusion::Shading& shading);
 void readLayerClipping(JsonObject& layer, fusion::LayerClipping& clipping);
-fusion::RenderMode readRenderMode(JsonObject& render);
 
 // Writing.
 OrderedJson clipPlanesJson(const std::vector<fusion::ClipPlane>& planes);
@@ -26,6 +25,5 @@ OrderedJson cropBoxJson(const fusion::CropBox& box);
 void writeShading(OrderedJson& volume, const fusion::Shading& shading);
 // Adds "clipping" to a layer's object when the layer has any planes or an enabled crop box.
 void writeLayerClipping(OrderedJson& layer, const fusion::LayerClipping& clipping);
-const char* renderModeName(fusion::RenderMode mode);
 
 }  // namespace phasecast::io

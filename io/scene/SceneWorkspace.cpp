@@ -1,6 +1,7 @@
 #include "io/scene/SceneWorkspace.h"
 
 #include "io/InputError.h"
+#include "io/scene/SceneEnums.h"
 
 namespace phasecast::io {
 
@@ -8,13 +9,10 @@ using namespace fusion;
 
 namespace {
 
-const char* colourMapName(ColorMap m) { return m == ColorMap::Hot ? "hot" : m == ColorMap::Cool ? "cool" : "gray"; }
-
 LayerSliceStyle readStyle(JsonObject& o, LayerSliceStyle s) {
     s.window = o.numberIn("window", s.window, 0.0, 1e12);
     s.level = o.number("level", s.level);
-    const std::string map = o.choice("colorMap", colourMapName(s.colorMap), {"gray", "hot", "cool"});
-    s.colorMap = map == "hot" ? ColorMap::Hot : map == "cool" ? ColorMap::Cool : ColorMap::Gray;
+    s.colorMap = readColourMap(o, "colorMap", s.colorMap);
     s.opacity = o.numberIn("opacity", s.opacity, 0.0, 1.0);
     s.mode = *parseOverlayMode(
         o.choice("overlay", overlayModeName(s.mode), {"blend", "checkerboard", "fusion", "edges", "swipe", "flicker"}));
@@ -26,7 +24,7 @@ LayerSliceStyle readStyle(JsonObject& o, LayerSliceStyle s) {
 }
 
 OrderedJson styleToJson(const LayerSliceStyle& s) {
-    return {{"window", s.window},       {"level", s.level},       {"colorMap", colourMapName(s.colorMap)},
+    return {{"window", s.window},       {"level", s.level},       {"colorMap", s.colorMap},
             {"opacity", s.opacity},     {"overlay", overlayModeName(s.mode)},
             {"checkerMm", s.checkerMm}, {"swipe", s.swipe},       {"flickerHz", s.flickerHz}};
 }

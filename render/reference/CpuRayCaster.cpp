@@ -153,10 +153,7 @@ struct PlaneSampler {
         if (blend != 0.0) t = glm::mix(t, fetch(*texB, uv), blend);
         if (colourMap < 0) return {dvec3(t), t.a * opacity};
         const double g = std::clamp(t.r * window.x + window.y, 0.0, 1.0);
-        dvec3 rgb(g);
-        if (colourMap == 1) rgb = glm::clamp(dvec3(3 * g, 3 * g - 1, 3 * g - 2), 0.0, 1.0);
-        else if (colourMap == 2) rgb = dvec3(g, 1 - g, 1);
-        return {rgb, t.g * opacity};  // the mask beside the value
+        return {colourMapRgb(ColorMap(colourMap), g), t.g * opacity};  // the mask beside the value
     }
 };
 

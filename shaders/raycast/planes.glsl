@@ -38,11 +38,7 @@ PlaneHit intersectPlane(int i, vec3 o, vec3 d) {
     return h;
 }
 
-vec3 colourMap(int map, float g) {
-    if (map == 1) return clamp(vec3(3.0 * g, 3.0 * g - 1.0, 3.0 * g - 2.0), 0.0, 1.0);
-    if (map == 2) return vec3(g, 1.0 - g, 1.0);
-    return vec3(g);
-}
+#include "colour_map.glsl"
 
 // Colour and opacity of plane i at frame coordinates uv. Sampler arrays are indexed through a
 // loop with a constant index per iteration, so that the fetch never depends on a per-ray value

@@ -1,5 +1,6 @@
 add_executable(phasecast_fusion_tests
   CardiacEventsTest.cpp
+  ColourMapTest.cpp
   PhaseClockTest.cpp
   PhaseMappingTest.cpp
   GeometryTest.cpp
