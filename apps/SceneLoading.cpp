@@ -1,7 +1,5 @@
 #include "SceneLoading.h"
 
-#include "bindings.glsl"
-
 #include "fusion/DefaultScene.h"
 #include "io/InputError.h"
 #include "io/scene/PhantomScene.h"
@@ -9,6 +7,7 @@
 #include "io/UserCalibration.h"
 #include "io/VolumeReader.h"
 #include "io/output/InputRegistry.h"
+#include "render/SceneLimits.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -35,22 +34,25 @@ std::filesystem::path demoCacheDir(const DemoOptions& o) {
 
 // What the renderer can draw, checked where the file is known so that the message names it.
 void checkRenderable(const fusion::Scene& scene, const std::filesystem::path& file) {
-    if (scene.volumes.size() > PC_MAX_VOLUMES)
-        throw io::InputError(file, "modalities", "at most " + std::to_string(PC_MAX_VOLUMES) + " volume modalities, found " +
-                                                     std::to_string(scene.volumes.size()));
-    if (scene.planes.size() > PC_MAX_PLANES)
-        throw io::InputError(file, "modalities", "at most " + std::to_string(PC_MAX_PLANES) + " plane modalities, found " +
-                                                     std::to_string(scene.planes.size()));
+    try {
+        render::checkLayerCounts(scene.volumes.size(), scene.planes.size());
+    } catch (const std::invalid_argument& e) {
+        throw io::InputError(file, "modalities", e.what());
+    }
     for (const auto& v : scene.volumes)
         if (v.sequence && v.sequence->components != 1)
             throw io::InputError(v.source.empty() ? file : std::filesystem::path(v.source), "components",
                                  "a volume modality needs one scalar per voxel; colour volumes are not supported");
 }
 
+fusion::Scene readSceneFile(const std::filesystem::path& scene, const io::Progress& progress) {
+    return io::readScene(scene, progress, render::checkLayerCounts);
+}
+
 fusion::Scene loadScene(const std::filesystem::path& file, const io::Progress& progress) {
     fusion::Scene scene;
     if (isSceneFile(file)) {
-        scene = io::readScene(file, progress);
+        scene = readSceneFile(file, progress);
     } else {
         return sceneOfSequence(std::make_shared<fusion::VolumeSequence>(io::readVolumeSequence(file, progress)), file);
     }
@@ -85,13 +87,13 @@ std::filesystem::path demoScenePath(const DemoOptions& options, const io::Progre
 
 fusion::Scene demoScene(const DemoOptions& options, const io::Progress& progress) {
     try {
-        return io::readScene(demoScenePath(options, progress), progress);
+        return readSceneFile(demoScenePath(options, progress), progress);
     } catch (const io::InputError&) {
         // A cache left half-made by an older build or a crash: make it again. The files it read
         // are the cache's own, made again now: no longer inputs to protect.
         io::forgetInputs();
         std::filesystem::remove_all(demoCacheDir(options));
-        return io::readScene(demoScenePath(options, progress), progress);
+        return readSceneFile(demoScenePath(options, progress), progress);
     }
 }
 

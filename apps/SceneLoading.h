@@ -10,6 +10,9 @@
 
 namespace phasecast::app {
 
+// A scene file, refused before any of its sources is read when it holds more modalities than
+// the renderer draws (render::checkLayerCounts). Throws io::InputError (exit 3).
+fusion::Scene readSceneFile(const std::filesystem::path& scene, const io::Progress& progress = {});
 // Throws io::InputError for a bad file (exit 3).
 fusion::Scene loadScene(const std::filesystem::path& fileOrScene, const io::Progress& progress = {});
 // Prints io::pixelScaleWarnings on stderr, once per plane without a scale: after the scene is

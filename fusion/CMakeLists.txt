@@ -10,11 +10,14 @@ add_library(phasecast_fusion STATIC
   FanHandles.cpp
   Landmarks.cpp
   LandmarkMarkers.cpp
+  MarchTables.cpp
   Layout.cpp
   PhaseClock.cpp
   PhaseMapping.cpp
   PoseDrag.cpp
   PlaneTexels.cpp
+  PlanePose.cpp
+  Sector.cpp
   Phantom.cpp
   RayPick.cpp
   PhantomUltrasound.cpp

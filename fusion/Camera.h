@@ -22,6 +22,7 @@ struct Camera {
     dvec3 target{0.0, 0.0, 0.0};
     dvec3 up{0.0, 0.0, 1.0};
     double fovYDegrees = 60.0;
+    bool operator==(const Camera&) const = default;
 
     dmat4 viewFromWorld() const;
     dmat4 clipFromView(double aspect) const;  // near/far chosen from the distance to target

@@ -45,6 +45,7 @@ struct SceneLandmark {
     dvec3 reference{0.0};
     dvec3 moving{0.0};
     bool target = false;
+    bool operator==(const SceneLandmark&) const = default;
 };
 
 // Landmarks picked at one cardiac phase.

@@ -79,13 +79,8 @@ PlaneTexels planeTexels(const VolumeSequence& images, std::size_t frame, SectorM
     return t;
 }
 
-std::string planeTexelKey(const PlaneLayer& layer) {
-    std::string key = std::to_string(reinterpret_cast<std::uintptr_t>(layer.images.get())) + "/" + std::to_string(int(layer.sector));
-    if (layer.sector == SectorMode::Fan) {
-        const Sector& f = layer.fan;
-        for (double v : {f.apexPixel.x, f.apexPixel.y, f.halfAngleDegrees, f.nearMm, f.farMm, f.tiltDegrees}) key += "/" + std::to_string(v);
-    }
-    return key;
+PlaneTexelKey planeTexelKey(const PlaneLayer& layer) {
+    return {layer.images.get(), layer.sector, layer.sector == SectorMode::Fan ? layer.fan : Sector{}};
 }
 
 dvec2 planeWindowTransform(const PlaneLayer& layer) {

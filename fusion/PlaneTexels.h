@@ -27,8 +27,15 @@ struct PlaneTexels {
 
 PlaneTexels planeTexels(const VolumeSequence& images, std::size_t frame, SectorMode sector, const Sector& fan = {});
 // Identifies the texels a layer's frames become (its images and sector settings): layers that
-// share it share their resident textures.
-std::string planeTexelKey(const PlaneLayer& layer);
+// share it share their resident textures. Compared exactly, field by field: any change of the
+// fan, however small, makes other texels.
+struct PlaneTexelKey {
+    const VolumeSequence* images = nullptr;
+    SectorMode sector = SectorMode::NonZero;
+    Sector fan;  // the layer's when sector == SectorMode::Fan, else the default
+    bool operator==(const PlaneTexelKey&) const = default;
+};
+PlaneTexelKey planeTexelKey(const PlaneLayer& layer);
 
 // Window/level of a plane as scale and offset on its normalized gray value g in [0,1]:
 // displayed = g * scale + offset.

@@ -12,6 +12,7 @@ namespace phasecast::fusion {
 struct Registration {
     std::vector<double> phases;             // ascending phases in [0,1) of the keys
     std::vector<dmat4> referenceFromModality;  // one per phase; empty = identity
+    bool operator==(const Registration&) const = default;
 
     bool isIdentity() const { return referenceFromModality.empty(); }
     dmat4 at(double phi) const;

@@ -7,7 +7,7 @@
 #include "fusion/ColourMap.h"
 #include "fusion/Landmarks.h"
 #include "fusion/Registration.h"
-#include "fusion/SimulatedUltrasound.h"
+#include "fusion/Sector.h"
 #include "fusion/TransferFunction.h"
 #include "fusion/VolumeSequence.h"
 #include "fusion/Workspace.h"
@@ -24,6 +24,7 @@ struct ClipPlane {
     dvec3 point{0.0};
     dvec3 normal{1.0, 0.0, 0.0};
     bool enabled = true;
+    bool operator==(const ClipPlane&) const = default;
 };
 
 // An axis-aligned box in the reference world; outside it nothing is drawn.
@@ -31,6 +32,7 @@ struct CropBox {
     dvec3 lo{-1e9};
     dvec3 hi{1e9};
     bool enabled = false;
+    bool operator==(const CropBox&) const = default;
 };
 
 // Clip planes and a crop box that apply to one layer alone, on top of the scene's: the MR can be
@@ -39,6 +41,7 @@ struct LayerClipping {
     std::vector<ClipPlane> planes;
     CropBox cropBox;
     bool any() const;  // an enabled plane or an enabled crop box
+    bool operator==(const LayerClipping&) const = default;
 };
 
 // Blinn-Phong gradient shading of one volume layer, lit by a headlight (a directional light
@@ -50,6 +53,7 @@ struct Shading {
     double diffuse = 0.65;
     double specular = 0.2;
     double shininess = 32.0;
+    bool operator==(const Shading&) const = default;
 };
 
 // What a 3D view shows along each ray: the composited optical model, or the maximum or minimum
@@ -73,6 +77,7 @@ struct RenderSettings {
     // samples taken are the same ones the full march would take where anything is visible.
     bool skipEmptySpace = true;
     RenderMode mode = RenderMode::Composite;
+    bool operator==(const RenderSettings&) const = default;
 };
 
 struct Playback {
@@ -84,6 +89,7 @@ struct Playback {
     double phase = 0.0;
     // End-diastole / end-systole set by the user (cardiac phases); they override the data's.
     std::optional<double> endDiastolePhase, endSystolePhase;
+    bool operator==(const Playback&) const = default;
 };
 
 struct VolumeLayer {
@@ -97,6 +103,7 @@ struct VolumeLayer {
     Registration registration;
     Shading shading;
     LayerClipping clipping;
+    bool operator==(const VolumeLayer&) const = default;
 };
 
 // Which pixels of a 2D ultrasound frame are part of the scan (the fan): derived from the frame
@@ -110,6 +117,7 @@ struct PoseTracking {
     bool enabled = false;
     std::string calibration;          // PLUS device-set XML or transform file with probeFromImage
     std::string world = "Reference";  // the coordinate frame the poses map into
+    bool operator==(const PoseTracking&) const = default;
 };
 
 // What the user gave a plane whose images carry no pixel scale or no cardiac timing of their
@@ -119,6 +127,7 @@ struct PlaneCalibration {
     std::vector<int> rPeakFrames;  // frames of the images as read with an R peak, ascending
     int beat = 0;                  // the marked beat that plays: 0 is from the first R peak to the second
     bool any() const { return mmPerPixel > 0.0 || !rPeakFrames.empty(); }
+    bool operator==(const PlaneCalibration&) const = default;
 };
 
 struct PlaneLayer {
@@ -141,6 +150,7 @@ struct PlaneLayer {
     // The images as read, when `calibration` made `images` from them (scaled, one beat); null
     // otherwise.
     std::shared_ptr<const VolumeSequence> sourceImages;
+    bool operator==(const PlaneLayer&) const = default;
 };
 
 struct Scene {
@@ -155,6 +165,9 @@ struct Scene {
     Playback playback;
     Workspace workspace;  // layout, views, cursor and slice styles of the review workspace
     std::vector<SceneLandmark> landmarks;  // registration landmark pairs, with their phase
+    // Every field, the data compared by identity (the same sequence objects): scene files and
+    // tests compare settings this way, with the data pointers cleared.
+    bool operator==(const Scene&) const = default;
 
     // What worldBounds() bounds of each volume: its whole grid, or its voxels that carry signal
     // over its frames (fusion/VolumePadding.h signalBounds: a 3D ultrasound sector without its

@@ -7,48 +7,14 @@
 #pragma once
 
 #include "fusion/EchoModel.h"
+#include "fusion/PlanePose.h"
+#include "fusion/Sector.h"
 #include "fusion/VolumeSequence.h"
 
 #include <cstdint>
 #include <functional>
 
 namespace phasecast::fusion {
-
-// Where a simulated image lies: pixel (i, j) is at origin + i * pixelSizeMm.x * uAxis +
-// j * pixelSizeMm.y * vAxis in the world. Row j grows away from the probe (image "down").
-struct PlanePose {
-    dvec3 origin{0.0};         // world position of the centre of pixel (0, 0), mm
-    dvec3 uAxis{1.0, 0.0, 0.0};  // unit, along image columns (i)
-    dvec3 vAxis{0.0, 1.0, 0.0};  // unit, along image rows (j), orthogonal to uAxis
-    dvec2 pixelSizeMm{0.5, 0.5};
-    ivec2 size{256, 256};      // width x height in pixels
-
-    dvec3 normal() const { return glm::normalize(glm::cross(uAxis, vAxis)); }
-    // (i, j, k) -> world, k along the normal in units of one pixel width.
-    dmat4 worldFromPixel() const;
-    dvec3 pixelCentre(int i, int j) const;
-    // The pose moved by a world offset in mm / by `mm` along its normal.
-    PlanePose translated(const dvec3& offsetMm) const;
-    PlanePose shiftedAlongNormal(double mm) const { return translated(normal() * mm); }
-    // Throws std::invalid_argument unless the axes are unit, orthogonal and the sizes positive.
-    void validate() const;
-};
-
-// A fan: rays from the apex (the probe face centre) at the middle of the top edge, within
-// +-halfAngle of the image's v direction, between nearMm and farMm from the apex.
-struct Sector {
-    bool enabled = true;
-    double halfAngleDegrees = 40.0;
-    double nearMm = 0.0;
-    double farMm = 1e9;  // clipped by the image anyway
-    // The fan's axis from the image's downward direction, towards +u (the fan's two edges are at
-    // tilt - halfAngle and tilt + halfAngle): a probe image need not be symmetric.
-    double tiltDegrees = 0.0;
-    // Apex in pixel coordinates; x < 0 means the middle of the top edge.
-    dvec2 apexPixel{-1.0, 0.0};
-
-    bool contains(const PlanePose& pose, double i, double j) const;
-};
 
 struct SpeckleOptions {
     bool enabled = true;

@@ -13,6 +13,7 @@ namespace phasecast::fusion {
 struct ControlPoint {
     double value = 0.0;            // physical value (after rescale)
     glm::dvec4 rgba{0, 0, 0, 0};   // colour in [0,1], opacity in [0,1]
+    bool operator==(const ControlPoint&) const = default;
 };
 
 class TransferFunction {
@@ -52,6 +53,7 @@ public:
     static TransferFunction ultrasound(double lo, double hi);     // warm, speckle suppressed
     static std::vector<std::string> presetNames();
     static TransferFunction preset(const std::string& name, double lo, double hi);
+    bool operator==(const TransferFunction&) const = default;
 };
 
 }  // namespace phasecast::fusion

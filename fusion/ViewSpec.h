@@ -39,11 +39,13 @@ struct ViewState {
     dvec2 panMm{0.0};
     dvec3 obliqueNormal = glm::normalize(dvec3(0.0, -0.5, 0.866));  // axial tilted 30 degrees
     dvec3 obliqueUp{0.0, 0.0, 1.0};  // projected onto the slice plane
+    bool operator==(const ViewState&) const = default;
 };
 
 // The world point the slice views pass through: a crosshair in every slice view.
 struct WorldCursor {
     dvec3 world{0.0};
+    bool operator==(const WorldCursor&) const = default;
 };
 
 }  // namespace phasecast::fusion

@@ -20,6 +20,7 @@ struct Workspace {
     bool intersectionLines = true;
     std::vector<LayerSliceStyle> volumeStyles;  // by volume layer; missing ones take defaults
     std::vector<LayerSliceStyle> planeStyles;   // by plane layer
+    bool operator==(const Workspace&) const = default;
 };
 
 // The style of a layer: the one set, else the default (the reference volume gray and opaque;

@@ -38,9 +38,6 @@ foreach(family IN ITEMS dicom vtk video tracked scene)
 endforeach()
 add_library(phasecast_io STATIC ${PHASECAST_IO_SOURCES})
 target_include_directories(phasecast_io PUBLIC ${PROJECT_SOURCE_DIR})
-# shaders/bindings.glsl: the renderer's limits (PC_MAX_VOLUMES, PC_MAX_PLANES), checked when a
-# scene file is parsed, before any source is read.
-target_include_directories(phasecast_io PRIVATE ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(phasecast_io PUBLIC phasecast_io_volumes phasecast_fusion phasecast_output nlohmann_json::nlohmann_json
                       PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS} ZLIB::ZLIB PkgConfig::LIBDEFLATE)
 

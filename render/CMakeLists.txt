@@ -13,8 +13,10 @@ add_library(phasecast_render STATIC
   FillPass.cpp
   LinePass.cpp
   TextureAccess.cpp
+  VolumeFormat.cpp
   RayCaster.cpp
   ReslicePass.cpp
+  SceneLimits.cpp
   ShaderPreprocessor.cpp
   ShaderSources.cpp
   ${PHASECAST_EMBEDDED_SHADERS}

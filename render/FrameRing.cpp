@@ -1,6 +1,6 @@
 #include "render/FrameRing.h"
 
-#include "render/GpuScene.h"
+#include "render/VolumeFormat.h"
 
 #include <algorithm>
 #include <cstring>
@@ -10,7 +10,7 @@ namespace phasecast::render {
 using namespace fusion;
 
 FrameRing::FrameRing(std::shared_ptr<const VolumeSequence> sequence, std::size_t slots) : sequence_(std::move(sequence)) {
-    const ResidentSequence::Format f = ResidentSequence::volumeFormat(sequence_->scalarType);
+    const VolumeTextureFormat f = volumeTextureFormat(sequence_->scalarType);
     const ivec3 d = sequence_->geometry.dims;
     slots = std::clamp<std::size_t>(slots, 2, sequence_->frameCount());
     for (std::size_t i = 0; i < slots; ++i) {
@@ -89,7 +89,7 @@ void FrameRing::request(const std::vector<std::size_t>& wanted) {
 }
 
 void FrameRing::advance(bool wait) {
-    const ResidentSequence::Format f = ResidentSequence::volumeFormat(sequence_->scalarType);
+    const VolumeTextureFormat f = volumeTextureFormat(sequence_->scalarType);
     for (auto it = pending_.begin(); it != pending_.end();) {
         if (!it->transfer) {
             if (!wait && it->copy.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {

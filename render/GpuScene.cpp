@@ -4,6 +4,8 @@
 #include "fusion/VolumeTexels.h"
 #include "render/Bindings.h"
 #include "render/GlContext.h"
+#include "render/SceneLimits.h"
+#include "render/VolumeFormat.h"
 
 #include <algorithm>
 #include <set>
@@ -15,17 +17,6 @@ namespace phasecast::render {
 
 using namespace fusion;
 
-ResidentSequence::Format ResidentSequence::volumeFormat(ScalarType type) {
-    switch (type) {
-    case ScalarType::UInt8: return {GL_R8, GL_RED, GL_UNSIGNED_BYTE};
-    case ScalarType::Int8: return {GL_R8_SNORM, GL_RED, GL_BYTE};
-    case ScalarType::UInt16: return {GL_R16, GL_RED, GL_UNSIGNED_SHORT};
-    case ScalarType::Int16: return {GL_R16_SNORM, GL_RED, GL_SHORT};
-    case ScalarType::Float32: return {GL_R32F, GL_RED, GL_FLOAT};
-    }
-    throw std::invalid_argument("unknown scalar type");
-}
-
 ResidentSequence ResidentSequence::emptyVolume(const VolumeSequence& s) {
     ResidentSequence r;
     r.frames_.resize(s.frameCount());
@@ -33,7 +24,7 @@ ResidentSequence ResidentSequence::emptyVolume(const VolumeSequence& s) {
 }
 
 std::vector<std::size_t> ResidentSequence::uploadArrived(const VolumeSequence& s) {
-    const Format f = volumeFormat(s.scalarType);
+    const VolumeTextureFormat f = volumeTextureFormat(s.scalarType);
     const ivec3 d = s.geometry.dims;
     std::vector<std::size_t> uploaded;
     for (std::size_t k = 0; k < frames_.size(); ++k) {
@@ -93,21 +84,21 @@ GpuScene::GpuScene(std::size_t budgetBytes) : budget_(budgetBytes ? budgetBytes 
 }
 
 void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
-    if (scene.volumes.size() > PC_MAX_VOLUMES)
-        throw std::invalid_argument("a scene holds at most " + std::to_string(PC_MAX_VOLUMES) + " volume layers");
-    if (scene.planes.size() > PC_MAX_PLANES)
-        throw std::invalid_argument("a scene holds at most " + std::to_string(PC_MAX_PLANES) + " plane layers");
+    checkLayerCounts(scene.volumes.size(), scene.planes.size());
+    std::vector<PlaneTexelKey> planeKeys;
+    planeKeys.reserve(scene.planes.size());
+    for (const auto& p : scene.planes) planeKeys.push_back(planeTexelKey(p));
     std::size_t total = 0, done = 0;
     for (const auto& v : scene.volumes)
         if (v.sequence && !volumes_.count(v.sequence.get())) total += v.sequence->frameCount();
-    for (const auto& p : scene.planes)
-        if (p.images && !planes_.count(planeTexelKey(p))) total += p.images->frameCount();
+    for (std::size_t i = 0; i < scene.planes.size(); ++i)
+        if (scene.planes[i].images && !findPlane(planeKeys[i])) total += scene.planes[i].images->frameCount();
 
     for (auto& [key, r] : volumes_)
         if (!r.complete) uploadArrivedFrames(r);
     std::size_t budgetLeft = budget_ > gpuBytes() ? budget_ - gpuBytes() : 0;
     std::set<const VolumeSequence*> keepVolumes;
-    std::set<std::string> keepPlanes;
+    std::vector<PlaneTexelKey> keepPlanes;
     for (const auto& v : scene.volumes) {
         if (!v.sequence) continue;
         keepVolumes.insert(v.sequence.get());
@@ -116,12 +107,12 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
         done += v.sequence->frameCount();
         if (progress) progress(done, total);
     }
-    for (const auto& p : scene.planes) {
+    for (std::size_t i = 0; i < scene.planes.size(); ++i) {
+        const PlaneLayer& p = scene.planes[i];
         if (!p.images) continue;
-        const std::string key = planeTexelKey(p);
-        keepPlanes.insert(key);
-        if (planes_.count(key)) continue;
-        planes_.emplace(key, Resident{p.images, ResidentSequence::plane(p), {}, nullptr, true});
+        keepPlanes.push_back(planeKeys[i]);
+        if (findPlane(planeKeys[i])) continue;
+        planes_.emplace_back(planeKeys[i], Resident{p.images, ResidentSequence::plane(p), {}, nullptr, true});
         uploads_ += p.images->frameCount();
         done += p.images->frameCount();
         if (progress) progress(done, total);
@@ -131,21 +122,28 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
         if (gone && e.second.ring) uploads_ += e.second.ring->uploads();  // the count outlives the ring
         return gone;
     });
-    std::erase_if(planes_, [&](const auto& e) { return !keepPlanes.count(e.first); });
+    std::erase_if(planes_, [&](const auto& e) { return std::find(keepPlanes.begin(), keepPlanes.end(), e.first) == keepPlanes.end(); });
 
-    std::vector<glm::vec4> rows(std::size_t(PC_TF_SIZE) * PC_MAX_VOLUMES, glm::vec4(0.0f));
-    for (std::size_t i = 0; i < scene.volumes.size(); ++i) {
-        const VolumeLayer& layer = scene.volumes[i];
-        const std::vector<glm::vec4> table = layer.transferFunction.marchTable(layer.opacity, scene.stepMm());
-        std::copy(table.begin(), table.end(), rows.begin() + std::ptrdiff_t(i * PC_TF_SIZE));
-    }
-    // Only when a transfer function, a layer opacity or the step changed: playback itself
-    // uploads nothing.
-    if (rows != transferRows_) {
-        transfer_.upload2D(GL_RGBA, GL_FLOAT, rows.data());
-        transferRows_ = std::move(rows);
+    // Only when a transfer function, a layer opacity or the step changed (the march tables are
+    // made anew): playback itself evaluates and uploads nothing.
+    if (marchTables_.update(scene) || transferRows_.empty()) {
+        std::vector<glm::vec4> rows(std::size_t(PC_TF_SIZE) * PC_MAX_VOLUMES, glm::vec4(0.0f));
+        for (std::size_t i = 0; i < scene.volumes.size(); ++i) {
+            const std::vector<glm::vec4>& table = marchTables_.table(i);
+            std::copy(table.begin(), table.end(), rows.begin() + std::ptrdiff_t(i * PC_TF_SIZE));
+        }
+        if (rows != transferRows_) {
+            transfer_.upload2D(GL_RGBA, GL_FLOAT, rows.data());
+            transferRows_ = std::move(rows);
+        }
     }
     syncOccupancy(scene);
+}
+
+const GpuScene::Resident* GpuScene::findPlane(const PlaneTexelKey& key) const {
+    for (const auto& [k, r] : planes_)
+        if (k == key) return &r;
+    return nullptr;
 }
 
 namespace {
@@ -171,9 +169,9 @@ void GpuScene::syncOccupancy(const Scene& scene) {
             continue;
         }
         const dvec2 tf = transferFromTexel(layer);
-        std::vector<glm::vec4> table = layer.transferFunction.marchTable(layer.opacity, scene.stepMm());
+        const std::uint64_t generation = marchTables_.generation(i);
         const BrickGrid& grid = volumes_.at(layer.sequence.get()).bricks;
-        if (o.sequence == layer.sequence && o.tfFromTexel == tf && o.table == table) {
+        if (o.sequence == layer.sequence && o.tfFromTexel == tf && o.tableGeneration == generation) {
             // A sequence still arriving: only the frames whose bounds came since are classified
             // and uploaded (frames without bounds stay all occupied, BrickGrid::frameOccupancy).
             addArrivedOccupancy(o, grid);
@@ -189,14 +187,16 @@ void GpuScene::syncOccupancy(const Scene& scene) {
         o.brickVoxels = grid.brickVoxels();
         o.texture = gl::Texture{};
         o.boxes.clear();
+        o.table = marchTables_.table(i);
+        o.tableGeneration = generation;
         if (depth <= maxSide && b.x <= maxSide && b.y <= maxSide) {
-            const std::vector<std::uint8_t> occupied = grid.occupancy(tf, table);
+            const std::vector<std::uint8_t> occupied = grid.occupancy(tf, o.table);
+            ++brickClassifications_;
             o.texture = gl::Texture::create3D(GL_R8, b.x, b.y, depth);
             o.texture.upload3D(GL_RED, GL_UNSIGNED_BYTE, occupied.data());
             o.texture.setNearestClamp();
             for (const BrickGrid::BrickBox& box : grid.occupiedBoxes(occupied)) o.boxes.push_back(textureBoxOf(grid, box, *o.sequence));
         }
-        o.table = std::move(table);
     }
 }
 
@@ -206,6 +206,7 @@ void GpuScene::addArrivedOccupancy(LayerOccupancy& o, const BrickGrid& grid) {
         o.frameBounded[f] = true;
         if (!o.texture) continue;  // the layer cannot skip
         const std::vector<std::uint8_t> occupied = grid.frameOccupancy(o.tfFromTexel, o.table, f);
+        ++brickClassifications_;
         o.texture.upload3DSlices(int(f) * o.bricks.z, o.bricks.z, GL_RED, GL_UNSIGNED_BYTE, occupied.data());
         o.boxes.at(f) = textureBoxOf(grid, grid.occupiedBox(occupied.data()), *o.sequence);
     }
@@ -326,11 +327,13 @@ void GpuScene::finishStreaming() {
         if (r.ring) r.ring->finish();
 }
 const ResidentSequence& GpuScene::plane(const PlaneLayer& layer) const {
-    return planes_.at(planeTexelKey(layer)).textures;
+    const Resident* r = findPlane(planeTexelKey(layer));
+    if (!r) throw std::out_of_range("GpuScene::plane: the layer's texels are not resident (sync first)");
+    return r->textures;
 }
 
 void GpuScene::overwriteVolumeFrame(const VolumeLayer& layer, std::size_t frame, const void* data) {
-    const ResidentSequence::Format f = ResidentSequence::volumeFormat(layer.sequence->scalarType);
+    const VolumeTextureFormat f = volumeTextureFormat(layer.sequence->scalarType);
     // The texture object stays; only its storage contents are replaced.
     volumes_.at(layer.sequence.get()).textures.frame(frame).upload3D(f.format, f.type, data);
     ++uploads_;

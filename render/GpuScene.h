@@ -12,12 +12,15 @@
 #pragma once
 
 #include "fusion/BrickGrid.h"
+#include "fusion/MarchTables.h"
+#include "fusion/PlaneTexels.h"
 #include "fusion/Scene.h"
 #include "fusion/SceneFrame.h"
 #include "render/FrameRing.h"
 #include "render/gl/Texture.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -44,10 +47,6 @@ public:
     gl::Texture& frame(std::size_t k) { return frames_.at(k); }
     std::size_t frameCount() const { return frames_.size(); }
     std::size_t bytes() const;
-
-    // Internal/pixel format used for a volume sequence's scalar type.
-    struct Format { GLenum internal, format, type; };
-    static Format volumeFormat(fusion::ScalarType type);
 
 private:
     std::vector<gl::Texture> frames_;
@@ -107,6 +106,14 @@ public:
     std::pair<glm::vec3, glm::vec3> occupiedBox(std::size_t index, std::size_t frame) const {
         return occupancy_.at(index).boxes.at(frame);
     }
+    // The CPU work sync() has done since creation: march tables made (fusion::MarchTables) and
+    // brick classifications run (a layer's whole stack, or one arrived frame). A frame at rest
+    // (nothing in the scene changed) adds to neither.
+    struct PreparedCounts {
+        std::uint64_t marchTables = 0, brickClassifications = 0;
+    };
+    PreparedCounts preparedCounts() const { return {marchTables_.evaluations(), brickClassifications_}; }
+
     // Bytes of texture memory held: frames plus transfer functions.
     std::size_t gpuBytes() const;
     // Frames uploaded since creation (a test checks that playback of resident frames uploads
@@ -136,6 +143,7 @@ private:
     struct LayerOccupancy {
         std::shared_ptr<const fusion::VolumeSequence> sequence;  // held: its address cannot be reused
         glm::dvec2 tfFromTexel{0.0};
+        std::uint64_t tableGeneration = 0;  // of the march table classified with (MarchTables)
         std::vector<glm::vec4> table;
         ivec3 bricks{0}, brickVoxels{1};
         std::vector<std::pair<glm::vec3, glm::vec3>> boxes;  // per frame: occupiedBox
@@ -147,7 +155,11 @@ private:
     void addArrivedOccupancy(LayerOccupancy& o, const fusion::BrickGrid& grid);
     std::vector<LayerOccupancy> occupancy_;
     std::map<const fusion::VolumeSequence*, Resident> volumes_;
-    std::map<std::string, Resident> planes_;  // by fusion::planeTexelKey
+    // By fusion::PlaneTexelKey; a handful (at most PC_MAX_PLANES distinct keys), found by ==.
+    std::vector<std::pair<fusion::PlaneTexelKey, Resident>> planes_;
+    const Resident* findPlane(const fusion::PlaneTexelKey& key) const;
+    fusion::MarchTables marchTables_;
+    std::uint64_t brickClassifications_ = 0;
     gl::Texture transfer_;
     std::vector<glm::vec4> transferRows_;  // what transfer_ holds
     std::size_t uploads_ = 0;

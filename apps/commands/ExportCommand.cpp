@@ -13,7 +13,7 @@
 namespace phasecast::app {
 
 int runExport(const ExportArgs& args) {
-    const fusion::Scene scene = io::readScene(args.scene);
+    const fusion::Scene scene = readSceneFile(args.scene);
     warnPlanesWithoutScale(scene);  // its PLUS file would hold 1 mm pixels
     const io::ExportedScene out = io::exportScene(scene, args.outDir, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     for (const auto& f : out.files) std::printf("%s\n", f.string().c_str());

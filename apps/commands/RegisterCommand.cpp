@@ -85,7 +85,7 @@ dmat4 landmarkStart(const fusion::Scene& scene, const RegisterArgs& args) {
 }  // namespace
 
 int runRegister(const RegisterArgs& args) {
-    fusion::Scene scene = io::readScene(args.scene);
+    fusion::Scene scene = readSceneFile(args.scene);
     warnPlanesWithoutScale(scene);
     const std::optional<fusion::MovingLayer> layer = fusion::findMovingLayer(scene, args.moving);
     if (!layer) throw io::InputError(args.scene, "", "no plane or (non-reference) volume layer named '" + args.moving + "'");

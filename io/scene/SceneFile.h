@@ -12,7 +12,9 @@
 #include "io/output/OutputFile.h"
 #include "io/Progress.h"
 
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace phasecast::io {
@@ -20,9 +22,16 @@ namespace phasecast::io {
 // The "format" tag of a scene file, and the newest version this build reads and writes.
 inline constexpr const char* SceneFormatName = "phasecast-scene";
 
+// Checks the numbers of volume and plane modalities (e.g. render::checkLayerCounts), throwing
+// std::invalid_argument with the reason.
+using LayerCountCheck = std::function<void(std::size_t volumes, std::size_t planes)>;
+
 // Reads a scene and every source it names (volumes, plane sequences, transform files).
+// `checkLayerCounts`, when given, sees the modalities' numbers once the file is parsed and
+// before any source is read; its refusal is InputError(file, "/modalities", reason).
 // Throws InputError; no half-read scene escapes.
-fusion::Scene readScene(const std::filesystem::path& file, const Progress& progress = {});
+fusion::Scene readScene(const std::filesystem::path& file, const Progress& progress = {},
+                        const LayerCountCheck& checkLayerCounts = {});
 
 // Writes the scene atomically. Every layer needs a source file (an in-memory layer cannot be
 // saved: write its data first, e.g. with io::writeNifti, and set `source`). Registrations,

@@ -6,8 +6,6 @@
 #include "io/scene/SceneLandmarks.h"
 #include "io/scene/ScenePlaneCalibration.h"
 
-#include "bindings.glsl"
-
 #include "fusion/DefaultScene.h"
 #include "io/InputError.h"
 #include "io/InputFiles.h"
@@ -323,14 +321,6 @@ Parsed parseScene(const Json& json, const fs::path& file) {
     out.hasCamera = root.has("camera");
     const Json* playback = root.find("playback");
     out.hasHeartRate = playback && playback->is_object() && playback->contains("bpm");
-    // The renderer's limits, before any source is read (forty 3D volumes would otherwise be
-    // loaded, gigabytes and many seconds, only to be refused).
-    if (out.scene.volumes.size() > PC_MAX_VOLUMES)
-        root.fail("modalities", "at most " + std::to_string(PC_MAX_VOLUMES) + " volume modalities, found " +
-                                    std::to_string(out.scene.volumes.size()));
-    if (out.scene.planes.size() > PC_MAX_PLANES)
-        root.fail("modalities", "at most " + std::to_string(PC_MAX_PLANES) + " plane modalities, found " +
-                                    std::to_string(out.scene.planes.size()));
     readView(root, out.scene);
     readWorkspace(root, out.scene);
     readSceneLandmarks(root, out.scene);
@@ -436,7 +426,7 @@ void checkSourcesFitMemory(const Parsed& parsed, const fs::path& file) {
 
 }  // namespace
 
-Scene readScene(const fs::path& file, const Progress& progress) {
+Scene readScene(const fs::path& file, const Progress& progress, const LayerCountCheck& checkLayerCounts) {
     requireRegularFile(file);
     registerInput(file);
     std::ifstream in(file, std::ios::binary);
@@ -445,6 +435,15 @@ Scene readScene(const fs::path& file, const Progress& progress) {
     text << in.rdbuf();
     if (text.str().size() > (64u << 20)) throw InputError(file, "", "too large for a scene file (over 64 MiB)");
     Parsed parsed = parseScene(parseJsonText(text.str(), file), file);
+    // The caller's limits, before any source is read (forty 3D volumes would otherwise be
+    // loaded, gigabytes and many seconds, only to be refused).
+    if (checkLayerCounts) {
+        try {
+            checkLayerCounts(parsed.scene.volumes.size(), parsed.scene.planes.size());
+        } catch (const std::invalid_argument& e) {
+            throw InputError(file, "/modalities", e.what());
+        }
+    }
     checkSourcesFitMemory(parsed, file);
 
     const std::size_t n = parsed.loads.size();

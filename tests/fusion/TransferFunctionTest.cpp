@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace phasecast::fusion;
 
 TEST(TransferFunction, InterpolatesAndClamps) {
@@ -60,4 +62,34 @@ TEST(TransferFunction, GrayscalePresetIsGreyAndTranslucent) {
         lastGrey = c.r;
     }
     EXPECT_GT(tf.evaluate(800.0).a, tf.evaluate(500.0).a);
+}
+
+TEST(TransferFunction, MarchTableCorrectsOpacityForTheStep) {
+    // The table the GPU march, the CPU reference and picking all read (one optical model):
+    // opacity a per unitDistanceMm becomes 1 - (1 - a)^(step / unit) per step, times the layer's
+    // opacity; colours are table()'s.
+    TransferFunction tf;
+    tf.points = {{0.0, {1.0, 0.5, 0.25, 0.0}}, {100.0, {1.0, 0.5, 0.25, 0.5}}};
+    tf.unitDistanceMm = 2.0;
+    const std::vector<glm::vec4> plain = tf.table();
+    const std::vector<glm::vec4> unit = tf.marchTable(1.0, 2.0);  // one step is the unit distance
+    const std::vector<glm::vec4> half = tf.marchTable(1.0, 1.0);
+    const std::vector<glm::vec4> faded = tf.marchTable(0.5, 2.0);
+    const std::vector<glm::vec4> opaque = tf.marchTable(4.0, 1.0);
+    ASSERT_EQ(unit.size(), std::size_t(TransferFunction::TableSize));
+    ASSERT_EQ(half.size(), unit.size());
+    for (std::size_t i = 0; i < unit.size(); ++i) {
+        SCOPED_TRACE(i);
+        const double a = plain[i].a;
+        EXPECT_EQ(glm::vec3(unit[i]), glm::vec3(plain[i])) << "colours untouched";
+        EXPECT_NEAR(unit[i].a, a, 1e-6);
+        EXPECT_NEAR(half[i].a, 1.0 - std::sqrt(1.0 - a), 1e-6);
+        // Two half steps absorb what one whole step does.
+        EXPECT_NEAR((1.0 - half[i].a) * (1.0 - half[i].a), 1.0 - unit[i].a, 1e-6);
+        EXPECT_NEAR(faded[i].a, 0.5 * a, 1e-6) << "the layer's opacity scales a at one unit step";
+        EXPECT_FLOAT_EQ(opaque[i].a, a > 0.25 ? 1.0f : float(1.0 - std::pow(1.0 - 4.0 * a, 0.5))) << "layer opacity clamps at 1";
+    }
+    EXPECT_EQ(unit.front().a, 0.0f) << "transparent stays transparent";
+    EXPECT_NEAR(unit.back().a, 0.5, 1e-6);
+    EXPECT_NEAR(half.back().a, 1.0 - std::sqrt(0.5), 1e-6);
 }

@@ -200,6 +200,16 @@ void expectSameScene(const Scene& a, const Scene& b) {
         EXPECT_EQ(a.landmarks[i].moving, b.landmarks[i].moving);
         EXPECT_EQ(a.landmarks[i].target, b.landmarks[i].target);
     }
+    EXPECT_TRUE(settingsOf(a) == settingsOf(b)) << "a field the comparison above does not name differs";
+}
+
+// The scene's settings: what a file holds, the data pointers cleared (the data itself is
+// compared by frame count), so that the structs' operator== compares every field a file holds,
+// those a hand-written comparison would have to be told about included.
+Scene settingsOf(Scene s) {
+    for (VolumeLayer& v : s.volumes) v.sequence.reset();
+    for (PlaneLayer& p : s.planes) p.images.reset(), p.sourceImages.reset();
+    return s;
 }
 
 // The InputError that reading `file` throws; fails the test when none is thrown.
@@ -299,7 +309,18 @@ TEST(SceneFile, ShadingAndLayerClippingAsWrittenByHand) {
 
 TEST(SceneFile, RoundTripGivesTheSameScene) {
     const fs::path dir = test::scratchDir("scene-roundtrip");
-    const Scene original = richScene(dir);
+    Scene original = richScene(dir);
+    // What only operator== sees: a plane with an explicit fan and the user's pixel size, and
+    // the march without empty-space skipping.
+    PlaneLayer fan = original.planes[0];
+    fan.name = "fan";
+    fan.registration = {};
+    fan.clipping = {};
+    fan.sector = SectorMode::Fan;
+    fan.fan = {true, 35.5, 2.0, 120.25, -7.5, {3.5, 0.25}};
+    fan.calibration.mmPerPixel = 0.4;
+    original.planes.push_back(fan);
+    original.render.skipEmptySpace = false;
     io::writeScene(original, dir / "scene.json");
     const Scene back = io::readScene(dir / "scene.json");
     expectSameScene(original, back);
@@ -476,4 +497,23 @@ TEST(SceneFile, TrackedPlaneTakesItsPosesFromTheSequence) {
     EXPECT_NE(saved.find("\"poses\": \"tracked\""), std::string::npos);
     io::writeScene(s, dir / "saved.json");
     expectSameScene(s, io::readScene(dir / "saved.json"));
+}
+
+TEST(SceneFile, TheCallersLayerCountCheckRefusesBeforeLoading) {
+    // The renderer's limits live in render (render::checkLayerCounts); the reader only asks the
+    // caller's check, with the counts of the parsed file, and names the field when it refuses.
+    const fs::path dir = validSceneDir("scene-layer-check");
+    test::writeText(dir / "scene.json", validSceneText);
+    std::size_t volumes = 0, planes = 0;
+    const Scene s = io::readScene(dir / "scene.json", {}, [&](std::size_t v, std::size_t p) { volumes = v, planes = p; });
+    EXPECT_EQ(volumes, 2u);
+    EXPECT_EQ(planes, 1u);
+    EXPECT_EQ(s.volumes.size(), 2u);
+    try {
+        io::readScene(dir / "scene.json", {}, [](std::size_t, std::size_t) { throw std::invalid_argument("at most 1 volume modalities, found 2"); });
+        ADD_FAILURE() << "the check's refusal was not thrown";
+    } catch (const io::InputError& e) {
+        EXPECT_EQ(e.field(), "/modalities");
+        EXPECT_NE(std::string(e.what()).find("scene.json: /modalities: at most 1 volume modalities, found 2"), std::string::npos) << e.what();
+    }
 }
