@@ -46,6 +46,7 @@ protected:
         std::printf("[ PSNR     ] %s: %.1f dB (max diff %d)\n", name.c_str(), d.psnr, d.maxDifference);
         EXPECT_GT(test::coveredFraction(c), 0.05) << name;
         EXPECT_GE(d.psnr, MinPsnr) << name << ": pictures in " << test::writeFailureImages(name, g, c);
+        EXPECT_LE(d.maxDifference, test::MaxReferenceDifference) << name << ": pictures in " << test::writeFailureImages(name, g, c);
         return g;
     }
 };

@@ -46,6 +46,8 @@ protected:
         EXPECT_GT(test::coveredFraction(cpuImage), 0.05) << name << ": the reference shows nothing";
         EXPECT_GE(d.psnr, MinPsnr) << name << ": max diff " << d.maxDifference << ", mean " << d.meanDifference
                                    << "; pictures in " << test::writeFailureImages(name, gpuImage, cpuImage);
+        EXPECT_LE(d.maxDifference, test::MaxReferenceDifference)
+            << name << ": " << d.psnr << " dB; pictures in " << test::writeFailureImages(name, gpuImage, cpuImage);
         last = gpuImage;
     }
     fusion::RgbaImage last;

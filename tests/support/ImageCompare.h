@@ -14,6 +14,14 @@
 
 namespace phasecast::test {
 
+// The most a GPU picture's pixel may differ from the CPU reference's (grey levels, any channel),
+// beside the PSNR a reference check asks for. It catches what an average hides: a few pixels
+// badly wrong (a plane missing from its depth, a hole, a wrong colour map) still pass 40 dB on a
+// large picture. 24: the render tier's pictures differ by 1 on llvmpipe, by 3 where a shaded
+// sample falls on either side of a voxel edge and by 8 where max-opacity picks the other volume
+// at a tie; a GPU's float rounding takes some of the rest.
+inline constexpr int MaxReferenceDifference = 24;
+
 struct ImageDifference {
     double psnr = std::numeric_limits<double>::infinity();
     int maxDifference = 0;

@@ -1,6 +1,7 @@
 // GPU picture against the CPU reference for one scene at one phase: renders both, prints the
-// PSNR, expects >= minPsnr (the render tier's 40 dB: about 2.5 grey levels RMS) and a picture
-// that shows something, writes both pictures on failure, and returns the GPU picture.
+// PSNR, expects >= minPsnr (the render tier's 40 dB: about 2.5 grey levels RMS), no pixel off by
+// more than maxDifference, and a picture that shows something, writes both pictures on failure,
+// and returns the GPU picture (MaxReferenceDifference: support/ImageCompare.h).
 #pragma once
 
 #include "support/ImageCompare.h"
@@ -22,7 +23,8 @@ struct MatchedPictures {
 };
 
 inline MatchedPictures expectReferenceMatch(const fusion::Scene& scene, double phase, ivec2 size,
-                                            const std::string& name, double minPsnr = 40.0) {
+                                            const std::string& name, double minPsnr = 40.0,
+                                            int maxDifference = MaxReferenceDifference) {
     render::GpuScene gpu;
     gpu.sync(scene);
     render::RayCaster caster;
@@ -33,6 +35,8 @@ inline MatchedPictures expectReferenceMatch(const fusion::Scene& scene, double p
     EXPECT_GT(coveredFraction(m.reference), 0.05) << name << ": the reference shows nothing";
     EXPECT_GE(d.psnr, minPsnr) << name << ": max diff " << d.maxDifference << "; pictures in "
                                << writeFailureImages(name, m.gpu, m.reference);
+    EXPECT_LE(d.maxDifference, maxDifference) << name << ": " << d.psnr << " dB; pictures in "
+                                              << writeFailureImages(name, m.gpu, m.reference);
     return m;
 }
 
