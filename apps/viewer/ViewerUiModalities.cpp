@@ -1,6 +1,7 @@
 // The modalities panel: visibility, opacity, temporal interpolation and the frame shown for
 // each modality; a transfer-function editor over the volume's histogram; window/level and the
 // colour map of planes.
+#include "viewer/ColourMapItems.h"
 #include "viewer/Modality.h"
 #include "viewer/ViewerState.h"
 #include "viewer/ViewerUiQuality.h"
@@ -92,7 +93,7 @@ void drawModalitiesPanel(ViewerState& s) {
         }
         if (ImGui::Button("full range")) p.window = p.level = 0.0;
         int map = int(p.colorMap);
-        if (ImGui::Combo("colour map", &map, "gray\0hot\0cool\0")) p.colorMap = fusion::ColorMap(map);
+        if (ImGui::Combo("colour map", &map, colourMapComboItems())) p.colorMap = fusion::ColorMap(map);
     } else {
         drawTransferFunctionEditor(s, m.index);
         drawVolumeQuality(s, m.index);

@@ -2,6 +2,7 @@
 // each layer's slice style (window/level and colour map for volumes; opacity and overlay mode
 // for every layer above the reference MR). Clicks and the wheel in slice views move the cursor
 // too (Input.cpp).
+#include "viewer/ColourMapItems.h"
 #include "viewer/Modality.h"
 #include "viewer/ViewerState.h"
 
@@ -72,7 +73,7 @@ void drawStyle(fusion::LayerSliceStyle& style, bool volume, bool reference) {
             if (ImGui::DragFloat2("window / level", wl, 1.0f)) style.window = std::max(1e-3f, wl[0]), style.level = wl[1];
         }
         int map = int(style.colorMap);
-        if (ImGui::Combo("colour map", &map, "gray\0hot\0cool\0")) style.colorMap = fusion::ColorMap(map);
+        if (ImGui::Combo("colour map", &map, colourMapComboItems())) style.colorMap = fusion::ColorMap(map);
     }
     if (reference) return;  // nothing below the reference volume to go over
     int mode = int(style.mode);
