@@ -23,29 +23,15 @@ function(phasecast_test_labels target)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
 endfunction()
 
-# A test that calls GTEST_SKIP() (its real data absent) reports itself Skipped in ctest, not
-# Passed: every test gtest_discover_tests finds in the targets of folder `dir` gets gtest's
-# "[  SKIPPED ]" line as SKIP_REGULAR_EXPRESSION, through a TEST_INCLUDE_FILES script as in
-# phasecast_test_labels (read after the folder's discovered tests are added).
-function(phasecast_report_skips dir)
-  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
-  get_filename_component(name ${dir} NAME)
-  set(script "${CMAKE_CURRENT_BINARY_DIR}/${name}_skips.cmake")
-  set(text "")
-  foreach(target IN LISTS targets)
-    string(APPEND text "if(${target}_TESTS)\n"
-                       "  set_tests_properties(\${${target}_TESTS} PROPERTIES SKIP_REGULAR_EXPRESSION \"\\\\[  SKIPPED \\\\]\")\n"
-                       "endif()\n")
-  endforeach()
-  file(WRITE "${script}" "${text}")
-  set_property(DIRECTORY ${dir} APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
-endfunction()
+# A test that calls GTEST_SKIP() (its real data absent) reports itself Skipped in ctest:
+# gtest_discover_tests gives every test it finds SKIP_REGULAR_EXPRESSION on gtest's
+# "[  SKIPPED ]" line (CMake's GoogleTestAddTests.cmake), so nothing more is set here.
+# `PHASECAST_DATA_DIR=/nowhere ctest -R RealData` lists them as Skipped.
 
 # Each tier lives in its own folder with its own CMakeLists.txt.
 foreach(tier fusion render bench io scene apps batch viewer annotations crosscheck)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/CMakeLists.txt)
     add_subdirectory(${tier})
-    phasecast_report_skips(${CMAKE_CURRENT_SOURCE_DIR}/${tier})
   endif()
 endforeach()
 
