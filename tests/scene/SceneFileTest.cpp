@@ -123,6 +123,15 @@ void expectSameClipping(const LayerClipping& a, const LayerClipping& b) {
     }
 }
 
+// The scene's settings: what a file holds, the data pointers cleared (the data itself is
+// compared by frame count), so that the structs' operator== compares every field a file holds,
+// those a hand-written comparison would have to be told about included.
+Scene settingsOf(Scene s) {
+    for (VolumeLayer& v : s.volumes) v.sequence.reset();
+    for (PlaneLayer& p : s.planes) p.images.reset(), p.sourceImages.reset();
+    return s;
+}
+
 void expectSameScene(const Scene& a, const Scene& b) {
     ASSERT_EQ(a.volumes.size(), b.volumes.size());
     for (std::size_t i = 0; i < a.volumes.size(); ++i) {
@@ -201,15 +210,6 @@ void expectSameScene(const Scene& a, const Scene& b) {
         EXPECT_EQ(a.landmarks[i].target, b.landmarks[i].target);
     }
     EXPECT_TRUE(settingsOf(a) == settingsOf(b)) << "a field the comparison above does not name differs";
-}
-
-// The scene's settings: what a file holds, the data pointers cleared (the data itself is
-// compared by frame count), so that the structs' operator== compares every field a file holds,
-// those a hand-written comparison would have to be told about included.
-Scene settingsOf(Scene s) {
-    for (VolumeLayer& v : s.volumes) v.sequence.reset();
-    for (PlaneLayer& p : s.planes) p.images.reset(), p.sourceImages.reset();
-    return s;
 }
 
 // The InputError that reading `file` throws; fails the test when none is thrown.
