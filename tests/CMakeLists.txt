@@ -33,6 +33,11 @@ endfunction()
 set(PHASECAST_TEST_CACHES "${CMAKE_BINARY_DIR}/test-caches")
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/CTestCustom.cmake.in ${CMAKE_BINARY_DIR}/CTestCustom.cmake @ONLY)
 
+# A test that calls GTEST_SKIP() (its real data absent) reports itself Skipped in ctest:
+# gtest_discover_tests gives every test it finds SKIP_REGULAR_EXPRESSION on gtest's
+# "[  SKIPPED ]" line (CMake's GoogleTestAddTests.cmake), so nothing more is set here.
+# `PHASECAST_DATA_DIR=/nowhere ctest -R RealData` lists them as Skipped.
+
 # Each tier lives in its own folder with its own CMakeLists.txt.
 foreach(tier fusion render bench io scene apps batch viewer annotations crosscheck sanitize)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/CMakeLists.txt)

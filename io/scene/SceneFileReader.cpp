@@ -2,10 +2,9 @@
 // (so that a typo in the last modality fails before any volume is loaded), then every source
 // is read, in order, with progress.
 #include "io/scene/SceneFile.h"
+#include "io/scene/SceneEnums.h"
 #include "io/scene/SceneLandmarks.h"
 #include "io/scene/ScenePlaneCalibration.h"
-
-#include "bindings.glsl"
 
 #include "fusion/DefaultScene.h"
 #include "io/InputError.h"
@@ -210,8 +209,7 @@ void readPlane(JsonObject& o, Parsed& out) {
     }
     layer.window = o.numberIn("window", layer.window, 0.0, 1e12);
     layer.level = o.number("level", layer.level);
-    const std::string map = o.choice("colorMap", "gray", {"gray", "hot", "cool"});
-    layer.colorMap = map == "hot" ? ColorMap::Hot : map == "cool" ? ColorMap::Cool : ColorMap::Gray;
+    layer.colorMap = readColourMap(o, "colorMap", ColorMap::Gray);
     if (std::optional<JsonObject> fan = o.optionalObject("fan")) {
         layer.sector = SectorMode::Fan;
         if (fan->has("apexPixel")) {
@@ -227,9 +225,9 @@ void readPlane(JsonObject& o, Parsed& out) {
         fan->rejectUnknownKeys();
         if (o.has("sector") && o.choice("sector", "fan", {"fan"}) != "fan") o.fail("sector", "expected \"fan\" with a fan");
     } else {
-        const std::string sector = o.choice("sector", "nonzero", {"nonzero", "all", "fan"});
-        if (sector == "fan") o.fail("fan", "\"sector\": \"fan\" needs a \"fan\" object (apexPixel, halfAngleDegrees, nearMm, farMm)");
-        layer.sector = sector == "all" ? SectorMode::All : SectorMode::NonZero;
+        layer.sector = readEnum(o, "sector", SectorMode::NonZero, {SectorMode::NonZero, SectorMode::All, SectorMode::Fan});
+        if (layer.sector == SectorMode::Fan)
+            o.fail("fan", "\"sector\": \"fan\" needs a \"fan\" object (apexPixel, halfAngleDegrees, nearMm, farMm)");
     }
     layer.opacity = o.numberIn("opacity", layer.opacity, 0.0, 1.0);
     layer.visible = o.boolean("visible", layer.visible);
@@ -270,9 +268,9 @@ void readView(JsonObject& root, Scene& scene) {
         for (int c = 0; c < 3; ++c)
             if (!(s.background[c] >= 0.0 && s.background[c] <= 1.0))
                 failAt(r->file(), childPointer(r->pointer("background"), std::size_t(c)), "expected a number in [0,1]");
-        s.overlap = r->choice("overlap", "composite", {"composite", "max-opacity"}) == "max-opacity" ? OverlapMode::MaxOpacity
-                                                                                                   : OverlapMode::Composite;
-        s.mode = readRenderMode(*r);
+        s.overlap = readEnum(*r, "overlap", OverlapMode::Composite, {OverlapMode::Composite, OverlapMode::MaxOpacity});
+        s.mode = readEnum(*r, "mode", RenderMode::Composite,
+                          {RenderMode::Composite, RenderMode::MaximumIntensity, RenderMode::MinimumIntensity});
         r->rejectUnknownKeys();
     }
     if (std::optional<JsonObject> p = root.optionalObject("playback")) {
@@ -323,14 +321,6 @@ Parsed parseScene(const Json& json, const fs::path& file) {
     out.hasCamera = root.has("camera");
     const Json* playback = root.find("playback");
     out.hasHeartRate = playback && playback->is_object() && playback->contains("bpm");
-    // The renderer's limits, before any source is read (forty 3D volumes would otherwise be
-    // loaded, gigabytes and many seconds, only to be refused).
-    if (out.scene.volumes.size() > PC_MAX_VOLUMES)
-        root.fail("modalities", "at most " + std::to_string(PC_MAX_VOLUMES) + " volume modalities, found " +
-                                    std::to_string(out.scene.volumes.size()));
-    if (out.scene.planes.size() > PC_MAX_PLANES)
-        root.fail("modalities", "at most " + std::to_string(PC_MAX_PLANES) + " plane modalities, found " +
-                                    std::to_string(out.scene.planes.size()));
     readView(root, out.scene);
     readWorkspace(root, out.scene);
     readSceneLandmarks(root, out.scene);
@@ -436,8 +426,7 @@ void checkSourcesFitMemory(const Parsed& parsed, const fs::path& file) {
 
 }  // namespace
 
-Scene readScene(const fs::path& file, const Progress& progress) {
-    std::error_code ec;
+Scene readScene(const fs::path& file, const Progress& progress, const LayerCountCheck& checkLayerCounts) {
     requireRegularFile(file);
     registerInput(file);
     std::ifstream in(file, std::ios::binary);
@@ -446,6 +435,15 @@ Scene readScene(const fs::path& file, const Progress& progress) {
     text << in.rdbuf();
     if (text.str().size() > (64u << 20)) throw InputError(file, "", "too large for a scene file (over 64 MiB)");
     Parsed parsed = parseScene(parseJsonText(text.str(), file), file);
+    // The caller's limits, before any source is read (forty 3D volumes would otherwise be
+    // loaded, gigabytes and many seconds, only to be refused).
+    if (checkLayerCounts) {
+        try {
+            checkLayerCounts(parsed.scene.volumes.size(), parsed.scene.planes.size());
+        } catch (const std::invalid_argument& e) {
+            throw InputError(file, "/modalities", e.what());
+        }
+    }
     checkSourcesFitMemory(parsed, file);
 
     const std::size_t n = parsed.loads.size();
