@@ -1,5 +1,8 @@
 #include "Options.h"
 
+#include "fusion/Layout.h"
+#include "fusion/ViewSpec.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <set>
@@ -15,6 +18,38 @@ ivec2 parseSize(const std::string& text) {
     return {w, h};
 }
 
+namespace {
+// One frame number of a --phases list (`text` is the whole list, for the message).
+std::size_t phaseNumber(const std::string& s, const std::string& text) {
+    std::size_t used = 0;
+    long v = -1;
+    try {
+        v = std::stol(s, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != s.size() || v < 0)
+        throw UsageError("--phases: expected 'all', 'ed', 'es', N, A-B or a comma list of them; got '" + text + "'");
+    return std::size_t(v);
+}
+}  // namespace
+
+void checkPhasesSyntax(const std::string& text) {
+    if (text == "all") return;
+    std::stringstream ss(text);
+    std::string part;
+    bool any = false;
+    while (std::getline(ss, part, ',')) {
+        any = true;
+        if (part == "ed" || part == "ED" || part == "es" || part == "ES") continue;
+        const auto dash = part.find('-');
+        const std::size_t a = phaseNumber(part.substr(0, dash), text);
+        if (dash != std::string::npos && phaseNumber(part.substr(dash + 1), text) < a)
+            throw UsageError("--phases: range " + part + " runs backwards");
+    }
+    if (!any) throw UsageError("--phases: no phase selected");
+}
+
 std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameCount, KeyFrames keys) {
     std::set<std::size_t> out;
     if (text == "all") {
@@ -24,19 +59,11 @@ std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameC
     std::stringstream ss(text);
     std::string part;
     const auto number = [&](const std::string& s) {
-        std::size_t used = 0;
-        long v = -1;
-        try {
-            v = std::stol(s, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used != s.size() || v < 0)
-            throw UsageError("--phases: expected 'all', 'ed', 'es', N, A-B or a comma list of them; got '" + text + "'");
-        if (std::size_t(v) >= frameCount)
+        const std::size_t v = phaseNumber(s, text);
+        if (v >= frameCount)
             throw UsageError("--phases: frame " + std::to_string(v) + " does not exist (the sequence has " +
                              std::to_string(frameCount) + " frames, 0-" + std::to_string(frameCount - 1) + ")");
-        return std::size_t(v);
+        return v;
     };
     const auto keyFrame = [&](int frame, const char* name, const char* what, const char* sources) {
         if (frame < 0 || std::size_t(frame) >= frameCount)
@@ -67,6 +94,14 @@ std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameC
     }
     if (out.empty()) throw UsageError("--phases: no phase selected");
     return {out.begin(), out.end()};
+}
+
+void checkLayoutNames(const std::string& layout, const std::vector<std::string>& views) {
+    if (!layout.empty() && !fusion::parseLayout(layout))
+        throw UsageError("layout: expected one of 1, 1x2, 2x2, 1+3, plane; got '" + layout + "'");
+    for (const auto& v : views)
+        if (!fusion::ViewSpec::parse(v))
+            throw UsageError("views: expected 3d, plane:N, axial, coronal, sagittal, oblique or acquired; got '" + v + "'");
 }
 
 }  // namespace phasecast::app

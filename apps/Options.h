@@ -25,8 +25,15 @@ struct KeyFrames {
     int endSystole = -1;
 };
 
+// The syntax of a --phases list alone, for a list read before its data (a cohort manifest):
+// whether its frames exist is parsePhases's to say, against the data's frame count.
+void checkPhasesSyntax(const std::string& text);
 // Frame indices of the reference modality, ascending, each < frameCount. "ed" and "es" name the
 // key frames and may stand in a comma list ("ed,es", "ed,5-7"); they are refused when unknown.
 std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameCount, KeyFrames keys = {});
+
+// Syntax of layout and view names (a manifest or command line that names an unknown one is bad
+// input): throws UsageError naming the value.
+void checkLayoutNames(const std::string& layout, const std::vector<std::string>& views);
 
 }  // namespace phasecast::app

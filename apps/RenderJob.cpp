@@ -51,14 +51,6 @@ const fusion::VolumeSequence& referenceSequence(const fusion::Scene& scene) {
 }
 }  // namespace
 
-void checkLayoutNames(const std::string& layout, const std::vector<std::string>& views) {
-    if (!layout.empty() && !fusion::parseLayout(layout))
-        throw UsageError("layout: expected one of 1, 1x2, 2x2, 1+3, plane; got '" + layout + "'");
-    for (const auto& v : views)
-        if (!fusion::ViewSpec::parse(v))
-            throw UsageError("views: expected 3d, plane:N, axial, coronal, sagittal, oblique or acquired; got '" + v + "'");
-}
-
 void checkDrawable(const RenderRequest& request) {
     checkLayoutNames(request.layout, request.views);
     if (!request.layout.empty() && !request.views.empty()) throw UsageError("give a layout or views, not both");

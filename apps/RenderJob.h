@@ -39,9 +39,6 @@ struct RenderRequest {
     std::size_t gpuBudgetBytes = 0;   // 0: what the driver reports free; sequences over it stream
 };
 
-// Syntax of layout and view names (a manifest or command line that names an unknown one is bad
-// input): throws UsageError naming the value.
-void checkLayoutNames(const std::string& layout, const std::vector<std::string>& views);
 // A request that cannot be drawn as asked (a layout and views together, views in a movie):
 // throws UsageError with the reason.
 void checkDrawable(const RenderRequest& request);

@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
     batchCmd->add_flag("--resume", batch.resume, "skip items whose done.json matches and whose outputs verify");
     batchCmd->add_flag("--summarize", batch.summarize, "merge the shards' records into DIR/summary.json; render nothing");
     batchCmd->add_flag("--quiet", batch.quiet, "no progress output");
+    batchCmd->add_flag("--overwrite", batch.overwrite, "write into item folders batch did not make (replaces only files it wrote)");
     batchCmd->add_option("--item", batch.item, "render only this item, in this process (what each worker runs)");
     renderCmd->add_flag("!--no-annotations", render.annotations,
                         "no orientation marker, phase/time, ED/ES tag or legend in the pictures");

@@ -10,12 +10,17 @@
 namespace phasecast::io {
 
 namespace {
+struct TooDeep {};
+
 // Where the parser is, as a JSON pointer, kept up to date from the parser's events: nlohmann
 // refuses a number out of range (1e999) without saying where it was.
 class PointerTracker {
 public:
-    bool onEvent(Json::parse_event_t event, const Json& parsed) {
+    // `depth` is nlohmann's: the number of arrays and objects around the event, so an array or
+    // object that starts at depth MaxJsonDepth would be one level too many.
+    bool onEvent(int depth, Json::parse_event_t event, const Json& parsed) {
         using E = Json::parse_event_t;
+        if ((event == E::object_start || event == E::array_start) && std::size_t(depth) >= MaxJsonDepth) throw TooDeep{};
         switch (event) {
         case E::object_start: levels_.push_back({false, "", 0}); break;
         case E::array_start: levels_.push_back({true, "", 0}); break;
@@ -51,7 +56,10 @@ private:
 Json parseJsonText(const std::string& text, const std::filesystem::path& file) {
     PointerTracker where;
     try {
-        return Json::parse(text, [&](int, Json::parse_event_t event, Json& parsed) { return where.onEvent(event, parsed); });
+        return Json::parse(text, [&](int depth, Json::parse_event_t event, Json& parsed) { return where.onEvent(depth, event, parsed); });
+    } catch (const TooDeep&) {
+        throw InputError(file, where.pointer(), "arrays and objects nested more than " + std::to_string(MaxJsonDepth) +
+                                                    " levels deep: not a phasecast file");
     } catch (const Json::out_of_range& e) {
         // "[json.exception.out_of_range.406] number overflow parsing '1e999'": keep the token.
         std::string what = e.what();

@@ -20,7 +20,16 @@ using Json = nlohmann::json;
 // For writing: keys stay in the order written, so files read top-down as documented.
 using OrderedJson = nlohmann::ordered_json;
 
-// Parses text; a syntax error becomes InputError(file, "line L, column C", message).
+// How deeply arrays and objects may nest in any JSON file phasecast reads (scenes, sessions,
+// markups, poses, transform lists, transfer functions, cohort manifests, done.json and shard
+// records): the deepest of our own formats nests 6 levels, and values nested deeper are
+// hostile. The bound is checked while parsing, so that nothing after the parser (copies,
+// merge_patch, dump, all recursive) ever sees a deeper value: 150 000 levels overflowed the
+// stack there.
+inline constexpr std::size_t MaxJsonDepth = 64;
+
+// Parses text; a syntax error becomes InputError(file, "line L, column C", message), nesting
+// deeper than MaxJsonDepth InputError(file, pointer, ...). Every JSON read goes through here.
 Json parseJsonText(const std::string& text, const std::filesystem::path& file);
 
 // A JSON pointer one level down: pointer + "/" + key, escaping '~' and '/' as RFC 6901 says.

@@ -9,7 +9,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build-fuzz}
 seconds=${FUZZ_SECONDS:-20}
 jobs=${JOBS:-2}
-targets=(MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader LandmarkFile DicomPreflight)
+targets=(MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader LandmarkFile DicomPreflight SlicerMarkups DicomDir Cohort)
 
 if ! command -v clang++ >/dev/null; then
   echo "fuzz.sh: clang++ not found (apt-get install clang libclang-rt-dev)" >&2
@@ -89,6 +89,29 @@ body += struct.pack('<HH', 0x0008, 0x1140) + b'SQ\0\0' + struct.pack('<I', 0xFFF
 body += el(0x0028, 0x0010, b'US', struct.pack('<H', 2)) + el(0x0028, 0x0011, b'US', struct.pack('<H', 2))
 body += el(0x7FE0, 0x0010, b'OW', bytes(8))
 open(sys.argv[1] + '/minimal.dcm', 'wb').write(b'\0' * 128 + b'DICM' + body)
+PY
+
+# A DICOMDIR seed: PATIENT, SERIES and two IMAGE records (explicit VR little endian), one
+# Referenced File ID nested two folders down.
+mkdir -p "$seeds/DicomDir"
+python3 - "$seeds/DicomDir" <<'PY'
+import struct, sys
+def el(g, e, vr, value):
+    if len(value) % 2: value += b' '
+    if vr in (b'OB', b'SQ', b'UN'):
+        return struct.pack('<HH', g, e) + vr + b'\0\0' + struct.pack('<I', len(value)) + value
+    return struct.pack('<HH', g, e) + vr + struct.pack('<H', len(value)) + value
+meta = el(0x0002, 0x0002, b'UI', b'1.2.840.10008.1.3.10\0') + el(0x0002, 0x0010, b'UI', b'1.2.840.10008.1.2.1\0')
+body = el(0x0002, 0x0000, b'UL', struct.pack('<I', len(meta))) + meta
+def record(*elements):
+    data = b''.join(elements)
+    return struct.pack('<HHI', 0xFFFE, 0xE000, len(data)) + data
+records = record(el(0x0004, 0x1430, b'CS', b'PATIENT'))
+records += record(el(0x0004, 0x1430, b'CS', b'SERIES'), el(0x0020, 0x000E, b'UI', b'1.2.3\0'))
+records += record(el(0x0004, 0x1430, b'CS', b'IMAGE'), el(0x0004, 0x1500, b'CS', b'IMAGES\\S1\\IM0'))
+records += record(el(0x0004, 0x1430, b'CS', b'IMAGE'), el(0x0004, 0x1500, b'CS', b'IM1'))
+body += el(0x0004, 0x1220, b'SQ', records)
+open(sys.argv[1] + '/DICOMDIR', 'wb').write(b'\0' * 128 + b'DICM' + body)
 PY
 
 status=0

@@ -38,7 +38,7 @@ int runOneItem(const Cohort& cohort, const BatchArgs& args) {
         ::prctl(PR_SET_PDEATHSIG, SIGTERM);
         if (::getppid() != parent) return 1;
     }
-    return runItem(*it, args.outDir);
+    return runItem(*it, args.outDir, args.overwrite);
 }
 
 int summarize(const Cohort& cohort, const BatchArgs& args) {
@@ -78,7 +78,6 @@ int runBatch(const BatchArgs& args) {
             if (!why) {
                 // A finished item's folder is whole; what a killed re-run of it left goes.
                 fs::remove_all(partialDir(args.outDir) / item.id, ec);
-                fs::remove_all(partialDir(args.outDir) / (item.id + ".old"), ec);
                 outcomes.push_back({i, item.id, ItemStatus::Skipped, 0, "", "", 0.0});
                 continue;
             }
@@ -92,7 +91,7 @@ int runBatch(const BatchArgs& args) {
                      toRender.size(), args.jobs);
 
     BatchProgress progress(toRender.size(), !args.quiet);
-    WorkerOptions options{thisExecutable(), fs::absolute(args.cohort), fs::absolute(args.outDir), args.jobs};
+    WorkerOptions options{thisExecutable(), fs::absolute(args.cohort), fs::absolute(args.outDir), args.jobs, args.overwrite};
     runWorkers(cohort, toRender, options, [&](const ItemOutcome& o) {
         outcomes.push_back(o);
         progress.finished(o);

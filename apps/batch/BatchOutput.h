@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -15,8 +16,13 @@ namespace phasecast::app::batch {
 // Throws io::InputError when it cannot be written.
 void writeJsonFile(const std::filesystem::path& file, const nlohmann::ordered_json& value);
 
-// Reads a JSON file the batch wrote; nullopt when it is missing or not valid JSON (a record
-// that cannot be read is one that was never finished).
+// The largest record read back (done.json of an item with tens of thousands of outputs is a
+// few MiB).
+inline constexpr std::uintmax_t MaxRecordBytes = 64u << 20;
+
+// Reads a JSON file the batch wrote; nullopt when it is missing, a link, not a regular file,
+// larger than MaxRecordBytes or not valid JSON (a record that cannot be read is one that was
+// never finished).
 std::optional<nlohmann::json> readJsonFile(const std::filesystem::path& file);
 
 // Now, as the records write it: 2026-12-15T02:05:35Z.

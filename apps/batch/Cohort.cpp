@@ -3,7 +3,6 @@
 #include "batch/CsvTable.h"
 
 #include "Options.h"
-#include "RenderJob.h"
 
 #include "io/InputError.h"
 #include "io/JsonFields.h"
@@ -37,9 +36,13 @@ nlohmann::ordered_json CohortItem::settings() const {
 
 namespace {
 
+// A manifest of 100 000 items is a few MiB: far more is not a manifest.
+constexpr std::uintmax_t MaxManifestBytes = 256u << 20;
+
 std::string readText(const fs::path& file) {
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) throw io::InputError(file, "", "the cohort manifest is not a readable file");
+    if (fs::file_size(file, ec) > MaxManifestBytes) throw io::InputError(file, "", "larger than 256 MiB: not a cohort manifest");
     std::ifstream in(file, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();
@@ -110,7 +113,7 @@ CohortItem parseItem(const Json& value, const fs::path& file, const std::string&
         else o.fail("phases", "a string: all, none, ed,es, 3, 0-9 or 0,5,10-12");
         if (item.phases != "none" && item.phases != "all") {
             try {  // the syntax now; frame numbers against each input when it is read
-                parsePhases(item.phases, 100000, KeyFrames{0, 0});
+                checkPhasesSyntax(item.phases);
             } catch (const UsageError& e) {
                 o.fail("phases", e.what());
             }
@@ -201,6 +204,7 @@ Cohort readCohort(const fs::path& file) {
     const fs::path base = fs::absolute(file).parent_path();  // inputs are recorded absolute in done.json
     if (io::lowercase(file.extension().string()) == ".csv") {
         readCsvItems(cohort, ids, Json::object(), file);
+        if (cohort.items.empty()) throw io::InputError(file, "", "a header row but no item rows: the cohort has no items");
     } else {
         const Json doc = io::parseJsonText(readText(file), file);
         Json defaults = Json::object();
@@ -218,7 +222,11 @@ Cohort readCohort(const fs::path& file) {
         if (items->is_string()) {
             const fs::path csv = fs::path(items->get<std::string>()).is_absolute() ? fs::path(items->get<std::string>())
                                                                                 : base / items->get<std::string>();
+            std::error_code ec;
+            if (fs::equivalent(csv, file, ec))
+                throw io::InputError(file, "/items", "names the manifest itself; expected the CSV file of the items");
             readCsvItems(cohort, ids, defaults, csv);
+            if (cohort.items.empty()) throw io::InputError(csv, "", "a header row but no item rows: the cohort has no items");
         } else {
             const Json& list = io::jsonArray(*items, file, doc.is_object() ? "/items" : "");
             for (std::size_t i = 0; i < list.size(); ++i)

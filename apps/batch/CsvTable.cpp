@@ -4,6 +4,7 @@
 #include "io/TextFields.h"
 
 #include <set>
+#include <string_view>
 
 namespace phasecast::app::batch {
 
@@ -61,7 +62,9 @@ std::vector<std::pair<int, std::vector<std::string>>> records(const std::string&
 }  // namespace
 
 CsvTable parseCsv(const std::string& text, const std::filesystem::path& file) {
-    auto recs = records(text, file);
+    // A spreadsheet saving "CSV UTF-8" (Excel, LibreOffice) starts the file with a byte-order mark.
+    const std::string_view bom = "\xEF\xBB\xBF";
+    auto recs = records(text.compare(0, bom.size(), bom) == 0 ? text.substr(bom.size()) : text, file);
     if (recs.empty()) throw io::InputError(file, "", "empty CSV: expected a header row of column names");
     CsvTable t;
     t.columns = recs[0].second;

@@ -15,7 +15,8 @@ struct CsvTable {
 };
 
 // Throws io::InputError for an unclosed quote, a row with more fields than columns, an empty
-// or duplicate column name. Blank lines are skipped; short rows are padded with empty fields.
+// or duplicate column name. Blank lines are skipped; short rows are padded with empty fields; a
+// UTF-8 byte-order mark at the start (as spreadsheets write) is skipped.
 CsvTable parseCsv(const std::string& text, const std::filesystem::path& file);
 
 }  // namespace phasecast::app::batch

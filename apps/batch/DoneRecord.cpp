@@ -4,14 +4,19 @@
 
 #include "io/InputError.h"
 
+#include "batch/ItemFolder.h"
+
 #include <openssl/evp.h>
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <chrono>
-#include <fstream>
+#include <cstring>
+#include <fcntl.h>
 #include <memory>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace phasecast::app::batch {
 
@@ -19,17 +24,17 @@ namespace fs = std::filesystem;
 
 const char* phasecastVersion() { return PHASECAST_VERSION; }
 
-std::string sha256File(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw io::InputError(file, "", "cannot open to hash");
+std::string sha256Descriptor(int fd, const fs::path& file) {
     std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
     if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1) throw std::runtime_error("OpenSSL: no SHA-256");
     std::array<char, 1 << 16> buf;
-    while (in) {
-        in.read(buf.data(), buf.size());
-        if (in.gcount() > 0) EVP_DigestUpdate(ctx.get(), buf.data(), std::size_t(in.gcount()));
+    for (;;) {
+        const ssize_t n = ::read(fd, buf.data(), buf.size());
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) throw io::InputError(file, "", std::string("read error while hashing: ") + std::strerror(errno));
+        if (n == 0) break;
+        EVP_DigestUpdate(ctx.get(), buf.data(), std::size_t(n));
     }
-    if (in.bad()) throw io::InputError(file, "", "read error while hashing");
     std::array<unsigned char, EVP_MAX_MD_SIZE> digest;
     unsigned int length = 0;
     EVP_DigestFinal_ex(ctx.get(), digest.data(), &length);
@@ -40,6 +45,19 @@ std::string sha256File(const fs::path& file) {
         out += hex[digest[i] & 15];
     }
     return out;
+}
+
+std::string sha256File(const fs::path& file) {
+    const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw io::InputError(file, "", "cannot open to hash");
+    try {
+        std::string hash = sha256Descriptor(fd, file);
+        ::close(fd);
+        return hash;
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
 }
 
 std::optional<FileStamp> stampOf(const fs::path& file) {
@@ -113,13 +131,51 @@ nlohmann::ordered_json makeDoneRecord(const CohortItem& item, const std::vector<
     return j;
 }
 
+namespace {
+// A record's input path: absolute and normal, as inputStamps writes them (no ".." to climb with).
+bool isRecordedInputPath(const std::string& path) {
+    const fs::path p(path);
+    if (!p.is_absolute() || path.find('\0') != std::string::npos) return false;
+    for (const auto& part : p)
+        if (part == "..") return false;
+    return true;
+}
+
+// Every path of the record checked before anything is opened or stat'ed: a forged record must
+// not make batch read, hash or even look at a file outside the item's folder and its inputs.
+std::optional<std::string> whyRecordIsMalformed(const nlohmann::json& record) {
+    for (const auto& in : record.at("inputs"))
+        if (!isRecordedInputPath(in.at("path").get<std::string>()))
+            return "done.json lists the input " + in.at("path").dump() + ", which is not an absolute path without '..'";
+    for (const auto& out : record.at("outputs"))
+        if (!isPathBelowFolder(out.at("path").get<std::string>()))
+            return "done.json lists the output " + out.at("path").dump() + ", which is not a path below the item's folder";
+    return std::nullopt;
+}
+
+std::optional<std::string> whyOutputDiffers(const fs::path& itemDir, const nlohmann::json& out) {
+    const std::string rel = out.at("path").get<std::string>();
+    const int fd = openBelow(itemDir, rel);
+    if (fd < 0) return "output " + rel + (errno == ENOENT ? " is missing" : " is not a regular file below the item's folder");
+    struct ::stat st {};
+    const bool sameSize = ::fstat(fd, &st) == 0 && std::uintmax_t(st.st_size) == out.at("size").get<std::uintmax_t>();
+    const std::string hash = sameSize ? sha256Descriptor(fd, itemDir / rel) : "";
+    ::close(fd);
+    if (!sameSize) return "output " + fs::path(rel).filename().string() + " has another size";
+    if (hash != out.at("sha256").get<std::string>()) return "output " + fs::path(rel).filename().string() + " does not match its SHA-256";
+    return std::nullopt;
+}
+}  // namespace
+
 std::optional<std::string> whyNotDone(const CohortItem& item, const fs::path& itemDir) {
     const auto record = readJsonFile(itemDir / "done.json");
     if (!record) return "no finished record (done.json)";
     try {
         if (record->at("item") != item.id) return "done.json belongs to another item";
+        if (record->contains("updating")) return "an update of its folder was interrupted";
         if (record->at("phasecast") != phasecastVersion()) return "rendered by phasecast " + record->at("phasecast").dump();
         if (nlohmann::json(item.settings()) != record->at("settings")) return "the item's settings changed";
+        if (const auto why = whyRecordIsMalformed(*record)) return why;
         bool mainInput = false;
         for (const auto& in : record->at("inputs")) {
             const fs::path path = in.at("path").get<std::string>();
@@ -131,18 +187,10 @@ std::optional<std::string> whyNotDone(const CohortItem& item, const fs::path& it
                 return "input " + path.string() + " changed";
         }
         if (!mainInput) return "done.json does not list the item's input";
-        std::size_t listed = 0;
-        for (const auto& out : record->at("outputs")) {
-            const fs::path file = itemDir / out.at("path").get<std::string>();
-            const auto now = stampOf(file);
-            if (!now) return "output " + out.at("path").get<std::string>() + " is missing";
-            if (now->size != out.at("size").get<std::uintmax_t>()) return "output " + file.filename().string() + " has another size";
-            if (sha256File(file) != out.at("sha256").get<std::string>())
-                return "output " + file.filename().string() + " does not match its SHA-256";
-            ++listed;
-        }
-        if (listed == 0) return "done.json lists no output";
-        if (listed != outputsIn(itemDir).size()) return "the item's folder holds files done.json does not list";
+        if (record->at("outputs").empty()) return "done.json lists no output";
+        // Files the record does not list are the user's (notes beside the pictures): not ours to judge.
+        for (const auto& out : record->at("outputs"))
+            if (const auto why = whyOutputDiffers(itemDir, out)) return why;
     } catch (const std::exception& e) {
         return std::string("done.json is malformed: ") + e.what();
     }

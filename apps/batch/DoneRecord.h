@@ -23,6 +23,8 @@ const char* phasecastVersion();
 
 // SHA-256 of a file's bytes, lower-case hex (OpenSSL EVP). Throws io::InputError when unreadable.
 std::string sha256File(const std::filesystem::path& file);
+// The same of what is left to read from an open descriptor (`file` names it in errors).
+std::string sha256Descriptor(int fd, const std::filesystem::path& file);
 
 struct FileStamp {
     std::filesystem::path path;
@@ -49,7 +51,10 @@ nlohmann::ordered_json makeDoneRecord(const CohortItem& item, const std::vector<
                                       const std::filesystem::path& itemDir, const RenderProvenance& provenance);
 
 // Why the item in itemDir must be (re)done; nullopt when its done.json matches the item and
-// its inputs now and every output is present with the recorded size and SHA-256.
+// its inputs now and every output is present with the recorded size and SHA-256. Files the
+// record does not list (the user's) do not count. Every path of the record is checked before
+// any is used: inputs absolute without "..", outputs below itemDir (ItemFolder.h), and only
+// regular files reached without a link are opened; an input is only stat'ed, never opened.
 std::optional<std::string> whyNotDone(const CohortItem& item, const std::filesystem::path& itemDir);
 
 }  // namespace phasecast::app::batch

@@ -2,6 +2,7 @@
 
 #include "batch/BatchOutput.h"
 #include "batch/DoneRecord.h"
+#include "batch/ItemFolder.h"
 #include "batch/RenderSlot.h"
 
 #include "ConsoleProgress.h"
@@ -48,28 +49,19 @@ RenderRequest requestFor(const CohortItem& item, const fs::path& staging) {
     return r;
 }
 
-// Moves the finished staging folder to DIR/<id>, replacing an older (unverified) one.
-void publish(const fs::path& staging, const fs::path& final, const fs::path& old) {
-    std::error_code ec;
-    fs::remove_all(old, ec);
-    if (fs::exists(final, ec)) {
-        fs::rename(final, old, ec);
-        if (ec) throw io::InputError(final, "", "cannot move the old outputs aside: " + ec.message());
-    }
-    fs::rename(staging, final, ec);
-    if (ec) throw io::InputError(final, "", "cannot move the finished item into place: " + ec.message());
-    fs::remove_all(old, ec);
-}
-
 double since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-void renderInto(const CohortItem& item, const fs::path& staging) {
+void renderInto(const CohortItem& item, const fs::path& outDir, const fs::path& staging) {
     const RenderRequest request = requestFor(item, staging);
     checkDrawable(request);  // refuse what this build cannot draw before reading anything
     const auto started = std::chrono::steady_clock::now();
     fusion::Scene scene = loadScene(item.input);
+    // A scene's sources too must lie outside what batch writes, before anything is rendered.
+    std::vector<fs::path> read;
+    for (const FileStamp& s : inputStamps(item, scene)) read.push_back(s.path);
+    checkInputsOutsideOutputs(item, read, outDir);
     applyStandardView(scene, request.view);
     if (request.pictures) selectPhases(scene, request.phases);  // an unknown ed/es fails before the GPU wait
     RenderProvenance provenance;
@@ -90,16 +82,18 @@ void renderInto(const CohortItem& item, const fs::path& staging) {
 }
 }  // namespace
 
-int runItem(const CohortItem& item, const fs::path& outDir) {
+int runItem(const CohortItem& item, const fs::path& outDir, bool overwrite) {
+    // Refusals first, before anything is written: an input inside the outputs, a folder not ours.
+    checkInputsOutsideOutputs(item, {item.input}, outDir);
+    checkItemFolder(item, outDir, overwrite);
     const fs::path staging = partialDir(outDir) / item.id;
-    const fs::path old = partialDir(outDir) / (item.id + ".old");
     std::error_code ec;
     fs::remove_all(staging, ec);  // what a killed run of this item left
     fs::create_directories(staging, ec);
     if (!fs::is_directory(staging)) throw io::InputError(staging, "--out", "cannot create the item's folder: " + ec.message());
     try {
-        renderInto(item, staging);
-        publish(staging, outDir / item.id, old);
+        renderInto(item, outDir, staging);
+        publishItem(staging, outDir / item.id, item.id, overwrite);
     } catch (...) {
         fs::remove_all(staging, ec);  // a failed item leaves nothing half-made
         throw;

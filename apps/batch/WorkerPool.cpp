@@ -135,9 +135,10 @@ void runWorkers(const Cohort& cohort, const std::vector<std::size_t>& indices, c
         for (std::size_t k; (k = next++) < indices.size();) {
             const CohortItem& item = cohort.items[indices[k]];
             const auto started = std::chrono::steady_clock::now();
-            const Child child = spawnAndWait({options.executable.string(), "batch", options.cohort.string(), "--out",
-                                              options.outDir.string(), "--item", item.id},
-                                             env);
+            std::vector<std::string> args{options.executable.string(), "batch", options.cohort.string(), "--out",
+                                          options.outDir.string(), "--item", item.id};
+            if (options.overwrite) args.push_back("--overwrite");
+            const Child child = spawnAndWait(args, env);
             ItemOutcome o;
             o.index = indices[k];
             o.id = item.id;

@@ -41,6 +41,7 @@ struct WorkerOptions {
     std::filesystem::path cohort;
     std::filesystem::path outDir;
     int jobs = 1;
+    bool overwrite = false;  // passed on to every worker
 };
 
 // Runs `phasecast batch COHORT --out DIR --item ID` for each index; onFinished is called once

@@ -117,6 +117,7 @@ struct BatchArgs {
     bool resume = false;
     bool summarize = false;
     bool quiet = false;
+    bool overwrite = false;  // write into an existing item folder batch did not make (only files it wrote are replaced)
     std::string item;
 };
 int runBatch(const BatchArgs& args);

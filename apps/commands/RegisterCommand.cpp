@@ -99,7 +99,11 @@ int runRegister(const RegisterArgs& args) {
     const Outputs outputs = outputPaths(args, selected);
     std::optional<dmat4> start;
     // The file holds movingFromFixed with the MR fixed: the layer's referenceFromModality is its inverse.
-    if (!args.init.empty()) start = io::readItkTransform(args.init).fixedFromMoving();
+    if (!args.init.empty()) {
+        const io::ItkTransform init = io::readItkTransform(args.init);
+        io::requireRigid(init, args.init, args.similarity);  // a mirror or a shear is no start for a rigid result
+        start = init.fixedFromMoving();
+    }
     if (args.fromLandmarks) start = landmarkStart(scene, args);
 
     fusion::IntensityRegistrationOptions options;

@@ -15,6 +15,7 @@
 
 #include <gdcmReader.h>
 
+#include <cstdio>
 #include <map>
 #include <sstream>
 
@@ -23,6 +24,21 @@ namespace phasecast::io {
 namespace {
 
 const gdcm::Tag kDirectoryRecords(0x0004, 0x1220), kRecordType(0x0004, 0x1430), kReferencedFileId(0x0004, 0x1500);
+
+// The ID as the message shows it: a NUL or another control byte as \xNN.
+std::string printable(const std::string& id) {
+    std::string out;
+    for (unsigned char c : id) {
+        if (c >= 0x20 && c < 0x7f) {
+            out += char(c);
+        } else {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\x%02x", c);
+            out += hex;
+        }
+    }
+    return out;
+}
 
 // The file a Referenced File ID names, refused when a component could leave the folder (links
 // are resolved and checked by resolveDetachedData).
@@ -33,8 +49,9 @@ std::filesystem::path referencedFile(const std::string& id, const std::filesyste
         std::size_t end = id.find('\\', start);
         if (end == std::string::npos) end = id.size();
         const std::string part = id.substr(start, end - start);
-        if (part.empty() || part == "." || part == ".." || part.find_first_of("/:") != std::string::npos)
-            throw InputError(dicomdir, tagName(kReferencedFileId), "\"" + id + "\" is not a path below the DICOMDIR's folder");
+        // A NUL inside a component would cut the name where the operating system reads it.
+        if (part.empty() || part == "." || part == ".." || part.find_first_of(std::string("/:\0", 3)) != std::string::npos)
+            throw InputError(dicomdir, tagName(kReferencedFileId), "\"" + printable(id) + "\" is not a path below the DICOMDIR's folder");
         p /= part;
         start = end + 1;
     }
@@ -44,7 +61,9 @@ std::filesystem::path referencedFile(const std::string& id, const std::filesyste
 }  // namespace
 
 fusion::VolumeSequence readDicomDir(const std::filesystem::path& dicomdir, const Progress& progress) {
-    preflightDicom(dicomdir);  // before GDCM: a truncated header would abort in its assert()s
+    // Before GDCM: a truncated header would abort in its assert()s, and a DICOMDIR of 100 000
+    // records took GDCM 28 s and 275 MB to read before it could be refused.
+    preflightDicom(dicomdir, MaxDicomDirRecords);
     GdcmMessages messages;
     gdcm::Reader reader;
     reader.SetFileName(dicomdir.string().c_str());

@@ -94,10 +94,21 @@ DicomFrameInfo frameFromGroups(const gdcm::DataSet& ds, std::size_t frame, const
 std::vector<DicomFrameInfo> readFrameInfo(const gdcm::DataSet& ds, int frames, const std::filesystem::path& file,
                                           std::string& source) {
     std::vector<DicomFrameInfo> out;
-    if (const std::size_t items = dicomItemCount(ds, tags::PerFrameFunctionalGroups); items > 0) {
+    if (ds.FindDataElement(tags::PerFrameFunctionalGroups)) {
+        // An enhanced object: one item of macros per frame (PS3.3 C.7.6.16). An empty sequence,
+        // or items with nothing in them, say nothing of where the frames lie; they are not a
+        // cine at the origin.
+        const std::size_t items = dicomItemCount(ds, tags::PerFrameFunctionalGroups);
         if (items != std::size_t(frames))
             throw InputError(file, tagName(tags::PerFrameFunctionalGroups),
                              "has " + std::to_string(items) + " items for " + std::to_string(frames) + " frames");
+        bool anyMacro = false;
+        for (std::size_t f = 1; f <= items && !anyMacro; ++f) anyMacro = !dicomItem(ds, tags::PerFrameFunctionalGroups, f)->IsEmpty();
+        const gdcm::DataSet* shared = dicomItem(ds, tags::SharedFunctionalGroups);
+        const bool sharedPlacement = shared && (dicomItem(*shared, tags::PlanePositionSequence) || dicomItem(*shared, tags::PlanePositionVolumeSequence));
+        if (!anyMacro && !sharedPlacement)
+            throw InputError(file, tagName(tags::PerFrameFunctionalGroups),
+                             "its " + std::to_string(items) + " items are all empty, and no shared Plane Position says where the frames lie");
         source = "functional groups";
         for (std::size_t f = 1; f <= items; ++f) out.push_back(frameFromGroups(ds, f, file));
         return out;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct Walker {
     std::size_t fileSize;
     bool explicitVr = true;
     bool bigEndian = false;
+    std::size_t maxItems = std::numeric_limits<std::size_t>::max();
 
     std::size_t size() const { return fileSize; }
     std::uint8_t byte(std::size_t at) const {
@@ -111,6 +113,7 @@ struct Walker {
     // Items from pos: until a sequence delimiter (definedEnd == 0) or up to definedEnd.
     std::size_t items(std::size_t pos, std::uint16_t group, std::uint16_t element, int depth, bool fragments,
                       std::size_t definedEnd = 0) {
+        std::size_t count = 0;
         while (definedEnd == 0 || pos < definedEnd) {
             if (pos + 8 > size()) fail(group, element, "the file ends inside the sequence (truncated file)");
             const std::uint16_t ig = u16(pos), ie = u16(pos + 2);
@@ -118,6 +121,8 @@ struct Walker {
             pos += 8;
             if (ig == 0xfffe && ie == 0xe0dd) return pos;  // sequence delimiter
             if (!(ig == 0xfffe && ie == 0xe000)) fail(group, element, "malformed sequence: expected an item at byte " + std::to_string(pos - 8));
+            if (!fragments && ++count > maxItems)
+                fail(group, element, "more than " + std::to_string(maxItems) + " items, the most this kind of file may hold");
             if (length == kUndefined) {
                 if (fragments) fail(group, element, "a pixel data fragment of undefined length");
                 pos = dataSet(pos, size(), true, depth + 1);
@@ -135,13 +140,14 @@ struct Walker {
 
 }  // namespace
 
-void preflightDicom(const std::filesystem::path& file) {
+void preflightDicom(const std::filesystem::path& file, std::size_t maxSequenceItems) {
     std::error_code ec;
     const std::uint64_t fileSize = std::filesystem::file_size(file, ec);
     if (ec) throw InputError(file, "", "cannot be read: " + ec.message());
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file, "", "cannot be opened");
     Walker w{file, in, std::size_t(fileSize)};
+    w.maxItems = maxSequenceItems;
     std::size_t pos = 0;
     if (fileSize >= 132) {
         char marker[4];

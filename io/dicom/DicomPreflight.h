@@ -6,10 +6,19 @@
 // are left to GDCM.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <limits>
 
 namespace phasecast::io {
 
-void preflightDicom(const std::filesystem::path& file);
+// The records a DICOMDIR may hold (Directory Record Sequence items). phasecast opens one series
+// through it: a study on a disc has a few thousand images; 20 000 records are far more, and
+// walking them stays well under a second.
+inline constexpr std::size_t MaxDicomDirRecords = 20000;
+
+// `maxSequenceItems`: the most items any one sequence may hold (counted while walking, before
+// GDCM reads anything); more is an InputError naming the sequence.
+void preflightDicom(const std::filesystem::path& file, std::size_t maxSequenceItems = std::numeric_limits<std::size_t>::max());
 
 }  // namespace phasecast::io

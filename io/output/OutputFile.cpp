@@ -2,6 +2,7 @@
 
 #include "io/output/InputRegistry.h"
 
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -85,6 +86,35 @@ void writeAll(int fd, const void* data, std::size_t bytes, const fs::path& blame
         if (n == 0) throw OutputError(blame, "writing failed: the system wrote nothing");
         p += n;
         bytes -= std::size_t(n);
+    }
+}
+
+// Why a library's output came out short: libraries that write by name (OpenCV's movie writers,
+// VTK, zlib) drop the errno of a failed write, and their file is then only found short. One more
+// block written at the end of the temporary file (and cut off again) asks the file system
+// itself: a full disk, a quota or a size limit answers with its errno. 0 when it takes it.
+int writeRefusal(const fs::path& temporary) {
+    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) return 0;
+    struct stat st {};
+    ::fstat(fd, &st);
+    static const std::array<char, 1 << 16> zeros{};
+    int e = ::pwrite(fd, zeros.data(), zeros.size(), st.st_size) == ssize_t(zeros.size()) ? 0 : errno;
+    if (e == 0 && ::fsync(fd) != 0) e = errno;  // a file system that reserves blocks only at sync
+    if (::ftruncate(fd, st.st_size) != 0 && e == 0) e = errno;
+    ::close(fd);
+    return e;
+}
+
+// Runs a step on the temporary file; an OutputError it throws gets the file system's reason
+// when the file system refuses writes now.
+template <typename Step>
+void withWriteRefusal(const fs::path& temporary, const fs::path& target, Step&& step) {
+    try {
+        step();
+    } catch (const OutputError& e) {
+        if (const int refusal = writeRefusal(temporary)) throw systemOutputError(target, e.reason() + "; the file system refuses writes", refusal);
+        throw;
     }
 }
 
@@ -189,7 +219,7 @@ void OutputFile::commit(const std::function<void(const fs::path&)>& verify) {
             throw OutputError(target_, "the writer left no file at " + temporary_.string());
         // A library that replaced the file by name wrote another inode than ours.
         if (now.st_ino != ours.st_ino || now.st_dev != ours.st_dev) syncByName(temporary_, target_);
-        if (verify) verify(temporary_);
+        if (verify) withWriteRefusal(temporary_, target_, [&] { verify(temporary_); });
         checkOutputTarget(target_, overwrite_);
         const int moved = overwrite_ == Overwrite::Yes ? (::rename(temporary_.c_str(), target_.c_str()) == 0 ? 0 : errno)
                                                        : renameNoReplace(temporary_, target_);
@@ -213,7 +243,7 @@ void writeOutputFile(const fs::path& target, Overwrite overwrite, std::string_vi
 void writeOutputWithLibrary(const fs::path& target, Overwrite overwrite, const std::function<void(const fs::path&)>& write,
                             const std::function<void(const fs::path&)>& verify) {
     OutputFile out(target, overwrite);
-    write(out.temporary());
+    withWriteRefusal(out.temporary(), target, [&] { write(out.temporary()); });
     out.commit([&](const fs::path& temporary) {
         std::error_code ec;
         if (fs::file_size(temporary, ec) == 0 || ec) throw OutputError(target, "the writer produced an empty file");

@@ -5,6 +5,7 @@
 #include "io/MatrixText.h"
 #include "io/TextFields.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -119,6 +120,28 @@ ItkTransform readItkTransform(const std::filesystem::path& file) {
     in.read(text.data(), std::streamsize(text.size()));
     text.resize(std::size_t(in.gcount()));
     return parseItkTransform(text, file);
+}
+
+void requireRigid(const ItkTransform& transform, const std::filesystem::path& file, bool allowUniformScale) {
+    const dmat3 m(transform.movingFromFixed);
+    const dmat3 gram = glm::transpose(m) * m;  // the identity times scale^2 for a rotation (and scale)
+    const double det = glm::determinant(m);
+    const double scale2 = (gram[0][0] + gram[1][1] + gram[2][2]) / 3.0;
+    double deviation = 0.0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) deviation = std::max(deviation, std::abs(gram[i][j] - (i == j ? scale2 : 0.0)));
+    // 1e-5: the digits ITK and Slicer write (float transforms have 7) hold a rotation to ~1e-7.
+    std::ostringstream axes;
+    for (int i = 0; i < 3; ++i) axes << (i ? " " : "") << std::sqrt(gram[i][i]);
+    if (!(det > 0.0))
+        throw InputError(file, "Parameters", "the matrix mirrors (determinant " + std::to_string(det) +
+                                                 "): a rigid start must be a rotation and a translation");
+    if (!(deviation <= 1e-5 * scale2))
+        throw InputError(file, "Parameters", "the matrix shears or scales the axes unequally (axis lengths " + axes.str() +
+                                                 "): a rigid start must be a rotation and a translation");
+    if (!allowUniformScale && !(std::abs(std::sqrt(scale2) - 1.0) <= 1e-5))
+        throw InputError(file, "Parameters", "the matrix scales by " + std::to_string(std::sqrt(scale2)) +
+                                                 ": a rigid start must be a rotation and a translation (--similarity allows one scale)");
 }
 
 bool isItkTransformFile(const std::filesystem::path& file) {

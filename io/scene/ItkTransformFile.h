@@ -28,6 +28,13 @@ struct ItkTransform {
 // Parses the text of a transform file; throws InputError naming the field.
 ItkTransform parseItkTransform(std::string_view text, const std::filesystem::path& file);
 ItkTransform readItkTransform(const std::filesystem::path& file);
+// Refuses (InputError naming the file and "Parameters") a transform whose matrix is not a
+// rotation: a mirror (negative determinant), a shear, or a scale (uniform scale is accepted
+// when `allowUniformScale`, for a similarity). For a file that must hold a rigid start, such as
+// register --init: taking its nearest rotation instead would register from a pose the file
+// does not describe, and the result would be written as rigid.
+void requireRigid(const ItkTransform& transform, const std::filesystem::path& file, bool allowUniformScale);
+
 // Whether a file starts like an ITK transform file ("#Insight Transform File").
 bool isItkTransformFile(const std::filesystem::path& file);
 

@@ -46,20 +46,29 @@ LandmarkFile parseLandmarkPairs(const std::string& text, const std::filesystem::
         fusion::LandmarkPairs& target = role == "test" ? out.heldOut : out.fit;
         target.a.emplace_back(v[0], v[1], v[2]);
         target.b.emplace_back(v[3], v[4], v[5]);
-        if (out.fit.a.size() + out.heldOut.a.size() > 100000) throw InputError(file, "", "more than 100000 pairs");
+        if (out.fit.a.size() + out.heldOut.a.size() > MaxLandmarkPoints)
+            throw InputError(file, "line " + std::to_string(n), "more than " + std::to_string(MaxLandmarkPoints) + " pairs: not a landmark file");
     }
     if (out.fit.a.size() < 3) throw InputError(file, "", "at least 3 pairs to fit are needed, found " + std::to_string(out.fit.a.size()));
     return out;
 }
 
-LandmarkFile readLandmarkPairs(const std::filesystem::path& file) {
+std::string readLandmarkFileText(const std::filesystem::path& file) {
     requireRegularFile(file);
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(file, ec);
+    if (ec) throw InputError(file, "", "cannot be read: " + ec.message());
+    if (size > MaxLandmarkFileBytes)
+        throw InputError(file, "", std::to_string(size >> 20) + " MiB, larger than " + std::to_string(MaxLandmarkFileBytes >> 20) +
+                                       " MiB: not a landmark file");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file, "", "no such file or it cannot be read");
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (s.str().size() > (64u << 20)) throw InputError(file, "", "larger than 64 MiB: not a landmark file");
-    return parseLandmarkPairs(s.str(), file);
+    std::string text(std::size_t(size), '\0');
+    in.read(text.data(), std::streamsize(size));
+    text.resize(std::size_t(in.gcount()));  // a file that shrank meanwhile reads as what is there
+    return text;
 }
+
+LandmarkFile readLandmarkPairs(const std::filesystem::path& file) { return parseLandmarkPairs(readLandmarkFileText(file), file); }
 
 }  // namespace phasecast::io

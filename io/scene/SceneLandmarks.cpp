@@ -1,5 +1,7 @@
 #include "io/scene/SceneLandmarks.h"
 
+#include "io/scene/LandmarkFile.h"
+
 namespace phasecast::io {
 
 OrderedJson landmarksToJson(const std::vector<fusion::SceneLandmark>& landmarks) {
@@ -17,6 +19,8 @@ void readSceneLandmarks(JsonObject& root, fusion::Scene& scene) {
     const Json* list = root.find("landmarks");
     if (!list) return;
     jsonArray(*list, root.file(), root.pointer("landmarks"));
+    if (list->size() > MaxLandmarkPoints)  // the bound of every landmark file (LandmarkFile.h)
+        failAt(root.file(), root.pointer("landmarks"), "at most " + std::to_string(MaxLandmarkPoints) + " landmark pairs");
     for (std::size_t i = 0; i < list->size(); ++i) {
         JsonObject o((*list)[i], root.file(), childPointer(root.pointer("landmarks"), i));
         fusion::SceneLandmark l;

@@ -3,8 +3,7 @@
 #include "io/InputError.h"
 #include "io/JsonFields.h"
 
-#include <fstream>
-#include <iterator>
+#include <unordered_map>
 
 namespace phasecast::io {
 
@@ -35,6 +34,8 @@ MarkupList readList(const Json& m, const std::filesystem::path& file, const std:
     if (!m.contains("controlPoints")) return out;
     const std::string pointsPointer = childPointer(pointer, "controlPoints");
     const Json& points = jsonArray(m["controlPoints"], file, pointsPointer);
+    if (points.size() > MaxLandmarkPoints)
+        failAt(file, pointsPointer, "at most " + std::to_string(MaxLandmarkPoints) + " control points, found " + std::to_string(points.size()));
     for (std::size_t i = 0; i < points.size(); ++i) {
         const std::string p = childPointer(pointsPointer, i);
         const Json& cp = points[i];
@@ -51,19 +52,22 @@ MarkupList readList(const Json& m, const std::filesystem::path& file, const std:
 
 }  // namespace
 
-std::vector<MarkupList> readSlicerMarkups(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(file, "", "cannot open");
-    const std::string body((std::istreambuf_iterator<char>(in)), {});
+std::vector<MarkupList> readSlicerMarkups(const std::filesystem::path& file) { return parseSlicerMarkups(readLandmarkFileText(file), file); }
+
+std::vector<MarkupList> parseSlicerMarkups(const std::string& body, const std::filesystem::path& file) {
     const Json doc = parseJsonText(body, file);
     if (!doc.is_object() || !doc.contains("markups")) failAt(file, "/markups", "a Slicer markups file with a \"markups\" array");
     const Json& markups = jsonArray(doc["markups"], file, "/markups");
     std::vector<MarkupList> out;
+    std::size_t points = 0;
     for (std::size_t i = 0; i < markups.size(); ++i) {
         const std::string p = childPointer("/markups", i);
         if (!markups[i].is_object()) failAt(file, p, "an object");
         if (text(markups[i], "type") != "Fiducial") continue;
         out.push_back(readList(markups[i], file, p));
+        points += out.back().points.size();
+        if (points > MaxLandmarkPoints)
+            failAt(file, p, "the point lists hold more than " + std::to_string(MaxLandmarkPoints) + " control points together");
     }
     return out;
 }
@@ -93,14 +97,14 @@ void writeSlicerMarkups(const std::vector<MarkupList>& lists, const std::filesys
 
 LandmarkFile pairByLabel(const MarkupList& reference, const MarkupList& moving, const std::filesystem::path& movingFile) {
     LandmarkFile out;
+    // By label through an index: a scan per point was quadratic (minutes for large lists).
+    std::unordered_map<std::string, std::vector<const MarkupPoint*>> byLabel;
+    for (const MarkupPoint& m : moving.points) byLabel[m.label].push_back(&m);
     for (const MarkupPoint& r : reference.points) {
-        const MarkupPoint* match = nullptr;
-        for (const MarkupPoint& m : moving.points)
-            if (m.label == r.label) {
-                if (match) throw InputError(movingFile, "label " + r.label, "appears twice");
-                match = &m;
-            }
-        if (!match) throw InputError(movingFile, "label " + r.label, "no point with this label (points pair by label)");
+        const auto it = byLabel.find(r.label);
+        if (it == byLabel.end()) throw InputError(movingFile, "label " + r.label, "no point with this label (points pair by label)");
+        if (it->second.size() > 1) throw InputError(movingFile, "label " + r.label, "appears twice");
+        const MarkupPoint* match = it->second.front();
         fusion::LandmarkPairs& pairs = r.target ? out.heldOut : out.fit;
         pairs.a.push_back(r.lps);
         pairs.b.push_back(match->lps);

@@ -28,8 +28,10 @@ struct MarkupList {
 };
 
 // Every Fiducial markup of the file (other types are skipped). Throws InputError naming the
-// JSON pointer of a malformed field.
+// JSON pointer of a malformed field; the file and its points within LandmarkFile.h's bounds
+// (MaxLandmarkFileBytes, MaxLandmarkPoints over all its lists).
 std::vector<MarkupList> readSlicerMarkups(const std::filesystem::path& file);
+std::vector<MarkupList> parseSlicerMarkups(const std::string& text, const std::filesystem::path& file);
 // Writes one Fiducial markup per list, LPS, mm.
 void writeSlicerMarkups(const std::vector<MarkupList>& lists, const std::filesystem::path& file, Overwrite overwrite);
 

@@ -162,6 +162,37 @@ TEST(RegisterCommand, RefusedOutputsExitFiveBeforeTheWork) {
     EXPECT_NE(missing.output.find("nowhere"), std::string::npos) << missing.output;
 }
 
+TEST(RegisterCommand, ANonRigidStartIsRefusedWithExitThree) {
+    // Issue 24: a mirrored or anisotropically scaled --init was registered from and written out
+    // as a rigid result. It is refused, naming the file, before any work.
+    const auto dir = test::scratchDir("register-non-rigid-init");
+    ASSERT_EQ(test::runPhasecast("phantom --out " + quoted((dir / "ph").string()) + " --size 24 --phases 3").exitCode, 0);
+    const std::string start = "register " + quoted((dir / "ph" / "scene.json").string()) + " --moving 'short axis' --phases 0 --quiet --out " +
+                              quoted((dir / "T.tfm").string()) + " --init " + quoted((dir / "init.tfm").string());
+    struct Case {
+        dmat4 movingFromFixed;
+        const char* why;
+        const char* flags;
+    };
+    dmat4 mirror(1.0), stretch(1.0), scaled(1.0);
+    mirror[0][0] = -1.0;
+    stretch[0][0] = 1.2;
+    scaled[0][0] = scaled[1][1] = scaled[2][2] = 1.1;
+    for (const Case& c : {Case{mirror, "mirrors", ""}, Case{stretch, "unequally", ""}, Case{stretch, "unequally", " --similarity"},
+                          Case{scaled, "scales by", ""}}) {
+        SCOPED_TRACE(std::string(c.why) + c.flags);
+        io::writeItkTransform(c.movingFromFixed, dir / "init.tfm", io::Overwrite::Yes);
+        const auto r = test::runPhasecast(start + c.flags);
+        EXPECT_EQ(r.exitCode, 3) << r.output;
+        EXPECT_NE(r.output.find("init.tfm"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find(c.why), std::string::npos) << r.output;
+        EXPECT_FALSE(std::filesystem::exists(dir / "T.tfm")) << "no result written";
+    }
+    // One uniform scale is a similarity's start.
+    EXPECT_NO_THROW(io::requireRigid(io::ItkTransform{"", scaled}, dir / "init.tfm", true));
+    EXPECT_NO_THROW(io::requireRigid(io::ItkTransform{"", glm::rotate(dmat4(1.0), 0.7, dvec3(1.0, 2.0, 3.0))}, dir / "init.tfm", false));
+}
+
 TEST(LandmarkCommand, CollinearPairsAreRefusedWithExitThreeNamingTheFile) {
     const auto dir = test::scratchDir("landmarks-collinear");
     // Four pairs on one line in the MR: the rotation about that line is undetermined.

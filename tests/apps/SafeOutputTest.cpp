@@ -367,4 +367,21 @@ TEST_F(SafeOutput, ExportRefusesExistingFilesAndItsOwnInputsWithExit5) {
     EXPECT_TRUE(fs::is_empty(full)) << list(temporariesIn(full));
 }
 
+// Issue 24: a full disk during a movie or simulate-us said only that the file came out short.
+// With only the writes failing (what OpenCV and zlib do not report), the message must still
+// name the reason: the file system's ENOSPC.
+TEST_F(SafeOutput, AFullDiskIsNamedForMoviesAndSimulatedUltrasound) {
+    const fs::path out = folder("full-named");
+    auto env = fullDiskUnder(out);
+    env["PHASECAST_FAIL_SYNCS"] = "0";
+    const ChildResult movie = run("render " + quoted(scene()) + " --movie " + quoted(out / "beat.avi") + " --size 32x32 --fps 4 --quiet", env);
+    EXPECT_EQ(movie.exitCode, 5) << movie.output;
+    EXPECT_NE(movie.output.find("No space left on device"), std::string::npos) << movie.output;
+    EXPECT_NE(movie.output.find("beat.avi"), std::string::npos) << movie.output;
+    const ChildResult us = run("simulate-us " + quoted(mr()) + " --out " + quoted(out) + " --no-speckle", env);
+    EXPECT_EQ(us.exitCode, 5) << us.output;
+    EXPECT_NE(us.output.find("No space left on device"), std::string::npos) << us.output;
+    EXPECT_TRUE(fs::is_empty(out)) << list(temporariesIn(out));
+}
+
 }  // namespace

@@ -5,7 +5,7 @@ add_executable(phasecast_batch_tests CohortTest.cpp ShardTest.cpp PhaseSelection
 target_link_libraries(phasecast_batch_tests PRIVATE phasecast_app phasecast_test_support)
 gtest_discover_tests(phasecast_batch_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(phasecast_batch_e2e_tests BatchCommandTest.cpp ResumeTest.cpp)
+add_executable(phasecast_batch_e2e_tests BatchCommandTest.cpp ResumeTest.cpp ItemFolderTest.cpp)
 target_link_libraries(phasecast_batch_e2e_tests PRIVATE phasecast_app phasecast_test_support)
 target_compile_definitions(phasecast_batch_e2e_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
 add_dependencies(phasecast_batch_e2e_tests phasecast)

@@ -113,3 +113,40 @@ TEST(Cohort, ErrorsNameTheFieldAndTheItem) {
     EXPECT_NE(errorOf(write(dir / "bool.csv", "input,annotations\na,maybe\n")).find("annotations"), std::string::npos);
     EXPECT_NE(errorOf(dir / "absent.json").find("absent.json"), std::string::npos);
 }
+
+// Issue 24: the manifest's faults that misled or crashed.
+TEST(Cohort, HostileNestingIsRefusedNotACrash) {
+    const fs::path dir = test::scratchDir("cohort-deep");
+    // 150 000 levels inside an item: a segmentation fault in merge_patch before the depth bound.
+    const std::string deep = std::string(150000, '[') + std::string(150000, ']');
+    const std::string e = errorOf(write(dir / "c.json", R"({"items": [{"input": "a.nii", "movie": {"cycles": )" + deep + "}}]}"));
+    EXPECT_NE(e.find("nested more than 64 levels"), std::string::npos) << e;
+    EXPECT_NE(errorOf(write(dir / "top.json", deep)).find("nested more than"), std::string::npos);
+}
+
+TEST(Cohort, ASpreadsheetsByteOrderMarkIsAccepted) {
+    const fs::path dir = test::scratchDir("cohort-bom");
+    const Cohort c = readCohort(write(dir / "c.csv", "\xEF\xBB\xBFid,input\r\np1,a.nii.gz\r\n"));
+    ASSERT_EQ(c.items.size(), 1u);
+    EXPECT_EQ(c.items[0].id, "p1");
+}
+
+TEST(Cohort, AManifestThatIncludesItselfIsNamedAsSuch) {
+    const fs::path dir = test::scratchDir("cohort-self");
+    const std::string e = errorOf(write(dir / "c.json", R"({"items": "c.json"})"));
+    EXPECT_NE(e.find("names the manifest itself"), std::string::npos) << e;
+    write(dir / "h.json", R"({"items": "h.csv"})");
+    write(dir / "h.csv", "id,input\n");
+    EXPECT_NE(errorOf(dir / "h.json").find("h.csv: a header row but no item rows"), std::string::npos) << errorOf(dir / "h.json");
+}
+
+TEST(Cohort, FrameNumbersAreLeftToTheDataNotToAnInventedCount) {
+    const fs::path dir = test::scratchDir("cohort-frames");
+    // The manifest knows no frame count: a large frame number is the item's to refuse, against
+    // its data ("the sequence has 4 frames"), never against a made-up 100000.
+    const Cohort c = readCohort(write(dir / "c.json", R"({"items": [{"input": "a.nii", "phases": "0,150000"}]})"));
+    EXPECT_EQ(c.items[0].phases, "0,150000");
+    for (const char* bad : {"3-1", "x", "1,,2", "-2"})
+        EXPECT_NE(errorOf(write(dir / "b.json", std::string(R"({"items": [{"input": "a.nii", "phases": ")") + bad + "\"}]}")).find("/items/0/phases"),
+                  std::string::npos) << bad;
+}

@@ -3,6 +3,7 @@
 // contents differ. SHA-256 against the FIPS 180-2 test vector.
 #include "batch/BatchOutput.h"
 #include "batch/DoneRecord.h"
+#include "batch/ItemFolder.h"
 
 #include "fusion/DefaultScene.h"
 #include "support/TestData.h"
@@ -11,6 +12,7 @@
 
 #include <fstream>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <utime.h>
 
 using namespace phasecast;
@@ -53,9 +55,10 @@ TEST(DoneRecord, VerifiesUntilSomethingChanges) {
     std::ofstream(itemDir / "phase_001.png") << "picture 1";
     EXPECT_EQ(whyNotDone(item, itemDir), std::nullopt);
 
-    std::ofstream(itemDir / "stray.png") << "?";
-    EXPECT_EQ(whyNotDone(item, itemDir).value_or(""), "the item's folder holds files done.json does not list");
-    fs::remove(itemDir / "stray.png");
+    // A file the record does not list is the user's (issue 24): it does not undo the item.
+    std::ofstream(itemDir / "notes.txt") << "?";
+    EXPECT_EQ(whyNotDone(item, itemDir), std::nullopt);
+    fs::remove(itemDir / "notes.txt");
 
     fs::remove(itemDir / "phase_000.png");
     EXPECT_EQ(whyNotDone(item, itemDir).value_or(""), "output phase_000.png is missing");
@@ -71,4 +74,23 @@ TEST(DoneRecord, VerifiesUntilSomethingChanges) {
 
     std::ofstream(itemDir / "done.json") << "{ truncated";
     EXPECT_EQ(whyNotDone(item, itemDir).value_or(""), "no finished record (done.json)");
+}
+
+TEST(DoneRecord, RecordPathsMustStayBelowTheFolder) {
+    for (const char* good : {"phase_000.png", "3d/phase_000.png", "movie_frames/frame_0001.png"}) EXPECT_TRUE(isPathBelowFolder(good)) << good;
+    for (const std::string& bad : std::vector<std::string>{"", "/etc/passwd", "../victim.txt", "a/../../victim.txt", "./x.png", "a//b", "a/", "a\\..\\b",
+                                  std::string("x.png\0.txt", 9)})
+        EXPECT_FALSE(isPathBelowFolder(bad)) << bad;
+    // Only regular files, reached without a link, are opened.
+    const fs::path dir = test::scratchDir("batch-open-below");
+    fs::create_directories(dir / "item" / "sub");
+    std::ofstream(dir / "item" / "sub" / "a.png") << "a";
+    std::ofstream(dir / "outside.png") << "b";
+    fs::create_symlink(dir / "outside.png", dir / "item" / "link.png");
+    fs::create_symlink(dir, dir / "item" / "up");
+    ASSERT_EQ(::mkfifo((dir / "item" / "fifo.png").c_str(), 0600), 0);
+    const int fd = openBelow(dir / "item", "sub/a.png");
+    EXPECT_GE(fd, 0);
+    ::close(fd);
+    for (const char* refused : {"link.png", "up/outside.png", "fifo.png", "sub", "missing.png"}) EXPECT_LT(openBelow(dir / "item", refused), 0) << refused;
 }

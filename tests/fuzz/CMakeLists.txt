@@ -1,5 +1,6 @@
 # libFuzzer targets for every hand-written parser in io/ (headers of MetaImage, NRRD, PLUS
-# fields, ITK transforms, matrix text, ACDC Info.cfg, the NIfTI header check). Built only with
+# fields, ITK transforms, matrix text, ACDC Info.cfg, the NIfTI header check), and the readers
+# of files a user hands over whole: Slicer markups, DICOMDIR, batch cohort manifests. Built only with
 # PHASECAST_FUZZ=ON and clang; scripts/fuzz.sh builds them in build-fuzz/ and runs each for a
 # bounded time on the seeds in seeds/.
 option(PHASECAST_FUZZ "Build the libFuzzer targets (clang only)" OFF)
@@ -11,7 +12,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 
-foreach(target MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader LandmarkFile DicomPreflight)
+foreach(target MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader LandmarkFile DicomPreflight SlicerMarkups DicomDir Cohort)
   add_executable(fuzz_${target} ${CMAKE_CURRENT_LIST_DIR}/${target}Fuzz.cpp)
   target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_LIST_DIR} ${PROJECT_SOURCE_DIR})
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
@@ -19,3 +20,7 @@ foreach(target MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeade
   target_link_libraries(fuzz_${target} PRIVATE phasecast_io phasecast_fusion)
   set_target_properties(fuzz_${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/fuzz)
 endforeach()
+# The cohort manifest reader lives in apps/batch; its three files need only io and fusion.
+target_sources(fuzz_Cohort PRIVATE ${PROJECT_SOURCE_DIR}/apps/batch/Cohort.cpp ${PROJECT_SOURCE_DIR}/apps/batch/CsvTable.cpp
+                                   ${PROJECT_SOURCE_DIR}/apps/Options.cpp)
+target_include_directories(fuzz_Cohort PRIVATE ${PROJECT_SOURCE_DIR}/apps)

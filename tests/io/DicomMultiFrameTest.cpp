@@ -6,6 +6,7 @@
 #include "DicomFixtures.h"
 
 #include "io/InputError.h"
+#include "io/dicom/DicomPreflight.h"
 #include "io/VolumeReader.h"
 #include "support/TestData.h"
 
@@ -161,6 +162,26 @@ TEST(DicomMultiFrame, InconsistentEnhancedObjectsAreRefused) {
     expectRefused(dir / "gap.dcm", "(0020,0032)");
 }
 
+TEST(DicomMultiFrame, EmptyPerFrameFunctionalGroupsAreRefusedNotReadAsACineAtTheOrigin) {
+    // Issue 24: per-frame groups with nothing in them (or none at all) place no frame; they were
+    // read as a cine at the origin without a word.
+    const auto dir = scratchDir("dicom-enhanced-empty");
+    for (const std::size_t items : {std::size_t(4), std::size_t(0)}) {
+        SCOPED_TRACE(std::to_string(items) + " items");
+        const auto file = dir / ("empty-" + std::to_string(items) + ".dcm");
+        writeEnhancedMr(cine(2, 2, true), file);
+        gdcm::Reader reader;
+        reader.SetFileName(file.string().c_str());
+        ASSERT_TRUE(reader.Read());
+        reader.GetFile().GetDataSet().Replace(detail::sequenceOf(gdcm::Tag(0x5200, 0x9230), std::vector<gdcm::DataSet>(items)));
+        gdcm::Writer writer;
+        writer.SetFile(reader.GetFile());
+        writer.SetFileName(file.string().c_str());
+        ASSERT_TRUE(writer.Write());
+        expectRefused(file, "(5200,9230)");
+    }
+}
+
 TEST(DicomMultiFrame, ClassicMultiFrameWithGridFrameOffsetsIsAVolume) {
     const auto dir = scratchDir("dicom-grid-offsets");
     MrSlice s;
@@ -304,4 +325,19 @@ TEST(DicomMultiFrame, DicomDirReadsItsSeries) {
     std::filesystem::create_directories(dir / "two");
     writeDicomDir(dir / "two" / "DICOMDIR", {{"1.2.3", {"A"}}, {"1.2.4", {"B"}}});
     expectRefused(dir / "two" / "DICOMDIR", "(0020,000E)");
+
+    // Issue 24: a NUL inside a file ID was cut there ("IM0\0X" opened IM0); it is refused.
+    std::filesystem::create_directories(dir / "nul");
+    std::filesystem::copy_file(dir / "IMAGES" / "S1" / "IM0", dir / "nul" / "IM0");
+    writeDicomDir(dir / "nul" / "DICOMDIR", {{"1.2.3", {std::string("IM0\0X", 5)}}});
+    expectRefused(dir / "nul" / "DICOMDIR", "(0004,1500)");
+}
+
+TEST(DicomMultiFrame, DicomDirRecordsAreBoundedBeforeGdcmReadsThem) {
+    // Issue 24: 100 000 records took 28 s and 275 MB before the refusal. The walk before GDCM
+    // counts them and stops at the bound.
+    const auto dir = scratchDir("dicom-dir-records");
+    std::vector<std::string> ids(io::MaxDicomDirRecords, "IM0");  // with PATIENT, STUDY, SERIES: over the bound
+    writeDicomDir(dir / "DICOMDIR", {{"1.2.3", ids}});
+    expectRefused(dir / "DICOMDIR", "(0004,1220)");
 }

@@ -6,6 +6,7 @@
 #include "support/TestData.h"
 
 #include <fstream>
+#include <functional>
 
 using namespace phasecast;
 
@@ -132,4 +133,42 @@ TEST(SlicerMarkups, BadFieldsAndMissingPartnersAreNamed) {
         EXPECT_NE(std::string(e.what()).find("us.mrk.json"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("label b"), std::string::npos) << e.what();
     }
+}
+
+// Issue 24: two 300 000-point markups files ran for minutes. Every landmark file has one bound
+// for its size (checked before reading) and one for its points (LandmarkFile.h).
+TEST(SlicerMarkups, LandmarkFilesAreBoundedInPointsAndBytes) {
+    const auto dir = test::scratchDir("markups-bounds");
+    const auto refusal = [](const std::function<void()>& read) -> std::string {
+        try {
+            read();
+        } catch (const io::InputError& e) {
+            return e.what();
+        }
+        return "(accepted)";
+    };
+    const auto points = [](std::size_t n) {
+        std::string list;
+        for (std::size_t i = 0; i < n; ++i) list += (i ? "," : "") + std::string(R"({"label": ")") + std::to_string(i) + R"(", "position": [1, 2, 3]})";
+        return R"({"markups": [{"type": "Fiducial", "controlPoints": [)" + list + "]}]}";
+    };
+    std::ofstream(dir / "most.mrk.json") << points(io::MaxLandmarkPoints);
+    const auto most = io::readSlicerMarkups(dir / "most.mrk.json");
+    ASSERT_EQ(most.size(), 1u);
+    EXPECT_EQ(most[0].points.size(), io::MaxLandmarkPoints);
+    // Pairing the largest lists by label is immediate (it was a scan per point).
+    EXPECT_EQ(io::pairByLabel(most[0], most[0], dir / "most.mrk.json").fit.a.size(), io::MaxLandmarkPoints);
+
+    std::ofstream(dir / "many.mrk.json") << points(io::MaxLandmarkPoints + 1);
+    EXPECT_NE(refusal([&] { io::readSlicerMarkups(dir / "many.mrk.json"); }).find("/markups/0/controlPoints: at most 10000 control points"),
+              std::string::npos);
+    // Too large: refused from its size, before a byte is read (a sparse file of 17 MiB).
+    std::ofstream(dir / "large.mrk.json").close();
+    std::filesystem::resize_file(dir / "large.mrk.json", io::MaxLandmarkFileBytes + (1u << 20));
+    EXPECT_NE(refusal([&] { io::readSlicerMarkups(dir / "large.mrk.json"); }).find("larger than 16 MiB"), std::string::npos);
+    EXPECT_NE(refusal([&] { io::readLandmarkPairs(dir / "large.mrk.json"); }).find("larger than 16 MiB"), std::string::npos);
+    // The text pairs share the point bound.
+    std::string text;
+    for (std::size_t i = 0; i <= io::MaxLandmarkPoints; ++i) text += "1 2 3 4 5 6\n";
+    EXPECT_NE(refusal([&] { io::parseLandmarkPairs(text, dir / "pairs.txt"); }).find("more than 10000 pairs"), std::string::npos);
 }
