@@ -1,6 +1,6 @@
 // phasecast: a beating heart from 4D cardiac MR, GPU ray-cast in real time, with registered
 // ultrasound in the same picture. Exit codes: 0 ok, 2 usage, 3 bad input, 4 GPU/context,
-// 5 an output could not be written.
+// 5 an output could not be written, 6 `register` refused a poor result.
 #include "bench/Benchmark.h"
 // `batch` exits with the failure class of its failed items (docs/BATCH.md).
 #include "commands/Commands.h"
@@ -117,7 +117,10 @@ int main(int argc, char** argv) {
     registerCmd->add_option("--phases", reg.phases, "keys of the moving layer: all, 3, 0-9, 0,5,10-12")->capture_default_str();
     registerCmd->add_option("--init", reg.init, "ITK transform file (MR as fixed image) to start from; default: the scene's pose");
     registerCmd->add_flag("--from-landmarks", reg.fromLandmarks, "start from the rigid fit of the scene's landmark pairs of --moving")->excludes("--init");
-    registerCmd->add_option("--metric", reg.metric, "similarity metric")->check(CLI::IsMember({"lc2", "nmi"}))->capture_default_str();
+    registerCmd->add_option("--metric", reg.metric, "similarity metric: lc2 (MR-US), mind (MIND-SSC), nmi (same contrast)")
+        ->check(CLI::IsMember({"lc2", "mind", "nmi"}))
+        ->capture_default_str();
+    registerCmd->add_flag("--accept-poor", reg.acceptPoor, "apply and write keys whose verdict is poor (else: nothing written, exit 6)");
     registerCmd->add_flag("--similarity", reg.similarity, "also fit one isotropic scale");
     registerCmd->add_option("--out", reg.out, "ITK transform file T.tfm (several phases: T_K.tfm each and T.phases.json)")->required();
     registerCmd->add_option("--scene-out", reg.sceneOut, "the updated scene (default: beside --out, STEM.scene.json)");
@@ -127,7 +130,11 @@ int main(int argc, char** argv) {
 
     app::RegisterBenchArgs regBench;
     auto* regBenchCmd = cli.add_subcommand("register-bench", "registration accuracy on ultrasound simulated from the ACDC MR");
-    regBenchCmd->add_option("acdc", regBench.acdcDir, "folder of patientNNN/patientNNN_4d.nii.gz")->required();
+    regBenchCmd->add_option("acdc", regBench.acdcDir, "folder of patientNNN/patientNNN_4d.nii.gz");
+    regBenchCmd->add_option("--resect", regBench.resect, "folder of Case24-T1.nii.gz and Case24-US.nii.gz: the real MR-US pair instead");
+    regBenchCmd->add_option("--starts", regBench.starts, "with --resect: seeded 3D starts")->check(CLI::Range(0, 10000))->capture_default_str();
+    regBenchCmd->add_option("--planes", regBench.planes, "with --resect: resliced 2D planes")->check(CLI::Range(0, 10000))->capture_default_str();
+    regBenchCmd->add_option("--coarse-starts", regBench.coarseStarts, "with --resect: multi-start offset in mm and degrees (0: none)")->check(CLI::Range(0.0, 30.0));
     regBenchCmd->add_option("--trials", regBench.trials, "seeded starts per patient")->check(CLI::Range(1, 10000))->capture_default_str();
     regBenchCmd->add_option("--patients", regBench.patients, "first N patients (0 = all)")->check(CLI::Range(0, 1000));
     regBenchCmd->add_option("--seed", regBench.seed, "first seed")->capture_default_str();
@@ -135,11 +142,13 @@ int main(int argc, char** argv) {
     regBenchCmd->add_option("--max-degrees", regBench.maxDegrees, "largest start rotation")->check(CLI::Range(0.0, 90.0))->capture_default_str();
     regBenchCmd->add_option("--min-mm", regBench.minMm, "smallest start translation")->check(CLI::Range(0.0, 100.0));
     regBenchCmd->add_option("--min-degrees", regBench.minDegrees, "smallest start rotation")->check(CLI::Range(0.0, 90.0));
-    regBenchCmd->add_option("--metric", regBench.metric, "similarity metric")->check(CLI::IsMember({"lc2", "nmi"}))->capture_default_str();
+    regBenchCmd->add_option("--metric", regBench.metric, "similarity metric")->check(CLI::IsMember({"lc2", "nmi", "mind"}))->capture_default_str();
     regBenchCmd->add_option("--json", regBench.json, "write the table as JSON");
     regBenchCmd->add_flag("--verbose", regBench.verbose, "one line per trial");
     regBenchCmd->add_flag("!--no-speckle", regBench.speckle, "simulate without speckle");
-    regBenchCmd->add_option("--levels", regBench.levels, "coarsening factors of the ultrasound grid, coarse to fine")->capture_default_str();
+    regBenchCmd->add_option("--levels", regBench.levels, "coarsening factors of the ultrasound grid, coarse to fine")
+        ->capture_default_str()
+        ->each([&](const std::string&) { regBench.levelsGiven = true; });
     regBenchCmd->add_option("--patch-mm", regBench.patchMm, "LC² patch width")->check(CLI::Range(2.0, 100.0))->capture_default_str();
     regBenchCmd->add_option("--bins", regBench.bins, "NMI bins per image")->check(CLI::Range(2, 1024))->capture_default_str();
 

@@ -31,10 +31,14 @@ add_library(phasecast_fusion STATIC
   VolumeSequence.cpp
   Workspace.cpp
   registration/SimilarityMetrics.cpp
+  registration/MindSsc.cpp
+  registration/GridFilters.cpp
+  registration/RegistrationVerdict.cpp
   registration/RegistrationSamples.cpp
   registration/IntensityRegistration.cpp
   registration/PhaseRegistration.cpp
   registration/SimulatedTrials.cpp
+  registration/RealPairTrials.cpp
 )
 target_include_directories(phasecast_fusion PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

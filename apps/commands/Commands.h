@@ -133,7 +133,10 @@ struct RegisterArgs {
     bool json = false;
     bool overwrite = false;
     bool quiet = false;
+    bool acceptPoor = false;  // apply (and write) keys whose verdict is poor
 };
+// `register` refused a poor result (docs/USER_GUIDE.md): nothing was written.
+constexpr int PoorRegistrationExit = 6;
 int runRegister(const RegisterArgs& args);
 
 struct RegisterBenchArgs {
@@ -149,8 +152,16 @@ struct RegisterBenchArgs {
     std::string levels = "4,2,1";  // coarsening factors, coarse to fine
     double patchMm = 9.0;          // LC² patch width
     int bins = 16;                 // NMI bins
+    bool levelsGiven = false;      // --levels on the command line (else the real-pair defaults)
+    // --resect DIR: the real MR-US pair (RESECT case 24) instead of the ACDC trials.
+    std::filesystem::path resect;
+    int starts = 50;               // seeded 3D starts
+    int planes = 20;               // resliced 2D planes
+    double planeSizeMm = 40.0, planePixelMm = 0.5;
+    double coarseStarts = -1.0;    // the multi-start offset in mm and degrees (-1: the default)
 };
 int runRegisterBench(const RegisterBenchArgs& args);
+int runResectBench(const RegisterBenchArgs& args);
 
 // `phasecast` with no arguments: the viewer on the demo, or headless PNGs with no display.
 int runDefault();

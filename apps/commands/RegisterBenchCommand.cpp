@@ -31,6 +31,8 @@ double percentile(std::vector<double> v, double p) {
 }  // namespace
 
 int runRegisterBench(const RegisterBenchArgs& args) {
+    if (!args.resect.empty()) return runResectBench(args);
+    if (args.acdcDir.empty()) throw UsageError("register-bench: give an ACDC folder or --resect DIR");
     namespace fs = std::filesystem;
     std::vector<fs::path> files;
     std::error_code ec;
@@ -50,7 +52,9 @@ int runRegisterBench(const RegisterBenchArgs& args) {
     options.maxDegrees = args.maxDegrees;
     options.minMm = args.minMm;
     options.minDegrees = args.minDegrees;
-    options.registration.metric = args.metric == "nmi" ? fusion::RegistrationMetric::Nmi : fusion::RegistrationMetric::Lc2;
+    const auto metric = fusion::registrationMetricFromName(args.metric);
+    if (!metric) throw UsageError("--metric: expected nmi, lc2 or mind");
+    options.registration.metric = *metric;
     options.registration.lc2PatchMm = args.patchMm;
     options.registration.bins = args.bins;
     options.registration.levels.clear();

@@ -3,7 +3,10 @@
 // the scene's reference MR at each phase (fusion/registration/PhaseRegistration). Writes one
 // ITK transform per registered phase (MR as the fixed image, as Slicer expects), the whole
 // per-phase registration as a phase transform list, and the scene with the new registration;
-// prints the metric before and after and the change in mm and degrees per phase.
+// prints, per phase, the metric before and after, the change in mm and degrees, and the verdict
+// (fusion/registration/RegistrationVerdict: search bounds, capture range, overlap, landmark
+// FRE/TRE). A poor key is refused: without --accept-poor nothing is written and the exit code
+// is 6 (PoorRegistrationExit).
 #include "Commands.h"
 
 #include "ConsoleProgress.h"
@@ -54,7 +57,25 @@ Outputs outputPaths(const RegisterArgs& args, const std::vector<std::size_t>& ke
     return o;
 }
 
-nlohmann::ordered_json resultJson(std::size_t key, const fusion::PhaseResult& r, const fs::path& file) {
+nlohmann::ordered_json optionalMm(const std::optional<double>& v) { return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(); }
+
+nlohmann::ordered_json verdictJson(const fusion::PhaseResult& r, const fusion::VerdictOptions& o) {
+    const fusion::RegistrationVerdict& v = r.fit.verdict;
+    return {{"poor", v.poor()},
+            {"summary", v.summary(r.fit.translationMm, r.fit.rotationDegrees, o)},
+            {"hitBounds", v.hitBounds},
+            {"beyondCaptureRange", v.beyondCaptureRange},
+            {"metricTooLow", v.metricTooLow},
+            {"lostOverlap", v.lostOverlap},
+            {"landmarksWorse", v.landmarksWorse},
+            {"freBeforeMm", optionalMm(v.landmarks.freBeforeMm)},
+            {"freAfterMm", optionalMm(v.landmarks.freAfterMm)},
+            {"treBeforeMm", optionalMm(v.landmarks.treBeforeMm)},
+            {"treAfterMm", optionalMm(v.landmarks.treAfterMm)},
+            {"applied", r.applied}};
+}
+
+nlohmann::ordered_json resultJson(std::size_t key, const fusion::PhaseResult& r, const fs::path& file, const fusion::VerdictOptions& o) {
     return {{"key", key},
             {"phase", r.key.phase},
             {"movingFrame", r.key.movingFrame},
@@ -66,7 +87,35 @@ nlohmann::ordered_json resultJson(std::size_t key, const fusion::PhaseResult& r,
             {"scale", r.fit.scale},
             {"evaluations", r.fit.evaluations},
             {"seconds", r.fit.seconds},
+            {"verdict", verdictJson(r, o)},
             {"transform", file.string()}};
+}
+
+// "FRE 1.2 -> 0.9 mm, TRE 2.0 -> 1.1 mm" where the scene has pairs, else "".
+std::string landmarkText(const fusion::LandmarkErrors& l) {
+    std::string text;
+    char buffer[96];
+    if (l.freBeforeMm) {
+        std::snprintf(buffer, sizeof buffer, "FRE %.1f -> %.1f mm", *l.freBeforeMm, *l.freAfterMm);
+        text += buffer;
+    }
+    if (l.treBeforeMm) {
+        std::snprintf(buffer, sizeof buffer, "%sTRE %.1f -> %.1f mm", text.empty() ? "" : ", ", *l.treBeforeMm, *l.treAfterMm);
+        text += buffer;
+    }
+    return text;
+}
+
+void printTable(const fusion::LayerRegistration& result, const std::vector<std::size_t>& selected, const fusion::VerdictOptions& o) {
+    std::printf("%4s %7s %5s %10s %10s %9s %9s %7s  %s\n", "key", "phase", "MR", "before", "after", "mm", "degrees", "s", "verdict");
+    for (std::size_t i = 0; i < result.results.size(); ++i) {
+        const fusion::PhaseResult& r = result.results[i];
+        const std::string landmarks = landmarkText(r.fit.verdict.landmarks);
+        std::printf("%4zu %7.4f %5zu %10.5f %10.5f %9.3f %9.3f %7.2f  %s%s%s\n", selected[i], r.key.phase, r.key.referenceFrame,
+                    r.fit.metricBefore, r.fit.metricAfter, r.fit.translationMm, r.fit.rotationDegrees, r.fit.seconds,
+                    r.fit.verdict.summary(r.fit.translationMm, r.fit.rotationDegrees, o).c_str(), landmarks.empty() ? "" : "; ",
+                    landmarks.c_str());
+    }
 }
 
 // The rigid fit of every landmark pair of the moving layer kept in the scene (all phases pooled;
@@ -102,9 +151,17 @@ int runRegister(const RegisterArgs& args) {
     if (!args.init.empty()) start = io::readItkTransform(args.init).fixedFromMoving();
     if (args.fromLandmarks) start = landmarkStart(scene, args);
 
+    const auto metric = fusion::registrationMetricFromName(args.metric);
+    if (!metric) throw UsageError("--metric: expected lc2, mind or nmi");
     fusion::IntensityRegistrationOptions options;
-    options.metric = args.metric == "nmi" ? fusion::RegistrationMetric::Nmi : fusion::RegistrationMetric::Lc2;
+    try {
+        options = fusion::layerRegistrationOptions(scene, *layer, *metric);
+    } catch (const std::invalid_argument& e) {
+        throw io::InputError(args.scene, "", e.what());
+    }
     options.similarity = args.similarity;
+    fusion::LayerPolicy policy;
+    policy.acceptPoor = args.acceptPoor;
     ConsoleProgress progress(!args.quiet);
     progress(0.0, "registering " + args.moving);
     fusion::LayerRegistration result;
@@ -113,11 +170,33 @@ int runRegister(const RegisterArgs& args) {
                                        [&](std::size_t done, std::size_t total, const fusion::PhaseResult&) {
                                            progress(double(done) / double(total),
                                                     "registering " + args.moving + " " + std::to_string(done) + "/" + std::to_string(total));
-                                       });
+                                       },
+                                       policy);
     } catch (const std::invalid_argument& e) {
         throw io::InputError(args.scene, "", e.what());
     }
     progress.finish();
+    std::size_t poor = 0;
+    for (const fusion::PhaseResult& r : result.results) poor += r.fit.verdict.poor();
+    if (poor > 0 && !args.acceptPoor) {
+        // Refused: nothing is written, and the verdicts say why.
+        if (args.json) {
+            nlohmann::ordered_json phases = nlohmann::ordered_json::array();
+            for (std::size_t i = 0; i < result.results.size(); ++i)
+                phases.push_back(resultJson(selected[i], result.results[i], "", options.verdict));
+            nlohmann::ordered_json out{{"moving", args.moving}, {"metric", fusion::registrationMetricName(options.metric)},
+                                       {"refused", true}, {"phases", phases}};
+            std::printf("%s\n", out.dump(2).c_str());
+        } else {
+            printTable(result, selected, options.verdict);
+        }
+        std::fprintf(stderr,
+                     "phasecast: register: %zu of %zu key(s) poor (see the verdict column); nothing written. Rerun with "
+                     "--accept-poor to apply them anyway, or start closer (--init, --from-landmarks) or leave those keys out "
+                     "(--phases)\n",
+                     poor, result.results.size());
+        return PoorRegistrationExit;
+    }
 
     const io::Overwrite overwrite = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
     for (std::size_t i = 0; i < result.results.size(); ++i)
@@ -129,19 +208,15 @@ int runRegister(const RegisterArgs& args) {
     if (args.json) {
         nlohmann::ordered_json phases = nlohmann::ordered_json::array();
         for (std::size_t i = 0; i < result.results.size(); ++i)
-            phases.push_back(resultJson(selected[i], result.results[i], outputs.transforms[i]));
+            phases.push_back(resultJson(selected[i], result.results[i], outputs.transforms[i], options.verdict));
         nlohmann::ordered_json out{{"moving", args.moving}, {"metric", fusion::registrationMetricName(options.metric)},
-                                   {"similarity", args.similarity}, {"phases", phases},
+                                   {"similarity", args.similarity}, {"refused", false}, {"phases", phases},
                                    {"phaseList", outputs.phaseList.string()}, {"scene", outputs.scene.string()}};
         std::printf("%s\n", out.dump(2).c_str());
         return 0;
     }
-    std::printf("%4s %7s %5s %10s %10s %9s %9s %7s\n", "key", "phase", "MR", "before", "after", "mm", "degrees", "s");
-    for (std::size_t i = 0; i < result.results.size(); ++i) {
-        const fusion::PhaseResult& r = result.results[i];
-        std::printf("%4zu %7.4f %5zu %10.5f %10.5f %9.3f %9.3f %7.2f\n", selected[i], r.key.phase, r.key.referenceFrame,
-                    r.fit.metricBefore, r.fit.metricAfter, r.fit.translationMm, r.fit.rotationDegrees, r.fit.seconds);
-    }
+    printTable(result, selected, options.verdict);
+    if (poor > 0) std::printf("%zu poor key(s) applied as asked (--accept-poor)\n", poor);
     std::printf("metric %s; wrote %zu transform file(s)%s%s and %s\n", fusion::registrationMetricName(options.metric),
                 outputs.transforms.size(), outputs.phaseList.empty() ? "" : ", ", outputs.phaseList.string().c_str(),
                 outputs.scene.string().c_str());

@@ -14,6 +14,7 @@
 #include "io/VolumeReader.h"
 
 #include <cstdio>
+#include <cstring>
 
 namespace phasecast::app {
 
@@ -61,22 +62,35 @@ void registerModality(ViewerState& s, std::size_t m, fusion::RegistrationMetric 
     const ModalityRef ref = modalityAt(s.scene, m);
     const fusion::MovingLayer layer{ref.plane, ref.index};
     fusion::IntensityRegistrationOptions options;
-    options.metric = metric;
     fusion::LayerRegistration result;
     try {
+        options = fusion::layerRegistrationOptions(s.scene, layer, metric);
         result = fusion::registerLayer(s.scene, layer, {}, std::nullopt, options);
     } catch (const std::invalid_argument& e) {
         throw io::InputError(*fieldsOf(s.scene, m).name, "", e.what());
     }
     *fieldsOf(s.scene, m).registration = result.registration;
     double before = 0.0, after = 0.0, seconds = 0.0;
-    for (const auto& r : result.results) before += r.fit.metricBefore, after += r.fit.metricAfter, seconds += r.fit.seconds;
+    std::size_t refused = 0;
+    for (const auto& r : result.results) {
+        before += r.fit.metricBefore, after += r.fit.metricAfter, seconds += r.fit.seconds;
+        refused += !r.applied;
+    }
     const double n = double(std::max<std::size_t>(result.results.size(), 1));
-    char text[160];
-    std::snprintf(text, sizeof text, "registered %s over %zu phases (%s): metric %.4f -> %.4f, %.2f s per phase",
-                  fieldsOf(s.scene, m).name->c_str(), result.results.size(), fusion::registrationMetricName(metric), before / n,
-                  after / n, seconds / n);
-    s.report(text);
+    char text[256];
+    std::snprintf(text, sizeof text, "registered %s over %zu phases (%s): metric %.4f -> %.4f, %.2f s per phase", fieldsOf(s.scene, m).name->c_str(),
+                  result.results.size(), fusion::registrationMetricName(metric), before / n, after / n, seconds / n);
+    if (refused > 0) {
+        // The verdict of the first refused key says why (fusion/registration/RegistrationVerdict).
+        for (const auto& r : result.results)
+            if (!r.applied) {
+                const std::string why = r.fit.verdict.summary(r.fit.translationMm, r.fit.rotationDegrees, options.verdict);
+                std::snprintf(text + std::strlen(text), sizeof text - std::strlen(text), "; %zu poor key(s) NOT applied (%s)", refused,
+                              why.c_str());
+                break;
+            }
+    }
+    s.report(text, refused > 0);
 }
 
 }  // namespace phasecast::app

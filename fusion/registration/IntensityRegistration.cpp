@@ -5,11 +5,44 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 
 namespace phasecast::fusion {
 
-const char* registrationMetricName(RegistrationMetric metric) { return metric == RegistrationMetric::Nmi ? "nmi" : "lc2"; }
+const char* registrationMetricName(RegistrationMetric metric) {
+    switch (metric) {
+    case RegistrationMetric::Nmi: return "nmi";
+    case RegistrationMetric::Lc2: return "lc2";
+    case RegistrationMetric::Mind: return "mind";
+    }
+    return "nmi";
+}
+
+std::optional<RegistrationMetric> registrationMetricFromName(const std::string& name) {
+    for (const RegistrationMetric m : {RegistrationMetric::Nmi, RegistrationMetric::Lc2, RegistrationMetric::Mind})
+        if (name == registrationMetricName(m)) return m;
+    return std::nullopt;
+}
+
+bool metricNeedsGradient(RegistrationMetric metric) { return metric == RegistrationMetric::Lc2; }
+
+IntensityRegistrationOptions realUltrasoundOptions(RegistrationMetric metric, double spacingMm, bool volume) {
+    IntensityRegistrationOptions o;
+    o.metric = metric;
+    // Levels of about 2 and 1 mm whatever the ultrasound's own spacing.
+    o.levels.clear();
+    for (const double mm : {2.0, 1.0}) {
+        const int factor = std::max(1, int(std::lround(mm / spacingMm)));
+        if (o.levels.empty() || factor < o.levels.back()) o.levels.push_back(factor);
+    }
+    o.pyramid.gaussian = true;
+    o.pyramid.supportErosionMm = 2.0;
+    o.coarseStartMm = 6.0;
+    o.coarseStartDegrees = 6.0;
+    o.evaluationsPerLevel = volume ? 300 : 400;
+    return o;
+}
 
 namespace {
 
@@ -46,7 +79,8 @@ double overlapFraction(const MetricSamples& s) {
 double metricOf(const MetricSamples& s, double gridSpacingMm, const IntensityRegistrationOptions& o,
                 std::pair<double, double> mrRange, std::pair<double, double> usRange, double minimumOverlap) {
     if (overlapFraction(s) < minimumOverlap) return 0.0;
-    if (o.metric == RegistrationMetric::Nmi) {
+    switch (o.metric) {
+    case RegistrationMetric::Nmi: {
         NmiOptions n;
         n.bins = o.bins;
         // Fixed ranges: the bins must not move with the pose.
@@ -54,9 +88,14 @@ double metricOf(const MetricSamples& s, double gridSpacingMm, const IntensityReg
         n.usRange = {usRange.first, usRange.second};
         return normalizedMutualInformation(s, n) - 1.0;
     }
-    Lc2Options l;
-    l.patchRadius = std::max(1, int(std::lround(0.5 * o.lc2PatchMm / gridSpacingMm)));
-    return linearCorrelationOfLinearCombination(s, l);
+    case RegistrationMetric::Lc2: {
+        Lc2Options l;
+        l.patchRadius = std::max(1, int(std::lround(0.5 * o.lc2PatchMm / gridSpacingMm)));
+        return linearCorrelationOfLinearCombination(s, l);
+    }
+    case RegistrationMetric::Mind: return mindSscSimilarity(s, {});
+    }
+    return 0.0;
 }
 
 std::pair<double, double> usRangeOf(const MovingGrid& grid) {
@@ -64,6 +103,74 @@ std::pair<double, double> usRangeOf(const MovingGrid& grid) {
     for (std::size_t i = 0; i < grid.values.size(); ++i)
         if (grid.mask[i]) lo = std::min(lo, grid.values[i]), hi = std::max(hi, grid.values[i]);
     return {lo, hi};
+}
+
+// The share of the sector inside the MR at a pose.
+double overlapAt(const FixedVolume& fixed, const MovingGrid& grid, const dmat4& pose) {
+    MetricSamples s;
+    fixed.resample(grid, pose, s);
+    return overlapFraction(s);
+}
+
+// One level's problem: the grid, the fixed image and what the objective needs.
+struct Level {
+    const FixedVolume& fixed;
+    const MovingGrid& grid;
+    const IntensityRegistrationOptions& o;
+    std::pair<double, double> usRange;
+    double minimumOverlap;
+    const dvec3& centre;
+    const dmat4& start;
+    MetricSamples samples;
+    int evaluations = 0;
+};
+
+double objective(const std::vector<double>& p, std::vector<double>&, void* data) {
+    auto& c = *static_cast<Level*>(data);
+    ++c.evaluations;
+    c.fixed.resample(c.grid, poseFromParameters(p, c.centre, c.start), c.samples);
+    return metricOf(c.samples, c.grid.spacingMm, c.o, c.fixed.valueRange(), c.usRange, c.minimumOverlap);
+}
+
+// BOBYQA from x (in place) within the bounds; returns the best metric found.
+double optimise(Level& level, std::vector<double>& x, const std::vector<double>& lower, const std::vector<double>& upper) {
+    const unsigned n = unsigned(x.size());
+    nlopt::opt opt(nlopt::LN_BOBYQA, n);
+    opt.set_lower_bounds(lower);
+    opt.set_upper_bounds(upper);
+    // The first trust region: a grid step, so that the coarse levels look around widely.
+    std::vector<double> step(n, std::max(level.grid.spacingMm, 0.5));
+    for (unsigned i = 0; i < n; ++i) {
+        const double room = std::min(x[i] - lower[i], upper[i] - x[i]);
+        step[i] = std::max(1e-3, std::min(step[i], 0.5 * room));
+    }
+    opt.set_initial_step(step);
+    opt.set_xtol_abs(level.o.toleranceMm);
+    opt.set_maxeval(level.o.evaluationsPerLevel);
+    opt.set_max_objective(objective, &level);
+    double best = 0.0;
+    try {
+        opt.optimize(x, best);
+    } catch (const nlopt::roundoff_limited&) {
+        // BOBYQA stopped at the precision of the metric: x holds the best point found.
+    }
+    return best;
+}
+
+// The starts of the coarsest level: the start itself, then +-mm along each axis and
+// +-degrees about each.
+std::vector<std::vector<double>> coarseStarts(const IntensityRegistrationOptions& o, unsigned n) {
+    std::vector<std::vector<double>> starts{std::vector<double>(n, 0.0)};
+    for (unsigned i = 0; i < 6; ++i) {
+        const double size = i < 3 ? o.coarseStartMm : o.coarseStartDegrees;
+        if (!(size > 0.0)) continue;
+        for (const double sign : {1.0, -1.0}) {
+            std::vector<double> x(n, 0.0);
+            x[i] = sign * size;
+            starts.push_back(x);
+        }
+    }
+    return starts;
 }
 
 }  // namespace
@@ -74,20 +181,6 @@ double metricAt(const FixedVolume& fixed, const MovingGrid& grid, const dmat4& r
     fixed.resample(grid, referenceFromModality, s);
     return metricOf(s, grid.spacingMm, options, fixed.valueRange(), usRangeOf(grid), 0.0);
 }
-
-namespace {
-
-// The share of the sector inside the MR at the start: poses that keep less than
-// options.minimumOverlap of it score 0, so that the optimiser cannot escape the MR.
-double startOverlap(const FixedVolume& fixed, const MovingGrid& grid, const dmat4& start) {
-    MetricSamples s;
-    fixed.resample(grid, start, s);
-    const double overlap = overlapFraction(s);
-    if (!(overlap > 0.0)) throw std::invalid_argument("registration: at its start pose the moving frame lies outside the reference MR");
-    return overlap;
-}
-
-}  // namespace
 
 PoseDifference poseDifference(const dmat4& a, const dmat4& b, const std::vector<dvec3>& points) {
     PoseDifference d;
@@ -105,12 +198,28 @@ PoseDifference poseDifference(const dmat4& a, const dmat4& b, const std::vector<
     return d;
 }
 
+namespace {
+
+void judge(IntensityRegistrationResult& r, const std::vector<double>& x, const std::vector<double>& upper, double overlapStart,
+           const VerdictOptions& v) {
+    for (std::size_t i = 0; i < x.size(); ++i) r.verdict.hitBounds |= std::abs(x[i]) >= v.boundShare * upper[i];
+    r.verdict.beyondCaptureRange = r.translationMm > v.captureMm || r.rotationDegrees > v.captureDegrees;
+    r.verdict.metricTooLow = r.metricAfter < v.minimumMetric;
+    r.verdict.lostOverlap = overlapStart > 0.0 && r.overlapAfter / overlapStart < v.minimumOverlap;
+}
+
+}  // namespace
+
 IntensityRegistrationResult registerFrame(const FixedVolume& fixed, const MovingFrame& moving, const dmat4& start,
                                           const IntensityRegistrationOptions& o) {
     if (!moving.images) throw std::invalid_argument("registration: no moving images");
     if (o.levels.empty()) throw std::invalid_argument("registration: no resolution levels");
     const auto clock0 = std::chrono::steady_clock::now();
-    const MovingGrid finest = movingGrid(*moving.images, moving.frame, moving.modalityFromIndex, moving.sector, o.levels.back());
+    const std::clock_t cpu0 = std::clock();
+    const auto gridAt = [&](int factor) {
+        return movingGrid(*moving.images, moving.frame, moving.modalityFromIndex, moving.sector, factor, o.pyramid);
+    };
+    const MovingGrid finest = gridAt(o.levels.back());
     const dvec3 centre = sectorCentre(finest, start);
     const unsigned n = o.similarity ? 7 : 6;
     std::vector<double> x(n, 0.0), lower(n), upper(n);
@@ -120,50 +229,22 @@ IntensityRegistrationResult registerFrame(const FixedVolume& fixed, const Moving
     }
     IntensityRegistrationResult result;
     result.metricBefore = metricAt(fixed, finest, start, o);
-    for (const int factor : o.levels) {
-        const MovingGrid grid = factor == o.levels.back()
-                                    ? finest
-                                    : movingGrid(*moving.images, moving.frame, moving.modalityFromIndex, moving.sector, factor);
-        const auto usRange = usRangeOf(grid);
-        MetricSamples samples;
-        struct Context {
-            const FixedVolume& fixed;
-            const MovingGrid& grid;
-            const IntensityRegistrationOptions& o;
-            std::pair<double, double> usRange;
-            double minimumOverlap;
-            MetricSamples& samples;
-            const dvec3& centre;
-            const dmat4& start;
-            int evaluations = 0;
-        } context{fixed, grid, o, usRange, o.minimumOverlap * startOverlap(fixed, grid, start), samples, centre, start};
-        nlopt::opt opt(nlopt::LN_BOBYQA, n);
-        opt.set_lower_bounds(lower);
-        opt.set_upper_bounds(upper);
-        // The first trust region: a grid step, so that the coarse levels look around widely.
-        std::vector<double> step(n, std::max(grid.spacingMm, 0.5));
-        for (unsigned i = 0; i < n; ++i) {
-            const double room = std::min(x[i] - lower[i], upper[i] - x[i]);
-            step[i] = std::max(1e-3, std::min(step[i], 0.5 * room));
+    const double overlapStart = overlapAt(fixed, finest, start);
+    if (!(overlapStart > 0.0)) throw std::invalid_argument("registration: at its start pose the moving frame lies outside the reference MR");
+    for (std::size_t l = 0; l < o.levels.size(); ++l) {
+        const MovingGrid grid = l + 1 == o.levels.size() ? finest : gridAt(o.levels[l]);
+        Level level{fixed, grid, o, usRangeOf(grid), o.minimumOverlap * overlapAt(fixed, grid, start), centre, start, {}};
+        if (l == 0) {
+            // The capture range: the best of several starts at the coarsest level.
+            double best = -INFINITY;
+            for (std::vector<double> s : coarseStarts(o, n)) {
+                const double value = optimise(level, s, lower, upper);
+                if (value > best) best = value, x = s;
+            }
+        } else {
+            optimise(level, x, lower, upper);
         }
-        opt.set_initial_step(step);
-        opt.set_xtol_abs(o.toleranceMm);
-        opt.set_maxeval(o.evaluationsPerLevel);
-        opt.set_max_objective(
-            [](const std::vector<double>& p, std::vector<double>&, void* data) {
-                auto& c = *static_cast<Context*>(data);
-                ++c.evaluations;
-                c.fixed.resample(c.grid, poseFromParameters(p, c.centre, c.start), c.samples);
-                return metricOf(c.samples, c.grid.spacingMm, c.o, c.fixed.valueRange(), c.usRange, c.minimumOverlap);
-            },
-            &context);
-        double best = 0.0;
-        try {
-            opt.optimize(x, best);
-        } catch (const nlopt::roundoff_limited&) {
-            // BOBYQA stopped at the precision of the metric: x holds the best point found.
-        }
-        result.evaluations += context.evaluations;
+        result.evaluations += level.evaluations;
     }
     result.referenceFromModality = poseFromParameters(x, centre, start);
     result.metricAfter = metricAt(fixed, finest, result.referenceFromModality, o);
@@ -171,13 +252,17 @@ IntensityRegistrationResult registerFrame(const FixedVolume& fixed, const Moving
         // Never hand back a pose worse than the start by the finest level's measure.
         result.referenceFromModality = start;
         result.metricAfter = result.metricBefore;
+        std::fill(x.begin(), x.end(), 0.0);
     }
     std::vector<dvec3> centrePoint{transformPoint(glm::inverse(start), centre)};
     const PoseDifference change = poseDifference(result.referenceFromModality, start, centrePoint);
     result.translationMm = change.rmsMm;
     result.rotationDegrees = change.degrees;
     result.scale = std::cbrt(std::abs(glm::determinant(dmat3(result.referenceFromModality) * glm::inverse(dmat3(start)))));
+    result.overlapAfter = overlapAt(fixed, finest, result.referenceFromModality);
+    judge(result, x, upper, overlapStart, o.verdict);
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+    result.cpuSeconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
     return result;
 }
 

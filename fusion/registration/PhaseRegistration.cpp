@@ -4,6 +4,7 @@
 #include "fusion/PlaneTexels.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace phasecast::fusion {
@@ -78,9 +79,28 @@ MovingFrame movingFrameOf(const Scene& scene, MovingLayer layer, const PhaseKey&
     return m;
 }
 
+IntensityRegistrationOptions layerRegistrationOptions(const Scene& scene, MovingLayer layer, RegistrationMetric metric) {
+    const MovingFrame frame = movingFrameOf(scene, layer, registrationKeys(scene, layer).at(0));
+    const bool volume = !layer.plane && frame.images->geometry.dims.z > 1;
+    double spacing = INFINITY;
+    for (int axis = 0; axis < (volume ? 3 : 2); ++axis) spacing = std::min(spacing, glm::length(dvec3(frame.modalityFromIndex[axis])));
+    return realUltrasoundOptions(metric, spacing, volume);
+}
+
+LandmarkCheck layerLandmarks(const Scene& scene, const std::string& layerName) {
+    LandmarkCheck check;
+    for (const SceneLandmark& l : scene.landmarks) {
+        if (l.modality != layerName) continue;
+        LandmarkPairs& pairs = l.target ? check.targets : check.fit;
+        pairs.a.push_back(l.reference);
+        pairs.b.push_back(l.moving);
+    }
+    return check;
+}
+
 LayerRegistration registerLayer(const Scene& scene, MovingLayer layer, const std::vector<std::size_t>& selected,
                                 const std::optional<dmat4>& start, const IntensityRegistrationOptions& options,
-                                const PhaseProgress& progress) {
+                                const PhaseProgress& progress, const LayerPolicy& policy) {
     const std::vector<PhaseKey> keys = registrationKeys(scene, layer);
     std::vector<std::size_t> order = selected;
     if (order.empty())
@@ -97,16 +117,22 @@ LayerRegistration registerLayer(const Scene& scene, MovingLayer layer, const std
         out.registration.phases.push_back(key.phase);
         out.registration.referenceFromModality.push_back(current.at(key.phase));
     }
-    std::optional<dmat4> neighbour = start;
+    const LandmarkCheck landmarks =
+        layerLandmarks(scene, layer.plane ? scene.planes[layer.index].name : scene.volumes[layer.index].name);
+    // The start of the next key: the last good result, else the given start.
+    std::optional<dmat4> lastGood = start;
     for (std::size_t done = 0; done < order.size(); ++done) {
         const PhaseKey& key = keys[order[done]];
         PhaseResult r;
         r.key = key;
-        r.start = neighbour ? *neighbour : current.at(key.phase);
-        const FixedVolume fixed(mr, key.referenceFrame, options.metric == RegistrationMetric::Lc2);
+        r.start = lastGood ? *lastGood : current.at(key.phase);
+        const FixedVolume fixed(mr, key.referenceFrame, metricNeedsGradient(options.metric));
         r.fit = registerFrame(fixed, movingFrameOf(scene, layer, key), r.start, options);
-        out.registration.referenceFromModality[order[done]] = r.fit.referenceFromModality;
-        neighbour = r.fit.referenceFromModality;
+        if (!landmarks.empty()) judgeLandmarks(r.fit.verdict, landmarks, r.start, r.fit.referenceFromModality, options.verdict);
+        const bool poor = r.fit.verdict.poor();
+        r.applied = !poor || policy.acceptPoor;
+        if (r.applied) out.registration.referenceFromModality[order[done]] = r.fit.referenceFromModality;
+        if (!poor) lastGood = r.fit.referenceFromModality;
         out.results.push_back(r);
         if (progress) progress(done + 1, order.size(), out.results.back());
     }

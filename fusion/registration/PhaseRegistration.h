@@ -2,7 +2,9 @@
 // phase: one key per frame of the moving modality (per frame of the MR when the moving
 // modality has a single frame), each registered to the MR frame nearest its phase. The first
 // key starts from the given pose (landmarks, a transform file, or the current registration);
-// each following key starts from its neighbour's result. The viewer and `phasecast register`
+// each following key starts from the last good result before it (a poor one never seeds the
+// next). Each key carries its verdict, with the errors of the layer's landmark pairs in the
+// scene; a poor result is not applied unless accepted. The viewer and `phasecast register`
 // share this.
 #pragma once
 
@@ -29,13 +31,25 @@ struct PhaseKey {
 };
 std::vector<PhaseKey> registrationKeys(const Scene& scene, MovingLayer layer);
 
+// The options for a layer: realUltrasoundOptions() on levels of about 2 and 1 mm of its first
+// key's frame as placed (a plane's placement carries its calibration's scale).
+IntensityRegistrationOptions layerRegistrationOptions(const Scene& scene, MovingLayer layer, RegistrationMetric metric);
+
 // The moving frame of a key: its images, voxel -> modality world, and scan sector.
 MovingFrame movingFrameOf(const Scene& scene, MovingLayer layer, const PhaseKey& key);
 
 struct PhaseResult {
     PhaseKey key;
     dmat4 start{1.0};
-    IntensityRegistrationResult fit;
+    IntensityRegistrationResult fit;  // fit.verdict says whether it is poor
+    bool applied = true;              // false: poor and not accepted, the key kept its pose
+};
+
+// The scene's landmark pairs of a layer (every phase pooled): fit pairs and targets.
+LandmarkCheck layerLandmarks(const Scene& scene, const std::string& layerName);
+
+struct LayerPolicy {
+    bool acceptPoor = false;  // apply poor results too (they still never seed the next key)
 };
 
 struct LayerRegistration {
@@ -48,6 +62,6 @@ struct LayerRegistration {
 using PhaseProgress = std::function<void(std::size_t done, std::size_t total, const PhaseResult& last)>;
 LayerRegistration registerLayer(const Scene& scene, MovingLayer layer, const std::vector<std::size_t>& selected,
                                 const std::optional<dmat4>& start, const IntensityRegistrationOptions& options,
-                                const PhaseProgress& progress = {});
+                                const PhaseProgress& progress = {}, const LayerPolicy& policy = {});
 
 }  // namespace phasecast::fusion

@@ -1,7 +1,8 @@
 // The two images an intensity-based registration compares, as samples: the moving image
-// (ultrasound plane or volume) block-averaged onto a coarser grid for each resolution level,
-// and the reference MR (and its gradient magnitude, for LC²) resliced at those samples' world
-// points for a candidate pose, through fusion's one trilinear sampler.
+// (ultrasound plane or volume) on a coarser grid for each resolution level (a level of a
+// Gaussian pyramid, or block means), masked by its real support eroded at the border, and the
+// reference MR (and its gradient magnitude, for LC²), smoothed to the same level, resliced at
+// those samples' world points for a candidate pose with fusion's trilinear convention.
 #pragma once
 
 #include "fusion/SimulatedUltrasound.h"
@@ -21,12 +22,24 @@ struct MovingGrid {
     std::vector<double> values;
     std::vector<std::uint8_t> mask;  // 1 where the whole block lies in the scan sector
     double spacingMm = 1.0;          // the finest grid spacing after coarsening, in the modality world
+    double smoothingMm = 0.0;        // the Gaussian sigma the level was smoothed with (0: none)
+};
+
+struct PyramidOptions {
+    // false: each coarse sample is the mean of its factor^2 (factor^3) block, masked out when
+    // the block straddles the sector's edge. true: the frame is smoothed within its support by
+    // a Gaussian of sigma = 0.5 * factor samples and sampled every factor-th sample (the
+    // pyramid level the MR is smoothed to as well).
+    bool gaussian = false;
+    // The support is eroded by this much (mm) at its border, after closing one-sample holes:
+    // the sweep's edge, where the reconstruction fades and the zeros begin, is no anatomy.
+    double supportErosionMm = 0.0;
 };
 
 // `modalityFromIndex` places voxel (i, j, k) of the frame in the modality world; `sector` has
 // one entry per voxel (non-zero: part of the scan) or is empty (every voxel counts).
 MovingGrid movingGrid(const VolumeSequence& images, std::size_t frame, const dmat4& modalityFromIndex,
-                      const std::vector<std::uint8_t>& sector, int factor);
+                      const std::vector<std::uint8_t>& sector, int factor, const PyramidOptions& pyramid = {});
 
 // The central-difference gradient magnitude of one frame, in physical value units per mm, as a
 // one-frame Float32 sequence on the same grid (one-sided at the grid's faces).
@@ -38,16 +51,26 @@ class FixedVolume {
 public:
     FixedVolume(const VolumeSequence& mr, std::size_t frame, bool withGradient);
     // The metric's samples for the moving grid placed by referenceFromModality: US values and
-    // mask from the grid, MR (NaN outside the MR) and gradient resliced at the mapped points.
+    // mask from the grid, MR (NaN outside the MR) and gradient resliced at the mapped points,
+    // from the MR smoothed as the grid was (grid.smoothingMm; each level built once and kept).
     void resample(const MovingGrid& grid, const dmat4& referenceFromModality, MetricSamples& out) const;
     std::pair<double, double> valueRange() const { return range_; }
+    const VolumeSequence& volume() const { return mr_; }
+    std::size_t frame() const { return frame_; }
 
 private:
+    // The MR (and gradient) at one smoothing, interleaved per voxel for one pass of look-ups.
+    struct Level {
+        double sigmaMm = 0.0;
+        std::vector<float> channels;
+    };
+    const Level& level(double sigmaMm) const;
+
     const VolumeSequence& mr_;
     std::size_t frame_;
-    std::unique_ptr<VolumeSequence> gradient_;
-    TrilinearSampler sampleMr_;
-    std::unique_ptr<TrilinearSampler> sampleGradient_;
+    bool withGradient_;
+    dmat4 indexFromWorld_;
+    mutable std::vector<std::unique_ptr<Level>> levels_;
     std::pair<double, double> range_;
 };
 

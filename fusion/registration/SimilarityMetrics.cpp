@@ -75,39 +75,60 @@ double normalizedMutualInformation(const MetricSamples& s, const NmiOptions& opt
 
 namespace {
 
-// Sums over counted samples of 1, u, m, g and their products, as summed-area tables per z slice
-// so that every patch's sums cost four look-ups. Values are centred on their means first: the
-// patch variances are small differences of large sums otherwise.
+// Sums over counted samples of 1, u, m, g and their products, as a summed-volume table (a
+// summed-area table per slice stacked along z) so that every box's sums cost eight look-ups.
+// Values are centred on their means first: the patch variances are small differences of large
+// sums otherwise.
 constexpr int SumCount = 10;  // n, u, m, g, uu, mm, gg, um, ug, mg
 
 class PatchSums {
 public:
-    PatchSums(const MetricSamples& s, int z, const double mean[3]) : w_(s.dims.x), h_(s.dims.y), table_((w_ + 1) * std::size_t(h_ + 1)) {
-        for (int y = 0; y < h_; ++y)
-            for (int x = 0; x < w_; ++x) {
-                const std::size_t i = (std::size_t(z) * h_ + y) * w_ + x;
-                std::array<double, SumCount> v{};
-                if (s.counts(i)) {
-                    const double u = s.us[i] - mean[0], m = s.mr[i] - mean[1], g = s.mrGradient[i] - mean[2];
-                    v = {1.0, u, m, g, u * u, m * m, g * g, u * m, u * g, m * g};
+    PatchSums(const MetricSamples& s, const double mean[3])
+        : w_(s.dims.x), h_(s.dims.y), d_(s.dims.z), table_(std::size_t(w_ + 1) * (h_ + 1) * (d_ + 1)) {
+        for (int z = 0; z < d_; ++z)
+            for (int y = 0; y < h_; ++y)
+                for (int x = 0; x < w_; ++x) {
+                    const std::size_t i = (std::size_t(z) * h_ + y) * w_ + x;
+                    std::array<double, SumCount> v{};
+                    if (s.counts(i)) {
+                        const double u = s.us[i] - mean[0], m = s.mr[i] - mean[1], g = s.mrGradient[i] - mean[2];
+                        v = {1.0, u, m, g, u * u, m * m, g * g, u * m, u * g, m * g};
+                    }
+                    // Inclusion-exclusion over the seven earlier corners of the cell.
+                    const auto& a = at(x, y + 1, z + 1);
+                    const auto& b = at(x + 1, y, z + 1);
+                    const auto& c = at(x + 1, y + 1, z);
+                    const auto& ab = at(x, y, z + 1);
+                    const auto& ac = at(x, y + 1, z);
+                    const auto& bc = at(x + 1, y, z);
+                    const auto& abc = at(x, y, z);
+                    for (int k = 0; k < SumCount; ++k) v[k] += a[k] + b[k] + c[k] - ab[k] - ac[k] - bc[k] + abc[k];
+                    at(x + 1, y + 1, z + 1) = v;
                 }
-                for (int k = 0; k < SumCount; ++k)
-                    v[k] += at(x, y + 1)[k] + at(x + 1, y)[k] - at(x, y)[k];
-                at(x + 1, y + 1) = v;
-            }
     }
-    // Sums over the samples x0..x1, y0..y1 (inclusive, clipped by the caller).
-    std::array<double, SumCount> box(int x0, int y0, int x1, int y1) const {
+    // Sums over the samples lo..hi (inclusive, clipped by the caller).
+    std::array<double, SumCount> box(ivec3 lo, ivec3 hi) const {
         std::array<double, SumCount> r;
+        const ivec3 h = hi + 1;
+        const auto& p111 = at(h.x, h.y, h.z);
+        const auto& p011 = at(lo.x, h.y, h.z);
+        const auto& p101 = at(h.x, lo.y, h.z);
+        const auto& p110 = at(h.x, h.y, lo.z);
+        const auto& p001 = at(lo.x, lo.y, h.z);
+        const auto& p010 = at(lo.x, h.y, lo.z);
+        const auto& p100 = at(h.x, lo.y, lo.z);
+        const auto& p000 = at(lo.x, lo.y, lo.z);
         for (int k = 0; k < SumCount; ++k)
-            r[k] = at(x1 + 1, y1 + 1)[k] - at(x0, y1 + 1)[k] - at(x1 + 1, y0)[k] + at(x0, y0)[k];
+            r[k] = p111[k] - p011[k] - p101[k] - p110[k] + p001[k] + p010[k] + p100[k] - p000[k];
         return r;
     }
 
 private:
-    std::array<double, SumCount>& at(int x, int y) { return table_[std::size_t(y) * (w_ + 1) + x]; }
-    const std::array<double, SumCount>& at(int x, int y) const { return table_[std::size_t(y) * (w_ + 1) + x]; }
-    int w_, h_;
+    std::array<double, SumCount>& at(int x, int y, int z) { return table_[(std::size_t(z) * (h_ + 1) + y) * (w_ + 1) + x]; }
+    const std::array<double, SumCount>& at(int x, int y, int z) const {
+        return table_[(std::size_t(z) * (h_ + 1) + y) * (w_ + 1) + x];
+    }
+    int w_, h_, d_;
     std::vector<std::array<double, SumCount>> table_;
 };
 
@@ -138,27 +159,28 @@ double linearCorrelationOfLinearCombination(const MetricSamples& s, const Lc2Opt
     s.validate(true);
     const int r = options.patchRadius;
     if (r < 1 || r > 256) throw std::invalid_argument("lc2: the patch radius must be 1 to 256 samples");
-    const int full = (2 * r + 1) * (2 * r + 1);
+    const int rz = options.slicewise || s.dims.z == 1 ? 0 : r;
+    const int full = (2 * r + 1) * (2 * r + 1) * (2 * rz + 1);
     const int minimum = options.minPatchSamples > 0 ? options.minPatchSamples : std::max(3, full / 2);
     double mean[3] = {0.0, 0.0, 0.0}, n = 0.0;
     for (std::size_t i = 0; i < s.size(); ++i)
         if (s.counts(i)) mean[0] += s.us[i], mean[1] += s.mr[i], mean[2] += s.mrGradient[i], n += 1.0;
     if (n == 0.0) return 0.0;
     for (double& m : mean) m /= n;
+    const PatchSums sums(s, mean);
+    const ivec3 radius(r, r, rz), last = s.dims - 1;
     double sumVariance = 0.0, sumExplained = 0.0;
-    for (int z = 0; z < s.dims.z; ++z) {
-        const PatchSums sums(s, z, mean);
+    for (int z = 0; z < s.dims.z; ++z)
         for (int y = 0; y < s.dims.y; ++y)
             for (int x = 0; x < s.dims.x; ++x) {
                 if (!s.counts((std::size_t(z) * s.dims.y + y) * s.dims.x + x)) continue;
-                const auto S = sums.box(std::max(x - r, 0), std::max(y - r, 0), std::min(x + r, s.dims.x - 1),
-                                        std::min(y + r, s.dims.y - 1));
+                const ivec3 p(x, y, z);
+                const auto S = sums.box(glm::max(p - radius, ivec3(0)), glm::min(p + radius, last));
                 if (S[0] < minimum) continue;
                 const auto [variance, explained] = patchVariances(S);
                 sumVariance += variance;
                 sumExplained += explained;
             }
-    }
     return sumVariance > 0.0 ? sumExplained / sumVariance : 0.0;
 }
 

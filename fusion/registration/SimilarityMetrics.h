@@ -1,8 +1,10 @@
 // Similarity of an ultrasound image and the MR resampled at its sample points, for intensity-
-// based registration: normalised mutual information and LC² (Wein et al., "Automatic CT-
-// ultrasound registration for diagnostic imaging and image-guided intervention", Med Image Anal
-// 2008). Both are masked: only samples inside the scan sector AND inside the MR count; both grow
-// with better alignment. Plain C++ on sample lists, no geometry: the caller resamples.
+// based registration: normalised mutual information (same-contrast pairs), LC² (Wein et al.,
+// "Global registration of ultrasound to MRI using the LC2 metric for enabling neurosurgical
+// guidance", MICCAI 2013 / "Automatic CT-ultrasound registration...", MedIA 2008) and the MIND-SSC
+// self-similarity descriptor distance (Heinrich et al., MICCAI 2013; what DeedsSSC uses). All are
+// masked: only samples inside the scan sector AND inside the MR count; all grow with better
+// alignment. Plain C++ on sample lists, no geometry: the caller resamples.
 #pragma once
 
 #include "fusion/Math.h"
@@ -51,19 +53,39 @@ struct NmiOptions {
 double normalizedMutualInformation(const MetricSamples& s, const NmiOptions& options = {});
 
 struct Lc2Options {
-    // Half width of the square patch, in grid samples; patches lie within one z slice (2D
-    // patches for a plane; slice-wise for a 3D grid).
+    // Half width of the patch, in grid samples: a square on a plane, a cube on a 3D grid (as
+    // Wein et al. define it), or with `slicewise` a square within each z slice.
     int patchRadius = 4;
+    bool slicewise = false;
     // Patches with fewer counted samples are skipped (a full patch has (2r+1)^2).
     int minPatchSamples = 0;  // 0: half of a full patch
 };
 
-// LC²: in the patch around every counted sample, the US is fitted by least squares as
+// LC²: in the patch around every counted sample (2D or 3D as the grid), the US is fitted by least squares as
 // a * MR + b * |grad MR| + c; the patch's LC² is the fraction of the US variance the fit
 // explains. The global value is the mean of the patch values weighted by each patch's US
 // variance (= sum of explained variances / sum of variances), in [0, 1]. Patches whose US is
 // constant carry no weight; when MR and gradient are (nearly) collinear in a patch the fit
 // falls back to the one that varies. Returns 0 when no patch counts.
 double linearCorrelationOfLinearCombination(const MetricSamples& s, const Lc2Options& options = {});
+
+struct MindOptions {
+    int distance = 1;     // neighbour offset of the six- (plane: four-) neighbourhood, in samples
+    int patchRadius = 1;  // half width of the box over which squared differences are summed
+};
+
+// MIND-SSC (self-similarity context): at every sample, for each of the 12 pairs of non-opposite
+// six-neighbourhood offsets (4 on a plane), the patch SSD between the image shifted by the two
+// offsets, turned into exp(-D / V) with V the mean of the sample's D's and normalised by the
+// largest; descriptors of US and MR are compared by their mean absolute difference. Returns
+// 1 - that mean over the counted samples (in [0, 1]; 1 when the descriptors agree everywhere),
+// 0 when no sample counts. Invariant to any locally monotonic or inverting contrast change, and
+// to the contrast's scale.
+double mindSscSimilarity(const MetricSamples& s, const MindOptions& options = {});
+
+// The descriptors themselves (channels per sample, channel fastest), of values on the grid
+// `dims`; samples with mask 0 are treated as 0. Exposed for tests.
+std::vector<float> mindSscDescriptors(const std::vector<double>& values, const std::vector<std::uint8_t>& valid, ivec3 dims,
+                                      const MindOptions& options, int* channels);
 
 }  // namespace phasecast::fusion

@@ -67,7 +67,7 @@ std::vector<TrialResult> runSimulatedTrials(const VolumeSequence& mr, std::size_
     for (const dvec3& p : sectorPoints) centre += p;
     centre /= double(sectorPoints.size());
 
-    const FixedVolume fixed(one, 0, o.registration.metric == RegistrationMetric::Lc2);
+    const FixedVolume fixed(one, 0, metricNeedsGradient(o.registration.metric));
     std::vector<TrialResult> results;
     for (int t = 0; t < o.trials; ++t) {
         const dmat4 start = randomRigidOffset(o.seed + std::uint32_t(t), centre, o);

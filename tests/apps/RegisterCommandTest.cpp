@@ -139,6 +139,62 @@ TEST(RegisterCommand, StartsFromTheScenesLandmarkPairs) {
     EXPECT_NE(bad.output.find("/landmarks"), std::string::npos) << bad.output;
 }
 
+// A result that contradicts the scene's held-out target landmarks is poor: `register` prints the
+// verdict, writes nothing and exits 6; with --accept-poor it writes it and says so. The targets
+// here were picked under a wrong pose (6 mm / 5 degrees off) and the registration starts there:
+// it goes back to the truth, so the TRE grows from 0 to about 6 mm.
+TEST(RegisterCommand, APoorResultIsRefusedWithExitSixAndNothingWrittenUnlessAccepted) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient030/patient030_4d.nii.gz");
+    const auto dir = test::scratchDir("register-poor");
+    const auto mrFile = test::dataDir() / "mr-4d-acdc/patient030/patient030_4d.nii.gz";
+    const fusion::VolumeSequence mr = io::readVolumeSequence(mrFile);
+    const fusion::UltrasoundSimulation sim = fusion::obliqueTrialPlane(mr, 96.0, 1.0, 1);
+    io::writePlanePoses({{"oblique", sim.pose, sim.sector}}, dir / "poses.json");
+    ASSERT_EQ(test::runPhasecast("simulate-us " + quoted(mrFile.string()) + " --out " + quoted((dir / "sim").string()) +
+                                 " --poses " + quoted((dir / "poses.json").string()))
+                  .exitCode,
+              0);
+    fusion::TrialOptions offset;
+    offset.minMm = offset.maxMm = 6.0;
+    offset.minDegrees = offset.maxDegrees = 5.0;
+    const dvec3 centre = sim.pose.pixelCentre(sim.pose.size.x / 2, sim.pose.size.y / 2);
+    const dmat4 wrong = fusion::randomRigidOffset(4, centre, offset);
+    io::writeItkTransform(glm::inverse(wrong), dir / "wrong.tfm", io::Overwrite::Yes);
+    fusion::Scene scene = io::readScene(dir / "sim" / "scene.json");
+    for (const ivec2 px : {ivec2(48, 10), ivec2(20, 70), ivec2(76, 70), ivec2(48, 50)}) {
+        const dvec3 reference = sim.pose.pixelCentre(px.x, px.y);
+        scene.landmarks.push_back({"oblique", 0.0, reference, transformPoint(glm::inverse(wrong), reference), true});
+    }
+    io::writeScene(scene, dir / "targets.json");
+    const std::string command = "register " + quoted((dir / "targets.json").string()) + " --moving oblique --phases 0 --init " +
+                                quoted((dir / "wrong.tfm").string()) + " --out " + quoted((dir / "T.tfm").string()) + " --json --quiet";
+    const auto jsonOf = [](const std::string& output) {
+        return nlohmann::json::parse(output.substr(output.find('{'), output.rfind('}') - output.find('{') + 1));
+    };
+    const auto refused = test::runPhasecast(command);
+    ASSERT_EQ(refused.exitCode, 6) << refused.output;
+    EXPECT_NE(refused.output.find("--accept-poor"), std::string::npos) << refused.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "T.tfm"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "T.scene.json"));
+    const nlohmann::json j = jsonOf(refused.output);
+    EXPECT_TRUE(j["refused"].get<bool>());
+    const auto& verdict = j["phases"][0]["verdict"];
+    EXPECT_TRUE(verdict["poor"].get<bool>());
+    EXPECT_TRUE(verdict["landmarksWorse"].get<bool>());
+    EXPECT_FALSE(verdict["applied"].get<bool>());
+    EXPECT_NEAR(verdict["treBeforeMm"].get<double>(), 0.0, 1e-6);
+    EXPECT_GT(verdict["treAfterMm"].get<double>(), 4.0);
+
+    const auto accepted = test::runPhasecast(command + " --accept-poor");
+    ASSERT_EQ(accepted.exitCode, 0) << accepted.output;
+    EXPECT_TRUE(std::filesystem::exists(dir / "T.tfm"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "T.scene.json"));
+    const nlohmann::json k = jsonOf(accepted.output);
+    EXPECT_FALSE(k["refused"].get<bool>());
+    EXPECT_TRUE(k["phases"][0]["verdict"]["poor"].get<bool>());
+    EXPECT_TRUE(k["phases"][0]["verdict"]["applied"].get<bool>());
+}
+
 // Outputs go through the output module's checks before the registration starts: a file that
 // exists (without --overwrite) or a missing folder is exit 5, "output not written", as for every
 // other command (README, exit codes), and nothing is written.

@@ -104,3 +104,71 @@ TEST(RegistrationSamples, CoarseGridIsBlockMeansAtBlockCentresWithEdgeBlocksMask
     EXPECT_EQ(g.mask[2 * 4 + 3], 0);
     EXPECT_EQ(g.mask[2 * 4 + 2], 1);
 }
+
+TEST(GridFilters, BoxErosionShrinksACubeAndDilationRestoresIt) {
+    const ivec3 dims(16, 16, 16);
+    std::vector<std::uint8_t> cube(16 * 16 * 16, 0);
+    for (int z = 3; z < 13; ++z)
+        for (int y = 3; y < 13; ++y)
+            for (int x = 3; x < 13; ++x) cube[(z * 16 + y) * 16 + x] = 1;
+    const auto eroded = fusion::erodeMask(cube, dims, ivec3(2));
+    const auto restored = fusion::dilateMask(eroded, dims, ivec3(2));
+    for (int z = 0; z < 16; ++z)
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 16; ++x) {
+                const std::size_t i = (z * 16 + y) * 16 + x;
+                const bool inner = x >= 5 && x < 11 && y >= 5 && y < 11 && z >= 5 && z < 11;
+                ASSERT_EQ(eroded[i], inner ? 1 : 0) << x << " " << y << " " << z;
+                ASSERT_EQ(restored[i], cube[i]) << x << " " << y << " " << z;
+            }
+    // The grid's faces are outside: a full grid loses its border.
+    const auto full = fusion::erodeMask(std::vector<std::uint8_t>(16 * 16 * 16, 1), dims, ivec3(1, 1, 0));
+    EXPECT_EQ(full[(8 * 16 + 8) * 16 + 0], 0);
+    EXPECT_EQ(full[(0 * 16 + 8) * 16 + 8], 1) << "no erosion along z with radius 0";
+}
+
+TEST(GridFilters, MaskedSmoothingKeepsAConstantInsideAndIgnoresTheOutside) {
+    const ivec3 dims(12, 10, 1);
+    std::vector<float> v(120, 0.0f);
+    std::vector<std::uint8_t> mask(120, 0);
+    for (int y = 2; y < 8; ++y)
+        for (int x = 2; x < 9; ++x) v[y * 12 + x] = 5.0f, mask[y * 12 + x] = 1;
+    fusion::gaussianSmooth(v, dims, dvec3(1.5, 1.5, 0.0), mask);
+    for (std::size_t i = 0; i < 120; ++i)
+        if (mask[i]) EXPECT_NEAR(v[i], 5.0f, 1e-5) << i;  // the black outside did not bleed in
+    // Unmasked: a linear ramp stays linear away from the clamped faces.
+    std::vector<float> ramp(120);
+    for (int y = 0; y < 10; ++y)
+        for (int x = 0; x < 12; ++x) ramp[y * 12 + x] = float(2 * x + 3 * y);
+    fusion::gaussianSmooth(ramp, dims, dvec3(0.8, 0.8, 0.0));
+    EXPECT_NEAR(ramp[5 * 12 + 6], 2 * 6 + 3 * 5, 1e-4);
+}
+
+TEST(RegistrationSamples, GaussianLevelsSampleTheSmoothedFrameAtTheirPointsAndErodeTheSupport) {
+    // A linear field in pixels (Gaussian smoothing keeps it away from the faces): each coarse
+    // sample equals the field at its own point, the pixel x * f + f / 2.
+    fusion::VolumeSequence us = plane({24, 20}, 0.5);
+    us.scalarType = fusion::ScalarType::Float32;
+    auto data = std::make_shared<std::vector<std::byte>>(24 * 20 * 4);
+    for (int y = 0; y < 20; ++y)
+        for (int x = 0; x < 24; ++x) {
+            const float f = float(x + 2 * y);
+            std::memcpy(data->data() + (y * 24 + x) * 4, &f, 4);
+        }
+    us.frames = {data};
+    fusion::PyramidOptions pyramid;
+    pyramid.gaussian = true;
+    pyramid.supportErosionMm = 1.0;  // two pixels of 0.5 mm
+    const fusion::MovingGrid g = fusion::movingGrid(us, 0, us.geometry.worldFromIndex(), {}, 4, pyramid);
+    ASSERT_EQ(g.dims, ivec3(6, 5, 1));
+    EXPECT_DOUBLE_EQ(g.spacingMm, 2.0);
+    EXPECT_DOUBLE_EQ(g.smoothingMm, 1.0);
+    // Sample (2, 2) sits on pixel (10, 10), far from the faces.
+    EXPECT_EQ(g.points[2 * 6 + 2], dvec3(5.0, 5.0, 0.0));
+    EXPECT_NEAR(g.values[2 * 6 + 2], 10 + 2 * 10, 1e-3);
+    // Sample (0, 0) sits on pixel (2, 2): exactly on the eroded border, still in; a 3-pixel
+    // erosion takes it out.
+    EXPECT_EQ(g.mask[0], 1);
+    pyramid.supportErosionMm = 1.5;
+    EXPECT_EQ(fusion::movingGrid(us, 0, us.geometry.worldFromIndex(), {}, 4, pyramid).mask[0], 0);
+}
