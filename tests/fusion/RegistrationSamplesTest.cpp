@@ -3,6 +3,7 @@
 // outside the MR; the gradient magnitude of a linear field is its slope; the moving grid's
 // coarse samples are block means at the blocks' centres, and blocks touching the sector's edge
 // are masked out.
+#include "fusion/registration/GridFilters.h"
 #include "fusion/registration/RegistrationSamples.h"
 
 #include <gtest/gtest.h>
@@ -135,7 +136,9 @@ TEST(GridFilters, MaskedSmoothingKeepsAConstantInsideAndIgnoresTheOutside) {
         for (int x = 2; x < 9; ++x) v[y * 12 + x] = 5.0f, mask[y * 12 + x] = 1;
     fusion::gaussianSmooth(v, dims, dvec3(1.5, 1.5, 0.0), mask);
     for (std::size_t i = 0; i < 120; ++i)
-        if (mask[i]) EXPECT_NEAR(v[i], 5.0f, 1e-5) << i;  // the black outside did not bleed in
+        if (mask[i]) {
+            EXPECT_NEAR(v[i], 5.0f, 1e-5) << i;  // the black outside did not bleed in
+        }
     // Unmasked: a linear ramp stays linear away from the clamped faces.
     std::vector<float> ramp(120);
     for (int y = 0; y < 10; ++y)
