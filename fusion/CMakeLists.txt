@@ -32,6 +32,7 @@ add_library(phasecast_fusion STATIC
   Workspace.cpp
   registration/SimilarityMetrics.cpp
   registration/MindSsc.cpp
+  registration/MindField.cpp
   registration/GridFilters.cpp
   registration/RegistrationVerdict.cpp
   registration/RegistrationSamples.cpp

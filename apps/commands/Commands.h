@@ -126,7 +126,7 @@ struct RegisterArgs {
     std::string phases = "all";  // keys of the moving layer: all, 3, 0-9, 0,5,10-12
     std::filesystem::path init;  // ITK transform (MR fixed) to start from; else the scene's pose
     bool fromLandmarks = false;  // start from the rigid fit of the scene's landmark pairs of --moving
-    std::string metric = "nmi";
+    std::string metric = "mind";  // measured best on the real MR-US pair (docs/PERFORMANCE.md)
     bool similarity = false;
     std::filesystem::path out;       // T.tfm (one key) or T_k.tfm per key plus T.phases.json
     std::filesystem::path sceneOut;  // default: beside --out, <stem>.scene.json
@@ -157,7 +157,7 @@ struct RegisterBenchArgs {
     std::filesystem::path resect;
     int starts = 50;               // seeded 3D starts
     int planes = 20;               // resliced 2D planes
-    double planeSizeMm = 40.0, planePixelMm = 0.5;
+    double planeSizeMm = 60.0, planePixelMm = 0.5;
     double coarseStarts = -1.0;    // the multi-start offset in mm and degrees (-1: the default)
 };
 int runRegisterBench(const RegisterBenchArgs& args);

@@ -1,11 +1,14 @@
 #include "fusion/registration/IntensityRegistration.h"
 
+#include "fusion/registration/MindField.h"
+
 #include <nlopt.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <memory>
 #include <stdexcept>
 
 namespace phasecast::fusion {
@@ -76,8 +79,21 @@ double overlapFraction(const MetricSamples& s) {
     return sector ? double(both) / double(sector) : 0.0;
 }
 
+// The ultrasound's MIND descriptors of a grid (over its mask), computed once per level.
+struct UsDescriptors {
+    std::vector<float> values;
+    int channels = 0;
+};
+
+UsDescriptors usDescriptorsOf(const MovingGrid& grid, RegistrationMetric metric) {
+    UsDescriptors d;
+    if (metric == RegistrationMetric::Mind) d.values = mindSscDescriptors(grid.values, grid.mask, grid.dims, {}, &d.channels);
+    return d;
+}
+
 double metricOf(const MetricSamples& s, double gridSpacingMm, const IntensityRegistrationOptions& o,
-                std::pair<double, double> mrRange, std::pair<double, double> usRange, double minimumOverlap) {
+                std::pair<double, double> mrRange, std::pair<double, double> usRange, double minimumOverlap,
+                const UsDescriptors* us = nullptr) {
     if (overlapFraction(s) < minimumOverlap) return 0.0;
     switch (o.metric) {
     case RegistrationMetric::Nmi: {
@@ -93,7 +109,7 @@ double metricOf(const MetricSamples& s, double gridSpacingMm, const IntensityReg
         l.patchRadius = std::max(1, int(std::lround(0.5 * o.lc2PatchMm / gridSpacingMm)));
         return linearCorrelationOfLinearCombination(s, l);
     }
-    case RegistrationMetric::Mind: return mindSscSimilarity(s, {});
+    case RegistrationMetric::Mind: return us && us->channels > 0 ? mindSscSimilarity(s, us->values, us->channels) : mindSscSimilarity(s, {});
     }
     return 0.0;
 }
@@ -121,6 +137,8 @@ struct Level {
     double minimumOverlap;
     const dvec3& centre;
     const dmat4& start;
+    UsDescriptors us;
+    std::unique_ptr<MindField> field;  // MIND on a volume: the MR's descriptors, once per level
     MetricSamples samples;
     int evaluations = 0;
 };
@@ -128,8 +146,13 @@ struct Level {
 double objective(const std::vector<double>& p, std::vector<double>&, void* data) {
     auto& c = *static_cast<Level*>(data);
     ++c.evaluations;
+    if (c.field) {
+        double overlap = 0.0;
+        const double v = c.field->similarity(c.grid, c.us.values, c.us.channels, poseFromParameters(p, c.centre, c.start), &overlap);
+        return overlap < c.minimumOverlap ? 0.0 : v;
+    }
     c.fixed.resample(c.grid, poseFromParameters(p, c.centre, c.start), c.samples);
-    return metricOf(c.samples, c.grid.spacingMm, c.o, c.fixed.valueRange(), c.usRange, c.minimumOverlap);
+    return metricOf(c.samples, c.grid.spacingMm, c.o, c.fixed.valueRange(), c.usRange, c.minimumOverlap, &c.us);
 }
 
 // BOBYQA from x (in place) within the bounds; returns the best metric found.
@@ -233,7 +256,13 @@ IntensityRegistrationResult registerFrame(const FixedVolume& fixed, const Moving
     if (!(overlapStart > 0.0)) throw std::invalid_argument("registration: at its start pose the moving frame lies outside the reference MR");
     for (std::size_t l = 0; l < o.levels.size(); ++l) {
         const MovingGrid grid = l + 1 == o.levels.size() ? finest : gridAt(o.levels[l]);
-        Level level{fixed, grid, o, usRangeOf(grid), o.minimumOverlap * overlapAt(fixed, grid, start), centre, start, {}};
+        Level level{fixed, grid, o, usRangeOf(grid), o.minimumOverlap * overlapAt(fixed, grid, start), centre, start,
+                    usDescriptorsOf(grid, o.metric), nullptr, {}};
+        // The lattice covers the level's search: the coarse starts and the bounds at the
+        // coarsest level, the refinement's few millimetres after it.
+        if (o.metric == RegistrationMetric::Mind && grid.dims.z > 1)
+            level.field = std::make_unique<MindField>(fixed, grid, poseFromParameters(x, centre, start),
+                                                      l == 0 ? o.searchMm : 0.5 * o.searchMm);
         if (l == 0) {
             // The capture range: the best of several starts at the coarsest level.
             double best = -INFINITY;

@@ -108,24 +108,47 @@ std::vector<float> mindSscDescriptors(const std::vector<double>& values, const s
     return out;
 }
 
-double mindSscSimilarity(const MetricSamples& s, const MindOptions& options) {
-    s.validate(false);
-    const std::size_t n = s.size();
-    std::vector<std::uint8_t> valid(n);
-    std::size_t counted = 0;
-    for (std::size_t i = 0; i < n; ++i) counted += valid[i] = s.counts(i) ? 1 : 0;
-    if (counted == 0) return 0.0;
-    int channels = 0;
-    const std::vector<float> us = mindSscDescriptors(s.us, valid, s.dims, options, &channels);
-    const std::vector<float> mr = mindSscDescriptors(s.mr, valid, s.dims, options, &channels);
+namespace {
+
+double meanDescriptorAgreement(const std::vector<float>& us, const std::vector<float>& mr, const std::vector<std::uint8_t>& valid,
+                               int channels) {
     double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
+    std::size_t counted = 0;
+    for (std::size_t i = 0; i < valid.size(); ++i) {
         if (!valid[i]) continue;
         double d = 0.0;
         for (int k = 0; k < channels; ++k) d += std::abs(double(us[i * channels + k]) - mr[i * channels + k]);
         sum += d / channels;
+        ++counted;
     }
-    return 1.0 - sum / double(counted);
+    return counted ? 1.0 - sum / double(counted) : 0.0;
+}
+
+std::vector<std::uint8_t> countedSamples(const MetricSamples& s) {
+    std::vector<std::uint8_t> valid(s.size());
+    for (std::size_t i = 0; i < valid.size(); ++i) valid[i] = s.counts(i) ? 1 : 0;
+    return valid;
+}
+
+}  // namespace
+
+double mindSscSimilarity(const MetricSamples& s, const MindOptions& options) {
+    s.validate(false);
+    const std::vector<std::uint8_t> valid = countedSamples(s);
+    int channels = 0;
+    const std::vector<float> us = mindSscDescriptors(s.us, valid, s.dims, options, &channels);
+    const std::vector<float> mr = mindSscDescriptors(s.mr, valid, s.dims, options, &channels);
+    return meanDescriptorAgreement(us, mr, valid, channels);
+}
+
+double mindSscSimilarity(const MetricSamples& s, const std::vector<float>& usDescriptors, int channels, const MindOptions& options) {
+    s.validate(false);
+    if (usDescriptors.size() != s.size() * std::size_t(channels)) throw std::invalid_argument("mind: descriptors do not match the samples");
+    const std::vector<std::uint8_t> valid = countedSamples(s);
+    int mrChannels = 0;
+    const std::vector<float> mr = mindSscDescriptors(s.mr, valid, s.dims, options, &mrChannels);
+    if (mrChannels != channels) throw std::invalid_argument("mind: descriptors of another neighbourhood");
+    return meanDescriptorAgreement(usDescriptors, mr, valid, channels);
 }
 
 }  // namespace phasecast::fusion

@@ -45,6 +45,7 @@ MovingGrid gaussianLevel(const VolumeSequence& images, std::size_t frame, const 
     const auto step = [&](int axis) { return glm::length(dvec3(modalityFromIndex[axis])) * f[axis]; };
     out.spacingMm = std::min({step(0), step(1), g.dims.z > 1 ? step(2) : INFINITY});
     out.smoothingMm = factor > 1 ? 0.5 * out.spacingMm : 0.0;
+    out.modalityFromGrid = modalityFromIndex * glm::translate(dmat4(1.0), dvec3(f / 2)) * glm::scale(dmat4(1.0), dvec3(f));
     for (int z = 0; z < out.dims.z; ++z)
         for (int y = 0; y < out.dims.y; ++y)
             for (int x = 0; x < out.dims.x; ++x) {
@@ -80,6 +81,7 @@ MovingGrid movingGrid(const VolumeSequence& images, std::size_t frame, const dma
     // From the placement, not the geometry: a tracked frame's calibration carries its scale.
     const auto step = [&](int axis) { return glm::length(dvec3(modalityFromIndex[axis])) * f[axis]; };
     out.spacingMm = std::min({step(0), step(1), g.dims.z > 1 ? step(2) : INFINITY});
+    out.modalityFromGrid = modalityFromIndex * glm::translate(dmat4(1.0), 0.5 * dvec3(f - 1)) * glm::scale(dmat4(1.0), dvec3(f));
     for (int z = 0; z < out.dims.z; ++z)
         for (int y = 0; y < out.dims.y; ++y)
             for (int x = 0; x < out.dims.x; ++x) {

@@ -23,6 +23,7 @@ struct MovingGrid {
     std::vector<std::uint8_t> mask;  // 1 where the whole block lies in the scan sector
     double spacingMm = 1.0;          // the finest grid spacing after coarsening, in the modality world
     double smoothingMm = 0.0;        // the Gaussian sigma the level was smoothed with (0: none)
+    dmat4 modalityFromGrid{1.0};     // sample (x, y, z) of this grid -> modality world (= points)
 };
 
 struct PyramidOptions {

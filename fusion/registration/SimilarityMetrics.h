@@ -82,6 +82,9 @@ struct MindOptions {
 // 0 when no sample counts. Invariant to any locally monotonic or inverting contrast change, and
 // to the contrast's scale.
 double mindSscSimilarity(const MetricSamples& s, const MindOptions& options = {});
+// The same with the ultrasound's descriptors computed once (mindSscDescriptors of s.us over the
+// sector mask alone): the registration's moving samples do not change with the pose.
+double mindSscSimilarity(const MetricSamples& s, const std::vector<float>& usDescriptors, int channels, const MindOptions& options = {});
 
 // The descriptors themselves (channels per sample, channel fastest), of values on the grid
 // `dims`; samples with mask 0 are treated as 0. Exposed for tests.

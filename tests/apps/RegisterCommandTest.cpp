@@ -44,7 +44,7 @@ TEST(RegisterCommand, RecoversASimulatedObliquePlanePerPhaseAndWritesTransformsA
     const auto scene = dir / "sim" / "scene.json";
     const auto r = test::runPhasecast("register " + quoted(scene.string()) + " --moving oblique --phases 0,9 --init " +
                                       quoted((dir / "init.tfm").string()) + " --out " + quoted((dir / "T.tfm").string()) +
-                                      " --json --quiet");
+                                      " --metric nmi --json --quiet");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const nlohmann::json j = nlohmann::json::parse(r.output);
     ASSERT_EQ(j["phases"].size(), 2u);
@@ -120,7 +120,7 @@ TEST(RegisterCommand, StartsFromTheScenesLandmarkPairs) {
     io::writeScene(scene, dir / "with-landmarks.json");
     const auto r = test::runPhasecast("register " + quoted((dir / "with-landmarks.json").string()) +
                                       " --moving oblique --phases 0 --from-landmarks --out " + quoted((dir / "T.tfm").string()) +
-                                      " --json --quiet");
+                                      " --metric nmi --json --quiet");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const nlohmann::json j = nlohmann::json::parse(r.output);
     EXPECT_NEAR(j["phases"][0]["rotationDegrees"].get<double>(), 5.0, 1.0) << "it started from the landmark fit";
@@ -167,7 +167,7 @@ TEST(RegisterCommand, APoorResultIsRefusedWithExitSixAndNothingWrittenUnlessAcce
     }
     io::writeScene(scene, dir / "targets.json");
     const std::string command = "register " + quoted((dir / "targets.json").string()) + " --moving oblique --phases 0 --init " +
-                                quoted((dir / "wrong.tfm").string()) + " --out " + quoted((dir / "T.tfm").string()) + " --json --quiet";
+                                quoted((dir / "wrong.tfm").string()) + " --out " + quoted((dir / "T.tfm").string()) + " --metric nmi --json --quiet";
     const auto jsonOf = [](const std::string& output) {
         return nlohmann::json::parse(output.substr(output.find('{'), output.rfind('}') - output.find('{') + 1));
     };

@@ -24,7 +24,7 @@ TEST(RealPairRegistration, Case24ReturnsToItsTrackedPoseFrom6mmAnd6Degrees) {
     const auto dir = test::dataDir() / "mr-us-brain-resect";
     const fusion::VolumeSequence mr = io::readVolumeSequence(dir / "Case24-T1.nii.gz");
     const fusion::VolumeSequence us = io::readVolumeSequence(dir / "Case24-US.nii.gz");
-    const fusion::IntensityRegistrationOptions o = fusion::realUltrasoundOptions(fusion::RegistrationMetric::Lc2, 0.5, true);
+    const fusion::IntensityRegistrationOptions o = fusion::realUltrasoundOptions(fusion::RegistrationMetric::Mind, 0.5, true);
     const fusion::FixedVolume fixed(mr, 0, fusion::metricNeedsGradient(o.metric));
     const fusion::MovingFrame volume = fusion::ultrasoundVolumeFrame(us);
     const std::vector<dvec3> support = fusion::supportPoints(volume, 2);
