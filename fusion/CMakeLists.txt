@@ -33,12 +33,17 @@ add_library(phasecast_fusion STATIC
   VolumeSequence.cpp
   Workspace.cpp
   registration/SimilarityMetrics.cpp
+  registration/MindSsc.cpp
+  registration/MindField.cpp
+  registration/GridFilters.cpp
+  registration/RegistrationVerdict.cpp
   registration/RegistrationSamples.cpp
   registration/IntensityRegistration.cpp
   registration/PhaseRegistration.cpp
   registration/SimulatedTrials.cpp
   ecg/LiveBeats.cpp
   ecg/QrsDetector.cpp
+  registration/RealPairTrials.cpp
 )
 target_include_directories(phasecast_fusion PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
