@@ -10,7 +10,9 @@
 
 namespace phasecast::app {
 
-// Throws io::InputError for a bad file (exit 3).
+// Throws io::InputError for a bad file (exit 3). An ultrasound image file (a colour or DICOM
+// ultrasound cine, a PLUS sequence) becomes a plane-only scene (planeOnlyScene), any other
+// file the scene of one volume (sceneOfSequence).
 fusion::Scene loadScene(const std::filesystem::path& fileOrScene, const io::Progress& progress = {});
 // Prints io::pixelScaleWarnings on stderr, once per plane without a scale: after the scene is
 // read (and its progress line finished), so that a plane the scene gives a scale says nothing.
@@ -19,6 +21,12 @@ void warnPlanesWithoutScale(const fusion::Scene& scene);
 // The scene of one volume file's sequence (what loadScene makes of a file that is not a scene):
 // the sequence needs only frame 0 (the transfer function is fitted to it).
 fusion::Scene sceneOfSequence(std::shared_ptr<const fusion::VolumeSequence> sequence, const std::filesystem::path& file);
+
+// The scene of one plane: a 2D cine at its scale (the assumed cardiac depth without one) with its
+// fan detected, or a PLUS sequence (read from `file`; `images` unused) with its poses where
+// the file chains Image to Reference, paused on its first frame: a sweep is not a heart cycle.
+fusion::Scene planeOnlyScene(const std::filesystem::path& file, std::shared_ptr<const fusion::VolumeSequence> images,
+                             const io::Progress& progress = {});
 
 // The built-in demo: the beating-heart phantom MR with simulated 2D ultrasound planes and a 3D
 // ultrasound sequence registered per phase (io::writePhantomScene), made once into the user's

@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
 
     app::ExportArgs exportArgs;
     auto* exportCmd = cli.add_subcommand("export", "write a scene as Slicer/PLUS files (.seq.nrrd, .igs.mha, .tfm) and a scene that reads them");
-    exportCmd->add_option("scene", exportArgs.scene, "scene file")->required();
+    exportCmd->add_option("scene", exportArgs.scene, "scene file, or an image file (opened as render opens it)")->required();
     exportCmd->add_option("--out", exportArgs.outDir, "output folder")->required();
     exportCmd->add_flag("--overwrite", exportArgs.overwrite, "replace existing files");
     addMemoryBudget(exportCmd);
@@ -103,11 +103,12 @@ int main(int argc, char** argv) {
 
     app::LandmarkArgs landmarks;
     auto* landmarkCmd = cli.add_subcommand("landmarks", "rigid/similarity registration from MR-US landmark pairs");
-    landmarkCmd->add_option("pairs", landmarks.pairs, "text file: mrX mrY mrZ usX usY usZ [fit|test] per line, or the MR's Slicer .mrk.json")->required();
+    landmarkCmd->add_option("pairs", landmarks.pairs, "text file: mrX mrY mrZ usX usY usZ [fit|test] per line, an MNI .tag file (Volumes = 2: MR then US, RAS), or the MR's Slicer .mrk.json")->required();
     landmarkCmd->add_option("--out", landmarks.out, "write the transform as an ITK .tfm file (for 3D Slicer)");
     landmarkCmd->add_flag("--similarity", landmarks.similarity, "also fit one isotropic scale");
     landmarkCmd->add_option("--moving-markups", landmarks.movingMarkups, "with a Slicer .mrk.json for the MR: the ultrasound's .mrk.json (pairs by label)");
     landmarkCmd->add_option("--export-markups", landmarks.exportMarkups, "write the fitted pairs as STEM-mr.mrk.json and STEM-us.mrk.json (Slicer, LPS)");
+    landmarkCmd->add_option("--export-tag", landmarks.exportTag, "write the pairs as an MNI .tag file (IBIS, MINC, CustusX; RAS)");
     landmarkCmd->add_flag("--overwrite", landmarks.overwrite, "replace an existing --out file");
 
     app::RegisterArgs reg;

@@ -16,6 +16,7 @@ add_library(phasecast_fusion STATIC
   PhaseMapping.cpp
   PoseDrag.cpp
   PlaneTexels.cpp
+  PlanePlacement.cpp
   Phantom.cpp
   RayPick.cpp
   PhantomUltrasound.cpp

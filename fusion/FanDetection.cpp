@@ -36,15 +36,15 @@ Mask morph(const Mask& in, int w, int h, int r, bool dilate) {
     return out;
 }
 
-// The largest 4-connected component.
-Mask largestComponent(const Mask& m, int w, int h) {
+// The 4-connected components of at least `minShare` of the largest one's size: the scan's parts
+// (the near field at the apex can be cut off from the rest by a dark band) without stray specks.
+Mask keepLargeComponents(const Mask& m, int w, int h, double minShare) {
     std::vector<int> label(m.size(), 0);
-    std::vector<std::size_t> stack;
-    int best = 0, next = 0;
-    std::size_t bestSize = 0;
+    std::vector<std::size_t> sizes(1, 0), stack;
     for (std::size_t s = 0; s < m.size(); ++s) {
         if (!m[s] || label[s]) continue;
-        label[s] = ++next;
+        const int next = int(sizes.size());
+        label[s] = next;
         stack.assign(1, s);
         std::size_t size = 0;
         while (!stack.empty()) {
@@ -59,29 +59,63 @@ Mask largestComponent(const Mask& m, int w, int h) {
             };
             visit(x - 1, y), visit(x + 1, y), visit(x, y - 1), visit(x, y + 1);
         }
-        if (size > bestSize) bestSize = size, best = next;
+        sizes.push_back(size);
     }
+    const std::size_t largest = *std::max_element(sizes.begin(), sizes.end());
     Mask out(m.size(), 0);
-    for (std::size_t i = 0; i < m.size(); ++i) out[i] = best && label[i] == best;
+    for (std::size_t i = 0; i < m.size(); ++i) out[i] = label[i] && double(sizes[label[i]]) >= minShare * double(largest);
     return out;
 }
 
-// Least-squares x = a + b y through (y, x) pairs, refitted once without the worst fifth.
-dvec2 fitSide(std::vector<dvec2> yx) {
-    dvec2 line(0.0);
-    for (int pass = 0; pass < 2; ++pass) {
-        double n = 0, sy = 0, sx = 0, syy = 0, syx = 0;
-        for (const dvec2& p : yx) n += 1, sy += p.x, sx += p.y, syy += p.x * p.x, syx += p.x * p.y;
-        const double det = n * syy - sy * sy;
-        if (!(n >= 2) || det == 0.0) return line;
-        line.y = (n * syx - sy * sx) / det;
-        line.x = (sx - line.y * sy) / n;
-        std::sort(yx.begin(), yx.end(), [&](const dvec2& p, const dvec2& q) {
-            return std::abs(p.y - line.x - line.y * p.x) < std::abs(q.y - line.x - line.y * q.x);
-        });
-        yx.resize(yx.size() - yx.size() / 5);
+// The sector of the scan seen from one apex: the edges and radii that hold all but a `trim`
+// share of the points at each extreme (mm from the apex; angles from the image's downward axis).
+struct SectorFit {
+    double area = INFINITY;  // mm^2 of the annular sector
+    double left = 0, right = 0, nearMm = 0, farMm = 0;  // radians, mm
+};
+
+SectorFit sectorFrom(const dvec2& apexMm, const std::vector<dvec2>& pointsMm, double trim, std::vector<double>& angles,
+                     std::vector<double>& radii) {
+    angles.clear(), radii.clear();
+    for (const dvec2& p : pointsMm) {
+        const dvec2 d = p - apexMm;
+        angles.push_back(std::atan2(d.x, d.y)), radii.push_back(glm::length(d));
     }
-    return line;
+    const std::size_t n = angles.size(), k = std::min(n - 1, std::size_t(trim * double(n)));
+    const auto at = [](std::vector<double>& v, std::size_t i) {
+        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(i), v.end());
+        return v[i];
+    };
+    SectorFit f;
+    f.left = at(angles, k), f.right = at(angles, n - 1 - k);
+    f.nearMm = at(radii, k), f.farMm = at(radii, n - 1 - k);
+    // A fan opens at most 180 degrees, its apex outside the scan.
+    if (f.right - f.left < glm::pi<double>()) f.area = 0.5 * (f.right - f.left) * (f.farMm * f.farMm - f.nearMm * f.nearMm);
+    return f;
+}
+
+// The apex (pixels) whose sector holding the points is smallest: a fan is the least sector that
+// holds its scan, and any apex off the true one needs a wider or deeper sector to hold the
+// near field's tip and the far arc's corners. A grid over the region's width and up to its height
+// above it, refined by halving the step.
+dvec2 smallestSectorApex(const PixelBox& b, const dvec2& spacing, const std::vector<dvec2>& pointsMm, double trim) {
+    std::vector<double> angles, radii;
+    const int width = b.x1 - b.x0 + 1, height = b.y1 - b.y0 + 1;
+    int step = std::max(2, std::max(width, height) / 48);
+    dvec2 best(0.5 * (b.x0 + b.x1), b.y0 - 1.0);
+    double bestArea = INFINITY;
+    const auto tryApex = [&](const dvec2& a) {
+        const double area = sectorFrom(a * spacing, pointsMm, trim, angles, radii).area;
+        if (area < bestArea) bestArea = area, best = a;
+    };
+    for (int y = b.y0 - height; y <= b.y0; y += step)
+        for (int x = b.x0; x <= b.x1; x += step) tryApex(dvec2(x, y));
+    for (step /= 2; step >= 1; step /= 2) {
+        const dvec2 centre = best;
+        for (int dy = -2; dy <= 2; ++dy)
+            for (int dx = -2; dx <= 2; ++dx) tryApex(centre + dvec2(dx, dy) * double(step));
+    }
+    return best;
 }
 
 }  // namespace
@@ -107,63 +141,47 @@ std::optional<FanDetection> detectFan(const VolumeSequence& images, const FanDet
             const std::size_t i = std::size_t(y) * w + x;
             varies[i] = hi[i] - lo[i] > threshold;
         }
-    // Close the dark blood pool and unchanging specks inside the fan (gaps up to 8 pixels: a
-    // trace or label nearer than that to the fan joins it), then open away thin lines.
-    Mask m = morph(morph(varies, w, h, 4, true), w, h, 4, false);
-    m = morph(morph(m, w, h, o.openingRadius, false), w, h, o.openingRadius, true);
-    m = largestComponent(m, w, h);
+    // Open away thin lines (an ECG trace, a moving caret), then drop specks. What is left is the
+    // scan: grey B-mode tissue and the colour-Doppler box inside it alike, whose edges need not
+    // reach the fan's (blood and the near field are dark and still), so the fan is not this
+    // region's outline but the smallest sector that holds it.
+    Mask m = morph(morph(varies, w, h, o.openingRadius, false), w, h, o.openingRadius, true);
+    m = keepLargeComponents(m, w, h, 0.01);
 
     FanDetection out;
     out.bounds = {w, h, -1, -1};
-    std::vector<int> left(h, -1), right(h, -1);
+    std::size_t count = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
             if (m[std::size_t(y) * w + x]) {
-                if (left[y] < 0) left[y] = x;
-                right[y] = x;
+                ++count;
                 out.bounds.x0 = std::min(out.bounds.x0, x), out.bounds.x1 = std::max(out.bounds.x1, x);
                 out.bounds.y0 = std::min(out.bounds.y0, y), out.bounds.y1 = std::max(out.bounds.y1, y);
             }
     if (out.bounds.x1 < out.bounds.x0 || out.bounds.y1 - out.bounds.y0 < 10) return std::nullopt;
-    // The straight sides run from near the apex to where the far arc begins; the upper part of
-    // the region's height is safely within them.
-    const int height = out.bounds.y1 - out.bounds.y0;
-    std::vector<dvec2> leftPoints, rightPoints;
-    for (int y = out.bounds.y0 + height / 10; y <= out.bounds.y0 + height / 2; ++y)
-        if (left[y] >= 0) leftPoints.push_back({double(y), double(left[y])}), rightPoints.push_back({double(y), double(right[y])});
-    const dvec2 l = fitSide(leftPoints), r = fitSide(rightPoints);
-    // Sides x = a + b y cross at the apex; b is the tangent of each side's angle from vertical.
-    if (!(r.y - l.y > 1e-3)) return std::nullopt;
-    const double apexY = (l.x - r.x) / (r.y - l.y);
-    const dvec2 apex(l.x + l.y * apexY, apexY);
-    const double angleLeft = std::atan(l.y), angleRight = std::atan(r.y);
-    out.tiltDegrees = glm::degrees(0.5 * (angleLeft + angleRight));
+    // At most about 6000 points for the apex search (every k-th pixel of the region), all of them
+    // (up to 60000) for the final sector.
+    const dvec2 spacing(images.geometry.spacing);
+    const auto pointsEvery = [&](std::size_t k) {
+        std::vector<dvec2> points;
+        std::size_t seen = 0;
+        for (int y = out.bounds.y0; y <= out.bounds.y1; ++y)
+            for (int x = out.bounds.x0; x <= out.bounds.x1; ++x)
+                if (m[std::size_t(y) * w + x] && seen++ % k == 0) points.push_back(dvec2(x, y) * spacing);
+        return points;
+    };
+    // A few hundredths of a percent of the points may lie outside: stray pixels that survive the opening.
+    const double trim = 0.0005;
+    const dvec2 apex = smallestSectorApex(out.bounds, spacing, pointsEvery(std::max<std::size_t>(1, count / 6000)), trim);
+    std::vector<double> angles, radii;
+    const SectorFit fit = sectorFrom(apex * spacing, pointsEvery(std::max<std::size_t>(1, count / 60000)), trim, angles, radii);
+    if (!std::isfinite(fit.area)) return std::nullopt;
+    out.tiltDegrees = glm::degrees(0.5 * (fit.left + fit.right));
     out.sector.enabled = true;
     out.sector.apexPixel = apex;
-    out.sector.halfAngleDegrees = glm::degrees(0.5 * (angleRight - angleLeft));
-    // Radii in mm: per degree of beam angle the nearest and farthest pixel of the region, and
-    // the median of those over the angles (robust to a stray blob touching one side).
-    const dvec2 spacing(images.geometry.spacing);
-    const int bins = std::max(1, int(2.0 * out.sector.halfAngleDegrees));
-    std::vector<double> nearest(bins, INFINITY), farthest(bins, -INFINITY);
-    for (int y = out.bounds.y0; y <= out.bounds.y1; ++y)
-        for (int x = out.bounds.x0; x <= out.bounds.x1; ++x) {
-            if (!m[std::size_t(y) * w + x]) continue;
-            const dvec2 d = dvec2(x, y) - apex;
-            const double angle = glm::degrees(std::atan2(d.x, d.y)) - out.tiltDegrees + out.sector.halfAngleDegrees;
-            const int b = int(std::floor(angle));
-            if (b < 0 || b >= bins) continue;
-            const double r = glm::length(d * spacing);
-            nearest[b] = std::min(nearest[b], r), farthest[b] = std::max(farthest[b], r);
-        }
-    const auto median = [](std::vector<double> v) {
-        v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-        if (v.empty()) return 0.0;
-        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-        return v[v.size() / 2];
-    };
-    out.sector.nearMm = median(nearest);
-    out.sector.farMm = median(farthest);
+    out.sector.halfAngleDegrees = glm::degrees(0.5 * (fit.right - fit.left));
+    out.sector.nearMm = fit.nearMm;
+    out.sector.farMm = fit.farMm;
     out.region = std::move(m);
     return out;
 }

@@ -1,8 +1,11 @@
 // Finds the scan sector (the fan) of a 2D ultrasound cine from its pixels: the region that
 // changes from frame to frame (tissue speckle and motion do; burnt-in text, rulers and logos do
-// not), opened to drop thin lines such as the ECG trace, its largest connected part, and a fan
-// fitted to it: the two straight sides as lines (their crossing is the apex), the half angle
-// between them and the near and far radii. No GL, no file format.
+// not), opened to drop thin lines such as the ECG trace, without specks, and the smallest sector
+// (apex, two edges, near and far radii) that holds it. The smallest sector, not the region's
+// outline: in a colour-Doppler echo the colour box varies most and is a small sector of its own
+// inside the grey B-mode fan, whose still parts (blood, a dark band below the near field) leave
+// the region's sides ragged; the B-mode tissue that does move reaches the fan's edges, its near
+// field the apex and its deepest echoes the far arc. No GL, no file format.
 #pragma once
 
 #include "fusion/SimulatedUltrasound.h"

@@ -62,7 +62,8 @@ void applyPlaneCalibration(fusion::PlaneLayer& layer, double endDiastolePhase) {
     if (!layer.sourceImages) throw std::invalid_argument("the plane has no images");
     const fusion::PlaneCalibration& c = layer.calibration;
     const fusion::VolumeSequence& read = *layer.sourceImages;
-    if (!c.any()) {
+    const double assumed = lacksPixelScale(layer) ? assumedMmPerPixel(read.geometry.dims.y) : 0.0;
+    if (!c.any() && assumed == 0.0) {
         layer.images = layer.sourceImages;
         layer.sourceImages.reset();
         return;
@@ -72,6 +73,7 @@ void applyPlaneCalibration(fusion::PlaneLayer& layer, double endDiastolePhase) {
         throw std::invalid_argument("a tracked plane's pixel size is in its PLUS transforms (ImageToProbe)");
     auto out = std::make_shared<fusion::VolumeSequence>(read);
     if (c.mmPerPixel > 0.0) out->geometry.spacing.x = out->geometry.spacing.y = c.mmPerPixel;
+    else if (assumed > 0.0) out->geometry.spacing.x = out->geometry.spacing.y = assumed;
     if (!c.rPeakFrames.empty()) {
         if (layer.worldFromImage.size() > 1 || layer.tracking.enabled)
             throw std::invalid_argument("R peaks are marked on cines with one pose for all frames (a tracked sequence has its "
@@ -103,7 +105,7 @@ bool lacksPixelScale(const fusion::PlaneLayer& layer) {
 
 std::string pixelScaleNote(const fusion::PlaneLayer& layer) {
     const fusion::VolumeSequence* read = imagesAsRead(layer);
-    char text[320];
+    char text[640];
     if (!read) return layer.name + ": no images";
     const int rows = read->geometry.dims.y;
     if (layer.calibration.mmPerPixel > 0.0)
@@ -117,8 +119,9 @@ std::string pixelScaleNote(const fusion::PlaneLayer& layer) {
     else
         std::snprintf(text, sizeof text,
                       "warning: %s has no pixel size (no DICOM Pixel Spacing, no ultrasound region (0018,6011) in cm, no "
-                      "PLUS calibration): shown at 1 mm per pixel until you enter mm per pixel or the image depth",
-                      layer.name.c_str());
+                      "PLUS calibration): shown at an assumed image depth of %.0f mm, a typical adult echo depth (%.4f mm per "
+                      "pixel over %d rows), until you enter mm per pixel or the image depth",
+                      layer.name.c_str(), kAssumedImageDepthMm, assumedMmPerPixel(rows), rows);
     return text;
 }
 

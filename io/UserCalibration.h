@@ -29,8 +29,18 @@ int markedBeatCount(int frameCount, const std::vector<int>& rPeakFrames);
 // not there.
 std::vector<std::size_t> markedBeatFrames(int frameCount, const std::vector<int>& rPeakFrames, int beat);
 
+// The image depth (rows x mm per pixel) a plane without any pixel size is shown at: 160 mm, a
+// typical adult transthoracic depth (parasternal views are imaged at about 12-16 cm, apical ones
+// at 14-18 cm: the ASE's guidelines for a comprehensive transthoracic examination, Mitchell et
+// al., J Am Soc Echocardiogr 2019;32:1-64). A guess that keeps the picture heart-sized, said as a
+// warning until the user enters the scale; 1 mm per pixel made a 600 x 430 echo 600 mm wide.
+inline constexpr double kAssumedImageDepthMm = 160.0;
+// Square pixels of kAssumedImageDepthMm over `rows`.
+inline double assumedMmPerPixel(int rows) { return kAssumedImageDepthMm / double(rows > 0 ? rows : 1); }
+
 // Makes layer.images from the images as read (layer.sourceImages; the first time, layer.images)
-// and layer.calibration: square pixels of calibration.mmPerPixel, and the frames of the chosen
+// and layer.calibration: square pixels of calibration.mmPerPixel (without one, for images with no
+// scale of their own and no tracking, of assumedMmPerPixel), and the frames of the chosen
 // beat with their R-peak phases. With nothing to apply the images are the ones read. The frame
 // data is shared, not copied. Throws std::invalid_argument for marks that do not fit the images
 // (a frame past the end, a beat not there, per-frame poses, a non-positive scale) and for a
@@ -41,11 +51,11 @@ void applyPlaneCalibration(fusion::PlaneLayer& layer, double endDiastolePhase = 
 const fusion::VolumeSequence* imagesAsRead(const fusion::PlaneLayer& layer);
 
 // Where the plane's pixel scale comes from, for the viewer and `info`: the user's value, the
-// PLUS calibration, the file, or a warning that there is none and 1 mm per pixel is shown.
+// PLUS calibration, the file, or a warning that there is none and the assumed depth is shown.
 std::string pixelScaleNote(const fusion::PlaneLayer& layer);
-// True when the plane is drawn at 1 mm per pixel for want of a scale.
+// True when the plane is drawn at the assumed depth for want of a scale.
 bool lacksPixelScale(const fusion::PlaneLayer& layer);
-// The warning (pixelScaleNote) of every plane drawn at 1 mm per pixel for want of a scale, in
+// The warning (pixelScaleNote) of every plane drawn at the assumed depth for want of a scale, in
 // plane order: none for a plane whose scale is known (the file's, PLUS's, the user's). The
 // readers only note where a scale came from (ReadReport::notes); the commands and the viewer
 // say this once the scene is read and its calibration applied.

@@ -101,6 +101,7 @@ struct LandmarkArgs {
     std::filesystem::path pairs;           // text pairs, or the MR's Slicer markups (.mrk.json)
     std::filesystem::path movingMarkups;   // with .mrk.json pairs: the ultrasound's, paired by label
     std::filesystem::path exportMarkups;   // STEM: write STEM-mr.mrk.json and STEM-us.mrk.json
+    std::filesystem::path exportTag;       // FILE.tag: every pair as an MNI tag file (Volumes = 2, RAS)
     std::filesystem::path out;  // ITK transform file for Slicer (optional)
     bool similarity = false;
     bool overwrite = false;

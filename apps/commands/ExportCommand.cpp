@@ -13,8 +13,9 @@
 namespace phasecast::app {
 
 int runExport(const ExportArgs& args) {
-    const fusion::Scene scene = io::readScene(args.scene);
-    warnPlanesWithoutScale(scene);  // its PLUS file would hold 1 mm pixels
+    // A scene file, or an image file made into a scene as `render` does.
+    const fusion::Scene scene = loadScene(args.scene);
+    warnPlanesWithoutScale(scene);  // its PLUS file holds the assumed cardiac depth
     const io::ExportedScene out = io::exportScene(scene, args.outDir, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     for (const auto& f : out.files) std::printf("%s\n", f.string().c_str());
     return 0;

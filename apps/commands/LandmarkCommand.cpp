@@ -7,6 +7,7 @@
 #include "io/InputError.h"
 #include "io/scene/ItkTransformFile.h"
 #include "io/scene/LandmarkFile.h"
+#include "io/scene/MniTagFile.h"
 #include "io/scene/SlicerMarkups.h"
 #include "Options.h"
 #include "io/output/InputRegistry.h"
@@ -49,12 +50,34 @@ void exportMarkups(const io::LandmarkFile& pairs, const LandmarkArgs& args) {
     std::printf("wrote %s-mr.mrk.json and %s-us.mrk.json\n", args.exportMarkups.string().c_str(), args.exportMarkups.string().c_str());
 }
 
+// Every pair, the fitted ones first, as a two-volume MNI tag file (the MR first, RAS on disk).
+// A tag file cannot mark held-out targets: read back, every pair is fitted.
+void exportTag(const io::LandmarkFile& pairs, const LandmarkArgs& args) {
+    io::MniTagPoints tag;
+    for (const fusion::LandmarkPairs* set : {&pairs.fit, &pairs.heldOut})
+        for (std::size_t i = 0; i < set->a.size(); ++i) {
+            tag.first.push_back(set->a[i]);
+            tag.second.push_back(set->b[i]);
+            tag.labels.push_back(set == &pairs.heldOut ? "held-out target" : "");
+        }
+    io::writeMniTagFile(tag, args.exportTag, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No,
+                        "phasecast landmarks: volume 1 the MR, volume 2 the ultrasound");
+    std::printf("wrote %s\n", args.exportTag.string().c_str());
+}
+
+io::LandmarkFile readPairs(const LandmarkArgs& args) {
+    if (isMarkups(args.pairs)) return readMarkupPairs(args);
+    if (io::isMniTagFile(args.pairs)) return io::mniTagPairs(io::readMniTagFile(args.pairs), args.pairs);
+    return io::readLandmarkPairs(args.pairs);
+}
+
 }  // namespace
 
 int runLandmarks(const LandmarkArgs& args) {
     io::registerInput(args.pairs);
     if (!args.out.empty()) io::checkOutputTarget(args.out, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
-    const io::LandmarkFile pairs = isMarkups(args.pairs) ? readMarkupPairs(args) : io::readLandmarkPairs(args.pairs);
+    if (!args.exportTag.empty()) io::checkOutputTarget(args.exportTag, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
+    const io::LandmarkFile pairs = readPairs(args);
     fusion::LandmarkFitResult fit;
     try {
         fit = fusion::fitLandmarks(pairs.fit, args.similarity ? fusion::LandmarkFit::Similarity : fusion::LandmarkFit::Rigid);
@@ -77,6 +100,7 @@ int runLandmarks(const LandmarkArgs& args) {
         std::printf("wrote %s\n", args.out.string().c_str());
     }
     if (!args.exportMarkups.empty()) exportMarkups(pairs, args);
+    if (!args.exportTag.empty()) exportTag(pairs, args);
     return 0;
 }
 

@@ -85,9 +85,13 @@ dmat4 landmarkStart(const fusion::Scene& scene, const RegisterArgs& args) {
 }  // namespace
 
 int runRegister(const RegisterArgs& args) {
-    fusion::Scene scene = io::readScene(args.scene);
+    // A scene file, or an image file made into a scene as `render` does (one modality alone).
+    fusion::Scene scene = loadScene(args.scene);
     warnPlanesWithoutScale(scene);
     const std::optional<fusion::MovingLayer> layer = fusion::findMovingLayer(scene, args.moving);
+    if (!layer && scene.volumes.size() + scene.planes.size() < 2)
+        throw io::InputError(args.scene, "", "register needs a scene of the reference MR and the layer to move ('" + args.moving +
+                                                 "'): this file holds one modality; write a scene file with both (docs/SCENE_FORMAT.md)");
     if (!layer) throw io::InputError(args.scene, "", "no plane or (non-reference) volume layer named '" + args.moving + "'");
     std::vector<fusion::PhaseKey> keys;
     try {

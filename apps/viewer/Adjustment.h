@@ -7,9 +7,11 @@
 #pragma once
 
 #include "fusion/FanHandles.h"
+#include "fusion/PlanePlacement.h"
 #include "fusion/Registration.h"
 #include "fusion/Views.h"
 
+#include <map>
 #include <optional>
 
 namespace phasecast::app {
@@ -41,6 +43,10 @@ struct Adjustment {
     bool handles = true;        // the move/rotate handles in slice views
     bool editFan = false;       // the fan's handles in plane views
     float mmPerPixel = 0.3f, depthMm = 150.0f;  // the calibration form
+    // The echo view each plane the viewer placed was laid out in (fusion/PlanePlacement.h), by
+    // plane index: such a plane keeps its fan's centre when its scale changes. A saved session
+    // holds the pose.
+    std::map<std::size_t, fusion::EchoView> echoViews;
 };
 
 // A left press at framebuffer pixel `pixel` (rows top-down): on a fan handle of a plane view
@@ -60,7 +66,13 @@ void moveFanHandle(ViewerState& s, std::size_t m, fusion::FanHandle handle, dvec
 // The user's calibration of plane m (a modality index): square pixels of mmPerPixel (0: the
 // file's), R peaks at frames of the images as read, the beat that plays. Each applies it at once
 // (io::applyPlaneCalibration) and reports; a value that does not fit throws io::InputError.
+// A new scale keeps the picture: the fan's radii (mm) scale with the pixels, so the fan stays on
+// the same pixels, and a plane the viewer placed (echoViews) keeps its fan's centre
+// where it was.
 void setPixelSize(ViewerState& s, std::size_t m, double mmPerPixel);
+// Lays plane m out in a standard echo view (fusion/PlanePlacement.h), centred on the cursor:
+// its pose is replaced, its registration kept (the Modalities panel, the script's `echo-view`).
+void setEchoView(ViewerState& s, std::size_t m, fusion::EchoView view);
 void markRPeak(ViewerState& s, std::size_t m, std::optional<int> frame);  // nothing: the frame shown now
 void clearRPeaks(ViewerState& s, std::size_t m);
 void chooseBeat(ViewerState& s, std::size_t m, int beat);

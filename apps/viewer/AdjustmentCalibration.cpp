@@ -8,6 +8,8 @@
 
 #include "Options.h"
 #include "fusion/FanDetection.h"
+#include "fusion/PlanePlacement.h"
+#include "io/dicom/FanSearchBox.h"
 #include "fusion/PhaseMapping.h"
 #include "io/InputError.h"
 #include "io/UserCalibration.h"
@@ -64,9 +66,35 @@ void setPixelSize(ViewerState& s, std::size_t m, double mmPerPixel) {
     fusion::PlaneLayer& p = planeOf(s, m);
     if (!(mmPerPixel >= 0.0 && mmPerPixel < 1000.0)) throw io::InputError(p.name, "mm per pixel", "expected a pixel size in (0, 1000) mm, or 0 for the file's");
     const fusion::PlaneCalibration before = p.calibration;
+    const double oldMm = p.images->geometry.spacing.y;
+    // Where the placed plane's fan centre is now, to keep it there at the new scale.
+    const fusion::Sector* fan = p.sector == fusion::SectorMode::Fan ? &p.fan : nullptr;
+    const std::size_t plane = modalityAt(s.scene, m).index;
+    const auto view = s.adjust.echoViews.find(plane);
+    const std::optional<dvec3> centre =
+        view != s.adjust.echoViews.end() && p.worldFromImage.size() == 1
+            ? std::optional<dvec3>(transformPoint(p.worldFromImage[0], fusion::placementCentre(p.images->geometry, fan)))
+            : std::nullopt;
     p.calibration.mmPerPixel = mmPerPixel;
     apply(s, p, before);
+    // The fan is kept in pixels: its radii scale with them (its apex and angles are in pixels already).
+    const double ratio = p.images->geometry.spacing.y / oldMm;
+    if (p.sector == fusion::SectorMode::Fan && ratio != 1.0) {
+        p.fan.nearMm *= ratio;
+        if (p.fan.farMm < 1e8) p.fan.farMm *= ratio;
+    }
+    if (centre && !s.scene.volumes.empty())
+        p.worldFromImage = {fusion::placePlane(p.images->geometry, fan, s.scene.volumes[0].sequence->geometry, *centre, view->second)};
     s.report(io::pixelScaleNote(p), io::lacksPixelScale(p));
+}
+
+void setEchoView(ViewerState& s, std::size_t m, fusion::EchoView view) {
+    fusion::PlaneLayer& p = planeOf(s, m);
+    if (p.tracking.enabled || p.worldFromImage.size() > 1)
+        throw io::InputError(p.name, "echo view", "a tracked plane is placed by its tracking");
+    fusion::placePlaneAtCursor(s.scene, modalityAt(s.scene, m).index, view);
+    s.adjust.echoViews[modalityAt(s.scene, m).index] = view;
+    s.report(p.name + ": laid out in the " + fusion::echoViewName(view) + " view, centred on the cursor");
 }
 
 void markRPeak(ViewerState& s, std::size_t m, std::optional<int> frame) {
@@ -146,12 +174,11 @@ void drawCalibrationPanel(ViewerState& s) {
         if (!ask) ImGui::TreePop();
         }
         if (ImGui::Button(p.sector == fusion::SectorMode::Fan ? "detect the fan again" : "detect the fan")) {
-            // From the frames as read (fusion/FanDetection); the whole image when nothing varies.
-            const auto fan = fusion::detectFan(*io::imagesAsRead(p));
-            p.sector = fusion::SectorMode::Fan;
-            p.fan = fan ? fan->sector : fusion::Sector{};
-            if (fan) p.fan.tiltDegrees = fan->tiltDegrees;
-            s.report(p.name + (fan ? ": fan detected" : ": no fan found in the frames; the fan covers the image"));
+            // From the frames at their scale, in the DICOM region (fusion/FanDetection); the whole
+            // image when nothing varies.
+            const bool found = io::detectPlaneFan(p);
+            if (!found) p.sector = fusion::SectorMode::Fan, p.fan = fusion::Sector{};
+            s.report(p.name + (found ? ": fan detected" : ": no fan found in the frames; the fan covers the image"));
         }
         if (p.sector == fusion::SectorMode::Fan) {
             const dvec2 apex = fusion::fanApex(p.fan, {p.images->geometry.dims.x, rows});

@@ -77,6 +77,11 @@ bool runAdjustmentCommand(ViewerState& s, const ScriptCommand& c) {
         if (c.args.size() == 1) named(c, [&] { markRPeak(s, m, std::nullopt); });
         else if (c.args[1] == "clear") named(c, [&] { clearRPeaks(s, m); });
         else named(c, [&] { markRPeak(s, m, whole(c, 1)); });
+    } else if (n == "echo-view") {
+        const std::size_t m = modality(s, c);
+        const auto view = fusion::parseEchoView(c.args[1]);
+        if (!view) throw UsageError("--script: '" + c.text + "': expected acquired, psax, plax, a4c or a2c");
+        named(c, [&] { setEchoView(s, m, *view); });
     } else if (n == "beat") {
         const std::size_t m = modality(s, c);
         named(c, [&] { chooseBeat(s, m, whole(c, 1)); });

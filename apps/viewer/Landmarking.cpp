@@ -3,6 +3,7 @@
 #include "viewer/Modality.h"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <stdexcept>
 
@@ -45,6 +46,18 @@ bool Landmarking::fit() {
         message = e.what();
         return false;
     }
+}
+
+std::string Landmarking::fitSummary() const {
+    char text[160];
+    if (std::isnan(treMm)) std::snprintf(text, sizeof text, "FRE %.1f mm, TRE: no targets", freMm);
+    else std::snprintf(text, sizeof text, "FRE %.1f mm, TRE %.1f mm", freMm, treMm);
+    std::string out = text;
+    if (poorFit()) {
+        std::snprintf(text, sizeof text, ": poor (FRE > %.1f mm or TRE > %.1f mm)", kPoorFreMm, kPoorTreMm);
+        out += text;
+    }
+    return out;
 }
 
 void Landmarking::addPair(const LandmarkPair& pair) {

@@ -14,6 +14,7 @@
 #include "fusion/Landmarks.h"
 #include "fusion/Scene.h"
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +37,16 @@ struct Landmarking {
 
     // Fits from the pairs; sets `fitted`, FRE, TRE, or `message` when there are too few.
     bool fit();
+    // A poor fit is not applied without the user's confirmation (a dialog in the panel, the
+    // script's `fit accept-poor`): an FRE over kPoorFreMm, or a TRE over kPoorTreMm where there
+    // are targets. The bounds: a landmark fit of a heart to well under a chamber wall's
+    // thickness (5 mm FRE: the pairs agree with one rigid motion), and held-out points within a
+    // centimetre (10 mm TRE, twice the FRE bound, as a target's error adds its own placement).
+    static constexpr double kPoorFreMm = 5.0, kPoorTreMm = 10.0;
+    bool poorFit() const { return fitted && (freMm > kPoorFreMm || (!std::isnan(treMm) && treMm > kPoorTreMm)); }
+    // "FRE 22.7 mm, TRE 89.9 mm" (0.1 mm; "no targets" without), with ": poor (FRE > 5.0 mm or
+    // TRE > 10.0 mm)" for a poor fit.
+    std::string fitSummary() const;
 
     // Edits, each one step of the history. Indices are 0-based; out of range throws
     // std::out_of_range.

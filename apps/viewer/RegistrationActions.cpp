@@ -11,6 +11,8 @@
 #include "io/InputError.h"
 #include "io/UserCalibration.h"
 #include "io/dicom/FanSearchBox.h"
+#include "io/scene/ScenePlaneCalibration.h"
+#include "fusion/PlanePlacement.h"
 #include "io/VolumeReader.h"
 
 #include <cstdio>
@@ -30,20 +32,23 @@ void addModality(ViewerState& s, const fs::path& file) {
         fusion::PlaneLayer p;
         p.name = name;
         p.source = source;
-        // The fan from the pixels (the burnt-in text and ECG stay out), inside the DICOM
-        // ultrasound region where the file has one; the non-zero rule otherwise.
-        fusion::FanDetectionOptions options;
-        options.searchBox = io::fanSearchBox(file);
-        if (const auto fan = fusion::detectFan(*seq, options)) {
-            p.sector = fusion::SectorMode::Fan;
-            p.fan = fan->sector;
-            p.fan.tiltDegrees = fan->tiltDegrees;
-        }
         p.images = std::move(seq);
+        // Without a scale of its own: the assumed cardiac depth (io/UserCalibration.h).
+        io::applyPlaneCalibration(p, io::rPeakTargetPhase(s.scene));
+        // The fan from the pixels at that scale (the burnt-in text and ECG stay out), inside the
+        // DICOM ultrasound region where the file has one; the non-zero rule otherwise.
+        io::detectPlaneFan(p);
         s.scene.planes.push_back(std::move(p));
+        // A file that does not place the plane: centred on the cursor, in the MR's acquired plane.
+        std::string where;
+        if (fusion::needsPlacement(s.scene.planes.back())) {
+            fusion::placePlaneAtCursor(s.scene, s.scene.planes.size() - 1, fusion::EchoView::Acquired);
+            s.adjust.echoViews[s.scene.planes.size() - 1] = fusion::EchoView::Acquired;
+            where = "; placed on the cursor in the MR's acquired slice plane (Modalities panel: echo view)";
+        }
         // Where the scale came from (a warning when there is none: the calibration panel asks for it).
         const fusion::PlaneLayer& added = s.scene.planes.back();
-        s.report("added " + name + "; " + io::pixelScaleNote(added), io::lacksPixelScale(added));
+        s.report("added " + name + where + "; " + io::pixelScaleNote(added), io::lacksPixelScale(added));
         return;
     } else {
         fusion::Scene one = fusion::sceneForVolume(seq, name, source);

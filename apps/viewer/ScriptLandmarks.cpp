@@ -61,15 +61,22 @@ bool runLandmarkCommand(ViewerState& s, const ScriptCommand& c) {
         l.setTarget(l.pairs.size() - 1, true);
     } else if (n == "landmark") {
         editPair(s, c);
+    } else if (n == "landmark-file") {
+        loadLandmarkFile(s, c.args[0], c.args.size() > 1 ? std::filesystem::path(c.args[1]) : std::filesystem::path());
     } else if (n == "undo" || n == "redo") {
         if (!(n == "undo" ? l.history.canUndo() : l.history.canRedo())) refuse(c, "no landmark edit to " + n);
         undoLandmarkEdit(s, n == "redo");
     } else if (n == "fit") {
+        const bool acceptPoor = !c.args.empty();
+        if (acceptPoor && c.args[0] != "accept-poor") refuse(c, "expected accept-poor");
         if (!l.fit()) refuse(c, l.message);
+        // A poor fit is said and left unapplied unless the script accepts it, as the panel asks.
+        if (l.poorFit() && !acceptPoor) {
+            s.report("landmark fit: " + l.fitSummary() + ": not applied (fit accept-poor applies it)", true);
+            return true;
+        }
         *fieldsOf(s.scene, l.modality).registration = *l.fitted;
-        char text[96];
-        std::snprintf(text, sizeof text, "landmark fit: FRE %.6f mm, TRE %.6f mm", l.freMm, l.treMm);
-        s.report(text);
+        s.report("landmark fit: " + l.fitSummary() + (l.poorFit() ? ": applied as accepted" : ""), l.poorFit());
     } else {
         return false;
     }

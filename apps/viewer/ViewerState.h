@@ -180,6 +180,10 @@ bool threeDViewAt(const ViewerState& s, dvec2 pixel, ivec2& size, dvec2& local);
 // the modality. `pixel` is in a picture of `pictureSize` where s.views placed the views (the
 // window, or a capture at window size for scripts).
 bool pickLandmark(ViewerState& s, bool reference, dvec2 pixel, ivec2 pictureSize);
+// Adds the landmark pairs of a file (an MNI .tag, a pairs text, or the MR's Slicer .mrk.json
+// with `moving` the modality's) to the landmark modality's, at the reference frame shown
+// (LandmarkFiles.cpp). Throws io::InputError for a bad file.
+void loadLandmarkFile(ViewerState& s, const std::filesystem::path& file, const std::filesystem::path& moving = {});
 // Undoes (or redoes) the last landmark edit, saying what in the status line.
 void undoLandmarkEdit(ViewerState& s, bool redo);
 // Before a picture is drawn: the pairs as edited now into scene.landmarks (the annotation layer

@@ -16,6 +16,21 @@ namespace phasecast::app {
 
 namespace {
 
+// Where a plane its file does not place lies: a standard echo view, centred on the cursor
+// (fusion/PlanePlacement.h). Tracked planes and planes with their own geometry have no choice.
+void drawEchoViewChoice(ViewerState& s, std::size_t plane, const fusion::PlaneLayer& p) {
+    const auto chosen = s.adjust.echoViews.find(plane);
+    if (p.tracking.enabled || p.worldFromImage.size() > 1 || !p.images || !fusion::unplacedGeometry(p.images->geometry)) return;
+    static const char* labels[] = {"acquired MR slice plane", "parasternal short axis", "parasternal long axis",
+                                   "apical 4-chamber", "apical 2-chamber"};
+    int view = chosen != s.adjust.echoViews.end() ? int(chosen->second) : -1;
+    ImGui::SetNextItemWidth(190);
+    if (ImGui::Combo("echo view", &view, labels, IM_ARRAYSIZE(labels)) && view >= 0)
+        guarded(s, [&] { setEchoView(s, s.selected, fusion::EchoView(view)); });
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("lays the plane out in this view from the MR's axes, centred on the cursor; refine with nudges, drags or landmarks");
+}
+
 constexpr int HistogramBins = 128;
 
 // log(1 + count) per bin over the data's value range, frame 0, normalized to 1.
@@ -93,6 +108,7 @@ void drawModalitiesPanel(ViewerState& s) {
         if (ImGui::Button("full range")) p.window = p.level = 0.0;
         int map = int(p.colorMap);
         if (ImGui::Combo("colour map", &map, "gray\0hot\0cool\0")) p.colorMap = fusion::ColorMap(map);
+        drawEchoViewChoice(s, m.index, p);
     } else {
         drawTransferFunctionEditor(s, m.index);
         drawVolumeQuality(s, m.index);

@@ -15,6 +15,22 @@ namespace phasecast::app {
 
 namespace {
 
+// The confirmation a poor landmark fit needs before it becomes the modality's registration.
+void drawPoorFitConfirmation(ViewerState& s) {
+    Landmarking& l = s.landmarks;
+    if (!ImGui::BeginPopupModal("Apply a poor landmark fit?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::Text("%s", l.fitSummary().c_str());
+    ImGui::TextUnformatted("The pairs do not agree with one rigid motion: a pair may be misplaced, or on another phase.");
+    if (ImGui::Button("Apply anyway") && l.fitted) {
+        *fieldsOf(s.scene, l.modality).registration = *l.fitted;
+        s.report("landmark fit applied as accepted: " + l.fitSummary(), true);
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+}
+
 // An LPS point of pair i, typed or dragged (0.1 mm per pixel); the whole drag or the typing is
 // one undo step.
 void editPoint(Landmarking& l, std::size_t i, bool reference) {
@@ -144,16 +160,34 @@ void drawRegistrationPanel(ViewerState& s) {
     ImGui::Separator();
     drawLandmarkTable(s);
     Landmarking& l = s.landmarks;
+    // Pairs from a file of the field: MNI .tag (IBIS, MINC, CustusX), Slicer .mrk.json, pairs text.
+    static char pairsFile[512] = "", movingMarkups[512] = "";
+    ImGui::SetNextItemWidth(200);
+    ImGui::InputText("pairs file", pairsFile, sizeof pairsFile);
+    ImGui::SameLine();
+    if (ImGui::Button("load pairs")) guarded(s, [&] { loadLandmarkFile(s, pairsFile, movingMarkups); });
+    ImGui::SetNextItemWidth(200);
+    ImGui::InputText("moving .mrk.json", movingMarkups, sizeof movingMarkups);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("with the MR's Slicer .mrk.json: the moving modality's, paired by label");
     if (ImGui::Button("Fit")) l.fit();
     ImGui::SameLine();
-    if (l.fitted && ImGui::Button("Apply to the modality")) *fieldsOf(s.scene, l.modality).registration = *l.fitted;
+    if (l.fitted && ImGui::Button("Apply to the modality")) {
+        // A poor fit is applied only once the user confirms it (Landmarking::poorFit).
+        if (l.poorFit()) ImGui::OpenPopup("Apply a poor landmark fit?");
+        else *fieldsOf(s.scene, l.modality).registration = *l.fitted;
+    }
+    drawPoorFitConfirmation(s);
     ImGui::SameLine();
     if (ImGui::Button("Clear pairs")) l.clearPairs();
     if (l.fitted) {
-        ImGui::Text("FRE %.2f mm", l.freMm);
+        const ImVec4 colour = l.poorFit() ? ImVec4(1, 0.5f, 0.3f, 1) : ImVec4(0.75f, 1, 0.75f, 1);
+        ImGui::TextColored(colour, "FRE %.1f mm", l.freMm);
         ImGui::SameLine();
         if (std::isnan(l.treMm)) ImGui::TextDisabled("TRE: mark pairs as targets");
-        else ImGui::Text("TRE %.2f mm", l.treMm);
+        else ImGui::TextColored(colour, "TRE %.1f mm", l.treMm);
+        if (l.poorFit())
+            ImGui::TextColored(colour, "poor fit (FRE > %.0f mm or TRE > %.0f mm): check the pairs", Landmarking::kPoorFreMm,
+                               Landmarking::kPoorTreMm);
     } else if (!l.message.empty()) {
         ImGui::TextColored(ImVec4(1, 0.5f, 0.5f, 1), "%s", l.message.c_str());
     }

@@ -149,7 +149,8 @@ std::string applyUltrasoundCineFields(const UltrasoundCineFields& fields, fusion
                       seq.geometry.spacing.y);
     else
         std::snprintf(note, sizeof note,
-                      "warning: no pixel spacing and no ultrasound region in cm: shown at 1 mm per pixel until a scale is given");
+                      "warning: no pixel spacing and no ultrasound region in cm: read at 1 mm per pixel; a scene shows it at an "
+                      "assumed image depth (io/UserCalibration.h) until a scale is given");
     return file.filename().string() + ": " + note;
 }
 

@@ -18,4 +18,16 @@ fusion::PixelBox fanSearchBox(const std::filesystem::path& file) {
     return {};
 }
 
+bool detectPlaneFan(fusion::PlaneLayer& layer) {
+    if (!layer.images) return false;
+    fusion::FanDetectionOptions options;
+    options.searchBox = fanSearchBox(layer.source);
+    const auto fan = fusion::detectFan(*layer.images, options);
+    if (!fan) return false;
+    layer.sector = fusion::SectorMode::Fan;
+    layer.fan = fan->sector;
+    layer.fan.tiltDegrees = fan->tiltDegrees;
+    return true;
+}
+
 }  // namespace phasecast::io

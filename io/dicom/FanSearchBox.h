@@ -5,6 +5,7 @@
 #pragma once
 
 #include "fusion/FanDetection.h"
+#include "fusion/Scene.h"
 
 #include <filesystem>
 
@@ -13,5 +14,10 @@ namespace phasecast::io {
 // The bounds of io::imageRegion (the first 2D tissue region, else the first 2D region); empty (x1 < x0: the whole image) for a file without regions, a file that is
 // not DICOM, or malformed region fields (the reader reports those).
 fusion::PixelBox fanSearchBox(const std::filesystem::path& file);
+
+// Detects the plane's fan (fusion::detectFan) on its images as shown (their scale, so that the
+// radii in mm fit them), inside fanSearchBox(layer.source), and makes it the plane's sector.
+// False, leaving the plane as it was, when no fan is found.
+bool detectPlaneFan(fusion::PlaneLayer& layer);
 
 }  // namespace phasecast::io

@@ -4,6 +4,7 @@
 #include "io/scene/SceneFile.h"
 #include "io/scene/SceneLandmarks.h"
 #include "io/scene/ScenePlaneCalibration.h"
+#include "fusion/PlanePlacement.h"
 
 #include "bindings.glsl"
 
@@ -49,6 +50,7 @@ struct PendingLoad {
     std::optional<std::pair<double, double>> presetRange;
     bool unitDistanceGiven = false;
     std::vector<std::pair<std::string, std::string>> registrationFiles;  // (pointer, resolved path)
+    std::optional<EchoView> echoView;  // planes: "echoView", how to lay out a plane its file does not place
 };
 
 // A source named in the file, resolved and checked before anything is loaded.
@@ -238,6 +240,8 @@ void readPlane(JsonObject& o, Parsed& out) {
     readRegistration(o, layer.registration, pending);
     readLayerClipping(o, layer.clipping);
     readPlaneCalibration(o, layer.calibration);
+    pending.echoView = readEchoView(o);
+    if (pending.echoView && (!layer.worldFromImage.empty() || layer.tracking.enabled)) o.fail("echoView", "a plane with a \"pose\" or \"poses\" is placed by them");
     // PLUS keeps the pixel size in the transforms (ImageToProbe; an exported sequence's
     // ImageToReference): a second scale would shrink the plane by it.
     if (layer.tracking.enabled && layer.calibration.mmPerPixel > 0.0)
@@ -473,7 +477,8 @@ Scene readScene(const fs::path& file, const Progress& progress) {
     for (const PendingLoad& pending : parsed.loads) {
         if (pending.isVolume) continue;  // pending.layer indexes the volumes then
         PlaneLayer& layer = parsed.scene.planes[pending.layer];
-        if (!layer.calibration.any()) continue;
+        // A plane without a scale gets the assumed cardiac depth (io/UserCalibration.h).
+        if (!layer.calibration.any() && !lacksPixelScale(layer)) continue;
         try {
             applyPlaneCalibration(layer, rPhase);
         } catch (const std::invalid_argument& e) {
@@ -481,6 +486,11 @@ Scene readScene(const fs::path& file, const Progress& progress) {
             throw InputError(file, pending.pointer + (timing ? "/rPeakFrames" : "/mmPerPixel"), e.what());
         }
     }
+    // A plane its file does not place (an echo DICOM, a video) lands on the cursor in its echo
+    // view (fusion/PlanePlacement.h), not at the world origin; a pose, given or tracked, wins.
+    for (const PendingLoad& pending : parsed.loads)
+        if (!pending.isVolume && needsPlacement(parsed.scene.planes[pending.layer]))
+            placePlaneAtCursor(parsed.scene, pending.layer, pending.echoView.value_or(EchoView::Acquired));
     if (!parsed.hasCamera) parsed.scene.camera = defaultCamera(parsed.scene);
     if (!parsed.hasHeartRate) parsed.scene.playback.bpm = defaultHeartRate(parsed.scene);
     if (progress) progress(1.0, "scene loaded");

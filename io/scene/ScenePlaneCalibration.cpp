@@ -33,6 +33,13 @@ void writePlaneCalibration(OrderedJson& o, const fusion::PlaneCalibration& c) {
     }
 }
 
+std::optional<fusion::EchoView> readEchoView(JsonObject& o) {
+    if (!o.has("echoView")) return std::nullopt;
+    std::vector<std::string> names;
+    for (fusion::EchoView v : fusion::kEchoViews) names.push_back(fusion::echoViewName(v));
+    return fusion::parseEchoView(o.choice("echoView", "acquired", names));
+}
+
 double rPeakTargetPhase(const fusion::Scene& scene) {
     fusion::Scene volumes;
     volumes.volumes = scene.volumes;

@@ -13,6 +13,7 @@ add_executable(phasecast_e2e_tests
   AcdcSkippingTest.cpp
   NiftiVersionOptionTest.cpp
   DefaultViewRealDataTest.cpp
+  RealEchoCommandTest.cpp
 )
 target_link_libraries(phasecast_e2e_tests PRIVATE phasecast_io phasecast_render phasecast_reference phasecast_test_support)
 target_compile_definitions(phasecast_e2e_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")

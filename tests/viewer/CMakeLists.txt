@@ -19,6 +19,8 @@ gtest_discover_tests(phasecast_viewer_tests DISCOVERY_TIMEOUT 60)
 phasecast_test_labels(phasecast_viewer_tests e2e viewer)
 # Interactive adjustment (issue 11): drags, fan handles, the user's scale and R peaks.
 target_sources(phasecast_viewer_tests PRIVATE AdjustViewerTest.cpp)
+# A real echo on a real MR, and the landmark files of the field (issue 20).
+target_sources(phasecast_viewer_tests PRIVATE EchoViewerTest.cpp)
 
 # A soak of the viewer (issue 10): 2,000 frames of play, pause, step and layout switches under
 # Xvfb, its own counters read through the script's `stats` (a minute at most on llvmpipe).
