@@ -147,6 +147,10 @@ std::optional<FanDetection> detectFan(const VolumeSequence& images, const FanDet
     // region's outline but the smallest sector that holds it.
     Mask m = morph(morph(varies, w, h, o.openingRadius, false), w, h, o.openingRadius, true);
     m = keepLargeComponents(m, w, h, 0.01);
+    // The opening also wears the scan's ragged rim (speckle at the fan's edges, the near field's
+    // tip) by its radius: what varies next to the parts kept is scan too.
+    const Mask near = morph(m, w, h, o.openingRadius + 1, true);
+    for (std::size_t i = 0; i < n; ++i) m[i] = near[i] && varies[i];
 
     FanDetection out;
     out.bounds = {w, h, -1, -1};
@@ -170,8 +174,10 @@ std::optional<FanDetection> detectFan(const VolumeSequence& images, const FanDet
                 if (m[std::size_t(y) * w + x] && seen++ % k == 0) points.push_back(dvec2(x, y) * spacing);
         return points;
     };
-    // A few hundredths of a percent of the points may lie outside: stray pixels that survive the opening.
-    const double trim = 0.0005;
+    // Every point inside: trimming even a few hundredths of a percent takes the sparse speckle at
+    // the fan's edges away first, and the smallest sector then narrows and its apex climbs (on the
+    // real echo, 36 instead of 40 degrees). Stray pixels are gone with the specks above.
+    const double trim = 0.0;
     const dvec2 apex = smallestSectorApex(out.bounds, spacing, pointsEvery(std::max<std::size_t>(1, count / 6000)), trim);
     std::vector<double> angles, radii;
     const SectorFit fit = sectorFrom(apex * spacing, pointsEvery(std::max<std::size_t>(1, count / 60000)), trim, angles, radii);

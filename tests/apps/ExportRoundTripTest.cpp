@@ -309,9 +309,9 @@ TEST(ExportCommand, TheNoScaleWarningIsSaidOnceAndOnlyWithoutAScale) {
     };
     const auto without = test::runPhasecast("export " + scene("without.json", "") + " --out " + quoted((dir / "a").string()));
     ASSERT_EQ(without.exitCode, 0) << without.output;
-    EXPECT_EQ(count(without.output, "1 mm per pixel"), 1u) << without.output;
+    EXPECT_EQ(count(without.output, "assumed image depth"), 1u) << without.output;
     EXPECT_NE(without.output.find("warning: echo has no pixel size"), std::string::npos) << without.output;
     const auto with = test::runPhasecast("export " + scene("with.json", R"(, "mmPerPixel": 0.3)") + " --out " + quoted((dir / "b").string()));
     ASSERT_EQ(with.exitCode, 0) << with.output;
-    EXPECT_EQ(count(with.output, "1 mm per pixel"), 0u) << with.output;
+    EXPECT_EQ(count(with.output, "assumed image depth"), 0u) << with.output;
 }

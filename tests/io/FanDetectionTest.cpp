@@ -111,7 +111,9 @@ TEST(FanDetection, RealEchoSectorIsTheTracedGreyFanWithTheColourBoxInside) {
     // The colour box's corners (its blue outline) lie inside.
     for (const dvec2 p : {dvec2(263, 104), dvec2(347, 104), dvec2(226, 296), dvec2(414, 284)})
         EXPECT_TRUE(fan->sector.contains(pose, p.x, p.y)) << p.x << ", " << p.y;
-    std::printf("traced fan covered %.1f %%, detected outside it %.1f %%\n", 100.0 * covered, 100.0 * outside);
+    std::printf("traced fan covered %.1f %%, detected outside it %.1f %% (apex %.1f, %.1f px, %.1f deg each side, %.1f to %.1f px)\n",
+                100.0 * covered, 100.0 * outside, fan->sector.apexPixel.x, fan->sector.apexPixel.y, fan->sector.halfAngleDegrees,
+                fan->sector.nearMm, fan->sector.farMm);
 }
 
 TEST(FanDetection, SimulatedCineWithStaticTextAndAMovingTraceGivesTheTrueFan) {

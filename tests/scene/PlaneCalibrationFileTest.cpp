@@ -106,7 +106,7 @@ TEST(PlaneCalibration, TheWarningSaysThereIsNoScaleUntilOneIsEntered) {
     EXPECT_TRUE(io::lacksPixelScale(p));
     const std::string note = io::pixelScaleNote(p);
     EXPECT_NE(note.find("warning: echo has no pixel size"), std::string::npos) << note;
-    EXPECT_NE(note.find("1 mm per pixel"), std::string::npos) << note;
+    EXPECT_NE(note.find("shown at an assumed image depth of 160 mm"), std::string::npos) << note;
     p.calibration.mmPerPixel = 0.5;
     io::applyPlaneCalibration(p);
     EXPECT_FALSE(io::lacksPixelScale(p));

@@ -201,11 +201,11 @@ TEST_F(AdjustViewerTest, TheRealEchoGetsADepthAndAnRPeakInTheViewer) {
     EXPECT_NE(r.output.find("warning: US-PAL-8-10x-echo has no pixel size"), std::string::npos) << r.output;
     const auto said = [](const std::string& output) {
         std::size_t n = 0;
-        for (std::size_t at = output.find("1 mm per pixel"); at != std::string::npos; at = output.find("1 mm per pixel", at + 1)) ++n;
+        for (std::size_t at = output.find("assumed image depth"); at != std::string::npos; at = output.find("assumed image depth", at + 1)) ++n;
         return n;
     };
     EXPECT_EQ(said(r.output), 1u) << "said once, when the echo is added: " << r.output;
-    // The session gives the echo its scale: opening it says nothing about 1 mm pixels.
+    // The session gives the echo its scale: opening it says nothing about an assumed depth.
     const auto reopened = test::runPhasecast("view " + quoted(saved.string()) + " --size " + Window + " --script quit");
     ASSERT_EQ(reopened.exitCode, 0) << reopened.output;
     EXPECT_EQ(said(reopened.output), 0u) << reopened.output;
