@@ -18,6 +18,7 @@ add_library(phasecast_fusion STATIC
   PlaneTexels.cpp
   PlanePose.cpp
   Sector.cpp
+  PlanePlacement.cpp
   Phantom.cpp
   RayPick.cpp
   PhantomUltrasound.cpp
