@@ -41,7 +41,8 @@ std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameC
     const auto keyFrame = [&](int frame, const char* name, const char* what, const char* sources) {
         if (frame < 0 || std::size_t(frame) >= frameCount)
             throw UsageError(std::string("--phases ") + name + ": the sequence does not say which frame is " + what + " (" +
-                             sources + ")");
+                             sources + "; in the viewer, E marks the frame shown as end-diastole and Shift+E as " +
+                             "end-systole, and a session saved with Ctrl+S keeps them)");
         return std::size_t(frame);
     };
     while (std::getline(ss, part, ',')) {

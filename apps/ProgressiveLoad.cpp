@@ -107,8 +107,25 @@ std::size_t ProgressiveLoad::deliver() {
     }
     for (auto& [k, data] : arrived) sequence_->frames.at(k) = std::move(data);
     joined_ += arrived.size();
-    if (failure && arrived.empty()) std::rethrow_exception(failure);
+    if (failure && arrived.empty()) {
+        markMissingFrames(failure);
+        std::rethrow_exception(failure);
+    }
     return arrived.size();
+}
+
+void ProgressiveLoad::markMissingFrames(const std::exception_ptr& failure) {
+    if (!sequence_->missingFrames.empty()) return;
+    // The reader hands frames over in file order: those after the ones joined never came (an
+    // empty entry before them is a frame released after its upload, not a missing one).
+    for (std::size_t k = joined_; k < sequence_->frames.size(); ++k) sequence_->missingFrames.push_back(k);
+    try {
+        std::rethrow_exception(failure);
+    } catch (const std::exception& e) {
+        sequence_->missingReason = e.what();
+    } catch (...) {
+        sequence_->missingReason = "the read failed";
+    }
 }
 
 void ProgressiveLoad::waitForFrame(std::size_t k) {

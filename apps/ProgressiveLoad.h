@@ -13,6 +13,7 @@
 #include "io/Progress.h"
 
 #include <cstddef>
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <thread>
@@ -36,7 +37,8 @@ public:
     // the reader's error (io::InputError: exit 3).
     fusion::Scene firstScene();
     // Moves the frames that arrived since into the sequence; returns how many. Rethrows a
-    // failure of the read once the frames before it are in.
+    // failure of the read once the frames before it are in, the frames it did not give marked
+    // missing in the sequence first (VolumeSequence::missingFrames).
     std::size_t deliver();
     // deliver() until frame k (every frame) has joined.
     void waitForFrame(std::size_t k);
@@ -53,6 +55,7 @@ public:
     std::size_t hostFramesReleased() const { return released_; }
 
 private:
+    void markMissingFrames(const std::exception_ptr& failure);
     struct Shared;
     std::shared_ptr<Shared> shared_;
     std::shared_ptr<fusion::VolumeSequence> sequence_;

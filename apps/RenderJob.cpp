@@ -272,6 +272,7 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
         result.written.push_back(movie->finish());
         result.moviePngSequence = movie->isPngSequence();
         result.movieFrames = movie->frameCount();
+        result.movieFps = movie->fps();
     }
     result.renderSeconds = secondsSince(renderStarted);
     return result;

@@ -34,7 +34,7 @@ struct RenderRequest {
     std::optional<std::uint32_t> jitterSeed;
     std::filesystem::path movie;      // empty = no movie; .mp4 or .avi
     double cycles = 1.0;
-    double fps = 25.0;
+    double fps = 25.0;                // 0: one frame per acquired phase (MovieRequest::fps)
     io::Overwrite overwrite = io::Overwrite::No;
     std::size_t gpuBudgetBytes = 0;   // 0: what the driver reports free; sequences over it stream
 };
@@ -69,6 +69,7 @@ struct RenderResult {
     double renderSeconds = 0.0;
     bool moviePngSequence = false;
     std::size_t movieFrames = 0;
+    double movieFps = 0.0;
     // A progressive load: seconds from the start of renderScene to the first phase's frames
     // on the GPU, to its picture written, and to every frame resident.
     double firstFrameResidentSeconds = 0.0;

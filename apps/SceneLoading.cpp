@@ -8,6 +8,7 @@
 #include "io/scene/SceneFile.h"
 #include "io/UserCalibration.h"
 #include "io/VolumeReader.h"
+#include "io/tracked/TrackedSequenceReader.h"
 #include "io/output/InputRegistry.h"
 
 #include <algorithm>
@@ -52,7 +53,9 @@ fusion::Scene loadScene(const std::filesystem::path& file, const io::Progress& p
     if (isSceneFile(file)) {
         scene = io::readScene(file, progress);
     } else {
-        return sceneOfSequence(std::make_shared<fusion::VolumeSequence>(io::readVolumeSequence(file, progress)), file);
+        auto sequence = std::make_shared<fusion::VolumeSequence>(io::readVolumeSequence(file, progress));
+        if (io::isTrackedSequenceName(file)) io::checkTrackedFields(file, sequence->frameCount());  // as `info` does
+        return sceneOfSequence(sequence, file);
     }
     checkRenderable(scene, file);
     return scene;

@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
     renderCmd->add_flag("--overwrite", render.overwrite, "replace existing pictures");
     renderCmd->add_option("--movie", render.movie, "write a movie (.mp4 or .avi) of whole heart cycles instead of PNGs");
     renderCmd->add_option("--cycles", render.cycles, "heart cycles in the movie")->check(CLI::Range(0.01, 1000.0))->capture_default_str();
-    renderCmd->add_option("--fps", render.fps, "movie frame rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
+    renderCmd->add_option("--fps", render.fps, "movie frame rate, frames timed by the heart rate (default: one frame per acquired phase, at the heart rate)")
+        ->check(CLI::Range(1.0, 240.0));
     renderCmd->add_flag("--quiet", render.quiet, "no progress output");
     renderCmd->add_option("--gpu-budget", render.gpuBudgetMiB, "GPU memory for frames in MiB; sequences over it stream (default: what the driver reports free)")
         ->check(CLI::Range(1.0, 1e7));

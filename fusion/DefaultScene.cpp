@@ -111,16 +111,72 @@ double defaultHeartRate(const Scene& scene) {
     return 60.0;
 }
 
+namespace {
+// The cardiac-MR window of a short-axis stack from the middle of its slices: the stack is planned
+// on the left ventricle, which its centre holds, and the chest wall's fat at its edge (patient006
+// of ACDC: the brightest half percent) would otherwise push the cavity's blood to dark red. The
+// 1st and 99.5th percentiles (presetWindow) of frame 0 over the central half of each slice.
+std::optional<std::pair<double, double>> centralStackWindow(const VolumeSequence& s) {
+    const std::optional<int> axis = sliceAxis(s.geometry);
+    if (!axis || s.isPlanar() || s.components != 1 || s.frames.empty() || !s.frames[0]) return std::nullopt;
+    const ivec3 d = s.geometry.dims;
+    ivec3 lo(0), hi = d;
+    for (int c = 0; c < 3; ++c)
+        if (c != *axis) lo[c] = d[c] / 4, hi[c] = d[c] - d[c] / 4;
+    std::vector<double> values;
+    for (int z = lo.z; z < hi.z; ++z)
+        for (int y = lo.y; y < hi.y; ++y)
+            for (int x = lo.x; x < hi.x; ++x) values.push_back(s.value(0, (std::size_t(z) * d.y + y) * d.x + x));
+    if (values.size() < 100) return std::nullopt;
+    const auto at = [&](double f) {
+        const auto k = values.begin() + std::ptrdiff_t(f * double(values.size() - 1));
+        std::nth_element(values.begin(), k, values.end());
+        return *k;
+    };
+    const double a = at(0.01), b = at(0.995);
+    if (!(b > a)) return std::nullopt;
+    return std::pair{a, b};
+}
+}  // namespace
+
+std::optional<ClipPlane> acquiredSliceCut(const VolumeSequence& s, const Camera& camera) {
+    const std::optional<int> axis = sliceAxis(s.geometry);
+    if (!axis || s.isPlanar()) return std::nullopt;
+    dvec3 index = dvec3(s.geometry.dims - 1) * 0.5;
+    index[*axis] = std::floor(index[*axis]);  // on a slice, not between two
+    return ClipPlane{transformPoint(s.geometry.worldFromIndex(), index), glm::normalize(camera.target - camera.eye), true};
+}
+
+const char* defaultPreset(const VolumeSequence& s) {
+    return !s.isPlanar() && paddingValue(s) ? "ultrasound" : "cardiac-mr";
+}
+
 Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::string& name, const std::string& source) {
     Scene scene;
     VolumeLayer layer;
     layer.name = name;
     layer.source = source;
-    layer.transferFunction = presetForData("cardiac-mr", *sequence);
+    layer.transferFunction = presetForData(defaultPreset(*sequence), *sequence);
+    if (const auto window = centralStackWindow(*sequence)) {
+        const double unit = layer.transferFunction.unitDistanceMm;
+        layer.transferFunction = TransferFunction::preset("cardiac-mr", window->first, window->second);
+        layer.transferFunction.unitDistanceMm = unit;
+    }
     layer.sequence = std::move(sequence);
+    const bool singleImage = layer.sequence->isPlanar();
     scene.volumes.push_back(std::move(layer));
     scene.camera = defaultCamera(scene);
     scene.playback.bpm = defaultHeartRate(scene);
+    // A single image over time (a 2D cine MR, an ultrasound cine opened alone) reads as the image
+    // itself, every grey level of it, in a slice view as acquired: volume-rendered through the
+    // cardiac preset it lost most of them (issue 22). The camera stays for a switch to 3D.
+    if (singleImage) scene.workspace.views = {ViewState{ViewSpec{ViewKind::Acquired}}};
+    // A short-axis stack seen along its slice axis shows its first slices, chest wall and liver,
+    // in front of the heart, and ED and ES look alike: the MR is cut open at its middle slice,
+    // so that the picture starts at the mid-ventricular short axis with both cavities in it
+    // (issue 22). Its own clip plane: planes added later stay whole.
+    if (const std::optional<ClipPlane> cut = acquiredSliceCut(*scene.volumes[0].sequence, scene.camera))
+        scene.volumes[0].clipping.planes = {*cut};
     return scene;
 }
 

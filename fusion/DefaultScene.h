@@ -1,6 +1,6 @@
 // What phasecast shows before the user chooses: the scene for one volume sequence opened on its
-// own (the cardiac MR transfer function over the data's histogram window, presetForData, and
-// the default camera), and the default camera of any scene that brings none: along the
+// own (the cardiac MR transfer function, or the ultrasound one for a 3D ultrasound, over the
+// data's histogram window, presetForData, and the default camera; a single image in a slice view), and the default camera of any scene that brings none: along the
 // reference modality's slice axis as its images were acquired, else from the patient's anterior.
 #pragma once
 
@@ -12,8 +12,21 @@
 
 namespace phasecast::fusion {
 
+// A single image over time (dims.z 1) opens in an `acquired` slice view; a stack of thick slices
+// is cut open at its middle slice (acquiredSliceCut).
 Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::string& name = "MR",
                      const std::string& source = {});
+
+// The clip plane that opens a stack of thick slices (sliceAxis; not a single image) at its middle
+// slice (the lower of the two middle ones of an even count), across the view of `camera`,
+// keeping the far side: a 3D view along the slice axis starts at the mid-ventricular short axis
+// of a cine stack instead of its first slices. None for other grids.
+std::optional<ClipPlane> acquiredSliceCut(const VolumeSequence& sequence, const Camera& camera);
+
+// The transfer-function preset a volume opened alone gets: "ultrasound" for a 3D volume with
+// padding (paddingValue: the outside of a 3D ultrasound sector, which MR has none of), else
+// "cardiac-mr", whose red would paint an ultrasound as if it were tissue (issue 22).
+const char* defaultPreset(const VolumeSequence& sequence);
 
 // The index axis a grid's images were acquired across, where the grid reads best seen along it:
 // the normal of a single image (the one axis with one voxel, the others with more: a 2D image

@@ -78,6 +78,17 @@ double Scene::stepMm() const {
     return std::max(render.stepScale, 0.05) * finest;
 }
 
+std::vector<MissingFrame> missingFramesAt(const Scene& scene, double phase) {
+    std::vector<MissingFrame> missing;
+    for (std::size_t i = 0; i < scene.volumes.size(); ++i) {
+        const VolumeLayer& layer = scene.volumes[i];
+        if (!layer.visible || !layer.sequence || layer.sequence->missingFrames.empty()) continue;
+        const std::size_t k = nearestFrame(layer.sequence->framePhases, phase);
+        if (layer.sequence->frameMissing(k)) missing.push_back({i, k});
+    }
+    return missing;
+}
+
 SceneFrame frameAt(const Scene& scene, double phase) {
     SceneFrame out;
     out.phase = phase;
@@ -86,12 +97,11 @@ SceneFrame frameAt(const Scene& scene, double phase) {
         if (!layer.visible || !layer.sequence) continue;
         VolumeAtPhase v;
         v.layer = i;
-        if (layer.interpolateTime) {
-            v.frames = blendFrames(layer.sequence->framePhases, phase);
-        } else {
-            const std::size_t k = nearestFrame(layer.sequence->framePhases, phase);
-            v.frames = {k, k, 0.0};
-        }
+        const std::size_t nearest = nearestFrame(layer.sequence->framePhases, phase);
+        if (layer.sequence->frameMissing(nearest)) continue;
+        v.frames = layer.interpolateTime ? blendFrames(layer.sequence->framePhases, phase) : FrameBlend{nearest, nearest, 0.0};
+        // Blending towards a frame that is not there would draw a stand-in: the nearest alone.
+        if (layer.sequence->frameMissing(v.frames.a) || layer.sequence->frameMissing(v.frames.b)) v.frames = {nearest, nearest, 0.0};
         // Without blending the picture is that of one frame: its pose is that frame's too.
         const double posePhase = layer.interpolateTime ? phase : layer.sequence->framePhases[v.frames.a];
         const dmat4 referenceFromModality = layer.registration.at(posePhase);

@@ -28,6 +28,16 @@ struct SceneFrame {
     std::vector<PlaneAtPhase> planes;    // visible planes only, in scene order
 };
 
+// A visible volume whose frame at a phase is one its read could not give
+// (VolumeSequence::missingFrames) is left out: nothing stands in for it.
 SceneFrame frameAt(const Scene& scene, double phase);
+
+// The visible volumes whose frame at `phase` is missing, with that frame: what frameAt() left
+// out, for the annotations to say and a capture to refuse.
+struct MissingFrame {
+    std::size_t layer = 0;
+    std::size_t frame = 0;
+};
+std::vector<MissingFrame> missingFramesAt(const Scene& scene, double phase);
 
 }  // namespace phasecast::fusion

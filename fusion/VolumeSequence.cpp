@@ -89,6 +89,10 @@ std::size_t VolumeSequence::bytesPerFrame() const {
     return geometry.voxelCount() * std::size_t(components) * bytesPerScalar(scalarType);
 }
 
+bool VolumeSequence::frameMissing(std::size_t k) const {
+    return std::binary_search(missingFrames.begin(), missingFrames.end(), k);
+}
+
 double VolumeSequence::value(std::size_t frame, std::size_t voxel, int component) const {
     const std::byte* p = frames[frame]->data() +
                          (voxel * std::size_t(components) + std::size_t(component)) * bytesPerScalar(scalarType);

@@ -84,10 +84,18 @@ public:
     int endDiastoleFrame = -1;
     int endSystoleFrame = -1;
     ReadReport readReport;
+    // Frames a read could not give: a 4D file cut short after some of its frames, kept open with
+    // the frames it had (the viewer). Their entries stay empty and are never drawn from another
+    // frame: frameAt() leaves the layer out at their phases, the annotations and the timeline
+    // say so, and a capture of one fails (issue 22). Ascending; empty when every frame is in or
+    // still arriving. missingReason: why (the reader's error), for those messages.
+    std::vector<std::size_t> missingFrames;
+    std::string missingReason;
 
     std::size_t frameCount() const { return frames.size(); }
     std::size_t bytesPerFrame() const;
     bool isPlanar() const { return geometry.dims.z == 1; }
+    bool frameMissing(std::size_t k) const;
 
     // Physical value (after rescale) of component c of voxel i of frame f.
     double value(std::size_t frame, std::size_t voxel, int component = 0) const;

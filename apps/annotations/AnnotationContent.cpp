@@ -62,11 +62,16 @@ ViewAnnotations sceneAnnotations(const fusion::Scene& scene, const fusion::Scene
         a.frames.push_back({layer.name, shownFrame(v.frames), layer.sequence->frameCount()});
         a.legend.push_back(volumeLegend(layer));
     }
+    for (const fusion::MissingFrame& m : fusion::missingFramesAt(scene, frame.phase)) {
+        const fusion::VolumeLayer& layer = scene.volumes[m.layer];
+        a.frames.push_back({layer.name, m.frame, layer.sequence->frameCount(), true});
+    }
     for (const fusion::PlaneAtPhase& p : frame.planes) {
         const fusion::PlaneLayer& layer = scene.planes[p.layer];
         a.frames.push_back({layer.name, shownFrame(p.frames), layer.images->frameCount()});
         a.legend.push_back(planeLegend(layer));
     }
+    a.timeless = !a.frames.empty() && std::all_of(a.frames.begin(), a.frames.end(), [](const ModalityFrame& f) { return f.frameCount == 1; });
     return a;
 }
 

@@ -81,17 +81,26 @@ std::string percent(double phase) { return "phase " + std::to_string(shown(100.0
 
 std::vector<std::string> timingLines(const ViewAnnotations& a, bool compact) {
     if (a.title) return {*a.title};
+    if (a.timeless) return {};  // one frame: no phase, no time, no "frame 1 / 1"
     char line[160];
     std::vector<std::string> lines;
     // Small views: the phase and time only, so that the line fits beside the tag.
     if (compact) std::snprintf(line, sizeof line, "%ld %%  \xC2\xB7  %ld ms", shown(100.0 * a.phase), shown(a.phase * a.cycleMs));
     else std::snprintf(line, sizeof line, "%s  \xC2\xB7  %ld ms of %ld ms", percent(a.phase).c_str(), shown(a.phase * a.cycleMs), shown(a.cycleMs));
     lines.push_back(line);
+    // A frame the file did not give is said even in a small view: its layer is not drawn.
+    for (const ModalityFrame& f : a.frames)
+        if (f.missing) {
+            if (compact) std::snprintf(line, sizeof line, "frame %zu/%zu not in file", f.frame + 1, f.frameCount);
+            else std::snprintf(line, sizeof line, "%.28s  frame %zu / %zu not in the file", f.name.c_str(), f.frame + 1, f.frameCount);
+            lines.push_back(line);
+        }
     if (compact) return lines;
     if (a.cycleAssumed) lines.push_back("clip taken as one cycle");
     const std::size_t shown = std::min<std::size_t>(a.frames.size(), 5);
     for (std::size_t i = 0; i < shown; ++i) {
         const ModalityFrame& f = a.frames[i];
+        if (f.missing) continue;
         std::snprintf(line, sizeof line, "%.28s  frame %zu / %zu", f.name.c_str(), f.frame + 1, f.frameCount);
         lines.push_back(line);
     }
@@ -124,7 +133,9 @@ AnnotationLayout layoutAnnotations(const AnnotationFonts& fonts, ivec2 targetSiz
     const ImFont* font = fonts.font(l.fontPixels);
     const ImFont* big = fonts.font(l.fontPixels * 1.5f);
     const float f = font->FontSize;
-    l.compact = rect.size.x < 240 || rect.size.y < 200;
+    // Compact below 150 px of height: a 2x2 layout at 640x400 (views of 319x199) keeps its
+    // frames and its legend (issue 22), which fit there at the 12 px text.
+    l.compact = rect.size.x < 240 || rect.size.y < 150;
     const int pad = int(std::lround(0.4f * f)), line = int(std::lround(font->FontSize * 1.2f));
     const Box& v = l.view;
 
@@ -139,8 +150,9 @@ AnnotationLayout layoutAnnotations(const AnnotationFonts& fonts, ivec2 targetSiz
         s = fitted(font, s, float(maxW - 2 * pad));
         widest = std::max(widest, textWidth(font, s));
     }
-    l.timing = {v.x + pad, v.y + pad, std::max(0, std::min(int(std::ceil(widest)) + 2 * pad, maxW)),
-                int(l.timingLines.size()) * line + 2 * pad};
+    if (!l.timingLines.empty())
+        l.timing = {v.x + pad, v.y + pad, std::max(0, std::min(int(std::ceil(widest)) + 2 * pad, maxW)),
+                    int(l.timingLines.size()) * line + 2 * pad};
 
     const int markerSide = int(std::lround((l.compact ? 4.0f : 5.5f) * f));
     l.marker = {v.x + v.w - pad - markerSide, v.y + v.h - pad - markerSide, markerSide, markerSide};
@@ -156,8 +168,11 @@ AnnotationLayout layoutAnnotations(const AnnotationFonts& fonts, ivec2 targetSiz
             right = l.scaleBar.x - pad;
         }
     }
-    if (!l.compact && !a.legend.empty()) {
-        const std::size_t rows = std::min<std::size_t>(a.legend.size(), 6);
+    if (!l.compact && !a.legend.empty() && v.h > 0) {
+        // At most 6 rows, and no more than fit under the timing box.
+        const int room = v.y + v.h - pad - (l.timing.empty() ? v.y : l.timing.y + l.timing.h) - pad - 2 * pad;
+        const std::size_t rows = std::min<std::size_t>({a.legend.size(), 6, std::size_t(std::max(0, room / line))});
+        if (rows == 0) return l;
         float legendW = 0;
         for (std::size_t i = 0; i < rows; ++i)
             legendW = std::max(legendW, 3.5f * f + textWidth(font, a.legend[i].name + "  " + a.legend[i].colourMap));

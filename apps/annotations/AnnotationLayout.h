@@ -21,7 +21,7 @@ struct Box {
 
 struct AnnotationLayout {
     float fontPixels = 12;
-    bool compact = false;   // small views: no legend, no per-modality frames
+    bool compact = false;   // small views (under 240 x 150): no legend, no per-modality frames
     Box view;               // the view rectangle itself
     Box timing, tag, marker, scaleBar, legend;
     std::vector<std::string> timingLines;

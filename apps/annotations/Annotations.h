@@ -20,6 +20,9 @@ struct ModalityFrame {
     std::string name;
     std::size_t frame = 0;  // 0-based; shown 1-based ("frame 8 / 30"), as ACDC Info.cfg counts
     std::size_t frameCount = 1;
+    // The file did not give this frame (a 4D file cut short): nothing is drawn for the layer,
+    // and the line says so (fusion::missingFramesAt).
+    bool missing = false;
 };
 
 struct LegendEntry {
@@ -38,6 +41,9 @@ struct ViewAnnotations {
     // but nothing that says how long a beat is (fusion::VolumeSequence::cycleAssumed).
     bool cycleAssumed = false;
     std::vector<ModalityFrame> frames;
+    // Every modality shown has one frame (a static volume, a single image): there is no phase
+    // or time to tell, and no "phase 0 %" is drawn (issue 22).
+    bool timeless = false;
     fusion::CardiacEvent event = fusion::CardiacEvent::None;
     std::optional<double> mmPerPixel;  // slice views: draws a scale bar
     std::vector<LegendEntry> legend;

@@ -27,7 +27,10 @@ private:
     ImGuiContext* previous_;
 };
 
-constexpr ImU32 Backdrop = IM_COL32(0, 0, 0, 150);
+// Translucent, so that a slice view filling its box shows its anatomy through the annotations
+// (issue 22); the text keeps its contrast by a dark shadow of its own (shadowedText).
+constexpr ImU32 Backdrop = IM_COL32(0, 0, 0, 90);
+constexpr ImU32 Shadow = IM_COL32(0, 0, 0, 220);
 constexpr ImU32 Text = IM_COL32(240, 240, 240, 255);
 constexpr ImU32 Faint = IM_COL32(200, 200, 200, 190);
 constexpr ImU32 TagFill = IM_COL32(255, 196, 40, 255);
@@ -36,15 +39,24 @@ constexpr ImU32 TagText = IM_COL32(20, 20, 20, 255);
 ImVec2 topLeft(const Box& b) { return ImVec2(float(b.x), float(b.y)); }
 ImVec2 bottomRight(const Box& b) { return ImVec2(float(b.x + b.w), float(b.y + b.h)); }
 
+// Text with a one-pixel dark shadow below and right of it: readable over bright tissue through
+// the translucent backdrop.
+void shadowedText(ImDrawList& dl, ImFont* font, float size, ImVec2 at, ImU32 colour, const char* text) {
+    const float d = std::max(1.0f, std::round(size / 14.0f));
+    dl.AddText(font, size, ImVec2(at.x + d, at.y + d), Shadow, text);
+    dl.AddText(font, size, at, colour, text);
+}
+
 // Everything an element draws stays inside its box.
 void pushClip(ImDrawList& dl, const Box& b) { dl.PushClipRect(topLeft(b), bottomRight(b), true); }
 
 void drawTiming(ImDrawList& dl, const AnnotationLayout& l, ImFont* font) {
+    if (l.timing.empty()) return;
     pushClip(dl, l.timing);
     dl.AddRectFilled(topLeft(l.timing), bottomRight(l.timing), Backdrop, 0.3f * font->FontSize);
     const float pad = std::round(0.4f * font->FontSize), line = std::round(1.2f * font->FontSize);
     for (std::size_t i = 0; i < l.timingLines.size(); ++i)
-        dl.AddText(font, font->FontSize, ImVec2(l.timing.x + pad, l.timing.y + pad + line * float(i)), i == 0 ? Text : Faint,
+        shadowedText(dl, font, font->FontSize, ImVec2(l.timing.x + pad, l.timing.y + pad + line * float(i)), i == 0 ? Text : Faint,
                    l.timingLines[i].c_str());
     dl.PopClipRect();
 }
@@ -82,7 +94,7 @@ void drawMarker(ImDrawList& dl, const AnnotationLayout& l, ImFont* font, const V
         const float x = c.x + r * float(m.tip.x) + 0.6f * font->FontSize * float(unit.x);
         const float y = c.y + r * float(m.tip.y) + 0.6f * font->FontSize * float(unit.y);
         const ImU32 colour = m.positive ? colours[m.axis] : (colours[m.axis] & 0x00FFFFFF) | 0xA0000000;
-        dl.AddText(font, font->FontSize, ImVec2(x - 0.5f * size.x, y - 0.5f * size.y), colour, m.text.c_str());
+        shadowedText(dl, font, font->FontSize, ImVec2(x - 0.5f * size.x, y - 0.5f * size.y), colour, m.text.c_str());
     }
     dl.PopClipRect();
 }
@@ -103,7 +115,7 @@ void drawScaleBar(ImDrawList& dl, const AnnotationLayout& l, ImFont* font) {
     char text[32];
     std::snprintf(text, sizeof text, l.bar.mm >= 1.0 ? "%.0f mm" : "%.3g mm", l.bar.mm);
     const ImVec2 size = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text);
-    dl.AddText(font, font->FontSize, ImVec2(x0 + 0.5f * (l.bar.pixels - size.x), float(y1 - tick - pad) - size.y), Text, text);
+    shadowedText(dl, font, font->FontSize, ImVec2(x0 + 0.5f * (l.bar.pixels - size.x), float(y1 - tick - pad) - size.y), Text, text);
     dl.PopClipRect();
 }
 
@@ -112,7 +124,7 @@ void drawLegend(ImDrawList& dl, const AnnotationLayout& l, ImFont* font, const V
     pushClip(dl, l.legend);
     dl.AddRectFilled(topLeft(l.legend), bottomRight(l.legend), Backdrop, 0.3f * font->FontSize);
     const float f = font->FontSize, pad = std::round(0.4f * f), line = std::round(1.2f * f);
-    const std::size_t rows = std::min<std::size_t>(a.legend.size(), 6);
+    const std::size_t rows = std::min(a.legend.size(), l.legendLines.size());  // those the layout fitted
     for (std::size_t i = 0; i < rows; ++i) {
         const LegendEntry& e = a.legend[i];
         const float y = l.legend.y + pad + line * float(i);
@@ -124,7 +136,7 @@ void drawLegend(ImDrawList& dl, const AnnotationLayout& l, ImFont* font, const V
                              IM_COL32(c[0], c[1], c[2], 255));
         }
         dl.AddRect(ImVec2(sx, sy0), ImVec2(sx + sw, sy1), Faint);
-        dl.AddText(font, f, ImVec2(sx + sw + 0.5f * f, y), Text, l.legendLines[i].c_str());
+        shadowedText(dl, font, f, ImVec2(sx + sw + 0.5f * f, y), Text, l.legendLines[i].c_str());
     }
     dl.PopClipRect();
 }

@@ -24,10 +24,10 @@ struct RenderArgs {
     bool quiet = false;
     bool annotations = true;  // orientation, phase/time, ED/ES, legend burnt in (--no-annotations)
     // A movie instead of PNG files: `cycles` heart beats at `fps` (MP4 or AVI; PNG frames when
-    // no codec opens).
+    // no codec opens); fps 0 (the default): one frame per acquired phase (MovieRequest::fps).
     std::filesystem::path movie;
     double cycles = 1.0;
-    double fps = 25.0;
+    double fps = 0.0;
     double gpuBudgetMiB = 0.0;  // 0: what the driver reports free (render::GpuScene::defaultBudget)
 };
 int runRender(const RenderArgs& args);

@@ -84,11 +84,23 @@ dmat4 landmarkStart(const fusion::Scene& scene, const RegisterArgs& args) {
 
 }  // namespace
 
+namespace {
+// The names --moving takes in this scene, for the refusal of one that is not there.
+std::string movingLayerNames(const fusion::Scene& scene) {
+    std::string names;
+    for (const auto& p : scene.planes) names += (names.empty() ? "" : ", ") + ("'" + p.name + "'");
+    for (std::size_t i = 1; i < scene.volumes.size(); ++i) names += (names.empty() ? "" : ", ") + ("'" + scene.volumes[i].name + "'");
+    return names.empty() ? "; the scene has none to register (only its reference volume '" +
+                               (scene.volumes.empty() ? std::string() : scene.volumes[0].name) + "')"
+                         : "; the scene has " + names;
+}
+}  // namespace
+
 int runRegister(const RegisterArgs& args) {
     fusion::Scene scene = io::readScene(args.scene);
     warnPlanesWithoutScale(scene);
     const std::optional<fusion::MovingLayer> layer = fusion::findMovingLayer(scene, args.moving);
-    if (!layer) throw io::InputError(args.scene, "", "no plane or (non-reference) volume layer named '" + args.moving + "'");
+    if (!layer) throw io::InputError(args.scene, "", "no plane or (non-reference) volume layer named '" + args.moving + "'" + movingLayerNames(scene));
     std::vector<fusion::PhaseKey> keys;
     try {
         keys = fusion::registrationKeys(scene, *layer);

@@ -32,6 +32,16 @@ std::vector<fusion::ViewSpec> parseViews(const std::string& list) {
         throw UsageError(std::string("render: --views: ") + e.what());
     }
 }
+
+// The folders a failed render made and left empty (DIR and its view folders): removed, so that
+// a failure leaves nothing behind (issue 22). A folder with anything in it stays.
+void removeEmptyFolders(const std::filesystem::path& folder) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(std::filesystem::symlink_status(folder, ec))) return;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+        if (entry.is_directory(ec) && !entry.is_symlink(ec)) removeEmptyFolders(entry.path());
+    if (std::filesystem::is_empty(folder, ec)) std::filesystem::remove(folder, ec);
+}
 }  // namespace
 
 int runRender(const RenderArgs& args) {
@@ -75,7 +85,15 @@ int runRender(const RenderArgs& args) {
     applyStandardView(scene, request.view);
 
     if (!early) early = render::HeadlessContext::create();
-    const RenderResult r = renderScene(scene, request, args.outDir, progress, arriving.get());
+    std::error_code ec;
+    const bool outDirExisted = args.outDir.empty() || std::filesystem::exists(args.outDir, ec);
+    RenderResult r;
+    try {
+        r = renderScene(scene, request, args.outDir, progress, arriving.get());
+    } catch (...) {
+        if (!outDirExisted) removeEmptyFolders(args.outDir);
+        throw;
+    }
     if (args.quiet) return 0;
     if (arriving && request.pictures) {
         std::printf("progressive read: frame 0 read after %.2f s and on the GPU after %.2f s, first picture written after %.2f s"
@@ -90,8 +108,8 @@ int runRender(const RenderArgs& args) {
         std::printf("wrote %zu PNG file(s) of %dx%d to %s (%s, %.1f MiB of textures)\n", r.written.size(), request.size.x,
                     request.size.y, args.outDir.string().c_str(), render::glRendererString().c_str(), r.gpuMiB);
     } else {
-        std::printf("wrote %zu frame(s) of %dx%d at %g fps to %s%s\n", r.movieFrames, request.size.x, request.size.y,
-                    args.fps, r.written.back().string().c_str(),
+        std::printf("wrote %zu frame(s) of %dx%d at %g fps%s to %s%s\n", r.movieFrames, request.size.x, request.size.y,
+                    r.movieFps, args.fps > 0 ? "" : " (one frame per acquired phase)", r.written.back().string().c_str(),
                     r.moviePngSequence ? " (PNG frames: no movie codec opened)" : "");
     }
     return 0;

@@ -18,15 +18,23 @@ namespace {
 
 ViewerState* stateOf(GLFWwindow* w) { return static_cast<ViewerState*>(glfwGetWindowUserPointer(w)); }
 
-std::filesystem::path uniqueScreenshotName() {
+// phasecast-DATE-TIME.EXT in the working folder, -2, -3, ... after it when taken: what a key
+// press writes, never a file that is there already.
+std::filesystem::path uniqueOutputName(const std::string& extension) {
     const std::time_t now = std::time(nullptr);
     char stamp[32];
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-    std::filesystem::path p = std::string("phasecast-") + stamp + ".png";
-    std::error_code ec;
-    for (int i = 2; std::filesystem::exists(p, ec); ++i) p = std::string("phasecast-") + stamp + "-" + std::to_string(i) + ".png";
+    std::filesystem::path p = std::string("phasecast-") + stamp + extension;
+    // A movie without a codec is written as NAME_frames/: that name is taken too.
+    const auto taken = [](const std::filesystem::path& q) {
+        std::error_code ec;
+        return std::filesystem::exists(q, ec) || std::filesystem::exists(q.stem().string() + "_frames", ec);
+    };
+    for (int i = 2; taken(p); ++i) p = std::string("phasecast-") + stamp + "-" + std::to_string(i) + extension;
     return p;
 }
+
+std::filesystem::path uniqueScreenshotName() { return uniqueOutputName(".png"); }
 
 // Cursor (window coordinates) to framebuffer pixels: they differ on high-DPI screens.
 dvec2 framebufferPixel(const ViewerState& s, double x, double y) {
@@ -129,12 +137,13 @@ void onKey(ViewerState& s, int key, int action, int mods) {
             break;
         case GLFW_KEY_M:
             if (!s.movie) {
+                // As S does for a screenshot: a new timestamped name, never an existing file, at
+                // the view's size (even, as the MP4 codec needs), every acquired phase by default.
                 MovieRequest r;
-                r.file = s.form.movieFile;
+                r.file = uniqueOutputName(".mp4");
                 r.cycles = s.form.cycles;
-                r.fps = s.form.fps;
-                r.size = {s.form.movieSize[0], s.form.movieSize[1]};
-                r.overwrite = s.form.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
+                r.fps = s.form.framePerPhase ? 0.0 : s.form.fps;
+                r.size = movieSizeOfView(s);
                 startMovie(s, r);
             }
             break;
@@ -230,6 +239,8 @@ void onCursor(ViewerState& s, double x, double y) {
 }
 
 }  // namespace
+
+void pressKey(ViewerState& s, int key, int mods) { onKey(s, key, GLFW_PRESS, mods); }
 
 void installInputCallbacks(ViewerState& s) {
     glfwSetWindowUserPointer(s.window, &s);

@@ -5,6 +5,7 @@
 #include "viewer/Modality.h"
 #include "viewer/ViewerState.h"
 
+#include "fusion/Clipping.h"
 #include "fusion/DefaultScene.h"
 #include "fusion/FanDetection.h"
 #include "fusion/registration/PhaseRegistration.h"
@@ -13,12 +14,41 @@
 #include "io/dicom/FanSearchBox.h"
 #include "io/VolumeReader.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace phasecast::app {
 
 namespace fs = std::filesystem;
 
+
+namespace {
+// Whether the user cut the MR open already: the cut a short-axis stack opens with
+// (fusion::acquiredSliceCut) is not theirs and gives way to a plane's.
+bool cutByTheUser(const ViewerState& s) {
+    const fusion::LayerClipping& c = s.scene.volumes[0].clipping;
+    if (c.planes.empty()) return false;
+    const std::optional<fusion::ClipPlane> opening = fusion::acquiredSliceCut(*s.scene.volumes[0].sequence, s.home);
+    return !(opening && c.planes.size() == 1 && glm::distance(c.planes[0].point, opening->point) < 1e-9 &&
+             glm::distance(c.planes[0].normal, opening->normal) < 1e-9);
+}
+
+// A plane added inside the MR is hidden in 3D by the MR's opaque tissue: the MR is cut open along
+// it (as the script's `cut` does), unless the user cut it already or the plane lies outside it
+// (not placed yet), where a cut would only hide half the heart (issue 22).
+void cutReferenceOpenAtAddedPlane(ViewerState& s) {
+    fusion::VolumeLayer& mr = s.scene.volumes[0];
+    const std::size_t plane = s.scene.planes.size() - 1;
+    const fusion::SceneFrame frame = fusion::frameAt(s.scene, s.clock.phase());
+    if (cutByTheUser(s) || frame.volumes.empty() || frame.volumes[0].layer != 0) return;
+    const auto shown = std::find_if(frame.planes.begin(), frame.planes.end(), [&](const fusion::PlaneAtPhase& p) { return p.layer == plane; });
+    if (shown == frame.planes.end()) return;
+    const dvec3 inMr = transformPoint(frame.volumes[0].textureFromWorld, transformPoint(shown->worldFromTexture, dvec3(0.5)));
+    if (glm::any(glm::lessThan(inMr, dvec3(0.0))) || glm::any(glm::greaterThan(inMr, dvec3(1.0)))) return;
+    mr.clipping.planes = {fusion::clipAlongPlane(s.scene, plane, s.clock.phase(), s.scene.camera.eye)};
+    s.report("the MR is cut open along " + s.scene.planes[plane].name + " so that it shows in 3D (Modalities panel: remove its own clip plane to close it)");
+}
+}  // namespace
 
 void addModality(ViewerState& s, const fs::path& file) {
     if (s.scene.volumes.empty()) throw io::InputError(file, "", "open a reference volume (the MR) before adding modalities");
@@ -41,6 +71,7 @@ void addModality(ViewerState& s, const fs::path& file) {
         }
         p.images = std::move(seq);
         s.scene.planes.push_back(std::move(p));
+        cutReferenceOpenAtAddedPlane(s);
         // Where the scale came from (a warning when there is none: the calibration panel asks for it).
         const fusion::PlaneLayer& added = s.scene.planes.back();
         s.report("added " + name + "; " + io::pixelScaleNote(added), io::lacksPixelScale(added));

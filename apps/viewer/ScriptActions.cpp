@@ -12,7 +12,11 @@
 #include "SceneLoading.h"
 #include "io/video/PngWriter.h"
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -50,6 +54,15 @@ io::Overwrite overwriteFlag(const ScriptCommand& c, std::size_t i) {
     if (c.args.size() <= i) return io::Overwrite::No;
     if (c.args[i] != "overwrite") throw UsageError("--script: '" + c.text + "': expected 'overwrite', got '" + c.args[i] + "'");
     return io::Overwrite::Yes;
+}
+// A letter, a digit, tab or space as its GLFW key code.
+int keyCode(const ScriptCommand& c) {
+    const std::string& k = c.args[0];
+    if (k == "tab") return GLFW_KEY_TAB;
+    if (k == "space") return GLFW_KEY_SPACE;
+    if (k.size() == 1 && std::isalpha(static_cast<unsigned char>(k[0]))) return GLFW_KEY_A + (std::tolower(static_cast<unsigned char>(k[0])) - 'a');
+    if (k.size() == 1 && std::isdigit(static_cast<unsigned char>(k[0]))) return GLFW_KEY_0 + (k[0] - '0');
+    throw UsageError("--script: '" + c.text + "': expected a letter, a digit, tab or space");
 }
 }  // namespace
 
@@ -259,6 +272,8 @@ void ScriptRunner::step(ViewerState& s) {
         else if (c.args[0] == "es") markCardiacEvent(s, fusion::CardiacEvent::EndSystole);
         else if (c.args[0] == "clear") clearCardiacEvents(s);
         else throw UsageError("--script: '" + c.text + "': expected ed, es or clear");
+    } else if (n == "key") {
+        pressKey(s, keyCode(c), 0);
     } else if (n == "stats") {
         std::printf("%s\n", viewerStatsLine(s).c_str());
         std::fflush(stdout);

@@ -40,7 +40,20 @@ render::ViewRect ViewerState::dockedViewRect(ivec2 fb) const {
     return {{left, bottom}, {std::max(1, fb.x - left), std::max(1, fb.y - bottom)}};
 }
 
+namespace {
+// A picture of a frame the file did not give would be a stand-in labelled as real: refused (exit 3
+// for a script, as `render` of the same file fails).
+void refuseMissingFrames(const ViewerState& s, double phase) {
+    const std::vector<fusion::MissingFrame> missing = fusion::missingFramesAt(s.scene, phase);
+    if (missing.empty()) return;
+    const fusion::VolumeLayer& layer = s.scene.volumes[missing[0].layer];
+    throw io::InputError(s.scenePath, "frame " + std::to_string(missing[0].frame + 1) + " of " + std::to_string(layer.sequence->frameCount()),
+                         "is not in the file (" + layer.sequence->missingReason + "): no picture of it is drawn");
+}
+}  // namespace
+
 fusion::RgbaImage ViewerState::renderView(ivec2 size) {
+    refuseMissingFrames(*this, clock.phase());
     showLandmarks(*this);  // the markers draw the pairs as edited now
     // A streamed sequence's frame of this phase is waited for, as `render` does: a capture or a
     // screenshot is exact, never the nearest resident frame standing in.
@@ -61,7 +74,12 @@ void ViewerState::deliverArrivingFrames() {
     try {
         arriving->deliver();
     } catch (const std::exception& e) {
-        report(std::string("reading the other frames failed: ") + e.what(), true);
+        // The frames read stay; the others are marked missing (ProgressiveLoad::deliver), shown
+        // as such on the timeline and in the picture, and refused by captures.
+        const std::size_t joined = arriving->joined(), total = arriving->total();
+        report(std::string("reading the other frames failed: ") + e.what() + "; frames " + std::to_string(joined + 1) + "-" +
+                   std::to_string(total) + " of " + std::to_string(total) + " are missing (marked on the timeline, never drawn)",
+               true);
         arriving.reset();
         return;
     }
@@ -73,7 +91,11 @@ void ViewerState::deliverArrivingFrames() {
 
 void ViewerState::finishArrivingFrames() {
     if (!arriving) return;
-    arriving->waitForAll();
+    try {
+        arriving->waitForAll();
+    } catch (const std::exception&) {
+        // A read that ended early: deliverArrivingFrames() reports it and keeps the frames read.
+    }
     deliverArrivingFrames();
     gpu->sync(scene);
 }
@@ -184,11 +206,24 @@ void saveScreenshot(ViewerState& s, const fs::path& file, ivec2 size, io::Overwr
 
 void startMovie(ViewerState& s, const MovieRequest& request) {
     s.finishArrivingFrames();  // every phase the movie plays is exact
+    for (const fusion::VolumeLayer& v : s.scene.volumes)
+        if (v.visible && v.sequence && !v.sequence->missingFrames.empty())
+            throw io::InputError(s.scenePath, v.name, std::to_string(v.sequence->missingFrames.size()) + " of its " +
+                                                          std::to_string(v.sequence->frameCount()) +
+                                                          " frames are not in the file: a movie of it would stop the heart");
     setPlaybackFromClock(s);
     MovieRequest r = request;
     r.annotations = s.view->annotations();  // what the view shows is what the movie gets
     s.movie = std::make_unique<MovieExport>(s.scene, r);
-    s.report("exporting " + std::to_string(s.movie->frameCount()) + " frames to " + request.file.string());
+    char how[96];
+    std::snprintf(how, sizeof how, " (%dx%d at %g fps%s)", r.size.x, r.size.y, s.movie->fps(),
+                  s.movie->perAcquiredPhase() ? ", one frame per acquired phase" : "");
+    s.report("exporting " + std::to_string(s.movie->frameCount()) + " frames to " + request.file.string() + how);
+}
+
+ivec2 movieSizeOfView(const ViewerState& s) {
+    const ivec2 view = s.viewRect.size.x > 0 ? s.viewRect.size : s.framebufferSize();
+    return glm::max(view / 2 * 2, ivec2(2));
 }
 
 void nudgeRegistration(ViewerState& s, std::size_t m, const dvec3& translationMm, const dvec3& rotationDegrees,

@@ -47,6 +47,8 @@ struct ExportForm {
     char movieFile[512] = "movie.mp4";
     float cycles = 1.0f;
     float fps = 25.0f;
+    bool framePerPhase = true;  // one movie frame per acquired phase (MovieRequest::fps 0), not fps
+    bool movieViewSize = true;  // the movie at the view's size, not movieSize
     int movieSize[2] = {640, 480};
     char sessionFile[512] = "session.json";
     char openFile[512] = "";
@@ -121,7 +123,8 @@ struct ViewerState {
     render::ViewRect dockedViewRect(ivec2 framebuffer) const;
     int sidePanelWidth(ivec2 framebuffer) const;
     // The 3D view offscreen at `size` with annotations (when on): captures, screenshots. Waits
-    // for a streamed sequence's frames of this phase.
+    // for a streamed sequence's frames of this phase. Refuses (io::InputError) a phase whose
+    // frame the file did not give (VolumeSequence::missingFrames).
     fusion::RgbaImage renderView(ivec2 size);
     void report(std::string text, bool error = false);
     // The frames of a progressive open that have come since join the scene (the next sync
@@ -130,7 +133,7 @@ struct ViewerState {
     void deliverArrivingFrames();
     // Waits for every frame still arriving and uploads them: what a capture, an export or a
     // script command needs (their pictures are of the phase asked for, never a substitute).
-    // Rethrows a failed read (io::InputError: exit 3 for a script).
+    // A read that fails leaves the frames read in the scene, the others marked missing.
     void finishArrivingFrames();
 };
 
@@ -149,6 +152,11 @@ void saveSession(ViewerState& s, const std::filesystem::path& file, io::Overwrit
 // PNG at `size` (the docked view's when zero) plus FILE.json: a scene file that reproduces it.
 void saveScreenshot(ViewerState& s, const std::filesystem::path& file, ivec2 size, io::Overwrite overwrite);
 void startMovie(ViewerState& s, const MovieRequest& request);
+// The view's size as a movie takes it (even: the MP4 codec's blocks), before the first frame the
+// window's.
+ivec2 movieSizeOfView(const ViewerState& s);
+// What key `key` (GLFW_KEY_*) with `mods` does in the window: the script's `key` command.
+void pressKey(ViewerState& s, int key, int mods);
 // Moves/rotates modality `m` in the reference world: translation in mm along the LPS axes,
 // rotation in degrees about the LPS axes through the modality's centre; for every phase or only
 // for the reference frame nearest the current phase.

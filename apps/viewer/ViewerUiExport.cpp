@@ -32,8 +32,10 @@ void drawExportPanel(ViewerState& s) {
     ImGui::Separator();
     ImGui::InputText("movie (.mp4/.avi)", f.movieFile, sizeof f.movieFile);
     ImGui::DragFloat("cycles", &f.cycles, 0.1f, 0.1f, 100.0f, "%.1f");
-    ImGui::DragFloat("fps", &f.fps, 1.0f, 1.0f, 120.0f, "%.0f");
-    ImGui::InputInt2("movie size", f.movieSize);
+    ImGui::Checkbox("one frame per acquired phase", &f.framePerPhase);
+    if (!f.framePerPhase) ImGui::DragFloat("fps", &f.fps, 1.0f, 1.0f, 120.0f, "%.0f");
+    ImGui::Checkbox("the view's size##movie", &f.movieViewSize);
+    if (!f.movieViewSize) ImGui::InputInt2("movie size", f.movieSize);
     if (s.movie) {
         ImGui::ProgressBar(float(s.movie->progress()), ImVec2(-80, 0));
         ImGui::SameLine();
@@ -46,8 +48,8 @@ void drawExportPanel(ViewerState& s) {
             MovieRequest r;
             r.file = f.movieFile;
             r.cycles = f.cycles;
-            r.fps = f.fps;
-            r.size = glm::clamp(ivec2(f.movieSize[0], f.movieSize[1]), ivec2(2), ivec2(8192));
+            r.fps = f.framePerPhase ? 0.0 : f.fps;
+            r.size = f.movieViewSize ? movieSizeOfView(s) : glm::clamp(ivec2(f.movieSize[0], f.movieSize[1]), ivec2(2), ivec2(8192));
             r.overwrite = overwriteOf(s);
             startMovie(s, r);
         });

@@ -40,8 +40,10 @@ void drawPlaybackPanel(ViewerState& s) {
     ImGui::SameLine();
     bool loop = s.clock.loop();
     if (ImGui::Checkbox("loop", &loop)) s.clock.setLoop(loop);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("play the heart cycle over and over; off: stop at the end of the beat");
     ImGui::SameLine();
-    ImGui::Text("cycle %d", s.clock.cycle());
+    // Not "cycle 13" beside "loop", which read as a setting: how many beats have played.
+    ImGui::TextDisabled("%d %s played", s.clock.cycle(), s.clock.cycle() == 1 ? "beat" : "beats");
     float bpm = float(s.clock.heartRate());
     if (!s.clock.rPeaks().empty()) ImGui::TextDisabled("heart rate from %zu R peaks", s.clock.rPeaks().size());
     else if (ImGui::SliderFloat("heart rate (bpm)", &bpm, 20.0f, 200.0f, "%.0f")) s.clock.setHeartRate(bpm);
@@ -86,6 +88,13 @@ void drawPlaybackPanel(ViewerState& s) {
         const std::size_t current = fusion::nearestFrame(phases, phi);
         for (std::size_t k = 0; k < phases.size(); ++k) {
             const float x = origin.x + labelWidth + float(phases[k]) * trackWidth;
+            // A frame the file did not give (a 4D file cut short): a red cross, never a tick.
+            if (f.sequence->frameMissing(k)) {
+                const ImU32 red = IM_COL32(235, 70, 70, 255);
+                dl->AddLine(ImVec2(x - 3, y0 + 1), ImVec2(x + 3, y1 - 1), red, k == current ? 2.5f : 1.5f);
+                dl->AddLine(ImVec2(x + 3, y0 + 1), ImVec2(x - 3, y1 - 1), red, k == current ? 2.5f : 1.5f);
+                continue;
+            }
             dl->AddLine(ImVec2(x, y0), ImVec2(x, y1), k == current ? IM_COL32(255, 210, 60, 255) : IM_COL32(120, 160, 220, 255),
                         k == current ? 3.0f : 1.0f);
         }
@@ -100,6 +109,10 @@ void drawPlaybackPanel(ViewerState& s) {
         scrubPhase(s, std::clamp(double(x / trackWidth), 0.0, 0.99999));
     }
     ImGui::TextDisabled("timeline: each tick is a frame; click or drag to scrub");
+    for (std::size_t i = 0; i + 1 < rows; ++i)
+        if (const fusion::VolumeSequence& q = *fieldsOf(s.scene, i).sequence; !q.missingFrames.empty())
+            ImGui::TextColored(ImVec4(0.92f, 0.3f, 0.3f, 1.0f), "%s: %zu of %zu frames not in the file (red crosses), never drawn",
+                               fieldsOf(s.scene, i).name->c_str(), q.missingFrames.size(), q.frameCount());
 }
 
 }  // namespace phasecast::app

@@ -103,7 +103,8 @@ void drawRegistrationPanel(ViewerState& s) {
     }
     if (s.selected == 0) s.selected = 1;  // the reference does not move
     ModalityFields f = fieldsOf(s.scene, s.selected);
-    ImGui::Text("moving: %s (select it in Modalities)", f.name->c_str());
+    // Wrapped: a long layer name must not push the panel wider than the side bar (1280x640).
+    ImGui::TextWrapped("moving: %s (select it in Modalities)", f.name->c_str());
     ImGui::TextDisabled("%s", f.registration->isIdentity() ? "no registration"
                               : f.registration->referenceFromModality.size() == 1
                                   ? "one transform for all phases"
@@ -134,12 +135,13 @@ void drawRegistrationPanel(ViewerState& s) {
         ImGui::PopID();
     }
     if (ImGui::Button("Clear the registration")) *f.registration = {};
-    ImGui::SameLine();
     // The same registration as `phasecast register`, every phase from the current pose.
     if (ImGui::Button("Register (NMI)")) guarded(s, [&] { registerModality(s, s.selected, fusion::RegistrationMetric::Nmi); });
     ImGui::SameLine();
     if (ImGui::Button("Register (LC2)")) guarded(s, [&] { registerModality(s, s.selected, fusion::RegistrationMetric::Lc2); });
-    ImGui::TextDisabled("fine steps: Alt + arrows / Page Up/Down, 0.1 mm; with Shift 0.1 deg");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("fine steps: Alt + arrows / Page Up/Down, 0.1 mm; with Shift 0.1 deg");
+    ImGui::PopStyleColor();
 
     ImGui::Separator();
     drawLandmarkTable(s);

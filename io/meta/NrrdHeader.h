@@ -19,6 +19,11 @@
 
 namespace phasecast::io {
 
+// A rescale beside samples kept in their type (physical = raw * slope + intercept): NRRD has no
+// field for it; a phasecast export writes these key/value pairs and the reader applies them.
+inline constexpr const char* NrrdRescaleSlopeKey = "phasecast rescale slope";
+inline constexpr const char* NrrdRescaleInterceptKey = "phasecast rescale intercept";
+
 struct NrrdHeader {
     std::vector<std::pair<std::string, std::string>> fields;     // "field: value", field lowercased
     std::vector<std::pair<std::string, std::string>> keyValues;  // "key:=value", as written

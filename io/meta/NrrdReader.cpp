@@ -11,6 +11,19 @@
 
 namespace phasecast::io {
 
+namespace {
+// The rescale a phasecast export writes beside samples kept in their type (SequenceExport.h):
+// physical = raw * slope + intercept.
+void applyNrrdRescale(const NrrdHeader& h, fusion::VolumeSequence& seq, const std::filesystem::path& file) {
+    if (const std::string* slope = h.keyValue(NrrdRescaleSlopeKey)) {
+        seq.rescaleSlope = parseNumber(*slope, file, NrrdRescaleSlopeKey);
+        if (seq.rescaleSlope == 0.0) throw InputError(file, NrrdRescaleSlopeKey, "expected a slope other than 0");
+    }
+    if (const std::string* intercept = h.keyValue(NrrdRescaleInterceptKey))
+        seq.rescaleIntercept = parseNumber(*intercept, file, NrrdRescaleInterceptKey);
+}
+}  // namespace
+
 using namespace fusion;
 
 VolumeSequence readNrrd(const std::filesystem::path& file, const Progress& progress, NrrdHeader* headerOut) {
@@ -82,6 +95,7 @@ VolumeSequence readNrrd(const std::filesystem::path& file, const Progress& progr
         if (progress) progress(double(f + 1) / double(frames), "splitting frames");
     }
     seq.setEvenPhases();
+    applyNrrdRescale(h, seq, file);
     applyNrrdFrameTimes(h, L, seq, file);
     if (L.frameAxis >= 0) applySequenceTimestamps(seq, sequenceTimestamps(h.keyValues, frames, file));  // PLUS's NRRD
     seq.readReport.path = std::string("NRRD (") + (L.compression == Compression::None ? "raw" : "gzip") +

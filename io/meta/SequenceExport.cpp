@@ -1,6 +1,7 @@
 #include "io/meta/SequenceExport.h"
 
 #include "io/InputError.h"
+#include "io/meta/NrrdHeader.h"
 
 #include <libdeflate.h>
 
@@ -91,7 +92,10 @@ void writeText(const std::filesystem::path& file, Overwrite overwrite, const std
 }  // namespace
 
 void writeSlicerSequence(const VolumeSequence& s, const std::filesystem::path& file, double cycleMs, Overwrite overwrite) {
-    const Samples samples = samplesOf(s);
+    // The samples as stored (int16 stays int16, half the size of float32, issue 22); a rescale
+    // travels beside them as key/value pairs (NRRD has no field for it), which readNrrd applies.
+    const Samples samples{s.scalarType, {}};
+    const bool rescaled = s.rescaleSlope != 1.0 || s.rescaleIntercept != 0.0;
     const std::size_t frames = s.frameCount(), voxels = s.geometry.voxelCount(), comps = std::size_t(s.components);
     const std::size_t bytes = bytesPerScalar(samples.type);
     // Slicer's layout: the list axis first (fastest), then the components, then space.
@@ -114,8 +118,9 @@ void writeSlicerSequence(const VolumeSequence& s, const std::filesystem::path& f
       << "endian: little\nencoding: gzip\nspace origin: (" << num(g.origin.x) << "," << num(g.origin.y) << "," << num(g.origin.z) << ")\n";
     h << "axis 0 index type:=numeric\naxis 0 index values:=";
     for (std::size_t f = 0; f < frames; ++f) h << (f ? " " : "") << num(s.framePhases[f] * cycleMs);
-    h << "\naxis 0 quantity:=time\naxis 0 unit:=ms\nDataNodeClassName:=vtkMRMLScalarVolumeNode\n"
-      << "sequence name:=" << file.stem().stem().string() << "\n\n";
+    h << "\naxis 0 quantity:=time\naxis 0 unit:=ms\nDataNodeClassName:=vtkMRMLScalarVolumeNode\n";
+    if (rescaled) h << NrrdRescaleSlopeKey << ":=" << num(s.rescaleSlope) << "\n" << NrrdRescaleInterceptKey << ":=" << num(s.rescaleIntercept) << "\n";
+    h << "sequence name:=" << file.stem().stem().string() << "\n\n";
     writeText(file, overwrite, h.str(), compress(interleaved, Wrapper::Gzip));
 }
 

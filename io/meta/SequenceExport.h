@@ -4,8 +4,12 @@
 // ImageToReference transforms, timestamps and statuses). Both written through the output module
 // (io/output/OutputFile.h): a target that exists without Overwrite::Yes, a link, a folder or one
 // of the command's inputs is refused, and a failed write leaves nothing; both are OutputError.
-// Samples keep their type unless a rescale is set (NRRD and MetaImage have none): then they are
-// written as float32 physical values. Read back by readVolumeSequence / readTrackedSequence.
+// Samples keep their type. A rescale (physical = raw * slope + intercept) goes into a .seq.nrrd as
+// the key/value pairs of NrrdHeader.h, which readNrrd applies (Slicer shows the stored values); a PLUS file
+// has no place for one, and its rescaled samples are written as float32 physical values. Read
+// back by readVolumeSequence / readTrackedSequence.
+//
+// Frame times: frame k at framePhases[k] * cycleMs (ms in the .seq.nrrd, s in the PLUS file).
 #pragma once
 
 #include "fusion/VolumeSequence.h"

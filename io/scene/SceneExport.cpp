@@ -116,7 +116,11 @@ ExportedScene exportScene(const Scene& scene, const fs::path& outDir, Overwrite 
     checkExportTargets(scene, outDir, overwrite);
     ExportedScene out;
     out.scene = outDir / "scene.json";
-    const double cycleMs = scene.playback.bpm > 0.0 ? 60000.0 / scene.playback.bpm : 1000.0;
+    const double sceneCycleMs = scene.playback.bpm > 0.0 ? 60000.0 / scene.playback.bpm : 1000.0;
+    // A sequence whose file gave its own cycle (an echo's frame time over its clip, a trigger
+    // time's RR) keeps its own times: the echo's 76 ms frames are 76 ms apart in the PLUS file,
+    // not tenths of the MR's cycle (issue 22). The others are fractions of the scene's.
+    const auto cycleOf = [&](const VolumeSequence& s) { return s.cycleMs > 0.0 ? s.cycleMs : sceneCycleMs; };
 
     Scene exported = scene;
     // ED/ES as the scene has them (the user's, the data's: an ACDC Info.cfg beside the NIfTI,
@@ -130,7 +134,7 @@ ExportedScene exportScene(const Scene& scene, const fs::path& outDir, Overwrite 
         VolumeLayer& v = exported.volumes[i];
         const std::string base = stem("volume", i, v.name);
         const fs::path file = outDir / (base + ".seq.nrrd");
-        writeSlicerSequence(*v.sequence, file, cycleMs, overwrite);
+        writeSlicerSequence(*v.sequence, file, cycleOf(*v.sequence), overwrite);
         out.files.push_back(file);
         v.source = fs::absolute(file).string();
         v.sequence = withScenePhases(*v.sequence);
@@ -141,7 +145,7 @@ ExportedScene exportScene(const Scene& scene, const fs::path& outDir, Overwrite 
         const std::string base = stem("plane", i, p.name);
         const fs::path file = outDir / (base + ".igs.mha");
         const std::vector<dmat4> poses = p.worldFromImage.empty() ? std::vector<dmat4>{dmat4(1.0)} : p.worldFromImage;
-        writePlusSequence(*p.images, poses, file, cycleMs, overwrite);
+        writePlusSequence(*p.images, poses, file, cycleOf(*p.images), overwrite);
         // A fan's depths are mm at the images' pixel size, and the PLUS file's pixels are its
         // Image frame's units: square pixels of s mm keep their fan at depths / s. (Oblong pixels
         // would need an elliptic fan: their depths stay as they were; docs/FILE_FORMATS.md.)

@@ -76,6 +76,13 @@ void parseTrackedFields(const std::vector<std::pair<std::string, std::string>>& 
     }
 }
 
+void checkTrackedFields(const std::filesystem::path& file, std::size_t frameCount) {
+    const std::string name = lowercase(file.filename().string());
+    const bool nrrd = endsWith(name, ".nrrd") || endsWith(name, ".nhdr");
+    TrackedSequence unused;
+    parseTrackedFields(nrrd ? readNrrdHeader(file).keyValues : readMetaHeader(file).fields, frameCount, file, unused);
+}
+
 TrackedSequence readTrackedSequence(const std::filesystem::path& file, const TrackedSequenceOptions& options,
                                     const Progress& progress) {
     // The input rules of every reader (io/InputFiles.h): a regular file, never a FIFO; and an

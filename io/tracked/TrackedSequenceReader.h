@@ -27,6 +27,11 @@ struct TrackedSequenceOptions {
 fusion::TrackedSequence readTrackedSequence(const std::filesystem::path& file, const TrackedSequenceOptions& options = {},
                                             const Progress& progress = {});
 
+// The tracking of a PLUS sequence opened as a plain image sequence (`render` or `view` of the
+// file alone): its header's per-frame fields checked as readTrackedSequence checks them, so that
+// a bad transform is refused there as `info` refuses it, never drawn untracked without a word.
+void checkTrackedFields(const std::filesystem::path& file, std::size_t frameCount);
+
 // The per-frame part, from header key/values already read (exposed for tests and fuzzing).
 void parseTrackedFields(const std::vector<std::pair<std::string, std::string>>& fields, std::size_t frameCount,
                         const std::filesystem::path& file, fusion::TrackedSequence& out);

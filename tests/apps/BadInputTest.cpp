@@ -100,3 +100,41 @@ TEST(BadInput, DimsWhoseProductWrapsAroundAreRefused) {
     writeAll(dir / "wrap.nii", bytes);
     expectBadInput(dir / "wrap.nii", "dim");
 }
+
+// A failed render leaves no folder it made (issue 22): the truncated file's render fails after
+// DIR was made for its pictures, and DIR is gone again; a folder that was there stays.
+TEST(BadInput, AFailedRenderLeavesNoEmptyOutputFolder) {
+    const auto dir = test::scratchDir("bad-no-folder");
+    std::vector<char> bytes = readAll(smallPhantom(dir, "good.nii.gz"));
+    bytes.resize(bytes.size() / 2);
+    writeAll(dir / "cut.nii.gz", bytes);
+    std::filesystem::remove_all(dir / "new");
+    const auto r = test::runPhasecast("render " + quoted((dir / "cut.nii.gz").string()) + " --out " + quoted((dir / "new" / "out").string()) +
+                                      " --size 16x16 --quiet");
+    EXPECT_EQ(r.exitCode, 3) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "new" / "out")) << "the folder the render made is gone";
+    std::filesystem::create_directories(dir / "kept");
+    EXPECT_EQ(test::runPhasecast("render " + quoted((dir / "cut.nii.gz").string()) + " --out " + quoted((dir / "kept").string()) +
+                                 " --size 16x16 --quiet")
+                  .exitCode,
+              3);
+    EXPECT_TRUE(std::filesystem::is_directory(dir / "kept")) << "a folder that was there stays";
+}
+
+// A PLUS sequence whose frame transform has 19 numbers (issue 22): `info` refused it and
+// `render` drew the images untracked without a word; both refuse it, naming the field.
+TEST(BadInput, APlusTransformOfNineteenNumbersIsRefusedByInfoAndRender) {
+    const auto dir = test::scratchDir("bad-plus-transform");
+    std::string header = "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nDimSize = 4 4 2\n"
+                         "ElementSpacing = 1 1 1\nElementType = MET_UCHAR\nKinds = domain domain list\n";
+    for (int f = 0; f < 2; ++f) {
+        const std::string frame = "Seq_Frame000" + std::to_string(f) + "_";
+        header += frame + "ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1" + (f == 1 ? " 7 8 9" : "") + "\n";
+        header += frame + "ProbeToTrackerTransformStatus = OK\n" + frame + "Timestamp = " + std::to_string(f) + "\n" + frame + "ImageStatus = OK\n";
+    }
+    header += "ElementDataFile = LOCAL\n";
+    std::vector<char> bytes(header.begin(), header.end());
+    bytes.insert(bytes.end(), 32, char(100));
+    writeAll(dir / "nineteen.igs.mha", bytes);
+    expectBadInput(dir / "nineteen.igs.mha", "Seq_Frame0001_ProbeToTrackerTransform");
+}

@@ -12,6 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 using namespace phasecast;
 using test::quoted;
 namespace fs = std::filesystem;
@@ -67,4 +70,57 @@ TEST(DefaultViewRealData, TheTrackedUltrasoundFramesAreSeenFaceOn) {
     // The 820 x 616 frame's echoes fill its upper middle: 0.36 x 0.22 of the picture, 4 % of its
     // pixels (seen edge-on: none).
     expectSeenFaceOn(test::dataDir() / "us-tracked-plus/SpinePhantomFreehand.igs.mha", "spine", 0.15, 0.02);
+}
+
+namespace {
+// Thresholds, measured on the eleven patients (see the test): the blood pool's pixels have every
+// channel at BloodLevel or more.
+constexpr int BloodLevel = 150;
+constexpr double MinBloodAtEd = 0.03;
+constexpr double MinEdOverEs = 1.2;
+
+// The pixels of the blood pool as the cardiac-MR preset draws it: bright and nearly white (the
+// myocardium is red, the background black).
+std::size_t bloodPixels(const fusion::RgbaImage& image) {
+    std::size_t n = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.at(x, y);
+            if (std::min({p[0], p[1], p[2]}) >= BloodLevel) ++n;
+        }
+    return n;
+}
+}  // namespace
+
+// The default 3D view of every ACDC patient here (issue 22), the eight of mr-4d-acdc and the
+// three of mr-4d-acdc-views whose first slices (chest wall, liver) hid the heart, shows the
+// ventricles' cavities: the bright blood pool covers a good part of the picture at end-diastole
+// and shrinks by end-systole (ED and ES from Info.cfg). Seen through the whole stack, the chest
+// wall and liver fill the picture alike at ED and ES. 11 renders of two 96x96 pictures: about
+// 8 s in release, the price of checking every patient the data set holds.
+TEST(DefaultViewRealData, TheDefault3dViewShowsTheCavitiesOnEveryAcdcPatient) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient001/patient001_4d.nii.gz");
+    std::vector<fs::path> files;
+    for (const char* folder : {"mr-4d-acdc", "mr-4d-acdc-views"})
+        for (const auto& patient : fs::directory_iterator(test::dataDir() / folder))
+            if (patient.is_directory())
+                files.push_back(patient.path() / (patient.path().filename().string() + "_4d.nii.gz"));
+    std::sort(files.begin(), files.end());
+    ASSERT_GE(files.size(), 8u);
+    const fs::path out = test::scratchDir("default-view-acdc");
+    for (const fs::path& file : files) {
+        SCOPED_TRACE(file.filename().string());
+        const fs::path dir = out / file.parent_path().filename();
+        const test::CommandResult r = test::runPhasecast("render " + quoted(file.string()) + " --out " + quoted(dir.string()) +
+                                                         " --size 96x96 --phases ed,es --quiet --no-annotations --overwrite");
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        std::vector<fs::path> pictures;
+        for (const auto& e : fs::directory_iterator(dir)) pictures.push_back(e.path());
+        std::sort(pictures.begin(), pictures.end());
+        ASSERT_EQ(pictures.size(), 2u) << "ED and ES";
+        const double total = 96.0 * 96.0;
+        const double ed = double(bloodPixels(io::readPng(pictures[0]))) / total, es = double(bloodPixels(io::readPng(pictures[1]))) / total;
+        EXPECT_GT(ed, MinBloodAtEd) << "the cavities at end-diastole: " << pictures[0];
+        EXPECT_GT(ed, MinEdOverEs * es) << "the cavities shrink by end-systole (ED " << ed << ", ES " << es << "): " << pictures[1];
+    }
 }

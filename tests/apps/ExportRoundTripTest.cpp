@@ -315,3 +315,46 @@ TEST(ExportCommand, TheNoScaleWarningIsSaidOnceAndOnlyWithoutAScale) {
     ASSERT_EQ(with.exitCode, 0) << with.output;
     EXPECT_EQ(count(with.output, "1 mm per pixel"), 0u) << with.output;
 }
+
+// Issue 22: the echo's timestamps are its 76 ms frames (0, 0.076, ... s), not tenths of the
+// MR's 1000 ms cycle; the ACDC MR's .seq.nrrd keeps its int16 samples with the rescale beside
+// them, and reads back to the same physical values.
+TEST(ExportRoundTripIo, KeepsTheEchosFrameTimeAndTheMrsSampleType) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient001/patient001_4d.nii.gz");
+    PHASECAST_REQUIRE_DATA("us-2d-echo/US-PAL-8-10x-echo.dcm");
+    io::forgetInputs();
+    const auto dir = test::scratchDir("export-echo-timing");
+    test::writeText(dir / "scene.json", R"({"format": "phasecast-scene", "version": 2, "modalities": [
+        {"kind": "volume", "name": "MR", "source": ")" + (test::dataDir() / "mr-4d-acdc/patient001/patient001_4d.nii.gz").string() + R"("},
+        {"kind": "plane", "name": "echo", "source": ")" + (test::dataDir() / "us-2d-echo/US-PAL-8-10x-echo.dcm").string() +
+                                                       R"(", "mmPerPixel": 0.3}]})");
+    const fusion::Scene original = io::readScene(dir / "scene.json");
+    ASSERT_NEAR(original.planes[0].images->frameTimeMs, 76.0, 1e-9);
+    const io::ExportedScene files = io::exportScene(original, dir / "out", io::Overwrite::No);
+    const auto headerOf = [](const std::filesystem::path& file) {
+        std::string text(8192, '\0');
+        std::ifstream(file, std::ios::binary).read(text.data(), std::streamsize(text.size()));
+        return text.substr(0, text.find("\n\n"));
+    };
+    std::string plus, nrrd;
+    for (const auto& f : files.files) {
+        if (f.string().ends_with(".igs.mha")) plus = headerOf(f);
+        if (f.string().ends_with(".seq.nrrd")) nrrd = headerOf(f);
+    }
+    const auto timestamp = [&](int k) {
+        const std::string key = "Seq_Frame000" + std::to_string(k) + "_Timestamp = ";
+        const std::size_t at = plus.find(key);
+        return at == std::string::npos ? -1.0 : std::stod(plus.substr(at + key.size(), 30));
+    };
+    for (int k = 0; k < 10; ++k) EXPECT_NEAR(timestamp(k), 0.076 * k, 1e-9) << "frame " << k << "\n" << plus.substr(0, 2000);
+    EXPECT_NE(nrrd.find("type: short\n"), std::string::npos) << nrrd;
+    EXPECT_NE(nrrd.find("phasecast rescale slope:="), std::string::npos) << nrrd;
+
+    const fusion::Scene exported = io::readScene(files.scene);
+    EXPECT_NEAR(exported.planes[0].images->frameTimeMs, 76.0, 1e-6);
+    const fusion::VolumeSequence &a = *original.volumes[0].sequence, &b = *exported.volumes[0].sequence;
+    EXPECT_EQ(b.scalarType, fusion::ScalarType::Int16);
+    ASSERT_EQ(b.frameCount(), a.frameCount());
+    EXPECT_EQ(*b.frames[7], *a.frames[7]) << "the stored samples, byte for byte";
+    for (std::size_t i = 0; i < a.geometry.voxelCount(); i += 997) EXPECT_DOUBLE_EQ(b.value(7, i), a.value(7, i)) << i;
+}

@@ -87,6 +87,8 @@ TEST(RegisterCommand, RecoversASimulatedObliquePlanePerPhaseAndWritesTransformsA
                                             quoted((dir / "U.tfm").string()) + " --quiet");
     EXPECT_EQ(unknown.exitCode, 3) << unknown.output;
     EXPECT_NE(unknown.output.find("nothing"), std::string::npos) << unknown.output;
+    EXPECT_NE(unknown.output.find("the scene has "), std::string::npos) << "the names that exist (issue 22)\n" << unknown.output;
+    EXPECT_NE(unknown.output.find("'oblique'"), std::string::npos) << unknown.output;
     EXPECT_EQ(test::runPhasecast("register " + quoted(scene.string()) + " --moving oblique --phases 99 --out " +
                                  quoted((dir / "U.tfm").string()))
                   .exitCode,

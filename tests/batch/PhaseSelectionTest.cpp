@@ -107,3 +107,15 @@ TEST(PhaseSelection, AcdcEdEsSurviveExport) {
     EXPECT_EQ(keyFrames(exported).endDiastole, 0);
     EXPECT_EQ(keyFrames(exported).endSystole, 11);
 }
+
+// Data without ED/ES (issue 22): the refusal says how to mark them in the viewer.
+TEST(PhaseSelection, WithoutEdEsTheRefusalNamesTheViewersKeys) {
+    try {
+        parsePhases("ed,es", 30, KeyFrames{});
+        FAIL() << "expected a refusal";
+    } catch (const UsageError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("E marks the frame shown as end-diastole"), std::string::npos) << what;
+        EXPECT_NE(what.find("Shift+E"), std::string::npos) << what;
+    }
+}

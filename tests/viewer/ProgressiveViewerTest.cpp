@@ -186,3 +186,33 @@ TEST(ProgressiveViewer, ASequenceOverTheGpuBudgetStreamsFromFrameZeroWhileItArri
     EXPECT_EQ(field(stats[1], "gl_errors"), 0);
     expectEveryPhaseAsRendered(dir, file, run.output);
 }
+
+// A .nii.gz whose gzip stream ends after 3 of its 6 frames (issue 22): the viewer keeps the
+// frames read and never draws a stand-in for the others. A scripted capture of a frame that was
+// read is written; one of a frame the file did not give fails with exit 3 and names it, as
+// `render` of the same file fails.
+TEST(ProgressiveViewer, ACutShortFileKeepsItsFramesAndACaptureOfAMissingOneExitsThree) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY: the viewer tests need a window (run under xvfb-run)";
+    const fs::path dir = fs::weakly_canonical(test::scratchDir("progressive-viewer-cut"));
+    fusion::VolumeGeometry g;
+    g.dims = ivec3(16);
+    g.spacing = dvec3(2.0);
+    const auto seq = test::sampleOnGrid(g, Phases, [](const dvec3& p, double phi) { return 0.2 + 0.6 * phi + 0.01 * p.x; });
+    const std::string bytes = test::niftiBytes(*seq);
+    const std::size_t threeFrames = 352 + 3 * seq->bytesPerFrame();
+    // The header and frames 0-2 whole, then the rest's member cut after 40 bytes of its stream.
+    const std::string rest = test::gzipMember(bytes.substr(threeFrames));
+    const fs::path file = dir / "cut.nii.gz";
+    std::ofstream(file, std::ios::binary) << test::gzipMember(bytes.substr(0, threeFrames)) << rest.substr(0, 40);
+    fs::remove(dir / "read.png");
+    fs::remove(dir / "missing.png");
+    const std::string script = "frame 1; capture " + (dir / "read.png").string() + "; frame 4; capture " + (dir / "missing.png").string() + "; quit";
+    const test::CommandResult r =
+        test::runPhasecast("view " + test::quoted(file.string()) + " --size 96x96 --script " + test::quoted(script));
+    EXPECT_EQ(r.exitCode, 3) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "read.png")) << "frame 1 was read: its capture is written\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir / "missing.png")) << "frame 4 is not in the file: no picture of it\n" << r.output;
+    EXPECT_NE(r.output.find("frames 4-6 of 6 are missing"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("frame 5 of 6"), std::string::npos) << "the refusal names the frame\n" << r.output;
+    EXPECT_NE(r.output.find("cut.nii.gz"), std::string::npos) << r.output;
+}

@@ -4,10 +4,13 @@
 // change what they should; bad input gives exit 3, a bad script exit 2.
 #include "support/ImageCompare.h"
 #include "support/RunCommand.h"
+#include "support/SyntheticVolumes.h"
 
 #include "annotations/AnnotationContent.h"
 #include "annotations/AnnotationLayout.h"
 #include "fusion/SceneFrame.h"
+#include "io/VolumeReader.h"
+#include "io/nifti/NiftiWriter.h"
 #include "io/video/PngWriter.h"
 #include "io/scene/SceneFile.h"
 
@@ -15,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -286,4 +290,109 @@ TEST_F(ViewerTest, DockedPanelsLeaveTheViewWholeAndNoTextIsCutOff) {
     const fusion::RgbaImage expected = io::readPng(render(cheap, 2, std::to_string(w) + "x" + std::to_string(h)));
     const ImageDifference d = compareImages(crop, expected);
     EXPECT_LE(d.maxDifference, 1) << writeFailureImages("docked-view", crop, expected);
+}
+
+// The frames of a movie written as MOVIE (MP4/AVI) or, without a codec, as MOVIE_frames/: their
+// count and each one's size.
+static std::pair<int, std::vector<cv::Size>> movieFrames(const fs::path& movie) {
+    std::pair<int, std::vector<cv::Size>> out{0, {}};
+    const fs::path frames = movie.parent_path() / (movie.stem().string() + "_frames");
+    if (fs::is_directory(frames)) {
+        for (const auto& e : fs::directory_iterator(frames)) {
+            const fusion::RgbaImage png = io::readPng(e.path());
+            out.second.emplace_back(png.width, png.height);
+            ++out.first;
+        }
+        return out;
+    }
+    cv::VideoCapture cap(movie.string());
+    for (cv::Mat m; cap.read(m); ++out.first) out.second.push_back(m.size());
+    return out;
+}
+
+// A movie of a cine has one frame per acquired phase by default (issue 22): the 8-phase phantom
+// at 60 bpm gives 8 frames a cycle at 8 fps, not 25 fps of the clock (25 frames, phases repeated
+// or skipped). An explicit --fps keeps the clock's timing.
+TEST_F(ViewerTest, RenderMovieOfACineHasOneFramePerAcquiredPhase) {
+    const fs::path movie = dir / "phases.avi";
+    const CommandResult r = runPhasecast("render " + quoted(scene.string()) + " --movie " + quoted(movie.string()) +
+                                         " --cycles 2 --size 48x32 --overwrite");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("wrote 16 frame(s) of 48x32 at 8 fps (one frame per acquired phase)"), std::string::npos) << r.output;
+    EXPECT_EQ(movieFrames(movie).first, 16);
+    cv::VideoCapture cap(movie.string());
+    if (cap.isOpened()) EXPECT_NEAR(cap.get(cv::CAP_PROP_FPS), 8.0, 1e-6);
+    const CommandResult clock = runPhasecast("render " + quoted(scene.string()) + " --movie " + quoted(movie.string()) +
+                                             " --fps 15 --size 48x32 --overwrite");
+    ASSERT_EQ(clock.exitCode, 0) << clock.output;
+    EXPECT_EQ(movieFrames(movie).first, 15) << "--fps 15 at 60 bpm: 15 frames a cycle";
+}
+
+// The movie key (issue 22) writes a new timestamped file each press, never "pass --overwrite",
+// at the view's size (the whole window once the panels are hidden), one frame per phase.
+TEST_F(ViewerTest, TheMovieKeyWritesANewFileAtTheViewsSizeEachPress) {
+    const CommandResult r = runCommand("cd " + quoted(dir.string()) + " && " + quoted(PHASECAST_BINARY),
+                                       "view " + quoted(scene.string()) + " --size 200x160 --script " +
+                                           quoted("pause; key m; key m; key tab; key m; quit"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(r.output.find("overwrite"), std::string::npos) << r.output;
+    std::vector<fs::path> movies;
+    const std::regex reported("exporting 8 frames to (phasecast-[0-9-]+\\.mp4) \\(([0-9]+)x([0-9]+) at 8 fps, one frame per acquired phase\\)");
+    std::vector<cv::Size> sizes;
+    for (std::sregex_iterator m(r.output.begin(), r.output.end(), reported), end; m != end; ++m) {
+        movies.push_back(dir / (*m)[1].str());
+        sizes.emplace_back(std::stoi((*m)[2].str()), std::stoi((*m)[3].str()));
+    }
+    ASSERT_EQ(movies.size(), 3u) << r.output;
+    EXPECT_NE(movies[0], movies[1]);
+    EXPECT_NE(movies[1], movies[2]);
+    EXPECT_EQ(sizes[0], sizes[1]);
+    EXPECT_LT(sizes[0].width, 200) << "the docked view, beside the panels";
+    EXPECT_EQ(sizes[2], cv::Size(200, 160)) << "the panels hidden: the whole window";
+    for (std::size_t i = 0; i < movies.size(); ++i) {
+        const auto [count, frameSizes] = movieFrames(movies[i]);
+        EXPECT_EQ(count, 8) << movies[i];
+        for (const cv::Size& size : frameSizes) EXPECT_EQ(size, sizes[i]) << movies[i];
+    }
+}
+
+// The Registration panel at 1280x640 (issue 22): its text was cut at the side panel's edge.
+TEST_F(ViewerTest, TheRegistrationPanelFitsAt1280x640) {
+    nlohmann::json j = readJson(scene);
+    j["modalities"][1]["visible"] = false;  // a cheaper frame, as the docked test does
+    const fs::path cheap = scene.parent_path() / "registration.json";
+    std::ofstream(cheap) << j.dump(2);
+    const CommandResult r = runPhasecast("view " + quoted(cheap.string()) + " --size 1280x640 --script " +
+                                         quoted("pause; panel registration; wait 1; grab " + (dir / "panel.png").string() + "; quit"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("grab: "), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("text cut off"), std::string::npos) << r.output;
+}
+
+// A plane added inside the MR (issue 22) is cut into view: the MR is cut open along it, so that
+// the 3D picture shows the plane (the picture with it differs from the one without it over a
+// good part of the heart); the session keeps the cut. Before, the MR's opaque tissue hid it.
+TEST_F(ViewerTest, APlaneAddedInsideTheMrShowsIn3d) {
+    const fs::path mr = scene.parent_path() / "mr.nii.gz";
+    const fusion::VolumeSequence heart = io::readVolumeSequence(mr);
+    const auto [lo, hi] = heart.geometry.worldBounds();
+    const dvec3 centre = 0.5 * (lo + hi);
+    fusion::VolumeGeometry g;
+    g.dims = {24, 24, 1};
+    g.spacing = dvec3(0.9 * (hi.x - lo.x) / 24.0);
+    g.origin = centre - dvec3(11.5 * g.spacing.x, 11.5 * g.spacing.y, 0.0);
+    // An axial plane through the centre: a bright checkerboard, nothing like the MR.
+    const auto plane = test::sampleOnGrid(g, 8, [&](const dvec3& p, double) {
+        return (int(std::floor((p.x - g.origin.x) / (4 * g.spacing.x))) + int(std::floor((p.y - g.origin.y) / (4 * g.spacing.y)))) % 2 ? 1.0 : 0.6;
+    });
+    io::writeNifti(*plane, dir / "plane.nii.gz");
+    const fs::path with = dir / "with.png", without = dir / "without.png", session = dir / "session.json";
+    const CommandResult r = runPhasecast("view " + quoted(mr.string()) + " --size 96x96 --script " +
+                                         quoted("pause; key tab; add " + (dir / "plane.nii.gz").string() + "; capture " + with.string() +
+                                                "; visible 1 off; capture " + without.string() + "; save " + session.string() + "; quit"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("cut open along plane"), std::string::npos) << r.output;
+    EXPECT_GT(compareImages(io::readPng(with), io::readPng(without)).meanDifference, 8.0) << "the plane shows in the picture";
+    const nlohmann::json saved = readJson(session);
+    EXPECT_FALSE(saved["modalities"][0].value("clipping", nlohmann::json::object()).empty()) << saved["modalities"][0].dump();
 }
