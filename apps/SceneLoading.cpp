@@ -86,6 +86,7 @@ fusion::Scene planeOnlyScene(const std::filesystem::path& file, std::shared_ptr<
     const bool tracked = io::isTrackedSequenceName(file);
     if (tracked) {
         fusion::TrackedSequence sequence = io::readTrackedSequence(file, {}, progress);
+        io::checkTrackedFields(file, sequence.images.frameCount());  // refused as `info` refuses it
         p.worldFromImage = trackedPoses(sequence);
         p.tracking.enabled = !p.worldFromImage.empty();  // saved as "poses": "tracked", read back alike
         if (!p.tracking.enabled)
