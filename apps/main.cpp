@@ -4,6 +4,7 @@
 #include "bench/Benchmark.h"
 // `batch` exits with the failure class of its failed items (docs/BATCH.md).
 #include "commands/Commands.h"
+#include "commands/LiveCommands.h"
 #include "Options.h"
 
 #include "io/InputError.h"
@@ -176,6 +177,8 @@ int main(int argc, char** argv) {
     viewCmd->add_option("--layout", view.layout, "views: 1, 1x2, 2x2, 1+3, plane (the scene's when omitted)");
     viewCmd->add_option("--script", view.script, "actions to run, e.g. \"pause; phase 0.25; opacity 1 0.5; save s.json\" (docs/USER_GUIDE.md)");
 
+    const auto live = app::addLiveCommands(cli);  // replay, receive (OpenIGTLink)
+
     try {
         cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -197,6 +200,7 @@ int main(int argc, char** argv) {
         if (landmarkCmd->parsed()) return app::runLandmarks(landmarks);
         if (registerCmd->parsed()) return app::runRegister(reg);
         if (regBenchCmd->parsed()) return app::runRegisterBench(regBench);
+        if (const auto code = app::runLiveCommand(*live)) return *code;
         return app::runDefault();
     } catch (const app::UsageError& e) {
         std::fprintf(stderr, "phasecast: %s\n", e.what());

@@ -52,3 +52,6 @@ set(GDCM_SKIP_USE_VTK ON)
 find_package(GDCM REQUIRED)
 target_link_libraries(phasecast_io PUBLIC gdcmMSFF)
 target_include_directories(phasecast_io SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+
+# Live input over OpenIGTLink (Debian libopenigtlink-dev): its own library, over phasecast_io.
+add_subdirectory(igtl)

@@ -6,3 +6,4 @@ file(GLOB PHASECAST_IO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_executable(phasecast_io_tests ${PHASECAST_IO_TEST_SOURCES})
 target_link_libraries(phasecast_io_tests PRIVATE phasecast_io phasecast_fusion phasecast_test_support ZLIB::ZLIB)
 gtest_discover_tests(phasecast_io_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(igtl)

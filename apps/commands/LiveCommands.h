@@ -1,0 +1,53 @@
+// The live subcommands: `phasecast replay` (a sender, as PLUS Server: a PLUS sequence over
+// OpenIGTLink) and `phasecast receive` (a headless receiver that shows the stream's status and
+// records it as a PLUS sequence). Registered on the command line by addLiveCommands; main()
+// runs the one that was parsed through runLiveCommand.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace phasecast::app {
+
+struct ReplayArgs {
+    std::filesystem::path source;       // a PLUS sequence (.igs.mha, .seq.mha, .igs.nrrd)
+    int port = 18944;                   // --igtl-listen (0: a free port, printed)
+    double rate = 0.0;                  // frames per second; 0: the sequence's own timestamps
+    bool loop = false;
+    std::filesystem::path calibration;  // PLUS device-set XML or transform file (ImageToProbe)
+    std::string world = "Reference";    // the frame the IMAGE poses are in: device "Image_<world>"
+    int maxFrames = 0;                  // stop after this many frames (0: the sequence, or for ever with --loop)
+    double waitSeconds = 0.0;           // give up when no peer connected within this time (0: wait for ever)
+    bool quiet = false;
+};
+
+struct ReceiveArgs {
+    std::string address;             // igtl://HOST:PORT[/DEVICE]
+    int listenPort = -1;             // --listen PORT instead: peers connect to us
+    std::filesystem::path record;    // --record FILE.igs.mha
+    bool overwrite = false;
+    int frames = 0;                  // stop after this many images (0: no limit)
+    double seconds = 0.0;            // stop after this long (0: no limit)
+    bool untilClosed = false;        // stop when the peer closes the connection
+    double maxMessageMiB = 256.0;
+    bool quiet = false;
+};
+
+int runReplay(const ReplayArgs& args);
+int runReceive(const ReceiveArgs& args);
+
+struct LiveCommands {
+    CLI::App* replay = nullptr;
+    CLI::App* receive = nullptr;
+    ReplayArgs replayArgs;
+    ReceiveArgs receiveArgs;
+};
+std::unique_ptr<LiveCommands> addLiveCommands(CLI::App& cli);
+// The exit code of the live command that was parsed; nullopt when none was.
+std::optional<int> runLiveCommand(const LiveCommands& commands);
+
+}  // namespace phasecast::app

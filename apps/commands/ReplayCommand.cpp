@@ -1,0 +1,119 @@
+// phasecast replay: a PLUS sequence sent over OpenIGTLink as PLUS Server sends a tracked frame:
+// the IMAGE (device "Image_<world>", its matrix the image's pose in that frame when the chain
+// Image -> world is known and valid; else device "Image", posed in the Image frame itself), then
+// a TRANSFORM for each valid transform of the frame (device "ProbeToTracker", ...), all with
+// the frame's recorded timestamp. Paced by the timestamps or by --rate.
+#include "commands/LiveCommands.h"
+#include "commands/LiveInterrupt.h"
+#include "Options.h"
+
+#include "io/igtl/IgtlBroadcaster.h"
+#include "io/tracked/TrackedSequenceReader.h"
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+namespace phasecast::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Frame k's send time after the start, in seconds; loops go on after one frame period.
+struct Schedule {
+    std::vector<double> times;  // recorded timestamps
+    double period = 1.0 / 30.0;
+    bool byRate = false;
+
+    double offset(std::size_t k) const {  // seconds after the first frame, k over all loops
+        const std::size_t n = times.size(), loop = k / n, i = k % n;
+        const double cycle = (byRate ? 0.0 : times.back() - times.front()) + period;
+        if (byRate) return double(k) * period;
+        return double(loop) * cycle + (times[i] - times.front());
+    }
+    double timestamp(std::size_t k) const {  // the timestamp frame k is sent with
+        const std::size_t n = times.size(), loop = k / n, i = k % n;
+        const double cycle = times.back() - times.front() + period;
+        return times[i] + double(loop) * cycle;
+    }
+};
+
+Schedule scheduleOf(const fusion::TrackedSequence& seq, double rate) {
+    Schedule s;
+    for (const auto& f : seq.frames) s.times.push_back(f.timestampSeconds);
+    bool increasing = true;
+    for (std::size_t i = 1; i < s.times.size(); ++i) increasing = increasing && s.times[i] > s.times[i - 1];
+    if (rate > 0.0) s.period = 1.0 / rate, s.byRate = true;
+    else if (!increasing) s.byRate = true;  // no usable timing: 30 frames a second
+    else if (s.times.size() >= 2) s.period = (s.times.back() - s.times.front()) / double(s.times.size() - 1);
+    return s;
+}
+
+void sendFrame(io::IgtlBroadcaster& out, const fusion::TrackedSequence& seq, std::size_t i, double timestamp, const ReplayArgs& args) {
+    io::LiveImage image;
+    image.scalarType = seq.images.scalarType;
+    image.components = seq.images.components;
+    image.dims = seq.images.geometry.dims;
+    image.pixels = seq.images.frames[i];
+    bool ok = false;
+    const std::optional<dmat4> posed = seq.worldFromIndex(i, args.world, &ok);
+    const bool inWorld = posed && ok;
+    image.frameFromIndex = inWorld ? *posed : seq.images.geometry.worldFromIndex();
+    out.send(io::packImage(inWorld ? "Image_" + args.world : "Image", timestamp, image));
+    for (const auto& [name, t] : seq.frames[i].transforms)
+        if (t.ok && name.size() <= 20) out.send(io::packTransform(name, timestamp, t.toFromFrom));
+}
+
+// Waits for the first peer; false when interrupted or past --wait.
+bool awaitPeer(io::IgtlBroadcaster& out, LiveInterrupt& interrupt, double waitSeconds) {
+    const auto start = Clock::now();
+    while (out.peerCount() == 0) {
+        if (interrupt.requested()) return false;
+        if (waitSeconds > 0.0 && std::chrono::duration<double>(Clock::now() - start).count() > waitSeconds) return false;
+        out.accept(std::chrono::milliseconds(100));
+    }
+    return true;
+}
+
+}  // namespace
+
+int runReplay(const ReplayArgs& args) {
+    if (args.world.empty() || args.world.size() > 14) throw UsageError("replay: --world: expected a frame name of 1 to 14 characters");
+    io::TrackedSequenceOptions options;
+    options.calibration = args.calibration;
+    const fusion::TrackedSequence seq = io::readTrackedSequence(args.source, options);
+    if (seq.frames.empty()) throw UsageError("replay: " + args.source.string() + " holds no frames");
+    const Schedule schedule = scheduleOf(seq, args.rate);
+    LiveInterrupt interrupt;
+    io::IgtlBroadcaster out(args.port);
+    std::fprintf(stderr, "replay: %zu frames of %s on port %d, waiting for a peer\n", seq.frames.size(), args.source.filename().c_str(), out.port());
+    std::fflush(stderr);
+    if (!awaitPeer(out, interrupt, args.waitSeconds)) {
+        std::fprintf(stderr, "replay: no peer connected\n");
+        return interrupt.signal() ? 0 : 1;
+    }
+    const std::size_t total = args.maxFrames > 0 ? std::size_t(args.maxFrames) : args.loop ? SIZE_MAX : seq.frames.size();
+    const auto start = Clock::now();
+    auto lastStatus = start;
+    std::size_t sent = 0;
+    for (std::size_t k = 0; k < total && !interrupt.requested(); ++k) {
+        const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(schedule.offset(k)));
+        while (Clock::now() < due && !interrupt.requested()) std::this_thread::sleep_until(std::min(due, Clock::now() + std::chrono::milliseconds(20)));
+        out.accept(std::chrono::milliseconds(0));
+        sendFrame(out, seq, k % seq.frames.size(), schedule.timestamp(k), args);
+        ++sent;
+        if (!args.quiet && Clock::now() - lastStatus > std::chrono::seconds(1)) {
+            lastStatus = Clock::now();
+            std::fprintf(stderr, "replay: frame %zu, %zu peer(s)\n", sent, out.peerCount());
+        }
+    }
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    out.closeAll();
+    std::fprintf(stderr, "replay: sent %zu frames, %.1f MB in %.2f s (%.1f MB/s), %llu peer(s) dropped\n", sent,
+                 double(out.bytesSent()) / 1e6, seconds, seconds > 0 ? double(out.bytesSent()) / 1e6 / seconds : 0.0,
+                 (unsigned long long)out.peersDropped());
+    return 0;
+}
+
+}  // namespace phasecast::app

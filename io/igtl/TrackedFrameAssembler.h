@@ -1,0 +1,46 @@
+// Live messages -> the frames of a PLUS sequence: a 2D IMAGE and the TRANSFORMs that carry its
+// timestamp make one tracked frame, as PLUS Server sends a tracked frame (the image first, then
+// each transform, all with the frame's timestamp). The image's own matrix is recorded as the
+// transform its device name says ("Image_Reference": ImageToReference). A transform that was
+// seen before but did not come with this frame is recorded as INVALID for it (PLUS sends only
+// valid transforms), so that a replayed sequence records back with the same statuses.
+#pragma once
+
+#include "io/igtl/LiveMessage.h"
+#include "io/tracked/TrackedSequenceRecorder.h"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phasecast::io {
+
+// "Image_Reference" -> "ImageToReference". Empty for a device without '_' (no frame named: the
+// pose is not recorded), or when the result is not a PLUS transform name of two frames.
+std::string imagePoseTransformName(const std::string& device);
+
+class TrackedFrameAssembler {
+public:
+    // Feeds one message; returns the frame it completed, if any.
+    std::optional<RecordedFrame> add(const LiveMessage& message);
+    // The frame still waiting for its transforms, when the stream has been quiet for
+    // `quietSeconds` (steady clock) or has ended (quietSeconds 0).
+    std::optional<RecordedFrame> flush(double nowSeconds, double quietSeconds = 0.0);
+
+    std::uint64_t skippedVolumes() const { return skippedVolumes_; }
+    std::uint64_t skippedNames() const { return skippedNames_; }  // transforms not named AToB
+
+private:
+    std::optional<RecordedFrame> finish();
+
+    std::optional<RecordedFrame> pending_;
+    double pendingReceived_ = 0.0;
+    std::map<std::string, RecordedTransform> pendingTransforms_;
+    std::map<std::string, double> seen_;  // every transform name so far, and its latest timestamp
+    std::map<std::string, std::pair<double, dmat4>> early_;  // transforms that came before their image
+    std::uint64_t skippedVolumes_ = 0, skippedNames_ = 0;
+};
+
+}  // namespace phasecast::io
