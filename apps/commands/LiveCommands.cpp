@@ -8,7 +8,7 @@ std::unique_ptr<LiveCommands> addLiveCommands(CLI::App& cli) {
     c->replay = cli.add_subcommand("replay", "send a PLUS sequence over OpenIGTLink as PLUS Server would (a server peers connect to)");
     c->replay->add_option("source", r.source, "PLUS sequence (.igs.mha, .seq.mha, .igs.nrrd)")->required();
     c->replay->add_option("--igtl-listen", r.port, "port to serve on (0: a free port, printed)")->required()->check(CLI::Range(0, 65535));
-    c->replay->add_option("--rate", r.rate, "frames per second (default: the sequence's own timestamps)")->check(CLI::Range(0.0, 10000.0));
+    c->replay->add_option("--rate", r.rate, "frames per second, 0 as fast as the peers take them (default: the sequence's own timestamps)")->check(CLI::Range(0.0, 10000.0));
     c->replay->add_flag("--loop", r.loop, "start over at the end, timestamps going on");
     c->replay->add_option("--calibration", r.calibration, "PLUS device-set XML or transform file (ImageToProbe): images posed in --world");
     c->replay->add_option("--world", r.world, "coordinate frame of the image poses (device Image_<world>)")->capture_default_str();

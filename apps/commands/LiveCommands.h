@@ -16,7 +16,7 @@ namespace phasecast::app {
 struct ReplayArgs {
     std::filesystem::path source;       // a PLUS sequence (.igs.mha, .seq.mha, .igs.nrrd)
     int port = 18944;                   // --igtl-listen (0: a free port, printed)
-    double rate = 0.0;                  // frames per second; 0: the sequence's own timestamps
+    double rate = -1.0;                 // frames per second; 0: as fast as peers take them; < 0: the sequence's own timestamps
     bool loop = false;
     std::filesystem::path calibration;  // PLUS device-set XML or transform file (ImageToProbe)
     std::string world = "Reference";    // the frame the IMAGE poses are in: device "Image_<world>"

@@ -19,7 +19,7 @@ namespace {
 
 constexpr double SyncSeconds = 0.5;   // durable at least once a second, with margin
 constexpr double QuietSeconds = 0.5;  // a frame waits this long for transforms of its time
-constexpr std::size_t RingCapacity = 256;
+constexpr std::size_t RingCapacity = 64;  // 32 MB of 820x616 frames: a second or two of a slow disk
 
 struct Recording {
     std::unique_ptr<io::TrackedSequenceRecorder> recorder;

@@ -34,8 +34,9 @@ struct Schedule {
     }
     double timestamp(std::size_t k) const {  // the timestamp frame k is sent with
         const std::size_t n = times.size(), loop = k / n, i = k % n;
-        const double cycle = times.back() - times.front() + period;
-        return times[i] + double(loop) * cycle;
+        // Loops go on one recorded frame period after the last frame.
+        const double recorded = n >= 2 ? (times.back() - times.front()) / double(n - 1) : 1.0 / 30.0;
+        return times[i] + double(loop) * (times.back() - times.front() + recorded);
     }
 };
 
@@ -44,7 +45,8 @@ Schedule scheduleOf(const fusion::TrackedSequence& seq, double rate) {
     for (const auto& f : seq.frames) s.times.push_back(f.timestampSeconds);
     bool increasing = true;
     for (std::size_t i = 1; i < s.times.size(); ++i) increasing = increasing && s.times[i] > s.times[i - 1];
-    if (rate > 0.0) s.period = 1.0 / rate, s.byRate = true;
+    if (rate == 0.0) s.period = 0.0, s.byRate = true;  // as fast as the peers take them
+    else if (rate > 0.0) s.period = 1.0 / rate, s.byRate = true;
     else if (!increasing) s.byRate = true;  // no usable timing: 30 frames a second
     else if (s.times.size() >= 2) s.period = (s.times.back() - s.times.front()) / double(s.times.size() - 1);
     return s;
