@@ -14,6 +14,8 @@ std::unique_ptr<LiveCommands> addLiveCommands(CLI::App& cli) {
     c->replay->add_option("--world", r.world, "coordinate frame of the image poses (device Image_<world>)")->capture_default_str();
     c->replay->add_option("--frames", r.maxFrames, "stop after this many frames")->check(CLI::Range(1, 100000000));
     c->replay->add_option("--wait", r.waitSeconds, "give up when no peer connects within this many seconds")->check(CLI::Range(0.0, 1e6));
+    c->replay->add_option("--ecg", r.ecg, "WFDB record (.hea): send its ECG as SENSOR messages (device ECG), one a sample at its own time");
+    c->replay->add_option("--ecg-lead", r.ecgLead, "the lead to send, by its description (default: the first)");
     c->replay->add_flag("--quiet", r.quiet, "no status output");
 
     ReceiveArgs& v = c->receiveArgs;

@@ -22,6 +22,8 @@ struct ReplayArgs {
     std::string world = "Reference";    // the frame the IMAGE poses are in: device "Image_<world>"
     int maxFrames = 0;                  // stop after this many frames (0: the sequence, or for ever with --loop)
     double waitSeconds = 0.0;           // give up when no peer connected within this time (0: wait for ever)
+    std::filesystem::path ecg;          // a WFDB record (.hea): its samples go as SENSOR messages "ECG"
+    std::string ecgLead;                // the lead to send (its description, e.g. "MLII"); default the first
     bool quiet = false;
 };
 

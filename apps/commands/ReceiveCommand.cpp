@@ -8,9 +8,13 @@
 #include "io/InputError.h"
 #include "io/igtl/IgtlAddress.h"
 #include "io/igtl/IgtlReceiver.h"
+#include "io/igtl/LiveEcg.h"
 #include "io/igtl/TrackedFrameAssembler.h"
 #include "io/tracked/TrackedSequenceRecorder.h"
 
+#include <algorithm>
+#include <cmath>
+#include <iterator>
 #include <cstdio>
 
 namespace phasecast::app {
@@ -19,7 +23,8 @@ namespace {
 
 constexpr double SyncSeconds = 0.5;   // durable at least once a second, with margin
 constexpr double QuietSeconds = 0.5;  // a frame waits this long for transforms of its time
-constexpr std::size_t RingCapacity = 64;  // 32 MB of 820x616 frames: a second or two of a slow disk
+constexpr std::size_t ImageRing = 64;      // 32 MB of 820x616 frames: a second or two of a slow disk
+constexpr std::size_t MessageRing = 8192;  // transforms, ECG samples (a few hundred a second)
 
 struct Recording {
     std::unique_ptr<io::TrackedSequenceRecorder> recorder;
@@ -30,6 +35,16 @@ struct Recording {
         if (f && recorder && !recorder->add(*f)) ++refused;
     }
 };
+
+// Both rings' messages in the order they arrived (one producer per peer stamps them in order).
+std::vector<io::LiveMessage> takeInOrder(io::LiveMessageRing& images, io::LiveMessageRing& others, std::chrono::milliseconds wait) {
+    std::vector<io::LiveMessage> a = images.waitTake(wait), b = others.takeAll(), out;
+    out.reserve(a.size() + b.size());
+    std::merge(std::make_move_iterator(a.begin()), std::make_move_iterator(a.end()), std::make_move_iterator(b.begin()),
+               std::make_move_iterator(b.end()), std::back_inserter(out),
+               [](const io::LiveMessage& x, const io::LiveMessage& y) { return x.receivedSeconds < y.receivedSeconds; });
+    return out;
+}
 
 std::unique_ptr<io::IgtlReceiver> openReceiver(const ReceiveArgs& args, io::IgtlReceiverOptions options, std::string& device) {
     if (args.listenPort >= 0) return io::IgtlReceiver::listen(args.listenPort, options);
@@ -45,12 +60,14 @@ int runReceive(const ReceiveArgs& args) {
     io::IgtlReceiverOptions options;
     options.limits.maxMessageBytes = std::uint64_t(args.maxMessageMiB * 1048576.0);
     Recording rec;
+    io::LiveEcg ecg;
     if (!args.record.empty())
         rec.recorder = std::make_unique<io::TrackedSequenceRecorder>(args.record, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     LiveInterrupt interrupt;  // before the network threads start, so that they inherit the mask
     std::string device;
     std::unique_ptr<io::IgtlReceiver> receiver = openReceiver(args, options, device);
-    auto ring = receiver->subscribe(RingCapacity, device);
+    auto imageRing = receiver->subscribe(ImageRing, device, io::IgtlReceiver::Kinds::Images);
+    auto messageRing = receiver->subscribe(MessageRing, device, io::IgtlReceiver::Kinds::NotImages);
     if (args.listenPort >= 0) std::fprintf(stderr, "receive: listening on port %d\n", receiver->port());
     std::fflush(stderr);
     const double start = io::liveClockSeconds();
@@ -61,9 +78,10 @@ int runReceive(const ReceiveArgs& args) {
     while (!done) {
         done = interrupt.requested();
         const io::LiveStreamStatus status = receiver->status();  // before taking: what it says has been delivered
-        for (const io::LiveMessage& m : ring->waitTake(std::chrono::milliseconds(50))) {
+        for (const io::LiveMessage& m : takeInOrder(*imageRing, *messageRing, std::chrono::milliseconds(20))) {
             if (m.type == "IMAGE" && args.frames > 0 && images >= std::uint64_t(args.frames)) continue;  // beyond --frames
             if (m.type == "IMAGE") ++images;
+            ecg.add(m);
             rec.add(rec.assembler.add(m));
         }
         const double now = io::liveClockSeconds();
@@ -71,19 +89,22 @@ int runReceive(const ReceiveArgs& args) {
         if (rec.recorder && now - lastSync >= SyncSeconds) rec.recorder->sync(), lastSync = now;
         if (!args.quiet && now - lastStatus >= 1.0) {
             lastStatus = now;
-            std::fprintf(stderr, "receive: %s\n", io::describeLiveStatus(receiver->status()).c_str());
+            std::fprintf(stderr, "receive: %s%s\n", io::describeLiveStatus(receiver->status()).c_str(), ecg.describe().c_str());
         }
         if (args.frames > 0 && images >= std::uint64_t(args.frames) && enoughAt == 0.0) enoughAt = now;
         const bool enough = enoughAt > 0.0 && ((rec.recorder && rec.recorder->frameCount() >= std::size_t(args.frames)) ||
                                                now - enoughAt >= QuietSeconds);
         done = done || enough || (args.seconds > 0.0 && now - start >= args.seconds) ||
-               (args.untilClosed && status.connections > 0 && !status.connected && ring->size() == 0);
+               (args.untilClosed && status.connections > 0 && !status.connected && imageRing->size() == 0 && messageRing->size() == 0);
     }
     const io::LiveStreamStatus final = receiver->status();
     receiver.reset();  // stops the threads: nothing more arrives
-    for (const io::LiveMessage& m : ring->takeAll()) rec.add(rec.assembler.add(m));
+    for (const io::LiveMessage& m : takeInOrder(*imageRing, *messageRing, std::chrono::milliseconds(0))) {
+        ecg.add(m);
+        rec.add(rec.assembler.add(m));
+    }
     rec.add(rec.assembler.flush(io::liveClockSeconds()));
-    std::fprintf(stderr, "receive: %s\n", io::describeLiveStatus(final).c_str());
+    std::fprintf(stderr, "receive: %s%s\n", io::describeLiveStatus(final).c_str(), ecg.describe().c_str());
     if (rec.recorder) {
         rec.recorder->sync();
         std::fprintf(stderr, "receive: recorded %zu frames to %s (%.1f MB)", rec.recorder->frameCount(), args.record.c_str(),

@@ -7,6 +7,8 @@
 #include "commands/LiveInterrupt.h"
 #include "Options.h"
 
+#include "io/InputError.h"
+#include "io/ecg/WfdbRecord.h"
 #include "io/igtl/IgtlBroadcaster.h"
 #include "io/tracked/TrackedSequenceReader.h"
 
@@ -67,6 +69,33 @@ void sendFrame(io::IgtlBroadcaster& out, const fusion::TrackedSequence& seq, std
         if (t.ok && name.size() <= 20) out.send(io::packTransform(name, timestamp, t.toFromFrom));
 }
 
+// An ECG sent beside the frames: sample i at the first frame's timestamp + i / rate, each sample
+// sent before the first frame whose timestamp is not earlier than its own.
+struct EcgStream {
+    std::vector<float> millivolts;
+    double rateHz = 0.0, start = 0.0;
+    std::size_t next = 0;
+
+    void sendUntil(io::IgtlBroadcaster& out, double timestamp) {
+        for (; next < millivolts.size() && start + double(next) / rateHz <= timestamp; ++next)
+            out.send(io::packSensor("ECG", start + double(next) / rateHz, {double(millivolts[next])}));
+    }
+};
+
+std::optional<EcgStream> ecgOf(const ReplayArgs& args, double start) {
+    if (args.ecg.empty()) return std::nullopt;
+    const io::EcgRecord record = io::readWfdbRecord(args.ecg);
+    EcgStream e;
+    try {
+        e.millivolts = args.ecgLead.empty() ? record.millivolts.at(0) : record.lead(args.ecgLead);
+    } catch (const std::out_of_range&) {
+        throw io::InputError(args.ecg, "signals", args.ecgLead.empty() ? "no signal" : "no lead '" + args.ecgLead + "'");
+    }
+    e.rateHz = record.sampleRateHz;
+    e.start = start;
+    return e;
+}
+
 // Waits for the first peer; false when interrupted or past --wait.
 bool awaitPeer(io::IgtlBroadcaster& out, LiveInterrupt& interrupt, double waitSeconds) {
     const auto start = Clock::now();
@@ -87,6 +116,7 @@ int runReplay(const ReplayArgs& args) {
     const fusion::TrackedSequence seq = io::readTrackedSequence(args.source, options);
     if (seq.frames.empty()) throw UsageError("replay: " + args.source.string() + " holds no frames");
     const Schedule schedule = scheduleOf(seq, args.rate);
+    std::optional<EcgStream> ecg = ecgOf(args, schedule.timestamp(0));
     LiveInterrupt interrupt;
     io::IgtlBroadcaster out(args.port);
     std::fprintf(stderr, "replay: %zu frames of %s on port %d, waiting for a peer\n", seq.frames.size(), args.source.filename().c_str(), out.port());
@@ -103,6 +133,7 @@ int runReplay(const ReplayArgs& args) {
         const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(schedule.offset(k)));
         while (Clock::now() < due && !interrupt.requested()) std::this_thread::sleep_until(std::min(due, Clock::now() + std::chrono::milliseconds(20)));
         out.accept(std::chrono::milliseconds(0));
+        if (ecg) ecg->sendUntil(out, schedule.timestamp(k));
         sendFrame(out, seq, k % seq.frames.size(), schedule.timestamp(k), args);
         ++sent;
         if (!args.quiet && Clock::now() - lastStatus > std::chrono::seconds(1)) {

@@ -8,6 +8,7 @@ add_library(phasecast_igtl STATIC
   IgtlReceive.cpp
   IgtlReceiver.cpp
   IgtlSend.cpp
+  LiveEcg.cpp
   LiveMessage.cpp
   TrackedFrameAssembler.cpp
 )

@@ -29,6 +29,11 @@ struct IgtlReceiver::Impl {
     struct Subscriber {
         std::shared_ptr<LiveMessageRing> ring;
         std::string device;
+        Kinds kinds = Kinds::All;
+        bool takes(const LiveMessage& m) const {
+            const bool image = m.type == "IMAGE";
+            return (device.empty() || device == m.device) && (kinds == Kinds::All || (kinds == Kinds::Images) == image);
+        }
     };
     struct Peer {
         std::thread thread;
@@ -68,7 +73,7 @@ struct IgtlReceiver::Impl {
             ++counters.other;
         }
         for (Subscriber& s : subscribers)
-            if (s.device.empty() || s.device == m.device) s.ring->push(m);
+            if (s.takes(m)) s.ring->push(m);
     }
 
     void note(const IgtlRead& r) {
@@ -194,10 +199,10 @@ IgtlReceiver::~IgtlReceiver() {
     if (impl_->main.joinable()) impl_->main.join();
 }
 
-std::shared_ptr<LiveMessageRing> IgtlReceiver::subscribe(std::size_t capacity, std::string device) {
+std::shared_ptr<LiveMessageRing> IgtlReceiver::subscribe(std::size_t capacity, std::string device, Kinds kinds) {
     auto ring = std::make_shared<LiveMessageRing>(capacity);
     std::lock_guard lock(impl_->mutex);
-    impl_->subscribers.push_back({ring, std::move(device)});
+    impl_->subscribers.push_back({ring, std::move(device), kinds});
     return ring;
 }
 

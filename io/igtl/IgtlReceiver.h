@@ -58,9 +58,12 @@ public:
     IgtlReceiver(const IgtlReceiver&) = delete;
     IgtlReceiver& operator=(const IgtlReceiver&) = delete;
 
-    // A new ring of `capacity` messages that gets every message from now on (from `device`
-    // only, when given).
-    std::shared_ptr<LiveMessageRing> subscribe(std::size_t capacity, std::string device = {});
+    // Which messages a ring takes: images are large and few, the rest small and many (an ECG
+    // comes a sample at a time), so a consumer that must keep both bounds them apart.
+    enum class Kinds { All, Images, NotImages };
+    // A new ring of `capacity` messages that gets every message of those kinds from now on
+    // (from `device` only, when given).
+    std::shared_ptr<LiveMessageRing> subscribe(std::size_t capacity, std::string device = {}, Kinds kinds = Kinds::All);
 
     LiveStreamStatus status() const;
     int port() const { return port_; }
