@@ -8,3 +8,4 @@ target_link_libraries(phasecast_io_tests PRIVATE phasecast_io phasecast_fusion p
 # Hand-made fixtures kept with the tests (a traced fan).
 target_compile_definitions(phasecast_io_tests PRIVATE PHASECAST_IO_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 gtest_discover_tests(phasecast_io_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(igtl)
