@@ -27,13 +27,22 @@ struct Walker {
     bool bigEndian = false;
     std::size_t maxItems = std::numeric_limits<std::size_t>::max();
 
+    // The bytes around the last one read: headers lie close together, so one read serves many
+    // (a seek and a read per byte took seconds over a DICOMDIR's thousands of records).
+    mutable std::vector<char> window = std::vector<char>(std::size_t(1) << 16);
+    mutable std::size_t windowStart = 0, windowSize = 0;
+
     std::size_t size() const { return fileSize; }
     std::uint8_t byte(std::size_t at) const {
-        char c = 0;
-        in.clear();
-        in.seekg(std::streamoff(at));
-        if (!in.get(c)) throw InputError(file, "", "cannot be read at byte " + std::to_string(at));
-        return std::uint8_t(c);
+        if (at < windowStart || at >= windowStart + windowSize) {
+            in.clear();
+            in.seekg(std::streamoff(at));
+            in.read(window.data(), std::streamsize(window.size()));
+            windowStart = at;
+            windowSize = std::size_t(in.gcount());
+            if (windowSize == 0) throw InputError(file, "", "cannot be read at byte " + std::to_string(at));
+        }
+        return std::uint8_t(window[at - windowStart]);
     }
 
     [[noreturn]] void fail(std::uint16_t group, std::uint16_t element, const std::string& what) const {

@@ -40,7 +40,8 @@ test::CommandResult batch(const fs::path& cohort, const fs::path& out, const std
 
 std::vector<std::string> listed(const fs::path& itemDir) {
     std::vector<std::string> out;
-    for (const auto& o : test::readJson(itemDir / "done.json")["outputs"]) out.push_back(o["path"]);
+    const nlohmann::json record = test::readJson(itemDir / "done.json");
+    for (const auto& o : record["outputs"]) out.push_back(o["path"]);
     return out;
 }
 
