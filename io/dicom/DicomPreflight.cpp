@@ -55,6 +55,13 @@ struct Walker {
     std::uint32_t u32(std::size_t at) const {
         return bigEndian ? (std::uint32_t(u16(at)) << 16 | u16(at + 2)) : (u16(at) | std::uint32_t(u16(at + 2)) << 16);
     }
+    static bool knownVr(const char vr[2]) {  // PS3.5 table 6.2-1
+        static const char* kVrs[] = {"AE", "AS", "AT", "CS", "DA", "DS", "DT", "FD", "FL", "IS", "LO", "LT", "OB", "OD", "OF", "OL", "OV",
+                                     "OW", "PN", "SH", "SL", "SQ", "SS", "ST", "SV", "TM", "UC", "UI", "UL", "UN", "UR", "US", "UT", "UV"};
+        for (const char* v : kVrs)
+            if (vr[0] == v[0] && vr[1] == v[1]) return true;
+        return false;
+    }
     static bool longLength(const char vr[2]) {
         static const char* kLong[] = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ", "UC", "UN", "UR", "UT", "SV", "UV"};
         for (const char* v : kLong)
@@ -82,6 +89,10 @@ struct Walker {
                 const char vr[2] = {char(byte(pos + 4)), char(byte(pos + 5))};
                 if (!(vr[0] >= 'A' && vr[0] <= 'Z' && vr[1] >= 'A' && vr[1] <= 'Z'))
                     fail(group, element, "malformed element (no value representation) at byte " + std::to_string(pos));
+                // An unknown VR is read by GDCM with a 4-byte length where this walk reads 2: the
+                // two would disagree on where the element ends (a fuzzed "CR" made GDCM allocate 1.2 GB).
+                if (!knownVr(vr))
+                    fail(group, element, std::string("unknown value representation '") + vr[0] + vr[1] + "' at byte " + std::to_string(pos));
                 if (longLength(vr)) {
                     if (pos + 12 > size()) fail(group, element, "the file ends inside the element header (truncated)");
                     length = u32(pos + 8);

@@ -122,3 +122,21 @@ TEST(ImageFolderBadInput, EmptyFolderAndMixedSizes) {
     writeRandomBytes(broken / "f2.png", 300, 3);
     EXPECT_EQ(expectInputError([&] { readImageFolder(broken); }).file(), broken / "f2.png");
 }
+
+TEST(DicomBadInput, AnUnknownValueRepresentationIsRefusedBeforeGdcm) {
+    // Found by fuzz_DicomDir (issue 24): GDCM reads an element of an unknown VR ("CR") with a
+    // 4-byte length where the walk before it read 2, and then allocated 1.2 GB for a 352-byte
+    // file. The walk now refuses any VR that PS3.5 does not define, naming the element.
+    const auto dir = test::scratchDir("dicom-bad-vr");
+    test::writeMrSlice(validSlice(), dir / "good.dcm");
+    std::ifstream in(dir / "good.dcm", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    const std::string modality("\x08\x00\x60\x00" "CS", 6);  // (0008,0060) Modality, explicit VR
+    const std::size_t at = bytes.find(modality);
+    ASSERT_NE(at, std::string::npos);
+    bytes[at + 5] = 'R';
+    std::ofstream(dir / "cr.dcm", std::ios::binary) << bytes;
+    const InputError e = expectInputError([&] { readVolumeSequence(dir / "cr.dcm"); });
+    EXPECT_EQ(e.field().rfind("(0008,0060)", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown value representation 'CR'"), std::string::npos) << e.what();
+}
