@@ -1,6 +1,9 @@
 // done.json and what --resume trusts: a record made over an item's folder verifies as long as
-// nothing changed, and names the reason once a setting, an input, an output or the folder's
-// contents differ. SHA-256 against the FIPS 180-2 test vector.
+// nothing changed, and names the reason once a setting, an input or an output differs (files it
+// does not list are the user's); record paths are confined to the item's folder; publishing into
+// an existing item folder replaces only recorded files. SHA-256 against the FIPS 180-2 vector.
+#include "BatchSupport.h"
+
 #include "batch/BatchOutput.h"
 #include "batch/DoneRecord.h"
 #include "batch/ItemFolder.h"
@@ -11,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <utime.h>
@@ -93,4 +97,44 @@ TEST(DoneRecord, RecordPathsMustStayBelowTheFolder) {
     EXPECT_GE(fd, 0);
     ::close(fd);
     for (const char* refused : {"link.png", "up/outside.png", "fifo.png", "sub", "missing.png"}) EXPECT_LT(openBelow(dir / "item", refused), 0) << refused;
+}
+
+// Publishing into an item's own folder (issue 24): the new outputs replace the recorded ones, a
+// recorded output no longer made goes only when it still hashes as recorded, the user's files
+// stay, and an update cut short leaves a record that still owns every file but never verifies.
+TEST(DoneRecord, PublishingReplacesOnlyRecordedFiles) {
+    const fs::path dir = test::scratchDir("batch-publish");
+    const fs::path input = dir / "p_4d.nii.gz";
+    std::ofstream(input) << "voxels";
+    CohortItem item;
+    item.id = "p";
+    item.input = input;
+    const fs::path itemDir = dir / "out" / "p", staging = dir / "out" / ".partial" / "p";
+    fs::create_directories(itemDir);
+    fs::create_directories(staging);
+    const auto record = [&](const fs::path& folder) {
+        writeJsonFile(folder / "done.json", makeDoneRecord(item, inputStamps(item, fusion::Scene{}), folder, RenderProvenance{"llvmpipe", "4.5", "test"}));
+    };
+    for (const char* name : {"phase_000.png", "phase_001.png", "phase_002.png"}) std::ofstream(itemDir / name) << "old " << name;
+    record(itemDir);
+    std::ofstream(itemDir / "phase_002.png") << "edited by the user";  // recorded, but changed since
+    std::ofstream(itemDir / "notes.txt") << "mine";
+    std::ofstream(staging / "phase_001.png") << "new picture";
+    record(staging);
+
+    publishItem(staging, itemDir, "p", false);
+    EXPECT_EQ(test::filesUnder(itemDir), (std::vector<std::string>{"done.json", "notes.txt", "phase_001.png", "phase_002.png"}));
+    EXPECT_EQ(test::fileBytes(itemDir / "phase_001.png"), "new picture");
+    EXPECT_EQ(test::fileBytes(itemDir / "phase_002.png"), "edited by the user") << "changed since recorded: the user's now";
+    EXPECT_EQ(whyNotDone(item, itemDir), std::nullopt);
+    EXPECT_EQ(recordedOutputs(itemDir, "p"), (std::set<std::string>{"phase_001.png"}));
+    EXPECT_EQ(recordedOutputs(itemDir, "q"), std::nullopt) << "another item's folder is not this one's";
+
+    // The interim record of an update that was killed half-way.
+    std::ofstream(itemDir / "done.json") << R"({"item": "p", "updating": true, "outputs": [{"path": "phase_001.png"}, {"path": "3d/phase_000.png"}]})";
+    EXPECT_EQ(recordedOutputs(itemDir, "p"), (std::set<std::string>{"3d/phase_000.png", "phase_001.png"}));
+    EXPECT_EQ(whyNotDone(item, itemDir).value_or(""), "an update of its folder was interrupted");
+    // A record naming a path outside the folder owns nothing: the folder is not batch's.
+    std::ofstream(itemDir / "done.json") << R"({"item": "p", "outputs": [{"path": "../notes.txt"}]})";
+    EXPECT_EQ(recordedOutputs(itemDir, "p"), std::nullopt);
 }
