@@ -27,13 +27,22 @@ struct Walker {
     bool bigEndian = false;
     std::size_t maxItems = std::numeric_limits<std::size_t>::max();
 
+    // The bytes around the last one read: headers lie close together, so one read serves many
+    // (a seek and a read per byte took seconds over a DICOMDIR's thousands of records).
+    mutable std::vector<char> window = std::vector<char>(std::size_t(1) << 16);
+    mutable std::size_t windowStart = 0, windowSize = 0;
+
     std::size_t size() const { return fileSize; }
     std::uint8_t byte(std::size_t at) const {
-        char c = 0;
-        in.clear();
-        in.seekg(std::streamoff(at));
-        if (!in.get(c)) throw InputError(file, "", "cannot be read at byte " + std::to_string(at));
-        return std::uint8_t(c);
+        if (at < windowStart || at >= windowStart + windowSize) {
+            in.clear();
+            in.seekg(std::streamoff(at));
+            in.read(window.data(), std::streamsize(window.size()));
+            windowStart = at;
+            windowSize = std::size_t(in.gcount());
+            if (windowSize == 0) throw InputError(file, "", "cannot be read at byte " + std::to_string(at));
+        }
+        return std::uint8_t(window[at - windowStart]);
     }
 
     [[noreturn]] void fail(std::uint16_t group, std::uint16_t element, const std::string& what) const {
@@ -45,6 +54,13 @@ struct Walker {
     }
     std::uint32_t u32(std::size_t at) const {
         return bigEndian ? (std::uint32_t(u16(at)) << 16 | u16(at + 2)) : (u16(at) | std::uint32_t(u16(at + 2)) << 16);
+    }
+    static bool knownVr(const char vr[2]) {  // PS3.5 table 6.2-1
+        static const char* kVrs[] = {"AE", "AS", "AT", "CS", "DA", "DS", "DT", "FD", "FL", "IS", "LO", "LT", "OB", "OD", "OF", "OL", "OV",
+                                     "OW", "PN", "SH", "SL", "SQ", "SS", "ST", "SV", "TM", "UC", "UI", "UL", "UN", "UR", "US", "UT", "UV"};
+        for (const char* v : kVrs)
+            if (vr[0] == v[0] && vr[1] == v[1]) return true;
+        return false;
     }
     static bool longLength(const char vr[2]) {
         static const char* kLong[] = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ", "UC", "UN", "UR", "UT", "SV", "UV"};
@@ -73,6 +89,10 @@ struct Walker {
                 const char vr[2] = {char(byte(pos + 4)), char(byte(pos + 5))};
                 if (!(vr[0] >= 'A' && vr[0] <= 'Z' && vr[1] >= 'A' && vr[1] <= 'Z'))
                     fail(group, element, "malformed element (no value representation) at byte " + std::to_string(pos));
+                // An unknown VR is read by GDCM with a 4-byte length where this walk reads 2: the
+                // two would disagree on where the element ends (a fuzzed "CR" made GDCM allocate 1.2 GB).
+                if (!knownVr(vr))
+                    fail(group, element, std::string("unknown value representation '") + vr[0] + vr[1] + "' at byte " + std::to_string(pos));
                 if (longLength(vr)) {
                     if (pos + 12 > size()) fail(group, element, "the file ends inside the element header (truncated)");
                     length = u32(pos + 8);
