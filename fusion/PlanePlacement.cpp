@@ -122,8 +122,10 @@ namespace phasecast::fusion {
 bool unplacedGeometry(const VolumeGeometry& g) { return g.origin == dvec3(0.0) && g.direction == dmat3(1.0); }
 
 bool needsPlacement(const PlaneLayer& p) {
-    return p.worldFromImage.empty() && !p.tracking.enabled && p.images && p.images->isPlanar() &&
-           unplacedGeometry(p.images->geometry);
+    // A registration places it too: sessions saved before planes were placed hold the nudges
+    // that brought such a plane from the world origin into the heart.
+    return p.worldFromImage.empty() && !p.tracking.enabled && p.registration.isIdentity() && p.images &&
+           p.images->isPlanar() && unplacedGeometry(p.images->geometry);
 }
 
 void placePlaneAtCursor(Scene& scene, std::size_t plane, EchoView view) {
@@ -137,7 +139,8 @@ void placePlaneAtCursor(Scene& scene, std::size_t plane, EchoView view) {
     if (scene.workspace.cursor) centre = scene.workspace.cursor->world;
     else if (hasVolume) centre = centredCursor(scene).world;
     const Sector* fan = p.sector == SectorMode::Fan ? &p.fan : nullptr;
-    p.worldFromImage = {placePlane(p.images->geometry, fan, reference, centre, view)};
+    // In the modality's world: the plane as registered (at phase 0) lies on the cursor.
+    p.worldFromImage = {glm::inverse(p.registration.at(0.0)) * placePlane(p.images->geometry, fan, reference, centre, view)};
 }
 
 }  // namespace phasecast::fusion

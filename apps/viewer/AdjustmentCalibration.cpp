@@ -67,14 +67,8 @@ void setPixelSize(ViewerState& s, std::size_t m, double mmPerPixel) {
     if (!(mmPerPixel >= 0.0 && mmPerPixel < 1000.0)) throw io::InputError(p.name, "mm per pixel", "expected a pixel size in (0, 1000) mm, or 0 for the file's");
     const fusion::PlaneCalibration before = p.calibration;
     const double oldMm = p.images->geometry.spacing.y;
-    // Where the placed plane's fan centre is now, to keep it there at the new scale.
     const fusion::Sector* fan = p.sector == fusion::SectorMode::Fan ? &p.fan : nullptr;
-    const std::size_t plane = modalityAt(s.scene, m).index;
-    const auto view = s.adjust.echoViews.find(plane);
-    const std::optional<dvec3> centre =
-        view != s.adjust.echoViews.end() && p.worldFromImage.size() == 1
-            ? std::optional<dvec3>(transformPoint(p.worldFromImage[0], fusion::placementCentre(p.images->geometry, fan)))
-            : std::nullopt;
+    const dvec3 oldCentre = fusion::placementCentre(p.images->geometry, fan);  // image mm, at the old scale
     p.calibration.mmPerPixel = mmPerPixel;
     apply(s, p, before);
     // The fan is kept in pixels: its radii scale with them (its apex and angles are in pixels already).
@@ -83,8 +77,12 @@ void setPixelSize(ViewerState& s, std::size_t m, double mmPerPixel) {
         p.fan.nearMm *= ratio;
         if (p.fan.farMm < 1e8) p.fan.farMm *= ratio;
     }
-    if (centre && !s.scene.volumes.empty())
-        p.worldFromImage = {fusion::placePlane(p.images->geometry, fan, s.scene.volumes[0].sequence->geometry, *centre, view->second)};
+    // A plane with one pose keeps its fan's centre (the image's without a fan) where it was: the
+    // picture grows or shrinks in place instead of about its corner pixel.
+    if (p.worldFromImage.size() == 1) {
+        const dvec3 shift = dmat3(p.worldFromImage[0]) * (oldCentre - fusion::placementCentre(p.images->geometry, fan));
+        p.worldFromImage[0][3] += dvec4(shift, 0.0);
+    }
     s.report(io::pixelScaleNote(p), io::lacksPixelScale(p));
 }
 

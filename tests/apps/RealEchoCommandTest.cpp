@@ -37,14 +37,14 @@ TEST(RealEchoCommand, AnEchoDicomRendersAloneAsAPlane) {
     PHASECAST_REQUIRE_DATA("us-2d-echo/US-PAL-8-10x-echo.dcm");
     const fs::path dir = test::scratchDir("echo-alone");
     const auto r = test::runPhasecast("render " + quoted((test::dataDir() / "us-2d-echo/US-PAL-8-10x-echo.dcm").string()) +
-                                      " --out " + quoted(dir.string()) + " --size 96x72 --phases 0 --quiet");
+                                      " --out " + quoted(dir.string()) + " --size 96x72 --phases 0 --no-annotations --quiet");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_EQ(r.output.find("open it from a scene file"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("assumed image depth of 160 mm"), std::string::npos) << "the assumed scale is said: " << r.output;
     const fusion::RgbaImage picture = io::readPng(dir / "phase_000.png");
     const auto [lit, colour] = litPixels(picture);
-    // Face-on, the fan (about a third of the picture) shows, with its colour-Doppler box.
-    EXPECT_GT(lit, std::size_t(96 * 72 / 8)) << "the echo fills the view";
+    // Face-on, the fan shows (the camera fits the whole 600 x 430 picture), with its colour-Doppler box.
+    EXPECT_GT(lit, std::size_t(96 * 72 / 50)) << "the echo shows";
     EXPECT_TRUE(colour) << "the colour Doppler shows";
 }
 
@@ -52,7 +52,7 @@ TEST(RealEchoCommand, ATrackedSweepOpensAloneAsAPlaneThroughItsFrames) {
     PHASECAST_REQUIRE_DATA("us-tracked-plus/SpinePhantomFreehand.igs.mha");
     const fs::path dir = test::scratchDir("sweep-alone");
     const auto r = test::runPhasecast("render " + quoted((test::dataDir() / "us-tracked-plus/SpinePhantomFreehand.igs.mha").string()) +
-                                      " --out " + quoted(dir.string()) + " --size 64x48 --phases 0 --quiet");
+                                      " --out " + quoted(dir.string()) + " --size 64x48 --phases 0 --no-annotations --quiet");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     // A raw sweep has no calibration in the file: it says so, and shows the frames unplaced.
     EXPECT_NE(r.output.find("no transform chain from Image to Reference"), std::string::npos) << r.output;

@@ -124,4 +124,9 @@ TEST(PlanePlacement, OnlyPlanesWithoutAPoseOrAPlaceOfTheirOwnArePlaced) {
     own.images = images;
     own.tracking.enabled = true;
     EXPECT_FALSE(fusion::needsPlacement(own)) << "a tracked plane is placed by its tracking";
+    own.tracking.enabled = false;
+    EXPECT_TRUE(fusion::needsPlacement(own));
+    own.registration.phases = {0.0};
+    own.registration.referenceFromModality = {glm::translate(dmat4(1.0), dvec3(130.0, 100.0, 0.0))};
+    EXPECT_FALSE(fusion::needsPlacement(own)) << "an older session's nudges place it";
 }
