@@ -148,3 +148,18 @@ TEST_F(EchoViewerTest, APoorLandmarkFitIsShownAndAppliedOnlyOnceAccepted) {
     ASSERT_EQ(accepted.landmarks.size(), 5u);
     EXPECT_LT(glm::distance(accepted.landmarks[3].moving, tag.second[3]), 1e-5) << "the tag's points in LPS";
 }
+
+// Opened alone, the echo is a plane that plays its beat; a tracked sweep is a plane that waits on
+// its first frame (a sweep is a path through space, not a heart cycle).
+TEST_F(EchoViewerTest, AnEchoAndATrackedSweepOpenAloneAsPlanes) {
+    PHASECAST_REQUIRE_DATA("us-2d-echo/US-PAL-8-10x-echo.dcm");
+    PHASECAST_REQUIRE_DATA("us-tracked-plus/SpinePhantomFreehand.igs.mha");
+    const auto echo = view(test::dataDir() / "us-2d-echo/US-PAL-8-10x-echo.dcm", "wait 3; stats; quit");
+    ASSERT_EQ(echo.exitCode, 0) << echo.output;
+    EXPECT_EQ(echo.output.find("open it from a scene file"), std::string::npos) << echo.output;
+    EXPECT_NE(echo.output.find("playing=1"), std::string::npos) << echo.output;
+    const auto sweep = view(test::dataDir() / "us-tracked-plus/SpinePhantomFreehand.igs.mha", "wait 3; stats; quit");
+    ASSERT_EQ(sweep.exitCode, 0) << sweep.output;
+    EXPECT_NE(sweep.output.find("playing=0"), std::string::npos) << sweep.output;
+    EXPECT_NE(sweep.output.find(" shown=0 "), std::string::npos) << "on its first frame: " << sweep.output;
+}
