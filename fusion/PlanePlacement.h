@@ -61,14 +61,15 @@ struct PlaneLayer;
 // give a file that says nothing of where the image lies (an ultrasound DICOM has no Image
 // Position; videos and pictures). A file that places an image exactly so is taken as unplaced.
 bool unplacedGeometry(const VolumeGeometry& geometry);
-// A plane the scene must place: no pose of its own (no worldFromImage, no tracking) and images
-// whose geometry is unplacedGeometry.
+// A plane the scene must place: no pose of its own (no worldFromImage, no tracking), no
+// registration, and images whose geometry is unplacedGeometry.
 bool needsPlacement(const PlaneLayer& plane);
 
 // Gives plane `plane` of the scene the pose of placePlane in `view`: centred on the workspace
 // cursor (unset: the reference volume's centre, fusion::centredCursor), laid out from the
 // reference volume's axes (without a volume: the identity axes at the cursor), with the plane's
-// fan where it has one. The plane's registration is left as it is.
+// fan where it has one. The plane's registration is left as it is: the pose is the one that puts
+// the plane there as registered at phase 0.
 void placePlaneAtCursor(Scene& scene, std::size_t plane, EchoView view);
 
 }  // namespace phasecast::fusion

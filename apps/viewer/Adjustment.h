@@ -43,9 +43,8 @@ struct Adjustment {
     bool handles = true;        // the move/rotate handles in slice views
     bool editFan = false;       // the fan's handles in plane views
     float mmPerPixel = 0.3f, depthMm = 150.0f;  // the calibration form
-    // The echo view each plane the viewer placed was laid out in (fusion/PlanePlacement.h), by
-    // plane index: such a plane keeps its fan's centre when its scale changes. A saved session
-    // holds the pose.
+    // The echo view each plane was last laid out in (fusion/PlanePlacement.h), by plane index,
+    // for the Modalities panel's choice. A saved session holds the pose.
     std::map<std::size_t, fusion::EchoView> echoViews;
 };
 
@@ -67,7 +66,7 @@ void moveFanHandle(ViewerState& s, std::size_t m, fusion::FanHandle handle, dvec
 // file's), R peaks at frames of the images as read, the beat that plays. Each applies it at once
 // (io::applyPlaneCalibration) and reports; a value that does not fit throws io::InputError.
 // A new scale keeps the picture: the fan's radii (mm) scale with the pixels, so the fan stays on
-// the same pixels, and a plane the viewer placed (echoViews) keeps its fan's centre
+// the same pixels, and a plane with one pose keeps its fan's centre
 // where it was.
 void setPixelSize(ViewerState& s, std::size_t m, double mmPerPixel);
 // Lays plane m out in a standard echo view (fusion/PlanePlacement.h), centred on the cursor:
