@@ -25,6 +25,7 @@ enum class ExitCode : int {
     BadInput = 3,  // a missing, truncated or malformed input file (the message names file and field)
     Gpu = 4,       // no OpenGL 4.5 context, a shader that does not build, a picture the GPU cannot hold
     Output = 5,    // an output that could not be written
+    PoorResult = 6,  // `register` refused a poor result (nothing written; --accept-poor applies it)
 };
 
 struct ExitCodeInfo {
@@ -40,6 +41,7 @@ inline constexpr ExitCodeInfo ExitCodes[] = {
     {ExitCode::BadInput, "input", "bad input"},
     {ExitCode::Gpu, "gpu", "GPU or context failure"},
     {ExitCode::Output, "output", "output not written"},
+    {ExitCode::PoorResult, "poor-result", "registration result refused as poor"},
 };
 
 constexpr int toInt(ExitCode code) { return static_cast<int>(code); }

@@ -3,6 +3,8 @@
 // io::OutputError (5).
 #pragma once
 
+#include "ExitCode.h"
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -138,7 +140,7 @@ struct RegisterArgs {
     bool acceptPoor = false;  // apply (and write) keys whose verdict is poor
 };
 // `register` refused a poor result (docs/USER_GUIDE.md): nothing was written.
-constexpr int PoorRegistrationExit = 6;
+constexpr int PoorRegistrationExit = toInt(ExitCode::PoorResult);
 int runRegister(const RegisterArgs& args);
 
 struct RegisterBenchArgs {

@@ -124,7 +124,7 @@ MniTagPoints parseMniTagFile(const std::string& text, const std::filesystem::pat
                                                 (out.volumes == 2 ? " (x y z of each volume)" : " (x y z)") +
                                                 ", optionally followed by weight, structure id and patient id; found " +
                                                 std::to_string(p.numbers.size()) + " numbers");
-        if (out.first.size() >= kMaxTagPoints) throw InputError(file, where(), "more than 100000 points");
+        if (out.first.size() >= kMaxTagPoints) throw InputError(file, where(), "more than " + std::to_string(kMaxTagPoints) + " points");
         out.first.push_back(flipRasLps({p.numbers[0], p.numbers[1], p.numbers[2]}));
         if (out.volumes == 2) out.second.push_back(flipRasLps({p.numbers[3], p.numbers[4], p.numbers[5]}));
         out.labels.push_back(p.label);
@@ -135,16 +135,7 @@ MniTagPoints parseMniTagFile(const std::string& text, const std::filesystem::pat
 }
 
 MniTagPoints readMniTagFile(const std::filesystem::path& file) {
-    requireRegularFile(file);
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(file, ec);
-    if (ec) throw InputError(file, "", "cannot be read: " + ec.message());
-    if (size > kMaxTagFileBytes) throw InputError(file, "", "larger than 16 MiB: not a tag point file");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(file, "", "no such file or it cannot be read");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return parseMniTagFile(s.str(), file);
+    return parseMniTagFile(readLandmarkFileText(file), file);
 }
 
 std::string formatMniTagFile(const MniTagPoints& p, const std::string& comment) {

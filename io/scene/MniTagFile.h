@@ -12,6 +12,8 @@
 #include "io/scene/LandmarkFile.h"
 
 #include <filesystem>
+#include "io/scene/LandmarkFile.h"
+
 #include <string>
 #include <vector>
 
@@ -23,9 +25,10 @@ struct MniTagPoints {
     std::vector<std::string> labels;   // one per point, "" where the file gives none
 };
 
-// Limits checked before anything is kept: the file's size and the number of points.
-inline constexpr std::size_t kMaxTagFileBytes = 16u << 20;
-inline constexpr std::size_t kMaxTagPoints = 100000;
+// Limits checked before anything is kept: the file's size and the number of points, the same
+// for every landmark file a user hands over (io/scene/LandmarkFile.h says why these).
+inline constexpr std::size_t kMaxTagFileBytes = MaxLandmarkFileBytes;
+inline constexpr std::size_t kMaxTagPoints = MaxLandmarkPoints;
 
 // Throws InputError naming the file and the line for a malformed file: a missing or other first
 // line, a volume count other than 1 or 2, a point with the wrong count of numbers, a number that

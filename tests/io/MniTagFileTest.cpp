@@ -89,10 +89,10 @@ TEST(MniTagFile, MalformedFilesAreRefusedNamingTheLine) {
     EXPECT_NE(errorOf("MNI Tag Point File\nVolumes = 2;\nPoints =\n 1 2 3 4 5 6;\n 1 2 3 4 5 6;\n").find("line 5"), std::string::npos);
     EXPECT_NE(errorOf("MNI Tag Point File\nPoints =\n;\n").find("Volumes"), std::string::npos);
     EXPECT_NE(errorOf("MNI Tag Point File\nVolumes = 2;\n").find("no 'Points ='"), std::string::npos);
-    // Bounded: more than 100000 points, or a file over 16 MiB, before anything more is kept.
+    // Bounded: more than io::MaxLandmarkPoints (10000) points, or a file over 16 MiB, before anything more is kept.
     std::string many = "MNI Tag Point File\nVolumes = 1;\nPoints =\n";
-    for (int i = 0; i <= 100000; ++i) many += "1 2 3\n";
-    EXPECT_NE(errorOf(many + ";\n").find("more than 100000 points"), std::string::npos);
+    for (int i = 0; i <= 10000; ++i) many += "1 2 3\n";
+    EXPECT_NE(errorOf(many + ";\n").find("more than 10000 points"), std::string::npos);
     EXPECT_NE(errorOf(std::string(17u << 20, ' ')).find("larger than 16 MiB"), std::string::npos);
     const auto dir = test::scratchDir("mni-tag-bad");
     std::ofstream(dir / "two.tag") << "MNI Tag Point File\nVolumes = 2;\nPoints =\n 1 2 3 4 5 6 \"\"\n 1 2 4 4 5 7 \"\";\n";
