@@ -8,6 +8,7 @@ add_library(phasecast_render STATIC
   gl/Texture.cpp
   GlContext.cpp
   FrameRing.cpp
+  LiveTextureRing.cpp
   GpuScene.cpp
   LayoutRenderer.cpp
   FillPass.cpp

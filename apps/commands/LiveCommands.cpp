@@ -6,7 +6,9 @@ std::unique_ptr<LiveCommands> addLiveCommands(CLI::App& cli) {
     auto c = std::make_unique<LiveCommands>();
     ReplayArgs& r = c->replayArgs;
     c->replay = cli.add_subcommand("replay", "send a PLUS sequence over OpenIGTLink as PLUS Server would (a server peers connect to)");
-    c->replay->add_option("source", r.source, "PLUS sequence (.igs.mha, .seq.mha, .igs.nrrd)")->required();
+    auto* source = c->replay->add_option("source", r.source, "PLUS sequence (.igs.mha, .seq.mha, .igs.nrrd)");
+    auto* synthetic = c->replay->add_option("--synthetic", r.synthetic, "instead of a file: a uint8 test pattern WxH or WxHxD, stamped with the steady clock (benchmarks)");
+    source->excludes(synthetic);
     c->replay->add_option("--igtl-listen", r.port, "port to serve on (0: a free port, printed)")->required()->check(CLI::Range(0, 65535));
     c->replay->add_option("--rate", r.rate, "frames per second, 0 as fast as the peers take them (default: the sequence's own timestamps)")->check(CLI::Range(0.0, 10000.0));
     c->replay->add_flag("--loop", r.loop, "start over at the end, timestamps going on");
@@ -29,6 +31,7 @@ std::unique_ptr<LiveCommands> addLiveCommands(CLI::App& cli) {
     c->receive->add_option("--seconds", v.seconds, "stop after this many seconds")->check(CLI::Range(0.0, 1e7));
     c->receive->add_flag("--until-closed", v.untilClosed, "stop when the peer closes the connection (no reconnect)");
     c->receive->add_option("--max-message-mib", v.maxMessageMiB, "largest message accepted, MiB")->check(CLI::Range(0.001, 4096.0))->capture_default_str();
+    c->receive->add_flag("--gpu-latency", v.gpuLatency, "benchmark: upload each newest image into a ring of GPU textures; print latency percentiles");
     c->receive->add_flag("--quiet", v.quiet, "no status line");
     return c;
 }

@@ -15,6 +15,8 @@ namespace phasecast::app {
 
 struct ReplayArgs {
     std::filesystem::path source;       // a PLUS sequence (.igs.mha, .seq.mha, .igs.nrrd)
+    std::string synthetic;              // instead: a test pattern "WxH" (2D) or "WxHxD" (3D), uint8,
+                                        // stamped with this machine's steady clock when sent (benchmarks)
     int port = 18944;                   // --igtl-listen (0: a free port, printed)
     double rate = -1.0;                 // frames per second; 0: as fast as peers take them; < 0: the sequence's own timestamps
     bool loop = false;
@@ -36,6 +38,7 @@ struct ReceiveArgs {
     double seconds = 0.0;            // stop after this long (0: no limit)
     bool untilClosed = false;        // stop when the peer closes the connection
     double maxMessageMiB = 256.0;
+    bool gpuLatency = false;         // upload each newest image to the GPU and time it (benchmark)
     bool quiet = false;
 };
 

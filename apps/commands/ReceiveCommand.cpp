@@ -2,6 +2,7 @@
 // server with --listen), its status once a second, and with --record every tracked frame that
 // arrived written as a PLUS sequence, synced twice a second.
 #include "commands/LiveCommands.h"
+#include "commands/GpuLatency.h"
 #include "commands/LiveInterrupt.h"
 #include "Options.h"
 
@@ -68,6 +69,9 @@ int runReceive(const ReceiveArgs& args) {
     std::unique_ptr<io::IgtlReceiver> receiver = openReceiver(args, options, device);
     auto imageRing = receiver->subscribe(ImageRing, device, io::IgtlReceiver::Kinds::Images);
     auto messageRing = receiver->subscribe(MessageRing, device, io::IgtlReceiver::Kinds::NotImages);
+    // The benchmark's display: the newest image or two, as a render loop takes them.
+    std::unique_ptr<GpuLatency> gpu = args.gpuLatency ? std::make_unique<GpuLatency>() : nullptr;
+    auto displayRing = gpu ? receiver->subscribe(4, device, io::IgtlReceiver::Kinds::Images) : nullptr;
     if (args.listenPort >= 0) std::fprintf(stderr, "receive: listening on port %d\n", receiver->port());
     std::fflush(stderr);
     const double start = io::liveClockSeconds();
@@ -78,7 +82,8 @@ int runReceive(const ReceiveArgs& args) {
     while (!done) {
         done = interrupt.requested();
         const io::LiveStreamStatus status = receiver->status();  // before taking: what it says has been delivered
-        for (const io::LiveMessage& m : takeInOrder(*imageRing, *messageRing, std::chrono::milliseconds(20))) {
+        if (gpu) gpu->step(*displayRing, std::chrono::milliseconds(1));
+        for (const io::LiveMessage& m : takeInOrder(*imageRing, *messageRing, std::chrono::milliseconds(gpu ? 0 : 20))) {
             if (m.type == "IMAGE" && args.frames > 0 && images >= std::uint64_t(args.frames)) continue;  // beyond --frames
             if (m.type == "IMAGE") ++images;
             ecg.add(m);
@@ -105,6 +110,7 @@ int runReceive(const ReceiveArgs& args) {
     }
     rec.add(rec.assembler.flush(io::liveClockSeconds()));
     std::fprintf(stderr, "receive: %s%s\n", io::describeLiveStatus(final).c_str(), ecg.describe().c_str());
+    if (gpu) std::fprintf(stderr, "receive: %s\n", gpu->summary().c_str());
     if (rec.recorder) {
         rec.recorder->sync();
         std::fprintf(stderr, "receive: recorded %zu frames to %s (%.1f MB)", rec.recorder->frameCount(), args.record.c_str(),

@@ -12,6 +12,8 @@
 #include "io/igtl/IgtlBroadcaster.h"
 #include "io/tracked/TrackedSequenceReader.h"
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <thread>
@@ -52,6 +54,37 @@ Schedule scheduleOf(const fusion::TrackedSequence& seq, double rate) {
     else if (!increasing) s.byRate = true;  // no usable timing: 30 frames a second
     else if (s.times.size() >= 2) s.period = (s.times.back() - s.times.front()) / double(s.times.size() - 1);
     return s;
+}
+
+// A moving bar over a gradient, 8 frames, uint8: a stand-in for a scanner in benchmarks.
+fusion::TrackedSequence syntheticSequence(const std::string& size) {
+    ivec3 dims{1, 1, 1};
+    std::vector<int> sizes;
+    for (std::size_t at = 0; at <= size.size();) {
+        const std::size_t x = std::min(size.find('x', at), size.size());
+        int v = 0;
+        const auto [p, ec] = std::from_chars(size.data() + at, size.data() + x, v);
+        sizes.push_back(ec == std::errc() && p == size.data() + x ? v : 0);
+        at = x + 1;
+    }
+    if (sizes.size() >= 2 && sizes.size() <= 3) dims = {sizes[0], sizes[1], sizes.size() == 3 ? sizes[2] : 1};
+    if (sizes.size() < 2 || sizes.size() > 3 || dims.x < 1 || dims.y < 1 || dims.z < 1 || dims.x > 4096 || dims.y > 4096 || dims.z > 1024 ||
+        double(dims.x) * dims.y * dims.z > 256.0 * 1048576.0)
+        throw UsageError("replay: --synthetic: expected WxH or WxHxD, at most 256 MiB, found '" + size + "'");
+    fusion::TrackedSequence seq;
+    seq.images.geometry.dims = dims;
+    seq.images.geometry.spacing = dvec3(0.2);
+    for (int f = 0; f < 8; ++f) {
+        auto px = std::make_shared<std::vector<std::byte>>(std::size_t(dims.x) * dims.y * dims.z);
+        for (std::size_t i = 0; i < px->size(); ++i) {
+            const int col = int(i % std::size_t(dims.x));
+            (*px)[i] = std::byte(std::abs(col - (f + 1) * dims.x / 9) < dims.x / 40 + 1 ? 255 : (i / std::size_t(dims.x)) % 200);
+        }
+        seq.images.frames.push_back(px);
+        seq.images.framePhases.push_back(f / 8.0);
+        seq.frames.push_back({f / 30.0, true, {}});
+    }
+    return seq;
 }
 
 void sendFrame(io::IgtlBroadcaster& out, const fusion::TrackedSequence& seq, std::size_t i, double timestamp, const ReplayArgs& args) {
@@ -111,15 +144,18 @@ bool awaitPeer(io::IgtlBroadcaster& out, LiveInterrupt& interrupt, double waitSe
 
 int runReplay(const ReplayArgs& args) {
     if (args.world.empty() || args.world.size() > 14) throw UsageError("replay: --world: expected a frame name of 1 to 14 characters");
+    if (args.source.empty() && args.synthetic.empty()) throw UsageError("replay: give a PLUS sequence or --synthetic WxH[xD]");
     io::TrackedSequenceOptions options;
     options.calibration = args.calibration;
-    const fusion::TrackedSequence seq = io::readTrackedSequence(args.source, options);
+    const bool synthetic = !args.synthetic.empty();
+    const fusion::TrackedSequence seq = synthetic ? syntheticSequence(args.synthetic) : io::readTrackedSequence(args.source, options);
     if (seq.frames.empty()) throw UsageError("replay: " + args.source.string() + " holds no frames");
     const Schedule schedule = scheduleOf(seq, args.rate);
     std::optional<EcgStream> ecg = ecgOf(args, schedule.timestamp(0));
     LiveInterrupt interrupt;
     io::IgtlBroadcaster out(args.port);
-    std::fprintf(stderr, "replay: %zu frames of %s on port %d, waiting for a peer\n", seq.frames.size(), args.source.filename().c_str(), out.port());
+    const std::string name = synthetic ? "a " + args.synthetic + " test pattern" : args.source.filename().string();
+    std::fprintf(stderr, "replay: %zu frames of %s on port %d, waiting for a peer\n", seq.frames.size(), name.c_str(), out.port());
     std::fflush(stderr);
     if (!awaitPeer(out, interrupt, args.waitSeconds)) {
         std::fprintf(stderr, "replay: no peer connected\n");
@@ -134,7 +170,9 @@ int runReplay(const ReplayArgs& args) {
         while (Clock::now() < due && !interrupt.requested()) std::this_thread::sleep_until(std::min(due, Clock::now() + std::chrono::milliseconds(20)));
         out.accept(std::chrono::milliseconds(0));
         if (ecg) ecg->sendUntil(out, schedule.timestamp(k));
-        sendFrame(out, seq, k % seq.frames.size(), schedule.timestamp(k), args);
+        // A synthetic frame carries the steady clock at sending: a receiver on this machine can
+        // time the whole path from it.
+        sendFrame(out, seq, k % seq.frames.size(), synthetic ? io::liveClockSeconds() : schedule.timestamp(k), args);
         ++sent;
         if (!args.quiet && Clock::now() - lastStatus > std::chrono::seconds(1)) {
             lastStatus = Clock::now();

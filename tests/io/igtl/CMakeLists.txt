@@ -2,8 +2,8 @@
 # codec on every message type, faults, recording, and real peers: the OpenIGTLink example
 # programs of Debian's openigtlink-examples, built here from their sources, send to phasecast
 # and receive from `phasecast replay`.
-add_executable(phasecast_igtl_tests IgtlMessageTest.cpp IgtlFaultTest.cpp RecordingTest.cpp IgtlPeersTest.cpp LiveRoundTripTest.cpp LiveEcgTest.cpp)
-target_link_libraries(phasecast_igtl_tests PRIVATE phasecast_igtl phasecast_io phasecast_test_support)
+add_executable(phasecast_igtl_tests IgtlMessageTest.cpp IgtlFaultTest.cpp RecordingTest.cpp IgtlPeersTest.cpp LiveRoundTripTest.cpp LiveEcgTest.cpp LiveTextureRingTest.cpp)
+target_link_libraries(phasecast_igtl_tests PRIVATE phasecast_igtl phasecast_io phasecast_render phasecast_test_support)
 target_compile_definitions(phasecast_igtl_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
 add_dependencies(phasecast_igtl_tests phasecast)
 
