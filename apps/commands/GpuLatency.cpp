@@ -4,6 +4,7 @@
 #include "render/LiveTextureRing.h"
 
 #include <algorithm>
+#include <iterator>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -18,7 +19,7 @@ struct GpuLatency::Impl {
         double received = 0.0, stamped = 0.0;
     };
     std::map<std::uint64_t, Sent> inFlight;  // by tag, uploads not yet shown
-    std::uint64_t nextTag = 1, lastShown = 0, skipped = 0;
+    std::uint64_t nextTag = 1, lastShown = 0, skipped = 0, superseded = 0;
     std::vector<double> fromReceipt, fromStamp;  // seconds
 };
 
@@ -48,7 +49,10 @@ void GpuLatency::step(io::LiveMessageRing& display, std::chrono::milliseconds wa
         // A stamp from this machine's steady clock lies within minutes of now; others do not.
         if (std::abs(now - it->second.stamped) < 60.0) d.fromStamp.push_back(now - it->second.stamped);
     }
-    d.inFlight.erase(d.inFlight.begin(), d.inFlight.upper_bound(shown->tag));  // older ones were never shown
+    // Uploads older than the one shown were overtaken before they completed: never drawn.
+    const auto past = d.inFlight.upper_bound(shown->tag);
+    d.superseded += std::uint64_t(std::distance(d.inFlight.begin(), past)) - (it != d.inFlight.end() ? 1 : 0);
+    d.inFlight.erase(d.inFlight.begin(), past);
     d.lastShown = shown->tag;
 }
 
@@ -62,10 +66,12 @@ std::string GpuLatency::summary() const {
         std::snprintf(line, sizeof line, "p50 %.2f ms, p99 %.2f ms, max %.2f ms", at(0.5), at(0.99), 1000.0 * v.back());
         return std::string(line);
     };
-    char head[160];
-    std::snprintf(head, sizeof head, "GPU (%s): %zu frames became the frame to draw; %llu skipped for a newer one, %llu dropped with no free texture",
+    char head[256];
+    std::snprintf(head, sizeof head,
+                  "GPU (%s): %zu frames became the frame to draw; %llu skipped for a newer one on arrival, %llu overtaken "
+                  "while uploading, %llu dropped with no free texture",
                   render::glRendererString().c_str(), d.fromReceipt.size(), (unsigned long long)d.skipped,
-                  (unsigned long long)(d.ring ? d.ring->dropped() : 0));
+                  (unsigned long long)d.superseded, (unsigned long long)(d.ring ? d.ring->dropped() : 0));
     std::string out = head;
     out += "\n  receipt -> on the GPU: " + percentiles(d.fromReceipt);
     if (!d.fromStamp.empty()) out += "\n  message timestamp -> on the GPU: " + percentiles(d.fromStamp);

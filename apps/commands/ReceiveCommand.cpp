@@ -65,12 +65,13 @@ int runReceive(const ReceiveArgs& args) {
     if (!args.record.empty())
         rec.recorder = std::make_unique<io::TrackedSequenceRecorder>(args.record, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     LiveInterrupt interrupt;  // before the network threads start, so that they inherit the mask
+    // The benchmark's GL context first: making it takes a while, and frames would go by meanwhile.
+    std::unique_ptr<GpuLatency> gpu = args.gpuLatency ? std::make_unique<GpuLatency>() : nullptr;
     std::string device;
     std::unique_ptr<io::IgtlReceiver> receiver = openReceiver(args, options, device);
     auto imageRing = receiver->subscribe(ImageRing, device, io::IgtlReceiver::Kinds::Images);
     auto messageRing = receiver->subscribe(MessageRing, device, io::IgtlReceiver::Kinds::NotImages);
     // The benchmark's display: the newest image or two, as a render loop takes them.
-    std::unique_ptr<GpuLatency> gpu = args.gpuLatency ? std::make_unique<GpuLatency>() : nullptr;
     auto displayRing = gpu ? receiver->subscribe(4, device, io::IgtlReceiver::Kinds::Images) : nullptr;
     if (args.listenPort >= 0) std::fprintf(stderr, "receive: listening on port %d\n", receiver->port());
     std::fflush(stderr);
