@@ -48,9 +48,20 @@ std::vector<io::LiveMessage> takeInOrder(io::LiveMessageRing& images, io::LiveMe
 }
 
 std::unique_ptr<io::IgtlReceiver> openReceiver(const ReceiveArgs& args, io::IgtlReceiverOptions options, std::string& device) {
-    if (args.listenPort >= 0) return io::IgtlReceiver::listen(args.listenPort, options);
+    if (args.listenPort >= 0) {
+        try {
+            return io::IgtlReceiver::listen(args.listenPort, options);
+        } catch (const std::runtime_error& e) {
+            throw UsageError("receive: --listen: " + std::string(e.what()) + " (in use, or closed less than a minute ago?)");
+        }
+    }
     if (args.address.empty()) throw UsageError("receive: give igtl://HOST:PORT or --listen PORT");
-    const io::IgtlAddress a = io::parseIgtlAddress(args.address, "command line", "address");
+    io::IgtlAddress a;
+    try {
+        a = io::parseIgtlAddress(args.address, "receive", "address");
+    } catch (const io::InputError& e) {
+        throw UsageError(e.what());
+    }
     device = a.device;
     return io::IgtlReceiver::connect(a.host, a.port, options);
 }

@@ -153,7 +153,15 @@ int runReplay(const ReplayArgs& args) {
     const Schedule schedule = scheduleOf(seq, args.rate);
     std::optional<EcgStream> ecg = ecgOf(args, schedule.timestamp(0));
     LiveInterrupt interrupt;
-    io::IgtlBroadcaster out(args.port);
+    std::unique_ptr<io::IgtlBroadcaster> server;
+    try {
+        server = std::make_unique<io::IgtlBroadcaster>(args.port);
+    } catch (const std::runtime_error& e) {
+        // OpenIGTLink's server socket does not reuse addresses: a port just closed stays taken
+        // for a minute (TIME_WAIT).
+        throw UsageError("replay: --igtl-listen: " + std::string(e.what()) + " (in use, or closed less than a minute ago?)");
+    }
+    io::IgtlBroadcaster& out = *server;
     const std::string name = synthetic ? "a " + args.synthetic + " test pattern" : args.source.filename().string();
     std::fprintf(stderr, "replay: %zu frames of %s on port %d, waiting for a peer\n", seq.frames.size(), name.c_str(), out.port());
     std::fflush(stderr);

@@ -37,7 +37,7 @@ TEST_P(LiveRoundTrip, RecordingEqualsTheReplayedSequence) {
     const auto recording = dir / "recorded.igs.mha";
     const int port = test::freePort();
     test::ChildProcess replay(std::string(PHASECAST_BINARY) + " replay '" + source.string() + "' --igtl-listen " + std::to_string(port) +
-                                  " --rate 100 --wait 20" + (config.empty() ? "" : " --calibration '" + config + "'"),
+                                  " --rate 0 --wait 20" + (config.empty() ? "" : " --calibration '" + config + "'"),
                               (dir / "replay.txt").string());
     ASSERT_TRUE(test::waitForText((dir / "replay.txt").string(), "waiting for a peer", 20s));
     test::ChildProcess receive(std::string(PHASECAST_BINARY) + " receive igtl://127.0.0.1:" + std::to_string(port) + " --until-closed --record '" +
