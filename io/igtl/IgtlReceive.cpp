@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 namespace phasecast::io {
 
@@ -220,6 +221,17 @@ LiveMessage decode(const std::string& type, igtl::MessageHeader& header, igtl::M
     return out;
 }
 
+// Reads and discards a body of a type phasecast does not take, in bounded pieces.
+bool skipBody(igtl::Socket& socket, std::uint64_t bytes) {
+    std::vector<char> piece(std::size_t(std::min<std::uint64_t>(bytes, 1 << 16)));
+    while (bytes > 0) {
+        const int want = int(std::min<std::uint64_t>(bytes, piece.size()));
+        if (socket.Receive(piece.data(), want) != want) return false;
+        bytes -= std::uint64_t(want);
+    }
+    return true;
+}
+
 }  // namespace
 
 const char* igtlProblemName(IgtlProblem problem) {
@@ -261,8 +273,7 @@ IgtlRead readIgtlMessage(igtl::Socket& socket, const IgtlLimits& limits) {
     const std::string type(raw.name, strnlen(raw.name, IGTL_HEADER_TYPE_SIZE));
     igtl::MessageBase::Pointer message = messageFor(type);
     if (message.IsNull()) {
-        if (raw.body_size > 0 && socket.Skip(int(raw.body_size)) != int(raw.body_size))
-            return fail(IgtlProblem::Truncated, type + " body cut short");
+        if (!skipBody(socket, raw.body_size)) return fail(IgtlProblem::Truncated, type + " body cut short");
         return fail(IgtlProblem::Ignored, type);
     }
     message->SetMessageHeader(header);

@@ -1,11 +1,12 @@
 // A hostile peer: garbage, an oversized header, a bad CRC, an image whose header claims more
-// pixels than its body holds, a stall and a cut inside a message, and a flood faster than the
+// pixels than its body holds, a type phasecast does not take, a stall and a cut inside a message, and a flood faster than the
 // consumer takes. The receiver counts each, drops and reconnects where the stream is lost, keeps
 // every valid image that came between the faults, and its memory stays flat.
 #include "LiveTestSupport.h"
 
 #include "io/igtl/IgtlSend.h"
 
+#include <igtlPointMessage.h>
 #include <igtl_header.h>
 #include <igtl_util.h>
 
@@ -118,6 +119,15 @@ TEST(IgtlFaults, EveryFaultIsCountedTheValidImagesKeptAndItReconnects) {
     for (std::size_t field : {6, 66}) lying.bytes[IGTL_HEADER_SIZE + field] = 0x10;
     fixCrc(lying);
     sendAll(c, lying);
+    // A type phasecast does not take (POINT): skipped whole, the stream goes on.
+    igtl::PointMessage::Pointer point = igtl::PointMessage::New();
+    igtl::PointElement::Pointer element = igtl::PointElement::New();
+    element->SetName("Target");
+    element->SetPosition(1.0f, 2.0f, 3.0f);
+    point->AddPointElement(element);
+    point->SetDeviceName("Planner");
+    point->Pack();
+    sendAll(c, point->GetPackPointer(), std::size_t(point->GetPackSize()));
     sendAll(c, validImage(4));
     const io::IgtlPacked stalled = validImage(5);
     sendAll(c, stalled.bytes.data(), stalled.bytes.size() / 2);
@@ -146,6 +156,7 @@ TEST(IgtlFaults, EveryFaultIsCountedTheValidImagesKeptAndItReconnects) {
     EXPECT_EQ(s.problems[int(io::IgtlProblem::BadCrc)], 1u);
     EXPECT_EQ(s.problems[int(io::IgtlProblem::Malformed)], 1u);
     EXPECT_EQ(s.problems[int(io::IgtlProblem::Truncated)], 2u);  // the stall and the cut
+    EXPECT_EQ(s.problems[int(io::IgtlProblem::Ignored)], 1u);
     EXPECT_EQ(s.images, 1u + 200u + 3u);
     // The ring kept the newest 8 and counted the rest; the last three are the last sent.
     const auto kept = ring->takeAll();
