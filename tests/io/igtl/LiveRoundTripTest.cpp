@@ -20,6 +20,8 @@ struct Case {
     const char* config;  // empty: no calibration, images unposed
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.sequence; }
+
 class LiveRoundTrip : public ::testing::TestWithParam<Case> {};
 
 void expectMatrixNear(const dmat4& got, const dmat4& want, const std::string& what) {
