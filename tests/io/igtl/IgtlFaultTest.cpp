@@ -5,6 +5,7 @@
 #include "LiveTestSupport.h"
 
 #include "io/igtl/IgtlSend.h"
+#include "support/HostMemory.h"
 
 #include <igtlPointMessage.h>
 #include <igtl_header.h>
@@ -20,13 +21,6 @@ namespace phasecast {
 namespace {
 
 using namespace std::chrono_literals;
-
-long residentKiB() {
-    std::ifstream statm("/proc/self/statm");
-    long pages = 0, resident = 0;
-    statm >> pages >> resident;
-    return resident * (::sysconf(_SC_PAGESIZE) / 1024);
-}
 
 // A plain TCP server the test drives connection by connection.
 class RawServer {
@@ -89,7 +83,7 @@ TEST(IgtlFaults, EveryFaultIsCountedTheValidImagesKeptAndItReconnects) {
     options.backoffMax = 100ms;
     auto receiver = io::IgtlReceiver::connect("127.0.0.1", server.port(), options);
     auto ring = receiver->subscribe(8);
-    const long before = residentKiB();
+    const std::size_t heapBefore = test::liveHeapBytes(), residentBefore = test::residentBytes();
 
     // 1: garbage.
     int c = server.accept();
@@ -166,8 +160,12 @@ TEST(IgtlFaults, EveryFaultIsCountedTheValidImagesKeptAndItReconnects) {
         const auto& image = std::get<io::LiveImage>(kept[5 + k].content);
         EXPECT_EQ((*image.pixels)[0], std::byte(8 + k));
     }
-    // 100 MB went through; the ring holds at most 8 frames (4 MB).
-    EXPECT_LT(residentKiB() - before, 48 * 1024) << "resident memory grew";
+    // 100 MB went through; the ring holds at most 8 frames (4 MB). Under ASan the resident size
+    // also holds the quarantine of freed blocks: there the live heap is what stays flat.
+    ring.reset();
+    EXPECT_LT(double(test::liveHeapBytes()) - double(heapBefore), 48.0 * 1048576.0) << "the live heap grew";
+    if (!test::AddressSanitized)
+        EXPECT_LT(double(test::residentBytes()) - double(residentBefore), 48.0 * 1048576.0) << "resident memory grew";
 }
 
 }  // namespace
