@@ -2,6 +2,7 @@
 // server with --listen), its status once a second, and with --record every tracked frame that
 // arrived written as a PLUS sequence, synced twice a second.
 #include "commands/LiveCommands.h"
+#include "commands/GpuLatency.h"
 #include "commands/LiveInterrupt.h"
 #include "Options.h"
 
@@ -47,9 +48,20 @@ std::vector<io::LiveMessage> takeInOrder(io::LiveMessageRing& images, io::LiveMe
 }
 
 std::unique_ptr<io::IgtlReceiver> openReceiver(const ReceiveArgs& args, io::IgtlReceiverOptions options, std::string& device) {
-    if (args.listenPort >= 0) return io::IgtlReceiver::listen(args.listenPort, options);
+    if (args.listenPort >= 0) {
+        try {
+            return io::IgtlReceiver::listen(args.listenPort, options);
+        } catch (const std::runtime_error& e) {
+            throw UsageError("receive: --listen: " + std::string(e.what()) + " (in use, or closed less than a minute ago?)");
+        }
+    }
     if (args.address.empty()) throw UsageError("receive: give igtl://HOST:PORT or --listen PORT");
-    const io::IgtlAddress a = io::parseIgtlAddress(args.address, "command line", "address");
+    io::IgtlAddress a;
+    try {
+        a = io::parseIgtlAddress(args.address, "receive", "address");
+    } catch (const io::InputError& e) {
+        throw UsageError(e.what());
+    }
     device = a.device;
     return io::IgtlReceiver::connect(a.host, a.port, options);
 }
@@ -64,10 +76,14 @@ int runReceive(const ReceiveArgs& args) {
     if (!args.record.empty())
         rec.recorder = std::make_unique<io::TrackedSequenceRecorder>(args.record, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     LiveInterrupt interrupt;  // before the network threads start, so that they inherit the mask
+    // The benchmark's GL context first: making it takes a while, and frames would go by meanwhile.
+    std::unique_ptr<GpuLatency> gpu = args.gpuLatency ? std::make_unique<GpuLatency>() : nullptr;
     std::string device;
     std::unique_ptr<io::IgtlReceiver> receiver = openReceiver(args, options, device);
     auto imageRing = receiver->subscribe(ImageRing, device, io::IgtlReceiver::Kinds::Images);
     auto messageRing = receiver->subscribe(MessageRing, device, io::IgtlReceiver::Kinds::NotImages);
+    // The benchmark's display: the newest image or two, as a render loop takes them.
+    auto displayRing = gpu ? receiver->subscribe(4, device, io::IgtlReceiver::Kinds::Images) : nullptr;
     if (args.listenPort >= 0) std::fprintf(stderr, "receive: listening on port %d\n", receiver->port());
     std::fflush(stderr);
     const double start = io::liveClockSeconds();
@@ -78,7 +94,8 @@ int runReceive(const ReceiveArgs& args) {
     while (!done) {
         done = interrupt.requested();
         const io::LiveStreamStatus status = receiver->status();  // before taking: what it says has been delivered
-        for (const io::LiveMessage& m : takeInOrder(*imageRing, *messageRing, std::chrono::milliseconds(20))) {
+        if (gpu) gpu->step(*displayRing, std::chrono::milliseconds(1));
+        for (const io::LiveMessage& m : takeInOrder(*imageRing, *messageRing, std::chrono::milliseconds(gpu ? 0 : 20))) {
             if (m.type == "IMAGE" && args.frames > 0 && images >= std::uint64_t(args.frames)) continue;  // beyond --frames
             if (m.type == "IMAGE") ++images;
             ecg.add(m);
@@ -105,6 +122,7 @@ int runReceive(const ReceiveArgs& args) {
     }
     rec.add(rec.assembler.flush(io::liveClockSeconds()));
     std::fprintf(stderr, "receive: %s%s\n", io::describeLiveStatus(final).c_str(), ecg.describe().c_str());
+    if (gpu) std::fprintf(stderr, "receive: %s\n", gpu->summary().c_str());
     if (rec.recorder) {
         rec.recorder->sync();
         std::fprintf(stderr, "receive: recorded %zu frames to %s (%.1f MB)", rec.recorder->frameCount(), args.record.c_str(),

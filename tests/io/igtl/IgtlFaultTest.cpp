@@ -1,11 +1,13 @@
 // A hostile peer: garbage, an oversized header, a bad CRC, an image whose header claims more
-// pixels than its body holds, a stall and a cut inside a message, and a flood faster than the
+// pixels than its body holds, a type phasecast does not take, a stall and a cut inside a message, and a flood faster than the
 // consumer takes. The receiver counts each, drops and reconnects where the stream is lost, keeps
 // every valid image that came between the faults, and its memory stays flat.
 #include "LiveTestSupport.h"
 
 #include "io/igtl/IgtlSend.h"
+#include "support/HostMemory.h"
 
+#include <igtlPointMessage.h>
 #include <igtl_header.h>
 #include <igtl_util.h>
 
@@ -19,13 +21,6 @@ namespace phasecast {
 namespace {
 
 using namespace std::chrono_literals;
-
-long residentKiB() {
-    std::ifstream statm("/proc/self/statm");
-    long pages = 0, resident = 0;
-    statm >> pages >> resident;
-    return resident * (::sysconf(_SC_PAGESIZE) / 1024);
-}
 
 // A plain TCP server the test drives connection by connection.
 class RawServer {
@@ -88,7 +83,7 @@ TEST(IgtlFaults, EveryFaultIsCountedTheValidImagesKeptAndItReconnects) {
     options.backoffMax = 100ms;
     auto receiver = io::IgtlReceiver::connect("127.0.0.1", server.port(), options);
     auto ring = receiver->subscribe(8);
-    const long before = residentKiB();
+    const std::size_t heapBefore = test::liveHeapBytes(), residentBefore = test::residentBytes();
 
     // 1: garbage.
     int c = server.accept();
@@ -118,6 +113,15 @@ TEST(IgtlFaults, EveryFaultIsCountedTheValidImagesKeptAndItReconnects) {
     for (std::size_t field : {6, 66}) lying.bytes[IGTL_HEADER_SIZE + field] = 0x10;
     fixCrc(lying);
     sendAll(c, lying);
+    // A type phasecast does not take (POINT): skipped whole, the stream goes on.
+    igtl::PointMessage::Pointer point = igtl::PointMessage::New();
+    igtl::PointElement::Pointer element = igtl::PointElement::New();
+    element->SetName("Target");
+    element->SetPosition(1.0f, 2.0f, 3.0f);
+    point->AddPointElement(element);
+    point->SetDeviceName("Planner");
+    point->Pack();
+    sendAll(c, point->GetPackPointer(), std::size_t(point->GetPackSize()));
     sendAll(c, validImage(4));
     const io::IgtlPacked stalled = validImage(5);
     sendAll(c, stalled.bytes.data(), stalled.bytes.size() / 2);
@@ -146,6 +150,7 @@ TEST(IgtlFaults, EveryFaultIsCountedTheValidImagesKeptAndItReconnects) {
     EXPECT_EQ(s.problems[int(io::IgtlProblem::BadCrc)], 1u);
     EXPECT_EQ(s.problems[int(io::IgtlProblem::Malformed)], 1u);
     EXPECT_EQ(s.problems[int(io::IgtlProblem::Truncated)], 2u);  // the stall and the cut
+    EXPECT_EQ(s.problems[int(io::IgtlProblem::Ignored)], 1u);
     EXPECT_EQ(s.images, 1u + 200u + 3u);
     // The ring kept the newest 8 and counted the rest; the last three are the last sent.
     const auto kept = ring->takeAll();
@@ -155,8 +160,12 @@ TEST(IgtlFaults, EveryFaultIsCountedTheValidImagesKeptAndItReconnects) {
         const auto& image = std::get<io::LiveImage>(kept[5 + k].content);
         EXPECT_EQ((*image.pixels)[0], std::byte(8 + k));
     }
-    // 100 MB went through; the ring holds at most 8 frames (4 MB).
-    EXPECT_LT(residentKiB() - before, 48 * 1024) << "resident memory grew";
+    // 100 MB went through; the ring holds at most 8 frames (4 MB). Under ASan the resident size
+    // also holds the quarantine of freed blocks: there the live heap is what stays flat.
+    ring.reset();
+    EXPECT_LT(double(test::liveHeapBytes()) - double(heapBefore), 48.0 * 1048576.0) << "the live heap grew";
+    if (!test::AddressSanitized)
+        EXPECT_LT(double(test::residentBytes()) - double(residentBefore), 48.0 * 1048576.0) << "resident memory grew";
 }
 
 }  // namespace
