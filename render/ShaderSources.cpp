@@ -2,7 +2,8 @@
 
 #include "fusion/ColourMap.h"
 
-#include <cstdio>
+#include <cctype>
+#include <iterator>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,19 +12,14 @@
 namespace phasecast::render {
 
 std::string colourMapTableSource() {
-    std::string slopes, offsets;
-    const auto vec3 = [](const std::array<double, 3>& v) {
-        char text[96];  // %.17g: each double exactly, so that the GPU's float is the CPU's rounded
-        std::snprintf(text, sizeof text, "vec3(%.17g, %.17g, %.17g)", v[0], v[1], v[2]);
-        return std::string(text);
-    };
+    std::string text = "// Made from fusion/ColourMap.h by render/ShaderSources.cpp.\n#define PC_COLOUR_MAPS " +
+                       std::to_string(std::size(fusion::ColourMaps)) + "\n";
     for (const fusion::ColourMapInfo& m : fusion::ColourMaps) {
-        slopes += (slopes.empty() ? "" : ", ") + vec3(m.slope);
-        offsets += (offsets.empty() ? "" : ", ") + vec3(m.offset);
+        std::string name = m.name;
+        for (char& c : name) c = char(std::toupper(static_cast<unsigned char>(c)));
+        text += "#define PC_COLOUR_MAP_" + name + " " + std::to_string(int(m.map)) + "\n";
     }
-    return "// Made from fusion/ColourMap.h by render/ShaderSources.cpp.\n#define PC_COLOUR_MAPS " +
-           std::to_string(std::size(fusion::ColourMaps)) + "\n#define PC_COLOUR_MAP_SLOPES " + slopes +
-           "\n#define PC_COLOUR_MAP_OFFSETS " + offsets + "\n";
+    return text;
 }
 
 std::optional<std::string> loadShaderSource(const std::string& name) {

@@ -14,8 +14,8 @@ const std::map<std::string, std::string_view>& embeddedShaderSources();  // gene
 // A shader file by name; ColourMapTableName is made from fusion's colour-map table instead.
 std::optional<std::string> loadShaderSource(const std::string& name);
 
-// The colour maps' ramps as GLSL #defines (PC_COLOUR_MAPS, PC_COLOUR_MAP_SLOPES and _OFFSETS,
-// vec3 lists in fusion::ColorMap order), included by shaders/colour_map.glsl.
+// The colour maps of fusion's table as GLSL #defines: PC_COLOUR_MAPS and each map's index,
+// PC_COLOUR_MAP_<NAME> (PC_COLOUR_MAP_HOT 1), included by shaders/colour_map.glsl.
 inline constexpr const char* ColourMapTableName = "colour_map_table.glsl";
 std::string colourMapTableSource();
 

@@ -47,10 +47,10 @@ vec3 overlay(int mode, vec3 below, vec3 c, float cover, float opacity, int map, 
     }
     if (mode == MODE_FUSION) {
         // Weighted by the layer's own gray: dark ultrasound (blood) lets the MR through.
-        vec3 tint = colourMap(map == 0 ? 1 : map, g);
+        vec3 tint = colourMap(map == PC_COLOUR_MAP_GRAY ? PC_COLOUR_MAP_HOT : map, g);
         return mix(vec3(luminance(below)), tint, cover * opacity * g);
     }
-    if (mode == MODE_EDGES) return mix(below, colourMap(map == 0 ? 1 : map, 0.75), cover * opacity * edge);
+    if (mode == MODE_EDGES) return mix(below, colourMap(map == PC_COLOUR_MAP_GRAY ? PC_COLOUR_MAP_HOT : map, 0.75), cover * opacity * edge);
     if (mode == MODE_SWIPE) return pixelCentre.x < param * float(uViewport.x) ? mix(below, c, cover) : below;
     if (mode == MODE_FLICKER) return param > 0.5 ? mix(below, c, cover) : below;
     return mix(below, c, cover * opacity);

@@ -59,13 +59,17 @@ TEST(ShaderSources, EveryShippedShaderIsEmbeddedAndExpands) {
 }
 
 TEST(ShaderSources, TheColourMapTableIsMadeFromFusionsTable) {
-    // The GPU's ramps are fusion/ColourMap.h's numbers, in fusion::ColorMap order (gray, hot,
-    // cool), as the shaders' colourMap() reads them.
+    // The GPU names the maps by the table's indices (fusion::ColorMap), as the shaders'
+    // colourMap() reads them.
     const std::optional<std::string> table = loadShaderSource(ColourMapTableName);
     ASSERT_TRUE(table);
     EXPECT_NE(table->find("#define PC_COLOUR_MAPS 3\n"), std::string::npos) << *table;
-    EXPECT_NE(table->find("#define PC_COLOUR_MAP_SLOPES vec3(1, 1, 1), vec3(3, 3, 3), vec3(1, -1, 0)\n"), std::string::npos) << *table;
-    EXPECT_NE(table->find("#define PC_COLOUR_MAP_OFFSETS vec3(0, 0, 0), vec3(0, -1, -2), vec3(0, 1, 1)\n"), std::string::npos) << *table;
-    const ExpandedShader planes = expandShader("raycast/planes.glsl", loadShaderSource, {});
-    EXPECT_NE(planes.text.find("#define PC_COLOUR_MAP_SLOPES"), std::string::npos);
+    EXPECT_NE(table->find("#define PC_COLOUR_MAP_GRAY 0\n"), std::string::npos) << *table;
+    EXPECT_NE(table->find("#define PC_COLOUR_MAP_HOT 1\n"), std::string::npos) << *table;
+    EXPECT_NE(table->find("#define PC_COLOUR_MAP_COOL 2\n"), std::string::npos) << *table;
+    for (const char* shader : {"raycast/planes.glsl", "reslice.comp"}) {
+        const ExpandedShader expanded = expandShader(shader, loadShaderSource, {});
+        EXPECT_NE(expanded.text.find("#define PC_COLOUR_MAP_HOT 1"), std::string::npos) << shader;
+        EXPECT_NE(expanded.text.find("vec3 colourMap(int map, float g)"), std::string::npos) << shader;
+    }
 }
