@@ -125,10 +125,13 @@ void expectSameClipping(const LayerClipping& a, const LayerClipping& b) {
 
 // The scene's settings: what a file holds, the data pointers cleared (the data itself is
 // compared by frame count), so that the structs' operator== compares every field a file holds,
-// those a hand-written comparison would have to be told about included.
+// those a hand-written comparison would have to be told about included. A layer without a
+// slice style has the default one, which a file spells out (SceneWorkspace writes one per layer).
 Scene settingsOf(Scene s) {
     for (VolumeLayer& v : s.volumes) v.sequence.reset();
     for (PlaneLayer& p : s.planes) p.images.reset(), p.sourceImages.reset();
+    for (std::size_t i = 0; i < s.volumes.size(); ++i) editVolumeStyle(s.workspace, i);
+    for (std::size_t i = 0; i < s.planes.size(); ++i) editPlaneStyle(s.workspace, i);
     return s;
 }
 
@@ -209,7 +212,25 @@ void expectSameScene(const Scene& a, const Scene& b) {
         EXPECT_EQ(a.landmarks[i].moving, b.landmarks[i].moving);
         EXPECT_EQ(a.landmarks[i].target, b.landmarks[i].target);
     }
-    EXPECT_TRUE(settingsOf(a) == settingsOf(b)) << "a field the comparison above does not name differs";
+    // Every field, through the structs' operator== (part by part, so that a failure says where).
+    const Scene x = settingsOf(a), y = settingsOf(b);
+    for (std::size_t i = 0; i < x.volumes.size(); ++i) {
+        EXPECT_TRUE(x.volumes[i].transferFunction == y.volumes[i].transferFunction) << "volume " << i;
+        EXPECT_TRUE(x.volumes[i] == y.volumes[i]) << "volume " << i;
+    }
+    for (std::size_t i = 0; i < x.planes.size(); ++i) {
+        EXPECT_TRUE(x.planes[i].fan == y.planes[i].fan) << "plane " << i;
+        EXPECT_TRUE(x.planes[i].calibration == y.planes[i].calibration) << "plane " << i;
+        EXPECT_TRUE(x.planes[i].tracking == y.planes[i].tracking) << "plane " << i;
+        EXPECT_TRUE(x.planes[i].worldFromImage == y.planes[i].worldFromImage) << "plane " << i;
+        EXPECT_TRUE(x.planes[i] == y.planes[i]) << "plane " << i;
+    }
+    EXPECT_TRUE(x.camera == y.camera);
+    EXPECT_TRUE(x.render == y.render);
+    EXPECT_TRUE(x.playback == y.playback);
+    EXPECT_TRUE(x.workspace == y.workspace);
+    EXPECT_TRUE(x.landmarks == y.landmarks);
+    EXPECT_TRUE(x == y) << "a field the comparisons above do not name differs";
 }
 
 // The InputError that reading `file` throws; fails the test when none is thrown.
@@ -310,8 +331,9 @@ TEST(SceneFile, ShadingAndLayerClippingAsWrittenByHand) {
 TEST(SceneFile, RoundTripGivesTheSameScene) {
     const fs::path dir = test::scratchDir("scene-roundtrip");
     Scene original = richScene(dir);
-    // What only operator== sees: a plane with an explicit fan and the user's pixel size, and
-    // the march without empty-space skipping.
+    // What only operator== sees: a plane with an explicit fan and the user's pixel size.
+    // (render.skipEmptySpace is no field of the file: only bench --no-skip turns it off, and it
+    // changes no pixel.)
     PlaneLayer fan = original.planes[0];
     fan.name = "fan";
     fan.registration = {};
@@ -320,7 +342,6 @@ TEST(SceneFile, RoundTripGivesTheSameScene) {
     fan.fan = {true, 35.5, 2.0, 120.25, -7.5, {3.5, 0.25}};
     fan.calibration.mmPerPixel = 0.4;
     original.planes.push_back(fan);
-    original.render.skipEmptySpace = false;
     io::writeScene(original, dir / "scene.json");
     const Scene back = io::readScene(dir / "scene.json");
     expectSameScene(original, back);
