@@ -1,9 +1,10 @@
 // The colour maps of gray values g in [0,1], as one table of data: each map's name (scene files,
 // scripts), its legend label, the other spellings it is read under, and its three channels,
 // each a clamped ramp clamp(slope * g + offset, 0, 1). Gray, hot (black-red-yellow-white) and
-// cool (cyan-magenta) are ramps; the arithmetic is the one the pictures were made with, so a
-// map's colours are the same bits on the CPU (here) and the GPU (shaders/colour_map.glsl, which
-// reads the same table: render/ShaderSources).
+// cool (cyan-magenta) are ramps, evaluated here in the arithmetic the pictures were made with.
+// The GPU (shaders/colour_map.glsl) names the maps by this table's indices (made into GLSL by
+// render/ShaderSources) and writes the same ramps out, in the arithmetic its pictures were made
+// with (it says why); the reslice and fusion reference tests hold the two together.
 #pragma once
 
 #include "fusion/Math.h"
