@@ -11,6 +11,8 @@ add_library(phasecast_fusion STATIC
   FanHandles.cpp
   Landmarks.cpp
   LandmarkMarkers.cpp
+  Measurements.cpp
+  MeasurementViews.cpp
   Layout.cpp
   PhaseClock.cpp
   PhaseMapping.cpp

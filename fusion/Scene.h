@@ -6,6 +6,7 @@
 #include "fusion/Camera.h"
 #include "fusion/ColourMap.h"
 #include "fusion/Landmarks.h"
+#include "fusion/Measurements.h"
 #include "fusion/Registration.h"
 #include "fusion/SimulatedUltrasound.h"
 #include "fusion/TransferFunction.h"
@@ -155,6 +156,7 @@ struct Scene {
     Playback playback;
     Workspace workspace;  // layout, views, cursor and slice styles of the review workspace
     std::vector<SceneLandmark> landmarks;  // registration landmark pairs, with their phase
+    std::vector<Measurement> measurements;  // distances and angles (fusion/Measurements.h)
 
     // What worldBounds() bounds of each volume: its whole grid, or its voxels that carry signal
     // over its frames (fusion/VolumePadding.h signalBounds: a 3D ultrasound sector without its

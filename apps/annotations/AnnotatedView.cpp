@@ -37,6 +37,7 @@ std::vector<render::PlacedView> AnnotatedView::draw(render::LayoutRenderer& rend
             if (extraLandmark_)
                 if (auto m = fusion::markerInView(scene, frame, scene.camera, v.geometry, v.rect.size, *extraLandmark_))
                     a.landmarks.push_back(*m);
+            a.measurements = fusion::measurementOverlays(scene, frame, scene.camera, v.geometry, v.rect.size);
         }
         annotator_->draw(target, v.rect, a);
     }

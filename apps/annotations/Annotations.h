@@ -7,6 +7,7 @@
 #include "fusion/CardiacEvents.h"
 #include "fusion/LandmarkMarkers.h"
 #include "fusion/Math.h"
+#include "fusion/MeasurementViews.h"
 
 #include <array>
 #include <cstdint>
@@ -44,6 +45,8 @@ struct ViewAnnotations {
     // The scene's landmark points seen in this view (fusion/LandmarkMarkers.h), at their pixels
     // in the view (rows top-down from the view's top-left corner).
     std::vector<fusion::LandmarkMarker> landmarks;
+    // The scene's measurements seen in this view, at the phase shown (fusion/MeasurementViews.h).
+    std::vector<fusion::MeasurementOverlay> measurements;
     // A layout's other views: the view's name ("axial", "plane: apical 4-chamber") in the
     // top-left box instead of the phase and frames; they carry no ED/ES tag and no legend, which
     // the layout's first view shows once for the whole picture.

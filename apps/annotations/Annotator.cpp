@@ -1,6 +1,7 @@
 #include "annotations/Annotator.h"
 
 #include "annotations/LandmarkDrawing.h"
+#include "annotations/MeasurementDrawing.h"
 #include "render/GlContext.h"
 
 #include <epoxy/gl.h>
@@ -159,6 +160,7 @@ void Annotator::build(ImDrawList& dl, const AnnotationLayout& l, const ViewAnnot
     dl.PushClipRect(topLeft(l.view), bottomRight(l.view), true);
     // Under the boxes, so that the text stays readable over a marker.
     drawLandmarkMarkers(dl, l.view, font, a.landmarks);
+    drawMeasurements(dl, l.view, font, a.measurements);
     drawTiming(dl, l, font);
     drawTag(dl, l, fonts_.font(l.fontPixels * 1.5f), a.event);
     drawMarker(dl, l, font, a);

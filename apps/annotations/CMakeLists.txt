@@ -20,6 +20,7 @@ add_library(phasecast_annotations STATIC
   AnnotationLayout.cpp
   Annotator.cpp
   LandmarkDrawing.cpp
+  MeasurementDrawing.cpp
 )
 target_include_directories(phasecast_annotations PUBLIC ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(phasecast_annotations PUBLIC phasecast_render PkgConfig::IMGUI ${CMAKE_DL_LIBS})

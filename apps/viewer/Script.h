@@ -28,6 +28,8 @@ struct ViewerState;
 double scriptNumber(const ScriptCommand& c, std::size_t i);
 // The landmark commands (landmarks, pick, target, landmark, undo, redo, fit); false for others.
 bool runLandmarkCommand(ViewerState& state, const ScriptCommand& c);
+// The measurement commands (measure, unmeasure, markups: ScriptMeasurements.cpp); false for others.
+bool runMeasurementCommand(ViewerState& state, const ScriptCommand& c);
 
 class ScriptRunner {
 public:

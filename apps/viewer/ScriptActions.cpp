@@ -70,6 +70,7 @@ void ScriptRunner::step(ViewerState& s) {
     const std::string& n = c.name;
     fusion::Scene& scene = s.scene;
     if (runLandmarkCommand(s, c)) return;  // ScriptLandmarks.cpp
+    if (runMeasurementCommand(s, c)) return;  // ScriptMeasurements.cpp
     if (n == "play") s.clock.play();
     else if (n == "pause") s.clock.pause();
     else if (n == "toggle") s.clock.toggle();

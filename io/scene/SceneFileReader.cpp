@@ -3,6 +3,7 @@
 // is read, in order, with progress.
 #include "io/scene/SceneFile.h"
 #include "io/scene/SceneLandmarks.h"
+#include "io/scene/SceneMeasurements.h"
 #include "io/scene/ScenePlaneCalibration.h"
 
 #include "bindings.glsl"
@@ -334,6 +335,7 @@ Parsed parseScene(const Json& json, const fs::path& file) {
     readView(root, out.scene);
     readWorkspace(root, out.scene);
     readSceneLandmarks(root, out.scene);
+    readSceneMeasurements(root, out.scene);
     root.rejectUnknownKeys();
     return out;
 }

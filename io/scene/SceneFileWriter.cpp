@@ -2,6 +2,7 @@
 // sources relative to the scene file's folder, numbers with enough digits to read back exactly.
 #include "io/scene/SceneFile.h"
 #include "io/scene/SceneLandmarks.h"
+#include "io/scene/SceneMeasurements.h"
 #include "io/scene/ScenePlaneCalibration.h"
 
 #include "io/InputError.h"
@@ -131,6 +132,7 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
     if (pb.endSystolePhase) root["playback"]["endSystolePhase"] = *pb.endSystolePhase;
     writeWorkspace(scene, root);
     if (!scene.landmarks.empty()) root["landmarks"] = landmarksToJson(scene.landmarks);
+    if (!scene.measurements.empty()) root["measurements"] = measurementsToJson(scene.measurements);
     return prettyJson(root);
 }
 

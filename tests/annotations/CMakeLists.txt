@@ -7,7 +7,7 @@ add_executable(phasecast_annotation_tests AnnotatorTest.cpp)
 target_link_libraries(phasecast_annotation_tests PRIVATE phasecast_annotations phasecast_test_support)
 gtest_discover_tests(phasecast_annotation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
 
-add_executable(phasecast_annotation_e2e_tests AnnotatedRenderTest.cpp LandmarkMarkerTest.cpp CycleLabelTest.cpp)
+add_executable(phasecast_annotation_e2e_tests AnnotatedRenderTest.cpp LandmarkMarkerTest.cpp CycleLabelTest.cpp MeasurementDrawingTest.cpp)
 target_link_libraries(phasecast_annotation_e2e_tests PRIVATE phasecast_annotations phasecast_io phasecast_test_support)
 target_compile_definitions(phasecast_annotation_e2e_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
 add_dependencies(phasecast_annotation_e2e_tests phasecast)

@@ -14,6 +14,7 @@ add_executable(phasecast_fusion_tests
   FanHandlesTest.cpp
   SimilarityMetricsTest.cpp
   RegistrationSamplesTest.cpp
+  MeasurementsTest.cpp
 )
 target_link_libraries(phasecast_fusion_tests PRIVATE phasecast_fusion phasecast_test_support)
 gtest_discover_tests(phasecast_fusion_tests)

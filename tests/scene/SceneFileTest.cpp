@@ -84,6 +84,11 @@ Scene richScene(const fs::path& dir) {
     // Landmark pairs (issue 11) beside the quality fields (issue 8): both optional, both kept.
     s.landmarks = {{"apical", 0.25, {12.0, -30.5, 8.125}, {3.1, 40.2, 0.0}, false},
                    {"3D US", 2.0 / 3.0, {-1.0, 2.0, 3.0}, {4.0, 5.0, 6.000000000001}, true}};
+    // Measurements (issue 22): one for all phases, one per phase (ED and ES), an angle.
+    s.measurements = {{"LV", MeasurementKind::Distance, false, {{0.0, {{1.0 / 3.0, 2.0, -3.5}, {40.25, 2.0, -3.5}}}}},
+                      {"LV ED-ES", MeasurementKind::Distance, true,
+                       {{0.0, {{0.0, 0.0, 0.0}, {0.0, 48.2, 0.0}}}, {0.35, {{0.0, 1.0, 0.0}, {0.0, 31.7, 1e-7}}}}},
+                      {"apex", MeasurementKind::Angle, false, {{0.0, {{10.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 10.0, 0.5}}}}}};
     return s;
 }
 
@@ -199,6 +204,18 @@ void expectSameScene(const Scene& a, const Scene& b) {
         EXPECT_EQ(a.landmarks[i].reference, b.landmarks[i].reference);
         EXPECT_EQ(a.landmarks[i].moving, b.landmarks[i].moving);
         EXPECT_EQ(a.landmarks[i].target, b.landmarks[i].target);
+    }
+    ASSERT_EQ(a.measurements.size(), b.measurements.size());
+    for (std::size_t i = 0; i < a.measurements.size(); ++i) {
+        const Measurement &ma = a.measurements[i], &mb = b.measurements[i];
+        EXPECT_EQ(ma.name, mb.name);
+        EXPECT_EQ(ma.kind, mb.kind);
+        EXPECT_EQ(ma.perPhase, mb.perPhase);
+        ASSERT_EQ(ma.sets.size(), mb.sets.size());
+        for (std::size_t k = 0; k < ma.sets.size(); ++k) {
+            if (ma.perPhase) EXPECT_EQ(ma.sets[k].phase, mb.sets[k].phase);
+            EXPECT_EQ(ma.sets[k].points, mb.sets[k].points) << ma.name;
+        }
     }
 }
 

@@ -11,7 +11,8 @@ add_executable(phasecast_viewer_unit_tests
 target_link_libraries(phasecast_viewer_unit_tests PRIVATE phasecast_app phasecast_io phasecast_test_support)
 gtest_discover_tests(phasecast_viewer_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-add_executable(phasecast_viewer_tests ViewerCommandTest.cpp ViewerLayoutTest.cpp RegisterViewerTest.cpp LandmarkViewerTest.cpp)
+add_executable(phasecast_viewer_tests ViewerCommandTest.cpp ViewerLayoutTest.cpp RegisterViewerTest.cpp LandmarkViewerTest.cpp
+  MeasurementViewerTest.cpp)
 target_link_libraries(phasecast_viewer_tests PRIVATE phasecast_io phasecast_annotations phasecast_test_support)
 target_compile_definitions(phasecast_viewer_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
 add_dependencies(phasecast_viewer_tests phasecast)
