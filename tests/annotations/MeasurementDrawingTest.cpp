@@ -66,7 +66,8 @@ TEST(MeasurementDrawing, AnExportShowsTheLineAndItsValueInTheViewsItLiesIn) {
     };
     const fusion::RgbaImage with = render("with"), without = render("without");
     ASSERT_EQ(with.width, PictureSize.x);
-    const std::string failure = test::writeFailureImages("measurement-drawing", with, without);
+    // Written only when an expectation fails (the message is built then).
+    const auto failure = [&] { return test::writeFailureImages("measurement-drawing", with, without); };
 
     const fusion::SceneFrame frame = fusion::frameAt(scene, 0.0);
     const std::vector<render::ViewRect> rects = render::layoutViewRects(scene.workspace.layout, PictureSize);
@@ -81,7 +82,7 @@ TEST(MeasurementDrawing, AnExportShowsTheLineAndItsValueInTheViewsItLiesIn) {
         if (v == 2) {
             EXPECT_TRUE(overlays.empty()) << "the line leaves the coronal slice";
             for (int y = top; y < top + r.size.y; ++y)
-                ASSERT_EQ(std::memcmp(with.at(left, y), without.at(left, y), 4 * std::size_t(r.size.x)), 0) << "coronal row " << y << failure;
+                ASSERT_EQ(std::memcmp(with.at(left, y), without.at(left, y), 4 * std::size_t(r.size.x)), 0) << "coronal row " << y << failure();
             continue;
         }
         ASSERT_EQ(overlays.size(), 1u) << "view " << v;
@@ -91,7 +92,7 @@ TEST(MeasurementDrawing, AnExportShowsTheLineAndItsValueInTheViewsItLiesIn) {
         // The label's text: a few font heights wide, one high, from its corner.
         const ImVec2 corner = annotations::measurementLabelCorner(overlays[0], font);
         const int x0 = left + int(corner.x), y0 = top + int(corner.y), x1 = x0 + int(5 * font), y1 = y0 + int(font);
-        EXPECT_GE(measurementColoured(with, x0, y0, x1, y1), int(0.5 * font)) << "view " << v << " label at " << x0 << ", " << y0 << failure;
+        EXPECT_GE(measurementColoured(with, x0, y0, x1, y1), int(0.5 * font)) << "view " << v << " label at " << x0 << ", " << y0 << failure();
         EXPECT_EQ(measurementColoured(without, x0, y0, x1, y1), 0) << "view " << v;
         // The line through its midpoint (anti-aliased: a pixel of the 3x3 around it).
         const dvec2 mid = 0.5 * (overlays[0].pixels[0] + overlays[0].pixels[1]);

@@ -82,15 +82,16 @@ const dvec3 ShortAxis(std::cos(glm::radians(35.0)), std::sin(glm::radians(35.0))
 // crosses half way.
 constexpr double EdgeValue = 0.70 * 40000.0;
 
-struct PhantomScene {
-    Scene scene;
-    PhantomScene() {
+// Built once for both tests.
+const Scene& phantomScene() {
+    static const Scene scene = [] {
         PhantomOptions o;
-        o.size = 64;  // 2.5 mm voxels
+        o.size = 64;    // 2.5 mm voxels
         o.phases = 20;  // ES (phase 0.35) is frame 7
-        scene = sceneForVolume(std::make_shared<VolumeSequence>(makeHeartPhantom(o)), "phantom");
-    }
-};
+        return sceneForVolume(std::make_shared<VolumeSequence>(makeHeartPhantom(o)), "phantom");
+    }();
+    return scene;
+}
 
 // The pixel of the slice view where the data it shows, walked from `from` along `direction`
 // (pixels) at a twentieth of a pixel, first falls below the cavity's edge value.
@@ -107,8 +108,7 @@ dvec2 edgePixel(const Scene& scene, const SceneFrame& frame, const SliceGeometry
 }  // namespace
 
 TEST(Measurements, TheLvDiameterOfThePhantomPickedOnAnAxialSliceAtEdAndEs) {
-    const PhantomScene p;
-    const Scene& scene = p.scene;
+    const Scene& scene = phantomScene();
     const ViewState axial{*ViewSpec::parse("axial")};
     const ivec2 size{512, 512};
     const struct { double phase; std::size_t frame; double diameterMm; } phases[] = {{0.0, 0, 40.0}, {PhantomEndSystole, 7, 40.0 * 0.68}};
@@ -124,9 +124,10 @@ TEST(Measurements, TheLvDiameterOfThePhantomPickedOnAnAxialSliceAtEdAndEs) {
         const auto pa = pointOnData(scene, frame, scene.camera, g, size, a), pb = pointOnData(scene, frame, scene.camera, g, size, b);
         ASSERT_TRUE(pa && pb);
         setPointsAtPhase(lv, shownReferencePhase(scene, frame), {*pa, *pb});
-        // Tolerance: the edge of a 2.5 mm grid, blurred over about 2 mm and trilinearly sampled,
-        // found to within 0.6 mm at each end (noise 2 %); one pixel is 0.3 mm.
-        EXPECT_NEAR(distanceMm(*pa, *pb), ph.diameterMm, 1.2) << "phase " << ph.phase << " mm/pixel " << g.mmPerPixel;
+        // Tolerance: the edge of a 2.5 mm grid, blurred over about 2 mm and trilinearly sampled
+        // with 2 % noise, is found to a quarter millimetre at each end (measured: 40.02 and
+        // 27.04 mm); one pixel is 0.3 mm.
+        EXPECT_NEAR(distanceMm(*pa, *pb), ph.diameterMm, 0.5) << "phase " << ph.phase << " mm/pixel " << g.mmPerPixel;
         std::printf("phantom LV diameter at phase %.2f: %.3f mm (truth %.1f)\n", ph.phase, distanceMm(*pa, *pb), ph.diameterMm);
     }
     ASSERT_NO_THROW(validateMeasurement(lv));
@@ -136,8 +137,7 @@ TEST(Measurements, TheLvDiameterOfThePhantomPickedOnAnAxialSliceAtEdAndEs) {
 }
 
 TEST(Measurements, TheLvRadiusOfThePhantomFromASlicePickToA3dRayPick) {
-    PhantomScene p;
-    Scene& scene = p.scene;
+    Scene scene = phantomScene();
     // Only the blood pool is opaque: the 3D ray's first hit is the cavity's edge.
     TransferFunction blood;
     blood.points = {{0.0, {0, 0, 0, 0}}, {EdgeValue - 1.0, {0, 0, 0, 0}}, {EdgeValue + 1.0, {1, 1, 1, 1}}, {40000.0, {1, 1, 1, 1}}};

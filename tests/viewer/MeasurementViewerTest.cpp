@@ -48,10 +48,11 @@ TEST(MeasurementViewer, LinesPerPhaseAndAnAngleByScriptKeptInTheSessionAndMarkup
     const auto before = view(setUp + "save " + (dir / "before.json").string() + "; quit");
     ASSERT_EQ(before.exitCode, 0) << before.output;
     const fusion::Scene scene = io::readScene(dir / "before.json");
-    const dvec3 cursor = scene.workspace.cursor.world;
+    const fusion::WorldCursor at = scene.workspace.cursor.value_or(fusion::centredCursor(scene));
+    const dvec3 cursor = at.world;
     const render::ViewRect axialRect = render::layoutViewRects(fusion::LayoutKind::OneByTwo, Window).at(0);
     const fusion::SliceGeometry g =
-        fusion::sliceGeometry(scene, fusion::frameAt(scene, 0.0), {*fusion::ViewSpec::parse("axial")}, scene.workspace.cursor, axialRect.size);
+        fusion::sliceGeometry(scene, fusion::frameAt(scene, 0.0), {*fusion::ViewSpec::parse("axial")}, at, axialRect.size);
     const auto pixelOf = [&](const dvec3& world) {
         const dvec2 p = g.pixelAt(world);
         return number(axialRect.origin.x + p.x) + " " + number(Window.y - (axialRect.origin.y + axialRect.size.y) + p.y);
