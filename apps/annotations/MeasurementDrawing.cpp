@@ -20,8 +20,13 @@ void line(ImDrawList& dl, ImVec2 a, ImVec2 b, ImU32 colour, float width) {
 }  // namespace
 
 ImVec2 measurementLabelCorner(const fusion::MeasurementOverlay& m, float fontPixels) {
-    const dvec2 anchor = m.kind == fusion::MeasurementKind::Distance ? 0.5 * (m.pixels[0] + m.pixels[1]) : m.pixels[1];
-    return ImVec2(float(anchor.x) + 0.6f * fontPixels, float(anchor.y) + 0.4f * fontPixels);
+    // Beyond the right-hand end of a distance, so that the label never covers the line it
+    // measures (the line comes from the left); below and right of an angle's vertex.
+    if (m.kind == fusion::MeasurementKind::Distance) {
+        const dvec2 end = m.pixels[0].x >= m.pixels[1].x ? m.pixels[0] : m.pixels[1];
+        return ImVec2(float(end.x) + 0.8f * fontPixels, float(end.y) - 0.55f * fontPixels);
+    }
+    return ImVec2(float(m.pixels[1].x) + 0.6f * fontPixels, float(m.pixels[1].y) + 0.4f * fontPixels);
 }
 
 void drawMeasurements(ImDrawList& dl, const Box& view, ImFont* font, const std::vector<fusion::MeasurementOverlay>& measurements) {

@@ -18,7 +18,7 @@ namespace phasecast::annotations {
 inline constexpr std::array<std::uint8_t, 3> MeasurementColour{255, 230, 60};
 
 // Where a measurement's label is drawn in its view (pixels, rows top-down): its top-left
-// corner, beside the line's midpoint (a distance) or the vertex (an angle).
+// corner, beyond the right-hand end of a distance, beside an angle's vertex.
 ImVec2 measurementLabelCorner(const fusion::MeasurementOverlay& m, float fontPixels);
 
 void drawMeasurements(ImDrawList& dl, const Box& view, ImFont* font, const std::vector<fusion::MeasurementOverlay>& measurements);
