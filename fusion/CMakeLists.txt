@@ -11,6 +11,8 @@ add_library(phasecast_fusion STATIC
   Landmarks.cpp
   LandmarkMarkers.cpp
   MarchTables.cpp
+  Measurements.cpp
+  MeasurementViews.cpp
   Layout.cpp
   PhaseClock.cpp
   PhaseMapping.cpp

@@ -6,6 +6,7 @@
 #include "fusion/Camera.h"
 #include "fusion/ColourMap.h"
 #include "fusion/Landmarks.h"
+#include "fusion/Measurements.h"
 #include "fusion/Registration.h"
 #include "fusion/Sector.h"
 #include "fusion/TransferFunction.h"
@@ -165,6 +166,7 @@ struct Scene {
     Playback playback;
     Workspace workspace;  // layout, views, cursor and slice styles of the review workspace
     std::vector<SceneLandmark> landmarks;  // registration landmark pairs, with their phase
+    std::vector<Measurement> measurements;  // distances and angles (fusion/Measurements.h)
     // Every field, the data compared by identity (the same sequence objects): scene files and
     // tests compare settings this way, with the data pointers cleared.
     bool operator==(const Scene&) const = default;

@@ -4,6 +4,7 @@
 #include "io/scene/SceneFile.h"
 #include "io/scene/SceneEnums.h"
 #include "io/scene/SceneLandmarks.h"
+#include "io/scene/SceneMeasurements.h"
 #include "io/scene/ScenePlaneCalibration.h"
 #include "fusion/PlanePlacement.h"
 
@@ -328,6 +329,7 @@ Parsed parseScene(const Json& json, const fs::path& file) {
     readView(root, out.scene);
     readWorkspace(root, out.scene);
     readSceneLandmarks(root, out.scene);
+    readSceneMeasurements(root, out.scene);
     root.rejectUnknownKeys();
     return out;
 }

@@ -3,6 +3,7 @@
 #include "io/scene/SceneFile.h"
 #include "io/scene/SceneEnums.h"
 #include "io/scene/SceneLandmarks.h"
+#include "io/scene/SceneMeasurements.h"
 #include "io/scene/ScenePlaneCalibration.h"
 
 #include "io/InputError.h"
@@ -123,6 +124,7 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
     if (pb.endSystolePhase) root["playback"]["endSystolePhase"] = *pb.endSystolePhase;
     writeWorkspace(scene, root);
     if (!scene.landmarks.empty()) root["landmarks"] = landmarksToJson(scene.landmarks);
+    if (!scene.measurements.empty()) root["measurements"] = measurementsToJson(scene.measurements);
     return prettyJson(root);
 }
 
