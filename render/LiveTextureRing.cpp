@@ -1,6 +1,6 @@
 #include "render/LiveTextureRing.h"
 
-#include "render/GpuScene.h"
+#include "render/VolumeFormat.h"
 
 #include <stdexcept>
 
@@ -8,7 +8,7 @@ namespace phasecast::render {
 
 LiveTextureRing::LiveTextureRing(ivec3 dims, fusion::ScalarType type, std::size_t slots) : dims_(dims), type_(type) {
     if (slots < 2) throw std::invalid_argument("LiveTextureRing: at least 2 slots");
-    const auto f = ResidentSequence::volumeFormat(type);
+    const auto f = volumeTextureFormat(type);
     slots_.resize(slots);
     for (Slot& s : slots_) {
         s.texture = dims.z == 1 ? gl::Texture::create2D(f.internal, dims.x, dims.y) : gl::Texture::create3D(f.internal, dims.x, dims.y, dims.z);
@@ -30,7 +30,7 @@ bool LiveTextureRing::upload(const void* pixels, std::uint64_t tag) {
         return false;
     }
     Slot& s = slots_[std::size_t(target)];
-    const auto f = ResidentSequence::volumeFormat(type_);
+    const auto f = volumeTextureFormat(type_);
     if (dims_.z == 1) s.texture.upload2D(f.format, f.type, pixels);
     else s.texture.upload3D(f.format, f.type, pixels);
     s.uploaded = gl::Fence::insert();
