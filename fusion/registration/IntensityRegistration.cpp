@@ -83,11 +83,14 @@ double overlapFraction(const MetricSamples& s) {
 struct UsDescriptors {
     std::vector<float> values;
     int channels = 0;
+    std::vector<std::uint8_t> counted;  // the support eroded by the descriptor's reach
 };
 
 UsDescriptors usDescriptorsOf(const MovingGrid& grid, RegistrationMetric metric) {
     UsDescriptors d;
-    if (metric == RegistrationMetric::Mind) d.values = mindSscDescriptors(grid.values, grid.mask, grid.dims, {}, &d.channels);
+    if (metric != RegistrationMetric::Mind) return d;
+    d.values = mindSscDescriptors(grid.values, grid.mask, grid.dims, {}, &d.channels);
+    d.counted = mindCountedSamples(grid.mask, grid.dims);
     return d;
 }
 
@@ -148,7 +151,7 @@ double objective(const std::vector<double>& p, std::vector<double>&, void* data)
     ++c.evaluations;
     if (c.field) {
         double overlap = 0.0;
-        const double v = c.field->similarity(c.grid, c.us.values, c.us.channels, poseFromParameters(p, c.centre, c.start), &overlap);
+        const double v = c.field->similarity(c.grid, c.us.values, c.us.channels, c.us.counted, poseFromParameters(p, c.centre, c.start), &overlap);
         return overlap < c.minimumOverlap ? 0.0 : v;
     }
     c.fixed.resample(c.grid, poseFromParameters(p, c.centre, c.start), c.samples);

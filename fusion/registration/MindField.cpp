@@ -28,10 +28,11 @@ MindField::MindField(const FixedVolume& fixed, const MovingGrid& grid, const dma
     valid_.resize(n);
     for (std::size_t i = 0; i < n; ++i) valid_[i] = s.mr[i] == s.mr[i];
     descriptors_ = mindSscDescriptors(s.mr, valid_, dims_, {}, &channels_);
+    valid_ = mindCountedSamples(valid_, dims_);
 }
 
-double MindField::similarity(const MovingGrid& grid, const std::vector<float>& us, int channels, const dmat4& referenceFromModality,
-                             double* overlap) const {
+double MindField::similarity(const MovingGrid& grid, const std::vector<float>& us, int channels, const std::vector<std::uint8_t>& flagged,
+                             const dmat4& referenceFromModality, double* overlap) const {
     if (channels != channels_ || us.size() != grid.points.size() * std::size_t(channels))
         throw std::invalid_argument("mind: the ultrasound's descriptors do not match the lattice");
     const dmat4 latticeFromModality = latticeFromWorld_ * referenceFromModality;
@@ -40,7 +41,7 @@ double MindField::similarity(const MovingGrid& grid, const std::vector<float>& u
     double sum = 0.0;
     std::size_t masked = 0, counted = 0;
     for (std::size_t i = 0; i < grid.points.size(); ++i) {
-        if (!grid.mask[i]) continue;
+        if (!flagged[i]) continue;
         ++masked;
         const dvec3 q = transformPoint(latticeFromModality, grid.points[i]);
         if (!(q.x >= 0.0 && q.y >= 0.0 && q.z >= 0.0 && q.x <= dims_.x - 1 && q.y <= dims_.y - 1 && q.z <= dims_.z - 1)) continue;

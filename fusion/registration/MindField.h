@@ -18,11 +18,11 @@ namespace phasecast::fusion {
 class MindField {
 public:
     MindField(const FixedVolume& fixed, const MovingGrid& grid, const dmat4& start, double marginMm);
-    // 1 - the mean absolute difference of the descriptors over the grid's masked samples that
-    // land inside the lattice's valid part (0 when none); `overlap` gets the share of the masked
-    // samples counted.
-    double similarity(const MovingGrid& grid, const std::vector<float>& usDescriptors, int channels, const dmat4& referenceFromModality,
-                      double* overlap) const;
+    // 1 - the mean absolute difference of the descriptors over the grid's samples flagged in
+    // `counted` that land inside the lattice's valid part (0 when none); `overlap` gets the share
+    // of the flagged samples counted.
+    double similarity(const MovingGrid& grid, const std::vector<float>& usDescriptors, int channels,
+                      const std::vector<std::uint8_t>& counted, const dmat4& referenceFromModality, double* overlap) const;
     int channels() const { return channels_; }
 
 private:

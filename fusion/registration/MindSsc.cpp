@@ -5,6 +5,8 @@
 // rotates the neighbourhood with the image.
 #include "fusion/registration/SimilarityMetrics.h"
 
+#include "fusion/registration/GridFilters.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -132,13 +134,22 @@ std::vector<std::uint8_t> countedSamples(const MetricSamples& s) {
 
 }  // namespace
 
+std::vector<std::uint8_t> mindCountedSamples(const std::vector<std::uint8_t>& valid, ivec3 dims, const MindOptions& o) {
+    const int reach = o.distance + o.patchRadius;
+    return erodeMask(valid, dims, ivec3(reach, reach, dims.z > 1 ? reach : 0), false);
+}
+
+namespace {
+
+}  // namespace
+
 double mindSscSimilarity(const MetricSamples& s, const MindOptions& options) {
     s.validate(false);
     const std::vector<std::uint8_t> valid = countedSamples(s);
     int channels = 0;
     const std::vector<float> us = mindSscDescriptors(s.us, valid, s.dims, options, &channels);
     const std::vector<float> mr = mindSscDescriptors(s.mr, valid, s.dims, options, &channels);
-    return meanDescriptorAgreement(us, mr, valid, channels);
+    return meanDescriptorAgreement(us, mr, mindCountedSamples(valid, s.dims, options), channels);
 }
 
 double mindSscSimilarity(const MetricSamples& s, const std::vector<float>& usDescriptors, int channels, const MindOptions& options) {
@@ -148,7 +159,7 @@ double mindSscSimilarity(const MetricSamples& s, const std::vector<float>& usDes
     int mrChannels = 0;
     const std::vector<float> mr = mindSscDescriptors(s.mr, valid, s.dims, options, &mrChannels);
     if (mrChannels != channels) throw std::invalid_argument("mind: descriptors of another neighbourhood");
-    return meanDescriptorAgreement(usDescriptors, mr, valid, channels);
+    return meanDescriptorAgreement(usDescriptors, mr, mindCountedSamples(valid, s.dims, options), channels);
 }
 
 }  // namespace phasecast::fusion

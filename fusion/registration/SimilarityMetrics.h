@@ -78,13 +78,19 @@ struct MindOptions {
 // six-neighbourhood offsets (4 on a plane), the patch SSD between the image shifted by the two
 // offsets, turned into exp(-D / V) with V the mean of the sample's D's and normalised by the
 // largest; descriptors of US and MR are compared by their mean absolute difference. Returns
-// 1 - that mean over the counted samples (in [0, 1]; 1 when the descriptors agree everywhere),
+// 1 - that mean over the counted samples (those of mindCountedSamples; in [0, 1]; 1 when the
+// descriptors agree everywhere),
 // 0 when no sample counts. Invariant to any locally monotonic or inverting contrast change, and
 // to the contrast's scale.
 double mindSscSimilarity(const MetricSamples& s, const MindOptions& options = {});
 // The same with the ultrasound's descriptors computed once (mindSscDescriptors of s.us over the
 // sector mask alone): the registration's moving samples do not change with the pose.
 double mindSscSimilarity(const MetricSamples& s, const std::vector<float>& usDescriptors, int channels, const MindOptions& options = {});
+
+// The samples whose descriptors see valid samples only (valid eroded by the descriptor's reach,
+// distance + patch radius): the only ones the similarity counts, so that the zeros beyond the
+// ultrasound's support or the MR do not enter as an edge.
+std::vector<std::uint8_t> mindCountedSamples(const std::vector<std::uint8_t>& valid, ivec3 dims, const MindOptions& options = {});
 
 // The descriptors themselves (channels per sample, channel fastest), of values on the grid
 // `dims`; samples with mask 0 are treated as 0. Exposed for tests.
