@@ -261,11 +261,12 @@ IntensityRegistrationResult registerFrame(const FixedVolume& fixed, const Moving
         const MovingGrid grid = l + 1 == o.levels.size() ? finest : gridAt(o.levels[l]);
         Level level{fixed, grid, o, usRangeOf(grid), o.minimumOverlap * overlapAt(fixed, grid, start), centre, start,
                     usDescriptorsOf(grid, o.metric), nullptr, {}};
-        // The lattice covers the level's search: the coarse starts and the bounds at the
-        // coarsest level, the refinement's few millimetres after it.
-        if (o.metric == RegistrationMetric::Mind && grid.dims.z > 1)
-            level.field = std::make_unique<MindField>(fixed, grid, poseFromParameters(x, centre, start),
-                                                      l == 0 ? o.searchMm : 0.5 * o.searchMm);
+        // The descriptor lattice serves the coarsest level's wide search only: interpolated
+        // descriptors are smoother off the lattice's nodes, which biases the optimum towards the
+        // lattice's own pose by up to half a sample (measured: starts 1-4 mm off did not move).
+        // The finer levels recompute the MR's descriptors at every evaluation, without bias.
+        if (o.metric == RegistrationMetric::Mind && grid.dims.z > 1 && l == 0 && o.levels.size() > 1)
+            level.field = std::make_unique<MindField>(fixed, grid, poseFromParameters(x, centre, start), o.searchMm);
         if (l == 0) {
             // The capture range: the best of several starts at the coarsest level.
             double best = -INFINITY;
