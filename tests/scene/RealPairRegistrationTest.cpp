@@ -38,8 +38,8 @@ TEST(RealPairRegistration, Case24ReturnsToItsTrackedPoseFrom6mmAnd6Degrees) {
     const fusion::IntensityRegistrationResult r = fusion::registerFrame(fixed, volume, start, o);
     const double before = fusion::poseDifference(start, dmat4(1.0), support).rmsMm;
     const double after = fusion::poseDifference(r.referenceFromModality, dmat4(1.0), support).rmsMm;
-    std::printf("[ REAL     ] case 24 (%s): %.2f mm RMS off -> %.3f mm, metric %.4f -> %.4f, %.2f s, %d evaluations, %s\n",
-                fusion::registrationMetricName(o.metric), before, after, r.metricBefore, r.metricAfter, r.seconds, r.evaluations,
+    std::printf("[ REAL     ] case 24 (%s): %.2f mm RMS off -> %.3f mm, metric %.4f -> %.4f, %.2f s (%.2f s CPU), %d evaluations, %s\n",
+                fusion::registrationMetricName(o.metric), before, after, r.metricBefore, r.metricAfter, r.seconds, r.cpuSeconds, r.evaluations,
                 r.verdict.summary(r.translationMm, r.rotationDegrees, o.verdict).c_str());
     EXPECT_GT(before, 5.0);
     EXPECT_LT(after, 2.0);
