@@ -1,4 +1,4 @@
-// phasecast register SCENE --moving NAME [--phases all|K] [--init T.tfm] [--metric lc2|nmi]
+// phasecast register SCENE --moving NAME [--phases all|K] [--init T.tfm] [--metric mind|lc2|nmi] [--accept-poor]
 // --out T.tfm: intensity-based rigid (or similarity) registration of one ultrasound layer to
 // the scene's reference MR at each phase (fusion/registration/PhaseRegistration). Writes one
 // ITK transform per registered phase (MR as the fixed image, as Slicer expects), the whole

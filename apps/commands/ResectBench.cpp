@@ -5,7 +5,8 @@
 //     ends within 1 mm RMS of (a)'s result;
 // (c) planes resliced from the ultrasound at random poses, registered back to the MR from
 //     5 mm / 5 degrees off: the share within 1 mm RMS (over the plane's support) of the truth.
-// Seconds per registration are single-threaded CPU wall time. docs/PERFORMANCE.md holds the output.
+// Seconds per registration are the processor time of its one thread (std::clock); the wall time
+// of a shared machine says little. docs/PERFORMANCE.md holds the output.
 #include "Commands.h"
 #include "Options.h"
 
