@@ -83,11 +83,14 @@ double overlapFraction(const MetricSamples& s) {
 struct UsDescriptors {
     std::vector<float> values;
     int channels = 0;
+    std::vector<std::uint8_t> counted;  // the support eroded by the descriptor's reach
 };
 
 UsDescriptors usDescriptorsOf(const MovingGrid& grid, RegistrationMetric metric) {
     UsDescriptors d;
-    if (metric == RegistrationMetric::Mind) d.values = mindSscDescriptors(grid.values, grid.mask, grid.dims, {}, &d.channels);
+    if (metric != RegistrationMetric::Mind) return d;
+    d.values = mindSscDescriptors(grid.values, grid.mask, grid.dims, {}, &d.channels);
+    d.counted = mindCountedSamples(grid.mask, grid.dims);
     return d;
 }
 
@@ -148,7 +151,7 @@ double objective(const std::vector<double>& p, std::vector<double>&, void* data)
     ++c.evaluations;
     if (c.field) {
         double overlap = 0.0;
-        const double v = c.field->similarity(c.grid, c.us.values, c.us.channels, poseFromParameters(p, c.centre, c.start), &overlap);
+        const double v = c.field->similarity(c.grid, c.us.values, c.us.channels, c.us.counted, poseFromParameters(p, c.centre, c.start), &overlap);
         return overlap < c.minimumOverlap ? 0.0 : v;
     }
     c.fixed.resample(c.grid, poseFromParameters(p, c.centre, c.start), c.samples);
@@ -258,11 +261,12 @@ IntensityRegistrationResult registerFrame(const FixedVolume& fixed, const Moving
         const MovingGrid grid = l + 1 == o.levels.size() ? finest : gridAt(o.levels[l]);
         Level level{fixed, grid, o, usRangeOf(grid), o.minimumOverlap * overlapAt(fixed, grid, start), centre, start,
                     usDescriptorsOf(grid, o.metric), nullptr, {}};
-        // The lattice covers the level's search: the coarse starts and the bounds at the
-        // coarsest level, the refinement's few millimetres after it.
-        if (o.metric == RegistrationMetric::Mind && grid.dims.z > 1)
-            level.field = std::make_unique<MindField>(fixed, grid, poseFromParameters(x, centre, start),
-                                                      l == 0 ? o.searchMm : 0.5 * o.searchMm);
+        // The descriptor lattice serves the coarsest level's wide search only: interpolated
+        // descriptors are smoother off the lattice's nodes, which biases the optimum towards the
+        // lattice's own pose by up to half a sample (measured: starts 1-4 mm off did not move).
+        // The finer levels recompute the MR's descriptors at every evaluation, without bias.
+        if (o.metric == RegistrationMetric::Mind && grid.dims.z > 1 && l == 0 && o.levels.size() > 1)
+            level.field = std::make_unique<MindField>(fixed, grid, poseFromParameters(x, centre, start), o.searchMm);
         if (l == 0) {
             // The capture range: the best of several starts at the coarsest level.
             double best = -INFINITY;
