@@ -78,10 +78,12 @@ TEST(DefaultWindow, ASparseVolumeIsWindowedByThePercentilesOfItsSignal) {
     // the signal's range: the washed-out picture this replaces.
     EXPECT_EQ(percentile(s.all, 0.01), 0.0);
     EXPECT_LT(percentile(s.all, 0.995), percentile(s.signal, 0.96));
-    // The transfer function of the default scene is the same window.
+    // The default scene of a volume with padding (a 3D ultrasound sector) takes the ultrasound
+    // preset (issue 22), over the signal's window too.
+    EXPECT_STREQ(defaultPreset(*s.seq), "ultrasound");
     const TransferFunction tf = sceneForVolume(s.seq).volumes[0].transferFunction;
-    EXPECT_EQ(tf.lo(), lo);
-    EXPECT_EQ(tf.hi(), hi);
+    EXPECT_EQ(tf.lo(), ulo);
+    EXPECT_EQ(tf.hi(), uhi);
     // And the slice views' automatic window (1st to 99th percentile) is the signal's too.
     EXPECT_EQ(automaticWindow(s.seq), dvec2(percentile(s.signal, 0.01), percentile(s.signal, 0.99)));
 }

@@ -346,7 +346,8 @@ TEST_F(ViewerTest, TheMovieKeyWritesANewFileAtTheViewsSizeEachPress) {
     ASSERT_EQ(movies.size(), 3u) << r.output;
     EXPECT_NE(movies[0], movies[1]);
     EXPECT_NE(movies[1], movies[2]);
-    EXPECT_EQ(sizes[0], sizes[1]);
+    // The status bar below grows with the first movie's message: the view's height may change.
+    EXPECT_EQ(sizes[0].width, sizes[1].width);
     EXPECT_LT(sizes[0].width, 200) << "the docked view, beside the panels";
     EXPECT_EQ(sizes[2], cv::Size(200, 160)) << "the panels hidden: the whole window";
     for (std::size_t i = 0; i < movies.size(); ++i) {
@@ -380,10 +381,13 @@ TEST_F(ViewerTest, APlaneAddedInsideTheMrShowsIn3d) {
     fusion::VolumeGeometry g;
     g.dims = {24, 24, 1};
     g.spacing = dvec3(0.9 * (hi.x - lo.x) / 24.0);
-    g.origin = centre - dvec3(11.5 * g.spacing.x, 11.5 * g.spacing.y, 0.0);
-    // An axial plane through the centre: a bright checkerboard, nothing like the MR.
+    // A coronal plane through the centre, face on to the default camera (from the anterior):
+    // columns to the patient's left, rows down, its normal posterior; a bright checkerboard.
+    g.direction = dmat3(dvec3(1, 0, 0), dvec3(0, 0, -1), dvec3(0, 1, 0));
+    g.origin = centre - 11.5 * g.spacing.x * dvec3(1, 0, 0) - 11.5 * g.spacing.y * dvec3(0, 0, -1);
+    const double square = 4 * g.spacing.x;
     const auto plane = test::sampleOnGrid(g, 8, [&](const dvec3& p, double) {
-        return (int(std::floor((p.x - g.origin.x) / (4 * g.spacing.x))) + int(std::floor((p.y - g.origin.y) / (4 * g.spacing.y)))) % 2 ? 1.0 : 0.6;
+        return (int(std::floor((p.x - centre.x) / square + 100)) + int(std::floor((p.z - centre.z) / square + 100))) % 2 ? 1.0 : 0.6;
     });
     io::writeNifti(*plane, dir / "plane.nii.gz");
     const fs::path with = dir / "with.png", without = dir / "without.png", session = dir / "session.json";
