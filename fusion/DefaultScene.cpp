@@ -112,13 +112,26 @@ double defaultHeartRate(const Scene& scene) {
 }
 
 namespace {
+// A cine short-axis stack as cardiac MR acquires it: a few slices (more than 3) 6 mm or more
+// apart, at least 3 times their pixel size (ACDC: 10 mm over 1.4-1.9 mm pixels). Other
+// anisotropic grids (a resampled volume, a test grid of 5.7 mm over 2.3 mm) keep the plain
+// defaults: their middle slice is nothing in particular.
+std::optional<int> shortAxisStackAxis(const VolumeSequence& s) {
+    const std::optional<int> axis = sliceAxis(s.geometry);
+    if (!axis || s.isPlanar() || s.geometry.dims[*axis] <= 3) return std::nullopt;
+    const dvec3 sp = s.geometry.spacing;
+    const double pitch = sp[*axis], pixel = std::min(sp[(*axis + 1) % 3], sp[(*axis + 2) % 3]);
+    if (pitch < 6.0 || pitch < 3.0 * pixel) return std::nullopt;
+    return axis;
+}
+
 // The cardiac-MR window of a short-axis stack from the middle of its slices: the stack is planned
 // on the left ventricle, which its centre holds, and the chest wall's fat at its edge (patient006
 // of ACDC: the brightest half percent) would otherwise push the cavity's blood to dark red. The
 // 1st and 99.5th percentiles (presetWindow) of frame 0 over the central half of each slice.
 std::optional<std::pair<double, double>> centralStackWindow(const VolumeSequence& s) {
-    const std::optional<int> axis = sliceAxis(s.geometry);
-    if (!axis || s.isPlanar() || s.components != 1 || s.frames.empty() || !s.frames[0]) return std::nullopt;
+    const std::optional<int> axis = shortAxisStackAxis(s);
+    if (!axis || s.components != 1 || s.frames.empty() || !s.frames[0]) return std::nullopt;
     const ivec3 d = s.geometry.dims;
     ivec3 lo(0), hi = d;
     for (int c = 0; c < 3; ++c)
@@ -140,8 +153,8 @@ std::optional<std::pair<double, double>> centralStackWindow(const VolumeSequence
 }  // namespace
 
 std::optional<ClipPlane> acquiredSliceCut(const VolumeSequence& s, const Camera& camera) {
-    const std::optional<int> axis = sliceAxis(s.geometry);
-    if (!axis || s.isPlanar()) return std::nullopt;
+    const std::optional<int> axis = shortAxisStackAxis(s);
+    if (!axis) return std::nullopt;
     dvec3 index = dvec3(s.geometry.dims - 1) * 0.5;
     index[*axis] = std::floor(index[*axis]);  // on a slice, not between two
     return ClipPlane{transformPoint(s.geometry.worldFromIndex(), index), glm::normalize(camera.target - camera.eye), true};

@@ -12,13 +12,14 @@
 
 namespace phasecast::fusion {
 
-// A single image over time (dims.z 1) opens in an `acquired` slice view; a stack of thick slices
-// is cut open at its middle slice (acquiredSliceCut).
+// A single image over time (dims.z 1) opens in an `acquired` slice view; a cine short-axis stack
+// is cut open at its middle slice (acquiredSliceCut), its cardiac-MR window taken from the central
+// half of its slices.
 Scene sceneForVolume(std::shared_ptr<const VolumeSequence> sequence, const std::string& name = "MR",
                      const std::string& source = {});
 
-// The clip plane that opens a stack of thick slices (sliceAxis; not a single image) at its middle
-// slice (the lower of the two middle ones of an even count), across the view of `camera`,
+// The clip plane that opens a cine short-axis stack (more than 3 slices 6 mm or more apart and at
+// least 3 times their pixel size, as ACDC's; not a single image) at its middle slice (the lower of the two middle ones of an even count), across the view of `camera`,
 // keeping the far side: a 3D view along the slice axis starts at the mid-ventricular short axis
 // of a cine stack instead of its first slices. None for other grids.
 std::optional<ClipPlane> acquiredSliceCut(const VolumeSequence& sequence, const Camera& camera);

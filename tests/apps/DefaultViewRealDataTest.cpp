@@ -96,7 +96,7 @@ double centralDifference(const fusion::RgbaImage& a, const fusion::RgbaImage& b)
 // at the middle slice, the picture is the mid-ventricular short axis, and the cavities' change
 // from ED to ES (Info.cfg) shows in the centre of the picture. A picture of each is looked at in
 // the report of issue 22 (patient006's cavity is still drawn dark red: its blood is dim against
-// the window). 11 renders of two 96x96 pictures: about 8 s in release, the price of checking
+// the window). 11 renders of two 96x96 pictures: 14 s in release on 2 busy cores, the price of checking
 // every patient the data set holds.
 TEST(DefaultViewRealData, TheDefault3dViewShowsTheHeartBeatOnEveryAcdcPatient) {
     PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient001/patient001_4d.nii.gz");
