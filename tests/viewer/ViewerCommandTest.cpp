@@ -392,7 +392,7 @@ TEST_F(ViewerTest, APlaneAddedInsideTheMrShowsIn3d) {
     io::writeNifti(*plane, dir / "plane.nii.gz");
     const fs::path with = dir / "with.png", without = dir / "without.png", session = dir / "session.json";
     const CommandResult r = runPhasecast("view " + quoted(mr.string()) + " --size 96x96 --script " +
-                                         quoted("pause; key tab; add " + (dir / "plane.nii.gz").string() + "; capture " + with.string() +
+                                         quoted("pause; add " + (dir / "plane.nii.gz").string() + "; capture " + with.string() +
                                                 "; visible 1 off; capture " + without.string() + "; save " + session.string() + "; quit"));
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("cut open along plane"), std::string::npos) << r.output;
