@@ -111,8 +111,12 @@ void drawPlaybackPanel(ViewerState& s) {
     ImGui::TextDisabled("timeline: each tick is a frame; click or drag to scrub");
     for (std::size_t i = 0; i + 1 < rows; ++i)
         if (const fusion::VolumeSequence& q = *fieldsOf(s.scene, i).sequence; !q.missingFrames.empty())
-            ImGui::TextColored(ImVec4(0.92f, 0.3f, 0.3f, 1.0f), "%s: %zu of %zu frames not in the file (red crosses), never drawn",
-                               fieldsOf(s.scene, i).name->c_str(), q.missingFrames.size(), q.frameCount());
+        {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.92f, 0.3f, 0.3f, 1.0f));
+            ImGui::TextWrapped("%s: %zu of %zu frames not in the file (red crosses), never drawn", fieldsOf(s.scene, i).name->c_str(),
+                               q.missingFrames.size(), q.frameCount());
+            ImGui::PopStyleColor();
+        }
 }
 
 }  // namespace phasecast::app
