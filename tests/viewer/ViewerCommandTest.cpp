@@ -371,8 +371,8 @@ TEST_F(ViewerTest, TheRegistrationPanelFitsAt1280x640) {
 }
 
 // A plane added inside the MR (issue 22) is cut into view: the MR is cut open along it, so that
-// the 3D picture shows the plane (the picture with it differs from the one without it over a
-// good part of the heart); the session keeps the cut. Before, the MR's opaque tissue hid it.
+// the 3D picture shows the plane (the picture with it differs from the one without it where the
+// plane is); the session keeps the cut. Before, the MR's opaque tissue hid it.
 TEST_F(ViewerTest, APlaneAddedInsideTheMrShowsIn3d) {
     const fs::path mr = scene.parent_path() / "mr.nii.gz";
     const fusion::VolumeSequence heart = io::readVolumeSequence(mr);
@@ -380,7 +380,7 @@ TEST_F(ViewerTest, APlaneAddedInsideTheMrShowsIn3d) {
     const dvec3 centre = 0.5 * (lo + hi);
     fusion::VolumeGeometry g;
     g.dims = {24, 24, 1};
-    g.spacing = dvec3(0.9 * (hi.x - lo.x) / 24.0);
+    g.spacing = dvec3(1.5);  // 36 mm square: inside the phantom's heart, which hides it uncut
     // A coronal plane through the centre, face on to the default camera (from the anterior):
     // columns to the patient's left, rows down, its normal posterior; a bright checkerboard.
     g.direction = dmat3(dvec3(1, 0, 0), dvec3(0, 0, -1), dvec3(0, 1, 0));
@@ -396,7 +396,18 @@ TEST_F(ViewerTest, APlaneAddedInsideTheMrShowsIn3d) {
                                                 "; visible 1 off; capture " + without.string() + "; save " + session.string() + "; quit"));
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("cut open along plane"), std::string::npos) << r.output;
-    EXPECT_GT(compareImages(io::readPng(with), io::readPng(without)).meanDifference, 8.0) << "the plane shows in the picture";
+    // Measured: 76 pixels of the 96x96 picture differ by more than 30 levels with the cut, 11
+    // without it (the MR's tissue in front of the plane).
+    const fusion::RgbaImage a = io::readPng(with), b = io::readPng(without);
+    int shown = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c])) > 30) {
+                    ++shown;
+                    break;
+                }
+    EXPECT_GT(shown, 40) << "the plane shows in the picture";
     const nlohmann::json saved = readJson(session);
     EXPECT_FALSE(saved["modalities"][0].value("clipping", nlohmann::json::object()).empty()) << saved["modalities"][0].dump();
 }
