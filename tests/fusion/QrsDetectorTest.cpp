@@ -161,6 +161,6 @@ TEST(QrsDetector, BlocksAndSingleSamplesAgreeAndDroppedSamplesAreBridged) {
 }
 
 TEST(QrsDetector, RefusesAnImpossibleSampleRate) {
-    EXPECT_THROW(QrsDetector(10.0), std::invalid_argument);
-    EXPECT_THROW(QrsDetector(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+    EXPECT_THROW(QrsDetector{10.0}, std::invalid_argument);
+    EXPECT_THROW(QrsDetector{std::numeric_limits<double>::quiet_NaN()}, std::invalid_argument);
 }
