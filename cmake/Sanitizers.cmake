@@ -21,7 +21,10 @@ function(phasecast_add_sanitizer_options dir)
   get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
   foreach(t IN LISTS targets)
     get_target_property(type ${t} TYPE)
-    if(type STREQUAL "EXECUTABLE")
+    # A program built without the sanitizers (PHASECAST_UNSANITIZED: a third-party peer of a
+    # test, built from its shipped sources) gets no options object: it has no runtime to call.
+    get_target_property(unsanitized ${t} PHASECAST_UNSANITIZED)
+    if(type STREQUAL "EXECUTABLE" AND NOT unsanitized)
       target_sources(${t} PRIVATE $<TARGET_OBJECTS:phasecast_sanitizer_options>)
       # The no-op dlclose must be in the dynamic symbol table to take libc's place.
       target_link_options(${t} PRIVATE "LINKER:--export-dynamic-symbol=dlclose")

@@ -22,6 +22,7 @@ foreach(peer IN LISTS IGTL_PEERS)
     # Their code, as shipped: no warnings of ours, no sanitizers (they are peers, not under test).
     target_compile_options(igtl_example_${name} PRIVATE -w -fno-sanitize=all)
     target_link_options(igtl_example_${name} PRIVATE -fno-sanitize=all)
+    set_target_properties(igtl_example_${name} PROPERTIES PHASECAST_UNSANITIZED ON)
     target_compile_definitions(phasecast_igtl_tests PRIVATE IGTL_EXAMPLE_${name}="$<TARGET_FILE:igtl_example_${name}>")
     add_dependencies(phasecast_igtl_tests igtl_example_${name})
   else()
