@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
+#include <limits>
 #include <numeric>
 
 namespace phasecast {
@@ -41,7 +43,14 @@ io::LiveImage ramp(ivec3 dims, fusion::ScalarType type, dmat4 frameFromIndex) {
     image.dims = dims;
     image.frameFromIndex = frameFromIndex;
     std::vector<T> values(std::size_t(dims.x) * dims.y * dims.z);
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = T(double(i % 4093) * 0.75 + 1.0);
+    // Integer types wrap within their range (a float outside it converted to T would be undefined).
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const double v = double(i % 4093) * 0.75 + 1.0;
+        if constexpr (std::is_integral_v<T>)
+            values[i] = T(static_cast<long long>(v) % (static_cast<long long>(std::numeric_limits<T>::max()) + 1));
+        else
+            values[i] = T(v);
+    }
     auto bytes = std::make_shared<std::vector<std::byte>>(values.size() * sizeof(T));
     std::memcpy(bytes->data(), values.data(), bytes->size());
     image.pixels = bytes;
