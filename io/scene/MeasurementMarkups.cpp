@@ -3,6 +3,7 @@
 #include "io/InputError.h"
 #include "io/InputFiles.h"
 #include "io/JsonFields.h"
+#include "io/scene/MarkupFrame.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -21,10 +22,7 @@ using fusion::MeasurementKind;
 constexpr const char* Schema = "https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/Markups/Resources/Schema/markups-schema-v1.0.3.json#";
 constexpr const char* PhaseTag = " [phase ";
 
-std::string text(const Json& v, const std::string& key) {
-    const auto it = v.find(key);
-    return it != v.end() && it->is_string() ? it->get<std::string>() : std::string();
-}
+std::string text(const Json& v, const std::string& key) { return markupText(v, key); }
 
 // "LV [phase 0.35]" -> ("LV", 0.35); a name without the tag is for all phases.
 std::pair<std::string, std::optional<double>> splitPhase(const std::string& name) {
@@ -39,15 +37,7 @@ std::pair<std::string, std::optional<double>> splitPhase(const std::string& name
 
 // The defined control points of markup `m` in LPS mm.
 std::vector<dvec3> controlPoints(const Json& m, const std::filesystem::path& file, const std::string& pointer, std::size_t wanted) {
-    const std::string system = m.contains("coordinateSystem") ? text(m, "coordinateSystem") : "LPS";
-    if (system != "LPS" && system != "RAS") failAt(file, childPointer(pointer, "coordinateSystem"), "\"LPS\" or \"RAS\"");
-    double scale = 1.0;
-    if (m.contains("coordinateUnits")) {
-        const Json& u = m["coordinateUnits"];
-        const std::string unit = u.is_string() ? u.get<std::string>() : u.is_array() && !u.empty() && u[0].is_string() ? u[0].get<std::string>() : "";
-        if (unit == "um") scale = 0.001;
-        else if (unit != "mm") failAt(file, childPointer(pointer, "coordinateUnits"), "\"mm\" or \"um\"");
-    }
+    const MarkupFrame frame = readMarkupFrame(m, file, pointer);
     std::vector<dvec3> out;
     if (!m.contains("controlPoints")) return out;
     const std::string pointsPointer = childPointer(pointer, "controlPoints");
@@ -58,8 +48,7 @@ std::vector<dvec3> controlPoints(const Json& m, const std::filesystem::path& fil
         const Json& cp = points[i];
         if (!cp.is_object()) failAt(file, p, "an object");
         if (text(cp, "positionStatus") == "undefined" || !cp.contains("position")) continue;
-        dvec3 x = jsonVec3(cp["position"], file, childPointer(p, "position")) * scale;
-        if (system == "RAS") x = dvec3(-x.x, -x.y, x.z);
+        const dvec3 x = frame.toLps(jsonVec3(cp["position"], file, childPointer(p, "position")));
         out.push_back(x);
     }
     return out;

@@ -2,6 +2,7 @@
 
 #include "io/InputError.h"
 #include "io/JsonFields.h"
+#include "io/scene/MarkupFrame.h"
 
 #include <unordered_map>
 
@@ -14,23 +15,12 @@ constexpr const char* Schema = "https://raw.githubusercontent.com/slicer/slicer/
 // marks a pair held out of the fit: the target the TRE is measured on.
 constexpr const char* HeldOutTarget = "held-out target";
 
-std::string text(const Json& v, const std::string& key) {
-    const auto it = v.find(key);
-    return it != v.end() && it->is_string() ? it->get<std::string>() : std::string();
-}
+std::string text(const Json& v, const std::string& key) { return markupText(v, key); }
 
 MarkupList readList(const Json& m, const std::filesystem::path& file, const std::string& pointer) {
     MarkupList out;
     out.name = text(m, "name");
-    const std::string system = m.contains("coordinateSystem") ? text(m, "coordinateSystem") : "LPS";
-    if (system != "LPS" && system != "RAS") failAt(file, childPointer(pointer, "coordinateSystem"), "\"LPS\" or \"RAS\"");
-    double scale = 1.0;
-    if (m.contains("coordinateUnits")) {
-        const Json& u = m["coordinateUnits"];
-        const std::string unit = u.is_string() ? u.get<std::string>() : u.is_array() && !u.empty() && u[0].is_string() ? u[0].get<std::string>() : "";
-        if (unit == "um") scale = 0.001;
-        else if (unit != "mm") failAt(file, childPointer(pointer, "coordinateUnits"), "\"mm\" or \"um\"");
-    }
+    const MarkupFrame frame = readMarkupFrame(m, file, pointer);
     if (!m.contains("controlPoints")) return out;
     const std::string pointsPointer = childPointer(pointer, "controlPoints");
     const Json& points = jsonArray(m["controlPoints"], file, pointsPointer);
@@ -43,8 +33,7 @@ MarkupList readList(const Json& m, const std::filesystem::path& file, const std:
         // Slicer keeps placeholders for points not placed yet: they have no position to use.
         const std::string status = text(cp, "positionStatus");
         if (status == "undefined" || !cp.contains("position")) continue;
-        dvec3 x = jsonVec3(cp["position"], file, childPointer(p, "position")) * scale;
-        if (system == "RAS") x = dvec3(-x.x, -x.y, x.z);
+        const dvec3 x = frame.toLps(jsonVec3(cp["position"], file, childPointer(p, "position")));
         out.points.push_back({text(cp, "label"), x, text(cp, "description") == HeldOutTarget});
     }
     return out;
