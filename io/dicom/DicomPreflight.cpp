@@ -74,8 +74,11 @@ struct Walker {
     std::size_t dataSet(std::size_t pos, std::size_t end, bool untilDelimiter, int depth, bool metaOnly = false) {
         if (depth > kMaxDepth) fail(0xfffe, 0xe000, "sequences nested deeper than " + std::to_string(kMaxDepth));
         while (pos < end) {
-            if (pos + 8 > size())
-                throw InputError(file, "", "the file ends inside an element header at byte " + std::to_string(pos) + " (truncated file)");
+            if (pos + 8 > end) {
+                if (end == size())
+                    throw InputError(file, "", "the file ends inside an element header at byte " + std::to_string(pos) + " (truncated file)");
+                fail(0xfffe, 0xe000, "an element header at byte " + std::to_string(pos) + " runs past the end of its item");
+            }
             const std::uint16_t group = u16(pos), element = u16(pos + 2);
             if (metaOnly && group != 0x0002) return pos;
             if (group == 0xfffe && element == 0xe00d) {  // item delimiter
@@ -119,10 +122,14 @@ struct Walker {
                 pos = items(pos, group, element, depth, pixels);
                 explicitVr = savedExplicit;
             } else {
-                if (std::uint64_t(pos) + length > size())
+                // A value that runs past the end of its item (of defined length) is where GDCM and
+                // this walk part ways: a fuzzed DICOMDIR made GDCM read a garbage length and
+                // allocate over 1 GiB.
+                if (std::uint64_t(pos) + length > end)
                     fail(group, element,
-                         "needs " + std::to_string(length) + " bytes, the file ends after " + std::to_string(size() - pos) +
-                             " (truncated file)");
+                         "needs " + std::to_string(length) + " bytes, " +
+                             (end == size() ? "the file ends after " + std::to_string(size() - pos) + " (truncated file)"
+                                            : "its item ends after " + std::to_string(end - pos)));
                 if (sequence && length > 0) items(pos, group, element, depth, false, pos + length);
                 pos += length;
             }
@@ -150,6 +157,9 @@ struct Walker {
                 if (std::uint64_t(pos) + length > size())
                     fail(group, element, "an item needs " + std::to_string(length) + " bytes, the file ends after " +
                                              std::to_string(size() - pos) + " (truncated file)");
+                if (definedEnd != 0 && std::uint64_t(pos) + length > definedEnd)
+                    fail(group, element, "an item needs " + std::to_string(length) + " bytes, its sequence ends after " +
+                                             std::to_string(definedEnd - pos));
                 if (!fragments) dataSet(pos, pos + length, false, depth + 1);
                 pos += length;
             }

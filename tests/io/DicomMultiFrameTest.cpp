@@ -14,6 +14,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <fstream>
+
 using namespace phasecast;
 using namespace phasecast::test;
 
@@ -340,4 +343,48 @@ TEST(DicomMultiFrame, DicomDirRecordsAreBoundedBeforeGdcmReadsThem) {
     std::vector<std::string> ids(io::MaxDicomDirRecords, "IM0");  // with PATIENT, STUDY, SERIES: over the bound
     writeDicomDir(dir / "DICOMDIR", {{"1.2.3", ids}});
     expectRefused(dir / "DICOMDIR", "(0004,1220)");
+}
+
+// Found by fuzz_DicomDir: an element whose value runs past the end of its directory record (an
+// item of defined length) — within the file, so the file-size bound passed it. GDCM then read a
+// length from the wrong bytes and allocated over 1 GiB. The walk before GDCM bounds every value
+// by its item, and every item by its sequence.
+TEST(DicomMultiFrame, AValueRunningPastItsRecordIsRefusedBeforeGdcmReadsIt) {
+    const auto dir = scratchDir("dicom-dir-overrun");
+    auto el = [](std::uint16_t g, std::uint16_t e, const char* vr, std::string v) {
+        if (v.size() % 2) v += ' ';
+        std::string out;
+        for (std::uint16_t x : {g, e}) out += {char(x & 0xff), char(x >> 8)};
+        out += vr;
+        const bool longForm = std::string(vr) == "SQ";
+        if (longForm) out += std::string(2, '\0');
+        const std::uint32_t n = std::uint32_t(v.size());
+        out += {char(n & 0xff), char(n >> 8 & 0xff)};
+        if (longForm) out += {char(n >> 16 & 0xff), char(n >> 24)};
+        return out + v;
+    };
+    auto item = [](const std::string& body, std::uint32_t claimed) {
+        std::string out = {char(0xfe), char(0xff), char(0x00), char(0xe0)};
+        for (int i = 0; i < 4; ++i) out += char(claimed >> (8 * i) & 0xff);
+        return out + body;
+    };
+    const std::string meta = el(0x0002, 0x0002, "UI", std::string("1.2.840.10008.1.3.10\0", 21)) +
+                             el(0x0002, 0x0010, "UI", std::string("1.2.840.10008.1.2.1\0", 20));
+    std::string groupLength = el(0x0002, 0x0000, "UL", std::string(4, '\0'));
+    const std::uint32_t metaSize = std::uint32_t(meta.size());
+    for (int i = 0; i < 4; ++i) groupLength[8 + i] = char(metaSize >> (8 * i) & 0xff);
+    // The record claims 12 bytes; its Record Type's value (8 bytes) runs 4 bytes past them,
+    // into the next record.
+    const std::string recordType = el(0x0004, 0x1430, "CS", "IMAGE   ");
+    std::string records = item(recordType, std::uint32_t(recordType.size() - 4)) + item(el(0x0004, 0x1430, "CS", "PATIENT"), 16);
+    const std::string file = std::string(128, '\0') + "DICM" + groupLength + meta + el(0x0004, 0x1220, "SQ", records);
+    std::ofstream(dir / "DICOMDIR", std::ios::binary) << file;
+    try {
+        io::preflightDicom(dir / "DICOMDIR");
+        FAIL() << "a value past the end of its item was not refused";
+    } catch (const io::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("its item ends after 4"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("(0004,1430)"), std::string::npos) << e.what();
+    }
+    expectRefused(dir / "DICOMDIR", "(0004,1430)");
 }
