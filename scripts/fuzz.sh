@@ -2,33 +2,30 @@
 # Builds the libFuzzer targets of tests/fuzz with clang (-fsanitize=fuzzer,address,undefined)
 # in build-fuzz/ and runs each for a bounded time on its seeds (tests/fuzz/seeds/<Target>).
 # Crashes, leaks, UB, over-allocation (> 1 GiB per malloc) and hangs (> 10 s) fail the script;
-# the reproducer is left in build-fuzz/findings/.
-#   FUZZ_SECONDS  time per target (default 20)     JOBS  parallel compile jobs (default 2)
+# the reproducer is left in build-fuzz/findings/. The targets are those tests/fuzz/CMakeLists.txt
+# lists (it writes them to build-fuzz/tests/fuzz/targets.txt); each fuzzer runs on one core, so
+# JOBS of them run at once.
+#   FUZZ_SECONDS  time per target (default 20)     JOBS  parallel compile jobs and fuzzers (default: the cores)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build-fuzz}
 seconds=${FUZZ_SECONDS:-20}
-jobs=${JOBS:-2}
-targets=(MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader LandmarkFile MniTagFile DicomPreflight WfdbRecord WfdbAnnotations
-         SlicerMarkups DicomDir Cohort)
+jobs=${JOBS:-$(nproc)}
 
 if ! command -v clang++ >/dev/null; then
   echo "fuzz.sh: clang++ not found (apt-get install clang libclang-rt-dev)" >&2
   exit 2
 fi
 mkdir -p "$build"
-extra=()
-# Until tests/CMakeLists.txt adds the fuzz folder itself, add it at the end of the top level.
-if ! grep -q 'add_subdirectory(fuzz)' "$root/tests/CMakeLists.txt"; then
-  echo "cmake_language(DEFER DIRECTORY \"$root\" CALL include \"$root/tests/fuzz/CMakeLists.txt\")" \
-    > "$build/fuzz-include.cmake"
-  extra+=("-DCMAKE_PROJECT_phasecast_INCLUDE=$build/fuzz-include.cmake")
-fi
+# -O1 and line tables only: what ASan and libFuzzer need for fast runs and symbolized reports,
+# at less compile time than -O2 -g.
+flags="-O1 -gline-tables-only -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPHASECAST_FUZZ=ON -DPHASECAST_BUILD_TESTS=ON \
-  -DCMAKE_C_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer" \
-  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer" "${extra[@]}" >"$build/configure.log"
-ninja -C "$build" -j"$jobs" "${targets[@]/#/fuzz_}"
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-DNDEBUG" \
+  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" >"$build/configure.log"
+ninja -C "$build" -j"$jobs" fuzz_all
+mapfile -t targets <"$build/tests/fuzz/targets.txt"
 
 # NIfTI seeds are binary: a minimal valid header + 8 voxels, plain and gzip.
 seeds="$build/seeds"
@@ -115,23 +112,36 @@ body += el(0x0004, 0x1220, b'SQ', records)
 open(sys.argv[1] + '/DICOMDIR', 'wb').write(b'\0' * 128 + b'DICM' + body)
 PY
 
-status=0
 mkdir -p "$build/findings"
-for t in "${targets[@]}"; do
-  corpus="$build/corpus/$t"
+# One fuzzer: its log and its exit status in build-fuzz/, nothing on the terminal.
+fuzzOne() {
+  local t=$1 corpus="$build/corpus/$1" seedDirs=()
   mkdir -p "$corpus"
-  seedDirs=()
   [ -d "$root/tests/fuzz/seeds/$t" ] && seedDirs+=("$root/tests/fuzz/seeds/$t")
   [ -d "$seeds/$t" ] && seedDirs+=("$seeds/$t")
-  echo "== fuzz_$t for ${seconds}s"
-  if ! "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
-       -max_len=65536 -artifact_prefix="$build/findings/$t-" -print_final_stats=1 "$corpus" "${seedDirs[@]}" \
-       >"$build/fuzz_$t.log" 2>&1; then
+  local rc=0
+  "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+    -max_len=65536 -artifact_prefix="$build/findings/$t-" -print_final_stats=1 "$corpus" "${seedDirs[@]}" \
+    >"$build/fuzz_$t.log" 2>&1 || rc=$?
+  echo "$rc" >"$build/fuzz_$t.rc"
+}
+echo "== ${#targets[@]} fuzzers for ${seconds}s each, $jobs at a time"
+running=0
+for t in "${targets[@]}"; do
+  if [ "$running" -ge "$jobs" ]; then wait -n; running=$((running - 1)); fi
+  fuzzOne "$t" &
+  running=$((running + 1))
+done
+wait
+
+status=0
+for t in "${targets[@]}"; do
+  if [ "$(cat "$build/fuzz_$t.rc" 2>/dev/null || echo 1)" != 0 ]; then
     echo "fuzz_$t FAILED: see $build/fuzz_$t.log and $build/findings/" >&2
     tail -30 "$build/fuzz_$t.log" >&2
     status=1
   else
-    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/fuzz_$t.log" | tr '\n' ' '; echo
+    echo "fuzz_$t: $(grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/fuzz_$t.log" | tr '\n' ' ')"
   fi
 done
 exit $status
