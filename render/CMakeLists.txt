@@ -13,6 +13,7 @@ add_library(phasecast_render STATIC
   LayoutRenderer.cpp
   FillPass.cpp
   LinePass.cpp
+  MarchVariant.cpp
   TextureAccess.cpp
   VolumeFormat.cpp
   RayCaster.cpp

@@ -10,6 +10,7 @@
 #include <epoxy/gl.h>
 
 #include <cmath>
+#include <cstring>
 #include <tuple>
 
 namespace phasecast::render {
@@ -19,6 +20,7 @@ using namespace fusion;
 static_assert(TransferFunction::TableSize == PC_TF_SIZE, "transfer table size must match the shader");
 
 namespace {
+// The sampler uniform of array element i (bindless handles are set by name).
 std::string at(const char* name, std::size_t i) { return std::string(name) + "[" + std::to_string(i) + "]"; }
 
 std::vector<glm::vec4> floatPlanes(const ClipSet& set) {
@@ -60,15 +62,12 @@ unsigned shadingMask(const Scene& scene, const SceneFrame& frame) {
 
 RayCaster::RayCaster() = default;
 
-std::vector<std::string> RayCaster::marchDefines(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
-                                                 TextureAccess access) const {
-    std::vector<std::string> d = variantDefines(scene, frame, gpu, access);
-    if (pairedSteps_) d.push_back("PAIRED_STEPS");
-    if (tile_.x > 0 && tile_.y > 0) {
-        d.push_back("PC_TILE_X " + std::to_string(tile_.x));
-        d.push_back("PC_TILE_Y " + std::to_string(tile_.y));
-    }
-    return d;
+MarchVariant RayCaster::marchVariant(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
+                                     TextureAccess access) const {
+    MarchVariant v = variant(scene, frame, gpu, access);
+    v.pairedSteps = pairedSteps_;
+    v.tile = tile_;
+    return v;
 }
 
 void RayCaster::setTextureAccess(TextureAccess access) { access_.set(access); }
@@ -92,168 +91,209 @@ static bool canSkip(const Scene& scene, const SceneFrame& frame, const GpuScene&
     return true;
 }
 
-std::vector<std::string> RayCaster::variantDefines(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
-                                                   TextureAccess access) {
-    std::vector<std::string> d;
-    d.push_back("NUM_VOLUMES " + std::to_string(frame.volumes.size()));
-    d.push_back("NUM_PLANES " + std::to_string(frame.planes.size()));
-    d.push_back("NUM_CLIP_PLANES " + std::to_string(sceneClipping(scene, PC_MAX_CLIP_PLANES).planes.size()));
-    if (scene.cropBox.enabled) d.push_back("CROP_BOX");
-    d.push_back("LAYER_CLIP_PLANES " + std::to_string(layerClipPlanes(scene, frame).size()));
-    if (anyLayerCrop(scene, frame)) d.push_back("LAYER_CROP");
-    if (const unsigned mask = shadingMask(scene, frame)) d.push_back("SHADING_MASK " + std::to_string(mask));
-    if (!frame.volumes.empty() && scene.render.mode == RenderMode::MaximumIntensity) d.push_back("PROJECTION_MAX");
-    if (!frame.volumes.empty() && scene.render.mode == RenderMode::MinimumIntensity) d.push_back("PROJECTION_MIN");
+MarchVariant RayCaster::variant(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, TextureAccess access) {
+    MarchVariant v;
+    v.volumes = int(frame.volumes.size());
+    v.planes = int(frame.planes.size());
+    v.clipPlanes = int(sceneClipping(scene, PC_MAX_CLIP_PLANES).planes.size());
+    v.cropBox = scene.cropBox.enabled;
+    v.layerClipPlanes = int(layerClipPlanes(scene, frame).size());
+    v.layerCrop = anyLayerCrop(scene, frame);
+    v.shadingMask = shadingMask(scene, frame);
+    if (!frame.volumes.empty() && scene.render.mode == RenderMode::MaximumIntensity) v.projection = MarchProjection::Maximum;
+    if (!frame.volumes.empty() && scene.render.mode == RenderMode::MinimumIntensity) v.projection = MarchProjection::Minimum;
     // Temporal blending per layer: only the layers that interpolate fetch their next frame.
-    unsigned volumeBlend = 0, planeBlend = 0;
     for (std::size_t i = 0; i < frame.volumes.size(); ++i)
-        if (scene.volumes[frame.volumes[i].layer].interpolateTime) volumeBlend |= 1u << i;
+        if (scene.volumes[frame.volumes[i].layer].interpolateTime) v.volumeBlend |= 1u << i;
     for (std::size_t i = 0; i < frame.planes.size(); ++i)
-        if (scene.planes[frame.planes[i].layer].interpolateTime) planeBlend |= 1u << i;
-    if (volumeBlend | planeBlend) {
-        d.push_back("TEMPORAL_BLEND");
-        d.push_back("VOLUME_BLEND_MASK " + std::to_string(volumeBlend) + "u");
-        d.push_back("PLANE_BLEND_MASK " + std::to_string(planeBlend) + "u");
-    }
-    if (scene.render.overlap == OverlapMode::MaxOpacity) d.push_back("OVERLAP_MAX");
-    if (scene.render.jitter) d.push_back("JITTER");
+        if (scene.planes[frame.planes[i].layer].interpolateTime) v.planeBlend |= 1u << i;
+    v.overlapMax = scene.render.overlap == OverlapMode::MaxOpacity;
+    v.jitter = scene.render.jitter;
     // Samplers within what this driver offers a compute shader (GL 4.5 guarantees 16; NVIDIA
     // and llvmpipe offer 32): skipping goes first, then the scene cannot be drawn.
-    const int volumes = int(frame.volumes.size()), planes = int(frame.planes.size());
-    const bool blend = (volumeBlend | planeBlend) != 0;
+    const int volumes = v.volumes, planes = v.planes;
+    const bool blend = (v.volumeBlend | v.planeBlend) != 0;
     const auto samplers = [&](bool skip) {
         return volumes * (1 + (blend ? 1 : 0) + (skip ? 1 : 0)) + (volumes > 0 ? 1 : 0) + planes * (blend ? 2 : 1);
     };
     if (access == TextureAccess::Bindless) {
         // Handles take no unit: every sampler the scene needs, and skipping always.
-        d.push_back("BINDLESS");
-        if (canSkip(scene, frame, gpu)) d.push_back("SKIP_EMPTY");
-        return d;
+        v.bindless = true;
+        v.skipEmpty = canSkip(scene, frame, gpu);
+        return v;
     }
     const int limit = computeSamplerLimit();
-    const bool skip = canSkip(scene, frame, gpu) && samplers(true) <= limit;
-    if (samplers(skip) > limit)
-        throw ContextError("the scene needs " + std::to_string(samplers(skip)) + " texture samplers in one pass (" +
+    v.skipEmpty = canSkip(scene, frame, gpu) && samplers(true) <= limit;
+    if (samplers(v.skipEmpty) > limit)
+        throw ContextError("the scene needs " + std::to_string(samplers(v.skipEmpty)) + " texture samplers in one pass (" +
                            std::to_string(volumes) + " volumes, " + std::to_string(planes) + " planes" +
                            (blend ? ", temporal blending" : "") + "), more than this GPU's " + std::to_string(limit));
-    if (skip) d.push_back("SKIP_EMPTY");
-    return d;
+    return v;
 }
 
-const gl::Program& RayCaster::program(const std::vector<std::string>& defines) {
-    std::string key;
-    for (const auto& d : defines) key += d + ";";
+const gl::Program& RayCaster::program(const MarchVariant& variant) {
+    const std::string key = variant.key();
     auto it = programs_.find(key);
-    if (it == programs_.end()) it = programs_.emplace(key, gl::Program::buildCompute("raycast.comp", defines)).first;
-    return it->second;
+    if (it != programs_.end()) return it->second;
+    gl::Program p = gl::Program::buildCompute("raycast.comp", variant.defines());
+    // First use: the block the C++ side uploads must be the one the shader reads.
+    p.requireBlock("MarchParams", PC_UNIFORM_MARCH, sizeof(MarchParams));
+    return programs_.emplace(key, std::move(p)).first->second;
 }
 
-void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
-                            ViewRect rect, TextureAccess access) const {
+namespace {
+
+void cameraParams(MarchParams& m, const Scene& scene, ViewRect rect) {
     const double aspect = double(rect.size.x) / double(rect.size.y);
     const RayBasis rays = scene.camera.rayBasis(aspect);
-    const double step = scene.stepMm();
-    p.set("uEye", glm::vec3(rays.eye));
-    p.set("uForward", glm::vec3(rays.forward));
-    p.set("uRightStep", glm::vec3(rays.rightStep));
-    p.set("uUpStep", glm::vec3(rays.upStep));
-    p.set("uViewport", glm::vec2(rect.size));
-    p.set("uStep", float(step));
-    p.set("uTermination", float(scene.render.terminationOpacity));
-    p.set("uBackground", glm::vec3(scene.render.background));
-    glProgramUniform1ui(p.id(), p.location("uJitterSeed"), scene.render.jitterSeed);
-    p.set("uMaxSteps", 16384);
+    m.uEye = glm::vec3(rays.eye);
+    m.uForward = glm::vec3(rays.forward);
+    m.uRightStep = glm::vec3(rays.rightStep);
+    m.uUpStep = glm::vec3(rays.upStep);
+    m.uViewport = glm::vec2(rect.size);
+    m.uViewportOrigin = glm::ivec2(rect.origin.x, rect.origin.y);
+    m.uStep = float(scene.stepMm());
+    m.uTermination = float(scene.render.terminationOpacity);
+    m.uBackground = glm::vec3(scene.render.background);
+    m.uJitterSeed = scene.render.jitterSeed;
+    m.uMaxSteps = 16384;
+    m.uLightDirection = glm::vec3(-glm::normalize(rays.forward));
+}
 
+// The brick grid of volume i's layer, and the box around the occupied bricks of both frames.
+void occupancyParams(march::MarchVolume& mv, const VolumeLayer& layer, const VolumeAtPhase& v, const GpuScene& gpu) {
+    const ivec3 bricks = gpu.bricks(v.layer);
+    const FrameView a = gpu.volumeFrame(layer, v.frames.a), b = gpu.volumeFrame(layer, v.frames.b);
+    const glm::vec3 brickVoxels(gpu.brickVoxels(v.layer));
+    mv.brickScale = glm::vec3(layer.sequence->geometry.dims) / brickVoxels;
+    mv.brickOffset = 0.5f / brickVoxels;
+    // Rays are clipped to the box around both frames' occupied bricks; a far-away point
+    // where neither frame has one (the ray's span never reaches it).
+    auto [lo, hi] = gpu.occupiedBox(v.layer, a.frame);
+    const auto [loB, hiB] = gpu.occupiedBox(v.layer, b.frame);
+    if (lo.x > hi.x) std::tie(lo, hi) = std::pair{loB, hiB};
+    else if (loB.x <= hiB.x) std::tie(lo, hi) = std::pair{glm::min(lo, loB), glm::max(hi, hiB)};
+    if (lo.x > hi.x) lo = hi = glm::vec3(-10.0f);
+    mv.occupiedLo = lo;
+    mv.occupiedHi = hi;
+    mv.bricks = glm::ivec3(bricks.x, bricks.y, bricks.z);
+    mv.occupancyZ = glm::ivec2(int(a.frame) * bricks.z, int(b.frame) * bricks.z);
+}
+
+void volumeParams(MarchParams& m, const Scene& scene, const SceneFrame& frame, const GpuScene& gpu) {
+    const double step = scene.stepMm();
     for (std::size_t i = 0; i < frame.volumes.size(); ++i) {
         const VolumeAtPhase& v = frame.volumes[i];
         const VolumeLayer& layer = scene.volumes[v.layer];
-        const FrameView a = gpu.volumeFrame(layer, v.frames.a), b = gpu.volumeFrame(layer, v.frames.b);
-        useTexture(p, access, at("uVolumeA", i), GLuint(PC_UNIT_VOLUME_A + i), *a.texture);
-        useTexture(p, access, at("uVolumeB", i), GLuint(PC_UNIT_VOLUME_B + i), *b.texture);
-        p.set(at("uTextureFromWorld", i), glm::mat4(v.textureFromWorld));
-        p.set(at("uTfFromTexel", i), glm::vec2(transferFromTexel(layer)));
-        p.set(at("uVolumeBlend", i), float(v.frames.weight));
-        p.set(at("uTransferRow", i), (float(v.layer) + 0.5f) / float(PC_MAX_VOLUMES));
-        if (const gl::Texture& occupancy = gpu.occupancy(v.layer)) {
-            const ivec3 bricks = gpu.bricks(v.layer);
-            useTexture(p, access, at("uOccupancy", i), GLuint(PC_UNIT_OCCUPANCY + i), occupancy);
-            const glm::vec3 brickVoxels(gpu.brickVoxels(v.layer));
-            p.set(at("uBrickScale", i), glm::vec3(layer.sequence->geometry.dims) / brickVoxels);
-            p.set(at("uBrickOffset", i), 0.5f / brickVoxels);
-            // Rays are clipped to the box around both frames' occupied bricks; a far-away point
-            // where neither frame has one (the ray's span never reaches it).
-            auto [lo, hi] = gpu.occupiedBox(v.layer, a.frame);
-            const auto [loB, hiB] = gpu.occupiedBox(v.layer, b.frame);
-            if (lo.x > hi.x) std::tie(lo, hi) = std::pair{loB, hiB};
-            else if (loB.x <= hiB.x) std::tie(lo, hi) = std::pair{glm::min(lo, loB), glm::max(hi, hiB)};
-            if (lo.x > hi.x) lo = hi = glm::vec3(-10.0f);
-            p.set(at("uOccupiedLo", i), lo);
-            p.set(at("uOccupiedHi", i), hi);
-            glProgramUniform3i(p.id(), p.location(at("uBricks", i)), bricks.x, bricks.y, bricks.z);
-            glProgramUniform2i(p.id(), p.location(at("uOccupancyZ", i)), int(a.frame) * bricks.z, int(b.frame) * bricks.z);
-        }
-        p.set(at("uUnitStepsPerStep", i), float(layer.transferFunction.unitDistanceMm / step));
+        march::MarchVolume& mv = m.uVolumes[i];
+        mv.textureFromWorld = glm::mat4(v.textureFromWorld);
+        mv.tfFromTexel = glm::vec2(transferFromTexel(layer));
+        mv.blend = float(v.frames.weight);
+        mv.transferRow = (float(v.layer) + 0.5f) / float(PC_MAX_VOLUMES);
+        if (gpu.occupancy(v.layer)) occupancyParams(mv, layer, v, gpu);
+        mv.unitStepsPerStep = float(layer.transferFunction.unitDistanceMm / step);
+        const Shading& s = layer.shading;
+        if (!s.enabled) continue;  // read only where the layer's bit of SHADING_MASK is set
+        mv.gradientDelta = glm::vec3(gradientDelta(layer));
+        mv.gradientFromDifferences = glm::mat4(glm::mat3(gradientFromDifferences(layer, v.textureFromWorld)));
+        mv.shading = glm::vec4(float(s.ambient), float(s.diffuse), float(s.specular), float(s.shininess));
     }
-    useTexture(p, access, "uTransfer", PC_UNIT_TRANSFER, gpu.transferFunctions());
+}
+
+void planeParams(MarchParams& m, const Scene& scene, const SceneFrame& frame) {
     for (std::size_t i = 0; i < frame.planes.size(); ++i) {
         const PlaneAtPhase& pl = frame.planes[i];
         const PlaneLayer& layer = scene.planes[pl.layer];
-        const ResidentSequence& resident = gpu.plane(layer);
-        useTexture(p, access, at("uPlaneA", i), GLuint(PC_UNIT_PLANE_A + i), resident.frame(pl.frames.a));
-        useTexture(p, access, at("uPlaneB", i), GLuint(PC_UNIT_PLANE_B + i), resident.frame(pl.frames.b));
-        p.set(at("uPlaneFromWorld", i), glm::mat4(planeFromWorld(pl.worldFromTexture)));
-        p.set(at("uPlaneWindow", i), glm::vec2(planeWindowTransform(layer)));
-        p.set(at("uPlaneOpacity", i), float(layer.opacity));
-        p.set(at("uPlaneColourMap", i), layer.images->components >= 3 ? -1 : int(layer.colorMap));
-        p.set(at("uPlaneBlend", i), float(pl.frames.weight));
+        march::MarchPlane& mp = m.uPlanes[i];
+        mp.planeFromWorld = glm::mat4(planeFromWorld(pl.worldFromTexture));
+        mp.window = glm::vec2(planeWindowTransform(layer));
+        mp.opacity = float(layer.opacity);
+        mp.colourMap = layer.images->components >= 3 ? -1 : int(layer.colorMap);
+        mp.blend = float(pl.frames.weight);
     }
-    setClipUniforms(p, scene, frame);
-    setShadingUniforms(p, scene, frame, rays.forward);
-
-    glProgramUniform2i(p.id(), p.location("uViewportOrigin"), rect.origin.x, rect.origin.y);
 }
 
-void RayCaster::setClipUniforms(const gl::Program& p, const Scene& scene, const SceneFrame& frame) {
+void clipParams(MarchParams& m, const Scene& scene, const SceneFrame& frame) {
     const std::vector<glm::vec4> clips = floatPlanes(sceneClipping(scene, PC_MAX_CLIP_PLANES));
-    for (std::size_t i = 0; i < clips.size(); ++i) p.set(at("uClipPlanes", i), clips[i]);
+    for (std::size_t i = 0; i < clips.size(); ++i) m.uClipPlanes[i] = clips[i];
     if (scene.cropBox.enabled) {
-        p.set("uCropLo", glm::vec3(scene.cropBox.lo));
-        p.set("uCropHi", glm::vec3(scene.cropBox.hi));
+        m.uCropLo = glm::vec3(scene.cropBox.lo);
+        m.uCropHi = glm::vec3(scene.cropBox.hi);
     }
     const std::vector<LayerClip> layerClips = layerClipPlanes(scene, frame);
     for (std::size_t i = 0; i < layerClips.size(); ++i) {
-        p.set(at("uLayerClipPlanes", i), layerClips[i].plane);
-        p.set(at("uLayerClipOwner", i), layerClips[i].owner);
+        m.uLayerClips[i].plane = layerClips[i].plane;
+        m.uLayerClips[i].owner = layerClips[i].owner;
     }
-    if (!anyLayerCrop(scene, frame)) return;
     const auto setCrop = [&](const CropBox& box, std::size_t index) {
-        p.set(at("uLayerCropLo", index), box.enabled ? glm::vec3(box.lo) : glm::vec3(-1e30f));
-        p.set(at("uLayerCropHi", index), box.enabled ? glm::vec3(box.hi) : glm::vec3(1e30f));
+        m.uLayerCrops[index].lo = box.enabled ? glm::vec3(box.lo) : glm::vec3(-1e30f);
+        m.uLayerCrops[index].hi = box.enabled ? glm::vec3(box.hi) : glm::vec3(1e30f);
     };
     for (std::size_t i = 0; i < frame.volumes.size(); ++i) setCrop(scene.volumes[frame.volumes[i].layer].clipping.cropBox, i);
     for (std::size_t j = 0; j < frame.planes.size(); ++j)
         setCrop(scene.planes[frame.planes[j].layer].clipping.cropBox, PC_MAX_VOLUMES + j);
 }
 
-void RayCaster::setShadingUniforms(const gl::Program& p, const Scene& scene, const SceneFrame& frame, const dvec3& forward) {
-    if (!shadingMask(scene, frame)) return;
-    p.set("uLightDirection", glm::vec3(-glm::normalize(forward)));
+}  // namespace
+
+MarchParams RayCaster::params(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, ViewRect rect) {
+    // Bounded here, not only by GpuScene: the arrays below are the block's fixed sizes.
+    if (frame.volumes.size() > PC_MAX_VOLUMES || frame.planes.size() > PC_MAX_PLANES)
+        throw ContextError("the march draws at most " + std::to_string(PC_MAX_VOLUMES) + " volumes and " +
+                           std::to_string(PC_MAX_PLANES) + " planes");
+    MarchParams m{};  // zeroed: padding and unused entries compare equal between uploads
+    cameraParams(m, scene, rect);
+    volumeParams(m, scene, frame, gpu);
+    planeParams(m, scene, frame);
+    clipParams(m, scene, frame);
+    return m;
+}
+
+void RayCaster::bindTextures(const gl::Program& p, const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
+                             TextureAccess access) {
     for (std::size_t i = 0; i < frame.volumes.size(); ++i) {
-        const VolumeLayer& layer = scene.volumes[frame.volumes[i].layer];
-        const Shading& s = layer.shading;
-        p.set(at("uGradientDelta", i), glm::vec3(gradientDelta(layer)));
-        p.set(at("uGradientFromDifferences", i), glm::mat3(gradientFromDifferences(layer, frame.volumes[i].textureFromWorld)));
-        p.set(at("uShading", i), glm::vec4(float(s.ambient), float(s.diffuse), float(s.specular), float(s.shininess)));
+        const VolumeAtPhase& v = frame.volumes[i];
+        const VolumeLayer& layer = scene.volumes[v.layer];
+        const FrameView a = gpu.volumeFrame(layer, v.frames.a), b = gpu.volumeFrame(layer, v.frames.b);
+        useTexture(p, access, at("uVolumeA", i), GLuint(PC_UNIT_VOLUME_A + i), *a.texture);
+        useTexture(p, access, at("uVolumeB", i), GLuint(PC_UNIT_VOLUME_B + i), *b.texture);
+        if (const gl::Texture& occupancy = gpu.occupancy(v.layer))
+            useTexture(p, access, at("uOccupancy", i), GLuint(PC_UNIT_OCCUPANCY + i), occupancy);
     }
+    useTexture(p, access, "uTransfer", PC_UNIT_TRANSFER, gpu.transferFunctions());
+    for (std::size_t i = 0; i < frame.planes.size(); ++i) {
+        const PlaneAtPhase& pl = frame.planes[i];
+        const ResidentSequence& resident = gpu.plane(scene.planes[pl.layer]);
+        useTexture(p, access, at("uPlaneA", i), GLuint(PC_UNIT_PLANE_A + i), resident.frame(pl.frames.a));
+        useTexture(p, access, at("uPlaneB", i), GLuint(PC_UNIT_PLANE_B + i), resident.frame(pl.frames.b));
+    }
+}
+
+void RayCaster::prepare(const gl::Program& p, const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
+                        ViewRect rect, TextureAccess access) {
+    const MarchParams m = params(scene, frame, gpu, rect);
+    if (!paramBuffer_) paramBuffer_ = gl::Buffer::create(sizeof(MarchParams));
+    if (!uploaded_ || std::memcmp(uploaded_.get(), &m, sizeof m) != 0) {
+        paramBuffer_.write(&m, sizeof m);
+        uploaded_ = std::make_unique<MarchParams>(m);
+        ++paramUploads_;
+    }
+    paramBuffer_.bindUniform(PC_UNIFORM_MARCH);
+    bindTextures(p, scene, frame, gpu, access);
+}
+
+void RayCaster::dispatch(const MarchVariant& variant, const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
+                         const gl::Framebuffer& target, ViewRect rect, TextureAccess access) {
+    const gl::Program& p = program(variant);
+    prepare(p, scene, frame, gpu, rect, access);
+    target.bindAsImage(PC_IMAGE_OUTPUT);
+    p.dispatchCovering(rect.size);
 }
 
 void RayCaster::march(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu, const gl::Framebuffer& target,
                       ViewRect rect) {
     const TextureAccess access = textureAccess();
-    const gl::Program& p = program(marchDefines(scene, frame, gpu, access));
-    setUniforms(p, scene, frame, gpu, rect, access);
-    target.bindAsImage(PC_IMAGE_OUTPUT);
-    p.dispatchCovering(rect.size);
+    dispatch(marchVariant(scene, frame, gpu, access), scene, frame, gpu, target, rect, access);
 }
 
 const gl::Framebuffer& RayCaster::offscreen(ivec2 size) {
@@ -280,13 +320,9 @@ RayCaster::MarchCounts RayCaster::countMarch(const Scene& scene, const SceneFram
     counters_.write(counts, sizeof counts);
     counters_.bindStorage(PC_BUFFER_COUNTERS);
     const TextureAccess access = textureAccess();
-    std::vector<std::string> defines = marchDefines(scene, frame, gpu, access);
-    defines.push_back("COUNT_SAMPLES");
-    const gl::Program& p = program(defines);
-    const gl::Framebuffer& target = offscreen(size);
-    setUniforms(p, scene, frame, gpu, {{0, 0}, size}, access);
-    target.bindAsImage(PC_IMAGE_OUTPUT);
-    p.dispatchCovering(size);
+    MarchVariant variant = marchVariant(scene, frame, gpu, access);
+    variant.countSamples = true;
+    dispatch(variant, scene, frame, gpu, offscreen(size), {{0, 0}, size}, access);
     counters_.read(counts, sizeof counts);
     return {counts[0], counts[1], counts[2], counts[3], counts[4]};
 }

@@ -1,12 +1,16 @@
 // The single ray-cast pass, a compute shader over screen tiles: binds the textures of the
-// current phase (rebinding only, never uploading), sets the per-modality matrices and marches
-// one ray per pixel into a view rectangle of a render target. Shader variants are built on
-// first use and cached.
+// current phase (rebinding only, never uploading), writes the march's parameters (camera,
+// per-modality matrices, clipping: render/MarchParams.h) into one uniform buffer when they
+// change, and marches one ray per pixel into a view rectangle of a render target. Shader
+// variants (render/MarchVariant.h) are built on first use, checked against the C++ side's
+// block, and cached.
 #pragma once
 
 #include "fusion/Image.h"
 #include "fusion/SceneFrame.h"
 #include "render/GpuScene.h"
+#include "render/MarchParams.h"
+#include "render/MarchVariant.h"
 #include "render/TextureAccess.h"
 #include "render/ViewRect.h"
 #include "render/gl/Buffer.h"
@@ -45,10 +49,21 @@ public:
     };
     MarchCounts countMarch(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu, ivec2 size);
 
-    // The #defines of the variant a scene frame needs; with texture units, the scene's samplers
-    // are checked against the driver's limit (ContextError beyond it).
+    // The variant a scene frame needs (with the caster's defaults: paired steps, the default
+    // tile); with texture units, the scene's samplers are checked against the driver's limit
+    // (ContextError beyond it). variantDefines: its #defines.
+    static MarchVariant variant(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
+                                TextureAccess access = TextureAccess::Units);
     static std::vector<std::string> variantDefines(const fusion::Scene& scene, const fusion::SceneFrame& frame,
-                                                   const GpuScene& gpu, TextureAccess access = TextureAccess::Units);
+                                                   const GpuScene& gpu, TextureAccess access = TextureAccess::Units) {
+        return variant(scene, frame, gpu, access).defines();
+    }
+    // What the march's uniform block holds for a view of `rect`.
+    static MarchParams params(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
+                              ViewRect rect);
+    // Uploads of the uniform block so far: one per change of the parameters, none for a
+    // redraw of the same view.
+    std::size_t paramUploads() const { return paramUploads_; }
 
     // Units or bindless handles (render/TextureAccess.h): preferredTextureAccess() unless set.
     // Bindless needs GL_ARB_bindless_texture (ContextError without it).
@@ -64,18 +79,23 @@ public:
     void setTile(ivec2 tile) { tile_ = tile; }
 
 private:
-    const gl::Program& program(const std::vector<std::string>& defines);
-    std::vector<std::string> marchDefines(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
-                                          TextureAccess access) const;
-    void setUniforms(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame,
-                     const GpuScene& gpu, ViewRect rect, TextureAccess access) const;
-    static void setClipUniforms(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame);
-    static void setShadingUniforms(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame,
-                                   const dvec3& forward);
+    const gl::Program& program(const MarchVariant& variant);
+    MarchVariant marchVariant(const fusion::Scene& scene, const fusion::SceneFrame& frame, const GpuScene& gpu,
+                              TextureAccess access) const;
+    // Writes the parameters into the uniform buffer if they changed, binds it and the textures.
+    void prepare(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame,
+                 const GpuScene& gpu, ViewRect rect, TextureAccess access);
+    static void bindTextures(const gl::Program& p, const fusion::Scene& scene, const fusion::SceneFrame& frame,
+                             const GpuScene& gpu, TextureAccess access);
+    void dispatch(const MarchVariant& variant, const fusion::Scene& scene, const fusion::SceneFrame& frame,
+                  const GpuScene& gpu, const gl::Framebuffer& target, ViewRect rect, TextureAccess access);
     const gl::Framebuffer& offscreen(ivec2 size);
     std::map<std::string, gl::Program> programs_;
     std::unique_ptr<gl::Framebuffer> offscreen_;
     gl::Buffer counters_;
+    gl::Buffer paramBuffer_;
+    std::unique_ptr<MarchParams> uploaded_;  // what paramBuffer_ holds
+    std::size_t paramUploads_ = 0;
     TextureAccessChoice access_;
     bool pairedSteps_ = true;
     ivec2 tile_{0, 0};  // 0: bindings.glsl's

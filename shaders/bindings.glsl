@@ -30,6 +30,7 @@
 
 #define PC_IMAGE_OUTPUT 0     /* image unit: the RGBA8 picture a compute pass writes */
 #define PC_BUFFER_COUNTERS 0  /* shader storage: work counters (samples taken), COUNT_SAMPLES */
+#define PC_UNIFORM_MARCH 0    /* uniform buffer: the march's parameters (march_params.glsl) */
 #ifndef PC_TILE_X
 #define PC_TILE_X 8           /* compute work-group size of the per-pixel passes (the march's may */
 #define PC_TILE_Y 8           /* be set: RayCaster::setTile, bench --tiles) */

@@ -10,6 +10,8 @@
 // The CPU reference (render/reference/CpuRayCaster.cpp) implements the same optical model step
 // by step.
 #include "bindings.glsl"
+// every parameter: camera, step, layers, clipping (one uniform block) (march_params.glsl)
+#include "march_params.glsl"
 
 layout(local_size_x = PC_TILE_X, local_size_y = PC_TILE_Y) in;
 layout(binding = PC_IMAGE_OUTPUT, rgba8) uniform writeonly image2D uOutput;
@@ -29,17 +31,6 @@ layout(std430, binding = PC_BUFFER_COUNTERS) buffer Counters {
 #include "raycast/planes.glsl"
 #include "raycast/skip.glsl"
 
-uniform vec3 uEye;
-uniform vec3 uForward;    // unit view direction
-uniform vec3 uRightStep;  // right * tan(fov/2) * aspect
-uniform vec3 uUpStep;     // up * tan(fov/2)
-uniform vec2 uViewport;       // size of the view in pixels
-uniform ivec2 uViewportOrigin; // its lower-left pixel in the output image
-uniform float uStep;      // mm between samples
-uniform float uTermination;
-uniform vec3 uBackground;
-uniform uint uJitterSeed;
-uniform int uMaxSteps;
 
 
 void compositeUnder(inout vec4 acc, vec4 c) {

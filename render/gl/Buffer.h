@@ -1,5 +1,5 @@
 // A buffer object with immutable storage (glNamedBufferStorage): shader-storage counters and
-// other small GPU-written data read back by the host.
+// other small GPU-written data read back by the host, uniform blocks (the march's parameters).
 #pragma once
 
 #include "render/gl/Object.h"
@@ -20,6 +20,7 @@ public:
     GLuint id() const { return object_.id(); }
 
     void bindStorage(GLuint index) const { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, index, object_.id()); }
+    void bindUniform(GLuint index) const { glBindBufferBase(GL_UNIFORM_BUFFER, index, object_.id()); }
     void write(const void* data, std::size_t bytes, std::size_t offset = 0);
     void read(void* data, std::size_t bytes, std::size_t offset = 0) const;
     std::size_t bytes() const { return bytes_; }

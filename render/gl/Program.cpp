@@ -3,6 +3,8 @@
 #include "render/ShaderPreprocessor.h"
 #include "render/ShaderSources.h"
 
+#include <regex>
+
 namespace phasecast::render::gl {
 
 namespace {
@@ -16,8 +18,20 @@ std::string infoLog(GLuint id, bool program) {
     return log;
 }
 
-Object<ShaderKind> compile(GLenum stage, const std::string& file, const std::vector<std::string>& defines) {
+// The names of the uniforms (not blocks) `text` declares, in every branch of its #ifs: the
+// names a caller may set, active in this variant or not.
+std::unordered_set<std::string> declaredUniforms(const std::string& text) {
+    static const std::regex declaration(R"(\buniform\s+(?:\w+\s+)+?(\w+)\s*[\[;])");
+    std::unordered_set<std::string> names;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), declaration); it != std::sregex_iterator(); ++it)
+        names.insert((*it)[1].str());
+    return names;
+}
+
+Object<ShaderKind> compile(GLenum stage, const std::string& file, const std::vector<std::string>& defines,
+                           std::unordered_set<std::string>& declared) {
     const ExpandedShader src = expandShader(file, loadShaderSource, defines);
+    declared = declaredUniforms(src.text);
     auto shader = Object<ShaderKind>::wrap(glCreateShader(stage));
     const char* text = src.text.c_str();
     glShaderSource(shader.id(), 1, &text, nullptr);
@@ -31,8 +45,11 @@ Object<ShaderKind> compile(GLenum stage, const std::string& file, const std::vec
 }  // namespace
 
 Program Program::buildCompute(const std::string& computeFile, const std::vector<std::string>& defines) {
-    Object<ShaderKind> cs = compile(GL_COMPUTE_SHADER, computeFile, defines);
-    return link({cs.id()}, computeFile);
+    std::unordered_set<std::string> declared;
+    Object<ShaderKind> cs = compile(GL_COMPUTE_SHADER, computeFile, defines, declared);
+    Program p = link({cs.id()}, computeFile);
+    p.declared_ = std::move(declared);
+    return p;
 }
 
 ivec3 Program::workGroupSize() const {
@@ -49,6 +66,7 @@ void Program::dispatchCovering(ivec2 extent) const {
 
 Program Program::link(std::initializer_list<GLuint> shaders, const std::string& what) {
     Program p;
+    p.name_ = what;
     p.object_ = Object<ProgramKind>::wrap(glCreateProgram());
     for (GLuint s : shaders) glAttachShader(p.id(), s);
     glLinkProgram(p.id());
@@ -85,7 +103,24 @@ Program Program::link(std::initializer_list<GLuint> shaders, const std::string& 
 
 GLint Program::location(const std::string& name) const {
     const auto it = locations_.find(name);
-    return it == locations_.end() ? -1 : it->second;
+    if (it != locations_.end()) return it->second;
+    if (!declared_.count(name.substr(0, name.find('['))))
+        throw ShaderError(name_ + " declares no uniform \"" + name + "\"");
+    return -1;
+}
+
+void Program::requireBlock(const std::string& block, GLuint binding, std::size_t bytes) const {
+    const GLuint index = glGetProgramResourceIndex(id(), GL_UNIFORM_BLOCK, block.c_str());
+    if (index == GL_INVALID_INDEX) throw ShaderError(name_ + " has no uniform block \"" + block + "\"");
+    const GLenum props[2] = {GL_BUFFER_BINDING, GL_BUFFER_DATA_SIZE};
+    GLint values[2] = {-1, -1};
+    glGetProgramResourceiv(id(), GL_UNIFORM_BLOCK, index, 2, props, 2, nullptr, values);
+    if (values[0] != GLint(binding))
+        throw ShaderError(name_ + ": uniform block \"" + block + "\" is bound to " + std::to_string(values[0]) +
+                          ", expected " + std::to_string(binding));
+    if (values[1] != GLint(bytes))
+        throw ShaderError(name_ + ": uniform block \"" + block + "\" holds " + std::to_string(values[1]) +
+                          " bytes, the C++ struct " + std::to_string(bytes));
 }
 
 void Program::set(const std::string& n, int v) const { glProgramUniform1i(id(), location(n), v); }

@@ -1,6 +1,8 @@
 // A linked GLSL program built from shader files by name (through the #include expander), with
 // uniform locations looked up once at link time. Compile and link errors throw ShaderError with
-// the driver's log mapped back to file and line.
+// the driver's log mapped back to file and line. Every name a caller uses is checked: a uniform
+// the source does not declare, or a block the program lacks or binds elsewhere, is a
+// ShaderError naming it and the program, never a silent no-op.
 #pragma once
 
 #include "fusion/Math.h"
@@ -9,6 +11,7 @@
 #include <initializer_list>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace phasecast::render::gl {
@@ -24,8 +27,14 @@ public:
     void dispatchCovering(ivec2 extent) const;
 
     void use() const { glUseProgram(object_.id()); }
-    // -1 when the uniform is absent or optimized away (setting it is then a no-op).
+    // -1 when the uniform is declared but inactive in this variant (optimized away, or in a part
+    // the variant's defines leave out): setting it is then a no-op. ShaderError when the source
+    // declares no uniform of that name (a misspelling).
     GLint location(const std::string& name) const;
+    // Checks that the program has the uniform block `block`, bound to `binding`, of `bytes`
+    // (the C++ struct uploaded into it): ShaderError naming the block and the program otherwise.
+    void requireBlock(const std::string& block, GLuint binding, std::size_t bytes) const;
+    const std::string& name() const { return name_; }
 
     void set(const std::string& name, int v) const;
     void set(const std::string& name, float v) const;
@@ -39,7 +48,9 @@ public:
 private:
     static Program link(std::initializer_list<GLuint> shaders, const std::string& what);
     Object<ProgramKind> object_;
+    std::string name_;
     std::unordered_map<std::string, GLint> locations_;
+    std::unordered_set<std::string> declared_;  // uniforms the expanded source declares, any variant
 };
 
 }  // namespace phasecast::render::gl

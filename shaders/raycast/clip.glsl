@@ -8,21 +8,8 @@
 #define LAYER_CLIP_PLANES 0
 #endif
 
-#if NUM_CLIP_PLANES > 0
-uniform vec4 uClipPlanes[NUM_CLIP_PLANES];
-#endif
-#ifdef CROP_BOX
-uniform vec3 uCropLo;
-uniform vec3 uCropHi;
-#endif
-#if LAYER_CLIP_PLANES > 0
-uniform vec4 uLayerClipPlanes[LAYER_CLIP_PLANES];
-uniform int uLayerClipOwner[LAYER_CLIP_PLANES];
-#endif
-#ifdef LAYER_CROP
-uniform vec3 uLayerCropLo[PC_MAX_VOLUMES + PC_MAX_PLANES];  // +-1e30 where a layer has none
-uniform vec3 uLayerCropHi[PC_MAX_VOLUMES + PC_MAX_PLANES];
-#endif
+// Their planes and boxes: uClipPlanes, uCropLo/Hi, uLayerClips, uLayerCrops (march_params.glsl).
+#include "march_params.glsl"
 
 void clipByPlane(vec4 plane, vec3 o, vec3 d, inout float t0, inout float t1) {
     float s = dot(plane.xyz, o) + plane.w;
@@ -58,10 +45,10 @@ void clipInterval(vec3 o, vec3 d, inout float t0, inout float t1) {
 void clipLayerInterval(int layer, vec3 o, vec3 d, inout float t0, inout float t1) {
 #if LAYER_CLIP_PLANES > 0
     for (int i = 0; i < LAYER_CLIP_PLANES; ++i)
-        if (uLayerClipOwner[i] == layer) clipByPlane(uLayerClipPlanes[i], o, d, t0, t1);
+        if (uLayerClips[i].owner == layer) clipByPlane(uLayerClips[i].plane, o, d, t0, t1);
 #endif
 #ifdef LAYER_CROP
-    clipByBox(uLayerCropLo[layer], uLayerCropHi[layer], o, d, t0, t1);
+    clipByBox(uLayerCrops[layer].lo, uLayerCrops[layer].hi, o, d, t0, t1);
 #endif
 }
 
@@ -82,10 +69,10 @@ bool survivesPlaneClipping(int plane, vec3 x) {
     int layer = PC_MAX_VOLUMES + plane;
 #if LAYER_CLIP_PLANES > 0
     for (int i = 0; i < LAYER_CLIP_PLANES; ++i)
-        if (uLayerClipOwner[i] == layer && dot(uLayerClipPlanes[i].xyz, x) + uLayerClipPlanes[i].w < 0.0) return false;
+        if (uLayerClips[i].owner == layer && dot(uLayerClips[i].plane.xyz, x) + uLayerClips[i].plane.w < 0.0) return false;
 #endif
 #ifdef LAYER_CROP
-    if (any(lessThan(x, uLayerCropLo[layer])) || any(greaterThan(x, uLayerCropHi[layer]))) return false;
+    if (any(lessThan(x, uLayerCrops[layer].lo)) || any(greaterThan(x, uLayerCrops[layer].hi))) return false;
 #endif
     return true;
 }

@@ -12,19 +12,16 @@ PC_SAMPLER(PC_UNIT_PLANE_A) uniform sampler2D uPlaneA[NUM_PLANES];
 #define PLANE_BLEND_MASK 0xffu  /* bit i: plane i blends its two frames */
 #endif
 PC_SAMPLER(PC_UNIT_PLANE_B) uniform sampler2D uPlaneB[NUM_PLANES];
-uniform float uPlaneBlend[NUM_PLANES];
 #endif
-uniform mat4 uPlaneFromWorld[NUM_PLANES];
-uniform vec2 uPlaneWindow[NUM_PLANES];   // gray' = gray * x + y
-uniform float uPlaneOpacity[NUM_PLANES];
-uniform int uPlaneColourMap[NUM_PLANES]; // -1 colour frame, 0 gray, 1 hot, 2 cool
+// uPlanes[i]: pose, window, opacity, colour map, blend weight (march_params.glsl)
+#include "march_params.glsl"
 
 struct PlaneHit { float t; vec2 uv; };
 
 // Parameter and frame coordinates where the ray meets plane i; t < 0 when it misses.
 PlaneHit intersectPlane(int i, vec3 o, vec3 d) {
-    vec3 po = (uPlaneFromWorld[i] * vec4(o, 1.0)).xyz;
-    vec3 pd = (uPlaneFromWorld[i] * vec4(d, 0.0)).xyz;
+    vec3 po = (uPlanes[i].planeFromWorld * vec4(o, 1.0)).xyz;
+    vec3 pd = (uPlanes[i].planeFromWorld * vec4(d, 0.0)).xyz;
     PlaneHit h;
     h.t = -1.0;
     h.uv = vec2(0.0);
@@ -49,13 +46,13 @@ vec4 shadePlane(int i, vec2 uv) {
         if (j == i) {
             texel = texture(uPlaneA[j], uv);
 #ifdef TEMPORAL_BLEND
-            if (((PLANE_BLEND_MASK >> uint(j)) & 1u) != 0u) texel = mix(texel, texture(uPlaneB[j], uv), uPlaneBlend[j]);
+            if (((PLANE_BLEND_MASK >> uint(j)) & 1u) != 0u) texel = mix(texel, texture(uPlaneB[j], uv), uPlanes[j].blend);
 #endif
         }
     }
-    if (uPlaneColourMap[i] < 0) return vec4(texel.rgb, texel.a * uPlaneOpacity[i]);
-    vec3 rgb = colourMap(uPlaneColourMap[i], clamp(texel.r * uPlaneWindow[i].x + uPlaneWindow[i].y, 0.0, 1.0));
-    return vec4(rgb, texel.g * uPlaneOpacity[i]);
+    if (uPlanes[i].colourMap < 0) return vec4(texel.rgb, texel.a * uPlanes[i].opacity);
+    vec3 rgb = colourMap(uPlanes[i].colourMap, clamp(texel.r * uPlanes[i].window.x + uPlanes[i].window.y, 0.0, 1.0));
+    return vec4(rgb, texel.g * uPlanes[i].opacity);
 }
 
 // The ray's plane hits, kept per plane rather than as a list sorted per ray: a list indexed by

@@ -7,25 +7,23 @@
 #pragma once
 
 #ifdef SHADING_MASK
-uniform vec3 uLightDirection;                 // unit, world, towards the light (the eye)
-uniform vec3 uGradientDelta[NUM_VOLUMES];     // one voxel per axis in texture coordinates
-uniform mat3 uGradientFromDifferences[NUM_VOLUMES];  // world gradient (transfer units/mm) = M * differences
-uniform vec4 uShading[NUM_VOLUMES];           // ambient, diffuse, specular, shininess
+// uLightDirection; uVolumes[i]: gradientDelta, gradientFromDifferences, shading (march_params.glsl)
+#include "march_params.glsl"
 
 float volumeTexel(int i, vec3 tc);
 
 vec3 headlightHalfway(vec3 rayDir) { return normalize(uLightDirection - rayDir); }
 
 vec3 shadeSample(int i, vec3 tc, vec3 rgb, vec3 halfway) {
-    vec3 h = uGradientDelta[i];
+    vec3 h = uVolumes[i].gradientDelta;
     vec3 differences = vec3(volumeTexel(i, tc + vec3(h.x, 0.0, 0.0)) - volumeTexel(i, tc - vec3(h.x, 0.0, 0.0)),
                             volumeTexel(i, tc + vec3(0.0, h.y, 0.0)) - volumeTexel(i, tc - vec3(0.0, h.y, 0.0)),
                             volumeTexel(i, tc + vec3(0.0, 0.0, h.z)) - volumeTexel(i, tc - vec3(0.0, 0.0, h.z)));
-    vec3 g = uGradientFromDifferences[i] * differences;
+    vec3 g = mat3(uVolumes[i].gradientFromDifferences) * differences;
     float magnitude = length(g);
     if (magnitude < 1.0e-6) return rgb;
     vec3 n = g / magnitude;
-    vec4 k = uShading[i];
+    vec4 k = uVolumes[i].shading;
     float diffuse = abs(dot(n, uLightDirection));
     float specular = pow(abs(dot(n, halfway)), k.w);
     // Lit as much as the sample is a surface: noise in a homogeneous region (a blood pool) has

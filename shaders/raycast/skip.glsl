@@ -11,19 +11,16 @@
 
 #if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
 PC_SAMPLER(PC_UNIT_OCCUPANCY) uniform sampler3D uOccupancy[NUM_VOLUMES];
-uniform vec3 uBrickScale[NUM_VOLUMES];   // bricks per texture unit: dims / brick voxels
-uniform vec3 uBrickOffset[NUM_VOLUMES];  // 0.5 / brick voxels: brick = tc * scale - offset
-uniform ivec3 uBricks[NUM_VOLUMES];
-uniform ivec2 uOccupancyZ[NUM_VOLUMES];  // z offsets of frame a and frame b in the stack
-// Texture-coordinate box around the occupied bricks of frames a and b (GpuScene::occupiedBox).
-uniform vec3 uOccupiedLo[NUM_VOLUMES];
-uniform vec3 uOccupiedHi[NUM_VOLUMES];
+// uVolumes[i] (march_params.glsl): brick scale and offset, brick counts, the frames' z offsets in
+// the occupancy stack, and the texture-coordinate box around the occupied bricks of frames a and
+// b (GpuScene::occupiedBox).
+#include "march_params.glsl"
 
 // The part of volume i's span inside the box around its occupied bricks: the march leaps from
 // outside straight to it, with one brick look-up per ray instead of one per empty brick.
 vec2 occupiedSpan(int i, VolumeRay ray) {
     vec3 inv = 1.0 / ray.dir;
-    vec3 a = (uOccupiedLo[i] - ray.origin) * inv, b = (uOccupiedHi[i] - ray.origin) * inv;
+    vec3 a = (uVolumes[i].occupiedLo - ray.origin) * inv, b = (uVolumes[i].occupiedHi - ray.origin) * inv;
     vec3 lo = min(a, b), hi = max(a, b);
     return vec2(max(ray.span.x, max(lo.x, max(lo.y, lo.z))), min(ray.span.y, min(hi.x, min(hi.y, hi.z))));
 }
@@ -53,14 +50,14 @@ bool occupiedAt(VolumeRay rays[NUM_VOLUMES], float t, out float known, out uint 
             continue;
         }
         if (t > span.y) continue;
-        vec3 c = (rays[i].origin + t * rays[i].dir) * uBrickScale[i] - uBrickOffset[i];
-        ivec3 b = clamp(ivec3(floor(c)), ivec3(0), uBricks[i] - 1);
+        vec3 c = (rays[i].origin + t * rays[i].dir) * uVolumes[i].brickScale - uVolumes[i].brickOffset;
+        ivec3 b = clamp(ivec3(floor(c)), ivec3(0), uVolumes[i].bricks - 1);
         vec3 lo = mix(vec3(b), vec3(-1.0e30), equal(b, ivec3(0)));
-        vec3 hi = mix(vec3(b + 1), vec3(1.0e30), equal(b, uBricks[i] - 1));
-        known = min(known, t + boxExit(c, rays[i].dir * uBrickScale[i], lo, hi));
-        bool occupied = texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].x), 0).r > 0.0;
+        vec3 hi = mix(vec3(b + 1), vec3(1.0e30), equal(b, uVolumes[i].bricks - 1));
+        known = min(known, t + boxExit(c, rays[i].dir * uVolumes[i].brickScale, lo, hi));
+        bool occupied = texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uVolumes[i].occupancyZ.x), 0).r > 0.0;
 #ifdef TEMPORAL_BLEND
-        if (((VOLUME_BLEND_MASK >> uint(i)) & 1u) != 0u) occupied = occupied || texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uOccupancyZ[i].y), 0).r > 0.0;
+        if (((VOLUME_BLEND_MASK >> uint(i)) & 1u) != 0u) occupied = occupied || texelFetch(uOccupancy[i], ivec3(b.x, b.y, b.z + uVolumes[i].occupancyZ.y), 0).r > 0.0;
 #endif
         if (occupied) occupiedVolumes |= 1u << uint(i);
     }

@@ -15,12 +15,10 @@ PC_SAMPLER(PC_UNIT_VOLUME_A) uniform sampler3D uVolumeA[NUM_VOLUMES];
 #define VOLUME_BLEND_MASK 0xffu  /* bit i: volume i blends its two frames */
 #endif
 PC_SAMPLER(PC_UNIT_VOLUME_B) uniform sampler3D uVolumeB[NUM_VOLUMES];
-uniform float uVolumeBlend[NUM_VOLUMES];
 #endif
 PC_SAMPLER(PC_UNIT_TRANSFER) uniform sampler2D uTransfer;
-uniform mat4 uTextureFromWorld[NUM_VOLUMES];
-uniform vec2 uTfFromTexel[NUM_VOLUMES];  // transfer coordinate = texel * x + y
-uniform float uTransferRow[NUM_VOLUMES];  // texture row of the layer's transfer function
+// uVolumes[i]: texture-from-world, transfer coordinate and row, blend weight (march_params.glsl)
+#include "march_params.glsl"
 
 // Per-ray: each volume's texture coordinate at t = 0 and its change per mm, the parameter
 // interval inside its texture box and its own clipping, and the headlight's half vector; with
@@ -41,8 +39,8 @@ struct VolumeRay {
 // Entry and exit of the ray o + t d through volume i's [0,1]^3 texture box, cut by the layer's
 // own clipping (the scene's is applied to the whole ray by the caller).
 vec2 volumeInterval(int i, vec3 o, vec3 d, out VolumeRay ray) {
-    ray.origin = (uTextureFromWorld[i] * vec4(o, 1.0)).xyz;
-    ray.dir = (uTextureFromWorld[i] * vec4(d, 0.0)).xyz;
+    ray.origin = (uVolumes[i].textureFromWorld * vec4(o, 1.0)).xyz;
+    ray.dir = (uVolumes[i].textureFromWorld * vec4(d, 0.0)).xyz;
     vec3 inv = 1.0 / ray.dir;
     vec3 a = (vec3(0.0) - ray.origin) * inv, b = (vec3(1.0) - ray.origin) * inv;
     vec3 lo = min(a, b), hi = max(a, b);
@@ -56,15 +54,15 @@ vec2 volumeInterval(int i, vec3 o, vec3 d, out VolumeRay ray) {
 float volumeTexel(int i, vec3 tc) {
     float texel = texture(uVolumeA[i], tc).r;
 #ifdef TEMPORAL_BLEND
-    if (((VOLUME_BLEND_MASK >> uint(i)) & 1u) != 0u) texel = mix(texel, texture(uVolumeB[i], tc).r, uVolumeBlend[i]);
+    if (((VOLUME_BLEND_MASK >> uint(i)) & 1u) != 0u) texel = mix(texel, texture(uVolumeB[i], tc).r, uVolumes[i].blend);
 #endif
     return texel;
 }
 
 // Colour and step-corrected opacity of a texel of volume i.
 vec4 classifyTexel(int i, float texel) {
-    float u = clamp(texel * uTfFromTexel[i].x + uTfFromTexel[i].y, 0.0, 1.0);
-    vec2 at = vec2((u * float(PC_TF_SIZE - 1) + 0.5) / float(PC_TF_SIZE), uTransferRow[i]);
+    float u = clamp(texel * uVolumes[i].tfFromTexel.x + uVolumes[i].tfFromTexel.y, 0.0, 1.0);
+    vec2 at = vec2((u * float(PC_TF_SIZE - 1) + 0.5) / float(PC_TF_SIZE), uVolumes[i].transferRow);
     // Opacity is already scaled by the layer's opacity and corrected for the step
     // (TransferFunction::marchTable): no pow() per sample.
     return texture(uTransfer, at);
@@ -126,7 +124,6 @@ vec4 sampleVolumes(VolumeRay rays[NUM_VOLUMES], float t, uint candidates, inout 
 
 #if defined(PROJECTION_MAX) || defined(PROJECTION_MIN)
 #define PROJECTION
-uniform float uUnitStepsPerStep[NUM_VOLUMES];  // unitDistanceMm / step: undoes the table's step correction
 
 #ifdef PROJECTION_MAX
 const float NO_SAMPLE = -1.0e30;
@@ -161,7 +158,7 @@ vec4 projectedSample(float extremes[NUM_VOLUMES]) {
     for (int i = 0; i < NUM_VOLUMES; ++i) {
         if (extremes[i] == NO_SAMPLE) continue;
         vec4 c = classifyTexel(i, extremes[i]);
-        c.a = 1.0 - pow(max(1.0 - c.a, 0.0), uUnitStepsPerStep[i]);
+        c.a = 1.0 - pow(max(1.0 - c.a, 0.0), uVolumes[i].unitStepsPerStep);
         transparency *= 1.0 - c.a;
         colour += c.a * c.rgb;
         alphaSum += c.a;

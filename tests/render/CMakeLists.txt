@@ -18,6 +18,7 @@ add_executable(phasecast_render_tests
   GlContextTest.cpp
   PreparedOnceTest.cpp
   SceneLimitsTest.cpp
+  MarchParamsTest.cpp
 )
 target_link_libraries(phasecast_render_tests PRIVATE phasecast_render phasecast_reference phasecast_test_support)
 gtest_discover_tests(phasecast_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
