@@ -3,10 +3,12 @@
 // pixel into the output image at the view's origin. Compute, not fragment: on datacenter GPUs
 // a fragment shader runs on a few graphics-capable units only (the same march measured
 // 17.5 ms as a fragment shader and 0.73 ms as a compute shader on an H200).
-// Variants by prepended defines: NUM_VOLUMES, NUM_PLANES, NUM_CLIP_PLANES, CROP_BOX,
-// TEMPORAL_BLEND, OVERLAP_MAX, JITTER, COUNT_SAMPLES, LAYER_CLIP_PLANES, LAYER_CROP, SHADING_MASK,
-// PROJECTION_MAX / PROJECTION_MIN (MIP / MinIP: planes composite over the projected volumes),
-// PAIRED_STEPS (two lattice samples fetched per iteration; the same picture).
+// Variants by prepended defines (render/MarchVariant.h builds them): NUM_VOLUMES, NUM_PLANES,
+// NUM_CLIP_PLANES, CROP_BOX, TEMPORAL_BLEND, OVERLAP_MAX, JITTER, COUNT_SAMPLES,
+// LAYER_CLIP_PLANES, LAYER_CROP, SHADING_MASK, SKIP_EMPTY, BINDLESS, PROJECTION_MAX /
+// PROJECTION_MIN (MIP / MinIP: planes composite over the projected volumes), PAIRED_STEPS (two
+// lattice samples fetched per iteration; the same picture). main() is the skeleton of every
+// variant; the features put their parts into its segments (raycast/segments.glsl).
 // The CPU reference (render/reference/CpuRayCaster.cpp) implements the same optical model step
 // by step.
 #include "bindings.glsl"
@@ -30,170 +32,30 @@ layout(std430, binding = PC_BUFFER_COUNTERS) buffer Counters {
 #include "raycast/volumes.glsl"
 #include "raycast/planes.glsl"
 #include "raycast/skip.glsl"
+#include "raycast/segments.glsl"
 
-
-
-void compositeUnder(inout vec4 acc, vec4 c) {
-    float w = (1.0 - acc.a) * c.a;
-    acc.rgb += w * c.rgb;
-    acc.a += w;
+#ifdef COUNT_SAMPLES
+void addCounts(March m) {
+    if (m.samples > 0u) atomicAdd(samplesTaken, m.samples);
+    if (m.visible > 0u) atomicAdd(samplesVisible, m.visible);
+    if (m.visits > 0u) atomicAdd(brickVisits, m.visits);
+#if NUM_VOLUMES > 0
+    if (m.volumeWork.y > 0u) atomicAdd(volumeFetches, m.volumeWork.y);
+    if (m.volumeWork.x > 0u) atomicAdd(volumesInside, m.volumeWork.x);
+#endif
 }
+#endif
 
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(pixel, ivec2(uViewport)))) return;
-    vec2 fragCoord = vec2(pixel) + 0.5;
-    vec2 ndc = (fragCoord / uViewport) * 2.0 - 1.0;
+    vec2 ndc = ((vec2(pixel) + 0.5) / uViewport) * 2.0 - 1.0;
     vec3 dir = normalize(uForward + ndc.x * uRightStep + ndc.y * uUpStep);
-    vec3 eye = uEye;
 
-    float t0 = 1.0e30, t1 = -1.0e30;
-#if NUM_VOLUMES > 0
-    VolumeRay rays[NUM_VOLUMES];
-    for (int i = 0; i < NUM_VOLUMES; ++i) {
-        vec2 span = volumeInterval(i, eye, dir, rays[i]);
-#ifdef SKIP_EMPTY
-        rays[i].occupied = occupiedSpan(i, rays[i]);
-#endif
-        if (span.x < span.y) {
-            t0 = min(t0, span.x);
-            t1 = max(t1, span.y);
-        }
-    }
-#endif
-#if NUM_PLANES > 0
-    PlaneHits planeHits;
-    for (int i = 0; i < NUM_PLANES; ++i) {
-        PlaneHit h = intersectPlane(i, eye, dir);
-        bool hit = h.t > 0.0 && survivesPlaneClipping(i, eye + h.t * dir);
-        planeHits.t[i] = hit ? h.t : NO_PLANE_HIT;
-        planeHits.uv[i] = h.uv;
-        if (hit) {
-            t0 = min(t0, h.t);
-            t1 = max(t1, h.t);
-        }
-    }
-    float nextHit = nearestPlaneHit(planeHits);  // depth of the nearest plane not composited yet
-#endif
-    t0 = max(t0, 0.0);
-    clipInterval(eye, dir, t0, t1);
-
-    vec4 acc = vec4(0.0);
-#ifdef PROJECTION
-    float extremes[NUM_VOLUMES];
-    startProjection(extremes);
-#endif
-#ifdef COUNT_SAMPLES
-    uint samples = 0u, visible = 0u, visits = 0u;
-#endif
-#if NUM_VOLUMES > 0
-    uvec2 volumeWork = uvec2(0u);  // volumes inside, volumes fetched (sampleVolumes)
-#endif
-    if (t0 < t1) {
-#ifdef JITTER
-        float offset = jitterOffset(uvec2(pixel), uJitterSeed);
-#else
-        float offset = 0.5;
-#endif
-        int steps = min(int(ceil((t1 - t0) / uStep)), uMaxSteps);
-#if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
-        float occupiedUntil = -1.0;  // samples before this parameter lie in occupied bricks
-        uint occupiedVolumes = ALL_VOLUMES;  // the volumes occupied there
-#elif NUM_VOLUMES > 0
-        const uint occupiedVolumes = ALL_VOLUMES;
-#endif
-        for (int k = 0; k < steps; ++k) {
-            float t = t0 + (float(k) + offset) * uStep;
-            if (t > t1) break;
-#if defined(SKIP_EMPTY) && NUM_VOLUMES > 0
-            if (t >= occupiedUntil) {
-#ifdef COUNT_SAMPLES
-                ++visits;
-#endif
-                float known;
-                if (!occupiedAt(rays, t, known, occupiedVolumes)) {
-                    if (known > t1) break;
-                    // Leap to the last lattice sample before `known`; the loop's ++k then
-                    // takes the first one past it.
-                    k = max(k, int(ceil((known - t0) / uStep - offset)) - 1);
-                    continue;
-                }
-                occupiedUntil = known;
-            }
-#endif
-#if NUM_PLANES > 0
-            while (nextHit <= t) {
-                compositeUnder(acc, takePlaneHit(planeHits, nextHit));
-                nextHit = nearestPlaneHit(planeHits);
-            }
-#endif
-#if NUM_VOLUMES > 0
-#ifdef PROJECTION
-            projectVolumes(rays, t, extremes);
-#else
-            vec4 sampled = sampleVolumes(rays, t, occupiedVolumes, volumeWork);
-#ifdef PAIRED_STEPS
-            // The next lattice sample too, fetched before this one is composited: the march is
-            // bound by each ray's chain of dependent fetches (texel, then its transfer-function
-            // entry), and two independent chains a step halve its length. Taken only where the
-            // next step lies in the same occupied run (the same candidate volumes); otherwise it
-            // is fetched and dropped. The composite order, and so the picture, is unchanged.
-            float tNext = t0 + (float(k + 1) + offset) * uStep;
-            bool paired = k + 1 < steps && tNext <= t1;
-#ifdef SKIP_EMPTY
-            paired = paired && tNext < occupiedUntil;
-#endif
-            uvec2 nextWork = uvec2(0u);
-            vec4 sampledNext = sampleVolumes(rays, tNext, occupiedVolumes, nextWork);
-#endif
-            compositeUnder(acc, sampled);
-#ifdef COUNT_SAMPLES
-            if (sampled.a > 0.0) ++visible;
-#endif
-#endif
-#ifdef COUNT_SAMPLES
-            ++samples;
-#endif
-#endif
-            if (acc.a >= uTermination) break;
-#if defined(PAIRED_STEPS) && NUM_VOLUMES > 0 && !defined(PROJECTION)
-            if (paired) {
-                ++k;
-#if NUM_PLANES > 0
-                while (nextHit <= tNext) {
-                    compositeUnder(acc, takePlaneHit(planeHits, nextHit));
-                    nextHit = nearestPlaneHit(planeHits);
-                }
-#endif
-                compositeUnder(acc, sampledNext);
-                volumeWork += nextWork;
-#ifdef COUNT_SAMPLES
-                if (sampledNext.a > 0.0) ++visible;
-                ++samples;
-#endif
-                if (acc.a >= uTermination) break;
-            }
-#endif
-        }
-    }
-#if NUM_PLANES > 0
-    // Planes behind the last sample, or with no volume along the ray at all.
-    while (acc.a < uTermination && nextHit < NO_PLANE_HIT) {
-        compositeUnder(acc, takePlaneHit(planeHits, nextHit));
-        nextHit = nearestPlaneHit(planeHits);
-    }
-#endif
-#ifdef PROJECTION
-    compositeUnder(acc, projectedSample(extremes));
-#endif
-#ifdef COUNT_SAMPLES
-    if (samples > 0u) atomicAdd(samplesTaken, samples);
-    if (visible > 0u) atomicAdd(samplesVisible, visible);
-    if (visits > 0u) atomicAdd(brickVisits, visits);
-#if NUM_VOLUMES > 0
-    if (volumeWork.y > 0u) atomicAdd(volumeFetches, volumeWork.y);
-    if (volumeWork.x > 0u) atomicAdd(volumesInside, volumeWork.x);
-#endif
-#endif
-    imageStore(uOutput, uViewportOrigin + pixel, vec4(acc.rgb + (1.0 - acc.a) * uBackground, 1.0));
+    March m;
+    vec2 span = enterLayers(m, uEye, dir);     // where the ray meets volumes and planes
+    if (span.x < span.y) marchSpan(m, pixel, span);  // samples and planes front to back
+    vec4 colour = leaveLayers(m);              // planes behind, projections, background
+    PC_COUNT(addCounts(m))
+    imageStore(uOutput, uViewportOrigin + pixel, colour);
 }

@@ -5,6 +5,9 @@
 #pragma once
 #include "bindings.glsl"
 
+// Depth of a plane hit that the ray misses or has composited (PlaneHits).
+const float NO_PLANE_HIT = 1.0e30;
+
 #if NUM_PLANES > 0
 PC_SAMPLER(PC_UNIT_PLANE_A) uniform sampler2D uPlaneA[NUM_PLANES];
 #ifdef TEMPORAL_BLEND
@@ -60,7 +63,6 @@ vec4 shadePlane(int i, vec2 uv) {
 // every index is a loop counter over the constant NUM_PLANES, and the march takes the hits in
 // depth order by a running minimum. t is NO_PLANE_HIT where the ray misses the plane or the
 // hit has been composited.
-const float NO_PLANE_HIT = 1.0e30;
 struct PlaneHits { float t[NUM_PLANES]; vec2 uv[NUM_PLANES]; };
 
 float nearestPlaneHit(PlaneHits hits) {
