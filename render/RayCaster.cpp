@@ -60,6 +60,9 @@ unsigned shadingMask(const Scene& scene, const SceneFrame& frame) {
 }
 }  // namespace
 
+// The shader's Counters block (std430: five uints), in its order.
+using MarchCounters = std::uint32_t[5];
+
 RayCaster::RayCaster() = default;
 
 MarchVariant RayCaster::marchVariant(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
@@ -136,8 +139,9 @@ const gl::Program& RayCaster::program(const MarchVariant& variant) {
     auto it = programs_.find(key);
     if (it != programs_.end()) return it->second;
     gl::Program p = gl::Program::buildCompute("raycast.comp", variant.defines());
-    // First use: the block the C++ side uploads must be the one the shader reads.
+    // First use: the blocks the C++ side binds must be the ones the shader reads.
     p.requireBlock("MarchParams", PC_UNIFORM_MARCH, sizeof(MarchParams));
+    if (variant.countSamples) p.requireBlock("Counters", PC_BUFFER_COUNTERS, sizeof(MarchCounters), GL_SHADER_STORAGE_BLOCK);
     return programs_.emplace(key, std::move(p)).first->second;
 }
 
@@ -315,7 +319,7 @@ std::uint64_t RayCaster::countSamples(const Scene& scene, const SceneFrame& fram
 
 RayCaster::MarchCounts RayCaster::countMarch(const Scene& scene, const SceneFrame& frame, const GpuScene& gpu,
                                              ivec2 size) {
-    std::uint32_t counts[5] = {0, 0, 0, 0, 0};  // the shader's Counters block (std430: five uints)
+    MarchCounters counts{};
     if (!counters_) counters_ = gl::Buffer::create(sizeof counts);
     counters_.write(counts, sizeof counts);
     counters_.bindStorage(PC_BUFFER_COUNTERS);

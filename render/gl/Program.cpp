@@ -109,18 +109,20 @@ GLint Program::location(const std::string& name) const {
     return -1;
 }
 
-void Program::requireBlock(const std::string& block, GLuint binding, std::size_t bytes) const {
-    const GLuint index = glGetProgramResourceIndex(id(), GL_UNIFORM_BLOCK, block.c_str());
-    if (index == GL_INVALID_INDEX) throw ShaderError(name_ + " has no uniform block \"" + block + "\"");
+void Program::requireBlock(const std::string& block, GLuint binding, std::size_t bytes, GLenum interface) const {
+    const std::string what = (interface == GL_SHADER_STORAGE_BLOCK ? "storage block \"" : "uniform block \"") + block + "\"";
+    const GLuint index = glGetProgramResourceIndex(id(), interface, block.c_str());
+    if (index == GL_INVALID_INDEX) throw ShaderError(name_ + " has no " + what);
     const GLenum props[2] = {GL_BUFFER_BINDING, GL_BUFFER_DATA_SIZE};
     GLint values[2] = {-1, -1};
-    glGetProgramResourceiv(id(), GL_UNIFORM_BLOCK, index, 2, props, 2, nullptr, values);
+    glGetProgramResourceiv(id(), interface, index, 2, props, 2, nullptr, values);
     if (values[0] != GLint(binding))
-        throw ShaderError(name_ + ": uniform block \"" + block + "\" is bound to " + std::to_string(values[0]) +
-                          ", expected " + std::to_string(binding));
-    if (values[1] != GLint(bytes))
-        throw ShaderError(name_ + ": uniform block \"" + block + "\" holds " + std::to_string(values[1]) +
-                          " bytes, the C++ struct " + std::to_string(bytes));
+        throw ShaderError(name_ + ": " + what + " is bound to " + std::to_string(values[0]) + ", expected " +
+                          std::to_string(binding));
+    // Drivers may round a block's size up to 16 bytes (Mesa does for std430 storage).
+    if (values[1] < GLint(bytes) || values[1] > GLint((bytes + 15) / 16 * 16))
+        throw ShaderError(name_ + ": " + what + " holds " + std::to_string(values[1]) + " bytes, the C++ side " +
+                          std::to_string(bytes));
 }
 
 void Program::set(const std::string& n, int v) const { glProgramUniform1i(id(), location(n), v); }

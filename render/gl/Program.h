@@ -31,9 +31,11 @@ public:
     // the variant's defines leave out): setting it is then a no-op. ShaderError when the source
     // declares no uniform of that name (a misspelling).
     GLint location(const std::string& name) const;
-    // Checks that the program has the uniform block `block`, bound to `binding`, of `bytes`
-    // (the C++ struct uploaded into it): ShaderError naming the block and the program otherwise.
-    void requireBlock(const std::string& block, GLuint binding, std::size_t bytes) const;
+    // Checks that the program has the uniform block (or, with GL_SHADER_STORAGE_BLOCK, the
+    // storage block) `block`, bound to `binding`, of `bytes` (the C++ data bound to it):
+    // ShaderError naming the block and the program otherwise.
+    void requireBlock(const std::string& block, GLuint binding, std::size_t bytes,
+                      GLenum interface = GL_UNIFORM_BLOCK) const;
     const std::string& name() const { return name_; }
 
     void set(const std::string& name, int v) const;

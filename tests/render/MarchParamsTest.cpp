@@ -15,6 +15,7 @@
 #include "render/gl/Program.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -116,6 +117,17 @@ TEST_F(MarchParamsTest, AMisspeltNameIsReportedWithTheProgram) {
     }
     EXPECT_THROW(p.requireBlock("MarchParams", PC_UNIFORM_MARCH + 1, sizeof(MarchParams)), render::ShaderError);
     EXPECT_THROW(p.requireBlock("MarchParams", PC_UNIFORM_MARCH, sizeof(MarchParams) - 16), render::ShaderError);
+
+    render::MarchVariant counting;
+    counting.volumes = 1;
+    counting.countSamples = true;
+    const render::gl::Program c = render::gl::Program::buildCompute("raycast.comp", counting.defines());
+    EXPECT_NO_THROW(c.requireBlock("Counters", PC_BUFFER_COUNTERS, 5 * sizeof(std::uint32_t), GL_SHADER_STORAGE_BLOCK));
+    EXPECT_THROW(c.requireBlock("Counter", PC_BUFFER_COUNTERS, 5 * sizeof(std::uint32_t), GL_SHADER_STORAGE_BLOCK),
+                 render::ShaderError);
+    EXPECT_THROW(p.requireBlock("Counters", PC_BUFFER_COUNTERS, 5 * sizeof(std::uint32_t), GL_SHADER_STORAGE_BLOCK),
+                 render::ShaderError)
+        << "a variant that counts nothing has no counters";
 }
 
 TEST_F(MarchParamsTest, UploadedOncePerChangeNotPerRedraw) {
