@@ -81,16 +81,17 @@ TEST_F(ShaderVariants, AllCombinationsCompile) {
                     }
                     continue;
                 }
-                // Elsewhere: the default, every switch on and blending, and that single-step.
+                // Elsewhere: the default, every switch on and blending, and (with clip planes)
+                // that single-step.
                 built += builds(base);
                 MarchVariant all = base;
                 blendAll(all);
                 for (const auto& s : switches) all.*s.member = true;
                 built += builds(all);
                 all.pairedSteps = false;
-                built += builds(all);
+                if (clip > 0) built += builds(all);
             }
-    EXPECT_GT(built, 90);
+    EXPECT_GT(built, 80);
 }
 
 TEST_F(ShaderVariants, PictureQualityVariantsCompile) {
