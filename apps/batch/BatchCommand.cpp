@@ -3,6 +3,7 @@
 // into DIR/<id>/ with its done.json (DoneRecord.h); records the shard's outcomes and, for the
 // whole cohort or with --summarize, merges every shard's into DIR/summary.json (Summary.h).
 #include "commands/Commands.h"
+#include "commands/CommandLine.h"
 
 #include "batch/BatchOutput.h"
 #include "batch/BatchProgress.h"
@@ -22,6 +23,10 @@
 #include <signal.h>
 #include <sys/prctl.h>
 #include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
 
 namespace phasecast::app {
 
@@ -103,6 +108,22 @@ int runBatch(const BatchArgs& args) {
     if (shard.count == 1) return summarize(cohort, args);
     printTable(stderr, outcomes, false);
     return exitCodeFor(outcomes);
+}
+
+Command addBatchCommand(CLI::App& cli) {
+    auto args = std::make_shared<BatchArgs>();
+    BatchArgs& a = *args;
+    auto* cmd = cli.add_subcommand("batch", "render a cohort manifest (JSON or CSV), sharded, resumable (docs/BATCH.md)");
+    cmd->add_option("cohort", a.cohort, "cohort manifest (.json or .csv)")->required();
+    cmd->add_option("--out", a.outDir, "output folder: DIR/<item id>/...")->required();
+    cmd->add_option("--shard", a.shard, "render items I, I+N, ... (default: SLURM array task, Kubernetes completion index, or all)");
+    cmd->add_option("--jobs", a.jobs, "items rendered at once on this machine")->check(CLI::Range(1, 64))->capture_default_str();
+    cmd->add_flag("--resume", a.resume, "skip items whose done.json matches and whose outputs verify");
+    cmd->add_flag("--summarize", a.summarize, "merge the shards' records into DIR/summary.json; render nothing");
+    cmd->add_flag("--quiet", a.quiet, "no progress output");
+    cmd->add_flag("--overwrite", a.overwrite, "write into item folders batch did not make (replaces only files it wrote)");
+    cmd->add_option("--item", a.item, "render only this item, in this process (what each worker runs)");
+    return {cmd, [args] { return runBatch(*args); }};
 }
 
 }  // namespace phasecast::app

@@ -2,6 +2,7 @@
 // frame times of static, beating and reupload playback on the same data and view, the samples
 // they take and the card's fetch ceiling (see apps/bench/Benchmark.h).
 #include "Commands.h"
+#include "commands/CommandLine.h"
 
 #include "ConsoleProgress.h"
 #include "GpuFit.h"
@@ -18,6 +19,10 @@
 #include <cstdio>
 #include <fstream>
 #include <optional>
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
 
 namespace phasecast::app {
 
@@ -60,6 +65,29 @@ int runBench(const BenchArgs& args) {
     if (!args.json.empty())
         io::writeOutputFile(args.json, overwrite, report.toJson().dump(2) + "\n");
     return 0;
+}
+
+Command addBenchCommand(CLI::App& cli, SharedOptions& shared) {
+    auto args = std::make_shared<BenchArgs>();
+    BenchArgs& a = *args;
+    auto* cmd = cli.add_subcommand("bench", "time static, beating and reupload playback");
+    cmd->add_option("input", a.input, "volume file or scene; the 256^3 x 20 phantom when omitted");
+    cmd->add_option("--size", a.size, "picture size WxH")->capture_default_str();
+    cmd->add_option("--frames", a.frames, "measured frames per mode")->check(CLI::Range(10, 100000))->capture_default_str();
+    cmd->add_option("--volume", a.volume, "phantom voxels per axis")->check(CLI::Range(16, 1024))->capture_default_str();
+    cmd->add_option("--phases", a.phases, "phantom phases")->check(CLI::Range(1, 256))->capture_default_str();
+    cmd->add_option("--step", a.step, "ray step, fraction of the finest voxel spacing")->check(CLI::Range(0.05, 4.0))->capture_default_str();
+    cmd->add_option("--json", a.json, "write the figures as JSON");
+    cmd->add_option("--layout", a.layout, "instead: the layout's cost (1, 1x2, 2x2, 1+3, plane) against the 3D view alone, and a slice view's");
+    cmd->add_flag("--overwrite", a.overwrite, "replace an existing --json file");
+    addMemoryBudgetOption(*cmd, shared);
+    cmd->add_flag("--fused", a.fused, "phantom only: add two ultrasound planes and a 3D ultrasound sequence");
+    cmd->add_flag("--ceiling", a.ceiling, "first measure the trilinear R16 fetch rate of the card");
+    cmd->add_option("--modes", a.modes, "modes to time, comma-separated")
+        ->delimiter(',')
+        ->check(CLI::IsMember(bench::benchModes()));
+    cmd->add_flag("--shading", a.shading, "also time static and beating with gradient shading on (shaded vs unshaded)");
+    return {cmd, [args] { return runBench(*args); }};
 }
 
 }  // namespace phasecast::app

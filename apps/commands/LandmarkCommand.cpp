@@ -2,6 +2,7 @@
 // transform that best aligns ultrasound landmarks onto their MR partners, its FRE and, with
 // held-out pairs, its TRE in mm; written as an ITK transform file that 3D Slicer reads.
 #include "Commands.h"
+#include "commands/CommandLine.h"
 
 #include "fusion/Landmarks.h"
 #include "io/InputError.h"
@@ -13,6 +14,10 @@
 #include "io/output/InputRegistry.h"
 
 #include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
 
 namespace phasecast::app {
 
@@ -102,6 +107,20 @@ int runLandmarks(const LandmarkArgs& args) {
     if (!args.exportMarkups.empty()) exportMarkups(pairs, args);
     if (!args.exportTag.empty()) exportTag(pairs, args);
     return 0;
+}
+
+Command addLandmarksCommand(CLI::App& cli) {
+    auto args = std::make_shared<LandmarkArgs>();
+    LandmarkArgs& a = *args;
+    auto* cmd = cli.add_subcommand("landmarks", "rigid/similarity registration from MR-US landmark pairs");
+    cmd->add_option("pairs", a.pairs, "text file: mrX mrY mrZ usX usY usZ [fit|test] per line, an MNI .tag file (Volumes = 2: MR then US, RAS), or the MR's Slicer .mrk.json")->required();
+    cmd->add_option("--out", a.out, "write the transform as an ITK .tfm file (for 3D Slicer)");
+    cmd->add_flag("--similarity", a.similarity, "also fit one isotropic scale");
+    cmd->add_option("--moving-markups", a.movingMarkups, "with a Slicer .mrk.json for the MR: the ultrasound's .mrk.json (pairs by label)");
+    cmd->add_option("--export-markups", a.exportMarkups, "write the fitted pairs as STEM-mr.mrk.json and STEM-us.mrk.json (Slicer, LPS)");
+    cmd->add_option("--export-tag", a.exportTag, "write the pairs as an MNI .tag file (IBIS, MINC, CustusX; RAS)");
+    cmd->add_flag("--overwrite", a.overwrite, "replace an existing --out file");
+    return {cmd, [args] { return runLandmarks(*args); }};
 }
 
 }  // namespace phasecast::app

@@ -1,14 +1,10 @@
 // The live subcommands: `phasecast replay` (a sender, as PLUS Server: a PLUS sequence over
 // OpenIGTLink) and `phasecast receive` (a headless receiver that shows the stream's status and
-// records it as a PLUS sequence). Registered on the command line by addLiveCommands; main()
-// runs the one that was parsed through runLiveCommand.
+// records it as a PLUS sequence). Their setups, addReplayCommand and addReceiveCommand, are
+// declared in CommandLine.h.
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <filesystem>
-#include <memory>
-#include <optional>
 #include <string>
 
 namespace phasecast::app {
@@ -44,15 +40,5 @@ struct ReceiveArgs {
 
 int runReplay(const ReplayArgs& args);
 int runReceive(const ReceiveArgs& args);
-
-struct LiveCommands {
-    CLI::App* replay = nullptr;
-    CLI::App* receive = nullptr;
-    ReplayArgs replayArgs;
-    ReceiveArgs receiveArgs;
-};
-std::unique_ptr<LiveCommands> addLiveCommands(CLI::App& cli);
-// The exit code of the live command that was parsed; nullopt when none was.
-std::optional<int> runLiveCommand(const LiveCommands& commands);
 
 }  // namespace phasecast::app

@@ -2,6 +2,7 @@
 // 4D NIfTI (DIR/mr.nii.gz) with simulated ultrasound of it (two plane sequences, a 3D sequence
 // with its per-phase registration), their ground-truth poses and DIR/scene.json tying them.
 #include "Commands.h"
+#include "commands/CommandLine.h"
 
 #include "ConsoleProgress.h"
 
@@ -13,6 +14,10 @@
 #include "Options.h"
 
 #include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
 
 namespace phasecast::app {
 
@@ -39,6 +44,19 @@ int runPhantom(const PhantomArgs& args) {
                 files.apical.string().c_str(), files.shortAxis.string().c_str(), files.volume.string().c_str(),
                 files.poses.string().c_str());
     return 0;
+}
+
+Command addPhantomCommand(CLI::App& cli, SharedOptions& shared) {
+    auto args = std::make_shared<PhantomArgs>();
+    PhantomArgs& a = *args;
+    auto* cmd = cli.add_subcommand("phantom", "write the built-in beating-heart phantom");
+    cmd->add_option("--out", a.outDir, "output folder")->required();
+    cmd->add_option("--size", a.size, "voxels per axis")->check(CLI::Range(8, 512))->capture_default_str();
+    cmd->add_option("--phases", a.phases, "phases over one cycle")->check(CLI::Range(1, 256))->capture_default_str();
+    cmd->add_flag("--overwrite", a.overwrite, "replace existing files");
+    addNiftiVersionOption(*cmd, a.niftiVersion);
+    addMemoryBudgetOption(*cmd, shared);
+    return {cmd, [args] { return runPhantom(*args); }};
 }
 
 }  // namespace phasecast::app

@@ -16,6 +16,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <memory>
+#include <optional>
 #include <cstdio>
 
 namespace phasecast::app {

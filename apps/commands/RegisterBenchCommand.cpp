@@ -4,6 +4,7 @@
 // 1 mm and 1 degree, error percentiles and CPU time per registration. docs/PERFORMANCE.md holds
 // its output.
 #include "Commands.h"
+#include "commands/CommandLine.h"
 #include "Options.h"
 
 #include "fusion/registration/SimulatedTrials.h"
@@ -17,6 +18,10 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
 
 namespace phasecast::app {
 
@@ -100,6 +105,34 @@ int runRegisterBench(const RegisterBenchArgs& args) {
         io::writeOutputFile(args.json, io::Overwrite::Yes, text);
     }
     return 0;
+}
+
+Command addRegisterBenchCommand(CLI::App& cli) {
+    auto args = std::make_shared<RegisterBenchArgs>();
+    RegisterBenchArgs& a = *args;
+    auto* cmd = cli.add_subcommand("register-bench", "registration accuracy on ultrasound simulated from the ACDC MR");
+    cmd->add_option("acdc", a.acdcDir, "folder of patientNNN/patientNNN_4d.nii.gz");
+    cmd->add_option("--resect", a.resect, "folder of Case24-T1.nii.gz and Case24-US.nii.gz: the real MR-US pair instead");
+    cmd->add_option("--starts", a.starts, "with --resect: seeded 3D starts")->check(CLI::Range(0, 10000))->capture_default_str();
+    cmd->add_option("--planes", a.planes, "with --resect: resliced 2D planes")->check(CLI::Range(0, 10000))->capture_default_str();
+    cmd->add_option("--coarse-starts", a.coarseStarts, "with --resect: multi-start offset in mm and degrees (0: none)")->check(CLI::Range(0.0, 30.0));
+    cmd->add_option("--trials", a.trials, "seeded starts per patient")->check(CLI::Range(1, 10000))->capture_default_str();
+    cmd->add_option("--patients", a.patients, "first N patients (0 = all)")->check(CLI::Range(0, 1000));
+    cmd->add_option("--seed", a.seed, "first seed")->capture_default_str();
+    cmd->add_option("--max-mm", a.maxMm, "largest start translation")->check(CLI::Range(0.0, 100.0))->capture_default_str();
+    cmd->add_option("--max-degrees", a.maxDegrees, "largest start rotation")->check(CLI::Range(0.0, 90.0))->capture_default_str();
+    cmd->add_option("--min-mm", a.minMm, "smallest start translation")->check(CLI::Range(0.0, 100.0));
+    cmd->add_option("--min-degrees", a.minDegrees, "smallest start rotation")->check(CLI::Range(0.0, 90.0));
+    cmd->add_option("--metric", a.metric, "similarity metric")->check(CLI::IsMember({"lc2", "nmi", "mind"}))->capture_default_str();
+    cmd->add_option("--json", a.json, "write the table as JSON");
+    cmd->add_flag("--verbose", a.verbose, "one line per trial");
+    cmd->add_flag("!--no-speckle", a.speckle, "simulate without speckle");
+    cmd->add_option("--levels", a.levels, "coarsening factors of the ultrasound grid, coarse to fine")
+        ->capture_default_str()
+        ->each([&a](const std::string&) { a.levelsGiven = true; });
+    cmd->add_option("--patch-mm", a.patchMm, "LC² patch width")->check(CLI::Range(2.0, 100.0))->capture_default_str();
+    cmd->add_option("--bins", a.bins, "NMI bins per image")->check(CLI::Range(2, 1024))->capture_default_str();
+    return {cmd, [args] { return runRegisterBench(*args); }};
 }
 
 }  // namespace phasecast::app

@@ -8,6 +8,7 @@
 // FRE/TRE). A poor key is refused: without --accept-poor nothing is written and the exit code
 // is 6 (PoorRegistrationExit).
 #include "Commands.h"
+#include "commands/CommandLine.h"
 
 #include "ConsoleProgress.h"
 #include "Options.h"
@@ -24,6 +25,10 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
 
 namespace phasecast::app {
 
@@ -241,6 +246,28 @@ int runRegister(const RegisterArgs& args) {
                 outputs.transforms.size(), outputs.phaseList.empty() ? "" : ", ", outputs.phaseList.string().c_str(),
                 outputs.scene.string().c_str());
     return 0;
+}
+
+Command addRegisterCommand(CLI::App& cli) {
+    auto args = std::make_shared<RegisterArgs>();
+    RegisterArgs& a = *args;
+    auto* cmd = cli.add_subcommand("register", "intensity-based rigid registration of an ultrasound layer to the MR, per phase");
+    cmd->add_option("scene", a.scene, "scene file (.json)")->required();
+    cmd->add_option("--moving", a.moving, "name of the plane or volume layer to register")->required();
+    cmd->add_option("--phases", a.phases, "keys of the moving layer: all, 3, 0-9, 0,5,10-12")->capture_default_str();
+    cmd->add_option("--init", a.init, "ITK transform file (MR as fixed image) to start from; default: the scene's pose");
+    cmd->add_flag("--from-landmarks", a.fromLandmarks, "start from the rigid fit of the scene's landmark pairs of --moving")->excludes("--init");
+    cmd->add_option("--metric", a.metric, "similarity metric: lc2 (MR-US), mind (MIND-SSC), nmi (same contrast)")
+        ->check(CLI::IsMember({"lc2", "mind", "nmi"}))
+        ->capture_default_str();
+    cmd->add_flag("--accept-poor", a.acceptPoor, "apply and write keys whose verdict is poor (else: nothing written, exit 6)");
+    cmd->add_flag("--similarity", a.similarity, "also fit one isotropic scale");
+    cmd->add_option("--out", a.out, "ITK transform file T.tfm (several phases: T_K.tfm each and T.phases.json)")->required();
+    cmd->add_option("--scene-out", a.sceneOut, "the updated scene (default: beside --out, STEM.scene.json)");
+    cmd->add_flag("--json", a.json, "print the per-phase results as JSON");
+    cmd->add_flag("--overwrite", a.overwrite, "replace existing output files");
+    cmd->add_flag("--quiet", a.quiet, "no progress output");
+    return {cmd, [args] { return runRegister(*args); }};
 }
 
 }  // namespace phasecast::app

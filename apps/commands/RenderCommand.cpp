@@ -6,6 +6,7 @@
 // itself is renderScene() (RenderJob.h), which `phasecast batch` runs for every item.
 // Annotations are burnt in unless --no-annotations.
 #include "Commands.h"
+#include "commands/CommandLine.h"
 
 #include "ConsoleProgress.h"
 #include "Options.h"
@@ -21,6 +22,8 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+
+#include <CLI/CLI.hpp>
 
 namespace phasecast::app {
 
@@ -113,6 +116,35 @@ int runRender(const RenderArgs& args) {
                     r.moviePngSequence ? " (PNG frames: no movie codec opened)" : "");
     }
     return 0;
+}
+
+Command addRenderCommand(CLI::App& cli, SharedOptions& shared) {
+    auto args = std::make_shared<RenderArgs>();
+    RenderArgs& a = *args;
+    auto* cmd = cli.add_subcommand("render", "render phases to PNG files (headless)");
+    cmd->add_option("input", a.input, "volume file or scene (.json); the demo when omitted");
+    cmd->add_option("--out", a.outDir, "output folder (needed unless --movie)");
+    cmd->add_option("--size", a.size, "picture size WxH")->capture_default_str();
+    cmd->add_option("--phases", a.phases, "frames of the reference modality: all, ed,es, 3, 0-9, 0,5,10-12")->capture_default_str();
+    cmd->add_option("--view", a.view, "standard view: anterior, posterior, left, right, superior, inferior")
+        ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}));
+    cmd->add_option("--layout", a.layout, "views composed into one picture: 1, 1x2, 2x2, 1+3, plane");
+    auto* views = cmd->add_option("--views", a.views, "one picture per view: 3d,plane:N,axial,coronal,sagittal,oblique,acquired (files DIR/<view>/phase_NNN.png; plane:N as plane-N)");
+    cmd->add_flag("--overwrite", a.overwrite, "replace existing pictures");
+    cmd->add_option("--movie", a.movie, "write a movie (.mp4 or .avi) of whole heart cycles instead of PNGs");
+    cmd->add_option("--cycles", a.cycles, "heart cycles in the movie")->check(CLI::Range(0.01, 1000.0))->capture_default_str();
+    cmd->add_option("--fps", a.fps, "movie frame rate, frames timed by the heart rate (default: one frame per acquired phase, at the heart rate)")
+        ->check(CLI::Range(1.0, 240.0));
+    cmd->add_flag("--quiet", a.quiet, "no progress output");
+    cmd->add_option("--gpu-budget", a.gpuBudgetMiB, "GPU memory for frames in MiB; sequences over it stream (default: what the driver reports free)")
+        ->check(CLI::Range(1.0, 1e7));
+    cmd->add_flag("!--no-annotations", a.annotations, "no orientation marker, phase/time, ED/ES tag or legend in the pictures");
+    addMemoryBudgetOption(*cmd, shared);
+    return {cmd, [args, views] {
+                // CLI11 takes an empty list ("--views ''") as given; a render needs at least one view.
+                if (views->count() > 0 && args->views.empty()) throw UsageError("render: --views: no view given");
+                return runRender(*args);
+            }};
 }
 
 }  // namespace phasecast::app

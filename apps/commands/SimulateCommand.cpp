@@ -1,6 +1,7 @@
 // phasecast simulate-us MR --out DIR [--poses FILE] [--no-speckle] [--nifti-version 1|2]: ultrasound planes cut from
 // a real MR sequence at known poses (ground truth for alignment), with a scene tying them.
 #include "Commands.h"
+#include "commands/CommandLine.h"
 
 #include "ConsoleProgress.h"
 
@@ -11,6 +12,10 @@
 #include "io/output/InputRegistry.h"
 
 #include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
 
 namespace phasecast::app {
 
@@ -33,6 +38,20 @@ int runSimulateUs(const SimulateArgs& args) {
     std::printf("wrote %zu simulated plane sequence(s), their poses (%s) and %s\n", files.planes.size(),
                 files.poses.string().c_str(), files.scene.string().c_str());
     return 0;
+}
+
+Command addSimulateUsCommand(CLI::App& cli, SharedOptions& shared) {
+    auto args = std::make_shared<SimulateArgs>();
+    SimulateArgs& a = *args;
+    auto* cmd = cli.add_subcommand("simulate-us", "cut simulated ultrasound planes from an MR sequence at known poses");
+    cmd->add_option("mr", a.mr, "MR volume sequence")->required();
+    cmd->add_option("--out", a.outDir, "output folder")->required();
+    cmd->add_option("--poses", a.poses, "plane poses (JSON, docs/SCENE_FORMAT.md); default: three central planes");
+    cmd->add_flag("!--no-speckle", a.speckle, "no speckle (for exact comparisons)");
+    cmd->add_flag("--overwrite", a.overwrite, "replace existing files");
+    addNiftiVersionOption(*cmd, a.niftiVersion);
+    addMemoryBudgetOption(*cmd, shared);
+    return {cmd, [args] { return runSimulateUs(*args); }};
 }
 
 }  // namespace phasecast::app

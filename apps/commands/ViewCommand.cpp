@@ -1,6 +1,7 @@
 // phasecast view FILE|SCENE [--capture FILE --after-frames N] [--script "..."], and `phasecast`
 // alone: the viewer on the demo, or, with no display, the demo rendered headless to PNG files.
 #include "Commands.h"
+#include "commands/CommandLine.h"
 
 #include "Options.h"
 #include "SceneLoading.h"
@@ -12,6 +13,10 @@
 #include <cstdio>
 #include <optional>
 #include <ctime>
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
 
 namespace phasecast::app {
 
@@ -55,6 +60,24 @@ int runDefault() {
     r.outDir = std::filesystem::absolute(std::string("phasecast-demo-") + stamp);
     std::printf("no display: rendering the built-in demo headless, one PNG per phase\n");
     return runRender(r);
+}
+
+Command addViewCommand(CLI::App& cli, SharedOptions& shared) {
+    auto args = std::make_shared<ViewArgs>();
+    ViewArgs& a = *args;
+    auto* cmd = cli.add_subcommand("view", "open the viewer");
+    cmd->add_option("input", a.input, "volume file or scene (.json); the demo when omitted");
+    cmd->add_option("--capture", a.capture, "write the view to this PNG after --after-frames frames and quit");
+    cmd->add_flag("--overwrite", a.overwrite, "replace an existing --capture file");
+    addMemoryBudgetOption(*cmd, shared);
+    cmd->add_option("--after-frames", a.afterFrames, "frames to render before the capture")->check(CLI::Range(1, 100000));
+    cmd->add_option("--size", a.size, "window size WxH")->capture_default_str();
+    cmd->add_option("--gpu-budget", a.gpuBudgetMiB, "GPU memory for frames in MiB; sequences over it stream")
+        ->check(CLI::Range(1.0, 1e7));
+    cmd->add_flag("!--no-annotations", a.annotations, "start with annotations off (key A toggles them)");
+    cmd->add_option("--layout", a.layout, "views: 1, 1x2, 2x2, 1+3, plane (the scene's when omitted)");
+    cmd->add_option("--script", a.script, "actions to run, e.g. \"pause; phase 0.25; opacity 1 0.5; save s.json\" (docs/USER_GUIDE.md)");
+    return {cmd, [args] { return runView(*args); }};
 }
 
 }  // namespace phasecast::app
