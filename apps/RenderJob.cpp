@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <memory>
 
 namespace phasecast::app {
 
@@ -112,19 +113,25 @@ std::filesystem::path phasePictureName(std::size_t frame) {
     return name;
 }
 
-RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& request, const std::filesystem::path& outDir,
-                         ConsoleProgress& progress, ProgressiveLoad* arriving) {
-    namespace fs = std::filesystem;
-    checkDrawable(request);
+namespace {
+namespace fs = std::filesystem;
+
+// The scene as the request draws it: its jitter, and a layout named by the request with its
+// own views.
+fusion::Scene requestedScene(const fusion::Scene& sceneIn, const RenderRequest& request) {
     fusion::Scene scene = sceneIn;
     if (request.jitter) scene.render.jitter = *request.jitter;
     if (request.jitterSeed) scene.render.jitterSeed = *request.jitterSeed;
     if (!request.layout.empty()) {
-        // A layout named by the request shows its own views.
         scene.workspace.layout = *fusion::parseLayout(request.layout);
         scene.workspace.views.clear();
     }
-    // --views: one picture per view per phase, each the scene with that view alone.
+    return scene;
+}
+
+// --views: one picture per view per phase, each the scene with that view alone (none without
+// --views); every plane view, of these or of the scene's layout, must show a visible plane.
+std::vector<fusion::Scene> singleViewScenes(const fusion::Scene& scene, const RenderRequest& request) {
     std::vector<fusion::Scene> single;
     for (const std::string& name : request.views) {
         fusion::Scene s = scene;
@@ -134,138 +141,204 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
     }
     for (const fusion::Scene& s : single.empty() ? std::vector<fusion::Scene>{scene} : single)
         checkPlaneViews(s, fusion::slotViews(s.workspace, s.planes.size()));
+    return single;
+}
 
-    // Everything that can be refused is refused before the upload.
+// The phases to draw and their pictures, [view][phase] (one composed picture per phase without
+// --views); each target is refused here, before the first is rendered.
+struct PicturePlan {
     std::vector<std::size_t> phases;
-    std::vector<std::vector<fs::path>> targets;  // [view][phase]; one composed picture without --views
-    if (request.pictures) {
-        phases = selectPhases(scene, request.phases);
-        std::vector<fs::path> folders;
-        if (request.views.empty()) folders.push_back(outDir);
-        for (const std::string& name : request.views) folders.push_back(outDir / fusion::ViewSpec::parse(name)->fileName());
-        for (const fs::path& folder : folders) {
-            io::makeOutputFolder(folder);
-            targets.emplace_back();
-            for (std::size_t k : phases) {
-                targets.back().push_back(folder / phasePictureName(k));
-                io::checkOutputTarget(targets.back().back(), request.overwrite);  // every picture refused before the first is rendered
-            }
+    std::vector<std::vector<fs::path>> targets;
+};
+
+PicturePlan planPictures(const fusion::Scene& scene, const RenderRequest& request, const fs::path& outDir) {
+    PicturePlan plan;
+    if (!request.pictures) return plan;
+    plan.phases = selectPhases(scene, request.phases);
+    std::vector<fs::path> folders;
+    if (request.views.empty()) folders.push_back(outDir);
+    for (const std::string& name : request.views) folders.push_back(outDir / fusion::ViewSpec::parse(name)->fileName());
+    for (const fs::path& folder : folders) {
+        io::makeOutputFolder(folder);
+        plan.targets.emplace_back();
+        for (std::size_t k : plan.phases) {
+            plan.targets.back().push_back(folder / phasePictureName(k));
+            io::checkOutputTarget(plan.targets.back().back(), request.overwrite);
         }
     }
-    std::unique_ptr<MovieExport> movie;
-    if (!request.movie.empty()) {
-        MovieRequest m;
-        m.file = request.movie;
-        m.cycles = request.cycles;
-        m.fps = request.fps;
-        m.size = request.size;
-        m.overwrite = request.overwrite;
-        m.annotations = request.annotations;
-        movie = std::make_unique<MovieExport>(scene, m);  // refuses an existing file here
+    return plan;
+}
+
+std::unique_ptr<MovieExport> openMovie(const fusion::Scene& scene, const RenderRequest& request) {
+    if (request.movie.empty()) return nullptr;
+    MovieRequest m;
+    m.file = request.movie;
+    m.cycles = request.cycles;
+    m.fps = request.fps;
+    m.size = request.size;
+    m.overwrite = request.overwrite;
+    m.annotations = request.annotations;
+    return std::make_unique<MovieExport>(scene, m);  // refuses an existing file here
+}
+
+// The scene's frames on the GPU; those of a progressive load join as they arrive. Records the
+// upload's figures in the result.
+class SceneUpload {
+public:
+    SceneUpload(const fusion::Scene& scene, std::size_t gpuBudgetBytes, ProgressiveLoad* arriving, RenderResult& result,
+                std::chrono::steady_clock::time_point started)
+        : scene_(scene), arriving_(arriving), result_(result), started_(started), gpu_(gpuBudgetBytes) {
+        if (arriving_) releaseHostFramesOnceUploaded();
     }
+
+    render::GpuScene& gpu() { return gpu_; }
+    bool progressive() const { return arriving_ != nullptr; }
+    double secondsSinceStart() const { return secondsSince(started_); }
+
+    // What is there now (all of it, or a progressive load's first frames).
+    void uploadPresent(ConsoleProgress& progress) {
+        gpu_.sync(scene_, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
+        checkUploadSucceeded(scene_);
+        glFinish();
+        progress.finish();
+        result_.uploadSeconds = secondsSinceStart();
+    }
+
+    // A progressive load: waits until the frames this picture interpolates are in (exports are
+    // exact, never a substitute), then uploads what arrived.
+    void waitForFrames(const fusion::SceneFrame& frame) {
+        if (arriving_ && !arriving_->complete()) {
+            std::size_t needed = 0;
+            for (const auto& v : frame.volumes) needed = std::max({needed, v.frames.a, v.frames.b});
+            arriving_->waitForFrame(needed);
+        }
+        uploadArrived();
+    }
+
+    // What is still arriving joins (before the movie, which plays every phase, and before the
+    // figures are reported).
+    void joinRemaining(ConsoleProgress& progress) {
+        if (!arriving_ || gpu_.volumesComplete(scene_)) return;
+        progress(double(arriving_->joined()) / arriving_->total(), "reading and uploading frames");
+        while (!arriving_->complete()) {
+            arriving_->waitForFrame(arriving_->joined());
+            uploadArrived();
+            progress(double(arriving_->joined()) / arriving_->total(), "reading and uploading frames");
+        }
+        uploadArrived();
+        progress.finish();
+    }
+
+private:
+    // A sequence over the GPU budget streams from its host frames, which all stay; phase 0 is
+    // drawn once frame 0 is in either way (each phase waits for its own frames).
+    void releaseHostFramesOnceUploaded() {
+        if (!gpu_.fitsResident(referenceSequence(scene_))) return;
+        // Once a frame's texture is made nothing here reads its host copy, frame 0's included,
+        // but for the slice views' automatic window and the bounds they fit: taken now, while
+        // it is there.
+        for (const auto& v : scene_.volumes)
+            if (v.sequence && v.sequence->frames.at(0)) {
+                fusion::automaticWindow(v.sequence);
+                fusion::signalBounds(v.sequence);
+            }
+        ProgressiveLoad* arriving = arriving_;
+        gpu_.onFrameUploaded([arriving](const fusion::VolumeSequence&, std::size_t k) { arriving->releaseHostFrame(k); });
+    }
+
+    void uploadArrived() {
+        if (!arriving_ || gpu_.volumesComplete(scene_)) return;
+        arriving_->deliver();
+        gpu_.sync(scene_);
+        if (gpu_.volumesComplete(scene_)) {
+            glFinish();
+            result_.allResidentSeconds = secondsSinceStart();
+        }
+    }
+
+    const fusion::Scene& scene_;
+    ProgressiveLoad* arriving_;
+    RenderResult& result_;
+    std::chrono::steady_clock::time_point started_;
+    render::GpuScene gpu_;
+};
+
+// A file found bad after its first frames (a progressive read): the pictures this run made go
+// again, so that a failed command leaves none of its own behind.
+struct RemoveOnFailure {
+    std::vector<fs::path>* written;
+    bool armed;
+    ~RemoveOnFailure() {
+        if (!armed || std::uncaught_exceptions() == 0) return;
+        std::error_code ec;
+        for (const fs::path& p : *written) fs::remove(p, ec);
+    }
+};
+
+// Every planned phase's pictures, each phase drawn once its frames are on the GPU.
+void renderPhases(fusion::Scene& scene, std::vector<fusion::Scene>& single, const PicturePlan& plan, const RenderRequest& request,
+                  SceneUpload& upload, render::LayoutRenderer& renderer, ConsoleProgress& progress, RenderResult& result) {
+    annotations::AnnotatedView view(request.annotations);
+    const fusion::VolumeSequence& reference = referenceSequence(scene);
+    for (std::size_t i = 0; i < plan.phases.size(); ++i) {
+        if (request.jitterSeed) scene.render.jitterSeed = mixSeed(*request.jitterSeed, std::uint32_t(plan.phases[i]));
+        const double phi = reference.framePhases[plan.phases[i]];
+        const fusion::SceneFrame frame = fusion::frameAt(scene, phi);
+        upload.waitForFrames(frame);
+        if (i == 0) {
+            glFinish();
+            result.firstFrameResidentSeconds = upload.secondsSinceStart();
+        }
+        upload.gpu().prefetch(scene, frame, 1);  // a streamed sequence's frame is waited for: exports are exact
+        upload.gpu().finishStreaming();
+        for (std::size_t v = 0; v < plan.targets.size(); ++v) {
+            fusion::Scene& shown = single.empty() ? scene : single[v];
+            shown.render.jitterSeed = scene.render.jitterSeed;
+            io::writePng(view.render(renderer, shown, frame, upload.gpu(), request.size), plan.targets[v][i], request.overwrite);
+            result.written.push_back(plan.targets[v][i]);
+        }
+        if (i == 0) result.firstPictureSeconds = upload.secondsSinceStart();
+        progress(double(i + 1) / plan.phases.size(), "rendering phases");
+    }
+    progress.finish();
+}
+
+void writeMovie(MovieExport& movie, render::LayoutRenderer& renderer, render::GpuScene& gpu, ConsoleProgress& progress,
+                RenderResult& result) {
+    while (movie.step(renderer, gpu)) progress(movie.progress(), "rendering the movie");
+    progress.finish();
+    result.written.push_back(movie.finish());
+    result.moviePngSequence = movie.isPngSequence();
+    result.movieFrames = movie.frameCount();
+    result.movieFps = movie.fps();
+}
+}  // namespace
+
+RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& request, const std::filesystem::path& outDir,
+                         ConsoleProgress& progress, ProgressiveLoad* arriving) {
+    checkDrawable(request);
+    fusion::Scene scene = requestedScene(sceneIn, request);
+    std::vector<fusion::Scene> single = singleViewScenes(scene, request);
+    // Everything that can be refused is refused before the upload.
+    const PicturePlan plan = planPictures(scene, request, outDir);
+    const std::unique_ptr<MovieExport> movie = openMovie(scene, request);
 
     RenderResult result;
     render::requireGl45();
     const auto uploadStarted = std::chrono::steady_clock::now();
     checkSceneFitsGpu(scene);  // exit 4 with the sizes, before a texture is made
-    render::GpuScene gpu(request.gpuBudgetBytes);
-    if (arriving) {
-        // A sequence over the GPU budget streams from its host frames, which all stay; phase 0
-        // is drawn once frame 0 is in either way (each phase waits for its own frames below).
-        const fusion::VolumeSequence& seq = referenceSequence(scene);
-        if (gpu.fitsResident(seq)) {
-            // Once a frame's texture is made nothing here reads its host copy, frame 0's
-            // included, but for the slice views' automatic window and the bounds they fit: taken
-            // now, while it is there.
-            for (const auto& v : scene.volumes)
-                if (v.sequence && v.sequence->frames.at(0)) {
-                    fusion::automaticWindow(v.sequence);
-                    fusion::signalBounds(v.sequence);
-                }
-            gpu.onFrameUploaded([arriving](const fusion::VolumeSequence&, std::size_t k) { arriving->releaseHostFrame(k); });
-        }
-    }
-    const auto uploadArrived = [&] {
-        if (!arriving || gpu.volumesComplete(scene)) return;
-        arriving->deliver();
-        gpu.sync(scene);
-        if (gpu.volumesComplete(scene)) {
-            glFinish();
-            result.allResidentSeconds = secondsSince(uploadStarted);
-        }
-    };
-    gpu.sync(scene, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
-    checkUploadSucceeded(scene);
-    glFinish();
-    progress.finish();
-    result.uploadSeconds = secondsSince(uploadStarted);
+    SceneUpload upload(scene, request.gpuBudgetBytes, arriving, result, uploadStarted);
+    upload.uploadPresent(progress);
 
     const auto renderStarted = std::chrono::steady_clock::now();
     render::LayoutRenderer renderer;
-    annotations::AnnotatedView view(request.annotations);
-    const fusion::VolumeSequence& reference = referenceSequence(scene);
-    // A file found bad after its first frames (a progressive read): the pictures this run made
-    // go again, so that a failed command leaves none of its own behind.
-    struct RemoveOnFailure {
-        std::vector<fs::path>* written;
-        bool armed;
-        ~RemoveOnFailure() {
-            if (!armed || std::uncaught_exceptions() == 0) return;
-            std::error_code ec;
-            for (const fs::path& p : *written) fs::remove(p, ec);
-        }
-    } removeOnFailure{&result.written, arriving != nullptr && request.overwrite == io::Overwrite::No};
-    for (std::size_t i = 0; i < phases.size(); ++i) {
-        if (request.jitterSeed) scene.render.jitterSeed = mixSeed(*request.jitterSeed, std::uint32_t(phases[i]));
-        const double phi = reference.framePhases[phases[i]];
-        const fusion::SceneFrame frame = fusion::frameAt(scene, phi);
-        if (arriving && !arriving->complete()) {
-            // This phase's frames (and their neighbours for interpolation) must be in: exports
-            // are exact, never a substitute.
-            std::size_t needed = 0;
-            for (const auto& v : frame.volumes) needed = std::max({needed, v.frames.a, v.frames.b});
-            arriving->waitForFrame(needed);
-        }
-        uploadArrived();
-        if (i == 0) {
-            glFinish();
-            result.firstFrameResidentSeconds = secondsSince(uploadStarted);
-        }
-        gpu.prefetch(scene, frame, 1);  // a streamed sequence's frame is waited for: exports are exact
-        gpu.finishStreaming();
-        for (std::size_t v = 0; v < targets.size(); ++v) {
-            fusion::Scene& shown = single.empty() ? scene : single[v];
-            shown.render.jitterSeed = scene.render.jitterSeed;
-            io::writePng(view.render(renderer, shown, frame, gpu, request.size), targets[v][i], request.overwrite);
-            result.written.push_back(targets[v][i]);
-        }
-        if (i == 0) result.firstPictureSeconds = secondsSince(uploadStarted);
-        progress(double(i + 1) / phases.size(), "rendering phases");
-    }
-    progress.finish();
-    // What is still arriving joins before the movie (it plays every phase) and before the
-    // figures are reported.
-    if (arriving && !gpu.volumesComplete(scene)) {
-        progress(double(arriving->joined()) / arriving->total(), "reading and uploading frames");
-        while (!arriving->complete()) {
-            arriving->waitForFrame(arriving->joined());
-            uploadArrived();
-            progress(double(arriving->joined()) / arriving->total(), "reading and uploading frames");
-        }
-        uploadArrived();
-        progress.finish();
-    }
+    RemoveOnFailure removeOnFailure{&result.written, arriving != nullptr && request.overwrite == io::Overwrite::No};
+    renderPhases(scene, single, plan, request, upload, renderer, progress, result);
+    upload.joinRemaining(progress);
     glFinish();
-    result.uploadedFrames = gpu.uploadCount();
-    result.gpuMiB = gpu.gpuBytes() / 1048576.0;
-    if (movie) {
-        while (movie->step(renderer, gpu)) progress(movie->progress(), "rendering the movie");
-        progress.finish();
-        result.written.push_back(movie->finish());
-        result.moviePngSequence = movie->isPngSequence();
-        result.movieFrames = movie->frameCount();
-        result.movieFps = movie->fps();
-    }
+    result.uploadedFrames = upload.gpu().uploadCount();
+    result.gpuMiB = upload.gpu().gpuBytes() / 1048576.0;
+    if (movie) writeMovie(*movie, renderer, upload.gpu(), progress, result);
     result.renderSeconds = secondsSince(renderStarted);
     return result;
 }
