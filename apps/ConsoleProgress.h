@@ -1,6 +1,7 @@
 // Progress of long operations on stderr. On a terminal: one line, rewritten in place. Written to
 // a file or a pipe (a SLURM job's log, a script's capture): one line a stage and a line each
 // tenth of it, so that the log reads line by line instead of as one line of carriage returns.
+// Shown at the default and verbose log levels, not under `phasecast --quiet` (Log.h).
 #pragma once
 
 #include <cstdio>
@@ -11,9 +12,13 @@
 
 namespace phasecast::app {
 
+namespace log {
+bool progressShown();  // Log.h, whose spdlog this header does not need
+}
+
 class ConsoleProgress {
 public:
-    explicit ConsoleProgress(bool enabled = true) : enabled_(enabled), terminal_(isatty(fileno(stderr)) == 1) {}
+    explicit ConsoleProgress(bool enabled = true) : enabled_(enabled && log::progressShown()), terminal_(isatty(fileno(stderr)) == 1) {}
     ~ConsoleProgress() { finish(); }
     void operator()(double fraction, std::string_view what) {
         if (!enabled_) return;

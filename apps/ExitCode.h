@@ -87,15 +87,21 @@ inline Failure failureOf(const std::exception& e) {
     return {ExitCode::Error, e.what()};
 }
 
-// Runs a command's body; an exception it throws is printed as "program: message" on stderr and
-// becomes the exit code of the table.
-template <typename Body>
-int runCommand(const char* program, Body&& body) {
+// Prints a command's failure as "program: message" on stderr.
+inline void printFailure(const char* program, const std::string& message) {
+    std::fprintf(stderr, "%s: %s\n", program, message.c_str());
+}
+
+// Runs a command's body; an exception it throws is reported as "program: message" (by default on
+// stderr; `phasecast` reports it through its log channel, Log.h) and becomes the exit code of
+// the table.
+template <typename Body, typename Report = void (*)(const char*, const std::string&)>
+int runCommand(const char* program, Body&& body, Report&& report = printFailure) {
     try {
         return body();
     } catch (const std::exception& e) {
         const Failure f = failureOf(e);
-        std::fprintf(stderr, "%s: %s\n", program, f.message.c_str());
+        report(program, f.message);
         return toInt(f.code);
     }
 }

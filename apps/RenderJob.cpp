@@ -1,6 +1,7 @@
 #include "RenderJob.h"
 
 #include "GpuFit.h"
+#include "Log.h"
 #include "MovieExport.h"
 #include "ProgressiveLoad.h"
 
@@ -322,6 +323,8 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
     // Everything that can be refused is refused before the upload.
     const PicturePlan plan = planPictures(scene, request, outDir);
     const std::unique_ptr<MovieExport> movie = openMovie(scene, request);
+    log::debug("render: {} phase(s), {} picture(s) of {}x{} each{}", plan.phases.size(), plan.targets.size(), request.size.x,
+               request.size.y, movie ? ", and a movie" : "");
 
     RenderResult result;
     render::requireGl45();
@@ -329,6 +332,8 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
     checkSceneFitsGpu(scene);  // exit 4 with the sizes, before a texture is made
     SceneUpload upload(scene, request.gpuBudgetBytes, arriving, result, uploadStarted);
     upload.uploadPresent(progress);
+    log::debug("render: {} frame(s) uploaded, {:.1f} MiB of textures, in {:.3f} s", upload.gpu().uploadCount(),
+               upload.gpu().gpuBytes() / 1048576.0, result.uploadSeconds);
 
     const auto renderStarted = std::chrono::steady_clock::now();
     render::LayoutRenderer renderer;

@@ -1,5 +1,7 @@
 #include "SceneLoading.h"
 
+#include "Log.h"
+
 #include "fusion/DefaultScene.h"
 #include "io/InputError.h"
 #include "io/scene/PhantomScene.h"
@@ -90,9 +92,9 @@ fusion::Scene planeOnlyScene(const std::filesystem::path& file, std::shared_ptr<
         p.worldFromImage = trackedPoses(sequence);
         p.tracking.enabled = !p.worldFromImage.empty();  // saved as "poses": "tracked", read back alike
         if (!p.tracking.enabled)
-            std::fprintf(stderr, "phasecast: %s: no transform chain from Image to Reference (a raw PLUS sequence needs its "
-                                 "calibration ImageToProbe: give it in a scene file, docs/SCENE_FORMAT.md); the frames are "
-                                 "shown in their own image frame\n", file.string().c_str());
+            log::warn("phasecast: {}: no transform chain from Image to Reference (a raw PLUS sequence needs its "
+                      "calibration ImageToProbe: give it in a scene file, docs/SCENE_FORMAT.md); the frames are "
+                      "shown in their own image frame", file.string());
         p.images = std::make_shared<const fusion::VolumeSequence>(std::move(sequence.images));
     } else {
         p.images = std::move(images);
@@ -126,7 +128,7 @@ fusion::Scene loadScene(const std::filesystem::path& file, const io::Progress& p
 }
 
 void warnPlanesWithoutScale(const fusion::Scene& scene) {
-    for (const std::string& warning : io::pixelScaleWarnings(scene)) std::fprintf(stderr, "phasecast: %s\n", warning.c_str());
+    for (const std::string& warning : io::pixelScaleWarnings(scene)) log::warn("phasecast: {}", warning);
 }
 
 fusion::Scene sceneOfSequence(std::shared_ptr<const fusion::VolumeSequence> seq, const std::filesystem::path& file) {

@@ -3,6 +3,7 @@
 // (CommandLine.h). Exit codes: apps/ExitCode.h; `batch` exits with the failure class of its
 // failed items (docs/BATCH.md).
 #include "ExitCode.h"
+#include "Log.h"
 #include "commands/CommandLine.h"
 #include "commands/Commands.h"
 
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
     cli.set_version_flag("--version", "phasecast " PHASECAST_VERSION);
 
     app::SharedOptions shared;
+    app::addLoggingOptions(cli, shared);
     // In the order `phasecast --help` lists them.
     const std::vector<app::Command> commands = {
         app::addRenderCommand(cli, shared),
@@ -44,5 +46,5 @@ int main(int argc, char** argv) {
         for (const app::Command& command : commands)
             if (command.app->parsed()) return command.run();
         return app::runDefault();  // no subcommand: the viewer on the demo, or headless PNGs
-    });
+    }, [](const char* program, const std::string& message) { app::log::error("{}: {}", program, message); });
 }

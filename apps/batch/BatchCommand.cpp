@@ -14,6 +14,7 @@
 #include "batch/Summary.h"
 #include "batch/WorkerPool.h"
 
+#include "Log.h"
 #include "Options.h"
 #include "io/InputError.h"
 
@@ -86,14 +87,13 @@ int runBatch(const BatchArgs& args) {
                 outcomes.push_back({i, item.id, ItemStatus::Skipped, 0, "", "", 0.0});
                 continue;
             }
-            if (!args.quiet && fs::exists(args.outDir / item.id)) std::fprintf(stderr, "batch: %s is redone: %s\n", item.id.c_str(), why->c_str());
+            if (!args.quiet && fs::exists(args.outDir / item.id)) log::info("batch: {} is redone: {}", item.id, *why);
         }
         toRender.push_back(i);
     }
     if (!args.quiet)
-        std::fprintf(stderr, "batch: shard %zu/%zu (%s): %zu of %zu item(s); %zu verified and skipped, %zu to render, --jobs %d\n",
-                     shard.index, shard.count, shard.source.c_str(), mine.size(), cohort.items.size(), outcomes.size(),
-                     toRender.size(), args.jobs);
+        log::info("batch: shard {}/{} ({}): {} of {} item(s); {} verified and skipped, {} to render, --jobs {}", shard.index,
+                  shard.count, shard.source, mine.size(), cohort.items.size(), outcomes.size(), toRender.size(), args.jobs);
 
     BatchProgress progress(toRender.size(), !args.quiet);
     WorkerOptions options{thisExecutable(), fs::absolute(args.cohort), fs::absolute(args.outDir), args.jobs, args.overwrite};

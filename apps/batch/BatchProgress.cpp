@@ -1,5 +1,7 @@
 #include "batch/BatchProgress.h"
 
+#include "Log.h"
+
 #include <cmath>
 #include <cstdio>
 #include <unistd.h>
@@ -7,7 +9,7 @@
 namespace phasecast::app::batch {
 
 BatchProgress::BatchProgress(std::size_t total, bool enabled)
-    : total_(total), enabled_(enabled), tty_(::isatty(2) != 0), started_(std::chrono::steady_clock::now()) {}
+    : total_(total), enabled_(enabled && log::progressShown()), tty_(::isatty(2) != 0), started_(std::chrono::steady_clock::now()) {}
 
 std::string BatchProgress::describe(std::size_t done, std::size_t total, double elapsed) {
     char buf[160];
@@ -33,12 +35,13 @@ void BatchProgress::finished(const ItemOutcome& o) {
                      std::string(std::size_t(Width - filled), '.').c_str(), status.c_str(), o.id.c_str());
         open_ = true;
         if (o.status == ItemStatus::Failed) {
-            std::fprintf(stderr, "\n%s failed: %s\n", o.id.c_str(), o.reason.c_str());
+            std::fprintf(stderr, "\n");
+            log::warn("{} failed: {}", o.id, o.reason);
             open_ = false;
         }
     } else {
-        std::fprintf(stderr, "batch: %s %s in %.1f s%s%s; %s\n", o.id.c_str(), statusName(o.status), o.seconds,
-                     o.reason.empty() ? "" : ": ", o.reason.c_str(), status.c_str());
+        log::info("batch: {} {} in {:.1f} s{}{}; {}", o.id, statusName(o.status), o.seconds, o.reason.empty() ? "" : ": ", o.reason,
+                  status);
     }
     std::fflush(stderr);
 }

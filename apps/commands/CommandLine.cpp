@@ -1,5 +1,6 @@
 #include "commands/CommandLine.h"
 
+#include "Log.h"
 #include "io/SourceSize.h"
 
 #include <CLI/CLI.hpp>
@@ -18,7 +19,15 @@ void addNiftiVersionOption(CLI::App& command, int& niftiVersion) {
         ->check(CLI::IsMember({1, 2}));
 }
 
+void addLoggingOptions(CLI::App& cli, SharedOptions& shared) {
+    auto* verbose = cli.add_flag("--verbose", shared.verbose, "also print debug lines (before the subcommand: phasecast --verbose render ...)");
+    auto* quiet = cli.add_flag("--quiet", shared.quiet, "print only warnings and errors: no progress, no notes");
+    verbose->excludes(quiet);
+    cli.add_option("--log-file", shared.logFile, "also append every log line, with its time and level, to this file");
+}
+
 void applySharedOptions(const SharedOptions& shared) {
+    log::configure(shared.verbose ? log::Level::Debug : shared.quiet ? log::Level::Warn : log::Level::Info, shared.logFile);
     if (shared.memoryBudgetMiB > 0.0) io::setMemoryBudgetBytes(std::uint64_t(shared.memoryBudgetMiB * 1048576.0));
 }
 

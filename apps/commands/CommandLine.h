@@ -18,10 +18,16 @@ struct Command {
     std::function<int()> run;
 };
 
-// Options several subcommands take, applied by main() before the parsed command runs.
+// Options several subcommands take, and phasecast's own (before the subcommand), applied by
+// main() before the parsed command runs.
 struct SharedOptions {
     double memoryBudgetMiB = 0.0;  // host memory for a scene's sources (io/SourceSize.h); 0: default
+    bool verbose = false;          // --verbose: debug lines too (Log.h)
+    bool quiet = false;            // --quiet: warnings and errors only, no progress
+    std::string logFile;           // --log-file: every log line also appended there, timed
 };
+// phasecast --verbose / --quiet / --log-file FILE (before the subcommand).
+void addLoggingOptions(CLI::App& cli, SharedOptions& shared);
 void addMemoryBudgetOption(CLI::App& command, SharedOptions& shared);
 // The commands that write NIfTI files (phantom, simulate-us) take the version.
 void addNiftiVersionOption(CLI::App& command, int& niftiVersion);

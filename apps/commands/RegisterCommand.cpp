@@ -11,6 +11,7 @@
 #include "commands/CommandLine.h"
 
 #include "ConsoleProgress.h"
+#include "Log.h"
 #include "Options.h"
 #include "SceneLoading.h"
 
@@ -215,11 +216,10 @@ int runRegister(const RegisterArgs& args) {
         } else {
             printTable(result, selected, options.verdict);
         }
-        std::fprintf(stderr,
-                     "phasecast: register: %zu of %zu key(s) poor (see the verdict column); nothing written. Rerun with "
-                     "--accept-poor to apply them anyway, or start closer (--init, --from-landmarks) or leave those keys out "
-                     "(--phases)\n",
-                     poor, result.results.size());
+        log::error("phasecast: register: {} of {} key(s) poor (see the verdict column); nothing written. Rerun with "
+                   "--accept-poor to apply them anyway, or start closer (--init, --from-landmarks) or leave those keys out "
+                   "(--phases)",
+                   poor, result.results.size());
         return PoorRegistrationExit;
     }
 

@@ -9,6 +9,7 @@
 #include "commands/CommandLine.h"
 
 #include "ConsoleProgress.h"
+#include "Log.h"
 #include "Options.h"
 #include "ProgressiveLoad.h"
 #include "RenderJob.h"
@@ -84,10 +85,13 @@ int runRender(const RenderArgs& args) {
     progress.finish();
     warnPlanesWithoutScale(scene);
     const double loadSeconds = since();
+    log::debug("render: {}: {} volume layer(s), {} plane layer(s), read in {:.2f} s", args.input.empty() ? "the demo" : args.input,
+               scene.volumes.size(), scene.planes.size(), loadSeconds);
     if (!scene.referenceSequence()) throw io::InputError(args.input, "modalities", "expected a volume or plane modality to render");
     applyStandardView(scene, request.view);
 
     if (!early) early = render::HeadlessContext::create();
+    log::debug("render: GL_RENDERER {}", render::glRendererString());
     std::error_code ec;
     const bool outDirExisted = args.outDir.empty() || std::filesystem::exists(args.outDir, ec);
     RenderResult r;
