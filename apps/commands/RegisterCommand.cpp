@@ -151,23 +151,30 @@ std::string movingLayerNames(const fusion::Scene& scene) {
 }
 }  // namespace
 
-int runRegister(const RegisterArgs& args) {
-    // A scene file, or an image file made into a scene as `render` does (one modality alone).
-    fusion::Scene scene = loadScene(args.scene);
-    warnPlanesWithoutScale(scene);
+namespace {
+// The layer --moving names (a plane, or a volume other than the reference).
+fusion::MovingLayer movingLayer(const fusion::Scene& scene, const RegisterArgs& args) {
     const std::optional<fusion::MovingLayer> layer = fusion::findMovingLayer(scene, args.moving);
     if (!layer && scene.volumes.size() + scene.planes.size() < 2)
         throw io::InputError(args.scene, "", "register needs a scene of the reference MR and the layer to move ('" + args.moving +
                                                  "'): this file holds one modality; write a scene file with both (docs/SCENE_FORMAT.md)");
     if (!layer) throw io::InputError(args.scene, "", "no plane or (non-reference) volume layer named '" + args.moving + "'" + movingLayerNames(scene));
+    return *layer;
+}
+
+// The keys --phases selects of the layer's registration keys.
+std::vector<std::size_t> selectedKeys(const fusion::Scene& scene, const fusion::MovingLayer& layer, const RegisterArgs& args) {
     std::vector<fusion::PhaseKey> keys;
     try {
-        keys = fusion::registrationKeys(scene, *layer);
+        keys = fusion::registrationKeys(scene, layer);
     } catch (const std::invalid_argument& e) {
         throw io::InputError(args.scene, "", e.what());
     }
-    const std::vector<std::size_t> selected = parsePhases(args.phases, keys.size());
-    const Outputs outputs = outputPaths(args, selected);
+    return parsePhases(args.phases, keys.size());
+}
+
+// --init or --from-landmarks; none: the scene's pose.
+std::optional<dmat4> startPose(const fusion::Scene& scene, const RegisterArgs& args) {
     std::optional<dmat4> start;
     // The file holds movingFromFixed with the MR fixed: the layer's referenceFromModality is its inverse.
     if (!args.init.empty()) {
@@ -176,23 +183,33 @@ int runRegister(const RegisterArgs& args) {
         start = init.fixedFromMoving();
     }
     if (args.fromLandmarks) start = landmarkStart(scene, args);
+    return start;
+}
 
+fusion::IntensityRegistrationOptions registrationOptions(const fusion::Scene& scene, const fusion::MovingLayer& layer,
+                                                         const RegisterArgs& args) {
     const auto metric = fusion::registrationMetricFromName(args.metric);
     if (!metric) throw UsageError("--metric: expected lc2, mind or nmi");
     fusion::IntensityRegistrationOptions options;
     try {
-        options = fusion::layerRegistrationOptions(scene, *layer, *metric);
+        options = fusion::layerRegistrationOptions(scene, layer, *metric);
     } catch (const std::invalid_argument& e) {
         throw io::InputError(args.scene, "", e.what());
     }
     options.similarity = args.similarity;
+    return options;
+}
+
+fusion::LayerRegistration registerKeys(const fusion::Scene& scene, const fusion::MovingLayer& layer, const std::vector<std::size_t>& selected,
+                                       const std::optional<dmat4>& start, const fusion::IntensityRegistrationOptions& options,
+                                       const RegisterArgs& args) {
     fusion::LayerPolicy policy;
     policy.acceptPoor = args.acceptPoor;
     ConsoleProgress progress(!args.quiet);
     progress(0.0, "registering " + args.moving);
     fusion::LayerRegistration result;
     try {
-        result = fusion::registerLayer(scene, *layer, selected, start, options,
+        result = fusion::registerLayer(scene, layer, selected, start, options,
                                        [&](std::size_t done, std::size_t total, const fusion::PhaseResult&) {
                                            progress(double(done) / double(total),
                                                     "registering " + args.moving + " " + std::to_string(done) + "/" + std::to_string(total));
@@ -202,49 +219,80 @@ int runRegister(const RegisterArgs& args) {
         throw io::InputError(args.scene, "", e.what());
     }
     progress.finish();
-    std::size_t poor = 0;
-    for (const fusion::PhaseResult& r : result.results) poor += r.fit.verdict.poor();
-    if (poor > 0 && !args.acceptPoor) {
-        // Refused: nothing is written, and the verdicts say why.
-        if (args.json) {
-            nlohmann::ordered_json phases = nlohmann::ordered_json::array();
-            for (std::size_t i = 0; i < result.results.size(); ++i)
-                phases.push_back(resultJson(selected[i], result.results[i], "", options.verdict));
-            nlohmann::ordered_json out{{"moving", args.moving}, {"metric", fusion::registrationMetricName(options.metric)},
-                                       {"refused", true}, {"phases", phases}};
-            std::printf("%s\n", out.dump(2).c_str());
-        } else {
-            printTable(result, selected, options.verdict);
-        }
-        log::error("phasecast: register: {} of {} key(s) poor (see the verdict column); nothing written. Rerun with "
-                   "--accept-poor to apply them anyway, or start closer (--init, --from-landmarks) or leave those keys out "
-                   "(--phases)",
-                   poor, result.results.size());
-        return PoorRegistrationExit;
-    }
+    return result;
+}
 
+// The per-key results as JSON; `transforms` empty where nothing was written.
+nlohmann::ordered_json resultsJson(const fusion::LayerRegistration& result, const std::vector<std::size_t>& selected,
+                                   const std::vector<fs::path>& transforms, const fusion::VerdictOptions& verdict) {
+    nlohmann::ordered_json phases = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < result.results.size(); ++i)
+        phases.push_back(resultJson(selected[i], result.results[i], transforms.empty() ? fs::path() : transforms[i], verdict));
+    return phases;
+}
+
+// Refused: nothing is written, and the verdicts say why.
+int refusePoor(const fusion::LayerRegistration& result, const std::vector<std::size_t>& selected,
+               const fusion::IntensityRegistrationOptions& options, std::size_t poor, const RegisterArgs& args) {
+    if (args.json) {
+        nlohmann::ordered_json out{{"moving", args.moving}, {"metric", fusion::registrationMetricName(options.metric)},
+                                   {"refused", true}, {"phases", resultsJson(result, selected, {}, options.verdict)}};
+        std::printf("%s\n", out.dump(2).c_str());
+    } else {
+        printTable(result, selected, options.verdict);
+    }
+    log::error("phasecast: register: {} of {} key(s) poor (see the verdict column); nothing written. Rerun with "
+               "--accept-poor to apply them anyway, or start closer (--init, --from-landmarks) or leave those keys out "
+               "(--phases)",
+               poor, result.results.size());
+    return PoorRegistrationExit;
+}
+
+// The transforms, the phase list and the scene with the layer's new registration.
+void writeResults(fusion::Scene& scene, const fusion::MovingLayer& layer, const fusion::LayerRegistration& result,
+                  const Outputs& outputs, const RegisterArgs& args) {
     const io::Overwrite overwrite = args.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
     for (std::size_t i = 0; i < result.results.size(); ++i)
         io::writeItkTransform(glm::inverse(result.results[i].fit.referenceFromModality), outputs.transforms[i], overwrite);
     if (!outputs.phaseList.empty()) io::writePhaseTransformList(result.registration, outputs.phaseList, overwrite);
-    (layer->plane ? scene.planes[layer->index].registration : scene.volumes[layer->index].registration) = result.registration;
+    (layer.plane ? scene.planes[layer.index].registration : scene.volumes[layer.index].registration) = result.registration;
     io::writeScene(scene, outputs.scene, overwrite);
+}
 
+void reportWritten(const fusion::LayerRegistration& result, const std::vector<std::size_t>& selected,
+                   const fusion::IntensityRegistrationOptions& options, const Outputs& outputs, std::size_t poor,
+                   const RegisterArgs& args) {
     if (args.json) {
-        nlohmann::ordered_json phases = nlohmann::ordered_json::array();
-        for (std::size_t i = 0; i < result.results.size(); ++i)
-            phases.push_back(resultJson(selected[i], result.results[i], outputs.transforms[i], options.verdict));
         nlohmann::ordered_json out{{"moving", args.moving}, {"metric", fusion::registrationMetricName(options.metric)},
-                                   {"similarity", args.similarity}, {"refused", false}, {"phases", phases},
+                                   {"similarity", args.similarity}, {"refused", false},
+                                   {"phases", resultsJson(result, selected, outputs.transforms, options.verdict)},
                                    {"phaseList", outputs.phaseList.string()}, {"scene", outputs.scene.string()}};
         std::printf("%s\n", out.dump(2).c_str());
-        return 0;
+        return;
     }
     printTable(result, selected, options.verdict);
     if (poor > 0) std::printf("%zu poor key(s) applied as asked (--accept-poor)\n", poor);
     std::printf("metric %s; wrote %zu transform file(s)%s%s and %s\n", fusion::registrationMetricName(options.metric),
                 outputs.transforms.size(), outputs.phaseList.empty() ? "" : ", ", outputs.phaseList.string().c_str(),
                 outputs.scene.string().c_str());
+}
+}  // namespace
+
+int runRegister(const RegisterArgs& args) {
+    // A scene file, or an image file made into a scene as `render` does (one modality alone).
+    fusion::Scene scene = loadScene(args.scene);
+    warnPlanesWithoutScale(scene);
+    const fusion::MovingLayer layer = movingLayer(scene, args);
+    const std::vector<std::size_t> selected = selectedKeys(scene, layer, args);
+    const Outputs outputs = outputPaths(args, selected);
+    const std::optional<dmat4> start = startPose(scene, args);
+    const fusion::IntensityRegistrationOptions options = registrationOptions(scene, layer, args);
+    const fusion::LayerRegistration result = registerKeys(scene, layer, selected, start, options, args);
+    std::size_t poor = 0;
+    for (const fusion::PhaseResult& r : result.results) poor += r.fit.verdict.poor();
+    if (poor > 0 && !args.acceptPoor) return refusePoor(result, selected, options, poor, args);
+    writeResults(scene, layer, result, outputs, args);
+    reportWritten(result, selected, options, outputs, poor, args);
     return 0;
 }
 
