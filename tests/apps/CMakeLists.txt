@@ -14,9 +14,12 @@ add_executable(phasecast_e2e_tests
   NiftiVersionOptionTest.cpp
   DefaultViewRealDataTest.cpp
   RealEchoCommandTest.cpp
+  LoggingTest.cpp
+  BaselineTest.cpp
 )
 target_link_libraries(phasecast_e2e_tests PRIVATE phasecast_io phasecast_render phasecast_reference phasecast_test_support)
-target_compile_definitions(phasecast_e2e_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
+target_compile_definitions(phasecast_e2e_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>"
+                           PHASECAST_BASELINE_DIR="${PROJECT_SOURCE_DIR}/tests/baselines")
 add_dependencies(phasecast_e2e_tests phasecast)
 gtest_discover_tests(phasecast_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
 
