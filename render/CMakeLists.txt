@@ -17,6 +17,7 @@ add_library(phasecast_render STATIC
   VolumeFormat.cpp
   RayCaster.cpp
   ReslicePass.cpp
+  RegistrationMetricPass.cpp
   SceneLimits.cpp
   ShaderPreprocessor.cpp
   ShaderSources.cpp

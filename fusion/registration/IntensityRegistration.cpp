@@ -1,5 +1,6 @@
 #include "fusion/registration/IntensityRegistration.h"
 
+#include "fusion/registration/MindEvaluator.h"
 #include "fusion/registration/MindField.h"
 
 #include <nlopt.hpp>
@@ -142,6 +143,7 @@ struct Level {
     const dmat4& start;
     UsDescriptors us;
     std::unique_ptr<MindField> field;  // MIND on a volume: the MR's descriptors, once per level
+    MindEvaluator* device = nullptr;   // set: the level's evaluations go there
     MetricSamples samples;
     int evaluations = 0;
 };
@@ -149,6 +151,11 @@ struct Level {
 double objective(const std::vector<double>& p, std::vector<double>&, void* data) {
     auto& c = *static_cast<Level*>(data);
     ++c.evaluations;
+    if (c.device) {
+        double overlap = 0.0;
+        const double v = c.device->similarity(poseFromParameters(p, c.centre, c.start), &overlap);
+        return overlap < c.minimumOverlap ? 0.0 : v;
+    }
     if (c.field) {
         double overlap = 0.0;
         const double v = c.field->similarity(c.grid, c.us.values, c.us.channels, c.us.counted, poseFromParameters(p, c.centre, c.start), &overlap);
@@ -253,19 +260,29 @@ IntensityRegistrationResult registerFrame(const FixedVolume& fixed, const Moving
         const double bound = i < 3 ? o.searchMm : i < 6 ? o.searchDegrees : 100.0 * std::log1p(o.maxScaleChange);
         lower[i] = -bound, upper[i] = bound;
     }
+    MindEvaluator* const device = o.metric == RegistrationMetric::Mind ? o.evaluator : nullptr;
+    // The finest level's metric (no overlap floor), on the device when there is one.
+    const auto finestMetric = [&](const dmat4& pose) {
+        if (!device) return metricAt(fixed, finest, pose, o);
+        const UsDescriptors us = usDescriptorsOf(finest, o.metric);
+        device->setLevel(fixed, finest, us.values, us.channels);
+        double overlap = 0.0;
+        return device->similarity(pose, &overlap);
+    };
     IntensityRegistrationResult result;
-    result.metricBefore = metricAt(fixed, finest, start, o);
+    result.metricBefore = finestMetric(start);
     const double overlapStart = overlapAt(fixed, finest, start);
     if (!(overlapStart > 0.0)) throw std::invalid_argument("registration: at its start pose the moving frame lies outside the reference MR");
     for (std::size_t l = 0; l < o.levels.size(); ++l) {
         const MovingGrid grid = l + 1 == o.levels.size() ? finest : gridAt(o.levels[l]);
         Level level{fixed, grid, o, usRangeOf(grid), o.minimumOverlap * overlapAt(fixed, grid, start), centre, start,
-                    usDescriptorsOf(grid, o.metric), nullptr, {}};
+                    usDescriptorsOf(grid, o.metric), nullptr, device, {}};
+        if (device) device->setLevel(fixed, grid, level.us.values, level.us.channels);
         // The descriptor lattice serves the coarsest level's wide search only: interpolated
         // descriptors are smoother off the lattice's nodes, which biases the optimum towards the
         // lattice's own pose by up to half a sample (measured: starts 1-4 mm off did not move).
         // The finer levels recompute the MR's descriptors at every evaluation, without bias.
-        if (o.metric == RegistrationMetric::Mind && grid.dims.z > 1 && l == 0 && o.levels.size() > 1)
+        if (!device && o.metric == RegistrationMetric::Mind && grid.dims.z > 1 && l == 0 && o.levels.size() > 1)
             level.field = std::make_unique<MindField>(fixed, grid, poseFromParameters(x, centre, start), o.searchMm);
         if (l == 0) {
             // The capture range: the best of several starts at the coarsest level.
@@ -280,7 +297,7 @@ IntensityRegistrationResult registerFrame(const FixedVolume& fixed, const Moving
         result.evaluations += level.evaluations;
     }
     result.referenceFromModality = poseFromParameters(x, centre, start);
-    result.metricAfter = metricAt(fixed, finest, result.referenceFromModality, o);
+    result.metricAfter = finestMetric(result.referenceFromModality);
     if (result.metricAfter < result.metricBefore) {
         // Never hand back a pose worse than the start by the finest level's measure.
         result.referenceFromModality = start;

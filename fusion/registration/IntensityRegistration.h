@@ -19,6 +19,8 @@
 
 namespace phasecast::fusion {
 
+class MindEvaluator;
+
 enum class RegistrationMetric { Nmi, Lc2, Mind };
 const char* registrationMetricName(RegistrationMetric metric);
 std::optional<RegistrationMetric> registrationMetricFromName(const std::string& name);
@@ -43,6 +45,10 @@ struct IntensityRegistrationOptions {
     // starts); the best coarse result goes on to the finer levels. 0: the start alone.
     double coarseStartMm = 0.0, coarseStartDegrees = 0.0;
     VerdictOptions verdict;
+    // MIND only: every evaluation of every level (the coarsest too, instead of the CPU's
+    // descriptor lattice, a CPU shortcut) and the metric before and after go to this device
+    // (render/RegistrationMetricPass); null: the CPU. Not owned.
+    MindEvaluator* evaluator = nullptr;
 };
 
 // The options measured best on the real MR-US pair (RESECT case 24, docs/PERFORMANCE.md) for an

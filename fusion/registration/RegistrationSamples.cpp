@@ -190,6 +190,14 @@ const FixedVolume::Level& FixedVolume::level(double sigmaMm) const {
     return *levels_.back();
 }
 
+std::vector<float> FixedVolume::smoothedValues(double sigmaMm) const {
+    const Level& l = level(sigmaMm);
+    const std::size_t c = withGradient_ ? 2 : 1, n = mr_.geometry.voxelCount();
+    std::vector<float> out(n);
+    for (std::size_t i = 0; i < n; ++i) out[i] = l.channels[i * c];
+    return out;
+}
+
 void FixedVolume::resample(const MovingGrid& grid, const dmat4& referenceFromModality, MetricSamples& out) const {
     const std::size_t n = grid.points.size();
     out.dims = grid.dims;

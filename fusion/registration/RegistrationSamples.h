@@ -56,6 +56,9 @@ public:
     // from the MR smoothed as the grid was (grid.smoothingMm; each level built once and kept).
     void resample(const MovingGrid& grid, const dmat4& referenceFromModality, MetricSamples& out) const;
     std::pair<double, double> valueRange() const { return range_; }
+    // The MR smoothed to sigmaMm (0: as read), one float per voxel in index order (x fastest):
+    // what resample interpolates, for a device that reslices it itself (MindEvaluator).
+    std::vector<float> smoothedValues(double sigmaMm) const;
     const VolumeSequence& volume() const { return mr_; }
     std::size_t frame() const { return frame_; }
 

@@ -9,6 +9,7 @@ add_executable(phasecast_render_tests
   EmptySpaceSkippingTest.cpp
   StreamingTest.cpp
   ResliceReferenceTest.cpp
+  RegistrationMetricPassTest.cpp
   ShadingTest.cpp
   ProjectionModesTest.cpp
   LayerClippingTest.cpp
@@ -19,7 +20,7 @@ add_executable(phasecast_render_tests
   PreparedOnceTest.cpp
   SceneLimitsTest.cpp
 )
-target_link_libraries(phasecast_render_tests PRIVATE phasecast_render phasecast_reference phasecast_test_support)
+target_link_libraries(phasecast_render_tests PRIVATE phasecast_render phasecast_reference phasecast_test_support phasecast_io_volumes)
 gtest_discover_tests(phasecast_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
 
 # A long run of the beating playback path (issue 10): 10,000 frames, no GL error, no leak.
