@@ -118,6 +118,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"lc2", "mind", "nmi"}))
         ->capture_default_str();
     registerCmd->add_flag("--accept-poor", reg.acceptPoor, "apply and write keys whose verdict is poor (else: nothing written, exit 6)");
+    registerCmd->add_flag("--gpu", reg.gpu, "evaluate the metric (mind) in compute shaders on the GPU; the same optimiser");
     registerCmd->add_flag("--similarity", reg.similarity, "also fit one isotropic scale");
     registerCmd->add_option("--out", reg.out, "ITK transform file T.tfm (several phases: T_K.tfm each and T.phases.json)")->required();
     registerCmd->add_option("--scene-out", reg.sceneOut, "the updated scene (default: beside --out, STEM.scene.json)");
@@ -146,6 +147,8 @@ int main(int argc, char** argv) {
     regBenchCmd->add_option("--levels", regBench.levels, "coarsening factors of the ultrasound grid, coarse to fine")
         ->capture_default_str()
         ->each([&](const std::string&) { regBench.levelsGiven = true; });
+    regBenchCmd->add_option("--plane-levels", regBench.planeLevels, "with --resect: the planes' coarsening factors, e.g. 2,1");
+    regBenchCmd->add_flag("--planes-only", regBench.planesOnly, "with --resect: the resliced planes alone (no 3D registrations)");
     regBenchCmd->add_option("--patch-mm", regBench.patchMm, "LC² patch width")->check(CLI::Range(2.0, 100.0))->capture_default_str();
     regBenchCmd->add_option("--bins", regBench.bins, "NMI bins per image")->check(CLI::Range(2, 1024))->capture_default_str();
 

@@ -16,7 +16,11 @@
 #      picture against ours, both written as PNG;
 #   6. the same at --zoom 2.5, the phantom heart filling the picture as a user zoomed in sees
 #      it: phasecast static and beating, fused static, and the VTK peer (pictures as
-#      *-zoomed-frame0.png).
+#      *-zoomed-frame0.png);
+#   7. phasecast-gpu regmetric .bundle/resect/Case24-T1.nii.gz .bundle/resect/Case24-US.nii.gz:
+#      the registration metric (MIND-SSC) in compute passes on the real MR-US pair, the 3D pair
+#      registered from its tracked pose and 10 planes from a warm start, timed (issue 20's
+#      targets: <= 1 s and <= 5 ms); skipped without .bundle/resect.
 # Defaults: 1920x1080, the 20 x 256^3 uint16 phantom, a half-voxel step, 200 frames a mode;
 # the arguments go to every bench command (e.g. --frames 100, --size 1280x720), less the
 # phantom's --volume and --phases for the ACDC step.
@@ -26,10 +30,11 @@
 # their *-zoomed-frame0.png.
 # Each step has its own time limit (TEST_LIMIT_S, MAIN_LIMIT_S, BENCH_LIMIT_S, VTK_LIMIT_S, ACDC_LIMIT_S seconds), together
 # 2 x 45 + 40 + 17 x 20 + 2 x 45 (VTK) + 30 = 590 s, under the device tool's 10 minutes, so that a hung step still
-# leaves the others' files (a whole run takes about 3-4 minutes). (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
+# leaves the others' files (a whole run takes about 3-4 minutes). The regmetric step (REG_LIMIT_S, 60 s) comes on top:
+# run it alone (STEPS=regmetric) when the others may take their whole limits. (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
 # 1920x1080 take seconds.)
 # STEPS (comma-separated, default all): run only these of tests, phasecast, noskip, fused,
-# fusednoskip, fusedwithoutmr, shading, units, unitsfused, single, singlefused, singlenoskip, singlezoomedfused, tiles, tilesfused, tileszoomed, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk (when device time is
+# fusednoskip, fusedwithoutmr, shading, units, unitsfused, single, singlefused, singlenoskip, singlezoomedfused, tiles, tilesfused, tileszoomed, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk, regmetric (when device time is
 # short); the others report null.
 # Usage: [STEPS=a,b] bash scripts/gpu-run.sh [bench arguments...]
 set -u
@@ -39,6 +44,7 @@ BENCH_LIMIT_S=${BENCH_LIMIT_S:-20}
 VTK_LIMIT_S=${VTK_LIMIT_S:-45}
 MAIN_LIMIT_S=${MAIN_LIMIT_S:-40}  # the first bench: the ceiling and six modes, two of them paced
 ACDC_LIMIT_S=${ACDC_LIMIT_S:-30}
+REG_LIMIT_S=${REG_LIMIT_S:-60}
 mkdir -p "$OUT"
 STEPS=${STEPS:-all}
 want() { [ "$STEPS" = all ] || [[ ",$STEPS," == *",$1,"* ]]; }
@@ -155,13 +161,26 @@ else
   echo null >/tmp/pc-zoomedvtk.json
 fi
 
+# The registration metric on the GPU, on the real MR-US pair the bundle carries.
+echo null >/tmp/pc-regmetric.json
+if want regmetric && [ -f .bundle/resect/Case24-US.nii.gz ]; then
+  echo "== phasecast-gpu regmetric   ($(date -u +%T))"
+  rm -f /tmp/pc-regmetric.json
+  timeout "$REG_LIMIT_S" .bundle/phasecast-gpu regmetric .bundle/resect/Case24-T1.nii.gz .bundle/resect/Case24-US.nii.gz \
+    --json /tmp/pc-regmetric.json
+  echo "regmetric: exit $? ($(date -u +%T))"
+  [ -s /tmp/pc-regmetric.json ] || echo null >/tmp/pc-regmetric.json
+elif want regmetric; then
+  echo "no RESECT pair in the bundle (../shared/data/mr-us-brain-resect was absent when it was made)"
+fi
+
 [ -n "$clocks" ] && kill "$clocks" 2>/dev/null
 {
   printf '{\n"machine": {"date": "%s", "gpu": "%s", "arguments": "%s"},\n' "$(date -u +%Y-%m-%dT%H:%MZ)" \
     "$(echo "$gpu" | tr -d '"')" "$(echo "$*" | tr -d '"')"
   sep=""
   for pair in phasecast:phasecast noskip:noskip fused:fused fusedNoskip:fusednoskip fusedWithoutMr:fusedwithoutmr shading:shading units:units unitsFused:unitsfused single:single singleFused:singlefused singleNoskip:singlenoskip singleZoomedFused:singlezoomedfused tiles:tiles tilesFused:tilesfused tilesZoomed:tileszoomed \
-              layout2x2:layout acdc:acdc vtk:vtk zoomed:zoomed zoomedFused:zoomedfused zoomedVtk:zoomedvtk; do
+              layout2x2:layout acdc:acdc vtk:vtk zoomed:zoomed zoomedFused:zoomedfused zoomedVtk:zoomedvtk regmetric:regmetric; do
     printf '%s"%s": %s' "$sep" "${pair%%:*}" "$(cat "/tmp/pc-${pair#*:}.json" 2>/dev/null || echo null)"
     sep=$',\n'
   done

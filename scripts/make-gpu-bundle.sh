@@ -6,7 +6,8 @@
 #   the binaries need that is not part of the base system (their ldd closure, less glibc, the
 #   C++ runtime and the GL loaders), so that the machine needs none of our -dev packages, and
 #   acdc/: the largest ACDC patient's 4D NIfTI with its Info.cfg (when ../shared/data has them),
-#   for gpu-run.sh's real-data step.
+#   for gpu-run.sh's real-data step, and resect/: the real MR-US pair (RESECT case 24, about
+#   5 MB) for its regmetric step.
 # The GL loader packages go to .gl/ (see docs/PERFORMANCE.md for the device recipe).
 # Usage: bash scripts/make-gpu-bundle.sh [build-dir]   (default: build)
 set -euo pipefail
@@ -34,6 +35,14 @@ if [ -n "$acdc" ]; then
   echo "ACDC: $(basename "$acdc"), $(du -h "$acdc" | cut -f1)"
 else
   echo "make-gpu-bundle: no ACDC cine in ../shared/data/mr-4d-acdc; gpu-run.sh will skip that step"
+fi
+
+# The real MR-US pair (RESECT case 24: T1 MR and 3D ultrasound, 5 MB) for `phasecast-gpu regmetric`.
+if [ -f ../shared/data/mr-us-brain-resect/Case24-US.nii.gz ]; then
+  mkdir -p .bundle/resect
+  install -m 0644 ../shared/data/mr-us-brain-resect/Case24-T1.nii.gz ../shared/data/mr-us-brain-resect/Case24-US.nii.gz .bundle/resect/
+else
+  echo "make-gpu-bundle: no RESECT pair in ../shared/data/mr-us-brain-resect; gpu-run.sh will skip its regmetric step"
 fi
 
 # The base system every Linux GPU machine has (glibc, the C++ runtime) and the GL loaders that

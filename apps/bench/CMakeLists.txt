@@ -5,11 +5,16 @@ add_library(phasecast_bench STATIC Benchmark.cpp BenchScenes.cpp FetchCeiling.cp
 target_include_directories(phasecast_bench PUBLIC ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(phasecast_bench PUBLIC phasecast_render nlohmann_json::nlohmann_json)
 
+# phasecast-gpu regmetric reads its pair with the lean readers.
+add_library(phasecast_registration_bench STATIC RegistrationBench.cpp)
+target_include_directories(phasecast_registration_bench PUBLIC ${PROJECT_SOURCE_DIR}/apps)
+target_link_libraries(phasecast_registration_bench PUBLIC phasecast_render phasecast_io_volumes nlohmann_json::nlohmann_json)
+
 add_library(phasecast_bench_cli STATIC BenchCli.cpp)
 target_link_libraries(phasecast_bench_cli PUBLIC phasecast_bench CLI11::CLI11)
 
 add_executable(phasecast-gpu main.cpp)
-target_link_libraries(phasecast-gpu PRIVATE phasecast_bench_cli phasecast_io_volumes phasecast_output)
+target_link_libraries(phasecast-gpu PRIVATE phasecast_bench_cli phasecast_registration_bench phasecast_io_volumes phasecast_output)
 
 # The VTK peer (`phasecast-vtk-peer bench --peer vtk`): VTK's GPU ray caster on the same data,
 # view, step, transfer function and size, in its own binary so that phasecast-gpu stays lean.

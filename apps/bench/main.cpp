@@ -4,6 +4,9 @@
 //   phasecast-gpu bench [FILE] [--size WxH] [--volume N] [--phases P] [--frames F] [--step S]
 //                       [--modes static,beating,reupload,streamed,beating-paced,streamed-paced] [--ceiling] [--fused [--without-mr]] [--shading]
 //                       [--no-skip] [--single-step] [--layout L] [--tiles 8x8,16x16,...] [--json FILE [--overwrite]]
+//   phasecast-gpu regmetric MR US [--evaluations N] [--planes P] [--no-volume] [--json FILE [--overwrite]]
+//     the registration metric on the GPU (apps/bench/RegistrationBench.h): a real MR-US pair
+//     (RESECT case 24) registered in 3D and as 2D planes from a warm start, timed.
 // FILE: a NIfTI, MetaImage or NRRD cine (io/VolumeFileReader.h), in the scene `phasecast render
 // FILE` draws (fusion/DefaultScene: its camera and transfer function); without it the phantom.
 // Exit codes as phasecast's (apps/ExitCode.h): 5 when the JSON could not be written.
@@ -12,6 +15,7 @@
 #include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
 #include "bench/LayoutBench.h"
+#include "bench/RegistrationBench.h"
 #include "ExitCode.h"
 
 #include "fusion/DefaultScene.h"
@@ -80,8 +84,31 @@ int main(int argc, char** argv) {
     bench::BenchOptions o;
     std::string layoutName;
     bench->add_option("--layout", layoutName, "instead: the layout's cost (1, 1x2, 2x2, 1+3, plane) against the 3D view alone");
+    auto* regmetric = app.add_subcommand("regmetric", "time the registration metric (MIND-SSC) on the GPU on a real MR-US pair");
+    std::string regMr, regUs, regJson;
+    bench::RegistrationBenchOptions regOptions;
+    bool regOverwrite = false;
+    regmetric->add_option("mr", regMr, "the MR (NIfTI, MetaImage or NRRD), e.g. Case24-T1.nii.gz")->required();
+    regmetric->add_option("us", regUs, "the 3D ultrasound on the MR's world, e.g. Case24-US.nii.gz")->required();
+    regmetric->add_option("--evaluations", regOptions.evaluations, "timed metric evaluations per level")->check(CLI::Range(1, 10000));
+    regmetric->add_option("--planes", regOptions.planes, "resliced planes registered from a warm start")->check(CLI::Range(0, 1000));
+    regmetric->add_flag("!--no-volume", regOptions.volume, "leave out the 3D registration (minutes on a software renderer)");
+    regmetric->add_option("--json", regJson, "write the figures as JSON");
+    regmetric->add_flag("--overwrite", regOverwrite, "replace an existing --json file");
     try {
         app.parse(argc, argv);
+        if (regmetric->parsed()) {
+            return phasecast::app::runCommand("phasecast-gpu", [&] {
+                const io::Overwrite ow = regOverwrite ? io::Overwrite::Yes : io::Overwrite::No;
+                if (!regJson.empty()) io::checkOutputTarget(regJson, ow);
+                auto context = render::HeadlessContext::create();
+                render::requireGl45();
+                std::printf("GL_RENDERER %s\ncontext     %s\n", render::glRendererString().c_str(), context->description().c_str());
+                const nlohmann::ordered_json figures = bench::runRegistrationBench(regMr, regUs, regOptions);
+                if (!regJson.empty()) io::writeOutputFile(regJson, ow, figures.dump(2) + "\n");
+                return 0;
+            });
+        }
         o.size = bench::parseSize(args.size);
         for (const std::string& name : tileNames) {
             const ivec2 tile = bench::parseSize(name);

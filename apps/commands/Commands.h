@@ -138,6 +138,7 @@ struct RegisterArgs {
     bool overwrite = false;
     bool quiet = false;
     bool acceptPoor = false;  // apply (and write) keys whose verdict is poor
+    bool gpu = false;         // MIND-SSC evaluated on the GPU (render/RegistrationMetricPass)
 };
 // `register` refused a poor result (docs/USER_GUIDE.md): nothing was written.
 constexpr int PoorRegistrationExit = toInt(ExitCode::PoorResult);
@@ -163,6 +164,8 @@ struct RegisterBenchArgs {
     int planes = 20;               // resliced 2D planes
     double planeSizeMm = 60.0, planePixelMm = 0.5;
     double coarseStarts = -1.0;    // the multi-start offset in mm and degrees (-1: the default)
+    std::string planeLevels;       // the planes' coarsening factors (empty: realUltrasoundOptions')
+    bool planesOnly = false;       // (c) alone: no 3D registrations
 };
 int runRegisterBench(const RegisterBenchArgs& args);
 int runResectBench(const RegisterBenchArgs& args);

@@ -1,4 +1,4 @@
-// phasecast register SCENE --moving NAME [--phases all|K] [--init T.tfm] [--metric mind|lc2|nmi] [--accept-poor]
+// phasecast register SCENE --moving NAME [--phases all|K] [--init T.tfm] [--metric mind|lc2|nmi] [--accept-poor] [--gpu]
 // --out T.tfm: intensity-based rigid (or similarity) registration of one ultrasound layer to
 // the scene's reference MR at each phase (fusion/registration/PhaseRegistration). Writes one
 // ITK transform per registered phase (MR as the fixed image, as Slicer expects), the whole
@@ -20,10 +20,13 @@
 #include "io/scene/PhaseTransformList.h"
 #include "io/scene/SceneFile.h"
 #include "io/output/OutputFile.h"
+#include "render/GlContext.h"
+#include "render/RegistrationMetricPass.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <memory>
 
 namespace phasecast::app {
 
@@ -180,6 +183,16 @@ int runRegister(const RegisterArgs& args) {
         throw io::InputError(args.scene, "", e.what());
     }
     options.similarity = args.similarity;
+    // --gpu: the metric's evaluations in compute passes; the context must outlive the pass.
+    std::unique_ptr<render::HeadlessContext> context;
+    std::unique_ptr<render::RegistrationMetricPass> gpuMetric;
+    if (args.gpu) {
+        if (options.metric != fusion::RegistrationMetric::Mind) throw UsageError("--gpu: the GPU metric is MIND-SSC (--metric mind)");
+        context = render::HeadlessContext::create();
+        render::requireGl45();
+        gpuMetric = std::make_unique<render::RegistrationMetricPass>();
+        options.evaluator = gpuMetric.get();
+    }
     fusion::LayerPolicy policy;
     policy.acceptPoor = args.acceptPoor;
     ConsoleProgress progress(!args.quiet);
