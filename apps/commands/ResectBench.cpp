@@ -48,23 +48,41 @@ struct Tally {
     }
 };
 
+std::vector<int> parseLevels(const std::string& text, const char* option) {
+    std::vector<int> levels;
+    for (std::size_t at = 0; at <= text.size();) {
+        const std::size_t comma = std::min(text.find(',', at), text.size());
+        const int f = std::atoi(text.substr(at, comma - at).c_str());
+        if (f < 1 || f > 64) throw UsageError(std::string(option) + ": expected factors 1-64 such as 4,2");
+        levels.push_back(f);
+        at = comma + 1;
+    }
+    return levels;
+}
+
 fusion::IntensityRegistrationOptions optionsFor(const RegisterBenchArgs& args, double spacingMm, bool volume) {
     const auto metric = fusion::registrationMetricFromName(args.metric);
     if (!metric) throw UsageError("--metric: expected nmi, lc2 or mind");
     fusion::IntensityRegistrationOptions o = fusion::realUltrasoundOptions(*metric, spacingMm, volume);
-    if (args.levelsGiven) {
-        o.levels.clear();
-        for (std::size_t at = 0; at <= args.levels.size();) {
-            const std::size_t comma = std::min(args.levels.find(',', at), args.levels.size());
-            const int f = std::atoi(args.levels.substr(at, comma - at).c_str());
-            if (f < 1 || f > 64) throw UsageError("--levels: expected factors 1-64 such as 4,2");
-            o.levels.push_back(f);
-            at = comma + 1;
-        }
-    }
+    if (args.levelsGiven) o.levels = parseLevels(args.levels, "--levels");
+    if (!volume && !args.planeLevels.empty()) o.levels = parseLevels(args.planeLevels, "--plane-levels");
     o.lc2PatchMm = args.patchMm;
     if (args.coarseStarts >= 0) o.coarseStartMm = o.coarseStartDegrees = args.coarseStarts;
     return o;
+}
+
+// With --verbose: the plane's metric at its finest level about its true pose, shifted along its
+// normal and along its rows: where the metric's optimum lies relative to the truth.
+void profilePlane(const fusion::FixedVolume& fixed, const fusion::MovingFrame& frame, const fusion::IntensityRegistrationOptions& o) {
+    const fusion::MovingGrid grid = fusion::movingGrid(*frame.images, frame.frame, frame.modalityFromIndex, frame.sector, o.levels.back(), o.pyramid);
+    const dvec3 u = glm::normalize(dvec3(frame.modalityFromIndex[0])), v = glm::normalize(dvec3(frame.modalityFromIndex[1]));
+    const std::pair<const char*, dvec3> axes[] = {{"normal", glm::normalize(glm::cross(u, v))}, {"rows", u}};
+    for (const auto& [name, axis] : axes) {
+        std::printf("      metric along the %-6s", name);
+        for (const double mm : {-4.0, -2.0, -1.0, 0.0, 1.0, 2.0, 4.0})
+            std::printf(" %+.0f:%.4f", mm, fusion::metricAt(fixed, grid, glm::translate(dmat4(1.0), axis * mm), o));
+        std::printf("\n");
+    }
 }
 
 void line(const char* what, const Tally& t) {
@@ -92,11 +110,13 @@ int runResectBench(const RegisterBenchArgs& args) {
     std::printf(", %zu support voxels (MR zero on %.1f %% of them)\n", support.size(), 100.0 * double(mrZero) / double(support.size()));
 
     // (a) From the tracked pose (the identity).
-    const fusion::IntensityRegistrationResult tracked = registerFrame(fixed, volume, dmat4(1.0), o);
+    fusion::IntensityRegistrationResult tracked;
+    if (!args.planesOnly) tracked = registerFrame(fixed, volume, dmat4(1.0), o);
     const double trackedMm = fusion::poseDifference(tracked.referenceFromModality, dmat4(1.0), support).rmsMm;
-    std::printf("(a) from the tracked pose: %.3f mm RMS from it (%.3f deg), metric %.4f -> %.4f, %.2f s (%.2f s CPU), %s\n", trackedMm,
-                tracked.rotationDegrees, tracked.metricBefore, tracked.metricAfter, tracked.seconds, tracked.cpuSeconds,
-                tracked.verdict.summary(tracked.translationMm, tracked.rotationDegrees, o.verdict).c_str());
+    if (!args.planesOnly)
+        std::printf("(a) from the tracked pose: %.3f mm RMS from it (%.3f deg), metric %.4f -> %.4f, %.2f s (%.2f s CPU), %s\n", trackedMm,
+                    tracked.rotationDegrees, tracked.metricBefore, tracked.metricAfter, tracked.seconds, tracked.cpuSeconds,
+                    tracked.verdict.summary(tracked.translationMm, tracked.rotationDegrees, o.verdict).c_str());
 
     // (b) Seeded starts about the volume's centre.
     fusion::TrialOptions offsets;
@@ -104,7 +124,7 @@ int runResectBench(const RegisterBenchArgs& args) {
     offsets.maxDegrees = args.maxDegrees;
     Tally starts, startsToTracked;
     int poorFlagged = 0, poorAndFar = 0;
-    for (int k = 0; k < args.starts; ++k) {
+    for (int k = 0; k < (args.planesOnly ? 0 : args.starts); ++k) {
         const dmat4 start = fusion::randomRigidOffset(args.seed + std::uint32_t(k), volumeCentre, offsets);
         const fusion::IntensityRegistrationResult r = registerFrame(fixed, volume, start, o);
         const double e = fusion::poseDifference(r.referenceFromModality, tracked.referenceFromModality, support).rmsMm;
@@ -140,6 +160,7 @@ int runResectBench(const RegisterBenchArgs& args) {
             std::printf("    plane %2d (%3.0f%% support): %6.2f mm off -> %6.3f mm, %5.3f s %s\n", k, 100.0 * plane.supportShare,
                         fusion::poseDifference(start, dmat4(1.0), points).rmsMm, e, r.cpuSeconds,
                         r.verdict.summary(r.translationMm, r.rotationDegrees, planeOptions.verdict).c_str());
+        if (args.verbose) profilePlane(fixed, plane.frame, planeOptions);
     }
     line("(c) resliced planes from 5 mm/5 deg", planes);
 
