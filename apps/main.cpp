@@ -140,7 +140,9 @@ int main(int argc, char** argv) {
     regBenchCmd->add_option("--max-degrees", regBench.maxDegrees, "largest start rotation")->check(CLI::Range(0.0, 90.0))->capture_default_str();
     regBenchCmd->add_option("--min-mm", regBench.minMm, "smallest start translation")->check(CLI::Range(0.0, 100.0));
     regBenchCmd->add_option("--min-degrees", regBench.minDegrees, "smallest start rotation")->check(CLI::Range(0.0, 90.0));
-    regBenchCmd->add_option("--metric", regBench.metric, "similarity metric")->check(CLI::IsMember({"lc2", "nmi", "mind"}))->capture_default_str();
+    regBenchCmd->add_option("--metric", regBench.metric, "similarity metric (mind-direct, with --resect: MIND's MR descriptors recomputed at every level, as --gpu does)")
+        ->check(CLI::IsMember({"lc2", "nmi", "mind", "mind-direct"}))
+        ->capture_default_str();
     regBenchCmd->add_option("--json", regBench.json, "write the table as JSON");
     regBenchCmd->add_flag("--verbose", regBench.verbose, "one line per trial");
     regBenchCmd->add_flag("!--no-speckle", regBench.speckle, "simulate without speckle");

@@ -38,6 +38,7 @@ add_library(phasecast_fusion STATIC
   registration/SimilarityMetrics.cpp
   registration/MindSsc.cpp
   registration/MindField.cpp
+  registration/MindEvaluator.cpp
   registration/GridFilters.cpp
   registration/RegistrationVerdict.cpp
   registration/RegistrationSamples.cpp

@@ -10,6 +10,7 @@
 #include "Commands.h"
 #include "Options.h"
 
+#include "fusion/registration/MindEvaluator.h"
 #include "fusion/registration/RealPairTrials.h"
 #include "fusion/registration/SimulatedTrials.h"
 #include "io/InputError.h"
@@ -61,8 +62,10 @@ std::vector<int> parseLevels(const std::string& text, const char* option) {
 }
 
 fusion::IntensityRegistrationOptions optionsFor(const RegisterBenchArgs& args, double spacingMm, bool volume) {
-    const auto metric = fusion::registrationMetricFromName(args.metric);
-    if (!metric) throw UsageError("--metric: expected nmi, lc2 or mind");
+    // mind-direct: MIND with the MR's descriptors recomputed at every evaluation of every level
+    // (fusion::CpuMindEvaluator; what --gpu does), not the coarsest level's descriptor lattice.
+    const auto metric = fusion::registrationMetricFromName(args.metric == "mind-direct" ? "mind" : args.metric);
+    if (!metric) throw UsageError("--metric: expected nmi, lc2, mind or mind-direct");
     fusion::IntensityRegistrationOptions o = fusion::realUltrasoundOptions(*metric, spacingMm, volume);
     if (args.levelsGiven) o.levels = parseLevels(args.levels, "--levels");
     if (!volume && !args.planeLevels.empty()) o.levels = parseLevels(args.planeLevels, "--plane-levels");
@@ -97,7 +100,9 @@ int runResectBench(const RegisterBenchArgs& args) {
     const fusion::VolumeSequence mr = io::readVolumeSequence(mrPath);
     const fusion::VolumeSequence us = io::readVolumeSequence(usPath);
     const double spacing = std::min({us.geometry.spacing.x, us.geometry.spacing.y, us.geometry.spacing.z});
-    const fusion::IntensityRegistrationOptions o = optionsFor(args, spacing, true);
+    fusion::CpuMindEvaluator direct;
+    fusion::IntensityRegistrationOptions o = optionsFor(args, spacing, true);
+    if (args.metric == "mind-direct") o.evaluator = &direct;
     const fusion::FixedVolume fixed(mr, 0, fusion::metricNeedsGradient(o.metric));
     const fusion::MovingFrame volume = fusion::ultrasoundVolumeFrame(us);
     const std::vector<dvec3> support = fusion::supportPoints(volume, 1);
@@ -143,7 +148,8 @@ int runResectBench(const RegisterBenchArgs& args) {
     std::printf("    verdict poor: %d (of which %d really missed)\n", poorFlagged, poorAndFar);
 
     // (c) Planes resliced from the ultrasound, registered from 5 mm / 5 degrees.
-    const fusion::IntensityRegistrationOptions planeOptions = optionsFor(args, args.planePixelMm, false);
+    fusion::IntensityRegistrationOptions planeOptions = optionsFor(args, args.planePixelMm, false);
+    planeOptions.evaluator = o.evaluator;
     fusion::TrialOptions planeOffset;
     planeOffset.minMm = planeOffset.maxMm = 5.0;
     planeOffset.minDegrees = planeOffset.maxDegrees = 5.0;

@@ -24,4 +24,21 @@ public:
     virtual double similarity(const dmat4& referenceFromModality, double* overlap) = 0;
 };
 
+// The same on the CPU, from the CPU path's own pieces (FixedVolume::resample, mindSscSimilarity):
+// with it, registerFrame recomputes the MR's descriptors at every evaluation of every level, as
+// the GPU pass does, instead of its coarsest level's descriptor lattice (register-bench
+// --metric mind-direct measures what that costs and gains).
+class CpuMindEvaluator : public MindEvaluator {
+public:
+    void setLevel(const FixedVolume& fixed, const MovingGrid& grid, const std::vector<float>& usDescriptors, int channels) override;
+    double similarity(const dmat4& referenceFromModality, double* overlap) override;
+
+private:
+    const FixedVolume* fixed_ = nullptr;
+    MovingGrid grid_;
+    std::vector<float> us_;
+    int channels_ = 0;
+    MetricSamples samples_;
+};
+
 }  // namespace phasecast::fusion

@@ -11,6 +11,7 @@
 
 #include "fusion/Phantom.h"
 #include "fusion/registration/IntensityRegistration.h"
+#include "fusion/registration/MindEvaluator.h"
 #include "fusion/registration/RealPairTrials.h"
 #include "io/VolumeFileReader.h"
 #include "render/RegistrationMetricPass.h"
@@ -45,10 +46,14 @@ double expectAgreement(const fusion::FixedVolume& fixed, const fusion::MovingGri
     const std::vector<float> us = fusion::mindSscDescriptors(grid.values, grid.mask, grid.dims, {}, &channels);
     render::RegistrationMetricPass pass;
     pass.setLevel(fixed, grid, us, channels);
+    fusion::CpuMindEvaluator cpu;  // registerFrame's CPU evaluator: the reference exactly
+    cpu.setLevel(fixed, grid, us, channels);
     double lowest = INFINITY, highest = -INFINITY;
     for (std::size_t k = 0; k < poses.size(); ++k) {
         const Values c = cpuMetric(fixed, grid, us, channels, poses[k]);
         double overlap = 0.0;
+        EXPECT_EQ(cpu.similarity(poses[k], &overlap), c.metric) << what << " pose " << k;
+        EXPECT_EQ(overlap, c.overlap) << what << " pose " << k;
         const auto t0 = std::chrono::steady_clock::now();
         const double g = pass.similarity(poses[k], &overlap);
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
