@@ -167,3 +167,46 @@ TEST_F(RegistrationMetricPassTest, GpuMindEqualsCpuOnTheRealPairAtItsCoarseLevel
                     {dmat4(1.0), turned(c, 0.0, {0, 0, 1}, {2.0, -1.0, 0.5}), turned(c, 5.0, {0.3, 1.0, 0.2}, {0.0, 1.0, -3.0})},
                     "RESECT case 24, coarse level");
 }
+
+TEST_F(RegistrationMetricPassTest, RegisterFrameWithTheGpuMetricEndsWhereTheCpuMetricDoes) {
+    // registerFrame's use of an evaluator (a level set per pyramid level, the metric before and
+    // after on the finest): the same plane from the same start, once with the GPU pass and once
+    // with the CPU evaluator, must end at the same optimum. The optimiser sees values 1e-7
+    // apart, enough for BOBYQA's paths to part (66 against 69 evaluations on llvmpipe) and to stop
+    // 0.09 mm apart in the optimum's flat top: 0.2 mm allows that, a fifth of the 1 mm target.
+    const SyntheticPair p = syntheticPair();
+    const fusion::FixedVolume fixed(*p.mr, 0, false);
+    auto plane = std::make_shared<fusion::VolumeSequence>(*p.us);
+    const fusion::VolumeGeometry& u = p.us->geometry;
+    const std::size_t sliceVoxels = std::size_t(u.dims.x) * u.dims.y, bytes = sliceVoxels * 2, z = std::size_t(u.dims.z / 2);
+    plane->geometry.dims.z = 1;
+    plane->geometry.origin = transformPoint(u.worldFromIndex(), dvec3(0.0, 0.0, double(z)));
+    plane->frames = {std::make_shared<std::vector<std::byte>>(p.us->frames[0]->begin() + std::ptrdiff_t(z * bytes),
+                                                               p.us->frames[0]->begin() + std::ptrdiff_t((z + 1) * bytes))};
+    fusion::MovingFrame moving;
+    moving.images = plane.get();
+    moving.modalityFromIndex = plane->geometry.worldFromIndex();
+    moving.sector.assign(p.sector.begin() + std::ptrdiff_t(z * sliceVoxels), p.sector.begin() + std::ptrdiff_t((z + 1) * sliceVoxels));
+    fusion::IntensityRegistrationOptions o = fusion::realUltrasoundOptions(fusion::RegistrationMetric::Mind, 1.0, false);
+    o.coarseStartMm = o.coarseStartDegrees = 0.0;
+    o.evaluationsPerLevel = 150;
+    const dmat4 start = turned(p.centre, 3.0, {0.0, 0.0, 1.0}, {1.5, -1.0, 0.0});
+    render::RegistrationMetricPass pass;
+    fusion::CpuMindEvaluator cpu;
+    o.evaluator = &pass;
+    const fusion::IntensityRegistrationResult g = fusion::registerFrame(fixed, moving, start, o);
+    o.evaluator = &cpu;
+    const fusion::IntensityRegistrationResult c = fusion::registerFrame(fixed, moving, start, o);
+    std::vector<dvec3> points;
+    for (int y = 0; y < u.dims.y; y += 4)
+        for (int x = 0; x < u.dims.x; x += 4) points.push_back(transformPoint(moving.modalityFromIndex, dvec3(x, y, 0)));
+    const double apart = fusion::poseDifference(g.referenceFromModality, c.referenceFromModality, points).rmsMm;
+    const double moved = fusion::poseDifference(g.referenceFromModality, start, points).rmsMm;
+    std::printf("[ REGISTER ] plane: GPU %d evaluations, metric %.5f -> %.5f; CPU %d, %.5f -> %.5f; %.4f mm apart, moved %.2f mm\n",
+                g.evaluations, g.metricBefore, g.metricAfter, c.evaluations, c.metricBefore, c.metricAfter, apart, moved);
+    EXPECT_NEAR(g.metricBefore, c.metricBefore, kTolerance);
+    EXPECT_NEAR(g.metricAfter, c.metricAfter, kTolerance);
+    EXPECT_GT(g.metricAfter, g.metricBefore);
+    EXPECT_GT(moved, 0.1);  // it did register, not stay at the start
+    EXPECT_LT(apart, 0.2);
+}
