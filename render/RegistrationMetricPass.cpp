@@ -18,6 +18,12 @@ gl::Program stage(const char* name) { return gl::Program::buildCompute("registra
 // A buffer of at least `bytes` (GL refuses empty storage).
 gl::Buffer bufferOf(std::size_t bytes) { return gl::Buffer::create(std::max<std::size_t>(bytes, 16)); }
 
+// `buffer` with room for `bytes`: kept when it has it, so that frame after frame of one size
+// (live tracking) allocates nothing.
+void ensureRoom(gl::Buffer& buffer, std::size_t bytes) {
+    if (!buffer || buffer.bytes() < bytes) buffer = bufferOf(bytes);
+}
+
 // The descriptor's channels as mindSscDescriptors builds them: the pairs of non-opposite
 // offsets of the six-neighbourhood (four on a plane) at distance 1.
 std::vector<std::pair<ivec3, ivec3>> channelOffsets(bool plane) {
@@ -67,14 +73,14 @@ void RegistrationMetricPass::setLevel(const fusion::FixedVolume& fixed, const fu
     channels_ = channels;
     groups_ = int((n + Group - 1) / Group);
     std::vector<std::uint32_t> mask(grid.mask.begin(), grid.mask.end());
-    mask_ = bufferOf(n * 4);
+    ensureRoom(mask_, n * 4);
     mask_.write(mask.data(), n * 4);
-    us_ = bufferOf(usDescriptors.size() * sizeof(float));
+    ensureRoom(us_, usDescriptors.size() * sizeof(float));
     us_.write(usDescriptors.data(), usDescriptors.size() * sizeof(float));
-    image_ = bufferOf(n * sizeof(float));
-    valid_ = bufferOf(n * 4);
-    distances_ = bufferOf(n * std::size_t(channels) * sizeof(float));
-    partials_ = bufferOf(std::size_t(groups_) * 4 * sizeof(float));
+    ensureRoom(image_, n * sizeof(float));
+    ensureRoom(valid_, n * 4);
+    ensureRoom(distances_, n * std::size_t(channels) * sizeof(float));
+    ensureRoom(partials_, std::size_t(groups_) * 4 * sizeof(float));
     const ivec3 box(1, 1, plane ? 0 : 1), reach(2, 2, plane ? 0 : 2);  // MindOptions' defaults: distance 1, patch 1
     for (const gl::Program* p : {&resample_, &distance_, &compare_}) {
         glProgramUniform3i(p->id(), p->location("uDims"), dims_.x, dims_.y, dims_.z);

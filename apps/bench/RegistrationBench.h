@@ -3,7 +3,9 @@
 // targets: the 3D pair registered from the tracked pose (wall seconds, default real-ultrasound
 // options, every MIND evaluation on the GPU), 2D planes resliced from the ultrasound registered
 // from a warm start (wall milliseconds each), and the metric's evaluation alone per level, with
-// the CPU reference's value at the same pose beside the GPU's. Needs a current GL context.
+// the CPU reference's value at the same pose beside the GPU's. The level timings come first and
+// build the MR's smoothed levels (CPU) and their textures, so the registrations after them are
+// timed as a second key's would be. Needs a current GL context.
 #pragma once
 
 #include <nlohmann/json.hpp>
