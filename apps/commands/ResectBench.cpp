@@ -93,6 +93,32 @@ void line(const char* what, const Tally& t) {
                 t.done ? 100.0 * t.within / t.done : 0.0, t.median(), t.worstMm, t.done ? t.seconds / t.done : 0.0);
 }
 
+// (c): planes resliced from the ultrasound at random poses, registered back from 5 mm / 5 degrees.
+Tally measurePlanes(const RegisterBenchArgs& args, const fusion::VolumeSequence& us, const fusion::FixedVolume& fixed,
+                    fusion::MindEvaluator* evaluator) {
+    fusion::IntensityRegistrationOptions planeOptions = optionsFor(args, args.planePixelMm, false);
+    planeOptions.evaluator = evaluator;
+    fusion::TrialOptions planeOffset;
+    planeOffset.minMm = planeOffset.maxMm = 5.0;
+    planeOffset.minDegrees = planeOffset.maxDegrees = 5.0;
+    Tally planes;
+    for (int k = 0; k < args.planes; ++k) {
+        fusion::ReslicedPlane plane;
+        fusion::reslicePlane(us, args.seed + 1000u + std::uint32_t(k), args.planeSizeMm, args.planePixelMm, 0.4, plane);
+        const std::vector<dvec3> points = fusion::supportPoints(plane.frame, 1);
+        const dmat4 start = fusion::randomRigidOffset(args.seed + 2000u + std::uint32_t(k), fusion::centroid(points), planeOffset);
+        const fusion::IntensityRegistrationResult r = registerFrame(fixed, plane.frame, start, planeOptions);
+        const double e = fusion::poseDifference(r.referenceFromModality, dmat4(1.0), points).rmsMm;
+        planes.add(e, r.cpuSeconds, 1.0);
+        if (args.verbose)
+            std::printf("    plane %2d (%3.0f%% support): %6.2f mm off -> %6.3f mm, %5.3f s %s\n", k, 100.0 * plane.supportShare,
+                        fusion::poseDifference(start, dmat4(1.0), points).rmsMm, e, r.cpuSeconds,
+                        r.verdict.summary(r.translationMm, r.rotationDegrees, planeOptions.verdict).c_str());
+        if (args.verbose) profilePlane(fixed, plane.frame, planeOptions);
+    }
+    return planes;
+}
+
 }  // namespace
 
 int runResectBench(const RegisterBenchArgs& args) {
@@ -148,26 +174,7 @@ int runResectBench(const RegisterBenchArgs& args) {
     std::printf("    verdict poor: %d (of which %d really missed)\n", poorFlagged, poorAndFar);
 
     // (c) Planes resliced from the ultrasound, registered from 5 mm / 5 degrees.
-    fusion::IntensityRegistrationOptions planeOptions = optionsFor(args, args.planePixelMm, false);
-    planeOptions.evaluator = o.evaluator;
-    fusion::TrialOptions planeOffset;
-    planeOffset.minMm = planeOffset.maxMm = 5.0;
-    planeOffset.minDegrees = planeOffset.maxDegrees = 5.0;
-    Tally planes;
-    for (int k = 0; k < args.planes; ++k) {
-        fusion::ReslicedPlane plane;
-        fusion::reslicePlane(us, args.seed + 1000u + std::uint32_t(k), args.planeSizeMm, args.planePixelMm, 0.4, plane);
-        const std::vector<dvec3> points = fusion::supportPoints(plane.frame, 1);
-        const dmat4 start = fusion::randomRigidOffset(args.seed + 2000u + std::uint32_t(k), fusion::centroid(points), planeOffset);
-        const fusion::IntensityRegistrationResult r = registerFrame(fixed, plane.frame, start, planeOptions);
-        const double e = fusion::poseDifference(r.referenceFromModality, dmat4(1.0), points).rmsMm;
-        planes.add(e, r.cpuSeconds, 1.0);
-        if (args.verbose)
-            std::printf("    plane %2d (%3.0f%% support): %6.2f mm off -> %6.3f mm, %5.3f s %s\n", k, 100.0 * plane.supportShare,
-                        fusion::poseDifference(start, dmat4(1.0), points).rmsMm, e, r.cpuSeconds,
-                        r.verdict.summary(r.translationMm, r.rotationDegrees, planeOptions.verdict).c_str());
-        if (args.verbose) profilePlane(fixed, plane.frame, planeOptions);
-    }
+    const Tally planes = measurePlanes(args, us, fixed, o.evaluator);
     line("(c) resliced planes from 5 mm/5 deg", planes);
 
     if (!args.json.empty()) {
