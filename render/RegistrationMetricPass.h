@@ -3,7 +3,7 @@
 // goes up once as an R32F 3D texture (kept per MR sequence, frame and smoothing: the sequences must outlive the pass)
 // and the grid's mask and the ultrasound's descriptors as storage buffers; per pose, four
 // dispatches (reslice, patch distances, reduction of their mean, comparison) and a final
-// reduction leave five numbers to read back. Sampled as the reslice pass samples: hardware
+// reduction leave four numbers to read back. Sampled as the reslice pass samples: hardware
 // trilinear, clamp to edge, outside beyond the outer half voxel. Needs a current GL 4.5 context.
 #pragma once
 
