@@ -123,13 +123,17 @@ Command addRegisterBenchCommand(CLI::App& cli) {
     cmd->add_option("--max-degrees", a.maxDegrees, "largest start rotation")->check(CLI::Range(0.0, 90.0))->capture_default_str();
     cmd->add_option("--min-mm", a.minMm, "smallest start translation")->check(CLI::Range(0.0, 100.0));
     cmd->add_option("--min-degrees", a.minDegrees, "smallest start rotation")->check(CLI::Range(0.0, 90.0));
-    cmd->add_option("--metric", a.metric, "similarity metric")->check(CLI::IsMember({"lc2", "nmi", "mind"}))->capture_default_str();
+    cmd->add_option("--metric", a.metric, "similarity metric (mind-direct, with --resect: MIND's MR descriptors recomputed at every level, as --gpu does)")
+        ->check(CLI::IsMember({"lc2", "nmi", "mind", "mind-direct"}))
+        ->capture_default_str();
     cmd->add_option("--json", a.json, "write the table as JSON");
     cmd->add_flag("--verbose", a.verbose, "one line per trial");
     cmd->add_flag("!--no-speckle", a.speckle, "simulate without speckle");
     cmd->add_option("--levels", a.levels, "coarsening factors of the ultrasound grid, coarse to fine")
         ->capture_default_str()
         ->each([&a](const std::string&) { a.levelsGiven = true; });
+    cmd->add_option("--plane-levels", a.planeLevels, "with --resect: the planes' coarsening factors, e.g. 2,1");
+    cmd->add_flag("--planes-only", a.planesOnly, "with --resect: the resliced planes alone (no 3D registrations)");
     cmd->add_option("--patch-mm", a.patchMm, "LC² patch width")->check(CLI::Range(2.0, 100.0))->capture_default_str();
     cmd->add_option("--bins", a.bins, "NMI bins per image")->check(CLI::Range(2, 1024))->capture_default_str();
     return {cmd, [args] { return runRegisterBench(*args); }};

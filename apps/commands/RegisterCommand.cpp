@@ -1,4 +1,4 @@
-// phasecast register SCENE --moving NAME [--phases all|K] [--init T.tfm] [--metric mind|lc2|nmi] [--accept-poor]
+// phasecast register SCENE --moving NAME [--phases all|K] [--init T.tfm] [--metric mind|lc2|nmi] [--accept-poor] [--gpu]
 // --out T.tfm: intensity-based rigid (or similarity) registration of one ultrasound layer to
 // the scene's reference MR at each phase (fusion/registration/PhaseRegistration). Writes one
 // ITK transform per registered phase (MR as the fixed image, as Slicer expects), the whole
@@ -22,14 +22,15 @@
 #include "io/scene/PhaseTransformList.h"
 #include "io/scene/SceneFile.h"
 #include "io/output/OutputFile.h"
+#include "render/GlContext.h"
+#include "render/RegistrationMetricPass.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <memory>
 
 #include <CLI/CLI.hpp>
-
-#include <memory>
 
 namespace phasecast::app {
 
@@ -200,9 +201,20 @@ fusion::IntensityRegistrationOptions registrationOptions(const fusion::Scene& sc
     return options;
 }
 
+// The layer's keys registered; with --gpu, the metric's evaluations in compute passes (the
+// context made here outlives the pass and the registration).
 fusion::LayerRegistration registerKeys(const fusion::Scene& scene, const fusion::MovingLayer& layer, const std::vector<std::size_t>& selected,
-                                       const std::optional<dmat4>& start, const fusion::IntensityRegistrationOptions& options,
+                                       const std::optional<dmat4>& start, fusion::IntensityRegistrationOptions options,
                                        const RegisterArgs& args) {
+    std::unique_ptr<render::HeadlessContext> context;
+    std::unique_ptr<render::RegistrationMetricPass> gpuMetric;
+    if (args.gpu) {
+        if (options.metric != fusion::RegistrationMetric::Mind) throw UsageError("--gpu: the GPU metric is MIND-SSC (--metric mind)");
+        context = render::HeadlessContext::create();
+        render::requireGl45();
+        gpuMetric = std::make_unique<render::RegistrationMetricPass>();
+        options.evaluator = gpuMetric.get();
+    }
     fusion::LayerPolicy policy;
     policy.acceptPoor = args.acceptPoor;
     ConsoleProgress progress(!args.quiet);
@@ -309,6 +321,7 @@ Command addRegisterCommand(CLI::App& cli) {
         ->check(CLI::IsMember({"lc2", "mind", "nmi"}))
         ->capture_default_str();
     cmd->add_flag("--accept-poor", a.acceptPoor, "apply and write keys whose verdict is poor (else: nothing written, exit 6)");
+    cmd->add_flag("--gpu", a.gpu, "evaluate the metric (mind) in compute shaders on the GPU; the same optimiser");
     cmd->add_flag("--similarity", a.similarity, "also fit one isotropic scale");
     cmd->add_option("--out", a.out, "ITK transform file T.tfm (several phases: T_K.tfm each and T.phases.json)")->required();
     cmd->add_option("--scene-out", a.sceneOut, "the updated scene (default: beside --out, STEM.scene.json)");

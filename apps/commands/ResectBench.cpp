@@ -10,6 +10,7 @@
 #include "Commands.h"
 #include "Options.h"
 
+#include "fusion/registration/MindEvaluator.h"
 #include "fusion/registration/RealPairTrials.h"
 #include "fusion/registration/SimulatedTrials.h"
 #include "io/InputError.h"
@@ -48,28 +49,74 @@ struct Tally {
     }
 };
 
-fusion::IntensityRegistrationOptions optionsFor(const RegisterBenchArgs& args, double spacingMm, bool volume) {
-    const auto metric = fusion::registrationMetricFromName(args.metric);
-    if (!metric) throw UsageError("--metric: expected nmi, lc2 or mind");
-    fusion::IntensityRegistrationOptions o = fusion::realUltrasoundOptions(*metric, spacingMm, volume);
-    if (args.levelsGiven) {
-        o.levels.clear();
-        for (std::size_t at = 0; at <= args.levels.size();) {
-            const std::size_t comma = std::min(args.levels.find(',', at), args.levels.size());
-            const int f = std::atoi(args.levels.substr(at, comma - at).c_str());
-            if (f < 1 || f > 64) throw UsageError("--levels: expected factors 1-64 such as 4,2");
-            o.levels.push_back(f);
-            at = comma + 1;
-        }
+std::vector<int> parseLevels(const std::string& text, const char* option) {
+    std::vector<int> levels;
+    for (std::size_t at = 0; at <= text.size();) {
+        const std::size_t comma = std::min(text.find(',', at), text.size());
+        const int f = std::atoi(text.substr(at, comma - at).c_str());
+        if (f < 1 || f > 64) throw UsageError(std::string(option) + ": expected factors 1-64 such as 4,2");
+        levels.push_back(f);
+        at = comma + 1;
     }
+    return levels;
+}
+
+fusion::IntensityRegistrationOptions optionsFor(const RegisterBenchArgs& args, double spacingMm, bool volume) {
+    // mind-direct: MIND with the MR's descriptors recomputed at every evaluation of every level
+    // (fusion::CpuMindEvaluator; what --gpu does), not the coarsest level's descriptor lattice.
+    const auto metric = fusion::registrationMetricFromName(args.metric == "mind-direct" ? "mind" : args.metric);
+    if (!metric) throw UsageError("--metric: expected nmi, lc2, mind or mind-direct");
+    fusion::IntensityRegistrationOptions o = fusion::realUltrasoundOptions(*metric, spacingMm, volume);
+    if (args.levelsGiven) o.levels = parseLevels(args.levels, "--levels");
+    if (!volume && !args.planeLevels.empty()) o.levels = parseLevels(args.planeLevels, "--plane-levels");
     o.lc2PatchMm = args.patchMm;
     if (args.coarseStarts >= 0) o.coarseStartMm = o.coarseStartDegrees = args.coarseStarts;
     return o;
 }
 
+// With --verbose: the plane's metric at its finest level about its true pose, shifted along its
+// normal and along its rows: where the metric's optimum lies relative to the truth.
+void profilePlane(const fusion::FixedVolume& fixed, const fusion::MovingFrame& frame, const fusion::IntensityRegistrationOptions& o) {
+    const fusion::MovingGrid grid = fusion::movingGrid(*frame.images, frame.frame, frame.modalityFromIndex, frame.sector, o.levels.back(), o.pyramid);
+    const dvec3 u = glm::normalize(dvec3(frame.modalityFromIndex[0])), v = glm::normalize(dvec3(frame.modalityFromIndex[1]));
+    const std::pair<const char*, dvec3> axes[] = {{"normal", glm::normalize(glm::cross(u, v))}, {"rows", u}};
+    for (const auto& [name, axis] : axes) {
+        std::printf("      metric along the %-6s", name);
+        for (const double mm : {-4.0, -2.0, -1.0, 0.0, 1.0, 2.0, 4.0})
+            std::printf(" %+.0f:%.4f", mm, fusion::metricAt(fixed, grid, glm::translate(dmat4(1.0), axis * mm), o));
+        std::printf("\n");
+    }
+}
+
 void line(const char* what, const Tally& t) {
     std::printf("%-34s %4d runs  %5.1f%% within 1 mm  median %6.3f mm  worst %7.3f mm  %6.2f s CPU each\n", what, t.done,
                 t.done ? 100.0 * t.within / t.done : 0.0, t.median(), t.worstMm, t.done ? t.seconds / t.done : 0.0);
+}
+
+// (c): planes resliced from the ultrasound at random poses, registered back from 5 mm / 5 degrees.
+Tally measurePlanes(const RegisterBenchArgs& args, const fusion::VolumeSequence& us, const fusion::FixedVolume& fixed,
+                    fusion::MindEvaluator* evaluator) {
+    fusion::IntensityRegistrationOptions planeOptions = optionsFor(args, args.planePixelMm, false);
+    planeOptions.evaluator = evaluator;
+    fusion::TrialOptions planeOffset;
+    planeOffset.minMm = planeOffset.maxMm = 5.0;
+    planeOffset.minDegrees = planeOffset.maxDegrees = 5.0;
+    Tally planes;
+    for (int k = 0; k < args.planes; ++k) {
+        fusion::ReslicedPlane plane;
+        fusion::reslicePlane(us, args.seed + 1000u + std::uint32_t(k), args.planeSizeMm, args.planePixelMm, 0.4, plane);
+        const std::vector<dvec3> points = fusion::supportPoints(plane.frame, 1);
+        const dmat4 start = fusion::randomRigidOffset(args.seed + 2000u + std::uint32_t(k), fusion::centroid(points), planeOffset);
+        const fusion::IntensityRegistrationResult r = registerFrame(fixed, plane.frame, start, planeOptions);
+        const double e = fusion::poseDifference(r.referenceFromModality, dmat4(1.0), points).rmsMm;
+        planes.add(e, r.cpuSeconds, 1.0);
+        if (args.verbose)
+            std::printf("    plane %2d (%3.0f%% support): %6.2f mm off -> %6.3f mm, %5.3f s %s\n", k, 100.0 * plane.supportShare,
+                        fusion::poseDifference(start, dmat4(1.0), points).rmsMm, e, r.cpuSeconds,
+                        r.verdict.summary(r.translationMm, r.rotationDegrees, planeOptions.verdict).c_str());
+        if (args.verbose) profilePlane(fixed, plane.frame, planeOptions);
+    }
+    return planes;
 }
 
 }  // namespace
@@ -79,7 +126,9 @@ int runResectBench(const RegisterBenchArgs& args) {
     const fusion::VolumeSequence mr = io::readVolumeSequence(mrPath);
     const fusion::VolumeSequence us = io::readVolumeSequence(usPath);
     const double spacing = std::min({us.geometry.spacing.x, us.geometry.spacing.y, us.geometry.spacing.z});
-    const fusion::IntensityRegistrationOptions o = optionsFor(args, spacing, true);
+    fusion::CpuMindEvaluator direct;
+    fusion::IntensityRegistrationOptions o = optionsFor(args, spacing, true);
+    if (args.metric == "mind-direct") o.evaluator = &direct;
     const fusion::FixedVolume fixed(mr, 0, fusion::metricNeedsGradient(o.metric));
     const fusion::MovingFrame volume = fusion::ultrasoundVolumeFrame(us);
     const std::vector<dvec3> support = fusion::supportPoints(volume, 1);
@@ -92,11 +141,13 @@ int runResectBench(const RegisterBenchArgs& args) {
     std::printf(", %zu support voxels (MR zero on %.1f %% of them)\n", support.size(), 100.0 * double(mrZero) / double(support.size()));
 
     // (a) From the tracked pose (the identity).
-    const fusion::IntensityRegistrationResult tracked = registerFrame(fixed, volume, dmat4(1.0), o);
+    fusion::IntensityRegistrationResult tracked;
+    if (!args.planesOnly) tracked = registerFrame(fixed, volume, dmat4(1.0), o);
     const double trackedMm = fusion::poseDifference(tracked.referenceFromModality, dmat4(1.0), support).rmsMm;
-    std::printf("(a) from the tracked pose: %.3f mm RMS from it (%.3f deg), metric %.4f -> %.4f, %.2f s (%.2f s CPU), %s\n", trackedMm,
-                tracked.rotationDegrees, tracked.metricBefore, tracked.metricAfter, tracked.seconds, tracked.cpuSeconds,
-                tracked.verdict.summary(tracked.translationMm, tracked.rotationDegrees, o.verdict).c_str());
+    if (!args.planesOnly)
+        std::printf("(a) from the tracked pose: %.3f mm RMS from it (%.3f deg), metric %.4f -> %.4f, %.2f s (%.2f s CPU), %s\n", trackedMm,
+                    tracked.rotationDegrees, tracked.metricBefore, tracked.metricAfter, tracked.seconds, tracked.cpuSeconds,
+                    tracked.verdict.summary(tracked.translationMm, tracked.rotationDegrees, o.verdict).c_str());
 
     // (b) Seeded starts about the volume's centre.
     fusion::TrialOptions offsets;
@@ -104,7 +155,7 @@ int runResectBench(const RegisterBenchArgs& args) {
     offsets.maxDegrees = args.maxDegrees;
     Tally starts, startsToTracked;
     int poorFlagged = 0, poorAndFar = 0;
-    for (int k = 0; k < args.starts; ++k) {
+    for (int k = 0; k < (args.planesOnly ? 0 : args.starts); ++k) {
         const dmat4 start = fusion::randomRigidOffset(args.seed + std::uint32_t(k), volumeCentre, offsets);
         const fusion::IntensityRegistrationResult r = registerFrame(fixed, volume, start, o);
         const double e = fusion::poseDifference(r.referenceFromModality, tracked.referenceFromModality, support).rmsMm;
@@ -123,24 +174,7 @@ int runResectBench(const RegisterBenchArgs& args) {
     std::printf("    verdict poor: %d (of which %d really missed)\n", poorFlagged, poorAndFar);
 
     // (c) Planes resliced from the ultrasound, registered from 5 mm / 5 degrees.
-    const fusion::IntensityRegistrationOptions planeOptions = optionsFor(args, args.planePixelMm, false);
-    fusion::TrialOptions planeOffset;
-    planeOffset.minMm = planeOffset.maxMm = 5.0;
-    planeOffset.minDegrees = planeOffset.maxDegrees = 5.0;
-    Tally planes;
-    for (int k = 0; k < args.planes; ++k) {
-        fusion::ReslicedPlane plane;
-        fusion::reslicePlane(us, args.seed + 1000u + std::uint32_t(k), args.planeSizeMm, args.planePixelMm, 0.4, plane);
-        const std::vector<dvec3> points = fusion::supportPoints(plane.frame, 1);
-        const dmat4 start = fusion::randomRigidOffset(args.seed + 2000u + std::uint32_t(k), fusion::centroid(points), planeOffset);
-        const fusion::IntensityRegistrationResult r = registerFrame(fixed, plane.frame, start, planeOptions);
-        const double e = fusion::poseDifference(r.referenceFromModality, dmat4(1.0), points).rmsMm;
-        planes.add(e, r.cpuSeconds, 1.0);
-        if (args.verbose)
-            std::printf("    plane %2d (%3.0f%% support): %6.2f mm off -> %6.3f mm, %5.3f s %s\n", k, 100.0 * plane.supportShare,
-                        fusion::poseDifference(start, dmat4(1.0), points).rmsMm, e, r.cpuSeconds,
-                        r.verdict.summary(r.translationMm, r.rotationDegrees, planeOptions.verdict).c_str());
-    }
+    const Tally planes = measurePlanes(args, us, fixed, o.evaluator);
     line("(c) resliced planes from 5 mm/5 deg", planes);
 
     if (!args.json.empty()) {
