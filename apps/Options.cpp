@@ -99,7 +99,7 @@ std::vector<std::size_t> parsePhases(const std::string& text, std::size_t frameC
 
 void checkLayoutNames(const std::string& layout, const std::vector<std::string>& views) {
     if (!layout.empty() && !fusion::parseLayout(layout))
-        throw UsageError("layout: expected one of 1, 1x2, 2x2, 1+3, plane; got '" + layout + "'");
+        throw UsageError("layout: expected one of 1, 1x2, 2x2, 1+3, plane, cardiac; got '" + layout + "'");
     for (const auto& v : views)
         if (!fusion::ViewSpec::parse(v))
             throw UsageError("views: expected 3d, plane:N, axial, coronal, sagittal, oblique or acquired; got '" + v + "'");

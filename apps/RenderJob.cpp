@@ -5,6 +5,7 @@
 #include "ProgressiveLoad.h"
 
 #include "fusion/CardiacEvents.h"
+#include "fusion/DefaultScene.h"
 #include "fusion/PhaseMapping.h"
 #include "fusion/SceneFrame.h"
 #include "io/InputError.h"
@@ -120,9 +121,9 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
     if (request.jitter) scene.render.jitter = *request.jitter;
     if (request.jitterSeed) scene.render.jitterSeed = *request.jitterSeed;
     if (!request.layout.empty()) {
-        // A layout named by the request shows its own views.
-        scene.workspace.layout = *fusion::parseLayout(request.layout);
-        scene.workspace.views.clear();
+        // A layout named by the request shows its own views, and a default camera the layout's
+        // (the 3D view oriented as the layout's slices: fusion::layoutCamera).
+        fusion::applyLayout(scene, *fusion::parseLayout(request.layout));
     }
     // --views: one picture per view per phase, each the scene with that view alone.
     std::vector<fusion::Scene> single;

@@ -25,7 +25,7 @@ struct RenderRequest {
     std::string view;                 // standard anatomical view; empty = the scene's camera
     // The review workspace: a layout composed into one picture per phase (empty = the scene's
     // own), or views written one picture each into DIR/<view>/ (not both).
-    std::string layout;               // 1, 1x2, 2x2, 1+3, plane
+    std::string layout;               // 1, 1x2, 2x2, 1+3, plane, cardiac
     std::vector<std::string> views;   // 3d, plane:N, axial, coronal, sagittal, oblique, acquired
     bool annotations = true;          // burnt-in orientation marker, phase/time, ED/ES tag, legend
     std::optional<bool> jitter;       // overrides the scene's ray jitter when set

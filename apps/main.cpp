@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--phases", render.phases, "frames of the reference modality: all, ed,es, 3, 0-9, 0,5,10-12")->capture_default_str();
     renderCmd->add_option("--view", render.view, "standard view: anterior, posterior, left, right, superior, inferior")
         ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}));
-    renderCmd->add_option("--layout", render.layout, "views composed into one picture: 1, 1x2, 2x2, 1+3, plane");
+    renderCmd->add_option("--layout", render.layout, "views composed into one picture: 1, 1x2, 2x2, 1+3, plane, cardiac");
     auto* viewsOption = renderCmd->add_option("--views", render.views, "one picture per view: 3d,plane:N,axial,coronal,sagittal,oblique,acquired (files DIR/<view>/phase_NNN.png; plane:N as plane-N)");
     renderCmd->add_flag("--overwrite", render.overwrite, "replace existing pictures");
     renderCmd->add_option("--movie", render.movie, "write a movie (.mp4 or .avi) of whole heart cycles instead of PNGs");
@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
     benchCmd->add_option("--phases", bench.phases, "phantom phases")->check(CLI::Range(1, 256))->capture_default_str();
     benchCmd->add_option("--step", bench.step, "ray step, fraction of the finest voxel spacing")->check(CLI::Range(0.05, 4.0))->capture_default_str();
     benchCmd->add_option("--json", bench.json, "write the figures as JSON");
-    benchCmd->add_option("--layout", bench.layout, "instead: the layout's cost (1, 1x2, 2x2, 1+3, plane) against the 3D view alone, and a slice view's");
+    benchCmd->add_option("--layout", bench.layout, "instead: the layout's cost (1, 1x2, 2x2, 1+3, plane, cardiac) against the 3D view alone, and a slice view's");
     benchCmd->add_flag("--overwrite", bench.overwrite, "replace an existing --json file");
     addMemoryBudget(benchCmd);
     benchCmd->add_flag("--fused", bench.fused, "phantom only: add two ultrasound planes and a 3D ultrasound sequence");
@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
     viewCmd->add_option("--gpu-budget", view.gpuBudgetMiB, "GPU memory for frames in MiB; sequences over it stream")
         ->check(CLI::Range(1.0, 1e7));
     viewCmd->add_flag("!--no-annotations", view.annotations, "start with annotations off (key A toggles them)");
-    viewCmd->add_option("--layout", view.layout, "views: 1, 1x2, 2x2, 1+3, plane (the scene's when omitted)");
+    viewCmd->add_option("--layout", view.layout, "views: 1, 1x2, 2x2, 1+3, plane, cardiac (the scene's when omitted)");
     viewCmd->add_option("--script", view.script, "actions to run, e.g. \"pause; phase 0.25; opacity 1 0.5; save s.json\" (docs/USER_GUIDE.md)");
 
     const auto live = app::addLiveCommands(cli);  // replay, receive (OpenIGTLink)

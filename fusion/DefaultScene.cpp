@@ -102,6 +102,48 @@ Camera defaultCamera(const Scene& scene, double fovYDegrees) {
     return camera;
 }
 
+bool thickSliceStack(const VolumeSequence& s) {
+    const std::optional<int> axis = sliceAxis(s.geometry);
+    if (!axis || s.isPlanar() || s.geometry.dims[*axis] <= 1) return false;
+    const dvec3 sp = s.geometry.spacing;
+    return sp[*axis] >= 3.0 * std::min(sp[(*axis + 1) % 3], sp[(*axis + 2) % 3]);
+}
+
+bool hasThickSliceReference(const Scene& scene) {
+    const VolumeSequence* reference = scene.referenceSequence();
+    return reference && !scene.volumes.empty() && thickSliceStack(*reference);
+}
+
+Camera layoutCamera(const Scene& scene, LayoutKind layout) {
+    const Camera plain = defaultCamera(scene, scene.camera.fovYDegrees);
+    if (layout != LayoutKind::TwoByTwo && layout != LayoutKind::OnePlusThree) return plain;
+    const auto [lo, hi] = scene.worldBounds(Scene::BoundsOf::Signal);  // fitted as defaultCamera is
+    return Camera::standardView(AnatomicalView::Inferior, lo, hi, scene.camera.fovYDegrees);
+}
+
+namespace {
+bool sameCamera(const Camera& a, const Camera& b) {
+    const double tolerance = 1e-6 * std::max(1.0, a.distance());
+    return glm::length(a.eye - b.eye) <= tolerance && glm::length(a.target - b.target) <= tolerance &&
+           glm::length(glm::normalize(a.up) - glm::normalize(b.up)) <= 1e-9 && a.fovYDegrees == b.fovYDegrees;
+}
+}  // namespace
+
+void applyLayout(Scene& scene, LayoutKind layout) {
+    const Camera before = layoutCamera(scene, scene.workspace.layout);
+    scene.workspace.layout = layout;
+    scene.workspace.views.clear();
+    if (!sameCamera(scene.camera, before)) return;  // the user's camera
+    const Camera after = layoutCamera(scene, layout);
+    for (VolumeLayer& v : scene.volumes) {
+        if (!v.sequence) continue;
+        const std::optional<ClipPlane> oldCut = acquiredSliceCut(*v.sequence, before);
+        const std::optional<ClipPlane> newCut = acquiredSliceCut(*v.sequence, after);
+        if (oldCut && newCut && v.clipping.planes.size() == 1 && v.clipping.planes[0] == *oldCut) v.clipping.planes = {*newCut};
+    }
+    scene.camera = after;
+}
+
 double defaultHeartRate(const Scene& scene) {
     const VolumeSequence* reference = scene.referenceSequence();
     if (reference && reference->cycleMs > 0.0) {

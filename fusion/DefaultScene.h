@@ -42,6 +42,27 @@ std::optional<int> sliceAxis(const VolumeGeometry& geometry);
 // otherwise from the anterior.
 Camera defaultCamera(const Scene& scene, double fovYDegrees = 60.0);
 
+// A stack of thick slices: a slice axis (sliceAxis) whose spacing is at least 3 times the finest
+// in-plane spacing, with more than one slice and not a single image (ACDC: 10 mm over 1.4-1.9 mm
+// pixels). Its coronal and sagittal reformats are smears of a few slices: it opens in the
+// `cardiac` layout (3D and the acquired short axis) instead of the patient-axis layouts.
+bool thickSliceStack(const VolumeSequence& sequence);
+// The reference modality's thickSliceStack, for a scene.
+bool hasThickSliceReference(const Scene& scene);
+
+// The default camera of a scene shown in `layout`. The layouts of patient-axis slices (2x2,
+// 1+3) show the 3D view as their axial slice is shown, from the feet with the patient's left on
+// the right and anterior up (AnatomicalView::Inferior), so that a structure lies on the same
+// side of the 3D view and of the axial slice; the other layouts defaultCamera (along a slice
+// axis as the acquired view shows it, else from the anterior).
+Camera layoutCamera(const Scene& scene, LayoutKind layout);
+
+// Switches a scene to `layout` with the layout's own views. A camera still at the previous
+// layout's default follows to the new layout's default, and a volume's short-axis cut made for
+// the previous camera (acquiredSliceCut) is made again for the new one, keeping the far side;
+// a camera the user moved, and clip planes the user set, stay.
+void applyLayout(Scene& scene, LayoutKind layout);
+
 // The playback heart rate of a scene that states none: one beat per cycle of the reference
 // modality, 60000 / cycleMs, where its file's timing gives a cycle (stated or assumed, see
 // VolumeSequence::cycleAssumed) within the clock's (0, 400] bpm; else 60 bpm.

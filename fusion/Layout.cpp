@@ -13,7 +13,8 @@ constexpr NamedLayout layouts[] = {{"1", LayoutKind::Single},
                                    {"1x2", LayoutKind::OneByTwo},
                                    {"2x2", LayoutKind::TwoByTwo},
                                    {"1+3", LayoutKind::OnePlusThree},
-                                   {"plane", LayoutKind::PlaneCheck}};
+                                   {"plane", LayoutKind::PlaneCheck},
+                                   {"cardiac", LayoutKind::Cardiac}};
 
 // A cell of a grid over [x0, x1) x [y0, y1) in picture rows (top-down) turned into a GL rect.
 PixelRect cell(ivec2 target, int x0, int x1, int top, int bottom) {
@@ -44,7 +45,8 @@ std::size_t layoutSlots(LayoutKind layout) {
     switch (layout) {
     case LayoutKind::Single: return 1;
     case LayoutKind::OneByTwo:
-    case LayoutKind::PlaneCheck: return 2;
+    case LayoutKind::PlaneCheck:
+    case LayoutKind::Cardiac: return 2;
     case LayoutKind::TwoByTwo:
     case LayoutKind::OnePlusThree: return 4;
     }
@@ -55,7 +57,8 @@ std::vector<ViewSpec> defaultLayoutViews(LayoutKind layout, std::size_t planeCou
     const ViewSpec threeD{ViewKind::ThreeD, 0};
     switch (layout) {
     case LayoutKind::Single: return {threeD};
-    case LayoutKind::OneByTwo: return {threeD, {ViewKind::Acquired, 0}};
+    case LayoutKind::OneByTwo:
+    case LayoutKind::Cardiac: return {threeD, {ViewKind::Acquired, 0}};
     case LayoutKind::PlaneCheck: return {threeD, planeCount > 0 ? ViewSpec{ViewKind::Plane, 0} : ViewSpec{ViewKind::Acquired, 0}};
     case LayoutKind::TwoByTwo:
     case LayoutKind::OnePlusThree:
@@ -69,7 +72,8 @@ std::vector<PixelRect> layoutRects(LayoutKind layout, ivec2 target) {
     switch (layout) {
     case LayoutKind::Single: return {{{0, 0}, target}};
     case LayoutKind::OneByTwo:
-    case LayoutKind::PlaneCheck: return {cell(target, 0, hw, 0, h), cell(target, hw, w, 0, h)};
+    case LayoutKind::PlaneCheck:
+    case LayoutKind::Cardiac: return {cell(target, 0, hw, 0, h), cell(target, hw, w, 0, h)};
     case LayoutKind::TwoByTwo:
         return {cell(target, 0, hw, 0, hh), cell(target, hw, w, 0, hh), cell(target, 0, hw, hh, h),
                 cell(target, hw, w, hh, h)};

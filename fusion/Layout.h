@@ -6,6 +6,9 @@
 //   2x2   3d | axial over coronal | sagittal
 //   1+3   a large 3d on the left, axial, coronal and sagittal stacked on the right
 //   plane 3d | plane:0 (the registration check beside the volume)
+//   cardiac  3d | acquired: the workspace of a thick-slice stack (a cine short-axis stack), whose
+//            coronal and sagittal reformats are smears of a few slices; its 3D view looks
+//            along the slice axis as the acquired view shows it (fusion/DefaultScene.h)
 #pragma once
 
 #include "fusion/ViewSpec.h"
@@ -16,7 +19,8 @@
 
 namespace phasecast::fusion {
 
-enum class LayoutKind { Single, OneByTwo, TwoByTwo, OnePlusThree, PlaneCheck };
+enum class LayoutKind { Single, OneByTwo, TwoByTwo, OnePlusThree, PlaneCheck, Cardiac };
+inline constexpr int LayoutCount = 6;  // the viewer's V key cycles through them in this order
 
 const char* layoutName(LayoutKind layout);
 std::optional<LayoutKind> parseLayout(const std::string& name);

@@ -31,6 +31,7 @@ std::vector<render::PlacedView> AnnotatedView::draw(render::LayoutRenderer& rend
                                        : annotations3d(scene, frame, scene.camera);
         // The phase, frames, ED/ES and legend once a picture, in the first view.
         if (i > 0) asSecondaryView(a, viewTitle(scene, v.view.spec));
+        if (v.geometry) a.content = sliceContentRect(scene, frame, v.view.spec, *v.geometry);
         // A plane view of a hidden plane shows nothing, no landmarks either.
         if (v.geometry || !v.view.spec.isSlice()) {
             a.landmarks = fusion::landmarkMarkers(scene, frame, scene.camera, v.geometry, v.rect.size);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace phasecast::annotations {
 
@@ -24,6 +25,14 @@ LegendEntry volumeLegend(const fusion::VolumeLayer& layer) {
         const glm::dvec4 c = tf.evaluate(tf.lo() + (tf.hi() - tf.lo()) * (k + 0.5) / RampSteps);
         e.ramp.push_back(bytes(dvec3(c) * (0.25 + 0.75 * std::sqrt(std::clamp(c.a, 0.0, 1.0)))));
     }
+    return e;
+}
+
+// A volume as a slice view shows it: its slice style's colour map over the window, not the
+// transfer function the 3D view marches (a grey slice beside a red ramp read as another layer).
+LegendEntry sliceLegend(const fusion::VolumeLayer& layer, const fusion::LayerSliceStyle& style) {
+    LegendEntry e{layer.name, fusion::colourMapLabel(style.colorMap), {}};
+    for (int k = 0; k < RampSteps; ++k) e.ramp.push_back(bytes(fusion::colourMapped(style.colorMap, (k + 0.5) / RampSteps)));
     return e;
 }
 
@@ -92,7 +101,36 @@ ViewAnnotations annotationsForSlice(const fusion::Scene& scene, const fusion::Sc
     // Screen right, up and into the screen as a camera has them: right = forward x up.
     a.viewDirection = glm::normalize(glm::cross(a.screenUp, a.screenRight));
     a.mmPerPixel = mmPerPixel;
+    // The volumes' entries come first in the legend, in the frame's order.
+    for (std::size_t i = 0; i < frame.volumes.size() && i < a.legend.size(); ++i) {
+        const std::size_t layer = frame.volumes[i].layer;
+        a.legend[i] = sliceLegend(scene.volumes[layer], fusion::volumeStyle(scene.workspace, layer));
+    }
     return a;
+}
+
+std::optional<glm::ivec4> sliceContentRect(const fusion::Scene& scene, const fusion::SceneFrame& frame,
+                                           const fusion::ViewSpec& view, const fusion::SliceGeometry& geometry) {
+    std::vector<dvec3> corners;
+    if (view.kind == fusion::ViewKind::ThreeD) return std::nullopt;
+    if (view.kind == fusion::ViewKind::Plane) {
+        for (const fusion::PlaneAtPhase& p : frame.planes)
+            if (int(p.layer) == view.plane)
+                for (int i = 0; i < 4; ++i) corners.push_back(transformPoint(p.worldFromTexture, dvec3(i & 1, i >> 1, 0.5)));
+    } else {
+        const auto [lo, hi] = fusion::sliceFitBounds(scene, frame);
+        for (int i = 0; i < 8; ++i) corners.emplace_back(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
+    }
+    if (corners.empty()) return std::nullopt;
+    dvec2 a(std::numeric_limits<double>::max()), b(-std::numeric_limits<double>::max());
+    for (const dvec3& c : corners) {
+        const dvec2 p = geometry.pixelAt(c);
+        a = glm::min(a, p);
+        b = glm::max(b, p);
+    }
+    const ivec2 lo = glm::clamp(ivec2(glm::floor(a)), ivec2(0), geometry.size), hi = glm::clamp(ivec2(glm::ceil(b)), ivec2(0), geometry.size);
+    if (hi.x <= lo.x || hi.y <= lo.y) return std::nullopt;
+    return glm::ivec4(lo.x, lo.y, hi.x - lo.x, hi.y - lo.y);
 }
 
 std::string viewTitle(const fusion::Scene& scene, const fusion::ViewSpec& spec) {

@@ -7,6 +7,9 @@
 #include "fusion/Scene.h"
 #include "fusion/SceneFrame.h"
 #include "fusion/ViewSpec.h"
+#include "fusion/Views.h"
+
+#include <optional>
 
 #include <string>
 
@@ -29,6 +32,12 @@ ViewAnnotations annotations3d(const fusion::Scene& scene, const fusion::SceneFra
 // per view rectangle, then Annotator::draw(target, rect, ...).
 ViewAnnotations annotationsForSlice(const fusion::Scene& scene, const fusion::SceneFrame& frame, const dvec3& screenRight,
                                     const dvec3& screenUp, double mmPerPixel);
+
+// Where a slice or plane view shows data, in its own pixels (x, y, width, height, rows top-down),
+// clipped to the view: the box the slice views fit (fusion::sliceFitBounds) projected on the
+// slice, or a plane view's image rectangle. Nothing for a 3D view or a view off the data.
+std::optional<glm::ivec4> sliceContentRect(const fusion::Scene& scene, const fusion::SceneFrame& frame,
+                                           const fusion::ViewSpec& view, const fusion::SliceGeometry& geometry);
 
 // A view's name as its title shows it: "3D", "axial", ..., "plane: " and the plane layer's name.
 std::string viewTitle(const fusion::Scene& scene, const fusion::ViewSpec& spec);

@@ -69,6 +69,12 @@ ScaleBar chooseScaleBar(double mmPerPixel, int viewWidthPixels) {
     return bar;
 }
 
+std::string scaleBarLabel(const ScaleBar& bar) {
+    char text[32];
+    std::snprintf(text, sizeof text, bar.mm >= 1.0 ? "%.0f mm" : "%.3g mm", bar.mm);
+    return text;
+}
+
 float annotationFontPixels(int viewHeight) { return std::clamp(std::round(float(viewHeight) / 36.0f), 12.0f, 32.0f); }
 
 namespace {
@@ -154,7 +160,14 @@ AnnotationLayout layoutAnnotations(const AnnotationFonts& fonts, ivec2 targetSiz
         l.timing = {v.x + pad, v.y + pad, std::max(0, std::min(int(std::ceil(widest)) + 2 * pad, maxW)),
                     int(l.timingLines.size()) * line + 2 * pad};
 
-    const int markerSide = int(std::lround((l.compact ? 4.0f : 5.5f) * f));
+    if (a.content) {
+        const glm::ivec4 c = *a.content;
+        l.content = {v.x + c.x, v.y + c.y, c.z, c.w};
+    }
+    // Over a slice's data the small marker: it is drawn there without its disc.
+    const Box fullMarker{v.x + v.w - pad - int(std::lround(5.5f * f)), v.y + v.h - pad - int(std::lround(5.5f * f)),
+                         int(std::lround(5.5f * f)), int(std::lround(5.5f * f))};
+    const int markerSide = int(std::lround((l.compact || l.overContent(fullMarker) ? 4.0f : 5.5f) * f));
     l.marker = {v.x + v.w - pad - markerSide, v.y + v.h - pad - markerSide, markerSide, markerSide};
 
     int left = v.x + pad;  // the legend's right edge is whatever the bar and marker leave
@@ -162,7 +175,10 @@ AnnotationLayout layoutAnnotations(const AnnotationFonts& fonts, ivec2 targetSiz
     if (a.mmPerPixel) {
         l.bar = chooseScaleBar(*a.mmPerPixel, v.w);
         if (l.bar.pixels > 0) {
-            const int w = l.bar.pixels + 2 * pad;
+            // As wide as the bar or its label, whichever is wider: a 20 mm bar of 14 pixels in a
+            // small view cut its "20 mm" to "0 mm".
+            const int labelW = int(std::ceil(textWidth(font, scaleBarLabel(l.bar))));
+            const int w = std::max(l.bar.pixels, labelW) + 2 * pad;
             const int h = line + std::max(2, int(f / 5)) + 3 * pad;
             l.scaleBar = {right - w, v.y + v.h - pad - h, w, h};
             right = l.scaleBar.x - pad;

@@ -28,7 +28,18 @@ struct AnnotationLayout {
     std::vector<std::string> legendLines;  // each legend row's text, cut to fit the box
     ScaleBar bar;           // pixels == 0: no scale bar
     std::vector<Box> all() const { return {timing, tag, marker, scaleBar, legend}; }
+    // A slice or plane view's data (ViewAnnotations::content) in the target's pixels; empty for a
+    // 3D view. A box that overlaps it is drawn translucent: its text and strokes with their
+    // shadow, but no backdrop, no disc, a see-through tag, so that the anatomy stays visible.
+    Box content;
+    bool overContent(const Box& b) const {
+        return !content.empty() && !b.empty() && b.x < content.x + content.w && content.x < b.x + b.w &&
+               b.y < content.y + content.h && content.y < b.y + b.h;
+    }
 };
+
+// The scale bar's label: "20 mm", "0.5 mm".
+std::string scaleBarLabel(const ScaleBar& bar);
 
 // The text size for a view of this height: about a 36th of it, 12 to 32 pixels.
 float annotationFontPixels(int viewHeight);

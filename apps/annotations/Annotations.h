@@ -57,6 +57,10 @@ struct ViewAnnotations {
     // top-left box instead of the phase and frames; they carry no ED/ES tag and no legend, which
     // the layout's first view shows once for the whole picture.
     std::optional<std::string> title;
+    // Where a slice or plane view's data lies: x, y, width, height in the view's own pixels (rows
+    // top-down from its top-left corner), clipped to the view (sliceContentRect). A box of the
+    // layout over it is drawn translucent, without its backdrop (AnnotationLayout::overContent).
+    std::optional<glm::ivec4> content;
 };
 
 // Landmark marker colours: the reference (MR) point of a pair and the moving modality's (red and

@@ -54,7 +54,7 @@ void pushClip(ImDrawList& dl, const Box& b) { dl.PushClipRect(topLeft(b), bottom
 void drawTiming(ImDrawList& dl, const AnnotationLayout& l, ImFont* font) {
     if (l.timing.empty()) return;
     pushClip(dl, l.timing);
-    dl.AddRectFilled(topLeft(l.timing), bottomRight(l.timing), Backdrop, 0.3f * font->FontSize);
+    if (!l.overContent(l.timing)) dl.AddRectFilled(topLeft(l.timing), bottomRight(l.timing), Backdrop, 0.3f * font->FontSize);
     const float pad = std::round(0.4f * font->FontSize), line = std::round(1.2f * font->FontSize);
     for (std::size_t i = 0; i < l.timingLines.size(); ++i)
         shadowedText(dl, font, font->FontSize, ImVec2(l.timing.x + pad, l.timing.y + pad + line * float(i)), i == 0 ? Text : Faint,
@@ -65,7 +65,9 @@ void drawTiming(ImDrawList& dl, const AnnotationLayout& l, ImFont* font) {
 void drawTag(ImDrawList& dl, const AnnotationLayout& l, ImFont* big, fusion::CardiacEvent event) {
     if (event == fusion::CardiacEvent::None) return;
     pushClip(dl, l.tag);
-    dl.AddRectFilled(topLeft(l.tag), bottomRight(l.tag), TagFill, 0.2f * big->FontSize);
+    // Over a slice's data the tag's fill is see-through (its letters stay dark on amber).
+    dl.AddRectFilled(topLeft(l.tag), bottomRight(l.tag), l.overContent(l.tag) ? (TagFill & 0x00FFFFFF) | 0xB0000000 : TagFill,
+                     0.2f * big->FontSize);
     const char* tag = fusion::cardiacEventTag(event);
     const ImVec2 size = big->CalcTextSizeA(big->FontSize, 1e9f, 0.0f, tag);
     dl.AddText(big, big->FontSize, ImVec2(l.tag.x + 0.5f * (l.tag.w - size.x), l.tag.y + 0.5f * (l.tag.h - size.y)), TagText, tag);
@@ -76,7 +78,7 @@ void drawMarker(ImDrawList& dl, const AnnotationLayout& l, ImFont* font, const V
     pushClip(dl, l.marker);
     const ImVec2 c(l.marker.x + 0.5f * l.marker.w, l.marker.y + 0.5f * l.marker.h);
     const float half = 0.5f * float(l.marker.w), r = half - 1.15f * font->FontSize;
-    dl.AddCircleFilled(c, half - 1.0f, Backdrop, 48);
+    if (!l.overContent(l.marker)) dl.AddCircleFilled(c, half - 1.0f, Backdrop, 48);
     std::array<MarkerAxis, 3> axes = orientationAxes(a);
     const ImU32 colours[3] = {IM_COL32(240, 90, 90, 255), IM_COL32(90, 220, 90, 255), IM_COL32(110, 160, 255, 255)};
     int order[3] = {0, 1, 2};  // far axes first, so that the nearest is drawn on top
@@ -103,27 +105,28 @@ void drawMarker(ImDrawList& dl, const AnnotationLayout& l, ImFont* font, const V
 void drawScaleBar(ImDrawList& dl, const AnnotationLayout& l, ImFont* font) {
     if (l.bar.pixels <= 0) return;
     pushClip(dl, l.scaleBar);
-    dl.AddRectFilled(topLeft(l.scaleBar), bottomRight(l.scaleBar), Backdrop, 0.3f * font->FontSize);
+    if (!l.overContent(l.scaleBar)) dl.AddRectFilled(topLeft(l.scaleBar), bottomRight(l.scaleBar), Backdrop, 0.3f * font->FontSize);
     const int pad = int(std::lround(0.4f * font->FontSize));
     const int thick = std::max(2, int(font->FontSize / 5));
-    const int x0 = l.scaleBar.x + pad, y1 = l.scaleBar.y + l.scaleBar.h - pad, y0 = y1 - thick;
+    // The bar centred in its box, which may be wider for the label.
+    const int x0 = l.scaleBar.x + (l.scaleBar.w - l.bar.pixels) / 2, y1 = l.scaleBar.y + l.scaleBar.h - pad, y0 = y1 - thick;
     // Whole pixels, no anti-aliased edge: the bar is exactly bar.pixels long (tests measure it).
     dl.AddRectFilled(ImVec2(float(x0), float(y0)), ImVec2(float(x0 + l.bar.pixels), float(y1)), IM_COL32(255, 255, 255, 255));
     const int tick = thick + pad;
     dl.AddRectFilled(ImVec2(float(x0), float(y1 - tick)), ImVec2(float(x0 + thick), float(y1)), IM_COL32(255, 255, 255, 255));
     dl.AddRectFilled(ImVec2(float(x0 + l.bar.pixels - thick), float(y1 - tick)), ImVec2(float(x0 + l.bar.pixels), float(y1)),
                      IM_COL32(255, 255, 255, 255));
-    char text[32];
-    std::snprintf(text, sizeof text, l.bar.mm >= 1.0 ? "%.0f mm" : "%.3g mm", l.bar.mm);
-    const ImVec2 size = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text);
-    shadowedText(dl, font, font->FontSize, ImVec2(x0 + 0.5f * (l.bar.pixels - size.x), float(y1 - tick - pad) - size.y), Text, text);
+    const std::string text = scaleBarLabel(l.bar);
+    const ImVec2 size = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text.c_str());
+    shadowedText(dl, font, font->FontSize, ImVec2(l.scaleBar.x + 0.5f * (l.scaleBar.w - size.x), float(y1 - tick - pad) - size.y), Text,
+                 text.c_str());
     dl.PopClipRect();
 }
 
 void drawLegend(ImDrawList& dl, const AnnotationLayout& l, ImFont* font, const ViewAnnotations& a) {
     if (l.legend.empty()) return;
     pushClip(dl, l.legend);
-    dl.AddRectFilled(topLeft(l.legend), bottomRight(l.legend), Backdrop, 0.3f * font->FontSize);
+    if (!l.overContent(l.legend)) dl.AddRectFilled(topLeft(l.legend), bottomRight(l.legend), Backdrop, 0.3f * font->FontSize);
     const float f = font->FontSize, pad = std::round(0.4f * f), line = std::round(1.2f * f);
     const std::size_t rows = std::min(a.legend.size(), l.legendLines.size());  // those the layout fitted
     for (std::size_t i = 0; i < rows; ++i) {

@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
     bench->add_flag("--no-skip", noSkip, "march every sample: no empty-space skipping");
     bench::BenchOptions o;
     std::string layoutName;
-    bench->add_option("--layout", layoutName, "instead: the layout's cost (1, 1x2, 2x2, 1+3, plane) against the 3D view alone");
+    bench->add_option("--layout", layoutName, "instead: the layout's cost (1, 1x2, 2x2, 1+3, plane, cardiac) against the 3D view alone");
     try {
         app.parse(argc, argv);
         o.size = bench::parseSize(args.size);
@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
         scene.render.skipEmptySpace = !noSkip;
         if (!layoutName.empty()) {
             const auto layout = fusion::parseLayout(layoutName);
-            if (!layout) throw std::invalid_argument("--layout expects 1, 1x2, 2x2, 1+3 or plane");
+            if (!layout) throw std::invalid_argument("--layout expects 1, 1x2, 2x2, 1+3, plane or cardiac");
             const bench::LayoutCost cost = bench::runLayoutBenchmark(scene, *layout, o.size, args.frames);
             std::printf("%s", cost.table().c_str());
             if (!args.json.empty())

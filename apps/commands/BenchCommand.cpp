@@ -42,7 +42,7 @@ int runBench(const BenchArgs& args) {
     scene.render.stepScale = args.step;
     std::optional<fusion::LayoutKind> layout;
     if (!args.layout.empty() && !(layout = fusion::parseLayout(args.layout)))
-        throw UsageError("bench: --layout expects 1, 1x2, 2x2, 1+3 or plane, got '" + args.layout + "'");
+        throw UsageError("bench: --layout expects 1, 1x2, 2x2, 1+3, plane or cardiac, got '" + args.layout + "'");
     auto context = render::HeadlessContext::create();
     render::requireGl45();
     std::printf("GL_RENDERER %s\n", render::glRendererString().c_str());

@@ -4,6 +4,7 @@
 
 #include "Options.h"
 #include "SceneLoading.h"
+#include "fusion/DefaultScene.h"
 #include "io/InputError.h"
 #include "io/output/OutputFile.h"
 #include "viewer/SceneLoader.h"
@@ -35,10 +36,16 @@ int runView(const ViewArgs& args) {
     std::optional<fusion::LayoutKind> layout;
     if (!args.layout.empty()) {
         layout = fusion::parseLayout(args.layout);
-        if (!layout) throw UsageError("view: --layout expects 1, 1x2, 2x2, 1+3 or plane, got '" + args.layout + "'");
+        if (!layout) throw UsageError("view: --layout expects 1, 1x2, 2x2, 1+3, plane or cardiac, got '" + args.layout + "'");
     }
-    const auto withLayout = [layout](fusion::Scene scene) {
-        if (layout) scene.workspace.layout = *layout;
+    // A thick-slice stack opened alone (a cine short-axis stack) opens in the cardiac workspace:
+    // its coronal and sagittal reformats would be smears of a few slices (issue 22).
+    const bool sceneFile = file.extension() == ".json";
+    const auto withLayout = [layout, sceneFile](fusion::Scene scene) {
+        if (layout) fusion::applyLayout(scene, *layout);
+        else if (!sceneFile && scene.workspace.layout == fusion::LayoutKind::Single && scene.workspace.views.empty() &&
+                 fusion::hasThickSliceReference(scene))
+            fusion::applyLayout(scene, fusion::LayoutKind::Cardiac);
         return scene;
     };
     if (!file.empty()) return Viewer(file, withLayout, o).run();

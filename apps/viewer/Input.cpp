@@ -149,7 +149,7 @@ void onKey(ViewerState& s, int key, int action, int mods) {
             break;
         case GLFW_KEY_TAB: s.showUi = !s.showUi; break;
         case GLFW_KEY_V: {
-            const fusion::LayoutKind next = fusion::LayoutKind((int(s.scene.workspace.layout) + 1) % 5);
+            const fusion::LayoutKind next = fusion::LayoutKind((int(s.scene.workspace.layout) + 1) % fusion::LayoutCount);
             setLayout(s, next);
             s.report(std::string("layout ") + fusion::layoutName(next));
             break;
@@ -265,7 +265,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"Left click / drag in a slice view", "move the world cursor there: every slice view follows"},
         {"Left click in a 3D view (layouts)", "move the cursor to the volume's first opaque point there"},
         {"Wheel in a slice view", "step the slice by one voxel (acquired: one slice)"},
-        {"V", "next layout: 1, 1x2, 2x2, 1+3, plane"},
+        {"V", "next layout: 1, 1x2, 2x2, 1+3, plane, cardiac"},
         {"Right drag / wheel", "zoom"},
         {"Middle drag / Shift+left drag", "pan"},
         {"Ctrl+left drag", "move the clip plane along its normal (3D view)"},

@@ -63,7 +63,7 @@ const std::map<std::string, Signature>& signatures() {
         {"panel", {1, 1, "panel NAME                open a panel: modalities, playback, camera, views, registration, calibration, export, help"}},
         {"annotations", {1, 1, "annotations on|off        annotations in the view, screenshots and movies"}},
         {"mark", {1, 1, "mark ed|es|clear          the frame shown is end-diastole / end-systole; clear: the data's"}},
-        {"layout", {1, 1, "layout 1|1x2|2x2|1+3|plane   the views' layout"}},
+        {"layout", {1, 1, "layout 1|1x2|2x2|1+3|plane|cardiac   the views' layout"}},
         {"views", {1, 1, "views V,V,...             the view of each slot: 3d, plane:N, axial, coronal, sagittal, oblique, acquired"}},
         {"cursor", {3, 3, "cursor X Y Z              move the world cursor to (X, Y, Z) mm"}},
         {"click", {2, 2, "click X Y                 a left click at window pixel (X, Y): moves the cursor there (slice view) or to the volume there (3D view of a layout)"}},

@@ -228,7 +228,7 @@ void ScriptRunner::step(ViewerState& s) {
         else s.openPanel = c.args[0];
     } else if (n == "layout") {
         const auto layout = fusion::parseLayout(c.args[0]);
-        if (!layout) throw UsageError("--script: '" + c.text + "': expected 1, 1x2, 2x2, 1+3 or plane");
+        if (!layout) throw UsageError("--script: '" + c.text + "': expected 1, 1x2, 2x2, 1+3, plane or cardiac");
         setLayout(s, *layout);
     } else if (n == "views") {
         try {

@@ -2,6 +2,7 @@
 // cursor that every slice view follows; the layout switch.
 #include "viewer/ViewerState.h"
 
+#include "fusion/DefaultScene.h"
 #include "fusion/RayPick.h"
 #include "fusion/Views.h"
 
@@ -84,9 +85,8 @@ void placeViewsAsCaptured(ViewerState& s) {
 }
 
 void setLayout(ViewerState& s, fusion::LayoutKind layout) {
-    // A new layout shows its own views (as `render --layout` does).
-    s.scene.workspace.layout = layout;
-    s.scene.workspace.views.clear();
+    // A new layout shows its own views and a default camera the layout's (as `render --layout`).
+    fusion::applyLayout(s.scene, layout);
     s.views.clear();  // placed again by the next frame
 }
 

@@ -103,7 +103,7 @@ void drawStyle(fusion::LayerSliceStyle& style, bool volume, bool reference) {
 void drawViewsPanel(ViewerState& s) {
     fusion::Workspace& w = s.scene.workspace;
     int layout = int(w.layout);
-    if (ImGui::Combo("layout (V)", &layout, "1\0" "1x2\0" "2x2\0" "1+3\0" "plane\0")) {
+    if (ImGui::Combo("layout (V)", &layout, "1\0" "1x2\0" "2x2\0" "1+3\0" "plane\0" "cardiac\0")) {
         setLayout(s, fusion::LayoutKind(layout));
     }
     drawSlots(s);

@@ -491,7 +491,7 @@ Scene readScene(const fs::path& file, const Progress& progress, const LayerCount
     for (const PendingLoad& pending : parsed.loads)
         if (!pending.isVolume && needsPlacement(parsed.scene.planes[pending.layer]))
             placePlaneAtCursor(parsed.scene, pending.layer, pending.echoView.value_or(EchoView::Acquired));
-    if (!parsed.hasCamera) parsed.scene.camera = defaultCamera(parsed.scene);
+    if (!parsed.hasCamera) parsed.scene.camera = layoutCamera(parsed.scene, parsed.scene.workspace.layout);
     if (!parsed.hasHeartRate) parsed.scene.playback.bpm = defaultHeartRate(parsed.scene);
     if (progress) progress(1.0, "scene loaded");
     return std::move(parsed.scene);

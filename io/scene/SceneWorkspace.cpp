@@ -66,7 +66,7 @@ void readWorkspace(JsonObject& root, Scene& scene) {
     std::optional<JsonObject> o = root.optionalObject("workspace");
     if (!o) return;
     Workspace& w = scene.workspace;
-    const std::string layout = o->choice("layout", layoutName(w.layout), {"1", "1x2", "2x2", "1+3", "plane"});
+    const std::string layout = o->choice("layout", layoutName(w.layout), {"1", "1x2", "2x2", "1+3", "plane", "cardiac"});
     w.layout = *parseLayout(layout);
     readArray(*o, "views", layoutSlots(w.layout), "one per slot of the layout",
               [&](JsonObject& v, std::size_t) { w.views.push_back(readViewState(v, scene)); });

@@ -9,7 +9,10 @@
 
 #include "annotations/AnnotationContent.h"
 #include "annotations/AnnotationLayout.h"
+#include "fusion/DefaultScene.h"
 #include "fusion/SceneFrame.h"
+#include "fusion/Views.h"
+#include "io/VolumeReader.h"
 #include "io/AcdcInfo.h"
 #include "render/LayoutRenderer.h"
 #include "io/video/PngWriter.h"
@@ -18,6 +21,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -170,6 +174,77 @@ TEST(AcdcAnnotations, LayoutShowsPhaseTagAndLegendOnceInItsFirstView) {
             EXPECT_GT(differingPixels(a, b, title), 20) << "the view's name";
         }
     }
+}
+
+// At 640x400, the smallest size the batch offers for a layout (issue 22): in 2x2 and 1+3 of
+// real ACDC MR at ED, the first view keeps its phase line with the frame and its legend, every
+// view's text is at least 12 px (1+3's view names were 9 px), and a box that lies over a slice's
+// data (the slice views fill their boxes) lets it through: within the part of the box over the
+// data, most pixels are as without annotations (a backdrop or disc there darkens them all). The
+// content rectangles are computed here from the scene (the box the slices fit, projected on each
+// view's slice), the boxes from the annotation layout, as drawn.
+TEST(AcdcAnnotations, AtSixFortyByFourHundredTheAnnotationsLeaveTheSlicesVisible) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient001/patient001_4d.nii.gz");
+    const fs::path patient = test::dataDir() / "mr-4d-acdc" / "patient001";
+    const fs::path nii = patient / "patient001_4d.nii.gz";
+    const int ed = io::readAcdcInfo(patient / "Info.cfg").endDiastole - 1;
+    const ivec2 size{640, 400};
+    fusion::Scene opened = fusion::sceneForVolume(std::make_shared<fusion::VolumeSequence>(io::readVolumeSequence(nii)), "MR");
+    const AnnotationFonts fonts;
+    int overData = 0;
+    for (const fusion::LayoutKind layout : {fusion::LayoutKind::TwoByTwo, fusion::LayoutKind::OnePlusThree}) {
+        const std::string name = fusion::layoutName(layout);
+        SCOPED_TRACE(name);
+        const fs::path out = test::scratchDir("acdc-annotations-640x400-" + std::string(layout == fusion::LayoutKind::TwoByTwo ? "2x2" : "1p3"));
+        renderPhases(nii, out / "with", "640x400", std::to_string(ed), "--layout " + name);
+        renderPhases(nii, out / "without", "640x400", std::to_string(ed), "--layout " + name + " --no-annotations");
+        const fusion::RgbaImage with = io::readPng(phaseFile(out / "with", ed)), without = io::readPng(phaseFile(out / "without", ed));
+        fusion::Scene scene = opened;
+        fusion::applyLayout(scene, layout);
+        const fusion::SceneFrame frame = fusion::frameAt(scene, scene.volumes[0].sequence->framePhases[std::size_t(ed)]);
+        const std::vector<render::ViewRect> rects = render::layoutViewRects(layout, size);
+        const std::vector<fusion::ViewState> views = fusion::slotViews(scene.workspace, 0);
+        ASSERT_EQ(rects.size(), views.size());
+        for (std::size_t i = 0; i < rects.size(); ++i) {
+            SCOPED_TRACE("view " + views[i].spec.name());
+            ViewAnnotations a = annotations3d(scene, frame, scene.camera);
+            if (views[i].spec.isSlice()) {
+                const fusion::SliceGeometry g = fusion::sliceGeometry(scene, frame, views[i], fusion::centredCursor(scene), rects[i].size);
+                a = annotationsForSlice(scene, frame, g.right, g.up, g.mmPerPixel);
+                a.content = sliceContentRect(scene, frame, views[i].spec, g);
+                ASSERT_TRUE(a.content);
+            }
+            if (i > 0) asSecondaryView(a, viewTitle(scene, views[i].spec));
+            const AnnotationLayout l = layoutAnnotations(fonts, size, rects[i], a);
+            EXPECT_GE(l.fontPixels, 12.0f) << "readable";
+            if (i == 0 && layout == fusion::LayoutKind::TwoByTwo) {
+                ASSERT_FALSE(l.timingLines.empty());
+                EXPECT_TRUE(std::any_of(l.timingLines.begin(), l.timingLines.end(),
+                                        [](const std::string& t) { return t.find("frame 1 / 30") != std::string::npos ||
+                                                                          t.find(" frame ") != std::string::npos; }))
+                    << "the phase block keeps the frame: " << l.timingLines[0];
+                EXPECT_FALSE(l.legend.empty()) << "the legend stays";
+            }
+            for (const Box& box : {l.timing, l.marker, l.scaleBar, l.legend}) {
+                if (!l.overContent(box)) continue;
+                ++overData;
+                const Box& c = l.content;
+                const int x0 = std::max(box.x, c.x), x1 = std::min(box.x + box.w, c.x + c.w);
+                const int y0 = std::max(box.y, c.y), y1 = std::min(box.y + box.h, c.y + c.h);
+                int changed = 0, lit = 0;
+                for (int y = y0; y < y1; ++y)
+                    for (int x = x0; x < x1; ++x) {
+                        const std::uint8_t *p = with.at(x, y), *q = without.at(x, y);
+                        if (std::max({q[0], q[1], q[2]}) < 40) continue;  // dark data: a backdrop would not show
+                        ++lit;
+                        changed += std::abs(int(p[0]) - q[0]) + std::abs(int(p[1]) - q[1]) + std::abs(int(p[2]) - q[2]) > 24;
+                    }
+                if (lit >= 20) EXPECT_LE(changed, lit / 2) << "box at " << box.x << "," << box.y << " " << box.w << "x" << box.h
+                                                           << ": " << changed << " of " << lit << " data pixels covered";
+            }
+        }
+    }
+    EXPECT_GT(overData, 0) << "the slices fill their boxes: some annotation lies over data";
 }
 
 TEST(AnnotationLayout, LongLegendNamesEndInAnEllipsisInsideTheirBox) {

@@ -6,6 +6,10 @@
 
 #include "annotations/AnnotationContent.h"
 #include "annotations/Annotator.h"
+#include "fusion/ColourMap.h"
+#include "fusion/DefaultScene.h"
+#include "fusion/SceneFrame.h"
+#include "support/DefaultSceneVolumes.h"
 #include "render/gl/Framebuffer.h"
 
 #include <epoxy/gl.h>
@@ -200,4 +204,24 @@ TEST_F(AnnotatorGl, DrawsOnlyInsideItsBoxesAndEachBoxShowsSomething) {
             const Box p = l.all()[i], q = l.all()[j];
             EXPECT_TRUE(p.x + p.w <= q.x || q.x + q.w <= p.x || p.y + p.h <= q.y || q.y + q.h <= p.y) << names[i] << " / " << names[j];
         }
+}
+
+// The legend says what a view shows: beside a slice view, the volume in its slice style (grey by
+// default, or the colour map set), not the transfer function's red ramp that the 3D view marches.
+TEST(AnnotationLegend, ASliceViewsLegendShowsTheSlicesColourMapAndTheThreeDViewsTheTransferFunction) {
+    fusion::VolumeGeometry g;
+    g.dims = {8, 8, 8};
+    const fusion::Scene scene = fusion::sceneForVolume(test::floatVolume(g, [](ivec3 i) { return double(i.x); }), "MR");
+    const fusion::SceneFrame frame = fusion::frameAt(scene, 0.0);
+    const ViewAnnotations slice = annotationsForSlice(scene, frame, {1, 0, 0}, {0, 0, 1}, 1.0);
+    ASSERT_EQ(slice.legend.size(), 1u);
+    EXPECT_EQ(slice.legend[0].colourMap, "grey");
+    ASSERT_FALSE(slice.legend[0].ramp.empty());
+    for (const auto& c : slice.legend[0].ramp) EXPECT_TRUE(c[0] == c[1] && c[1] == c[2]) << "grey swatches";
+    EXPECT_LT(int(slice.legend[0].ramp.front()[0]), int(slice.legend[0].ramp.back()[0])) << "dark to bright";
+    EXPECT_EQ(annotations3d(scene, frame, scene.camera).legend.at(0).colourMap, "transfer function");
+    fusion::Scene hot = scene;
+    fusion::editVolumeStyle(hot.workspace, 0).colorMap = fusion::ColorMap::Hot;
+    EXPECT_EQ(annotationsForSlice(hot, frame, {1, 0, 0}, {0, 0, 1}, 1.0).legend.at(0).colourMap,
+              fusion::colourMapLabel(fusion::ColorMap::Hot));
 }

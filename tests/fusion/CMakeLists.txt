@@ -10,6 +10,7 @@ add_executable(phasecast_fusion_tests
   BrickGridTest.cpp
   ViewsTest.cpp
   DefaultViewTest.cpp
+  LayoutOrientationTest.cpp
   SparseVolumeTest.cpp
   PoseDragTest.cpp
   FanHandlesTest.cpp

@@ -6,6 +6,7 @@
 // click in the 3D view puts the cursor on the volume's first opaque point under it.
 #include "support/ImageCompare.h"
 #include "support/RunCommand.h"
+#include "support/TestData.h"
 
 #include "fusion/Layout.h"
 #include "fusion/RayPick.h"
@@ -77,7 +78,7 @@ protected:
 }  // namespace
 
 TEST_F(ViewerLayoutTest, EveryLayoutCapturesWhatRenderWritesAndShowsEachView) {
-    for (const char* name : {"1", "1x2", "2x2", "1+3", "plane"}) {
+    for (const char* name : {"1", "1x2", "2x2", "1+3", "plane", "cardiac"}) {
         const fusion::LayoutKind layout = *fusion::parseLayout(name);
         const fs::path capture = dir / (std::string("capture-") + name + ".png");
         const CommandResult r = view(name, "pause; frame 0", capture);
@@ -195,4 +196,27 @@ TEST_F(ViewerLayoutTest, AClickInThe3DViewPutsTheCursorOnTheVolume) {
     std::ifstream in(session);
     const nlohmann::json saved = nlohmann::json::parse(in);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(saved["workspace"]["cursor"][c].get<double>(), hit->world[c], 1e-6) << c;
+}
+
+// A thick-slice cine stack (ACDC's 10 mm short-axis slices) opened alone opens in the cardiac
+// workspace, the 3D view beside the acquired short axis: the viewer's capture without --layout is
+// `render --layout cardiac` of the same phase, and not the single 3D view `render` writes alone.
+TEST_F(ViewerLayoutTest, AThickSliceStackOpensInTheCardiacWorkspace) {
+    PHASECAST_REQUIRE_DATA("mr-4d-acdc/patient001/patient001_4d.nii.gz");
+    const fs::path nii = dataDir() / "mr-4d-acdc" / "patient001" / "patient001_4d.nii.gz";
+    const fs::path capture = dir / "opened.png";
+    const CommandResult v = runPhasecast("view " + quoted(nii.string()) + " --size " + Window + " --script " +
+                                         quoted("pause; frame 0; stats") + " --capture " + quoted(capture.string()));
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    const auto rendered = [&](const std::string& extra) {
+        const fs::path out = dir / ("render" + extra.substr(extra.find_last_of(' ') + 1));
+        const CommandResult r = runPhasecast("render " + quoted(nii.string()) + " --out " + quoted(out.string()) + " --size " +
+                                             Window + " --phases 0 --quiet --overwrite" + extra);
+        EXPECT_EQ(r.exitCode, 0) << r.output;
+        return io::readPng(out / "phase_000.png");
+    };
+    const fusion::RgbaImage captured = io::readPng(capture), cardiac = rendered(" --layout cardiac"), alone = rendered(" --layout 1");
+    const ImageDifference d = compareImages(captured, cardiac);
+    EXPECT_LE(d.maxDifference, 1) << writeFailureImages("layout-acdc-cardiac", captured, cardiac);
+    EXPECT_GT(compareImages(captured, alone).meanDifference, 2.0) << "not the single 3D view";
 }
