@@ -47,7 +47,7 @@ int runBench(const BenchArgs& args) {
     scene.render.stepScale = args.step;
     std::optional<fusion::LayoutKind> layout;
     if (!args.layout.empty() && !(layout = fusion::parseLayout(args.layout)))
-        throw UsageError("bench: --layout expects 1, 1x2, 2x2, 1+3 or plane, got '" + args.layout + "'");
+        throw UsageError("bench: --layout expects 1, 1x2, 2x2, 1+3, plane or cardiac, got '" + args.layout + "'");
     auto context = render::HeadlessContext::create();
     render::requireGl45();
     std::printf("GL_RENDERER %s\n", render::glRendererString().c_str());
@@ -78,7 +78,7 @@ Command addBenchCommand(CLI::App& cli, SharedOptions& shared) {
     cmd->add_option("--phases", a.phases, "phantom phases")->check(CLI::Range(1, 256))->capture_default_str();
     cmd->add_option("--step", a.step, "ray step, fraction of the finest voxel spacing")->check(CLI::Range(0.05, 4.0))->capture_default_str();
     cmd->add_option("--json", a.json, "write the figures as JSON");
-    cmd->add_option("--layout", a.layout, "instead: the layout's cost (1, 1x2, 2x2, 1+3, plane) against the 3D view alone, and a slice view's");
+    cmd->add_option("--layout", a.layout, "instead: the layout's cost (1, 1x2, 2x2, 1+3, plane, cardiac) against the 3D view alone, and a slice view's");
     cmd->add_flag("--overwrite", a.overwrite, "replace an existing --json file");
     addMemoryBudgetOption(*cmd, shared);
     cmd->add_flag("--fused", a.fused, "phantom only: add two ultrasound planes and a 3D ultrasound sequence");

@@ -132,7 +132,7 @@ Command addRenderCommand(CLI::App& cli, SharedOptions& shared) {
     cmd->add_option("--phases", a.phases, "frames of the reference modality: all, ed,es, 3, 0-9, 0,5,10-12")->capture_default_str();
     cmd->add_option("--view", a.view, "standard view: anterior, posterior, left, right, superior, inferior")
         ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}));
-    cmd->add_option("--layout", a.layout, "views composed into one picture: 1, 1x2, 2x2, 1+3, plane");
+    cmd->add_option("--layout", a.layout, "views composed into one picture: 1, 1x2, 2x2, 1+3, plane, cardiac");
     auto* views = cmd->add_option("--views", a.views, "one picture per view: 3d,plane:N,axial,coronal,sagittal,oblique,acquired (files DIR/<view>/phase_NNN.png; plane:N as plane-N)");
     cmd->add_flag("--overwrite", a.overwrite, "replace existing pictures");
     cmd->add_option("--movie", a.movie, "write a movie (.mp4 or .avi) of whole heart cycles instead of PNGs");

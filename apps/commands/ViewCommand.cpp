@@ -5,6 +5,7 @@
 
 #include "Options.h"
 #include "SceneLoading.h"
+#include "fusion/DefaultScene.h"
 #include "io/InputError.h"
 #include "io/output/OutputFile.h"
 #include "viewer/SceneLoader.h"
@@ -40,10 +41,16 @@ int runView(const ViewArgs& args) {
     std::optional<fusion::LayoutKind> layout;
     if (!args.layout.empty()) {
         layout = fusion::parseLayout(args.layout);
-        if (!layout) throw UsageError("view: --layout expects 1, 1x2, 2x2, 1+3 or plane, got '" + args.layout + "'");
+        if (!layout) throw UsageError("view: --layout expects 1, 1x2, 2x2, 1+3, plane or cardiac, got '" + args.layout + "'");
     }
-    const auto withLayout = [layout](fusion::Scene scene) {
-        if (layout) scene.workspace.layout = *layout;
+    // A thick-slice stack opened alone (a cine short-axis stack) opens in the cardiac workspace:
+    // its coronal and sagittal reformats would be smears of a few slices (issue 22).
+    const bool sceneFile = file.extension() == ".json";
+    const auto withLayout = [layout, sceneFile](fusion::Scene scene) {
+        if (layout) fusion::applyLayout(scene, *layout);
+        else if (!sceneFile && scene.workspace.layout == fusion::LayoutKind::Single && scene.workspace.views.empty() &&
+                 fusion::hasThickSliceReference(scene))
+            fusion::applyLayout(scene, fusion::LayoutKind::Cardiac);
         return scene;
     };
     if (!file.empty()) return Viewer(file, withLayout, o).run();
@@ -75,7 +82,7 @@ Command addViewCommand(CLI::App& cli, SharedOptions& shared) {
     cmd->add_option("--gpu-budget", a.gpuBudgetMiB, "GPU memory for frames in MiB; sequences over it stream")
         ->check(CLI::Range(1.0, 1e7));
     cmd->add_flag("!--no-annotations", a.annotations, "start with annotations off (key A toggles them)");
-    cmd->add_option("--layout", a.layout, "views: 1, 1x2, 2x2, 1+3, plane (the scene's when omitted)");
+    cmd->add_option("--layout", a.layout, "views: 1, 1x2, 2x2, 1+3, plane, cardiac (the scene's when omitted)");
     cmd->add_option("--script", a.script, "actions to run, e.g. \"pause; phase 0.25; opacity 1 0.5; save s.json\" (docs/USER_GUIDE.md)");
     return {cmd, [args] { return runView(*args); }};
 }
