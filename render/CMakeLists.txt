@@ -9,6 +9,7 @@ add_library(phasecast_render STATIC
   GlContext.cpp
   FrameRing.cpp
   LiveTextureRing.cpp
+  LivePresenter.cpp
   GpuScene.cpp
   LayoutRenderer.cpp
   FillPass.cpp

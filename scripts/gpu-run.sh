@@ -16,7 +16,11 @@
 #      picture against ours, both written as PNG;
 #   6. the same at --zoom 2.5, the phantom heart filling the picture as a user zoomed in sees
 #      it: phasecast static and beating, fused static, and the VTK peer (pictures as
-#      *-zoomed-frame0.png).
+#      *-zoomed-frame0.png);
+#   7. phasecast-gpu live: an OpenIGTLink stream over 127.0.0.1 into the live texture ring,
+#      drawn offscreen: receipt -> presented and message timestamp -> presented (p50, p99,
+#      max), skipped and dropped, for 820x616 uint8 at 30, 60 and 120 Hz and a 128^3 uint8
+#      volume at 20 Hz, LIVE_SECONDS each (default 10; docs/PERFORMANCE.md, "Live input").
 # Defaults: 1920x1080, the 20 x 256^3 uint16 phantom, a half-voxel step, 200 frames a mode;
 # the arguments go to every bench command (e.g. --frames 100, --size 1280x720), less the
 # phantom's --volume and --phases for the ACDC step.
@@ -26,10 +30,11 @@
 # their *-zoomed-frame0.png.
 # Each step has its own time limit (TEST_LIMIT_S, MAIN_LIMIT_S, BENCH_LIMIT_S, VTK_LIMIT_S, ACDC_LIMIT_S seconds), together
 # 2 x 45 + 40 + 17 x 20 + 2 x 45 (VTK) + 30 = 590 s, under the device tool's 10 minutes, so that a hung step still
-# leaves the others' files (a whole run takes about 3-4 minutes). (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
+# leaves the others' files (a whole run takes about 3-4 minutes); LIVE_LIMIT_S (55) comes on top
+# (the live step itself takes about 45 s): when every limit must fit the 600 s, run it alone (STEPS=live). (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
 # 1920x1080 take seconds.)
 # STEPS (comma-separated, default all): run only these of tests, phasecast, noskip, fused,
-# fusednoskip, fusedwithoutmr, shading, units, unitsfused, single, singlefused, singlenoskip, singlezoomedfused, tiles, tilesfused, tileszoomed, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk (when device time is
+# fusednoskip, fusedwithoutmr, shading, units, unitsfused, single, singlefused, singlenoskip, singlezoomedfused, tiles, tilesfused, tileszoomed, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk, live (when device time is
 # short); the others report null.
 # Usage: [STEPS=a,b] bash scripts/gpu-run.sh [bench arguments...]
 set -u
@@ -39,6 +44,8 @@ BENCH_LIMIT_S=${BENCH_LIMIT_S:-20}
 VTK_LIMIT_S=${VTK_LIMIT_S:-45}
 MAIN_LIMIT_S=${MAIN_LIMIT_S:-40}  # the first bench: the ceiling and six modes, two of them paced
 ACDC_LIMIT_S=${ACDC_LIMIT_S:-30}
+LIVE_LIMIT_S=${LIVE_LIMIT_S:-55}
+LIVE_SECONDS=${LIVE_SECONDS:-10}
 mkdir -p "$OUT"
 STEPS=${STEPS:-all}
 want() { [ "$STEPS" = all ] || [[ ",$STEPS," == *",$1,"* ]]; }
@@ -155,13 +162,22 @@ else
   echo null >/tmp/pc-zoomedvtk.json
 fi
 
+# The live stream (its own arguments: the bench's picture size and phantom do not apply).
+rm -f /tmp/pc-live.json
+if want live; then
+  echo "== phasecast-gpu live --seconds $LIVE_SECONDS   ($(date -u +%T))"
+  timeout "$LIVE_LIMIT_S" .bundle/phasecast-gpu live --seconds "$LIVE_SECONDS" --json /tmp/pc-live.json
+  echo "live: exit $? ($(date -u +%T))"
+fi
+[ -s /tmp/pc-live.json ] || echo null >/tmp/pc-live.json
+
 [ -n "$clocks" ] && kill "$clocks" 2>/dev/null
 {
   printf '{\n"machine": {"date": "%s", "gpu": "%s", "arguments": "%s"},\n' "$(date -u +%Y-%m-%dT%H:%MZ)" \
     "$(echo "$gpu" | tr -d '"')" "$(echo "$*" | tr -d '"')"
   sep=""
   for pair in phasecast:phasecast noskip:noskip fused:fused fusedNoskip:fusednoskip fusedWithoutMr:fusedwithoutmr shading:shading units:units unitsFused:unitsfused single:single singleFused:singlefused singleNoskip:singlenoskip singleZoomedFused:singlezoomedfused tiles:tiles tilesFused:tilesfused tilesZoomed:tileszoomed \
-              layout2x2:layout acdc:acdc vtk:vtk zoomed:zoomed zoomedFused:zoomedfused zoomedVtk:zoomedvtk; do
+              layout2x2:layout acdc:acdc vtk:vtk zoomed:zoomed zoomedFused:zoomedfused zoomedVtk:zoomedvtk live:live; do
     printf '%s"%s": %s' "$sep" "${pair%%:*}" "$(cat "/tmp/pc-${pair#*:}.json" 2>/dev/null || echo null)"
     sep=$',\n'
   done

@@ -8,8 +8,13 @@ target_link_libraries(phasecast_bench PUBLIC phasecast_render nlohmann_json::nlo
 add_library(phasecast_bench_cli STATIC BenchCli.cpp)
 target_link_libraries(phasecast_bench_cli PUBLIC phasecast_bench CLI11::CLI11)
 
+# The live benchmark (`phasecast-gpu live`): the OpenIGTLink stream (phasecast_igtl_stream: no
+# VTK, OpenCV or GDCM) into the live texture ring, offscreen.
+add_library(phasecast_bench_live STATIC LiveBench.cpp)
+target_link_libraries(phasecast_bench_live PUBLIC phasecast_bench phasecast_igtl_stream)
+
 add_executable(phasecast-gpu main.cpp)
-target_link_libraries(phasecast-gpu PRIVATE phasecast_bench_cli phasecast_io_volumes phasecast_output)
+target_link_libraries(phasecast-gpu PRIVATE phasecast_bench_cli phasecast_bench_live phasecast_io_volumes phasecast_output)
 
 # The VTK peer (`phasecast-vtk-peer bench --peer vtk`): VTK's GPU ray caster on the same data,
 # view, step, transfer function and size, in its own binary so that phasecast-gpu stays lean.

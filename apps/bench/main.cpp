@@ -4,6 +4,7 @@
 //   phasecast-gpu bench [FILE] [--size WxH] [--volume N] [--phases P] [--frames F] [--step S]
 //                       [--modes static,beating,reupload,streamed,beating-paced,streamed-paced] [--ceiling] [--fused [--without-mr]] [--shading]
 //                       [--no-skip] [--single-step] [--layout L] [--tiles 8x8,16x16,...] [--json FILE [--overwrite]]
+//   phasecast-gpu live [--seconds S] [--size WxH[xD] --rate HZ] [--json FILE [--overwrite]]
 // FILE: a NIfTI, MetaImage or NRRD cine (io/VolumeFileReader.h), in the scene `phasecast render
 // FILE` draws (fusion/DefaultScene: its camera and transfer function); without it the phantom.
 // Exit codes as phasecast's (apps/ExitCode.h): 5 when the JSON could not be written.
@@ -12,6 +13,7 @@
 #include "bench/BenchScenes.h"
 #include "bench/Benchmark.h"
 #include "bench/LayoutBench.h"
+#include "bench/LiveBench.h"
 #include "ExitCode.h"
 
 #include "fusion/DefaultScene.h"
@@ -38,6 +40,54 @@ fusion::Scene fileScene(const std::filesystem::path& file, std::string& descript
     description = file.filename().string() + ": " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z) +
                   " x " + std::to_string(seq->frameCount()) + " phases " + fusion::scalarTypeName(seq->scalarType);
     return fusion::sceneForVolume(seq, file.stem().string(), file.string());
+}
+
+struct LiveArgs {
+    double seconds = 10.0;
+    std::string size, json;
+    double rate = 0.0;
+    bool overwrite = false;
+};
+
+CLI::App* addLiveCommand(CLI::App& app, LiveArgs& a) {
+    auto* live = app.add_subcommand("live", "time a live OpenIGTLink stream over 127.0.0.1: receipt -> presented, skipped, dropped");
+    live->add_option("--seconds", a.seconds, "seconds of sending per case")->check(CLI::Range(0.1, 600.0));
+    auto* size = live->add_option("--size", a.size, "one case instead of the four: its frame size, WxH or WxHxD");
+    live->add_option("--rate", a.rate, "the case's frames per second")->check(CLI::Range(0.5, 1000.0))->needs(size);
+    size->needs("--rate");
+    live->add_option("--json", a.json, "also write the report as JSON");
+    live->add_flag("--overwrite", a.overwrite, "replace an existing --json file");
+    return live;
+}
+
+// "WxH" or "WxHxD", each 1..4096 (D 1..1024, 256 MiB at most); throws CLI::ValidationError.
+ivec3 parseLiveSize(const std::string& text) {
+    ivec3 d{1, 1, 1};
+    char tail = 0;
+    const int n = std::sscanf(text.c_str(), "%dx%dx%d%c", &d.x, &d.y, &d.z, &tail);
+    if (n == 3 || n == 2) {
+        if (n == 2) d.z = 1;
+        if (d.x >= 1 && d.y >= 1 && d.z >= 1 && d.x <= 4096 && d.y <= 4096 && d.z <= 1024 && double(d.x) * d.y * d.z <= 256.0 * 1048576.0)
+            return d;
+    }
+    throw CLI::ValidationError("--size", "expected WxH or WxHxD of at most 4096x4096x1024 and 256 MiB, found '" + text + "'");
+}
+
+int runLive(const LiveArgs& a, const std::vector<bench::LiveCase>& cases) {
+    const io::Overwrite overwrite = a.overwrite ? io::Overwrite::Yes : io::Overwrite::No;
+    if (!a.json.empty()) io::checkOutputTarget(a.json, overwrite);
+    auto context = render::HeadlessContext::create();
+    render::requireGl45();
+    std::printf("GL_RENDERER %s\nlive: OpenIGTLink over 127.0.0.1, uint8 frames, %.1f s a case\n", render::glRendererString().c_str(), a.seconds);
+    nlohmann::json report = {{"renderer", render::glRendererString()}, {"context", context->description()}, {"cases", nlohmann::json::array()}};
+    for (const bench::LiveCase& c : cases) {
+        const bench::LiveCaseResult r = bench::runLiveCase(c);
+        std::printf("%s\n", r.line().c_str());
+        std::fflush(stdout);
+        report["cases"].push_back(r.toJson());
+    }
+    if (!a.json.empty()) io::writeOutputFile(a.json, overwrite, report.dump(2) + "\n");
+    return 0;
 }
 }  // namespace
 
@@ -78,10 +128,15 @@ int main(int argc, char** argv) {
     bool noSkip = false;
     bench->add_flag("--no-skip", noSkip, "march every sample: no empty-space skipping");
     bench::BenchOptions o;
+    LiveArgs liveArgs;
+    CLI::App* live = addLiveCommand(app, liveArgs);
+    std::vector<bench::LiveCase> liveCases;
     std::string layoutName;
     bench->add_option("--layout", layoutName, "instead: the layout's cost (1, 1x2, 2x2, 1+3, plane) against the 3D view alone");
     try {
         app.parse(argc, argv);
+        liveCases = liveArgs.size.empty() ? bench::liveCases(liveArgs.seconds)
+                                          : std::vector<bench::LiveCase>{{parseLiveSize(liveArgs.size), liveArgs.rate, liveArgs.seconds}};
         o.size = bench::parseSize(args.size);
         for (const std::string& name : tileNames) {
             const ivec2 tile = bench::parseSize(name);
@@ -95,6 +150,7 @@ int main(int argc, char** argv) {
     o.ceiling = ceiling;
     o.pairedSteps = !singleStep;
     if (!args.modes.empty()) o.modes = args.modes;
+    if (live->parsed()) return phasecast::app::runCommand("phasecast-gpu", [&] { return runLive(liveArgs, liveCases); });
     return phasecast::app::runCommand("phasecast-gpu", [&] {
         if (!args.json.empty()) io::checkOutputTarget(args.json, overwrite ? io::Overwrite::Yes : io::Overwrite::No);
         const auto t0 = std::chrono::steady_clock::now();

@@ -2,7 +2,10 @@
 # (OpenIGTLink 1.11): decoding with every size bounded, producer threads with bounded rings,
 # a broadcasting server for `phasecast replay`, and tracked frames for recording as PLUS files.
 find_package(OpenIGTLink REQUIRED NO_MODULE)
-add_library(phasecast_igtl STATIC
+# phasecast_igtl_stream: the stream itself (decoding, receiver, broadcaster, ECG) over fusion
+# alone, with no VTK, OpenCV or GDCM, so that the lean phasecast-gpu can time a live stream
+# (`phasecast-gpu live`); phasecast_igtl adds the tracked frames recorded as PLUS files.
+add_library(phasecast_igtl_stream STATIC
   IgtlAddress.cpp
   IgtlBroadcaster.cpp
   IgtlReceive.cpp
@@ -10,10 +13,11 @@ add_library(phasecast_igtl STATIC
   IgtlSend.cpp
   LiveEcg.cpp
   LiveMessage.cpp
-  TrackedFrameAssembler.cpp
 )
-target_include_directories(phasecast_igtl PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(phasecast_igtl_stream PUBLIC ${PROJECT_SOURCE_DIR})
 # The library's headers are not ours to warn about (tests pack messages with it too).
-target_include_directories(phasecast_igtl SYSTEM PUBLIC ${OpenIGTLink_INCLUDE_DIRS})
-target_link_directories(phasecast_igtl PUBLIC ${OpenIGTLink_LIBRARY_DIRS})
-target_link_libraries(phasecast_igtl PUBLIC phasecast_io phasecast_fusion Threads::Threads PRIVATE ${OpenIGTLink_LIBRARIES})
+target_include_directories(phasecast_igtl_stream SYSTEM PUBLIC ${OpenIGTLink_INCLUDE_DIRS})
+target_link_directories(phasecast_igtl_stream PUBLIC ${OpenIGTLink_LIBRARY_DIRS})
+target_link_libraries(phasecast_igtl_stream PUBLIC phasecast_fusion Threads::Threads PRIVATE ${OpenIGTLink_LIBRARIES})
+add_library(phasecast_igtl STATIC TrackedFrameAssembler.cpp)
+target_link_libraries(phasecast_igtl PUBLIC phasecast_igtl_stream phasecast_io phasecast_fusion)
