@@ -39,13 +39,14 @@ std::vector<std::shared_ptr<const std::vector<std::byte>>> testFrames(ivec3 dims
 
 // The sender thread: waits for the receiver, then sends `count` frames paced at `rate`, each
 // stamped with the steady clock as it is packed, and closes the connection.
-void sendFrames(io::IgtlBroadcaster& out, const LiveCase& c, std::atomic<std::uint64_t>& sent, std::atomic<bool>& done) {
+void sendFrames(io::IgtlBroadcaster& out, const LiveCase& c, std::atomic<std::uint64_t>& sent, std::atomic<bool>& done,
+                const std::atomic<bool>& stop) {
     const auto frames = testFrames(c.dims);
     const auto waitUntil = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(PeerWaitSeconds));
-    while (out.peerCount() == 0 && Clock::now() < waitUntil) out.accept(std::chrono::milliseconds(100));
+    while (out.peerCount() == 0 && Clock::now() < waitUntil && !stop) out.accept(std::chrono::milliseconds(100));
     const std::uint64_t count = out.peerCount() ? std::uint64_t(c.rateHz * c.seconds + 0.5) : 0;
     const auto start = Clock::now();
-    for (std::uint64_t k = 0; k < count; ++k) {
+    for (std::uint64_t k = 0; k < count && !stop; ++k) {
         std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(double(k) / c.rateHz)));
         io::LiveImage image;
         image.dims = c.dims;
@@ -134,8 +135,17 @@ LiveCaseResult runLiveCase(const LiveCase& c) {
     std::unique_ptr<io::IgtlReceiver> receiver = io::IgtlReceiver::connect("127.0.0.1", out.port());
     const auto display = receiver->subscribe(DisplayRing, {}, io::IgtlReceiver::Kinds::Images);
     std::atomic<std::uint64_t> sent{0};
-    std::atomic<bool> done{false};
-    std::thread sender(sendFrames, std::ref(out), std::cref(c), std::ref(sent), std::ref(done));
+    std::atomic<bool> done{false}, stop{false};
+    std::thread sender(sendFrames, std::ref(out), std::cref(c), std::ref(sent), std::ref(done), std::cref(stop));
+    // A failure in the display loop stops the sender before the error leaves: never a joinable thread.
+    struct Join {
+        std::thread& t;
+        std::atomic<bool>& stop;
+        ~Join() {
+            stop = true;
+            if (t.joinable()) t.join();
+        }
+    } join{sender, stop};
     double doneAt = 0.0;
     for (;;) {
         std::vector<io::LiveMessage> got = display->waitTake(std::chrono::milliseconds(d.inFlight.empty() ? 2 : 0));
