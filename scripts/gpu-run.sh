@@ -21,6 +21,10 @@
 #      the registration metric (MIND-SSC) in compute passes on the real MR-US pair, the 3D pair
 #      registered from its tracked pose and 10 planes from a warm start, timed (issue 20's
 #      targets: <= 1 s and <= 5 ms); skipped without .bundle/resect.
+#   8. phasecast-gpu live: an OpenIGTLink stream over 127.0.0.1 into the live texture ring,
+#      drawn offscreen: receipt -> presented and message timestamp -> presented (p50, p99,
+#      max), skipped and dropped, for 820x616 uint8 at 30, 60 and 120 Hz and a 128^3 uint8
+#      volume at 20 Hz, LIVE_SECONDS each (default 10; docs/PERFORMANCE.md, "Live input").
 # Defaults: 1920x1080, the 20 x 256^3 uint16 phantom, a half-voxel step, 200 frames a mode;
 # the arguments go to every bench command (e.g. --frames 100, --size 1280x720), less the
 # phantom's --volume and --phases for the ACDC step.
@@ -30,11 +34,12 @@
 # their *-zoomed-frame0.png.
 # Each step has its own time limit (TEST_LIMIT_S, MAIN_LIMIT_S, BENCH_LIMIT_S, VTK_LIMIT_S, ACDC_LIMIT_S seconds), together
 # 2 x 45 + 40 + 17 x 20 + 2 x 45 (VTK) + 30 = 590 s, under the device tool's 10 minutes, so that a hung step still
-# leaves the others' files (a whole run takes about 3-4 minutes). The regmetric step (REG_LIMIT_S, 60 s) comes on top:
-# run it alone (STEPS=regmetric) when the others may take their whole limits. (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
+# leaves the others' files (a whole run takes about 3-4 minutes). The regmetric step (REG_LIMIT_S, 60 s) and the
+# live step (LIVE_LIMIT_S, 55 s; it takes about 45 s) come on top: run them alone (STEPS=regmetric,live) when
+# the others may take their whole limits. (The ACDC cine is 100 x 95 x 7 voxels: its 2 x 220 frames at
 # 1920x1080 take seconds.)
 # STEPS (comma-separated, default all): run only these of tests, phasecast, noskip, fused,
-# fusednoskip, fusedwithoutmr, shading, units, unitsfused, single, singlefused, singlenoskip, singlezoomedfused, tiles, tilesfused, tileszoomed, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk, regmetric (when device time is
+# fusednoskip, fusedwithoutmr, shading, units, unitsfused, single, singlefused, singlenoskip, singlezoomedfused, tiles, tilesfused, tileszoomed, layout, acdc, vtk, zoomed, zoomedfused, zoomedvtk, regmetric, live (when device time is
 # short); the others report null.
 # Usage: [STEPS=a,b] bash scripts/gpu-run.sh [bench arguments...]
 set -u
@@ -45,6 +50,8 @@ VTK_LIMIT_S=${VTK_LIMIT_S:-45}
 MAIN_LIMIT_S=${MAIN_LIMIT_S:-40}  # the first bench: the ceiling and six modes, two of them paced
 ACDC_LIMIT_S=${ACDC_LIMIT_S:-30}
 REG_LIMIT_S=${REG_LIMIT_S:-60}
+LIVE_LIMIT_S=${LIVE_LIMIT_S:-55}
+LIVE_SECONDS=${LIVE_SECONDS:-10}
 mkdir -p "$OUT"
 STEPS=${STEPS:-all}
 want() { [ "$STEPS" = all ] || [[ ",$STEPS," == *",$1,"* ]]; }
@@ -173,6 +180,14 @@ if want regmetric && [ -f .bundle/resect/Case24-US.nii.gz ]; then
 elif want regmetric; then
   echo "no RESECT pair in the bundle (../shared/data/mr-us-brain-resect was absent when it was made)"
 fi
+# The live stream (its own arguments: the bench's picture size and phantom do not apply).
+rm -f /tmp/pc-live.json
+if want live; then
+  echo "== phasecast-gpu live --seconds $LIVE_SECONDS   ($(date -u +%T))"
+  timeout "$LIVE_LIMIT_S" .bundle/phasecast-gpu live --seconds "$LIVE_SECONDS" --json /tmp/pc-live.json
+  echo "live: exit $? ($(date -u +%T))"
+fi
+[ -s /tmp/pc-live.json ] || echo null >/tmp/pc-live.json
 
 [ -n "$clocks" ] && kill "$clocks" 2>/dev/null
 {
@@ -180,7 +195,7 @@ fi
     "$(echo "$gpu" | tr -d '"')" "$(echo "$*" | tr -d '"')"
   sep=""
   for pair in phasecast:phasecast noskip:noskip fused:fused fusedNoskip:fusednoskip fusedWithoutMr:fusedwithoutmr shading:shading units:units unitsFused:unitsfused single:single singleFused:singlefused singleNoskip:singlenoskip singleZoomedFused:singlezoomedfused tiles:tiles tilesFused:tilesfused tilesZoomed:tileszoomed \
-              layout2x2:layout acdc:acdc vtk:vtk zoomed:zoomed zoomedFused:zoomedfused zoomedVtk:zoomedvtk regmetric:regmetric; do
+              layout2x2:layout acdc:acdc vtk:vtk zoomed:zoomed zoomedFused:zoomedfused zoomedVtk:zoomedvtk regmetric:regmetric live:live; do
     printf '%s"%s": %s' "$sep" "${pair%%:*}" "$(cat "/tmp/pc-${pair#*:}.json" 2>/dev/null || echo null)"
     sep=$',\n'
   done
