@@ -172,7 +172,8 @@ int main(int argc, char** argv) {
     auto* viewCmd = cli.add_subcommand("view", "open the viewer");
     viewCmd->add_option("input", view.input, "volume file or scene (.json); the demo when omitted");
     viewCmd->add_option("--capture", view.capture, "write the view to this PNG after --after-frames frames and quit");
-    viewCmd->add_flag("--overwrite", view.overwrite, "replace an existing --capture file");
+    viewCmd->add_flag("--overwrite", view.overwrite, "replace an existing --capture or --record file");
+    viewCmd->add_option("--record", view.record, "record what the live (igtl://) modalities receive as a PLUS sequence FILE.igs.mha");
     addMemoryBudget(viewCmd);
     viewCmd->add_option("--after-frames", view.afterFrames, "frames to render before the capture")->check(CLI::Range(1, 100000));
     viewCmd->add_option("--size", view.size, "window size WxH")->capture_default_str();

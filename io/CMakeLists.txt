@@ -36,6 +36,8 @@ foreach(family IN ITEMS dicom vtk video tracked scene ecg)
   file(GLOB family_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${family}/*.cpp)
   list(APPEND PHASECAST_IO_SOURCES ${family_sources})
 endforeach()
+# A scene names live sources by address (io/igtl/IgtlAddress.h): parsed here, without the network.
+list(APPEND PHASECAST_IO_SOURCES igtl/IgtlAddress.cpp)
 add_library(phasecast_io STATIC ${PHASECAST_IO_SOURCES})
 target_include_directories(phasecast_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phasecast_io PUBLIC phasecast_io_volumes phasecast_fusion phasecast_output nlohmann_json::nlohmann_json

@@ -92,7 +92,8 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
     for (const auto& v : scene.volumes)
         if (v.sequence && !volumes_.count(v.sequence.get())) total += v.sequence->frameCount();
     for (std::size_t i = 0; i < scene.planes.size(); ++i)
-        if (scene.planes[i].images && !findPlane(planeKeys[i])) total += scene.planes[i].images->frameCount();
+        if (scene.planes[i].images && !livePlane(scene.planes[i].images.get()) && !findPlane(planeKeys[i]))
+            total += scene.planes[i].images->frameCount();
 
     for (auto& [key, r] : volumes_)
         if (!r.complete) uploadArrivedFrames(r);
@@ -109,7 +110,7 @@ void GpuScene::sync(const Scene& scene, const UploadProgress& progress) {
     }
     for (std::size_t i = 0; i < scene.planes.size(); ++i) {
         const PlaneLayer& p = scene.planes[i];
-        if (!p.images) continue;
+        if (!p.images || livePlane(p.images.get())) continue;
         keepPlanes.push_back(planeKeys[i]);
         if (findPlane(planeKeys[i])) continue;
         planes_.emplace_back(planeKeys[i], Resident{p.images, ResidentSequence::plane(p), {}, nullptr, true});
@@ -330,6 +331,17 @@ const ResidentSequence& GpuScene::plane(const PlaneLayer& layer) const {
     const Resident* r = findPlane(planeTexelKey(layer));
     if (!r) throw std::out_of_range("GpuScene::plane: the layer's texels are not resident (sync first)");
     return r->textures;
+}
+
+const gl::Texture* GpuScene::livePlane(const VolumeSequence* images) const {
+    for (const LivePlane& l : live_)
+        if (l.images == images && l.texture) return l.texture;
+    return nullptr;
+}
+
+const gl::Texture& GpuScene::planeFrame(const PlaneLayer& layer, std::size_t frame) const {
+    if (const gl::Texture* t = livePlane(layer.images.get())) return *t;
+    return plane(layer).frame(frame);
 }
 
 void GpuScene::overwriteVolumeFrame(const VolumeLayer& layer, std::size_t frame, const void* data) {

@@ -95,6 +95,16 @@ public:
     void prefetch(const fusion::Scene& scene, const fusion::SceneFrame& frame, int direction = 1);
     void finishStreaming();
     const ResidentSequence& plane(const fusion::PlaneLayer& layer) const;
+    // The texture plane frame k is drawn from: a live plane's (setLivePlanes), else resident.
+    const gl::Texture& planeFrame(const fusion::PlaneLayer& layer, std::size_t frame) const;
+    // Live planes (a viewer's igtl:// modalities): the texture each shows now, from its
+    // LiveTextureRing, keyed by the layer's current images (a one-frame sequence, the newest
+    // frame's host copy). sync() uploads nothing for them: their frames arrive through the ring.
+    struct LivePlane {
+        const fusion::VolumeSequence* images = nullptr;
+        const gl::Texture* texture = nullptr;
+    };
+    void setLivePlanes(std::vector<LivePlane> planes) { live_ = std::move(planes); }
     const gl::Texture& transferFunctions() const { return transfer_; }
     // Brick occupancy of volume layer `index` (every frame, stacked along z) under its current
     // transfer function; empty when the layer cannot skip (its stack exceeds the 3D texture size).
@@ -163,6 +173,8 @@ private:
     gl::Texture transfer_;
     std::vector<glm::vec4> transferRows_;  // what transfer_ holds
     std::size_t uploads_ = 0;
+    std::vector<LivePlane> live_;
+    const gl::Texture* livePlane(const fusion::VolumeSequence* images) const;
 };
 
 }  // namespace phasecast::render

@@ -6,12 +6,22 @@
 
 namespace phasecast::render {
 
-LiveTextureRing::LiveTextureRing(ivec3 dims, fusion::ScalarType type, std::size_t slots) : dims_(dims), type_(type) {
+LiveTextureRing::LiveTextureRing(ivec3 dims, fusion::ScalarType type, std::size_t slots)
+    : LiveTextureRing(dims, type, slots, volumeTextureFormat(type).internal, volumeTextureFormat(type).format,
+                      volumeTextureFormat(type).type) {}
+
+LiveTextureRing LiveTextureRing::planeTexels(ivec2 size, bool colour, std::size_t slots) {
+    return colour ? LiveTextureRing({size.x, size.y, 1}, fusion::ScalarType::UInt8, slots, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE)
+                  : LiveTextureRing({size.x, size.y, 1}, fusion::ScalarType::UInt16, slots, GL_RG16, GL_RG, GL_UNSIGNED_SHORT);
+}
+
+LiveTextureRing::LiveTextureRing(ivec3 dims, fusion::ScalarType type, std::size_t slots, unsigned internal, unsigned format,
+                                 unsigned pixelType)
+    : dims_(dims), type_(type), format_(format), pixelType_(pixelType) {
     if (slots < 2) throw std::invalid_argument("LiveTextureRing: at least 2 slots");
-    const auto f = volumeTextureFormat(type);
     slots_.resize(slots);
     for (Slot& s : slots_) {
-        s.texture = dims.z == 1 ? gl::Texture::create2D(f.internal, dims.x, dims.y) : gl::Texture::create3D(f.internal, dims.x, dims.y, dims.z);
+        s.texture = dims.z == 1 ? gl::Texture::create2D(internal, dims.x, dims.y) : gl::Texture::create3D(internal, dims.x, dims.y, dims.z);
         s.texture.setLinearClamp();
     }
 }
@@ -30,9 +40,8 @@ bool LiveTextureRing::upload(const void* pixels, std::uint64_t tag) {
         return false;
     }
     Slot& s = slots_[std::size_t(target)];
-    const auto f = volumeTextureFormat(type_);
-    if (dims_.z == 1) s.texture.upload2D(f.format, f.type, pixels);
-    else s.texture.upload3D(f.format, f.type, pixels);
+    if (dims_.z == 1) s.texture.upload2D(format_, pixelType_, pixels);
+    else s.texture.upload3D(format_, pixelType_, pixels);
     s.uploaded = gl::Fence::insert();
     s.tag = tag;
     s.sequence = next_++;

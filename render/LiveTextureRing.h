@@ -20,6 +20,9 @@ class LiveTextureRing {
 public:
     // `slots` >= 2 textures of dims (2D when dims.z == 1) of one scalar type.
     LiveTextureRing(ivec3 dims, fusion::ScalarType type, std::size_t slots = 3);
+    // A live plane's ring: frames of fusion::PlaneTexels (RG16 value and sector mask for gray,
+    // RGBA8 for colour), what the plane passes sample as they sample resident plane frames.
+    static LiveTextureRing planeTexels(ivec2 size, bool colour, std::size_t slots = 3);
 
     // Starts uploading a frame (dims and type as the ring's); `tag` comes back with it from
     // newest() once it is on the GPU. False (the frame dropped) when no slot is free.
@@ -43,8 +46,10 @@ private:
         std::uint64_t tag = 0, sequence = 0;  // sequence 0: never filled
         bool ready = false;
     };
+    LiveTextureRing(ivec3 dims, fusion::ScalarType type, std::size_t slots, unsigned internal, unsigned format, unsigned pixelType);
     ivec3 dims_;
     fusion::ScalarType type_;
+    unsigned format_ = 0, pixelType_ = 0;  // the upload's GL format and type
     std::vector<Slot> slots_;
     std::uint64_t next_ = 1, dropped_ = 0;
     long shown_ = -1;  // the slot newest() last returned: kept until a newer one is ready

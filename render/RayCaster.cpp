@@ -198,9 +198,8 @@ void RayCaster::setUniforms(const gl::Program& p, const Scene& scene, const Scen
     for (std::size_t i = 0; i < frame.planes.size(); ++i) {
         const PlaneAtPhase& pl = frame.planes[i];
         const PlaneLayer& layer = scene.planes[pl.layer];
-        const ResidentSequence& resident = gpu.plane(layer);
-        useTexture(p, access, at("uPlaneA", i), GLuint(PC_UNIT_PLANE_A + i), resident.frame(pl.frames.a));
-        useTexture(p, access, at("uPlaneB", i), GLuint(PC_UNIT_PLANE_B + i), resident.frame(pl.frames.b));
+        useTexture(p, access, at("uPlaneA", i), GLuint(PC_UNIT_PLANE_A + i), gpu.planeFrame(layer, pl.frames.a));
+        useTexture(p, access, at("uPlaneB", i), GLuint(PC_UNIT_PLANE_B + i), gpu.planeFrame(layer, pl.frames.b));
         p.set(at("uPlaneFromWorld", i), glm::mat4(planeFromWorld(pl.worldFromTexture)));
         p.set(at("uPlaneWindow", i), glm::vec2(planeWindowTransform(layer)));
         p.set(at("uPlaneOpacity", i), float(layer.opacity));

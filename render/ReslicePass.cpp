@@ -98,9 +98,8 @@ void ReslicePass::draw(const Scene& scene, const SceneFrame& frame, const GpuSce
     if (d.plane) {
         const PlaneAtPhase& pl = frame.planes[d.plane->inFrame];
         const PlaneLayer& layer = scene.planes[pl.layer];
-        const ResidentSequence& resident = gpu.plane(layer);
-        useTexture(p, access, "uPlaneA", PC_UNIT_PLANE_A, resident.frame(pl.frames.a));
-        useTexture(p, access, "uPlaneB", PC_UNIT_PLANE_B, resident.frame(pl.frames.b));
+        useTexture(p, access, "uPlaneA", PC_UNIT_PLANE_A, gpu.planeFrame(layer, pl.frames.a));
+        useTexture(p, access, "uPlaneB", PC_UNIT_PLANE_B, gpu.planeFrame(layer, pl.frames.b));
         p.set("uPlaneFromWorld", glm::mat4(planeFromWorld(pl.worldFromTexture)));
         p.set("uPlaneWindow", glm::vec2(planeWindowTransform(layer)));
         p.set("uPlaneColourMap", layer.images->components >= 3 ? -1 : int(layer.colorMap));

@@ -86,6 +86,7 @@ struct ViewArgs {
     double gpuBudgetMiB = 0.0;
     bool annotations = true;
     std::string layout;  // empty = the scene's
+    std::filesystem::path record;  // live streams recorded as a PLUS sequence (FILE.igs.mha)
 };
 int runView(const ViewArgs& args);
 

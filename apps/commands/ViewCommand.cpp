@@ -23,6 +23,9 @@ int runView(const ViewArgs& args) {
     // Refused at once (exit 5), before the window opens and the scene loads.
     if (!args.capture.empty()) io::checkOutputTarget(args.capture, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     o.afterFrames = std::max(1, args.afterFrames);
+    o.record = args.record;
+    o.overwriteRecord = args.overwrite;
+    if (!args.record.empty()) io::checkOutputTarget(args.record, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     o.script = args.script;
     o.gpuBudgetBytes = std::size_t(args.gpuBudgetMiB * 1048576.0);
     o.annotations = args.annotations;

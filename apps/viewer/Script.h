@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,7 @@ bool runMeasurementCommand(ViewerState& state, const ScriptCommand& c);
 class ScriptRunner {
 public:
     explicit ScriptRunner(std::vector<ScriptCommand> commands) : commands_(std::move(commands)) {}
-    bool done() const { return next_ >= commands_.size() && wait_ == 0; }
+    bool done() const { return next_ >= commands_.size() && wait_ == 0 && liveImages_ == 0; }
     // Runs the next command (or counts down a `wait`). A refused file write or a bad argument
     // value throws (io::InputError, UsageError): the viewer prints it and exits with its code.
     void step(ViewerState& state);
@@ -43,6 +44,10 @@ private:
     std::vector<ScriptCommand> commands_;
     std::size_t next_ = 0;
     int wait_ = 0;
+    // A `live-wait`: the images to wait for and the steady-clock deadline (0: none pending).
+    std::uint64_t liveImages_ = 0;
+    double liveDeadline_ = 0.0;
+    bool liveWaiting(ViewerState& state);
 };
 
 }  // namespace phasecast::app

@@ -1,4 +1,5 @@
 // What each scripted command does (the list and its syntax are in Script.cpp).
+#include "viewer/LiveStreams.h"
 #include "viewer/Modality.h"
 #include "viewer/Script.h"
 #include "viewer/Adjustment.h"
@@ -68,12 +69,31 @@ int keyCode(const ScriptCommand& c) {
 
 double scriptNumber(const ScriptCommand& c, std::size_t i) { return number(c, i); }
 
+// A pending `live-wait`: true while the first stream has fewer images than asked for, or its
+// newest has not been shown yet. Past the deadline it fails (the run ends with exit 1).
+bool ScriptRunner::liveWaiting(ViewerState& s) {
+    if (liveImages_ == 0) return false;
+    const LiveStream& l = s.live->streams.front();
+    const bool arrived = l.receiver && l.receiver->status().images >= liveImages_;
+    if (arrived && l.images->size() == 0 && l.uploading.empty() && l.shown) {
+        liveImages_ = 0;
+        return false;
+    }
+    if (io::liveClockSeconds() > liveDeadline_) {
+        const std::string what = std::to_string(liveImages_) + " images did not come in time: " + describeLiveStream(s, l);
+        liveImages_ = 0;
+        throw std::runtime_error("--script: live-wait: " + what);
+    }
+    return true;
+}
+
 void ScriptRunner::step(ViewerState& s) {
     if (s.movie || s.loader) return;  // a `movie` or `open` runs to its end first
     if (wait_ > 0) {
         --wait_;
         return;
     }
+    if (liveWaiting(s)) return;
     if (next_ >= commands_.size()) return;
     const ScriptCommand& c = commands_[next_++];
     // Frames of a progressive open still arriving: `stats` and `wait` run beside them (a test
@@ -279,6 +299,19 @@ void ScriptRunner::step(ViewerState& s) {
     } else if (n == "stats") {
         std::printf("%s\n", viewerStatsLine(s).c_str());
         std::fflush(stdout);
+    } else if (n == "live") {
+        if (!s.live) throw UsageError("--script: 'live': the scene has no live (igtl://) modality");
+        for (const LiveStream& l : s.live->streams)
+            std::printf("live: plane %zu %s: %s\n", l.plane, s.scene.planes[l.plane].source.c_str(), describeLiveStream(s, l).c_str());
+        std::fflush(stdout);
+    } else if (n == "live-wait") {
+        if (!s.live) throw UsageError("--script: 'live-wait': the scene has no live (igtl://) modality");
+        liveImages_ = std::uint64_t(std::max(1.0, number(c, 0)));
+        liveDeadline_ = io::liveClockSeconds() + (c.args.size() > 1 ? number(c, 1) : 30.0);
+    } else if (n == "live-connect") {
+        const std::size_t i = c.args.size() > 1 ? std::size_t(std::max(0.0, number(c, 1))) : 0;
+        if (!s.live || i >= s.live->streams.size()) throw UsageError("--script: '" + c.text + "': no such live stream");
+        setLiveConnected(s, i, onOff(c, 0));
     } else if (n == "wait") wait_ = std::max(0, int(number(c, 0)));
     else if (n == "quit") s.quit = true;
 }

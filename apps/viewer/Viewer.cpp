@@ -1,5 +1,6 @@
 #include "viewer/Viewer.h"
 
+#include "viewer/LiveStreams.h"
 #include "viewer/ViewerState.h"
 
 #include "ExitCode.h"
@@ -213,6 +214,8 @@ Viewer::~Viewer() {
     s.loader.reset();
     if (s.window) {
         s.movie.reset();
+        s.gpu->setLivePlanes({});
+        s.live.reset();  // its textures, before the context goes
         s.view.reset();
         s.windowTarget.reset();
         s.caster.reset();
@@ -290,6 +293,7 @@ int Viewer::run() {
             if (s.loader) continue;
         }
         if (!s.movie) s.clock.advance(dt);
+        updateLiveStreams(s);  // after the clock: a live frame sets the phase it shows
         s.deliverArrivingFrames();
         s.gpu->sync(s.scene);
 
@@ -322,6 +326,7 @@ int Viewer::run() {
             break;
         }
         glfwSwapBuffers(s.window);
+        liveFramePresented(s);
         // A streamed reference sequence whose frame is still on its way: say which one is shown.
         std::string streaming;
         const fusion::SceneFrame frame = s.currentFrame();

@@ -30,6 +30,8 @@ struct ViewerOptions {
     std::string title = "phasecast";
     std::size_t gpuBudgetBytes = 0;  // 0: what the driver reports free
     bool annotations = true;        // burnt into the view, screenshots and movies (key A)
+    std::filesystem::path record;   // live streams recorded as a PLUS sequence (view --record)
+    bool overwriteRecord = false;
 };
 
 struct ViewerState;

@@ -1,10 +1,12 @@
 // The viewer's actions, shared by keys, panels and the script.
+#include "viewer/LiveStreams.h"
 #include "viewer/Modality.h"
 #include "viewer/ViewerState.h"
 
 #include "fusion/PoseDrag.h"
 
 #include "fusion/CardiacEvents.h"
+#include "ExitCode.h"
 #include "io/InputError.h"
 #include "io/output/InputRegistry.h"
 #include "io/scene/ItkTransformFile.h"
@@ -125,6 +127,12 @@ void adoptScene(ViewerState& s, fusion::Scene scene, fs::path path) {
     loadLandmarks(s.landmarks, s.scene);
     s.histograms.clear();
     s.sceneReady = true;
+    try {
+        startLiveStreams(s);  // the scene's igtl:// planes connect now
+    } catch (const std::exception& e) {
+        s.report(e.what(), true);
+        if (!s.options.capture.empty() || !s.options.script.empty()) s.exitCode = toInt(failureOf(e).code), s.quit = true;
+    }
 }
 
 void stepPhase(ViewerState& s, int direction) {
@@ -234,6 +242,7 @@ void nudgeRegistration(ViewerState& s, std::size_t m, const dvec3& translationMm
     // The centre of rotation: the centre of the modality's current frame where it is shown now.
     const ModalityRef ref = modalityAt(s.scene, m);
     const fusion::SceneFrame frame = fusion::frameAt(s.scene, phase);
+    if (!f.sequence) throw io::InputError(s.scenePath, *f.name, "no frame has arrived yet: nothing to move");
     const auto [lo, hi] = f.sequence->geometry.worldBounds();
     dvec3 centre = transformPoint(reg.at(phase), 0.5 * (lo + hi));
     for (const auto& v : frame.volumes)

@@ -33,6 +33,8 @@ struct GLFWwindow;
 
 namespace phasecast::app {
 
+struct LiveSession;  // viewer/LiveStreams.h
+
 // A message shown in the status bar (and printed): what was saved, or what went wrong.
 struct StatusLine {
     std::string text;
@@ -110,6 +112,7 @@ struct ViewerState {
     Landmarking landmarks;
     Adjustment adjust;  // drags of the modality and the fan, the user's calibration (Adjustment.h)
     std::unique_ptr<ScriptRunner> script;
+    std::shared_ptr<LiveSession> live;  // the scene's igtl:// planes (LiveStreams.h); null without one
     std::filesystem::path pendingGrab;  // the window with its panels, after this frame
     io::Overwrite pendingGrabOverwrite = io::Overwrite::No;
     std::string openPanel;              // a panel the script asked to open

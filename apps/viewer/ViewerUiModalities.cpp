@@ -2,6 +2,7 @@
 // each modality; a transfer-function editor over the volume's histogram; window/level and the
 // colour map of planes.
 #include "viewer/ColourMapItems.h"
+#include "viewer/LiveStreams.h"
 #include "viewer/Modality.h"
 #include "viewer/ViewerState.h"
 #include "viewer/ViewerUiQuality.h"
@@ -30,6 +31,18 @@ void drawEchoViewChoice(ViewerState& s, std::size_t plane, const fusion::PlaneLa
         guarded(s, [&] { setEchoView(s, s.selected, fusion::EchoView(view)); });
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("lays the plane out in this view from the MR's axes, centred on the cursor; refine with nudges, drags or landmarks");
+}
+
+// A live plane's stream: connect or disconnect, and what it does (the status line's words).
+void drawLiveStream(ViewerState& s, std::size_t plane) {
+    const LiveStream* l = liveStreamOf(s, plane);
+    if (!l) return;
+    const std::size_t index = std::size_t(l - s.live->streams.data());
+    ImGui::TextDisabled("%s", s.scene.planes[plane].source.c_str());
+    if (ImGui::Button(l->receiver ? "disconnect" : "connect")) guarded(s, [&] { setLiveConnected(s, index, !l->receiver); });
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(describeLiveStream(s, *l).c_str());
+    ImGui::PopTextWrapPos();
 }
 
 constexpr int HistogramBins = 128;
@@ -86,8 +99,12 @@ void drawModalitiesPanel(ViewerState& s) {
         ImGui::SameLine();
         if (ImGui::Selectable(f.name->c_str(), s.selected == i, 0, ImVec2(170, 0))) s.selected = i;
         ImGui::SameLine();
-        ImGui::TextDisabled("%s, %s", m.plane ? "plane" : (i == 0 ? "reference" : "volume"),
-                            frameText(frame, m, f.sequence->frameCount(), buf, sizeof buf));
+        const LiveStream* live = m.plane ? liveStreamOf(s, m.index) : nullptr;
+        if (f.sequence)
+            ImGui::TextDisabled("%s, %s", live ? "live plane" : m.plane ? "plane" : (i == 0 ? "reference" : "volume"),
+                                frameText(frame, m, f.sequence->frameCount(), buf, sizeof buf));
+        else
+            ImGui::TextDisabled("live plane, no frame yet");
         ImGui::PopID();
     }
     ImGui::Separator();
@@ -98,7 +115,8 @@ void drawModalitiesPanel(ViewerState& s) {
     float opacity = float(*f.opacity);
     if (ImGui::SliderFloat("opacity", &opacity, 0.0f, 1.0f)) *f.opacity = opacity;
     ImGui::Checkbox("temporal interpolation", f.interpolateTime);
-    if (m.plane) {
+    if (m.plane) drawLiveStream(s, m.index);
+    if (m.plane && s.scene.planes[m.index].images) {
         fusion::PlaneLayer& p = s.scene.planes[m.index];
         const auto [lo, hi] = p.images->valueRange();
         float wl[2] = {float(p.window > 0 ? p.window : hi - lo), float(p.window > 0 ? p.level : 0.5 * (lo + hi))};
@@ -110,7 +128,7 @@ void drawModalitiesPanel(ViewerState& s) {
         int map = int(p.colorMap);
         if (ImGui::Combo("colour map", &map, colourMapComboItems())) p.colorMap = fusion::ColorMap(map);
         drawEchoViewChoice(s, m.index, p);
-    } else {
+    } else if (!m.plane) {
         drawTransferFunctionEditor(s, m.index);
         drawVolumeQuality(s, m.index);
     }

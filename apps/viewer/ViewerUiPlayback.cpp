@@ -84,6 +84,7 @@ void drawPlaybackPanel(ViewerState& s) {
         dl->AddText(ImVec2(origin.x + 4, y0), *f.visible ? IM_COL32(220, 220, 220, 255) : IM_COL32(120, 120, 120, 255),
                     f.name->c_str());
         dl->PopClipRect();
+        if (!f.sequence) continue;  // a live plane before its first frame
         const auto& phases = f.sequence->framePhases;
         const std::size_t current = fusion::nearestFrame(phases, phi);
         for (std::size_t k = 0; k < phases.size(); ++k) {
@@ -110,11 +111,10 @@ void drawPlaybackPanel(ViewerState& s) {
     }
     ImGui::TextDisabled("timeline: each tick is a frame; click or drag to scrub");
     for (std::size_t i = 0; i + 1 < rows; ++i)
-        if (const fusion::VolumeSequence& q = *fieldsOf(s.scene, i).sequence; !q.missingFrames.empty())
-        {
+        if (const fusion::VolumeSequence* q = fieldsOf(s.scene, i).sequence; q && !q->missingFrames.empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.92f, 0.3f, 0.3f, 1.0f));
             ImGui::TextWrapped("%s: %zu of %zu frames not in the file (red crosses), never drawn", fieldsOf(s.scene, i).name->c_str(),
-                               q.missingFrames.size(), q.frameCount());
+                               q->missingFrames.size(), q->frameCount());
             ImGui::PopStyleColor();
         }
 }

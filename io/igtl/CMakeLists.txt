@@ -3,7 +3,6 @@
 # a broadcasting server for `phasecast replay`, and tracked frames for recording as PLUS files.
 find_package(OpenIGTLink REQUIRED NO_MODULE)
 add_library(phasecast_igtl STATIC
-  IgtlAddress.cpp
   IgtlBroadcaster.cpp
   IgtlReceive.cpp
   IgtlReceiver.cpp

@@ -21,6 +21,7 @@
 #include "io/tracked/TrackedSequenceReader.h"
 #include "io/VolumeReader.h"
 #include "io/UserCalibration.h"
+#include "io/igtl/IgtlAddress.h"
 #include "io/output/InputRegistry.h"
 
 #include <algorithm>
@@ -51,6 +52,7 @@ struct PendingLoad {
     bool unitDistanceGiven = false;
     std::vector<std::pair<std::string, std::string>> registrationFiles;  // (pointer, resolved path)
     std::optional<EchoView> echoView;  // planes: "echoView", how to lay out a plane its file does not place
+    bool live = false;  // planes: an igtl:// source, whose frames and poses arrive while viewing
 };
 
 // A source named in the file, resolved and checked before anything is loaded.
@@ -188,8 +190,18 @@ void readPlane(JsonObject& o, Parsed& out) {
     pending.isVolume = false;
     pending.layer = out.scene.planes.size();
     pending.pointer = o.pointer();
-    layer.source = existingSource(o, "source");
-    layer.name = o.string("name", fs::path(layer.source).filename().string());
+    if (const Json* src = o.find("source"); src && src->is_string() && isIgtlSource(src->get<std::string>())) {
+        // A live plane: its frames and their poses (the IMAGE matrices) come over the network.
+        parseIgtlAddress(src->get<std::string>(), o.file(), o.pointer("source"));
+        layer.source = src->get<std::string>();
+        pending.live = true;
+        for (const char* key : {"pose", "poses", "tracking", "framePhases", "echoView", "mmPerPixel", "rPeakFrames"})
+            if (o.has(key)) o.fail(key, "a live (igtl://) plane is posed and timed by its messages: remove \"" + std::string(key) + "\"");
+    } else {
+        layer.source = existingSource(o, "source");
+    }
+    layer.name = o.string("name", pending.live ? "live " + parseIgtlAddress(layer.source, o.file(), o.pointer("source")).device
+                                               : fs::path(layer.source).filename().string());
     const Json* pose = o.find("pose");
     const Json* poses = o.find("poses");
     if (pose && poses) o.fail("poses", "expected \"pose\" or \"poses\", not both");
@@ -423,6 +435,7 @@ void loadPlane(PlaneLayer& layer, const PendingLoad& pending, const fs::path& sc
 void checkSourcesFitMemory(const Parsed& parsed, const fs::path& file) {
     std::uint64_t total = 0;
     for (const PendingLoad& pending : parsed.loads) {
+        if (pending.live) continue;  // frames come one at a time, bounded by the receiver
         const std::string& source =
             pending.isVolume ? parsed.scene.volumes[pending.layer].source : parsed.scene.planes[pending.layer].source;
         if (const auto size = decodedBytesOf(source)) total += size->bytes;
@@ -466,6 +479,7 @@ Scene readScene(const fs::path& file, const Progress& progress, const LayerCount
                 layer.registration = registrationFromFiles(pending, layer.registration, file);
         } else {
             PlaneLayer& layer = parsed.scene.planes[pending.layer];
+            if (pending.live) continue;  // no images until the viewer's receiver brings them
             if (progress) progress(double(i) / double(n), "loading " + layer.name);
             loadPlane(layer, pending, file, sub);
             if (!pending.registrationFiles.empty())
@@ -475,7 +489,7 @@ Scene readScene(const fs::path& file, const Progress& progress, const LayerCount
     // The user's scale and R peaks, once the reference (whose end-diastole R lands on) is read.
     const double rPhase = rPeakTargetPhase(parsed.scene);
     for (const PendingLoad& pending : parsed.loads) {
-        if (pending.isVolume) continue;  // pending.layer indexes the volumes then
+        if (pending.isVolume || pending.live) continue;  // pending.layer indexes the volumes then
         PlaneLayer& layer = parsed.scene.planes[pending.layer];
         // A plane without a scale gets the assumed cardiac depth (io/UserCalibration.h).
         if (!layer.calibration.any() && !lacksPixelScale(layer)) continue;

@@ -22,6 +22,7 @@ namespace {
 
 // The source as the scene file will name it: relative to the scene's folder where possible.
 std::string relativeSource(const std::string& source, const fs::path& sceneFile) {
+    if (source.rfind("igtl://", 0) == 0) return source;  // a live stream's address, not a file
     const fs::path abs = fs::absolute(fs::path(source)).lexically_normal();
     const fs::path dir = fs::absolute(sceneFile).parent_path().lexically_normal();
     const fs::path rel = abs.lexically_relative(dir);
@@ -81,7 +82,9 @@ std::string sceneToJsonText(const Scene& scene, const fs::path& file) {
         o["kind"] = "plane";
         commonFields(o, p.name, p.source, "/modalities/" + std::to_string(modalities.size()), p.images.get(), p.opacity,
                      p.visible, p.interpolateTime, p.registration, file);
-        if (p.tracking.enabled) {
+        const bool live = p.source.rfind("igtl://", 0) == 0;  // posed by its messages: no pose saved
+        if (live) {
+        } else if (p.tracking.enabled) {
             o["poses"] = "tracked";
             OrderedJson t = {{"world", p.tracking.world}};
             if (!p.tracking.calibration.empty()) t["calibration"] = relativeSource(p.tracking.calibration, file);

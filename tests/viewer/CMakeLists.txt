@@ -49,3 +49,12 @@ target_compile_definitions(phasecast_progressive_viewer_tests PRIVATE PHASECAST_
 add_dependencies(phasecast_progressive_viewer_tests phasecast phasecast_read_gate_shim)
 gtest_discover_tests(phasecast_progressive_viewer_tests DISCOVERY_TIMEOUT 60)
 phasecast_test_labels(phasecast_progressive_viewer_tests e2e viewer)
+
+# The live modality (issue 21): `phasecast replay` of a real PLUS sequence over loopback into the
+# viewer's igtl:// plane, with --record; the ECG's phase (a few seconds each under Xvfb).
+add_executable(phasecast_live_viewer_tests LiveViewerTest.cpp)
+target_link_libraries(phasecast_live_viewer_tests PRIVATE phasecast_igtl phasecast_io phasecast_test_support)
+target_compile_definitions(phasecast_live_viewer_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>")
+add_dependencies(phasecast_live_viewer_tests phasecast)
+gtest_discover_tests(phasecast_live_viewer_tests DISCOVERY_TIMEOUT 60)
+phasecast_test_labels(phasecast_live_viewer_tests e2e viewer live)
