@@ -78,8 +78,9 @@ const std::map<std::string, Signature>& signatures() {
         {"key", {1, 1, "key K                     press key K (a letter, a digit, tab or space) as in the window: key m starts a movie as M does"}},
         {"stats", {0, 0, "stats                     print frames, clock, frame shown, GL errors, memory, frames resident and still reading (soak tests)"}},
         {"wait", {1, 1, "wait N                    draw N frames"}},
+        {"select", {1, 1, "select M                  select modality M in the Modalities panel (its settings and, for a live plane, its stream)"}},
         {"live", {0, 0, "live                      print each live stream's status: connected, fps, latency, drops, the frame shown and its phase"}},
-        {"live-wait", {1, 2, "live-wait N [S]           draw until N images have come on the first live stream and the newest is shown (at most S seconds, 30 by default)"}},
+        {"live-wait", {1, 2, "live-wait N [S]           draw until N images have come on the first live stream and one since is shown, or the newest (at most S seconds, 30 by default)"}},
         {"live-connect", {1, 2, "live-connect on|off [I]   connect or disconnect live stream I (0 by default)"}},
         {"quit", {0, 0, "quit                      close the viewer"}},
     };

@@ -47,6 +47,7 @@ private:
     // A `live-wait`: the images to wait for and the steady-clock deadline (0: none pending).
     std::uint64_t liveImages_ = 0;
     double liveDeadline_ = 0.0;
+    long liveShownAtArrival_ = -1;  // frames shown when the Nth image had come
     bool liveWaiting(ViewerState& state);
 };
 

@@ -75,7 +75,10 @@ bool ScriptRunner::liveWaiting(ViewerState& s) {
     if (liveImages_ == 0) return false;
     const LiveStream& l = s.live->streams.front();
     const bool arrived = l.receiver && l.receiver->status().images >= liveImages_;
-    if (arrived && l.images->size() == 0 && l.uploading.empty() && l.shown) {
+    if (arrived && liveShownAtArrival_ < 0) liveShownAtArrival_ = long(l.framesShown);
+    // The newest shown (the stream ended or paused), or one taken after the Nth came (a stream
+    // faster than the display, whose newest is never the last).
+    if (arrived && ((l.images->size() == 0 && l.uploading.empty() && l.shown) || long(l.framesShown) > liveShownAtArrival_)) {
         liveImages_ = 0;
         return false;
     }
@@ -131,6 +134,7 @@ void ScriptRunner::step(ViewerState& s) {
         if (!(v >= 0 && v <= 1)) throw UsageError("--script: '" + c.text + "': expected an opacity in [0,1]");
         *fieldsOf(scene, modality(s, c)).opacity = v;
     } else if (n == "visible") *fieldsOf(scene, modality(s, c)).visible = onOff(c, 1);
+    else if (n == "select") s.selected = modality(s, c);
     else if (n == "interpolate") *fieldsOf(scene, modality(s, c)).interpolateTime = onOff(c, 1);
     else if (n == "preset") {
         const ModalityRef m = modalityAt(scene, modality(s, c));
@@ -307,6 +311,7 @@ void ScriptRunner::step(ViewerState& s) {
     } else if (n == "live-wait") {
         if (!s.live) throw UsageError("--script: 'live-wait': the scene has no live (igtl://) modality");
         liveImages_ = std::uint64_t(std::max(1.0, number(c, 0)));
+        liveShownAtArrival_ = -1;
         liveDeadline_ = io::liveClockSeconds() + (c.args.size() > 1 ? number(c, 1) : 30.0);
     } else if (n == "live-connect") {
         const std::size_t i = c.args.size() > 1 ? std::size_t(std::max(0.0, number(c, 1))) : 0;

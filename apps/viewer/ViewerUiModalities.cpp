@@ -23,6 +23,7 @@ namespace {
 void drawEchoViewChoice(ViewerState& s, std::size_t plane, const fusion::PlaneLayer& p) {
     const auto chosen = s.adjust.echoViews.find(plane);
     if (p.tracking.enabled || p.worldFromImage.size() > 1 || !p.images || !fusion::unplacedGeometry(p.images->geometry)) return;
+    if (liveStreamOf(s, plane)) return;  // posed by its messages
     static const char* labels[] = {"acquired MR slice plane", "parasternal short axis", "parasternal long axis",
                                    "apical 4-chamber", "apical 2-chamber"};
     int view = chosen != s.adjust.echoViews.end() ? int(chosen->second) : -1;
