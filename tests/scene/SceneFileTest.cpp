@@ -11,6 +11,9 @@
 #include "io/scene/SceneFile.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
 
 using namespace phasecast;
 using namespace phasecast::fusion;
@@ -553,5 +556,56 @@ TEST(SceneFile, TheCallersLayerCountCheckRefusesBeforeLoading) {
     } catch (const io::InputError& e) {
         EXPECT_EQ(e.field(), "/modalities");
         EXPECT_NE(std::string(e.what()).find("scene.json: /modalities: at most 1 volume modalities, found 2"), std::string::npos) << e.what();
+    }
+}
+
+// A live plane (issue 21): its address is checked and kept, no file is read, it arrives without
+// images (the viewer's receiver brings them), and it saves back as the same address, no pose.
+TEST(SceneFile, ALivePlaneKeepsItsAddressAndReadsNoFile) {
+    const fs::path dir = validSceneDir("scene-live");
+    std::string text = validSceneText;
+    const std::string plane = R"({"kind": "plane", "name": "A4C", "source": "plane.nii.gz", "window": 100, "level": 50,
+     "pose": [[0,-1,0,10],[1,0,0,0],[0,0,1,0],[0,0,0,1]]})";
+    ASSERT_NE(text.find(plane), std::string::npos);
+    text.replace(text.find(plane), plane.size(), R"({"kind": "plane", "source": "igtl://plus-host:18944/Image_Reference", "sector": "all",
+     "registration": {"matrix": [[1,0,0,5],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}})");
+    test::writeText(dir / "scene.json", text);
+    const fusion::Scene s = io::readScene(dir / "scene.json");
+    ASSERT_EQ(s.planes.size(), 1u);
+    const fusion::PlaneLayer& p = s.planes[0];
+    EXPECT_EQ(p.source, "igtl://plus-host:18944/Image_Reference");
+    EXPECT_EQ(p.name, "live Image_Reference");
+    EXPECT_FALSE(p.images) << "no frame before the viewer connects";
+    EXPECT_TRUE(p.worldFromImage.empty());
+    EXPECT_EQ(p.sector, fusion::SectorMode::All);
+    EXPECT_DOUBLE_EQ(p.registration.at(0.0)[3][0], 5.0);
+    // Saved: the address as written, no pose; read again: the same settings.
+    fusion::Scene withPose = s;
+    withPose.planes[0].worldFromImage = {dmat4(2.0)};  // a frame's pose while viewing is not saved
+    io::writeScene(withPose, dir / "saved.json");
+    const nlohmann::json saved = nlohmann::json::parse(std::ifstream(dir / "saved.json"));
+    EXPECT_EQ(saved["modalities"][2]["source"], "igtl://plus-host:18944/Image_Reference");
+    EXPECT_FALSE(saved["modalities"][2].contains("pose"));
+    const fusion::Scene again = io::readScene(dir / "saved.json");
+    EXPECT_EQ(again.planes[0].source, p.source);
+    EXPECT_EQ(again.planes[0].registration, p.registration);
+}
+
+TEST(SceneFile, ABadLiveAddressOrAFileKeyOnALivePlaneIsRefusedAtItsPointer) {
+    const std::string plane = "\"source\": \"plane.nii.gz\"";
+    struct Case {
+        std::string to, field, says;
+    };
+    const std::vector<Case> cases = {
+        {"\"source\": \"igtl://plus-host:99999/Image\"", "/modalities/2/source", "port"},
+        {"\"source\": \"igtl://:18944/Image\"", "/modalities/2/source", "no host"},
+        {"\"source\": \"igtl://h/ADeviceNameLongerThanTwenty\"", "/modalities/2/source", "20 characters"},
+        // The plane of validSceneText has a pose: a live plane is posed by its messages.
+        {"\"source\": \"igtl://plus-host/Image_Reference\"", "/modalities/2/pose", "live"},
+    };
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const io::InputError e = errorWith("scene-live-error-" + std::to_string(i), plane, cases[i].to);
+        EXPECT_EQ(e.field(), cases[i].field) << cases[i].to << ": " << e.what();
+        EXPECT_NE(std::string(e.what()).find(cases[i].says), std::string::npos) << cases[i].to << ": " << e.what();
     }
 }
