@@ -117,7 +117,7 @@ TEST_F(LiveViewerTest, ReplayedFramesAreRecordedAndTheNewestIsDrawnAtItsTrackedP
     const fs::path recording = dir / "recorded.igs.mha", capture = dir / "capture.png";
     // Paced by the recorded timestamps (1.8 s): connected while it sends, then the peer closes.
     const test::CommandResult v = replayIntoViewer(source, "--calibration '" + config.string() + "'", camera,
-                                                   "live-wait 1 60; live; live-wait " + std::to_string(sent.frames.size()) + " 60; live",
+                                                   "live-wait 1 60; live; live-wait " + std::to_string(sent.frames.size()) + " 60; wait 5; live",
                                                    "--capture '" + capture.string() + "' --record '" + recording.string() + "'");
     ASSERT_EQ(v.exitCode, 0) << v.output;
     ASSERT_TRUE(replay->wait(30s).finished);
@@ -229,7 +229,7 @@ TEST_F(LiveViewerTest, ThePhaseOfTheNewestFrameFollowsTheReplayedEcg) {
     const double start = sent.frames.front().timestampSeconds, newest = sent.frames.back().timestampSeconds;
     fusion::Camera camera;  // the frames go unposed (no calibration): any view
     const test::CommandResult v = replayIntoViewer(blocks, "--rate 0 --ecg '" + ecg.string() + "'", camera,
-                                                   "live-wait " + std::to_string(sent.frames.size()) + " 60; live", "--capture '" + (dir / "c.png").string() + "'",
+                                                   "live-wait " + std::to_string(sent.frames.size()) + " 60; wait 5; live", "--capture '" + (dir / "c.png").string() + "'",
                                                    "Image");  // unposed: replay sends them as device "Image"
     ASSERT_EQ(v.exitCode, 0) << v.output;
     std::smatch m;
@@ -253,6 +253,23 @@ TEST_F(LiveViewerTest, ThePhaseOfTheNewestFrameFollowsTheReplayedEcg) {
     // Not the phase the set heart rate (75 bpm) would give from timestamp 0.
     const double byRate = std::fmod(newest * 75.0 / 60.0, 1.0);
     EXPECT_GT(std::min(std::abs(byRate - want), 1.0 - std::abs(byRate - want)), 0.1) << "the test tells the ECG from the set rate";
+}
+
+// The Modalities panel's disconnect and connect (the script's live-connect): disconnected, the
+// last frame stays and nothing more is taken; connected again, frames come on.
+TEST_F(LiveViewerTest, DisconnectAndConnectAgain) {
+    PHASECAST_REQUIRE_DATA(Sequence);
+    const fs::path source = test::dataDir() / Sequence, config = test::dataDir() / Config;
+    fusion::Camera camera;
+    const test::CommandResult v = replayIntoViewer(source, "--loop --calibration '" + config.string() + "'", camera,
+                                                   "live-wait 3 60; live-connect off; wait 3; live; live-connect on; live-wait 3 60; live; quit", "");
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    std::smatch off, on;
+    ASSERT_TRUE(std::regex_search(v.output, off, std::regex(R"(live: plane 0 \S+: disconnected \(by you\), [0-9.]+ fps shown, (\d+) shown)"))) << v.output;
+    const std::string after = off.suffix();
+    ASSERT_TRUE(std::regex_search(after, on, std::regex(R"(live: plane 0 \S+: connected, [0-9.]+ fps shown, (\d+) shown)"))) << v.output;
+    EXPECT_GE(std::stoi(off[1]), 1);
+    EXPECT_GT(std::stoi(on[1]), std::stoi(off[1])) << "frames came again";
 }
 
 }  // namespace
