@@ -104,7 +104,7 @@ void showNewest(ViewerState& s, LiveStream& l, std::vector<render::GpuScene::Liv
     l.shownPhase = s.clock.phaseAt(l.shown->timestamp);
 }
 
-double shownRate(LiveStream& l) {
+double shownRate(const LiveStream& l) {
     const double now = io::liveClockSeconds();
     while (!l.shownAt.empty() && now - l.shownAt.front() > 2.0) l.shownAt.pop_front();
     if (l.shownAt.size() < 2) return 0.0;
@@ -184,7 +184,6 @@ const LiveStream* liveStreamOf(const ViewerState& s, std::size_t plane) {
 }
 
 std::string describeLiveStream(const ViewerState& s, const LiveStream& l) {
-    LiveStream& m = const_cast<LiveStream&>(l);  // the rate window forgets old frames as it is read
     std::string text;
     if (!l.receiver) {
         text = "disconnected (by you)";
@@ -196,7 +195,7 @@ std::string describeLiveStream(const ViewerState& s, const LiveStream& l) {
     }
     char line[400];
     std::snprintf(line, sizeof line, ", %.1f fps shown, %llu shown, latency %.1f ms (mean %.1f, max %.1f), %llu dropped (%llu not shown: newer came first, %llu ring full)",
-                  shownRate(m), (unsigned long long)l.framesShown, l.latencyMs, l.latencySamples ? l.latencySumMs / double(l.latencySamples) : 0.0,
+                  shownRate(l), (unsigned long long)l.framesShown, l.latencyMs, l.latencySamples ? l.latencySumMs / double(l.latencySamples) : 0.0,
                   l.latencyMaxMs, (unsigned long long)(l.framesSkipped + l.ringDropped), (unsigned long long)l.framesSkipped,
                   (unsigned long long)l.ringDropped);
     text += line;

@@ -53,7 +53,9 @@ struct LiveStream {
 
     std::uint64_t framesShown = 0, framesSkipped = 0, volumesSkipped = 0, ringDropped = 0;
     std::uint64_t skippedBefore = 0;  // framesSkipped by the display rings of earlier connections
-    std::deque<double> shownAt;  // steady-clock seconds of the frames shown in the last two seconds
+    // Steady-clock seconds of the frames shown in the last two seconds (older ones are forgotten
+    // as the rate is read: mutable, the status being a const view).
+    mutable std::deque<double> shownAt;
     double latencyMs = 0.0, latencyMaxMs = 0.0;  // receipt to presented: the last and the worst
     std::uint64_t latencySamples = 0;
     double latencySumMs = 0.0;
