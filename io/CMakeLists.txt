@@ -23,6 +23,9 @@ set(PHASECAST_IO_VOLUME_HEAVY VolumeReader.cpp Describe.cpp)
 file(GLOB PHASECAST_IO_VOLUME_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/nifti/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/meta/*.cpp)
 list(REMOVE_ITEM PHASECAST_IO_VOLUME_SOURCES ${PHASECAST_IO_VOLUME_HEAVY})
+# A scene names live sources by address (io/igtl/IgtlAddress.h): parsed here, without the
+# network, for the scene reader and the lean live stream library alike.
+list(APPEND PHASECAST_IO_VOLUME_SOURCES igtl/IgtlAddress.cpp)
 add_library(phasecast_io_volumes STATIC ${PHASECAST_IO_VOLUME_SOURCES})
 target_include_directories(phasecast_io_volumes PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phasecast_io_volumes PUBLIC phasecast_fusion phasecast_output nlohmann_json::nlohmann_json

@@ -267,9 +267,9 @@ void RayCaster::bindTextures(const gl::Program& p, const Scene& scene, const Sce
     useTexture(p, access, "uTransfer", PC_UNIT_TRANSFER, gpu.transferFunctions());
     for (std::size_t i = 0; i < frame.planes.size(); ++i) {
         const PlaneAtPhase& pl = frame.planes[i];
-        const ResidentSequence& resident = gpu.plane(scene.planes[pl.layer]);
-        useTexture(p, access, at("uPlaneA", i), GLuint(PC_UNIT_PLANE_A + i), resident.frame(pl.frames.a));
-        useTexture(p, access, at("uPlaneB", i), GLuint(PC_UNIT_PLANE_B + i), resident.frame(pl.frames.b));
+        const PlaneLayer& layer = scene.planes[pl.layer];
+        useTexture(p, access, at("uPlaneA", i), GLuint(PC_UNIT_PLANE_A + i), gpu.planeFrame(layer, pl.frames.a));
+        useTexture(p, access, at("uPlaneB", i), GLuint(PC_UNIT_PLANE_B + i), gpu.planeFrame(layer, pl.frames.b));
     }
 }
 

@@ -29,6 +29,9 @@ int runView(const ViewArgs& args) {
     // Refused at once (exit 5), before the window opens and the scene loads.
     if (!args.capture.empty()) io::checkOutputTarget(args.capture, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     o.afterFrames = std::max(1, args.afterFrames);
+    o.record = args.record;
+    o.overwriteRecord = args.overwrite;
+    if (!args.record.empty()) io::checkOutputTarget(args.record, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     o.script = args.script;
     o.gpuBudgetBytes = std::size_t(args.gpuBudgetMiB * 1048576.0);
     o.annotations = args.annotations;
@@ -75,7 +78,8 @@ Command addViewCommand(CLI::App& cli, SharedOptions& shared) {
     auto* cmd = cli.add_subcommand("view", "open the viewer");
     cmd->add_option("input", a.input, "volume file or scene (.json); the demo when omitted");
     cmd->add_option("--capture", a.capture, "write the view to this PNG after --after-frames frames and quit");
-    cmd->add_flag("--overwrite", a.overwrite, "replace an existing --capture file");
+    cmd->add_flag("--overwrite", a.overwrite, "replace an existing --capture or --record file");
+    cmd->add_option("--record", a.record, "record what the live (igtl://) modalities receive as a PLUS sequence FILE.igs.mha");
     addMemoryBudgetOption(*cmd, shared);
     cmd->add_option("--after-frames", a.afterFrames, "frames to render before the capture")->check(CLI::Range(1, 100000));
     cmd->add_option("--size", a.size, "window size WxH")->capture_default_str();

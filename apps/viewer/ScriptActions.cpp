@@ -1,4 +1,5 @@
 // What each scripted command does (the list and its syntax are in Script.cpp).
+#include "viewer/LiveStreams.h"
 #include "viewer/Modality.h"
 #include "viewer/Script.h"
 #include "viewer/Adjustment.h"
@@ -68,12 +69,34 @@ int keyCode(const ScriptCommand& c) {
 
 double scriptNumber(const ScriptCommand& c, std::size_t i) { return number(c, i); }
 
+// A pending `live-wait`: true while the first stream has fewer images than asked for, or its
+// newest has not been shown yet. Past the deadline it fails (the run ends with exit 1).
+bool ScriptRunner::liveWaiting(ViewerState& s) {
+    if (liveImages_ == 0) return false;
+    const LiveStream& l = s.live->streams.front();
+    const bool arrived = l.receiver && l.receiver->status().images >= liveImages_;
+    if (arrived && liveShownAtArrival_ < 0) liveShownAtArrival_ = long(l.framesShown);
+    // The newest shown (the stream ended or paused), or one taken after the Nth came (a stream
+    // faster than the display, whose newest is never the last).
+    if (arrived && ((l.images->size() == 0 && l.uploading.empty() && l.shown) || long(l.framesShown) > liveShownAtArrival_)) {
+        liveImages_ = 0;
+        return false;
+    }
+    if (io::liveClockSeconds() > liveDeadline_) {
+        const std::string what = std::to_string(liveImages_) + " images did not come in time: " + describeLiveStream(s, l);
+        liveImages_ = 0;
+        throw std::runtime_error("--script: live-wait: " + what);
+    }
+    return true;
+}
+
 void ScriptRunner::step(ViewerState& s) {
     if (s.movie || s.loader) return;  // a `movie` or `open` runs to its end first
     if (wait_ > 0) {
         --wait_;
         return;
     }
+    if (liveWaiting(s)) return;
     if (next_ >= commands_.size()) return;
     const ScriptCommand& c = commands_[next_++];
     // Frames of a progressive open still arriving: `stats` and `wait` run beside them (a test
@@ -111,6 +134,7 @@ void ScriptRunner::step(ViewerState& s) {
         if (!(v >= 0 && v <= 1)) throw UsageError("--script: '" + c.text + "': expected an opacity in [0,1]");
         *fieldsOf(scene, modality(s, c)).opacity = v;
     } else if (n == "visible") *fieldsOf(scene, modality(s, c)).visible = onOff(c, 1);
+    else if (n == "select") s.selected = modality(s, c);
     else if (n == "interpolate") *fieldsOf(scene, modality(s, c)).interpolateTime = onOff(c, 1);
     else if (n == "preset") {
         const ModalityRef m = modalityAt(scene, modality(s, c));
@@ -279,6 +303,20 @@ void ScriptRunner::step(ViewerState& s) {
     } else if (n == "stats") {
         std::printf("%s\n", viewerStatsLine(s).c_str());
         std::fflush(stdout);
+    } else if (n == "live") {
+        if (!s.live) throw UsageError("--script: 'live': the scene has no live (igtl://) modality");
+        for (const LiveStream& l : s.live->streams)
+            std::printf("live: plane %zu %s: %s\n", l.plane, s.scene.planes[l.plane].source.c_str(), describeLiveStream(s, l).c_str());
+        std::fflush(stdout);
+    } else if (n == "live-wait") {
+        if (!s.live) throw UsageError("--script: 'live-wait': the scene has no live (igtl://) modality");
+        liveImages_ = std::uint64_t(std::max(1.0, number(c, 0)));
+        liveShownAtArrival_ = -1;
+        liveDeadline_ = io::liveClockSeconds() + (c.args.size() > 1 ? number(c, 1) : 30.0);
+    } else if (n == "live-connect") {
+        const std::size_t i = c.args.size() > 1 ? std::size_t(std::max(0.0, number(c, 1))) : 0;
+        if (!s.live || i >= s.live->streams.size()) throw UsageError("--script: '" + c.text + "': no such live stream");
+        setLiveConnected(s, i, onOff(c, 0));
     } else if (n == "wait") wait_ = std::max(0, int(number(c, 0)));
     else if (n == "quit") s.quit = true;
 }
