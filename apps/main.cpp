@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--fps", render.fps, "movie frame rate, frames timed by the heart rate (default: one frame per acquired phase, at the heart rate)")
         ->check(CLI::Range(1.0, 240.0));
     renderCmd->add_flag("--quiet", render.quiet, "no progress output");
+    renderCmd->add_option("--markups", render.markups, "3D Slicer markups (.mrk.json): its lines and angles drawn with their values (repeatable)");
     renderCmd->add_option("--gpu-budget", render.gpuBudgetMiB, "GPU memory for frames in MiB; sequences over it stream (default: what the driver reports free)")
         ->check(CLI::Range(1.0, 1e7));
 
@@ -85,6 +86,7 @@ int main(int argc, char** argv) {
     exportCmd->add_option("scene", exportArgs.scene, "scene file, or an image file (opened as render opens it)")->required();
     exportCmd->add_option("--out", exportArgs.outDir, "output folder")->required();
     exportCmd->add_flag("--overwrite", exportArgs.overwrite, "replace existing files");
+    exportCmd->add_option("--markups", exportArgs.markups, "3D Slicer markups (.mrk.json): lines and angles added to the scene's measurements (repeatable)");
     addMemoryBudget(exportCmd);
 
     app::SimulateArgs simulate;

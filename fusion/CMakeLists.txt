@@ -13,6 +13,7 @@ add_library(phasecast_fusion STATIC
   MarchTables.cpp
   Measurements.cpp
   MeasurementViews.cpp
+  MeasurementPhaseTable.cpp
   Layout.cpp
   PhaseClock.cpp
   PhaseMapping.cpp

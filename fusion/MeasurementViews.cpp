@@ -25,21 +25,26 @@ std::optional<dvec2> projected(const Scene& scene, const SceneFrame& frame, cons
 
 }  // namespace
 
+std::optional<MeasurementOverlay> measurementOverlay(const Scene& scene, const SceneFrame& frame, const Camera& camera,
+                                                     const std::optional<SliceGeometry>& geometry, ivec2 size,
+                                                     const Measurement& m) {
+    if (size.x < 1 || size.y < 1) return std::nullopt;
+    const MeasurementPoints* set = pointsAtPhase(m, shownReferencePhase(scene, frame));
+    if (!set || set->points.size() != measurementPointCount(m.kind)) return std::nullopt;
+    MeasurementOverlay o;
+    o.kind = m.kind;
+    o.label = measurementLabel(m, measurementValue(m.kind, *set));
+    for (const dvec3& p : set->points)
+        if (auto pixel = projected(scene, frame, camera, geometry, size, p)) o.pixels.push_back(*pixel);
+    if (o.pixels.size() != set->points.size()) return std::nullopt;
+    return o;
+}
+
 std::vector<MeasurementOverlay> measurementOverlays(const Scene& scene, const SceneFrame& frame, const Camera& camera,
                                                     const std::optional<SliceGeometry>& geometry, ivec2 size) {
     std::vector<MeasurementOverlay> out;
-    if (scene.measurements.empty() || size.x < 1 || size.y < 1) return out;
-    const double shown = shownReferencePhase(scene, frame);
-    for (const Measurement& m : scene.measurements) {
-        const MeasurementPoints* set = pointsAtPhase(m, shown);
-        if (!set || set->points.size() != measurementPointCount(m.kind)) continue;
-        MeasurementOverlay o;
-        o.kind = m.kind;
-        o.label = measurementLabel(m, measurementValue(m.kind, *set));
-        for (const dvec3& p : set->points)
-            if (auto pixel = projected(scene, frame, camera, geometry, size, p)) o.pixels.push_back(*pixel);
-        if (o.pixels.size() == set->points.size()) out.push_back(std::move(o));
-    }
+    for (const Measurement& m : scene.measurements)
+        if (auto o = measurementOverlay(scene, frame, camera, geometry, size, m)) out.push_back(std::move(*o));
     return out;
 }
 

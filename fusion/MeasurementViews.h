@@ -35,6 +35,10 @@ struct MeasurementOverlay {
 // plane); points may fall outside the picture (the line is clipped where it is drawn).
 std::vector<MeasurementOverlay> measurementOverlays(const Scene& scene, const SceneFrame& frame, const Camera& camera,
                                                     const std::optional<SliceGeometry>& geometry, ivec2 size);
+// One measurement (the scene's, or one being placed) as measurementOverlays draws it.
+std::optional<MeasurementOverlay> measurementOverlay(const Scene& scene, const SceneFrame& frame, const Camera& camera,
+                                                     const std::optional<SliceGeometry>& geometry, ivec2 size,
+                                                     const Measurement& m);
 
 // The world point measured at `pixel` (continuous, rows top-down) of a view of `size` pixels:
 // on a slice or plane view's plane (`geometry`), else the first hit of the reference volume

@@ -10,7 +10,7 @@ build=${BUILD_DIR:-$root/build-fuzz}
 seconds=${FUZZ_SECONDS:-20}
 jobs=${JOBS:-2}
 targets=(MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader LandmarkFile MniTagFile DicomPreflight WfdbRecord WfdbAnnotations
-         SlicerMarkups DicomDir Cohort)
+         SlicerMarkups MeasurementMarkups DicomDir Cohort)
 
 if ! command -v clang++ >/dev/null; then
   echo "fuzz.sh: clang++ not found (apt-get install clang libclang-rt-dev)" >&2

@@ -38,6 +38,9 @@ std::vector<render::PlacedView> AnnotatedView::draw(render::LayoutRenderer& rend
                 if (auto m = fusion::markerInView(scene, frame, scene.camera, v.geometry, v.rect.size, *extraLandmark_))
                     a.landmarks.push_back(*m);
             a.measurements = fusion::measurementOverlays(scene, frame, scene.camera, v.geometry, v.rect.size);
+            if (extraMeasurement_)
+                if (auto m = fusion::measurementOverlay(scene, frame, scene.camera, v.geometry, v.rect.size, *extraMeasurement_))
+                    a.measurements.push_back(std::move(*m));
         }
         annotator_->draw(target, v.rect, a);
     }

@@ -41,6 +41,9 @@ public:
     // A point drawn as a landmark marker beside the scene's landmarks (the viewer's reference
     // point of a pair being placed), until set to nothing.
     void setExtraLandmark(std::optional<fusion::LandmarkMarker> marker) { extraLandmark_ = std::move(marker); }
+    // A measurement drawn beside the scene's (the viewer's one being placed, following the
+    // mouse with its value), until set to nothing.
+    void setExtraMeasurement(std::optional<fusion::Measurement> m) { extraMeasurement_ = std::move(m); }
     // A render target of this size, reused while the size stays.
     const render::gl::Framebuffer& target(ivec2 size);
 
@@ -49,6 +52,7 @@ private:
     std::unique_ptr<Annotator> annotator_;
     std::unique_ptr<render::gl::Framebuffer> target_;
     std::optional<fusion::LandmarkMarker> extraLandmark_;
+    std::optional<fusion::Measurement> extraMeasurement_;
 };
 
 }  // namespace phasecast::annotations

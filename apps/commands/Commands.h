@@ -31,6 +31,7 @@ struct RenderArgs {
     double cycles = 1.0;
     double fps = 0.0;
     double gpuBudgetMiB = 0.0;  // 0: what the driver reports free (render::GpuScene::defaultBudget)
+    std::vector<std::filesystem::path> markups;  // Slicer .mrk.json lines and angles, drawn with their values
 };
 int runRender(const RenderArgs& args);
 
@@ -56,6 +57,7 @@ struct ExportArgs {
     std::filesystem::path scene;
     std::filesystem::path outDir;
     bool overwrite = false;
+    std::vector<std::filesystem::path> markups;  // measurements added to the scene's (Slicer .mrk.json)
 };
 int runExport(const ExportArgs& args);
 

@@ -14,6 +14,7 @@
 #include "SceneLoading.h"
 
 #include "io/InputError.h"
+#include "io/scene/MeasurementMarkups.h"
 #include "fusion/ViewSpec.h"
 #include "render/GlContext.h"
 
@@ -79,6 +80,7 @@ int runRender(const RenderArgs& args) {
         scene = args.input.empty() ? demoScene({}, std::ref(progress)) : loadScene(args.input, std::ref(progress));
     }
     progress.finish();
+    io::addMeasurementMarkups(scene, args.markups);  // drawn with their values in every view they show in
     warnPlanesWithoutScale(scene);
     const double loadSeconds = since();
     if (!scene.referenceSequence()) throw io::InputError(args.input, "modalities", "expected a volume or plane modality to render");

@@ -121,15 +121,21 @@ void onKey(ViewerState& s, int key, int action, int mods) {
                 s.scene.cropBox.enabled = !s.scene.cropBox.enabled;
             }
             break;
+        case GLFW_KEY_D: cycleMeasuringTool(s); break;
+        case GLFW_KEY_BACKSPACE: dropLastMeasuringPoint(s); break;
+        case GLFW_KEY_DELETE:
+            if (s.measuring.active) deleteMeasurement(s, s.measuring.selected);
+            break;
         case GLFW_KEY_L:
+            stopMeasuring(s);  // a click places one thing
             s.landmarks.mode = s.landmarks.mode == Landmarking::Mode::Off ? Landmarking::Mode::Reference : Landmarking::Mode::Off;
             s.report(s.landmarks.mode == Landmarking::Mode::Off ? "landmarks: off" : "landmarks: click a point on the reference volume");
             break;
-        case GLFW_KEY_Z:  // landmark edits: Ctrl+Z undoes, Ctrl+Shift+Z redoes
-            if (ctrl) undoLandmarkEdit(s, shift);
+        case GLFW_KEY_Z:  // Ctrl+Z undoes, Ctrl+Shift+Z redoes: measurement edits with the tool on, else landmark edits
+            if (ctrl) s.measuring.active ? undoMeasurementEdit(s, shift) : undoLandmarkEdit(s, shift);
             break;
         case GLFW_KEY_Y:
-            if (ctrl) undoLandmarkEdit(s, true);
+            if (ctrl) s.measuring.active ? undoMeasurementEdit(s, true) : undoLandmarkEdit(s, true);
             break;
         case GLFW_KEY_S:
             if (ctrl) saveSession(s, s.form.sessionFile, s.form.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
@@ -166,6 +172,12 @@ void onKey(ViewerState& s, int key, int action, int mods) {
             if (s.movie) {
                 s.movie.reset();
                 s.report("movie export cancelled");
+            } else if (!s.measuring.points.empty()) {
+                s.measuring.points.clear();  // the measurement being placed goes; the tool stays
+                s.measuring.hover.reset();
+            } else if (s.measuring.active) {
+                stopMeasuring(s);
+                s.report("measure: off");
             } else if (s.landmarks.mode != Landmarking::Mode::Off) {
                 s.landmarks.mode = Landmarking::Mode::Off;
             } else {
@@ -187,6 +199,10 @@ void onMouseButton(ViewerState& s, int button, int action, int mods) {
     if (action == GLFW_PRESS) {
         if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
         glfwGetCursorPos(s.window, &s.lastX, &s.lastY);
+        if (button == GLFW_MOUSE_BUTTON_LEFT && s.sceneReady && s.measuring.active) {
+            measuringClick(s, framebufferPixel(s, s.lastX, s.lastY));  // the views as the last frame placed them
+            return;
+        }
         if (button == GLFW_MOUSE_BUTTON_LEFT && s.sceneReady && s.landmarks.mode != Landmarking::Mode::Off) {
             // The views as the last frame placed them in the window (docked).
             pickLandmark(s, s.landmarks.mode == Landmarking::Mode::Reference, framebufferPixel(s, s.lastX, s.lastY),
@@ -223,6 +239,7 @@ void onCursor(ViewerState& s, double x, double y) {
     const double dx = x - s.lastX, dy = y - s.lastY;
     s.lastX = x;
     s.lastY = y;
+    if (s.sceneReady && s.measuring.active) measuringHover(s, framebufferPixel(s, x, y));
     if (s.sceneReady && moveAdjustmentDrag(s, framebufferPixel(s, x, y))) return;
     if (s.cursorDragSlot >= 0 && s.sceneReady) {
         clickSliceView(s, framebufferPixel(s, x, y));
@@ -283,7 +300,9 @@ const std::vector<Shortcut>& shortcuts() {
         {"Page Up / Page Down", "move the clip plane 2 mm (Shift: 10 mm)"},
         {"B", "crop box on/off"},
         {"L", "landmark mode: click the reference (slice view or 3D), then the modality"},
-        {"Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y", "undo / redo the last landmark edit"},
+        {"D", "measure: distance (2 clicks on the data), again: angle (3 clicks), again: off"},
+        {"Backspace / Delete (measuring)", "remove the last point placed / delete the selected measurement"},
+        {"Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y", "undo / redo the last measurement edit (measuring) or landmark edit"},
         {"Alt + arrows, Page Up/Down", "move the selected modality 0.1 mm along L, P, S (Shift: rotate 0.1 degree)"},
         {"S", "screenshot of the view at its size on screen (new file name, with JSON sidecar)"},
         {"Ctrl+S", "save the session (scene file)"},
@@ -292,7 +311,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"E / Shift+E", "mark the frame shown as end-diastole / end-systole"},
         {"Tab", "hide / show the panels (the view takes the window)"},
         {"H / F1", "this help"},
-        {"Esc", "cancel an export, leave landmark mode, or quit"},
+        {"Esc", "cancel an export, drop the measurement being placed, leave measuring or landmark mode, or quit"},
     };
     return list;
 }

@@ -82,8 +82,8 @@ void ScriptRunner::step(ViewerState& s) {
     if (runAdjustmentCommand(s, c)) return;  // drag, fan, scale, rpeak, beat (AdjustmentScript.cpp)
     const std::string& n = c.name;
     fusion::Scene& scene = s.scene;
+    if (runMeasurementCommand(s, c)) return;  // ScriptMeasurements.cpp (undo, redo: with the tool on)
     if (runLandmarkCommand(s, c)) return;  // ScriptLandmarks.cpp
-    if (runMeasurementCommand(s, c)) return;  // ScriptMeasurements.cpp
     if (n == "play") s.clock.play();
     else if (n == "pause") s.clock.pause();
     else if (n == "toggle") s.clock.toggle();
@@ -221,9 +221,9 @@ void ScriptRunner::step(ViewerState& s) {
         s.pendingGrab = c.args[0];
         s.pendingGrabOverwrite = overwriteFlag(c, 1);
     } else if (n == "panel") {
-        static const char* names[] = {"modalities", "playback", "camera", "views", "registration", "calibration", "export", "help"};
+        static const char* names[] = {"modalities", "playback", "camera", "views", "registration", "calibration", "measurements", "export", "help"};
         if (std::find(std::begin(names), std::end(names), c.args[0]) == std::end(names))
-            throw UsageError("--script: '" + c.text + "': expected modalities, playback, camera, views, registration, calibration, export or help");
+            throw UsageError("--script: '" + c.text + "': expected modalities, playback, camera, views, registration, calibration, measurements, export or help");
         if (c.args[0] == "help") s.showHelp = s.scrollToHelp = true;
         else s.openPanel = c.args[0];
     } else if (n == "layout") {
@@ -246,7 +246,9 @@ void ScriptRunner::step(ViewerState& s) {
     } else if (n == "click") {
         const dvec2 pixel{number(c, 0), number(c, 1)};
         placeViewsAsCaptured(s);
-        if (!clickSliceView(s, pixel) && !clickThreeDView(s, pixel))
+        if (s.measuring.active) {  // a click of the measuring tool, as the mouse's
+            if (!measuringClick(s, pixel)) throw UsageError("--script: '" + c.text + "': " + s.status.text);
+        } else if (!clickSliceView(s, pixel) && !clickThreeDView(s, pixel))
             throw UsageError("--script: '" + c.text + "': neither a slice view nor the volume in a 3D view at that pixel");
     } else if (n == "scroll") {
         placeViewsAsCaptured(s);

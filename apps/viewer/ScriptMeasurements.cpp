@@ -1,14 +1,18 @@
 // The scripted measurement commands (their syntax is in Script.cpp): a distance or an angle
 // placed by the pixels of the capture in any view (picked on the data as a click would:
-// fusion/MeasurementViews.h pointOnData), for all phases or at the reference frame shown, and
-// the measurements saved as Slicer markups.
+// MeasuringTool.h measuredPointAt), for all phases or at the reference frame shown; the mouse
+// over the views while the measuring tool places points; undo and redo of measurement edits
+// with the tool on; the measurements saved as Slicer markups, their table per phase as CSV.
+#include "viewer/MeasuringTool.h"
 #include "viewer/Script.h"
 #include "viewer/ViewerState.h"
 
 #include "Options.h"
-#include "fusion/MeasurementViews.h"
+#include "fusion/MeasurementPhaseTable.h"
+#include "io/scene/MeasurementCsv.h"
 #include "io/scene/MeasurementMarkups.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace phasecast::app {
@@ -19,56 +23,33 @@ namespace {
     throw UsageError("--script: '" + c.text + "': " + why);
 }
 
-// The world point measured at framebuffer pixel (x, y) (rows top-down) of the views as captured.
-dvec3 pointAtPixel(const ViewerState& s, const ScriptCommand& c, dvec2 pixel) {
-    const ivec2 picture = s.framebufferSize();
-    const fusion::SceneFrame frame = s.currentFrame();
-    for (const render::PlacedView& v : s.views) {
-        const double top = picture.y - (v.rect.origin.y + v.rect.size.y);
-        const dvec2 local(pixel.x - v.rect.origin.x, pixel.y - top);
-        if (!(local.x >= 0 && local.y >= 0 && local.x < v.rect.size.x && local.y < v.rect.size.y)) continue;
-        if (v.view.spec.isSlice() && !v.geometry) refuse(c, "view " + v.view.spec.name() + " shows nothing");
-        const auto world = fusion::pointOnData(s.scene, frame, s.scene.camera, v.geometry, v.rect.size, local);
-        if (!world) refuse(c, "nothing opaque of " + s.scene.volumes.at(0).name + " under pixel " + std::to_string(int(pixel.x)) + ", " + std::to_string(int(pixel.y)));
-        return *world;
-    }
-    refuse(c, "pixel " + std::to_string(int(pixel.x)) + ", " + std::to_string(int(pixel.y)) + " is in no view");
+io::Overwrite overwriteArgument(const ScriptCommand& c) {
+    if (c.args.size() > 1 && c.args[1] != "overwrite") refuse(c, "expected 'overwrite', got '" + c.args[1] + "'");
+    return c.args.size() > 1 ? io::Overwrite::Yes : io::Overwrite::No;
 }
 
 void measure(ViewerState& s, const ScriptCommand& c) {
     if (s.scene.volumes.empty()) refuse(c, "the scene has no reference volume");
-    const std::string& kind = c.args.at(1);
-    if (kind != "line" && kind != "angle") refuse(c, "expected line or angle");
-    fusion::Measurement m;
-    m.name = c.args[0];
-    m.kind = kind == "line" ? fusion::MeasurementKind::Distance : fusion::MeasurementKind::Angle;
-    const std::size_t coords = 2 * fusion::measurementPointCount(m.kind);
+    const std::string& kindName = c.args.at(1);
+    if (kindName != "line" && kindName != "angle") refuse(c, "expected line or angle");
+    const auto kind = kindName == "line" ? fusion::MeasurementKind::Distance : fusion::MeasurementKind::Angle;
+    const std::size_t coords = 2 * fusion::measurementPointCount(kind);
     const std::size_t rest = c.args.size() - 2;
     if (rest != coords && !(rest == coords + 1 && c.args.back() == "phase"))
         refuse(c, "expected " + std::to_string(coords) + " pixel coordinates, then optionally 'phase'");
-    m.perPhase = rest == coords + 1;
     placeViewsAsCaptured(s);
     std::vector<dvec3> points;
-    for (std::size_t i = 0; i < coords; i += 2) points.push_back(pointAtPixel(s, c, {scriptNumber(c, 2 + i), scriptNumber(c, 3 + i)}));
-    const double phase = fusion::shownReferencePhase(s.scene, s.currentFrame());
-    // A measurement of that name gets this set (another phase of it, or its new points).
-    fusion::Measurement* target = nullptr;
-    for (fusion::Measurement& existing : s.scene.measurements)
-        if (existing.name == m.name) target = &existing;
-    if (target && (target->kind != m.kind || target->perPhase != m.perPhase))
-        refuse(c, "measurement " + m.name + " exists as another kind (delete it first: unmeasure " + m.name + ")");
-    if (!target) target = &s.scene.measurements.emplace_back(std::move(m));
+    for (std::size_t i = 0; i < coords; i += 2) {
+        std::string why;
+        const auto p = measuredPointAt(s, {scriptNumber(c, 2 + i), scriptNumber(c, 3 + i)}, why);
+        if (!p) refuse(c, why);
+        points.push_back(*p);
+    }
     try {
-        fusion::Measurement edited = *target;
-        fusion::setPointsAtPhase(edited, phase, std::move(points));
-        fusion::validateMeasurement(edited);
-        *target = std::move(edited);
+        s.report(placeMeasurement(s, c.args[0], kind, rest == coords + 1, std::move(points)));
     } catch (const std::invalid_argument& e) {
-        if (target->sets.empty()) s.scene.measurements.pop_back();
         refuse(c, e.what());
     }
-    const fusion::MeasurementPoints* set = fusion::pointsAtPhase(*target, phase);
-    s.report(fusion::measurementLabel(*target, fusion::measurementValue(target->kind, *set)));
 }
 
 }  // namespace
@@ -77,15 +58,25 @@ bool runMeasurementCommand(ViewerState& s, const ScriptCommand& c) {
     if (c.name == "measure") {
         measure(s, c);
     } else if (c.name == "unmeasure") {
-        auto& list = s.scene.measurements;
-        const auto before = list.size();
-        std::erase_if(list, [&](const fusion::Measurement& m) { return m.name == c.args[0]; });
-        if (list.size() == before) refuse(c, "no measurement " + c.args[0]);
+        const auto& list = s.scene.measurements;
+        const auto at = std::find_if(list.begin(), list.end(), [&](const fusion::Measurement& m) { return m.name == c.args[0]; });
+        if (at == list.end()) refuse(c, "no measurement " + c.args[0]);
+        deleteMeasurement(s, std::size_t(at - list.begin()));
+    } else if (c.name == "hover") {
+        placeViewsAsCaptured(s);
+        measuringHover(s, {scriptNumber(c, 0), scriptNumber(c, 1)});
+    } else if ((c.name == "undo" || c.name == "redo") && s.measuring.active) {
+        const MeasurementHistory& h = s.measuring.history;
+        if (!(c.name == "undo" ? h.canUndo() : h.canRedo())) refuse(c, "no measurement edit to " + c.name);
+        undoMeasurementEdit(s, c.name == "redo");
     } else if (c.name == "markups") {
         if (s.scene.measurements.empty()) refuse(c, "no measurement to save");
-        if (c.args.size() > 1 && c.args[1] != "overwrite") refuse(c, "expected 'overwrite', got '" + c.args[1] + "'");
-        io::writeMeasurementMarkups(s.scene.measurements, c.args[0], c.args.size() > 1 ? io::Overwrite::Yes : io::Overwrite::No);
+        io::writeMeasurementMarkups(s.scene.measurements, c.args[0], overwriteArgument(c));
         s.report("measurements saved to " + c.args[0]);
+    } else if (c.name == "measure-table") {
+        if (s.scene.measurements.empty()) refuse(c, "no measurement to tabulate");
+        io::writeMeasurementTableCsv(fusion::measurementPhaseTable(s.scene), c.args[0], overwriteArgument(c));
+        s.report("measurement table saved to " + c.args[0]);
     } else {
         return false;
     }

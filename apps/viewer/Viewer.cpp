@@ -142,6 +142,7 @@ void drawViewDocked(ViewerState& s) {
     glClearNamedFramebufferfv(s.windowTarget->id(), GL_COLOR, 0, background);
     const fusion::SceneFrame frame = s.currentFrame();
     showLandmarks(s);  // the markers draw the pairs as edited now
+    showMeasuring(s);  // and the measurement being placed, following the mouse
     // Streamed sequences fill their ring ahead of the clock; never waits.
     s.gpu->prefetch(s.scene, frame, s.scene.playback.speed < 0 ? -1 : 1);
     s.views = s.view->draw(*s.caster, s.scene, frame, *s.gpu, *s.windowTarget, s.viewRect, glfwGetTime());

@@ -55,6 +55,7 @@ void refuseMissingFrames(const ViewerState& s, double phase) {
 fusion::RgbaImage ViewerState::renderView(ivec2 size) {
     refuseMissingFrames(*this, clock.phase());
     showLandmarks(*this);  // the markers draw the pairs as edited now
+    showMeasuring(*this);
     // A streamed sequence's frame of this phase is waited for, as `render` does: a capture or a
     // screenshot is exact, never the nearest resident frame standing in.
     const fusion::SceneFrame frame = currentFrame();
@@ -111,6 +112,7 @@ void guarded(ViewerState& s, const std::function<void()>& action) {
 void adoptScene(ViewerState& s, fusion::Scene scene, fs::path path) {
     s.scene = std::move(scene);
     s.scenePath = std::move(path);
+    s.measuring = MeasuringTool{};  // its undo steps were of the scene before
     s.home = s.scene.camera;
     const fusion::Playback& p = s.scene.playback;
     s.clock = fusion::PhaseClock(p.bpm);

@@ -8,6 +8,7 @@
 #include "MovieExport.h"
 #include "annotations/AnnotatedView.h"
 #include "viewer/Landmarking.h"
+#include "viewer/MeasuringTool.h"
 #include "viewer/Adjustment.h"
 #include "fusion/registration/IntensityRegistration.h"
 #include "viewer/SceneLoader.h"
@@ -108,6 +109,7 @@ struct ViewerState {
     std::unique_ptr<ProgressiveLoad> arriving;
     int arrivingProgressDrawn = 0;  // frames drawn with its progress shown (the script's `stats`)
     Landmarking landmarks;
+    MeasuringTool measuring;  // distances and angles placed by clicks (MeasuringTool.h)
     Adjustment adjust;  // drags of the modality and the fan, the user's calibration (Adjustment.h)
     std::unique_ptr<ScriptRunner> script;
     std::filesystem::path pendingGrab;  // the window with its panels, after this frame

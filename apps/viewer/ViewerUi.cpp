@@ -33,6 +33,10 @@ void drawStatusBar(ViewerState& s, const ImGuiViewport* vp) {
     std::string text = statusText(s);
     if (s.landmarks.mode != Landmarking::Mode::Off)
         text += std::string("   LANDMARKS: click the ") + (s.landmarks.mode == Landmarking::Mode::Reference ? "reference volume" : "modality");
+    if (s.measuring.active)
+        text += std::string("   MEASURE ") + (s.measuring.kind == fusion::MeasurementKind::Angle ? "angle " : "distance ") + s.measuring.name +
+                ": click point " + std::to_string(s.measuring.points.size() + 1) + " of " +
+                std::to_string(fusion::measurementPointCount(s.measuring.kind));
     const float wrap = width - 2 * style.WindowPadding.x;
     float height = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap).y;
     if (!s.status.text.empty()) height += style.ItemSpacing.y + ImGui::CalcTextSize(s.status.text.c_str(), nullptr, false, wrap).y;
@@ -81,6 +85,7 @@ void drawPanels(ViewerState& s) {
         if (header("Views and overlays", "views", false)) drawViewsPanel(s);
         if (header("Registration", "registration", false)) drawRegistrationPanel(s);
         if (header("Calibration: scale, fan", "calibration", false)) drawCalibrationPanel(s);
+        if (header("Measurements (D)", "measurements", false)) drawMeasurementsPanel(s);
         if (s.movie) ImGui::EndDisabled();
         if (header("Export and session", "export", bool(s.movie))) drawExportPanel(s);
         s.openPanel.clear();

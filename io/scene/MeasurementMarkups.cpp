@@ -107,6 +107,17 @@ std::vector<Measurement> readMeasurementMarkups(const std::filesystem::path& fil
     return out;
 }
 
+void addMeasurementMarkups(fusion::Scene& scene, const std::vector<std::filesystem::path>& files) {
+    for (const std::filesystem::path& file : files)
+        for (Measurement& m : readMeasurementMarkups(file)) {
+            for (const Measurement& there : scene.measurements)
+                if (there.name == m.name) failAt(file, "/markups", "a measurement name not in the scene already, found " + m.name + " twice");
+            if (scene.measurements.size() >= fusion::MaxMeasurements)
+                failAt(file, "/markups", "at most " + std::to_string(fusion::MaxMeasurements) + " measurements in the scene");
+            scene.measurements.push_back(std::move(m));
+        }
+}
+
 namespace {
 
 OrderedJson markup(const Measurement& m, const fusion::MeasurementPoints& set, const std::string& name,

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "fusion/Measurements.h"
+#include "fusion/Scene.h"
 #include "io/output/OutputFile.h"
 
 #include <cstdint>
@@ -24,6 +25,10 @@ inline constexpr std::size_t MaxMarkupsPerFile = 10000;
 // Every Line and Angle markup of the file, grouped per phase by name. Throws InputError naming
 // the file and the JSON pointer of a malformed field.
 std::vector<fusion::Measurement> readMeasurementMarkups(const std::filesystem::path& file);
+// The measurements of markups files (`render`/`export --markups`) added to the scene's, in
+// order. Throws InputError naming the file where a name is already a measurement (of the scene
+// or an earlier file) or where the scene would hold more than fusion::MaxMeasurements.
+void addMeasurementMarkups(fusion::Scene& scene, const std::vector<std::filesystem::path>& files);
 // One markup per measurement (per phase set, for a per-phase one). Throws std::invalid_argument
 // for a measurement that validateMeasurement refuses.
 void writeMeasurementMarkups(const std::vector<fusion::Measurement>& measurements, const std::filesystem::path& file,

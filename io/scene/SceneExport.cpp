@@ -1,6 +1,7 @@
 #include "io/scene/SceneExport.h"
 
 #include "io/scene/SlicerMarkups.h"
+#include "io/scene/MeasurementMarkups.h"
 
 #include "fusion/CardiacEvents.h"
 #include "io/scene/ItkTransformFile.h"
@@ -88,6 +89,8 @@ std::string markupsFileName(const std::string& modality) {
     return "landmarks-" + safe + ".mrk.json";
 }
 
+constexpr const char* MeasurementsFile = "measurements.mrk.json";
+
 void checkExportTargets(const Scene& scene, const fs::path& outDir, Overwrite overwrite) {
     std::vector<fs::path> targets;
     const auto addRegistration = [&](const Registration& reg, const std::string& base) {
@@ -105,6 +108,7 @@ void checkExportTargets(const Scene& scene, const fs::path& outDir, Overwrite ov
         addRegistration(scene.planes[i].registration, base);
     }
     for (const auto& [modality, lists] : landmarkMarkups(scene)) targets.push_back(outDir / markupsFileName(modality));
+    if (!scene.measurements.empty()) targets.push_back(outDir / MeasurementsFile);
     targets.push_back(outDir / "scene.json");
     for (const fs::path& target : targets) checkOutputTarget(target, overwrite);
 }
@@ -171,6 +175,14 @@ ExportedScene exportScene(const Scene& scene, const fs::path& outDir, Overwrite 
     for (const auto& [modality, lists] : landmarkMarkups(scene)) {
         const fs::path file = outDir / markupsFileName(modality);
         writeSlicerMarkups(lists, file, overwrite);
+        out.files.push_back(file);
+    }
+
+    // Distances and angles as Slicer line and angle markups (one markup per phase of a per-phase
+    // one); the scene file keeps them too, with their phases.
+    if (!scene.measurements.empty()) {
+        const fs::path file = outDir / MeasurementsFile;
+        writeMeasurementMarkups(scene.measurements, file, overwrite);
         out.files.push_back(file);
     }
 

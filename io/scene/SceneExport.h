@@ -7,7 +7,8 @@
 // What the written files cannot carry goes into the scene: ED/ES as playback phases (an ACDC
 // Info.cfg stays behind). A plane's user calibration is in its file (the pixel size in
 // ImageToReference, the marked beat as its frames), so the exported scene has none. Landmark
-// pairs go out as Slicer markups besides.
+// pairs go out as Slicer markups besides, and the measurements as DIR/measurements.mrk.json
+// (Slicer line and angle markups, io/scene/MeasurementMarkups.h).
 #pragma once
 
 #include "fusion/Scene.h"

@@ -5,6 +5,7 @@
 // between the edge pixels of an axial slice view, found in the data the view shows, and its
 // radius from the slice's centre pixel to the first opaque hit of a 3D view's ray.
 #include "fusion/DefaultScene.h"
+#include "fusion/MeasurementPhaseTable.h"
 #include "fusion/MeasurementViews.h"
 #include "fusion/Phantom.h"
 #include "fusion/SimulatedUltrasound.h"
@@ -161,4 +162,35 @@ TEST(Measurements, TheLvRadiusOfThePhantomFromASlicePickToA3dRayPick) {
     // A ray that meets nothing opaque measures nothing.
     camera.target = camera.eye + dvec3(0, 0, 1);
     EXPECT_FALSE(pointOnData(scene, frameAt(scene, 0.0), camera, std::nullopt, size, dvec2(50.5)));
+}
+
+// The table per phase (fusion/MeasurementPhaseTable.h): one row per MR frame, a per-phase
+// distance valued only on the frames it was placed on, one for all phases on every frame, the
+// rows of ED and ES marked where the user set them, and the change from ED to ES.
+TEST(Measurements, TheTablePerPhaseHasEveryFrameWithEdAndEsMarked) {
+    Scene scene = phantomScene();  // 20 frames
+    const std::vector<double>& phases = scene.volumes[0].sequence->framePhases;
+    Measurement lv{"LV", MeasurementKind::Distance, true, {}};
+    setPointsAtPhase(lv, phases[0], {{0, 0, 0}, {0, 40, 0}});
+    setPointsAtPhase(lv, phases[7], {{0, 0, 0}, {0, 27, 0}});
+    scene.measurements = {lv, {"axis", MeasurementKind::Angle, false, {{0.0, {{10, 0, 0}, {0, 0, 0}, {0, 10, 0}}}}}};
+    scene.playback.endDiastolePhase = phases[0];
+    scene.playback.endSystolePhase = phases[7];
+    const MeasurementPhaseTable table = measurementPhaseTable(scene);
+    ASSERT_EQ(table.names, (std::vector<std::string>{"LV", "axis"}));
+    ASSERT_EQ(table.rows.size(), 20u);
+    for (std::size_t k = 0; k < 20; ++k) {
+        const MeasurementPhaseRow& row = table.rows[k];
+        EXPECT_EQ(row.frame, k);
+        EXPECT_EQ(row.phase, phases[k]);
+        EXPECT_EQ(row.event, k == 0 ? CardiacEvent::EndDiastole : k == 7 ? CardiacEvent::EndSystole : CardiacEvent::None) << k;
+        ASSERT_EQ(row.values.size(), 2u);
+        if (k == 0 || k == 7) EXPECT_DOUBLE_EQ(*row.values[0], k == 0 ? 40.0 : 27.0);
+        else EXPECT_FALSE(row.values[0]) << "LV was not placed on frame " << k;
+        EXPECT_NEAR(*row.values[1], 90.0, 1e-12) << "an angle for all phases has its value on every frame";
+    }
+    EXPECT_DOUBLE_EQ(*endDiastoleToEndSystole(table, 0), -13.0);
+    EXPECT_DOUBLE_EQ(*endDiastoleToEndSystole(table, 1), 0.0);
+    scene.playback.endSystolePhase = phases[9];  // LV not measured at that ES
+    EXPECT_FALSE(endDiastoleToEndSystole(measurementPhaseTable(scene), 0));
 }

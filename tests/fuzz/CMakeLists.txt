@@ -1,6 +1,6 @@
 # libFuzzer targets for every hand-written parser in io/ (headers of MetaImage, NRRD, PLUS
 # fields, ITK transforms, matrix text, ACDC Info.cfg, the NIfTI header check, WFDB records and annotations), and the readers
-# of files a user hands over whole: Slicer markups, DICOMDIR, batch cohort manifests. Built only with
+# of files a user hands over whole: Slicer markups (point lists; lines and angles), DICOMDIR, batch cohort manifests. Built only with
 # PHASECAST_FUZZ=ON and clang; scripts/fuzz.sh builds them in build-fuzz/ and runs each for a
 # bounded time on the seeds in seeds/.
 option(PHASECAST_FUZZ "Build the libFuzzer targets (clang only)" OFF)
@@ -13,7 +13,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 foreach(target MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader LandmarkFile MniTagFile DicomPreflight WfdbRecord
-               WfdbAnnotations SlicerMarkups DicomDir Cohort)
+               WfdbAnnotations SlicerMarkups MeasurementMarkups DicomDir Cohort)
   add_executable(fuzz_${target} ${CMAKE_CURRENT_LIST_DIR}/${target}Fuzz.cpp)
   target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_LIST_DIR} ${PROJECT_SOURCE_DIR})
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
