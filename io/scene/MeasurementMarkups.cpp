@@ -159,7 +159,7 @@ std::string shortestDecimal(double v) {
 
 }  // namespace
 
-void writeMeasurementMarkups(const std::vector<Measurement>& measurements, const std::filesystem::path& file, Overwrite overwrite) {
+std::string measurementMarkupsText(const std::vector<Measurement>& measurements) {
     OrderedJson doc;
     doc["@schema"] = Schema;
     doc["markups"] = OrderedJson::array();
@@ -170,7 +170,11 @@ void writeMeasurementMarkups(const std::vector<Measurement>& measurements, const
                                                          "phase " + shortestDecimal(set.phase))
                                                 : markup(m, set, m.name, ""));
     }
-    writeOutputFile(file, overwrite, prettyJson(doc) + "\n");
+    return prettyJson(doc) + "\n";
+}
+
+void writeMeasurementMarkups(const std::vector<Measurement>& measurements, const std::filesystem::path& file, Overwrite overwrite) {
+    writeOutputFile(file, overwrite, measurementMarkupsText(measurements));
 }
 
 }  // namespace phasecast::io

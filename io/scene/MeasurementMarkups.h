@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace phasecast::io {
@@ -31,6 +32,8 @@ std::vector<fusion::Measurement> readMeasurementMarkups(const std::filesystem::p
 void addMeasurementMarkups(fusion::Scene& scene, const std::vector<std::filesystem::path>& files);
 // One markup per measurement (per phase set, for a per-phase one). Throws std::invalid_argument
 // for a measurement that validateMeasurement refuses.
+// The file's text, as writeMeasurementMarkups writes it.
+std::string measurementMarkupsText(const std::vector<fusion::Measurement>& measurements);
 void writeMeasurementMarkups(const std::vector<fusion::Measurement>& measurements, const std::filesystem::path& file,
                              Overwrite overwrite);
 

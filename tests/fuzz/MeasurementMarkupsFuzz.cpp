@@ -1,6 +1,6 @@
 // Fuzzes the reader of 3D Slicer line and angle markups (.mrk.json: `render`/`export --markups`,
 // the viewer's measurements): whatever it accepts must be valid measurements whose values can
-// be computed, and written back and read again as the same.
+// be computed, and written back and read again as the same, exactly.
 #include "FuzzFile.h"
 
 #include "io/InputError.h"
@@ -22,8 +22,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         for (const fusion::MeasurementPoints& set : m.sets) (void)fusion::measurementValue(m.kind, set);
     }
     if (read.empty()) return 0;
-    const auto again = file.parent_path() / "again.mrk.json";
-    io::writeMeasurementMarkups(read, again, io::Overwrite::Yes);
-    if (io::readMeasurementMarkups(again).size() != read.size()) std::abort();  // the round trip lost a measurement
+    // Written as writeMeasurementMarkups writes (without its fsync: thousands of runs a second).
+    const std::string text = io::measurementMarkupsText(read);
+    const auto again = fuzz::scratchFile("again.mrk.json", reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
+    if (io::readMeasurementMarkups(again) != read) std::abort();  // the round trip changed a measurement
     return 0;
 }
