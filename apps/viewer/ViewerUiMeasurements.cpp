@@ -65,7 +65,7 @@ void drawList(ViewerState& s) {
         const fusion::Measurement& m = list[i];
         char line[160];
         std::snprintf(line, sizeof line, "%s  (%s, %s)", m.name.c_str(), m.kind == fusion::MeasurementKind::Angle ? "angle" : "distance",
-                      m.perPhase ? (std::to_string(m.sets.size()) + " frames").c_str() : "all phases");
+                      m.perPhase ? (std::to_string(m.sets.size()) + (m.sets.size() == 1 ? " frame" : " frames")).c_str() : "all phases");
         if (ImGui::Selectable(line, s.measuring.selected == i, 0, ImVec2(ImGui::GetContentRegionAvail().x - 60, 0))) {
             s.measuring.selected = i;
             std::snprintf(s.measuring.name, sizeof s.measuring.name, "%s", m.name.c_str());
@@ -115,6 +115,8 @@ void drawTable(ViewerState& s, const fusion::MeasurementPhaseTable& table) {
 
 // "LV: ED 41.0 mm, ES 27.5 mm, -13.5 mm (-33 %)" for each measurement with both.
 void drawEdToEs(const fusion::MeasurementPhaseTable& table) {
+    const bool events = std::any_of(table.rows.begin(), table.rows.end(), [](const auto& r) { return r.event != fusion::CardiacEvent::None; });
+    if (!events) ImGui::TextWrapped("No ED or ES in this data: mark the frame shown with E (ED) or Shift+E (ES).");
     for (std::size_t c = 0; c < table.names.size(); ++c) {
         const auto change = fusion::endDiastoleToEndSystole(table, c);
         if (!change) continue;
