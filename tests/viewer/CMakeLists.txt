@@ -7,6 +7,7 @@ add_executable(phasecast_viewer_unit_tests
   MovieWriterTest.cpp
   LandmarkSessionTest.cpp
   LandmarkHistoryTest.cpp
+  MeasurementHistoryTest.cpp
 )
 target_link_libraries(phasecast_viewer_unit_tests PRIVATE phasecast_app phasecast_io phasecast_test_support)
 gtest_discover_tests(phasecast_viewer_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
