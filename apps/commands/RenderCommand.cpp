@@ -16,6 +16,7 @@
 #include "SceneLoading.h"
 
 #include "io/InputError.h"
+#include "io/scene/MeasurementMarkups.h"
 #include "fusion/ViewSpec.h"
 #include "render/GlContext.h"
 
@@ -83,6 +84,7 @@ int runRender(const RenderArgs& args) {
         scene = args.input.empty() ? demoScene({}, std::ref(progress)) : loadScene(args.input, std::ref(progress));
     }
     progress.finish();
+    io::addMeasurementMarkups(scene, args.markups);  // drawn with their values in every view they show in
     warnPlanesWithoutScale(scene);
     const double loadSeconds = since();
     log::debug("render: {}: {} volume layer(s), {} plane layer(s), read in {:.2f} s", args.input.empty() ? "the demo" : args.input,
@@ -140,6 +142,7 @@ Command addRenderCommand(CLI::App& cli, SharedOptions& shared) {
     cmd->add_option("--fps", a.fps, "movie frame rate, frames timed by the heart rate (default: one frame per acquired phase, at the heart rate)")
         ->check(CLI::Range(1.0, 240.0));
     cmd->add_flag("--quiet", a.quiet, "no progress output");
+    cmd->add_option("--markups", a.markups, "3D Slicer markups (.mrk.json): its lines and angles drawn with their values (repeatable)");
     cmd->add_option("--gpu-budget", a.gpuBudgetMiB, "GPU memory for frames in MiB; sequences over it stream (default: what the driver reports free)")
         ->check(CLI::Range(1.0, 1e7));
     cmd->add_flag("!--no-annotations", a.annotations, "no orientation marker, phase/time, ED/ES tag or legend in the pictures");

@@ -107,6 +107,17 @@ std::vector<Measurement> readMeasurementMarkups(const std::filesystem::path& fil
     return out;
 }
 
+void addMeasurementMarkups(fusion::Scene& scene, const std::vector<std::filesystem::path>& files) {
+    for (const std::filesystem::path& file : files)
+        for (Measurement& m : readMeasurementMarkups(file)) {
+            for (const Measurement& there : scene.measurements)
+                if (there.name == m.name) failAt(file, "/markups", "a measurement name not in the scene already, found " + m.name + " twice");
+            if (scene.measurements.size() >= fusion::MaxMeasurements)
+                failAt(file, "/markups", "at most " + std::to_string(fusion::MaxMeasurements) + " measurements in the scene");
+            scene.measurements.push_back(std::move(m));
+        }
+}
+
 namespace {
 
 OrderedJson markup(const Measurement& m, const fusion::MeasurementPoints& set, const std::string& name,
@@ -148,7 +159,7 @@ std::string shortestDecimal(double v) {
 
 }  // namespace
 
-void writeMeasurementMarkups(const std::vector<Measurement>& measurements, const std::filesystem::path& file, Overwrite overwrite) {
+std::string measurementMarkupsText(const std::vector<Measurement>& measurements) {
     OrderedJson doc;
     doc["@schema"] = Schema;
     doc["markups"] = OrderedJson::array();
@@ -159,7 +170,11 @@ void writeMeasurementMarkups(const std::vector<Measurement>& measurements, const
                                                          "phase " + shortestDecimal(set.phase))
                                                 : markup(m, set, m.name, ""));
     }
-    writeOutputFile(file, overwrite, prettyJson(doc) + "\n");
+    return prettyJson(doc) + "\n";
+}
+
+void writeMeasurementMarkups(const std::vector<Measurement>& measurements, const std::filesystem::path& file, Overwrite overwrite) {
+    writeOutputFile(file, overwrite, measurementMarkupsText(measurements));
 }
 
 }  // namespace phasecast::io

@@ -16,8 +16,9 @@ add_executable(phasecast_e2e_tests
   RealEchoCommandTest.cpp
   LoggingTest.cpp
   BaselineTest.cpp
+  MeasurementCommandTest.cpp
 )
-target_link_libraries(phasecast_e2e_tests PRIVATE phasecast_io phasecast_render phasecast_reference phasecast_test_support)
+target_link_libraries(phasecast_e2e_tests PRIVATE phasecast_io phasecast_render phasecast_reference phasecast_annotations phasecast_test_support)
 target_compile_definitions(phasecast_e2e_tests PRIVATE PHASECAST_BINARY="$<TARGET_FILE:phasecast>"
                            PHASECAST_BASELINE_DIR="${PROJECT_SOURCE_DIR}/tests/baselines")
 add_dependencies(phasecast_e2e_tests phasecast)

@@ -1,6 +1,6 @@
 # libFuzzer targets for every hand-written parser in io/ (headers of MetaImage, NRRD, PLUS
 # fields, ITK transforms, matrix text, ACDC Info.cfg, the NIfTI header check, WFDB records and annotations), and the readers
-# of files a user hands over whole: Slicer markups, DICOMDIR, batch cohort manifests. Built only with
+# of files a user hands over whole: Slicer markups (point lists; lines and angles), DICOMDIR, batch cohort manifests. Built only with
 # PHASECAST_FUZZ=ON and clang; scripts/fuzz.sh builds them in build-fuzz/ and runs each for a
 # bounded time on the seeds in seeds/.
 option(PHASECAST_FUZZ "Build the libFuzzer targets (clang only)" OFF)
@@ -14,7 +14,7 @@ endif()
 
 # The one list of fuzz targets: scripts/fuzz.sh builds fuzz_all and runs what targets.txt names.
 set(PHASECAST_FUZZ_TARGETS MetaHeader NrrdHeader ItkTransform MatrixText AcdcInfo NiftiHeader LandmarkFile MniTagFile
-                           DicomPreflight WfdbRecord WfdbAnnotations SlicerMarkups DicomDir Cohort)
+                           DicomPreflight WfdbRecord WfdbAnnotations SlicerMarkups MeasurementMarkups DicomDir Cohort)
 list(JOIN PHASECAST_FUZZ_TARGETS "\n" fuzzTargetLines)
 file(WRITE ${CMAKE_BINARY_DIR}/tests/fuzz/targets.txt "${fuzzTargetLines}\n")
 add_custom_target(fuzz_all)
