@@ -29,6 +29,15 @@ struct TrackedFrame {
     double timestampSeconds = 0.0;
     bool imageOk = true;
     std::map<std::string, TrackedTransform> transforms;  // by PLUS name, e.g. "ProbeToTracker"
+    // The frame's other fields, as written (PLUS's custom frame fields: FrameNumber,
+    // UnfilteredTimestamp, ...; a live recording's EcgSamples, EcgRPeaks, IgtlStatus1, IgtlString1).
+    std::map<std::string, std::string> fields;
+};
+
+// One ECG sample of a live recording: its time (the sender's time base, as the frames') and value.
+struct EcgSample {
+    double seconds = 0.0;
+    double millivolts = 0.0;
 };
 
 // Splits "ProbeToTracker" into {"Probe", "Tracker"}: at the one "To" followed by a capital
@@ -40,6 +49,10 @@ public:
     VolumeSequence images;                            // one frame per TrackedFrame, dims.z == 1
     std::vector<TrackedFrame> frames;
     std::map<std::string, dmat4> staticTransforms;    // by name, e.g. "ImageToProbe" -> probeFromImage
+    // A live recording's ECG (phasecast receive/view --record): every sample that arrived, and
+    // the R peaks detected live, both in time order. Empty for other sequences.
+    std::vector<EcgSample> ecg;
+    std::vector<double> rPeakSeconds;
 
     // Names of all per-frame and static transforms, sorted.
     std::vector<std::string> transformNames() const;

@@ -9,7 +9,6 @@
 #include "io/InputError.h"
 #include "io/igtl/IgtlAddress.h"
 #include "io/igtl/IgtlReceiver.h"
-#include "io/igtl/LiveEcg.h"
 #include "io/igtl/TrackedFrameAssembler.h"
 #include "io/tracked/TrackedSequenceRecorder.h"
 
@@ -74,7 +73,6 @@ int runReceive(const ReceiveArgs& args) {
     io::IgtlReceiverOptions options;
     options.limits.maxMessageBytes = std::uint64_t(args.maxMessageMiB * 1048576.0);
     Recording rec;
-    io::LiveEcg ecg;
     if (!args.record.empty())
         rec.recorder = std::make_unique<io::TrackedSequenceRecorder>(args.record, args.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
     LiveInterrupt interrupt;  // before the network threads start, so that they inherit the mask
@@ -100,15 +98,14 @@ int runReceive(const ReceiveArgs& args) {
         for (const io::LiveMessage& m : takeInOrder(*imageRing, *messageRing, std::chrono::milliseconds(gpu ? 0 : 20))) {
             if (m.type == "IMAGE" && args.frames > 0 && images >= std::uint64_t(args.frames)) continue;  // beyond --frames
             if (m.type == "IMAGE") ++images;
-            ecg.add(m);
-            rec.add(rec.assembler.add(m));
+            rec.add(rec.assembler.add(m));  // its ECG's R peaks too (recorded with the frames)
         }
         const double now = io::liveClockSeconds();
         rec.add(rec.assembler.flush(now, QuietSeconds));
         if (rec.recorder && now - lastSync >= SyncSeconds) rec.recorder->sync(), lastSync = now;
         if (!args.quiet && now - lastStatus >= 1.0) {
             lastStatus = now;
-            std::fprintf(stderr, "receive: %s%s\n", io::describeLiveStatus(receiver->status()).c_str(), ecg.describe().c_str());
+            std::fprintf(stderr, "receive: %s%s\n", io::describeLiveStatus(receiver->status()).c_str(), rec.assembler.ecg().describe().c_str());
         }
         if (args.frames > 0 && images >= std::uint64_t(args.frames) && enoughAt == 0.0) enoughAt = now;
         const bool enough = enoughAt > 0.0 && ((rec.recorder && rec.recorder->frameCount() >= std::size_t(args.frames)) ||
@@ -119,17 +116,18 @@ int runReceive(const ReceiveArgs& args) {
     const io::LiveStreamStatus final = receiver->status();
     receiver.reset();  // stops the threads: nothing more arrives
     for (const io::LiveMessage& m : takeInOrder(*imageRing, *messageRing, std::chrono::milliseconds(0))) {
-        ecg.add(m);
         rec.add(rec.assembler.add(m));
     }
     rec.add(rec.assembler.flush(io::liveClockSeconds()));
-    std::fprintf(stderr, "receive: %s%s\n", io::describeLiveStatus(final).c_str(), ecg.describe().c_str());
+    std::fprintf(stderr, "receive: %s%s\n", io::describeLiveStatus(final).c_str(), rec.assembler.ecg().describe().c_str());
     if (gpu) std::fprintf(stderr, "receive: %s\n", gpu->summary().c_str());
     if (rec.recorder) {
         rec.recorder->sync();
         std::fprintf(stderr, "receive: recorded %zu frames to %s (%.1f MB)", rec.recorder->frameCount(), args.record.c_str(),
                      double(rec.recorder->dataBytes()) / 1e6);
         if (rec.refused) std::fprintf(stderr, ", %llu frames of another size refused", (unsigned long long)rec.refused);
+        if (rec.assembler.droppedExtras())
+            std::fprintf(stderr, ", %llu ECG samples or messages dropped (no frame came for them)", (unsigned long long)rec.assembler.droppedExtras());
         if (rec.assembler.skippedVolumes()) std::fprintf(stderr, ", %llu 3D images not recorded", (unsigned long long)rec.assembler.skippedVolumes());
         std::fprintf(stderr, "\n");
     }

@@ -83,7 +83,7 @@ fusion::TrackedSequence syntheticSequence(const std::string& size) {
         }
         seq.images.frames.push_back(px);
         seq.images.framePhases.push_back(f / 8.0);
-        seq.frames.push_back({f / 30.0, true, {}});
+        seq.frames.push_back({f / 30.0, true, {}, {}});
     }
     return seq;
 }

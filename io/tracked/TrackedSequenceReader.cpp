@@ -20,9 +20,34 @@ namespace phasecast::io {
 
 using namespace fusion;
 
+namespace {
+
+// "EcgSamples", "EcgSamples2", ...: the name, then nothing or a chunk number.
+bool isChunkOf(const std::string& name, std::string_view base) {
+    if (!startsWith(name, base)) return false;
+    return std::all_of(name.begin() + std::ptrdiff_t(base.size()), name.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// A live recording's ECG fields (FILE_FORMATS.md, "Live recordings"): samples as "t mV" pairs,
+// R peaks as times. The header's size bounds how many there are.
+void parseRecordedEcg(const std::string& name, const std::string& value, const std::filesystem::path& file,
+                      const std::string& key, TrackedSequence& out) {
+    if (isChunkOf(name, "EcgSamples")) {
+        const std::vector<double> v = parseNumbers(value, file, key.substr(0, 60));
+        if (v.size() % 2 != 0) throw InputError(file, key.substr(0, 60), "expected pairs of time (s) and value (mV)");
+        for (std::size_t i = 0; i + 1 < v.size(); i += 2) out.ecg.push_back({v[i], v[i + 1]});
+    } else if (isChunkOf(name, "EcgRPeaks")) {
+        for (double t : parseNumbers(value, file, key.substr(0, 60))) out.rPeakSeconds.push_back(t);
+    }
+}
+
+}  // namespace
+
 void parseTrackedFields(const std::vector<std::pair<std::string, std::string>>& fields, std::size_t frameCount,
                         const std::filesystem::path& file, TrackedSequence& out) {
     out.frames.assign(frameCount, TrackedFrame{});
+    out.ecg.clear();
+    out.rPeakSeconds.clear();
     // Statuses may come before or after their matrix; collect both, then combine.
     std::vector<std::map<std::string, std::string>> statuses(frameCount);
     for (const auto& [key, value] : fields) {
@@ -49,10 +74,16 @@ void parseTrackedFields(const std::vector<std::pair<std::string, std::string>>& 
             // kept flagged (PLUS writes identity or zeros for missing tracking).
             TrackedTransform& t = f.transforms[transform];
             t.toFromFrom = parseMatrix4(value, file, key, false);
+        } else if (name != "Timestamp") {
+            // Timestamp: sequenceTimestamps, below. The others (UnfilteredTimestamp, FrameNumber,
+            // a live recording's ECG and messages) are kept as written.
+            f.fields[name] = value;
+            parseRecordedEcg(name, value, file, key, out);
         }
-        // Timestamp: sequenceTimestamps, below. UnfilteredTimestamp, FrameNumber and other
-        // fields are not needed.
     }
+    const auto byTime = [](const EcgSample& a, const EcgSample& b) { return a.seconds < b.seconds; };
+    std::stable_sort(out.ecg.begin(), out.ecg.end(), byTime);
+    std::sort(out.rPeakSeconds.begin(), out.rPeakSeconds.end());
     // Field names in errors as PLUS writes them (4-digit frame numbers).
     const auto frameField = [](std::size_t frame, const std::string& name) {
         char prefix[40];

@@ -2,6 +2,7 @@
 
 #include "io/output/OutputError.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <stdexcept>
@@ -42,6 +43,15 @@ std::string matrixText(const dmat4& m) {
     return out;
 }
 
+// A custom field's name: letters and digits only (the prefix and '=' stay unambiguous), not one
+// of PLUS's own per-frame names.
+bool isCustomFieldName(const std::string& name) {
+    if (name.empty() || name == "Timestamp" || name == "ImageStatus" || name == "Status") return false;
+    for (char c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) return false;
+    return name.size() < 9 || name.compare(name.size() - 9, 9, "Transform") != 0;
+}
+
 }  // namespace
 
 TrackedSequenceRecorder::TrackedSequenceRecorder(const std::filesystem::path& target, Overwrite overwrite)
@@ -68,10 +78,28 @@ bool TrackedSequenceRecorder::add(const RecordedFrame& frame) {
         first_ = frame;
         first_.pixels.reset();
         first_.transforms.clear();
+        first_.fields.clear();
     } else if (frame.dims != first_.dims || frame.scalarType != first_.scalarType || frame.components != first_.components) {
         return false;
     }
     if (frames_ >= MaxFrames) return false;
+    char prefix[32];
+    std::snprintf(prefix, sizeof prefix, "Seq_Frame%04zu_", frames_);
+    std::string lines;
+    for (const RecordedTransform& t : frame.transforms) {
+        lines += prefix + t.name + "Transform = " + matrixText(t.ok ? t.toFromFrom : dmat4(1.0)) + "\n";
+        lines += prefix + t.name + "TransformStatus = " + (t.ok ? "OK" : "INVALID") + "\n";
+    }
+    char stamp[64];
+    std::snprintf(stamp, sizeof stamp, "%.9f", frame.timestampSeconds);
+    lines += prefix + std::string("Timestamp = ") + stamp + "\n";
+    lines += prefix + std::string("ImageStatus = ") + (frame.imageOk ? "OK" : "INVALID") + "\n";
+    for (const auto& [name, value] : frame.fields) {
+        if (!isCustomFieldName(name) || value.find_first_of("\r\n") != std::string::npos)
+            throw std::invalid_argument("recorded frame: the field '" + name.substr(0, 40) + "' is no custom field of one line");
+        lines += prefix + name + " = " + value + "\n";
+    }
+    if (frameLines_.size() + lines.size() > MaxHeaderBytes) return false;
     const auto* p = reinterpret_cast<const char*>(frame.pixels->data());
     for (std::size_t done = 0; done < bytes;) {
         const ssize_t n = ::write(fd_, p + done, bytes - done);
@@ -80,16 +108,7 @@ bool TrackedSequenceRecorder::add(const RecordedFrame& frame) {
         done += std::size_t(n);
     }
     dataBytes_ += bytes;
-    char prefix[32];
-    std::snprintf(prefix, sizeof prefix, "Seq_Frame%04zu_", frames_);
-    for (const RecordedTransform& t : frame.transforms) {
-        frameLines_ += prefix + t.name + "Transform = " + matrixText(t.ok ? t.toFromFrom : dmat4(1.0)) + "\n";
-        frameLines_ += prefix + t.name + "TransformStatus = " + (t.ok ? "OK" : "INVALID") + "\n";
-    }
-    char stamp[64];
-    std::snprintf(stamp, sizeof stamp, "%.9f", frame.timestampSeconds);
-    frameLines_ += prefix + std::string("Timestamp = ") + stamp + "\n";
-    frameLines_ += prefix + std::string("ImageStatus = ") + (frame.imageOk ? "OK" : "INVALID") + "\n";
+    frameLines_ += lines;
     ++frames_;
     return true;
 }

@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace phasecast::io {
@@ -37,6 +38,10 @@ struct RecordedFrame {
     std::shared_ptr<const std::vector<std::byte>> pixels;
     std::vector<RecordedTransform> transforms;
     bool imageOk = true;
+    // Other per-frame fields, written as Seq_FrameNNNN_<name> = <value> (PLUS's custom frame
+    // fields: what came with the frame, e.g. its ECG). Names are letters and digits; a value is
+    // one line (PLUS reads header lines of up to 999 characters: keep it shorter).
+    std::vector<std::pair<std::string, std::string>> fields;
 };
 
 class TrackedSequenceRecorder {
@@ -49,7 +54,8 @@ public:
     TrackedSequenceRecorder& operator=(const TrackedSequenceRecorder&) = delete;
 
     // Appends a frame. Returns false (and records nothing) for a frame whose size, type or
-    // channels differ from the first frame's: one sequence holds one kind of image.
+    // channels differ from the first frame's (one sequence holds one kind of image), and once
+    // the recording is full (MaxFrames, or a header of MaxHeaderBytes).
     bool add(const RecordedFrame& frame);
     // Makes every frame added so far durable and names them in the header.
     void sync();
@@ -62,6 +68,9 @@ public:
     // Most frames one recording holds: the header (about 600 bytes a frame) stays within what
     // the MetaImage reader accepts (MaxMetaHeaderBytes).
     static constexpr std::size_t MaxFrames = 90000;
+    // The header's per-frame fields together: within the MetaImage reader's MaxMetaHeaderBytes
+    // (64 MiB), however much ECG the frames carry.
+    static constexpr std::size_t MaxHeaderBytes = 60u << 20;
 
 private:
     std::string headerText() const;
