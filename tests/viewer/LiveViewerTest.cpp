@@ -229,7 +229,8 @@ TEST_F(LiveViewerTest, ThePhaseOfTheNewestFrameFollowsTheReplayedEcg) {
     const double start = sent.frames.front().timestampSeconds, newest = sent.frames.back().timestampSeconds;
     fusion::Camera camera;  // the frames go unposed (no calibration): any view
     const test::CommandResult v = replayIntoViewer(blocks, "--rate 0 --ecg '" + ecg.string() + "'", camera,
-                                                   "live-wait " + std::to_string(sent.frames.size()) + " 60; wait 5; live", "--capture '" + (dir / "c.png").string() + "'",
+                                                   "live-wait " + std::to_string(sent.frames.size()) + " 60; wait 5; live",
+                                                   "--capture '" + (dir / "c.png").string() + "' --record '" + (dir / "rec.igs.mha").string() + "'",
                                                    "Image");  // unposed: replay sends them as device "Image"
     ASSERT_EQ(v.exitCode, 0) << v.output;
     std::smatch m;
@@ -250,6 +251,17 @@ TEST_F(LiveViewerTest, ThePhaseOfTheNewestFrameFollowsTheReplayedEcg) {
     const double want = std::fmod((newest - beats.back()) / predicted, 1.0);
     const double error = std::abs(phase - want);
     EXPECT_LT(std::min(error, 1.0 - error), 0.05) << "phase " << phase << ", annotated " << want << "\n" << v.output;
+    // `view --record` kept the ECG too: every sample at its own time with its value, and the R
+    // peaks detected in it, each an annotated beat.
+    const fusion::TrackedSequence rec = io::readTrackedSequence(dir / "rec.igs.mha");
+    ASSERT_GT(rec.ecg.size(), 360u * 8u);
+    for (std::size_t i = 0; i < rec.ecg.size(); ++i) {
+        ASSERT_NEAR(rec.ecg[i].seconds, start + double(i) / record.sampleRateHz, 2e-6) << "sample " << i;
+        ASSERT_NEAR(rec.ecg[i].millivolts, record.millivolts[0][i], 1e-5) << "sample " << i;
+    }
+    EXPECT_GE(rec.rPeakSeconds.size(), beats.size() - 3);
+    for (double p : rec.rPeakSeconds)
+        EXPECT_TRUE(std::any_of(beats.begin(), beats.end(), [&](double b) { return std::abs(b - p) <= 0.020; })) << "R peak at " << p;
     // Not the phase the set heart rate (75 bpm) would give from timestamp 0.
     const double byRate = std::fmod(newest * 75.0 / 60.0, 1.0);
     EXPECT_GT(std::min(std::abs(byRate - want), 1.0 - std::abs(byRate - want)), 0.1) << "the test tells the ECG from the set rate";
