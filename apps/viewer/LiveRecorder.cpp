@@ -55,8 +55,9 @@ std::uint64_t LiveRecorder::lost() const {
 
 std::string LiveRecorder::describe() const {
     char text[512];
-    std::snprintf(text, sizeof text, "recording %zu frames to %s (%.1f MB)%s", frameCount(), target_.filename().string().c_str(),
-                  double(bytes_.load()) / 1e6, lost() ? ", messages lost: the disk fell behind" : "");
+    const std::string ecg = rPeaks_.load() ? ", ECG " + std::to_string(rPeaks_.load()) + " R peaks" : std::string();
+    std::snprintf(text, sizeof text, "recording %zu frames to %s (%.1f MB)%s%s", frameCount(), target_.filename().string().c_str(),
+                  double(bytes_.load()) / 1e6, ecg.c_str(), lost() ? ", messages lost: the disk fell behind" : "");
     return text;
 }
 
@@ -66,6 +67,7 @@ void LiveRecorder::run() {
         if (f && !recorder_->add(*f)) ++refused_;
         frames_ = recorder_->frameCount();
         bytes_ = recorder_->dataBytes();
+        rPeaks_ = assembler.ecg().peaks().size();
     };
     double lastSync = io::liveClockSeconds();
     for (bool last = false; !last;) {

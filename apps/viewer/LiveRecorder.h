@@ -35,7 +35,7 @@ public:
     std::size_t frameCount() const { return frames_.load(); }
     std::uint64_t refused() const { return refused_.load(); }  // frames of another size than the first
     std::uint64_t lost() const;  // messages its rings dropped (the disk fell behind)
-    std::string describe() const;  // "recording 120 frames to FILE (98.2 MB)"
+    std::string describe() const;  // "recording 120 frames to FILE (98.2 MB), ECG 9 R peaks"
 
 private:
     void run();
@@ -46,7 +46,7 @@ private:
     std::shared_ptr<io::LiveMessageRing> images_, messages_;
     std::uint64_t lostBefore_ = 0;  // drops of the rings followed before
     std::atomic<std::size_t> frames_{0};
-    std::atomic<std::uint64_t> refused_{0}, bytes_{0};
+    std::atomic<std::uint64_t> refused_{0}, bytes_{0}, rPeaks_{0};  // rPeaks_: detected in the recorded ECG
     std::atomic<bool> stop_{false};
     std::thread thread_;
 };

@@ -76,11 +76,11 @@ std::vector<std::pair<std::string, std::string>> TrackedFrameAssembler::takeExtr
         const std::size_t chunk = first / SamplesPerLine + 1;
         out.push_back({chunk == 1 ? "EcgSamples" : "EcgSamples" + std::to_string(chunk), line});
     }
-    for (std::size_t first = 0; first < peaks_.size(); first += SamplesPerLine) {
+    for (std::size_t first = 0; first < peaks_.size(); first += PeaksPerLine) {
         std::string line;
-        for (std::size_t i = first; i < std::min(peaks_.size(), first + SamplesPerLine); ++i)
+        for (std::size_t i = first; i < std::min(peaks_.size(), first + PeaksPerLine); ++i)
             line += (line.empty() ? "" : " ") + number("%.6f", peaks_[i]);
-        const std::size_t chunk = first / SamplesPerLine + 1;
+        const std::size_t chunk = first / PeaksPerLine + 1;
         out.push_back({chunk == 1 ? "EcgRPeaks" : "EcgRPeaks" + std::to_string(chunk), line});
     }
     std::size_t statuses = 0, strings = 0;

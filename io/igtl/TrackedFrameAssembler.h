@@ -7,7 +7,7 @@
 //
 // What else arrived since the previous frame goes with the next frame that completes, as its
 // custom fields (FILE_FORMATS.md, "Live recordings"): the ECG's samples (SENSOR messages of the
-// device "ECG", each sample with its time) as EcgSamples, EcgSamples2, ... ("t mV" pairs, 40 a
+// device "ECG", each sample with its time) as EcgSamples, EcgSamples2, ... ("t mV" pairs, 25 a
 // line), the R peaks detected in it live (io::LiveEcg) as EcgRPeaks, and every STATUS and STRING
 // message as IgtlStatus1, IgtlString1, ... What waits for a frame is bounded: beyond
 // MaxPendingSamples samples (or MaxPendingTexts messages) without one, the newest are dropped and
@@ -46,7 +46,9 @@ public:
 
     static constexpr std::size_t MaxPendingSamples = 360000;  // 1000 s of a 360 Hz ECG
     static constexpr std::size_t MaxPendingTexts = 256;
-    static constexpr std::size_t SamplesPerLine = 40;  // "t mV" pairs: about 800 characters
+    // Lines under PLUS's 1000 characters at the widest: a 32-bit second with 6 decimals (17
+    // characters) and a value of 6 digits with an exponent (12), 25 pairs, or 40 R-peak times.
+    static constexpr std::size_t SamplesPerLine = 25, PeaksPerLine = 40;
 
 private:
     std::optional<RecordedFrame> finish();

@@ -10,6 +10,7 @@
 #include "io/ecg/WfdbRecord.h"
 #include "io/igtl/LiveEcg.h"
 #include "io/InputError.h"
+#include "io/TextFields.h"
 #include "io/tracked/TrackedSequenceReader.h"
 #include "support/TestData.h"
 
@@ -158,6 +159,25 @@ TEST(TrackedFrameAssembler, EcgStatusAndStringGoWithTheFrameOnOneLineEach) {
     EXPECT_EQ(fields.at("EcgSamples"), "1.012500 -0.145");
     EXPECT_EQ(fields.at("IgtlStatus1"), "Tracker 2 7 Not_Ready cable unplugged");
     EXPECT_EQ(fields.at("IgtlString1"), "Note start");
+
+    // The widest numbers (a 32-bit second, a value with an exponent) still make lines PLUS reads
+    // whole (fgets of 1000 characters): 60 samples in three lines.
+    io::TrackedFrameAssembler wide;
+    io::LiveMessage block = sample;
+    block.timestampSeconds = 4294967295.5;
+    block.content = io::LiveSensor{std::vector<double>(60, -1.23456789e-05), 0};
+    image.timestampSeconds = 4294967295.5;
+    wide.add(block);
+    wide.add(image);
+    const std::optional<io::RecordedFrame> w = wide.flush(1e9);
+    ASSERT_TRUE(w);
+    std::size_t samples = 0;
+    for (const auto& [name, value] : w->fields) {
+        EXPECT_LT(std::string("Seq_Frame99999_").size() + name.size() + 3 + value.size(), 1000u) << name;
+        samples += io::tokens(value).size() / 2;
+    }
+    EXPECT_EQ(samples, 60u);
+    EXPECT_EQ(w->fields.size(), 3u);  // EcgSamples, EcgSamples2, EcgSamples3
 }
 
 TEST(TrackedSequenceReader, ReadsARecordingsEcgFieldsInTimeOrderAndRefusesMalformedOnes) {
