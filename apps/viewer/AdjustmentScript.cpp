@@ -1,5 +1,5 @@
 // The script commands of interactive adjustment (Adjustment.h): `drag`, `fan`, `scale`, `rpeak`
-// and `beat` (their syntax is in Script.cpp's table and docs/USER_GUIDE.md).
+// and `beat` (their syntax is in the command table, ScriptActions.cpp, and docs/USER_GUIDE.md).
 #include "viewer/Adjustment.h"
 
 #include "viewer/Modality.h"

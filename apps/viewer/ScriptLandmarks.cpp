@@ -1,4 +1,4 @@
-// The scripted landmark commands (their syntax is in Script.cpp): choosing the modality,
+// The scripted landmark commands (their syntax is in the command table, ScriptActions.cpp): choosing the modality,
 // placing points by pixel in any view, editing pairs, undo and redo, and the fit.
 #include "viewer/Modality.h"
 #include "viewer/Script.h"

@@ -1,4 +1,4 @@
-// The scripted measurement commands (their syntax is in Script.cpp): a distance or an angle
+// The scripted measurement commands (their syntax is in the command table, ScriptActions.cpp): a distance or an angle
 // placed by the pixels of the capture in any view (picked on the data as a click would:
 // MeasuringTool.h measuredPointAt), for all phases or at the reference frame shown; the mouse
 // over the views while the measuring tool places points; undo and redo of measurement edits

@@ -28,6 +28,35 @@ TEST(ViewerScript, RefusesUnknownCommandsAndWrongArity) {
     EXPECT_FALSE(scriptCommandHelp().empty());
 }
 
+// One table holds each command's name, word counts, help and handler: the parser refuses with
+// its usage line, the help lists every entry once, sorted by name.
+TEST(ViewerScript, OneTableForNamesCountsHelpAndHandlers) {
+    const auto& table = scriptCommands();
+    const auto& help = scriptCommandHelp();
+    ASSERT_EQ(help.size(), table.size());
+    for (const ScriptCommandEntry& e : table) {
+        EXPECT_EQ(findScriptCommand(e.name), &e) << e.name;
+        EXPECT_NE(e.run, nullptr) << e.name;
+        EXPECT_LE(e.minArgs, e.maxArgs) << e.name;
+        EXPECT_EQ(std::string(e.usage).rfind(std::string(e.name) + " ", 0), 0u) << e.usage;
+    }
+    for (std::size_t i = 1; i < help.size(); ++i)
+        EXPECT_LT(help[i - 1].substr(0, help[i - 1].find(' ')), help[i].substr(0, help[i].find(' ')));
+    EXPECT_EQ(findScriptCommand("fly"), nullptr);
+    try {
+        parseScript("pause; fly 3");
+        ADD_FAILURE() << "fly was accepted";
+    } catch (const UsageError& e) {
+        EXPECT_STREQ(e.what(), "--script: unknown command 'fly' (see docs/USER_GUIDE.md)");
+    }
+    try {
+        parseScript("opacity 1");
+        ADD_FAILURE() << "opacity with one word was accepted";
+    } catch (const UsageError& e) {
+        EXPECT_STREQ(e.what(), "--script: 'opacity 1': expected opacity M X               opacity of modality M (index or name) to X");
+    }
+}
+
 TEST(ViewerLandmarks, FitRecoversAKnownShiftWithHeldOutTargets) {
     Landmarking l;
     const dvec3 shift{3, -2, 5};
