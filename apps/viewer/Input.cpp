@@ -1,5 +1,6 @@
 // Mouse and keys of the view (ImGui gets them first when a panel has the focus).
 #include "viewer/Modality.h"
+#include "viewer/Script.h"
 #include "viewer/ViewerState.h"
 
 #include "io/InputError.h"
@@ -47,145 +48,195 @@ dvec2 framebufferPixel(const ViewerState& s, double x, double y) {
 // Alt + arrows / Page Up / Page Down: the selected modality 0.1 mm along L (left, right),
 // P (up, down) and S (page keys); with Shift, 0.1 degree about those axes. Per phase or for all
 // phases as the registration panel says.
-static bool fineNudge(ViewerState& s, int key, bool rotate) {
-    int axis = -1;
-    double sign = 1.0;
-    switch (key) {
-    case GLFW_KEY_RIGHT: axis = 0; break;
-    case GLFW_KEY_LEFT: axis = 0, sign = -1.0; break;
-    case GLFW_KEY_UP: axis = 1; break;
-    case GLFW_KEY_DOWN: axis = 1, sign = -1.0; break;
-    case GLFW_KEY_PAGE_UP: axis = 2; break;
-    case GLFW_KEY_PAGE_DOWN: axis = 2, sign = -1.0; break;
-    default: return false;
-    }
+void fineNudge(ViewerState& s, int axis, double sign, bool rotate) {
     if (s.selected == 0 || s.selected >= modalityCount(s.scene)) {
         s.report("select a modality other than the reference to move it");
-        return true;
+        return;
     }
     dvec3 t(0.0), r(0.0);
     (rotate ? r : t)[axis] = 0.1 * sign;
     nudgeRegistration(s, s.selected, t, r, s.nudgeAllPhases);
-    return true;
+}
+
+template <int Axis, int Sign, bool Rotate> void nudgeKey(ViewerState& s) { fineNudge(s, Axis, Sign, Rotate); }
+
+void toggleClipPlane(ViewerState& s) {
+    if (s.scene.clipPlanes.empty()) moveClipPlane(s, 0);
+    else s.scene.clipPlanes[0].enabled = !s.scene.clipPlanes[0].enabled;
+}
+
+void toggleCropBox(ViewerState& s) {
+    if (!s.scene.cropBox.enabled && s.scene.cropBox.hi.x > 1e8) {
+        const auto [lo, hi] = s.scene.worldBounds();
+        s.scene.cropBox = {lo, hi, true};
+    } else {
+        s.scene.cropBox.enabled = !s.scene.cropBox.enabled;
+    }
+}
+
+void toggleLandmarking(ViewerState& s) {
+    stopMeasuring(s);  // a click places one thing
+    s.landmarks.mode = s.landmarks.mode == Landmarking::Mode::Off ? Landmarking::Mode::Reference : Landmarking::Mode::Off;
+    s.report(s.landmarks.mode == Landmarking::Mode::Off ? "landmarks: off" : "landmarks: click a point on the reference volume");
+}
+
+// Ctrl+Z undoes, Ctrl+Shift+Z (or Ctrl+Y) redoes: measurement edits with the tool on, else landmark edits.
+template <bool Redo> void undoKey(ViewerState& s) { s.measuring.active ? undoMeasurementEdit(s, Redo) : undoLandmarkEdit(s, Redo); }
+
+void startMovieKey(ViewerState& s) {
+    if (s.movie) return;
+    // As S does for a screenshot: a new timestamped name, never an existing file, at the view's
+    // size (even, as the MP4 codec needs), every acquired phase by default.
+    MovieRequest r;
+    r.file = uniqueOutputName(".mp4");
+    r.cycles = s.form.cycles;
+    r.fps = s.form.framePerPhase ? 0.0 : s.form.fps;
+    r.size = movieSizeOfView(s);
+    startMovie(s, r);
+}
+
+void nextLayout(ViewerState& s) {
+    const fusion::LayoutKind next = fusion::LayoutKind((int(s.scene.workspace.layout) + 1) % fusion::LayoutCount);
+    setLayout(s, next);
+    s.report(std::string("layout ") + fusion::layoutName(next));
+}
+
+void toggleHelp(ViewerState& s) {
+    s.showHelp = !s.showHelp;
+    s.scrollToHelp = s.showHelp;
+    if (s.showHelp) s.showUi = true;  // the help is a section of the side panel
+}
+
+// Esc: the innermost thing going on stops; with nothing going on, the viewer closes.
+void escape(ViewerState& s) {
+    if (s.movie) {
+        s.movie.reset();
+        s.report("movie export cancelled");
+    } else if (!s.measuring.points.empty()) {
+        s.measuring.points.clear();  // the measurement being placed goes; the tool stays
+        s.measuring.hover.reset();
+    } else if (s.measuring.active) {
+        stopMeasuring(s);
+        s.report("measure: off");
+    } else if (s.landmarks.mode != Landmarking::Mode::Off) {
+        s.landmarks.mode = Landmarking::Mode::Off;
+    } else {
+        glfwSetWindowShouldClose(s.window, GLFW_TRUE);
+    }
+}
+
+// One key with the modifiers it needs, and what it does: a script command line, run through the
+// command table (Script.h), where one says it; else an action of its own.
+struct KeyBinding {
+    int key;
+    int mods;  // GLFW_MOD_*: all must be held; others may be too
+    const char* command;
+    void (*action)(ViewerState&) = nullptr;
+};
+
+constexpr int Shift = GLFW_MOD_SHIFT, Ctrl = GLFW_MOD_CONTROL, Alt = GLFW_MOD_ALT;
+
+// One line of the help panel: the keys (or mouse gesture) it names, what they do, and the
+// bindings (none for the mouse: its callbacks are below).
+struct KeyRow {
+    const char* keys;
+    const char* help;
+    std::vector<KeyBinding> bindings;
+};
+
+using A = ViewerState&;
+
+const std::vector<KeyRow>& keyTable() {
+    static const std::vector<KeyRow> table = {
+        {"Left drag", "orbit the camera about its target (3D view)", {}},
+        {"Left click / drag in a slice view", "move the world cursor there: every slice view follows", {}},
+        {"Left click in a 3D view (layouts)", "move the cursor to the volume's first opaque point there", {}},
+        {"Wheel in a slice view", "step the slice by one voxel (acquired: one slice)", {}},
+        {"V", "next layout: 1, 1x2, 2x2, 1+3, plane, cardiac", {{GLFW_KEY_V, 0, nullptr, nextLayout}}},
+        {"Right drag / wheel", "zoom", {}},
+        {"Middle drag / Shift+left drag", "pan", {}},
+        {"Ctrl+left drag", "move the clip plane along its normal (3D view)", {}},
+        {"Ctrl+left drag in a slice view", "move the selected modality in the view's plane (or drag the square handle)", {}},
+        {"Ctrl+Shift+left drag in a slice view", "rotate the selected modality about the cursor (or drag the ring)", {}},
+        {"Space", "play / pause", {{GLFW_KEY_SPACE, 0, "toggle"}}},
+        {"Left / Right", "step one phase back / forward (pauses)", {{GLFW_KEY_LEFT, 0, "step -1"}, {GLFW_KEY_RIGHT, 0, "step +1"}}},
+        {"Up / Down", "heart rate +5 / -5 bpm",
+         {{GLFW_KEY_UP, 0, nullptr, [](A s) { s.clock.setHeartRate(std::min(400.0, s.clock.heartRate() + 5)); }},
+          {GLFW_KEY_DOWN, 0, nullptr, [](A s) { s.clock.setHeartRate(std::max(5.0, s.clock.heartRate() - 5)); }}}},
+        {"Shift+arrows", "orbit by 5 degrees",
+         {{GLFW_KEY_RIGHT, Shift, "orbit 5 0"}, {GLFW_KEY_LEFT, Shift, "orbit -5 0"}, {GLFW_KEY_UP, Shift, "orbit 0 5"}, {GLFW_KEY_DOWN, Shift, "orbit 0 -5"}}},
+        {"Ctrl+arrows", "pan",
+         {{GLFW_KEY_RIGHT, Ctrl, nullptr, [](A s) { s.scene.camera.pan(-0.05, 0); }},
+          {GLFW_KEY_LEFT, Ctrl, nullptr, [](A s) { s.scene.camera.pan(0.05, 0); }},
+          {GLFW_KEY_UP, Ctrl, nullptr, [](A s) { s.scene.camera.pan(0, -0.05); }},
+          {GLFW_KEY_DOWN, Ctrl, nullptr, [](A s) { s.scene.camera.pan(0, 0.05); }}}},
+        // 0.9090909090909091 is 1 / 1.1 exactly (the shortest decimal that reads back as it).
+        {"+ / -", "zoom in / out",
+         {{GLFW_KEY_EQUAL, 0, "zoom 1.1"}, {GLFW_KEY_KP_ADD, 0, "zoom 1.1"}, {GLFW_KEY_MINUS, 0, "zoom 0.9090909090909091"},
+          {GLFW_KEY_KP_SUBTRACT, 0, "zoom 0.9090909090909091"}}},
+        {"1 ... 6", "anterior, posterior, left, right, superior, inferior view",
+         {{GLFW_KEY_1, 0, "view anterior"}, {GLFW_KEY_2, 0, "view posterior"}, {GLFW_KEY_3, 0, "view left"},
+          {GLFW_KEY_4, 0, "view right"}, {GLFW_KEY_5, 0, "view superior"}, {GLFW_KEY_6, 0, "view inferior"}}},
+        {"R", "reset the camera", {{GLFW_KEY_R, 0, "reset"}}},
+        {"C", "clip plane on/off (a new one faces the view)", {{GLFW_KEY_C, 0, nullptr, toggleClipPlane}}},
+        {"Page Up / Page Down", "move the clip plane 2 mm (Shift: 10 mm)",
+         {{GLFW_KEY_PAGE_UP, 0, nullptr, [](A s) { moveClipPlane(s, 2); }}, {GLFW_KEY_PAGE_DOWN, 0, nullptr, [](A s) { moveClipPlane(s, -2); }},
+          {GLFW_KEY_PAGE_UP, Shift, nullptr, [](A s) { moveClipPlane(s, 10); }},
+          {GLFW_KEY_PAGE_DOWN, Shift, nullptr, [](A s) { moveClipPlane(s, -10); }}}},
+        {"B", "crop box on/off", {{GLFW_KEY_B, 0, nullptr, toggleCropBox}}},
+        {"L", "landmark mode: click the reference (slice view or 3D), then the modality", {{GLFW_KEY_L, 0, nullptr, toggleLandmarking}}},
+        {"D", "measure: distance (2 clicks on the data), again: angle (3 clicks), again: off", {{GLFW_KEY_D, 0, nullptr, cycleMeasuringTool}}},
+        {"Backspace / Delete (measuring)", "remove the last point placed / delete the selected measurement",
+         {{GLFW_KEY_BACKSPACE, 0, nullptr, [](A s) { dropLastMeasuringPoint(s); }},
+          {GLFW_KEY_DELETE, 0, nullptr, [](A s) {
+               if (s.measuring.active) deleteMeasurement(s, s.measuring.selected);
+           }}}},
+        {"Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y", "undo / redo the last measurement edit (measuring) or landmark edit",
+         {{GLFW_KEY_Z, Ctrl, nullptr, undoKey<false>}, {GLFW_KEY_Z, Ctrl | Shift, nullptr, undoKey<true>}, {GLFW_KEY_Y, Ctrl, nullptr, undoKey<true>}}},
+        {"Alt + arrows, Page Up/Down", "move the selected modality 0.1 mm along L, P, S (Shift: rotate 0.1 degree)",
+         {{GLFW_KEY_RIGHT, Alt, nullptr, nudgeKey<0, 1, false>}, {GLFW_KEY_LEFT, Alt, nullptr, nudgeKey<0, -1, false>},
+          {GLFW_KEY_UP, Alt, nullptr, nudgeKey<1, 1, false>}, {GLFW_KEY_DOWN, Alt, nullptr, nudgeKey<1, -1, false>},
+          {GLFW_KEY_PAGE_UP, Alt, nullptr, nudgeKey<2, 1, false>}, {GLFW_KEY_PAGE_DOWN, Alt, nullptr, nudgeKey<2, -1, false>},
+          {GLFW_KEY_RIGHT, Alt | Shift, nullptr, nudgeKey<0, 1, true>}, {GLFW_KEY_LEFT, Alt | Shift, nullptr, nudgeKey<0, -1, true>},
+          {GLFW_KEY_UP, Alt | Shift, nullptr, nudgeKey<1, 1, true>}, {GLFW_KEY_DOWN, Alt | Shift, nullptr, nudgeKey<1, -1, true>},
+          {GLFW_KEY_PAGE_UP, Alt | Shift, nullptr, nudgeKey<2, 1, true>}, {GLFW_KEY_PAGE_DOWN, Alt | Shift, nullptr, nudgeKey<2, -1, true>}}},
+        {"S", "screenshot of the view at its size on screen (new file name, with JSON sidecar)",
+         {{GLFW_KEY_S, 0, nullptr, [](A s) { saveScreenshot(s, uniqueScreenshotName(), {0, 0}, io::Overwrite::No); }}}},
+        {"Ctrl+S", "save the session (scene file)",
+         {{GLFW_KEY_S, Ctrl, nullptr, [](A s) { saveSession(s, s.form.sessionFile, s.form.overwrite ? io::Overwrite::Yes : io::Overwrite::No); }}}},
+        {"M", "export a movie with the Export panel's settings", {{GLFW_KEY_M, 0, nullptr, startMovieKey}}},
+        {"A", "annotations on / off (view, screenshots, movies)",
+         {{GLFW_KEY_A, 0, nullptr, [](A s) { s.view->setAnnotations(!s.view->annotations()); }}}},
+        {"E / Shift+E", "mark the frame shown as end-diastole / end-systole", {{GLFW_KEY_E, 0, "mark ed"}, {GLFW_KEY_E, Shift, "mark es"}}},
+        {"Tab", "hide / show the panels (the view takes the window)", {{GLFW_KEY_TAB, 0, nullptr, [](A s) { s.showUi = !s.showUi; }}}},
+        {"H / F1", "this help", {{GLFW_KEY_H, 0, nullptr, toggleHelp}, {GLFW_KEY_F1, 0, nullptr, toggleHelp}}},
+        {"Esc", "cancel an export, drop the measurement being placed, leave measuring or landmark mode, or quit",
+         {{GLFW_KEY_ESCAPE, 0, nullptr, escape}}},
+    };
+    return table;
+}
+
+// The binding of `key` whose modifiers are all held and weigh the most (Alt 4, Shift 2, Ctrl 1:
+// Alt+arrows nudge whatever else is held, Shift+Ctrl+arrows orbit); the first of equals.
+const KeyBinding* findBinding(int key, int mods) {
+    const auto weight = [](int m) { return (m & Alt ? 4 : 0) + (m & Shift ? 2 : 0) + (m & Ctrl ? 1 : 0); };
+    const KeyBinding* best = nullptr;
+    for (const KeyRow& row : keyTable())
+        for (const KeyBinding& b : row.bindings)
+            if (b.key == key && (b.mods & mods) == b.mods && (!best || weight(b.mods) > weight(best->mods))) best = &b;
+    return best;
 }
 
 void onKey(ViewerState& s, int key, int action, int mods) {
     if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
     if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard) return;
     if (!s.sceneReady) return;
-    const bool shift = mods & GLFW_MOD_SHIFT, ctrl = mods & GLFW_MOD_CONTROL;
-    fusion::Camera& cam = s.scene.camera;
+    const KeyBinding* b = findBinding(key, mods);
+    if (!b) return;
     try {
-        if ((mods & GLFW_MOD_ALT) && fineNudge(s, key, shift)) return;
-        switch (key) {
-        case GLFW_KEY_SPACE: s.clock.toggle(); break;
-        case GLFW_KEY_RIGHT:
-            if (shift) cam.orbit(5, 0);
-            else if (ctrl) cam.pan(-0.05, 0);
-            else stepPhase(s, +1);
-            break;
-        case GLFW_KEY_LEFT:
-            if (shift) cam.orbit(-5, 0);
-            else if (ctrl) cam.pan(0.05, 0);
-            else stepPhase(s, -1);
-            break;
-        case GLFW_KEY_UP:
-            if (shift) cam.orbit(0, 5);
-            else if (ctrl) cam.pan(0, -0.05);
-            else s.clock.setHeartRate(std::min(400.0, s.clock.heartRate() + 5));
-            break;
-        case GLFW_KEY_DOWN:
-            if (shift) cam.orbit(0, -5);
-            else if (ctrl) cam.pan(0, 0.05);
-            else s.clock.setHeartRate(std::max(5.0, s.clock.heartRate() - 5));
-            break;
-        case GLFW_KEY_EQUAL:
-        case GLFW_KEY_KP_ADD: cam.zoom(1.1); break;
-        case GLFW_KEY_MINUS:
-        case GLFW_KEY_KP_SUBTRACT: cam.zoom(1 / 1.1); break;
-        case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4: case GLFW_KEY_5: case GLFW_KEY_6:
-            applyStandardView(s, fusion::AnatomicalView(key - GLFW_KEY_1));
-            break;
-        case GLFW_KEY_R: cam = s.home; break;
-        case GLFW_KEY_C:
-            if (s.scene.clipPlanes.empty()) moveClipPlane(s, 0);
-            else s.scene.clipPlanes[0].enabled = !s.scene.clipPlanes[0].enabled;
-            break;
-        case GLFW_KEY_PAGE_UP: moveClipPlane(s, shift ? 10 : 2); break;
-        case GLFW_KEY_PAGE_DOWN: moveClipPlane(s, shift ? -10 : -2); break;
-        case GLFW_KEY_B:
-            if (!s.scene.cropBox.enabled && s.scene.cropBox.hi.x > 1e8) {
-                const auto [lo, hi] = s.scene.worldBounds();
-                s.scene.cropBox = {lo, hi, true};
-            } else {
-                s.scene.cropBox.enabled = !s.scene.cropBox.enabled;
-            }
-            break;
-        case GLFW_KEY_D: cycleMeasuringTool(s); break;
-        case GLFW_KEY_BACKSPACE: dropLastMeasuringPoint(s); break;
-        case GLFW_KEY_DELETE:
-            if (s.measuring.active) deleteMeasurement(s, s.measuring.selected);
-            break;
-        case GLFW_KEY_L:
-            stopMeasuring(s);  // a click places one thing
-            s.landmarks.mode = s.landmarks.mode == Landmarking::Mode::Off ? Landmarking::Mode::Reference : Landmarking::Mode::Off;
-            s.report(s.landmarks.mode == Landmarking::Mode::Off ? "landmarks: off" : "landmarks: click a point on the reference volume");
-            break;
-        case GLFW_KEY_Z:  // Ctrl+Z undoes, Ctrl+Shift+Z redoes: measurement edits with the tool on, else landmark edits
-            if (ctrl) s.measuring.active ? undoMeasurementEdit(s, shift) : undoLandmarkEdit(s, shift);
-            break;
-        case GLFW_KEY_Y:
-            if (ctrl) s.measuring.active ? undoMeasurementEdit(s, true) : undoLandmarkEdit(s, true);
-            break;
-        case GLFW_KEY_S:
-            if (ctrl) saveSession(s, s.form.sessionFile, s.form.overwrite ? io::Overwrite::Yes : io::Overwrite::No);
-            else saveScreenshot(s, uniqueScreenshotName(), {0, 0}, io::Overwrite::No);
-            break;
-        case GLFW_KEY_M:
-            if (!s.movie) {
-                // As S does for a screenshot: a new timestamped name, never an existing file, at
-                // the view's size (even, as the MP4 codec needs), every acquired phase by default.
-                MovieRequest r;
-                r.file = uniqueOutputName(".mp4");
-                r.cycles = s.form.cycles;
-                r.fps = s.form.framePerPhase ? 0.0 : s.form.fps;
-                r.size = movieSizeOfView(s);
-                startMovie(s, r);
-            }
-            break;
-        case GLFW_KEY_TAB: s.showUi = !s.showUi; break;
-        case GLFW_KEY_V: {
-            const fusion::LayoutKind next = fusion::LayoutKind((int(s.scene.workspace.layout) + 1) % fusion::LayoutCount);
-            setLayout(s, next);
-            s.report(std::string("layout ") + fusion::layoutName(next));
-            break;
-        }
-        case GLFW_KEY_H:
-        case GLFW_KEY_F1:
-            s.showHelp = !s.showHelp;
-            s.scrollToHelp = s.showHelp;
-            if (s.showHelp) s.showUi = true;  // the help is a section of the side panel
-            break;
-        case GLFW_KEY_A: s.view->setAnnotations(!s.view->annotations()); break;
-        case GLFW_KEY_E: markCardiacEvent(s, shift ? fusion::CardiacEvent::EndSystole : fusion::CardiacEvent::EndDiastole); break;
-        case GLFW_KEY_ESCAPE:
-            if (s.movie) {
-                s.movie.reset();
-                s.report("movie export cancelled");
-            } else if (!s.measuring.points.empty()) {
-                s.measuring.points.clear();  // the measurement being placed goes; the tool stays
-                s.measuring.hover.reset();
-            } else if (s.measuring.active) {
-                stopMeasuring(s);
-                s.report("measure: off");
-            } else if (s.landmarks.mode != Landmarking::Mode::Off) {
-                s.landmarks.mode = Landmarking::Mode::Off;
-            } else {
-                glfwSetWindowShouldClose(s.window, GLFW_TRUE);
-            }
-            break;
-        default: break;
-        }
+        if (b->action) b->action(s);
+        else
+            for (const ScriptCommand& c : parseScript(b->command)) runCommand(s, c);
     } catch (const io::InputError& e) {
         s.report(e.what(), true);
     } catch (const io::OutputError& e) {
@@ -277,42 +328,11 @@ void installInputCallbacks(ViewerState& s) {
 }
 
 const std::vector<Shortcut>& shortcuts() {
-    static const std::vector<Shortcut> list = {
-        {"Left drag", "orbit the camera about its target (3D view)"},
-        {"Left click / drag in a slice view", "move the world cursor there: every slice view follows"},
-        {"Left click in a 3D view (layouts)", "move the cursor to the volume's first opaque point there"},
-        {"Wheel in a slice view", "step the slice by one voxel (acquired: one slice)"},
-        {"V", "next layout: 1, 1x2, 2x2, 1+3, plane, cardiac"},
-        {"Right drag / wheel", "zoom"},
-        {"Middle drag / Shift+left drag", "pan"},
-        {"Ctrl+left drag", "move the clip plane along its normal (3D view)"},
-        {"Ctrl+left drag in a slice view", "move the selected modality in the view's plane (or drag the square handle)"},
-        {"Ctrl+Shift+left drag in a slice view", "rotate the selected modality about the cursor (or drag the ring)"},
-        {"Space", "play / pause"},
-        {"Left / Right", "step one phase back / forward (pauses)"},
-        {"Up / Down", "heart rate +5 / -5 bpm"},
-        {"Shift+arrows", "orbit by 5 degrees"},
-        {"Ctrl+arrows", "pan"},
-        {"+ / -", "zoom in / out"},
-        {"1 ... 6", "anterior, posterior, left, right, superior, inferior view"},
-        {"R", "reset the camera"},
-        {"C", "clip plane on/off (a new one faces the view)"},
-        {"Page Up / Page Down", "move the clip plane 2 mm (Shift: 10 mm)"},
-        {"B", "crop box on/off"},
-        {"L", "landmark mode: click the reference (slice view or 3D), then the modality"},
-        {"D", "measure: distance (2 clicks on the data), again: angle (3 clicks), again: off"},
-        {"Backspace / Delete (measuring)", "remove the last point placed / delete the selected measurement"},
-        {"Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y", "undo / redo the last measurement edit (measuring) or landmark edit"},
-        {"Alt + arrows, Page Up/Down", "move the selected modality 0.1 mm along L, P, S (Shift: rotate 0.1 degree)"},
-        {"S", "screenshot of the view at its size on screen (new file name, with JSON sidecar)"},
-        {"Ctrl+S", "save the session (scene file)"},
-        {"M", "export a movie with the Export panel's settings"},
-        {"A", "annotations on / off (view, screenshots, movies)"},
-        {"E / Shift+E", "mark the frame shown as end-diastole / end-systole"},
-        {"Tab", "hide / show the panels (the view takes the window)"},
-        {"H / F1", "this help"},
-        {"Esc", "cancel an export, drop the measurement being placed, leave measuring or landmark mode, or quit"},
-    };
+    static const std::vector<Shortcut> list = [] {
+        std::vector<Shortcut> out;
+        for (const KeyRow& row : keyTable()) out.push_back({row.keys, row.help});
+        return out;
+    }();
     return list;
 }
 
