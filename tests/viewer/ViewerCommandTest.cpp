@@ -328,20 +328,18 @@ TEST_F(ViewerTest, RenderMovieOfACineHasOneFramePerAcquiredPhase) {
     EXPECT_EQ(movieFrames(movie).first, 15) << "--fps 15 at 60 bpm: 15 frames a cycle";
 }
 
-// Keys run the script commands of the one command table: key 3 is `view left`, key = is
-// `zoom 1.1` (one viewer run, four captures).
+// Keys run the script commands of the one command table: key 3 is `view left`, key r is
+// `reset` (one viewer run, four captures).
 TEST_F(ViewerTest, KeysRunTheCommandsOfTheTable) {
     const auto png = [&](const char* name) { return (dir / name).string(); };
     const CommandResult r = view(scene, std::string("pause; frame 2; key 3; capture ") + png("key.png") + "; reset; view left; capture " +
-                                            png("command.png") + "; key =; capture " + png("key-zoom.png") +
-                                            "; view left; zoom 1.1; capture " + png("command-zoom.png") + "; reset; capture " +
+                                            png("command.png") + "; key r; capture " + png("key-reset.png") + "; view left; reset; capture " +
                                             png("home.png") + "; quit",
                                  {});
     ASSERT_EQ(r.exitCode, 0) << r.output;
     expectSamePicture(dir / "key.png", dir / "command.png", "key-3-vs-view-left");
-    expectSamePicture(dir / "key-zoom.png", dir / "command-zoom.png", "key-equals-vs-zoom");
+    expectSamePicture(dir / "key-reset.png", dir / "home.png", "key-r-vs-reset");
     EXPECT_GT(meanDifference(dir / "key.png", dir / "home.png"), 0.5) << "key 3 turned the camera";
-    EXPECT_GT(meanDifference(dir / "key.png", dir / "key-zoom.png"), 0.5) << "key = zoomed";
 }
 
 // The movie key (issue 22) writes a new timestamped file each press, never "pass --overwrite",
