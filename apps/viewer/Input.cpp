@@ -249,61 +249,61 @@ void onKey(ViewerState& s, int key, int action, int mods) {
 void onMouseButton(ViewerState& s, int button, int action, int mods) {
     if (action == GLFW_PRESS) {
         if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
-        glfwGetCursorPos(s.window, &s.lastX, &s.lastY);
+        glfwGetCursorPos(s.window, &s.pointer.lastX, &s.pointer.lastY);
         if (button == GLFW_MOUSE_BUTTON_LEFT && s.sceneReady && s.measuring.active) {
-            measuringClick(s, framebufferPixel(s, s.lastX, s.lastY));  // the views as the last frame placed them
+            measuringClick(s, framebufferPixel(s, s.pointer.lastX, s.pointer.lastY));  // the views as the last frame placed them
             return;
         }
         if (button == GLFW_MOUSE_BUTTON_LEFT && s.sceneReady && s.landmarks.mode != Landmarking::Mode::Off) {
             // The views as the last frame placed them in the window (docked).
-            pickLandmark(s, s.landmarks.mode == Landmarking::Mode::Reference, framebufferPixel(s, s.lastX, s.lastY),
+            pickLandmark(s, s.landmarks.mode == Landmarking::Mode::Reference, framebufferPixel(s, s.pointer.lastX, s.pointer.lastY),
                          s.framebufferSize());
             return;
         }
         // A handle, or Ctrl(+Shift)+drag in a slice view: the selected modality (or the fan) moves.
         if (button == GLFW_MOUSE_BUTTON_LEFT && s.sceneReady &&
-            beginAdjustmentDrag(s, framebufferPixel(s, s.lastX, s.lastY), mods & GLFW_MOD_CONTROL, mods & GLFW_MOD_SHIFT))
+            beginAdjustmentDrag(s, framebufferPixel(s, s.pointer.lastX, s.pointer.lastY), mods & GLFW_MOD_CONTROL, mods & GLFW_MOD_SHIFT))
             return;
         // In a slice view the left button moves the world cursor (and drags it); the camera
         // belongs to the 3D view.
-        if (button == GLFW_MOUSE_BUTTON_LEFT && s.sceneReady && clickSliceView(s, framebufferPixel(s, s.lastX, s.lastY))) {
-            s.cursorDragSlot = 1;
+        if (button == GLFW_MOUSE_BUTTON_LEFT && s.sceneReady && clickSliceView(s, framebufferPixel(s, s.pointer.lastX, s.pointer.lastY))) {
+            s.pointer.cursorDragSlot = 1;
             return;
         }
-        s.pressX = s.lastX, s.pressY = s.lastY;
-        s.dragButton = button;
-        s.dragMovesClipPlane = (mods & GLFW_MOD_CONTROL) && button == GLFW_MOUSE_BUTTON_LEFT;
-        if ((mods & GLFW_MOD_SHIFT) && button == GLFW_MOUSE_BUTTON_LEFT) s.dragButton = GLFW_MOUSE_BUTTON_MIDDLE;
+        s.pointer.pressX = s.pointer.lastX, s.pointer.pressY = s.pointer.lastY;
+        s.pointer.dragButton = button;
+        s.pointer.dragMovesClipPlane = (mods & GLFW_MOD_CONTROL) && button == GLFW_MOUSE_BUTTON_LEFT;
+        if ((mods & GLFW_MOD_SHIFT) && button == GLFW_MOUSE_BUTTON_LEFT) s.pointer.dragButton = GLFW_MOUSE_BUTTON_MIDDLE;
     } else {
         // A left click that did not drag, in a 3D view beside slice views: the cursor goes to
         // the volume under it (the camera has not moved: orbiting needs a drag).
-        if (button == GLFW_MOUSE_BUTTON_LEFT && s.dragButton == GLFW_MOUSE_BUTTON_LEFT && !s.dragMovesClipPlane && s.sceneReady &&
-            std::abs(s.lastX - s.pressX) + std::abs(s.lastY - s.pressY) < 3.0)
-            clickThreeDView(s, framebufferPixel(s, s.lastX, s.lastY));
-        s.dragButton = -1;
-        s.cursorDragSlot = -1;
+        if (button == GLFW_MOUSE_BUTTON_LEFT && s.pointer.dragButton == GLFW_MOUSE_BUTTON_LEFT && !s.pointer.dragMovesClipPlane && s.sceneReady &&
+            std::abs(s.pointer.lastX - s.pointer.pressX) + std::abs(s.pointer.lastY - s.pointer.pressY) < 3.0)
+            clickThreeDView(s, framebufferPixel(s, s.pointer.lastX, s.pointer.lastY));
+        s.pointer.dragButton = -1;
+        s.pointer.cursorDragSlot = -1;
         endAdjustmentDrag(s);
     }
 }
 
 void onCursor(ViewerState& s, double x, double y) {
-    const double dx = x - s.lastX, dy = y - s.lastY;
-    s.lastX = x;
-    s.lastY = y;
+    const double dx = x - s.pointer.lastX, dy = y - s.pointer.lastY;
+    s.pointer.lastX = x;
+    s.pointer.lastY = y;
     if (s.sceneReady && s.measuring.active) measuringHover(s, framebufferPixel(s, x, y));
     if (s.sceneReady && moveAdjustmentDrag(s, framebufferPixel(s, x, y))) return;
-    if (s.cursorDragSlot >= 0 && s.sceneReady) {
+    if (s.pointer.cursorDragSlot >= 0 && s.sceneReady) {
         clickSliceView(s, framebufferPixel(s, x, y));
         return;
     }
-    if (s.dragButton < 0 || !s.sceneReady) return;
+    if (s.pointer.dragButton < 0 || !s.sceneReady) return;
     int w = 0, h = 0;
     glfwGetWindowSize(s.window, &w, &h);
     fusion::Camera& cam = s.scene.camera;
-    if (s.dragMovesClipPlane) moveClipPlane(s, -dy * 0.25);
-    else if (s.dragButton == GLFW_MOUSE_BUTTON_LEFT) cam.orbit(dx * 0.4, -dy * 0.4);
-    else if (s.dragButton == GLFW_MOUSE_BUTTON_RIGHT) cam.zoom(std::pow(1.005, -dy));
-    else if (s.dragButton == GLFW_MOUSE_BUTTON_MIDDLE) cam.pan(dx / std::max(h, 1), dy / std::max(h, 1));
+    if (s.pointer.dragMovesClipPlane) moveClipPlane(s, -dy * 0.25);
+    else if (s.pointer.dragButton == GLFW_MOUSE_BUTTON_LEFT) cam.orbit(dx * 0.4, -dy * 0.4);
+    else if (s.pointer.dragButton == GLFW_MOUSE_BUTTON_RIGHT) cam.zoom(std::pow(1.005, -dy));
+    else if (s.pointer.dragButton == GLFW_MOUSE_BUTTON_MIDDLE) cam.pan(dx / std::max(h, 1), dy / std::max(h, 1));
 }
 
 }  // namespace
@@ -320,7 +320,7 @@ void installInputCallbacks(ViewerState& s) {
         ViewerState& s = *stateOf(w);
         if (!s.sceneReady) return;
         // Over a slice view the wheel steps the slice (one voxel or acquired slice a notch).
-        const dvec2 pixel = framebufferPixel(s, s.lastX, s.lastY);
+        const dvec2 pixel = framebufferPixel(s, s.pointer.lastX, s.pointer.lastY);
         const int notches = int(std::lround(dy));
         if (notches != 0 && scrollSliceView(s, pixel, notches)) return;
         s.scene.camera.zoom(std::pow(1.1, dy));

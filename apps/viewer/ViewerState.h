@@ -60,6 +60,15 @@ struct ExportForm {
     bool overwrite = false;
 };
 
+// The mouse between its events: where it was, and what a drag under way moves.
+struct PointerState {
+    double lastX = 0, lastY = 0;
+    double pressX = 0, pressY = 0;  // where the left button went down (a click or a drag?)
+    int dragButton = -1;
+    bool dragMovesClipPlane = false;
+    int cursorDragSlot = -1;  // a left drag in a slice view moves the cursor
+};
+
 struct ViewerState {
     fusion::Scene scene;
     fusion::Camera home;
@@ -78,18 +87,13 @@ struct ViewerState {
     std::unique_ptr<render::gl::Framebuffer> windowTarget;  // the window's picture before the blit
     std::unique_ptr<render::gl::Framebuffer> captureTarget; // placing views as a capture shows them
     std::vector<render::PlacedView> views;
-    int cursorDragSlot = -1;  // a left drag in a slice view moves the cursor
-    double pressX = 0, pressY = 0;  // where the left button went down (a click or a drag?)
 
     // Docking: the side panel and the status bar take their strips, the views the rest
     // (framebuffer pixels, GL convention: origin at the lower left).
     render::ViewRect viewRect;
     float statusHeight = 30;  // measured from the wrapped status text, one frame late
 
-    // Input
-    double lastX = 0, lastY = 0;
-    int dragButton = -1;
-    bool dragMovesClipPlane = false;
+    PointerState pointer;  // the mouse between its events (Input.cpp)
 
     // Panels
     bool showUi = true;
