@@ -18,7 +18,7 @@ target_link_libraries(phasecast_bench_cli PUBLIC phasecast_bench CLI11::CLI11)
 add_library(phasecast_bench_live STATIC LiveBench.cpp)
 target_link_libraries(phasecast_bench_live PUBLIC phasecast_bench phasecast_igtl_stream)
 
-add_executable(phasecast-gpu main.cpp)
+add_executable(phasecast-gpu main.cpp GpuBenchCommand.cpp GpuRegMetricCommand.cpp GpuLiveCommand.cpp)
 target_link_libraries(phasecast-gpu PRIVATE phasecast_bench_cli phasecast_registration_bench phasecast_bench_live phasecast_io_volumes phasecast_output)
 
 # The VTK peer (`phasecast-vtk-peer bench --peer vtk`): VTK's GPU ray caster on the same data,
