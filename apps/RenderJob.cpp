@@ -12,6 +12,7 @@
 #include "io/InputError.h"
 #include "io/video/MovieWriter.h"
 #include "io/video/PngWriter.h"
+#include "render/CurrentContext.h"
 #include "render/GlContext.h"
 #include "annotations/AnnotatedView.h"
 #include "render/GpuScene.h"
@@ -202,7 +203,7 @@ public:
     void uploadPresent(ConsoleProgress& progress) {
         gpu_.sync(scene_, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
         checkUploadSucceeded(scene_);
-        glFinish();
+        render::waitForGpu();
         progress.finish();
         result_.uploadSeconds = secondsSinceStart();
     }
@@ -254,7 +255,7 @@ private:
         arriving_->deliver();
         gpu_.sync(scene_);
         if (gpu_.volumesComplete(scene_)) {
-            glFinish();
+            render::waitForGpu();
             result_.allResidentSeconds = secondsSinceStart();
         }
     }
@@ -289,7 +290,7 @@ void renderPhases(fusion::Scene& scene, std::vector<fusion::Scene>& single, cons
         const fusion::SceneFrame frame = fusion::frameAt(scene, phi);
         upload.waitForFrames(frame);
         if (i == 0) {
-            glFinish();
+            render::waitForGpu();
             result.firstFrameResidentSeconds = upload.secondsSinceStart();
         }
         upload.gpu().prefetch(scene, frame, 1);  // a streamed sequence's frame is waited for: exports are exact
@@ -342,7 +343,7 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
     RemoveOnFailure removeOnFailure{&result.written, arriving != nullptr && request.overwrite == io::Overwrite::No};
     renderPhases(scene, single, plan, request, upload, renderer, progress, result);
     upload.joinRemaining(progress);
-    glFinish();
+    render::waitForGpu();
     result.uploadedFrames = upload.gpu().uploadCount();
     result.gpuMiB = upload.gpu().gpuBytes() / 1048576.0;
     if (movie) writeMovie(*movie, renderer, upload.gpu(), progress, result);

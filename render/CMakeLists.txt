@@ -20,7 +20,9 @@ add_library(phasecast_render STATIC
   RayCaster.cpp
   ReslicePass.cpp
   RegistrationMetricPass.cpp
+  SceneFit.cpp
   SceneLimits.cpp
+  CurrentContext.cpp
   ShaderPreprocessor.cpp
   ShaderSources.cpp
   ${PHASECAST_EMBEDDED_SHADERS}

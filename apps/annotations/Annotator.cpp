@@ -2,9 +2,9 @@
 
 #include "annotations/LandmarkDrawing.h"
 #include "annotations/MeasurementDrawing.h"
+#include "render/CurrentContext.h"
 #include "render/GlContext.h"
 
-#include <epoxy/gl.h>
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
 
@@ -199,13 +199,9 @@ void Annotator::drawInto(unsigned framebuffer, ivec2 targetSize, render::ViewRec
     build(*ImGui::GetForegroundDrawList(), layout(targetSize, rect, a), a);
     ImGui::Render();
 
-    GLint previous = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
     // The view's compute pass wrote the colour texture as an image: the draw blends over it.
-    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    const render::DrawTargetScope target(framebuffer);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previous));
 }
 
 }  // namespace phasecast::annotations
