@@ -115,13 +115,7 @@ VolumeSequence simulatePlane(const VolumeSequence& source, const UltrasoundSimul
     for (std::size_t f = 0; f < source.frameCount(); ++f)
         out.frames.push_back(renderFrame(sim, lo, hi, frameSeed(sim.speckle.seed, f),
                                          [&](const dvec3& w) { return sample(f, w, std::nan("")); }));
-    out.framePhases = source.framePhases;
-    out.phaseSource = source.phaseSource;
-    out.frameTimeMs = source.frameTimeMs;
-    out.cycleMs = source.cycleMs;
-    out.cycleAssumed = source.cycleAssumed;
-    out.endDiastoleFrame = source.endDiastoleFrame;
-    out.endSystoleFrame = source.endSystoleFrame;
+    out.timing() = source.timing();
     return out;
 }
 

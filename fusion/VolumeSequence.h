@@ -58,16 +58,11 @@ struct ReadReport {
     std::vector<std::string> notes;
 };
 
-class VolumeSequence {
-public:
-    VolumeGeometry geometry;
-    ScalarType scalarType = ScalarType::UInt8;
-    int components = 1;  // 1 (scalar) or 3/4 (RGB/RGBA colour, UInt8)
-    // physical value = raw * rescaleSlope + rescaleIntercept (NIfTI scl_*, DICOM rescale)
-    double rescaleSlope = 1.0;
-    double rescaleIntercept = 0.0;
-    std::vector<FrameData> frames;
-    // Cardiac phase of each frame in [0,1); same size as frames.
+// The cardiac timing of a sequence's frames: where each frame falls in the cycle, how long the
+// cycle and a frame last, and which frames are end-diastole and end-systole. One value, so that
+// code deriving one sequence from another (a simulated plane, a calibrated clip) copies it whole.
+struct CardiacTiming {
+    // Cardiac phase of each frame in [0,1); same size as the sequence's frames.
     std::vector<double> framePhases;
     PhaseSource phaseSource = PhaseSource::EvenlySpaced;
     // Duration of one frame in ms when the file stores it (0 = unknown).
@@ -78,11 +73,26 @@ public:
     // nothing says the clip is one beat; cycleMs is then the clip's own length taken as one cycle.
     double cycleMs = 0.0;
     bool cycleAssumed = false;
-    // False when the file gives no pixel size (uncalibrated ultrasound, plain videos): spacing is 1 mm.
-    bool spatiallyCalibrated = true;
     // End-diastole / end-systole frame indices (0-based) when the data says so, else -1.
     int endDiastoleFrame = -1;
     int endSystoleFrame = -1;
+
+    bool operator==(const CardiacTiming&) const = default;
+};
+
+// The timing is a base rather than a member so that its fields keep their names on the sequence
+// (seq.framePhases, read in some 400 places); timing() is the whole value, to copy or compare.
+class VolumeSequence : public CardiacTiming {
+public:
+    VolumeGeometry geometry;
+    ScalarType scalarType = ScalarType::UInt8;
+    int components = 1;  // 1 (scalar) or 3/4 (RGB/RGBA colour, UInt8)
+    // physical value = raw * rescaleSlope + rescaleIntercept (NIfTI scl_*, DICOM rescale)
+    double rescaleSlope = 1.0;
+    double rescaleIntercept = 0.0;
+    std::vector<FrameData> frames;
+    // False when the file gives no pixel size (uncalibrated ultrasound, plain videos): spacing is 1 mm.
+    bool spatiallyCalibrated = true;
     ReadReport readReport;
     // Frames a read could not give: a 4D file cut short after some of its frames, kept open with
     // the frames it had (the viewer). Their entries stay empty and are never drawn from another
@@ -92,6 +102,8 @@ public:
     std::vector<std::size_t> missingFrames;
     std::string missingReason;
 
+    CardiacTiming& timing() { return *this; }
+    const CardiacTiming& timing() const { return *this; }
     std::size_t frameCount() const { return frames.size(); }
     std::size_t bytesPerFrame() const;
     bool isPlanar() const { return geometry.dims.z == 1; }

@@ -76,6 +76,7 @@ TEST(SimulatedUltrasound, GeometryPlacesEveryPixelOnThePlane) {
     EXPECT_EQ(planes.scalarType, ScalarType::UInt8);
     EXPECT_EQ(planes.frameCount(), mrPhantom().frameCount());
     EXPECT_EQ(planes.framePhases, mrPhantom().framePhases);
+    EXPECT_EQ(planes.timing(), mrPhantom().timing());  // the cycle, frame time and ED/ES frames too
     EXPECT_NO_THROW(planes.validate());
     const dmat4 worldFromIndex = planes.geometry.worldFromIndex();
     for (ivec2 p : {ivec2(0, 0), ivec2(95, 0), ivec2(17, 63), ivec2(95, 95)})
