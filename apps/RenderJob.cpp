@@ -1,6 +1,6 @@
 #include "RenderJob.h"
 
-#include "GpuFit.h"
+#include "render/SceneFit.h"
 #include "Log.h"
 #include "MovieExport.h"
 #include "ProgressiveLoad.h"
@@ -202,7 +202,7 @@ public:
     // What is there now (all of it, or a progressive load's first frames).
     void uploadPresent(ConsoleProgress& progress) {
         gpu_.sync(scene_, [&](std::size_t done, std::size_t total) { progress(double(done) / total, "uploading to the GPU"); });
-        checkUploadSucceeded(scene_);
+        render::checkUploadSucceeded(scene_);
         render::waitForGpu();
         progress.finish();
         result_.uploadSeconds = secondsSinceStart();
@@ -332,7 +332,7 @@ RenderResult renderScene(const fusion::Scene& sceneIn, const RenderRequest& requ
     RenderResult result;
     render::requireGl45();
     const auto uploadStarted = std::chrono::steady_clock::now();
-    checkSceneFitsGpu(scene);  // exit 4 with the sizes, before a texture is made
+    render::checkSceneFitsGpu(scene);  // exit 4 with the sizes, before a texture is made
     SceneUpload upload(scene, request.gpuBudgetBytes, arriving, result, uploadStarted);
     upload.uploadPresent(progress);
     log::debug("render: {} frame(s) uploaded, {:.1f} MiB of textures, in {:.3f} s", upload.gpu().uploadCount(),

@@ -5,7 +5,7 @@
 #include "commands/CommandLine.h"
 
 #include "ConsoleProgress.h"
-#include "GpuFit.h"
+#include "render/SceneFit.h"
 #include "Options.h"
 #include "SceneLoading.h"
 
@@ -51,7 +51,7 @@ int runBench(const BenchArgs& args) {
     auto context = render::HeadlessContext::create();
     render::requireGl45();
     std::printf("GL_RENDERER %s\n", render::glRendererString().c_str());
-    checkSceneFitsGpu(scene);
+    render::checkSceneFitsGpu(scene);
     if (layout) {
         const bench::LayoutCost cost = bench::runLayoutBenchmark(scene, *layout, o.size, o.frames);
         std::printf("%s", cost.table().c_str());

@@ -5,7 +5,7 @@
 
 #include "ExitCode.h"
 #include "Options.h"
-#include "GpuFit.h"
+#include "render/SceneFit.h"
 #include "io/InputError.h"
 #include "io/UserCalibration.h"
 #include "io/output/OutputError.h"
@@ -46,7 +46,7 @@ void drawInterfaceOnly(ViewerState& s, const std::function<void()>& panels) {
 
 // Uploads what the scene holds to the GPU, drawing progress between frames.
 void upload(ViewerState& s) {
-    checkSceneFitsGpu(s.scene);  // a texture that does not fit: exit 4 with the sizes
+    render::checkSceneFitsGpu(s.scene);  // a texture that does not fit: exit 4 with the sizes
     std::size_t shown = 0;
     s.gpu->sync(s.scene, [&](std::size_t done, std::size_t total) {
         if (s.options.capture.empty() && (done == total || done - shown >= std::max<std::size_t>(1, total / 50))) {
